@@ -1,0 +1,150 @@
+//! The sliding-mode controller of Sec. 3 (Eqs. 27-36), with the errata of paper-notes.md fixed.
+//!
+//! - Sliding surface (Eq. 27, erratum 1: 12-dimensional): s = (x_dot - x_dot_d) + Lambda (x - x_d).
+//! - Control law (Eq. 33, erratum 3: with the desired acceleration, the Lambda x_dot_d term and
+//!   the known gravity term):
+//!   T = J^-1 [ F + D_gravity + M ( x_ddot_d - Lambda (x_dot - x_dot_d) - K sat(s / Phi) ) ].
+//!   Then s_dot = -K sat(s / Phi) - M^-1 D_unknown, so s reaches the boundary layer when
+//!   k_i >= sum_j |M^-1_ij| D_bar_j + eta_i (Eq. 31, erratum 4: the sum runs over all 12 j).
+//! - Disturbance bound (Eq. 35, erratum 5: omega^2 = (0.5 pi)^2 for the paper's heave):
+//!   D_bar = m omega_i^2 A_i on the force rows. For rotator roll, pitch and yaw (beyond the
+//!   paper) the bound adds m (alpha_max + omega_max^2) |x_0| on every force row and
+//!   I_max (alpha_max + omega_max^2) on every moment row, a conservative reading of the
+//!   alpha x x + w x (w x x) and I alpha terms of D, with alpha_max = sum of omega_k^2 A_k,
+//!   omega_max = sum of omega_k A_k over the rotation axes and x_0 the initial position.
+//!
+//! With sat() the tracking error is bounded, not zero (erratum 9). Nothing in the law keeps the
+//! tensions positive: the plant clips them and the step reports it.
+
+use crate::kinematics::{solve_tensions, KinematicsError, Vector12};
+use crate::model::RotatorFrameModel;
+use crate::params::{Params, Switching};
+use crate::plant::RelativeState;
+
+/// The desired trajectory at one instant, in A: x_d, x_dot_d, x_ddot_d.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TargetSample {
+    /// Desired coordinates x_d.
+    pub x: Vector12,
+    /// Desired rates.
+    pub v: Vector12,
+    /// Desired accelerations.
+    pub a: Vector12,
+}
+
+/// One evaluation of the control law.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Command {
+    /// Commanded tensions (N), before any clipping.
+    pub tension: Vector12,
+    /// Sliding surface s.
+    pub surface: Vector12,
+    /// Tracking error x - x_d.
+    pub error: Vector12,
+}
+
+/// The sliding-mode controller.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SlidingModeController {
+    /// Lambda (1/s).
+    pub lambda: Vector12,
+    /// K, the switching gains.
+    pub k: Vector12,
+    /// Boundary layer thickness Phi_o.
+    pub phi: f64,
+    /// sat or sgn.
+    pub switching: Switching,
+}
+
+/// The disturbance bound D_bar (Eq. 35, generalized as in the module doc), without gravity.
+pub fn disturbance_bound(params: &Params) -> Vector12 {
+    let sea = &params.control.sea;
+    let mut alpha_max = 0.0;
+    let mut omega_max = 0.0;
+    for axis in 3..6 {
+        alpha_max += sea.frequency[axis].powi(2) * sea.amplitude[axis];
+        omega_max += sea.frequency[axis] * sea.amplitude[axis];
+    }
+    let rotation = alpha_max + omega_max * omega_max;
+    let mut d = Vector12::zeros();
+    for (k, body) in [&params.spreader, &params.effector].into_iter().enumerate() {
+        let o = 6 * k;
+        let x0 = params.initial.fixed_rows::<3>(o).norm();
+        for axis in 0..3 {
+            d[o + axis] =
+                body.mass * (sea.frequency[axis].powi(2) * sea.amplitude[axis] + rotation * x0);
+            d[o + 3 + axis] = body.inertia.max() * rotation;
+        }
+    }
+    d
+}
+
+impl SlidingModeController {
+    /// The controller for these parameters. With `control.auto_gains`, k_i = sum_j |M^-1_ij|
+    /// D_bar_j + eta_i with M at the initial state (Eq. 31); the paper's case gives
+    /// k = (0.5 pi)^2 + 5 on the two z rows and 5 elsewhere (Eq. 36).
+    pub fn new(params: &Params) -> Result<Self, KinematicsError> {
+        let c = &params.control;
+        let k = if c.auto_gains {
+            let model = RotatorFrameModel::new(
+                params,
+                &params.initial,
+                &Vector12::zeros(),
+                &crate::rotator::RotatorMotion::at_rest(),
+            )?;
+            let m_inv = model
+                .m
+                .try_inverse()
+                .unwrap_or_else(|| model.m.pseudo_inverse(1e-12).unwrap_or(model.m));
+            let d_bar = disturbance_bound(params);
+            let mut k = Vector12::from_column_slice(&c.eta);
+            for i in 0..12 {
+                for j in 0..12 {
+                    k[i] += m_inv[(i, j)].abs() * d_bar[j];
+                }
+            }
+            k
+        } else {
+            Vector12::from_column_slice(&c.k)
+        };
+        Ok(Self {
+            lambda: Vector12::from_column_slice(&c.lambda),
+            k,
+            phi: c.phi,
+            switching: c.switching,
+        })
+    }
+
+    /// Evaluates the control law at the measured relative state.
+    pub fn command(
+        &self,
+        model: &RotatorFrameModel,
+        state: &RelativeState,
+        target: &TargetSample,
+    ) -> Result<Command, KinematicsError> {
+        let error = state.x - target.x;
+        let error_rate = state.x_dot - target.v;
+        let surface = error_rate + self.lambda.component_mul(&error);
+        let switch = surface.map(|s| match self.switching {
+            Switching::Saturation => (s / self.phi).clamp(-1.0, 1.0),
+            Switching::Sign => {
+                if s > 0.0 {
+                    1.0
+                } else if s < 0.0 {
+                    -1.0
+                } else {
+                    0.0
+                }
+            }
+        });
+        let accel =
+            target.a - self.lambda.component_mul(&error_rate) - self.k.component_mul(&switch);
+        let wrench = model.f + model.d_gravity + model.m * accel;
+        let tension = solve_tensions(&model.j, &wrench)?;
+        Ok(Command {
+            tension,
+            surface,
+            error,
+        })
+    }
+}

@@ -1,0 +1,223 @@
+//! Kinematics of the two-stage cable robot (paper Eq. 1-15).
+//!
+//! Attitudes are zyx Euler angles Psi = (psi, theta, phi) = (roll about x, pitch about y, yaw
+//! about z), and R = Rz(phi) Ry(theta) Rx(psi) (Eq. 1). The body angular velocity relative to
+//! the parent frame is P(Psi) dPsi/dt (Eqs. 2-4).
+//!
+//! The cables and the wrench map (the structure matrix J of Eqs. 16-24) are written here in the
+//! rotator frame A, for the controller's model. Cables 1-6 run straight from rotator point A_i to
+//! spreader point B_i. Cables 7-12 run from A_i down over a pulley at end-effector point C_k
+//! (k = i - 6) and back up to B_i; their length is |A_i - C_k| + |B_i - C_k| (Eq. 14).
+//!
+//! Erratum (paper-notes.md, and Eq. 18 vs Eqs. 16/19): a pulley cable pulls the end-effector
+//! along v_hat + w_hat and the spreader along -w_hat. Printed Eq. (24) gives J_c the column
+//! pattern of J_b, which is a typo: cables 1-6 never touch C, so J is block upper-triangular.
+
+use crate::params::Geometry;
+use nalgebra::{Matrix3, Matrix6, SMatrix, SVector, Vector3};
+use thiserror::Error;
+
+/// A 12-vector: the paper's generalized coordinates x = [x_b, Psi_b, x_c, Psi_c], or 12 tensions.
+pub type Vector12 = SVector<f64, 12>;
+/// A 12x12 matrix.
+pub type Matrix12 = SMatrix<f64, 12, 12>;
+/// A 6-vector.
+pub type Vector6 = SVector<f64, 6>;
+
+/// Number of cables.
+pub const CABLES: usize = 12;
+/// Cables shorter than this (m) are treated as zero length: their direction is undefined.
+pub const MIN_CABLE_LENGTH: f64 = 1e-9;
+
+/// Geometric failures.
+#[derive(Debug, Clone, Copy, PartialEq, Error)]
+pub enum KinematicsError {
+    /// A cable segment has (numerically) zero length, so its direction is undefined.
+    #[error("cable[{cable}] has zero length ({length:.3e} m): its direction is undefined")]
+    ZeroLengthCable {
+        /// Cable number, 1-based as in the paper.
+        cable: usize,
+        /// The segment length (m).
+        length: f64,
+    },
+    /// The structure matrix cannot be inverted.
+    #[error("the structure matrix J is singular in its {block} block (condition number {condition:.3e})")]
+    SingularStructure {
+        /// Which block failed: "upper" (cables 1-6 on the spreader) or "lower" (cables 7-12 on the end-effector).
+        block: &'static str,
+        /// Condition number of the full J (2-norm), `inf` when singular.
+        condition: f64,
+    },
+}
+
+/// Rotation matrix of Eq. (1): R = Rz(phi) Ry(theta) Rx(psi), for Psi = (psi, theta, phi).
+pub fn rotation_zyx(psi: &Vector3<f64>) -> Matrix3<f64> {
+    let (s1, c1) = psi.x.sin_cos();
+    let (s2, c2) = psi.y.sin_cos();
+    let (s3, c3) = psi.z.sin_cos();
+    Matrix3::new(
+        c2 * c3,
+        s1 * s2 * c3 - s3 * c1,
+        c1 * s2 * c3 + s3 * s1,
+        c2 * s3,
+        s1 * s2 * s3 + c3 * c1,
+        c1 * s2 * s3 - c3 * s1,
+        -s2,
+        s1 * c2,
+        c1 * c2,
+    )
+}
+
+/// The zyx Euler angles (roll, pitch, yaw) of a rotation matrix: the inverse of [`rotation_zyx`]
+/// for pitch in (-pi/2, pi/2).
+pub fn euler_zyx(r: &Matrix3<f64>) -> Vector3<f64> {
+    let pitch = (-r[(2, 0)]).clamp(-1.0, 1.0).asin();
+    let roll = r[(2, 1)].atan2(r[(2, 2)]);
+    let yaw = r[(1, 0)].atan2(r[(0, 0)]);
+    Vector3::new(roll, pitch, yaw)
+}
+
+/// The matrix P(Psi) of Eqs. (2)-(4): body angular velocity = P * dPsi/dt.
+pub fn euler_rate_matrix(psi: &Vector3<f64>) -> Matrix3<f64> {
+    let (s1, c1) = psi.x.sin_cos();
+    let (s2, c2) = psi.y.sin_cos();
+    Matrix3::new(1.0, 0.0, -s2, 0.0, c1, s1 * c2, 0.0, -s1, c1 * c2)
+}
+
+/// Time derivative of P(Psi) along dPsi/dt (Eqs. 7-8).
+pub fn euler_rate_matrix_dot(psi: &Vector3<f64>, psi_dot: &Vector3<f64>) -> Matrix3<f64> {
+    let (s1, c1) = psi.x.sin_cos();
+    let (s2, c2) = psi.y.sin_cos();
+    let (d1, d2) = (psi_dot.x, psi_dot.y);
+    Matrix3::new(
+        0.0,
+        0.0,
+        -c2 * d2,
+        0.0,
+        -s1 * d1,
+        c1 * c2 * d1 - s1 * s2 * d2,
+        0.0,
+        -c1 * d1,
+        -s1 * c2 * d1 - c1 * s2 * d2,
+    )
+}
+
+/// Poses of the spreader B and the end-effector C relative to the rotator A, in A.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Configuration {
+    /// O_B in A (m).
+    pub x_b: Vector3<f64>,
+    /// ^A R_B.
+    pub r_b: Matrix3<f64>,
+    /// O_C in A (m).
+    pub x_c: Vector3<f64>,
+    /// ^A R_C.
+    pub r_c: Matrix3<f64>,
+}
+
+impl Configuration {
+    /// The configuration of the generalized coordinates x = [x_b, Psi_b, x_c, Psi_c].
+    pub fn from_coordinates(x: &Vector12) -> Self {
+        Self {
+            x_b: x.fixed_rows::<3>(0).into_owned(),
+            r_b: rotation_zyx(&x.fixed_rows::<3>(3).into_owned()),
+            x_c: x.fixed_rows::<3>(6).into_owned(),
+            r_c: rotation_zyx(&x.fixed_rows::<3>(9).into_owned()),
+        }
+    }
+}
+
+/// Unit vector and length of `v`, or the zero-length error for `cable`.
+fn unit(v: Vector3<f64>, cable: usize) -> Result<(Vector3<f64>, f64), KinematicsError> {
+    let length = v.norm();
+    if length < MIN_CABLE_LENGTH || !length.is_finite() {
+        return Err(KinematicsError::ZeroLengthCable { cable, length });
+    }
+    Ok((v / length, length))
+}
+
+/// Cable lengths l(X) of Eq. (14) (m).
+pub fn cable_lengths(geometry: &Geometry, config: &Configuration) -> [f64; CABLES] {
+    let mut l = [0.0; CABLES];
+    for (i, li) in l.iter_mut().enumerate() {
+        let b = config.x_b + config.r_b * geometry.spreader[i];
+        *li = if i < 6 {
+            (geometry.rotator[i] - b).norm()
+        } else {
+            let c = config.x_c + config.r_c * geometry.effector[i - 6];
+            (geometry.rotator[i] - c).norm() + (b - c).norm()
+        };
+    }
+    l
+}
+
+/// The structure matrix J(x) of Eq. (25), in A, corrected as in the module doc: column i holds
+/// the wrench of a unit tension in cable i on the spreader (rows 0-5: force, moment about O_B)
+/// and on the end-effector (rows 6-11: force, moment about O_C).
+pub fn structure_matrix(
+    geometry: &Geometry,
+    config: &Configuration,
+) -> Result<Matrix12, KinematicsError> {
+    let mut j = Matrix12::zeros();
+    for i in 0..CABLES {
+        let rb = config.r_b * geometry.spreader[i];
+        let b = config.x_b + rb;
+        if i < 6 {
+            let (q_hat, _) = unit(geometry.rotator[i] - b, i + 1)?;
+            j.fixed_view_mut::<3, 1>(0, i).copy_from(&q_hat);
+            j.fixed_view_mut::<3, 1>(3, i).copy_from(&rb.cross(&q_hat));
+        } else {
+            let rc = config.r_c * geometry.effector[i - 6];
+            let c = config.x_c + rc;
+            let (v_hat, _) = unit(geometry.rotator[i] - c, i + 1)?;
+            let (w_hat, _) = unit(b - c, i + 1)?;
+            let on_b = -w_hat;
+            let on_c = v_hat + w_hat;
+            j.fixed_view_mut::<3, 1>(0, i).copy_from(&on_b);
+            j.fixed_view_mut::<3, 1>(3, i).copy_from(&rb.cross(&on_b));
+            j.fixed_view_mut::<3, 1>(6, i).copy_from(&on_c);
+            j.fixed_view_mut::<3, 1>(9, i).copy_from(&rc.cross(&on_c));
+        }
+    }
+    Ok(j)
+}
+
+/// 2-norm condition number of a 12x12 matrix (infinite when singular).
+pub fn condition_number(j: &Matrix12) -> f64 {
+    let sv = j.singular_values();
+    let max = sv.max();
+    let min = sv.min();
+    if min <= 0.0 || !min.is_finite() {
+        f64::INFINITY
+    } else {
+        max / min
+    }
+}
+
+/// Solves J T = w for the tensions T, using the block upper-triangular shape of J: the
+/// end-effector block (cables 7-12) first, then the spreader block (cables 1-6).
+pub fn solve_tensions(j: &Matrix12, wrench: &Vector12) -> Result<Vector12, KinematicsError> {
+    let lower: Matrix6<f64> = j.fixed_view::<6, 6>(6, 6).into_owned();
+    let w_c: Vector6 = wrench.fixed_rows::<6>(6).into_owned();
+    let singular = |block| KinematicsError::SingularStructure {
+        block,
+        condition: condition_number(j),
+    };
+    let t_pulley = lower.lu().solve(&w_c).ok_or_else(|| singular("lower"))?;
+    let upper: Matrix6<f64> = j.fixed_view::<6, 6>(0, 0).into_owned();
+    let coupling: Matrix6<f64> = j.fixed_view::<6, 6>(0, 6).into_owned();
+    let w_b: Vector6 = wrench.fixed_rows::<6>(0).into_owned() - coupling * t_pulley;
+    let t_direct = upper.lu().solve(&w_b).ok_or_else(|| singular("upper"))?;
+    let mut t = Vector12::zeros();
+    t.fixed_rows_mut::<6>(0).copy_from(&t_direct);
+    t.fixed_rows_mut::<6>(6).copy_from(&t_pulley);
+    if t.iter().all(|x| x.is_finite()) {
+        Ok(t)
+    } else {
+        Err(singular(if t_pulley.iter().all(|x| x.is_finite()) {
+            "upper"
+        } else {
+            "lower"
+        }))
+    }
+}

@@ -1,0 +1,1 @@
+//! The MCAP step logger (see issue 4).

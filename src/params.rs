@@ -1,0 +1,365 @@
+//! Parameters of the robot, its controller and the solver, with the paper's defaults (Table I
+//! and Sec. 4), and their validation.
+//!
+//! Table I is usable as printed (paper-notes.md): the repeated points are paired attachment
+//! points of an octahedral upper stage. Every value can be overridden; [`Params::validate`]
+//! rejects values the model cannot run with, naming the parameter and its value.
+
+use crate::kinematics::{
+    cable_lengths, condition_number, structure_matrix, Configuration, KinematicsError, Vector12,
+    MIN_CABLE_LENGTH,
+};
+use nalgebra::Vector3;
+use thiserror::Error;
+
+/// Standard gravity (m/s^2), +z in the NED frame.
+pub const GRAVITY: f64 = 9.81;
+
+/// A rejected parameter set.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ParamError {
+    /// A value that must be finite and positive is not.
+    #[error("{name} = {value} must be finite and positive")]
+    NotPositive {
+        /// Parameter name, as in the FMU's variable table.
+        name: String,
+        /// The rejected value.
+        value: f64,
+    },
+    /// A value that must be finite is not.
+    #[error("{name} = {value} must be finite")]
+    NotFinite {
+        /// Parameter name.
+        name: String,
+        /// The rejected value.
+        value: f64,
+    },
+    /// The tension limits are in the wrong order.
+    #[error("cable.tension_min = {min} N is greater than cable.tension_max = {max} N")]
+    TensionLimits {
+        /// cable.tension_min (N).
+        min: f64,
+        /// cable.tension_max (N).
+        max: f64,
+    },
+    /// A cable has zero length at the initial state.
+    #[error("at the initial state, {0}")]
+    ZeroLengthCable(KinematicsError),
+    /// The structure matrix at the initial state is singular or too badly conditioned.
+    #[error("the structure matrix J at the initial state has condition number {condition:.4e}, above solver.max_condition = {limit:.4e}: the geometry is singular or nearly so")]
+    IllConditioned {
+        /// Condition number of J (2-norm); infinite when singular.
+        condition: f64,
+        /// The configured limit.
+        limit: f64,
+    },
+}
+
+/// Mass properties of one platform.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Body {
+    /// Mass (kg).
+    pub mass: f64,
+    /// Principal moments of inertia about the body axes through O (kg m^2).
+    pub inertia: Vector3<f64>,
+}
+
+/// Cable attachment points, each in its own body's frame (m): Table I.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Geometry {
+    /// Rotator points A_1..A_12 in A.
+    pub rotator: [Vector3<f64>; 12],
+    /// Spreader points B_1..B_12 in B.
+    pub spreader: [Vector3<f64>; 12],
+    /// End-effector pulley points C_1..C_6 in C (cable 6 + k runs over C_k).
+    pub effector: [Vector3<f64>; 6],
+}
+
+impl Geometry {
+    /// Table I of the paper, as printed.
+    pub fn table_one() -> Self {
+        let v = |x, y| Vector3::new(x, y, 0.0);
+        Self {
+            rotator: [
+                v(0.0, 3.6),
+                v(0.0, 3.6),
+                v(-3.1, -1.8),
+                v(-3.1, -1.8),
+                v(3.1, -1.8),
+                v(3.1, -1.8),
+                v(1.0, 3.0),
+                v(-1.0, 3.0),
+                v(-1.0, -1.0),
+                v(-1.0, -1.0),
+                v(1.0, -1.0),
+                v(1.0, -1.0),
+            ],
+            spreader: [
+                v(1.0, 2.0),
+                v(-1.0, 2.0),
+                v(-1.0, 2.0),
+                v(0.0, -2.0),
+                v(0.0, -2.0),
+                v(1.0, 2.0),
+                v(-1.0, 2.0),
+                v(1.0, 2.0),
+                v(-1.0, 2.0),
+                v(1.0, -2.0),
+                v(1.0, 2.0),
+                v(-1.0, -2.0),
+            ],
+            effector: [
+                v(1.03, 3.04),
+                v(-1.03, 3.04),
+                v(-1.03, -1.01),
+                v(-1.03, -1.01),
+                v(1.03, -1.01),
+                v(1.03, -1.01),
+            ],
+        }
+    }
+}
+
+/// The switching function of the sliding-mode law.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Switching {
+    /// Boundary layer sat(s / Phi) of Eq. (32) (default).
+    #[default]
+    Saturation,
+    /// The ideal sgn(s) of Eq. (30): chatters (paper-notes erratum 9).
+    Sign,
+}
+
+/// Amplitudes and angular frequencies of the sea motion the controller is designed for
+/// (Sec. 3.2, Eq. 35), per axis north, east, down, roll, pitch, yaw.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SeaBound {
+    /// Amplitudes (m, m, m, rad, rad, rad).
+    pub amplitude: [f64; 6],
+    /// Angular frequencies (rad/s).
+    pub frequency: [f64; 6],
+}
+
+/// Sliding-mode controller settings (Sec. 3, errata fixed).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Control {
+    /// Lambda, the sliding surface slopes (1/s), Eq. (27).
+    pub lambda: [f64; 12],
+    /// eta, the reaching margins (m/s^2 or rad/s^2), Eq. (31).
+    pub eta: [f64; 12],
+    /// Boundary layer thickness Phi_o (paper-notes erratum 8: not given; 0.1 by default).
+    pub phi: f64,
+    /// sat() or sgn().
+    pub switching: Switching,
+    /// Sample period of the controller (s); 0 evaluates it continuously, at every integrator stage.
+    pub period: f64,
+    /// Derive the gains k_i from the disturbance bound (Eq. 31, 35) when true; use `k` otherwise.
+    pub auto_gains: bool,
+    /// Gains k_i used when `auto_gains` is false.
+    pub k: [f64; 12],
+    /// The sea motion behind the disturbance bound D_bar.
+    pub sea: SeaBound,
+}
+
+/// Tension limits of the winches.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CableLimits {
+    /// Lowest tension a cable can hold (N); 0: cables cannot push.
+    pub tension_min: f64,
+    /// Highest tension a winch can apply (N).
+    pub tension_max: f64,
+}
+
+/// Integrator settings.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Solver {
+    /// Internal fixed RK4 step (s).
+    pub step: f64,
+    /// Largest accepted condition number of J at the initial state.
+    pub max_condition: f64,
+}
+
+/// Every parameter of the simulation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Params {
+    /// Upper spreader B.
+    pub spreader: Body,
+    /// End-effector C (including its load).
+    pub effector: Body,
+    /// Cable attachment points.
+    pub geometry: Geometry,
+    /// Controller.
+    pub control: Control,
+    /// Tension limits.
+    pub cable: CableLimits,
+    /// Integrator.
+    pub solver: Solver,
+    /// Initial state relative to A, x_0 = [x_b, Psi_b, x_c, Psi_c], at rest relative to A.
+    pub initial: Vector12,
+    /// Gravity (m/s^2).
+    pub gravity: f64,
+}
+
+/// The paper's set point x_d = [0, 0, 6, 0, 0, 0, 0, 0, 10, 0, 0, 0] (Sec. 4).
+pub fn paper_set_point() -> Vector12 {
+    let mut x = Vector12::zeros();
+    x[2] = 6.0;
+    x[8] = 10.0;
+    x
+}
+
+/// Default tension_max (N): a winch rating about ten times the largest static tension of the
+/// paper's geometry (907 N). The paper gives none.
+pub const DEFAULT_TENSION_MAX: f64 = 10_000.0;
+
+impl Default for Params {
+    /// Table I and Sec. 4.
+    fn default() -> Self {
+        let mut initial = Vector12::zeros();
+        initial[2] = 5.0;
+        initial[8] = 8.0;
+        let half_pi = 0.5 * std::f64::consts::PI;
+        Self {
+            spreader: Body {
+                mass: 100.0,
+                inertia: Vector3::new(33.67, 8.66, 41.66),
+            },
+            effector: Body {
+                mass: 500.0,
+                inertia: Vector3::new(1550.0, 180.0, 1727.0),
+            },
+            geometry: Geometry::table_one(),
+            control: Control {
+                lambda: [5.0; 12],
+                eta: [5.0; 12],
+                phi: 0.1,
+                switching: Switching::Saturation,
+                period: 0.0,
+                auto_gains: true,
+                k: [5.0; 12],
+                sea: SeaBound {
+                    amplitude: [0.0, 0.0, 1.0, 0.0, 0.0, 0.0],
+                    frequency: [0.0, 0.0, half_pi, 0.0, 0.0, 0.0],
+                },
+            },
+            cable: CableLimits {
+                tension_min: 0.0,
+                tension_max: DEFAULT_TENSION_MAX,
+            },
+            solver: Solver {
+                step: 1e-3,
+                max_condition: 1e4,
+            },
+            initial,
+            gravity: GRAVITY,
+        }
+    }
+}
+
+fn positive(name: impl Into<String>, value: f64) -> Result<(), ParamError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(ParamError::NotPositive {
+            name: name.into(),
+            value,
+        })
+    }
+}
+
+fn finite(name: impl Into<String>, value: f64) -> Result<(), ParamError> {
+    if value.is_finite() {
+        Ok(())
+    } else {
+        Err(ParamError::NotFinite {
+            name: name.into(),
+            value,
+        })
+    }
+}
+
+fn non_negative(name: impl Into<String>, value: f64) -> Result<(), ParamError> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(())
+    } else {
+        Err(ParamError::NotFinite {
+            name: name.into(),
+            value,
+        })
+    }
+}
+
+const AXES: [&str; 6] = ["north", "east", "down", "roll", "pitch", "yaw"];
+const XYZ: [&str; 3] = ["x", "y", "z"];
+
+impl Params {
+    /// Checks every value; the error names the first bad parameter (FMU variable names).
+    pub fn validate(&self) -> Result<(), ParamError> {
+        for (body, b) in [("spreader", &self.spreader), ("effector", &self.effector)] {
+            positive(format!("{body}.mass"), b.mass)?;
+            for (k, &i) in b.inertia.iter().enumerate() {
+                positive(format!("{body}.inertia[{}]", k + 1), i)?;
+            }
+        }
+        let points: [(&str, &[Vector3<f64>]); 3] = [
+            ("rotator", &self.geometry.rotator),
+            ("spreader", &self.geometry.spreader),
+            ("effector", &self.geometry.effector),
+        ];
+        for (body, pts) in points {
+            for (i, p) in pts.iter().enumerate() {
+                for (k, &c) in p.iter().enumerate() {
+                    finite(format!("anchor.{body}[{}].{}", i + 1, XYZ[k]), c)?;
+                }
+            }
+        }
+        let c = &self.control;
+        for i in 0..12 {
+            positive(format!("control.lambda[{}]", i + 1), c.lambda[i])?;
+            non_negative(format!("control.eta[{}]", i + 1), c.eta[i])?;
+            non_negative(format!("control.k[{}]", i + 1), c.k[i])?;
+        }
+        positive("control.phi", c.phi)?;
+        non_negative("control.period", c.period)?;
+        for i in 0..6 {
+            non_negative(format!("sea.amplitude.{}", AXES[i]), c.sea.amplitude[i])?;
+            non_negative(format!("sea.frequency.{}", AXES[i]), c.sea.frequency[i])?;
+        }
+        finite("cable.tension_min", self.cable.tension_min)?;
+        finite("cable.tension_max", self.cable.tension_max)?;
+        if self.cable.tension_min > self.cable.tension_max {
+            return Err(ParamError::TensionLimits {
+                min: self.cable.tension_min,
+                max: self.cable.tension_max,
+            });
+        }
+        positive("solver.step", self.solver.step)?;
+        positive("solver.max_condition", self.solver.max_condition)?;
+        finite("gravity", self.gravity)?;
+        for (i, &x) in self.initial.iter().enumerate() {
+            finite(format!("initial[{}]", i + 1), x)?;
+        }
+        let config = Configuration::from_coordinates(&self.initial);
+        if let Some((i, &l)) = cable_lengths(&self.geometry, &config)
+            .iter()
+            .enumerate()
+            .find(|(_, &l)| !(l >= MIN_CABLE_LENGTH))
+        {
+            return Err(ParamError::ZeroLengthCable(
+                KinematicsError::ZeroLengthCable {
+                    cable: i + 1,
+                    length: l,
+                },
+            ));
+        }
+        let j = structure_matrix(&self.geometry, &config).map_err(ParamError::ZeroLengthCable)?;
+        let condition = condition_number(&j);
+        if !(condition <= self.solver.max_condition) {
+            return Err(ParamError::IllConditioned {
+                condition,
+                limit: self.solver.max_condition,
+            });
+        }
+        Ok(())
+    }
+}

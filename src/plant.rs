@@ -1,0 +1,319 @@
+//! The plant: Newton-Euler rigid-body dynamics of the spreader B and the end-effector C in the
+//! inertial NED frame N, written independently of the controller's rotator-frame model.
+//!
+//! Each body has its position p and velocity v in N, a unit quaternion q (body to N, free of
+//! gimbal lock) and its angular velocity w in body axes:
+//!
+//!   m dv/dt = m g + sum of cable forces,           dp/dt = v,
+//!   I dw/dt = tau - w x (I w)  (Euler's equations), dq/dt = q (x) (0, w) / 2.
+//!
+//! The rotator only enters through the positions of its cable points A_i: its acceleration is
+//! never used here, so the disturbance of the paper's model (Eq. 17-22) arises on its own.
+//! Cables pull along their straight segments; a pulley cable carries the same tension on both
+//! sides of its ideal pulley at C_k.
+//!
+//! Invariants the tests check: with zero tension a body falls freely (relative acceleration to
+//! the rotator = g minus the rotator's); a torque-free body keeps its angular momentum in N.
+
+use crate::kinematics::{euler_rate_matrix, euler_zyx, Vector12, CABLES, MIN_CABLE_LENGTH};
+use crate::params::{Body, Params};
+use crate::rotator::RotatorMotion;
+use nalgebra::{Matrix3, Quaternion, SVector, UnitQuaternion, Vector3};
+
+/// Length of the plant's state vector: per body p(3), v(3), q(4: w, i, j, k), w(3).
+pub const STATE_LEN: usize = 26;
+/// The plant's state vector.
+pub type StateVector = SVector<f64, STATE_LEN>;
+
+/// Offsets of the two bodies in the state vector.
+const BODY: [usize; 2] = [0, 13];
+
+/// One rigid body's state in N.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BodyState {
+    /// Position of the body origin in N (m).
+    pub position: Vector3<f64>,
+    /// Velocity in N (m/s).
+    pub velocity: Vector3<f64>,
+    /// Attitude: body to N.
+    pub attitude: UnitQuaternion<f64>,
+    /// Angular velocity in body axes (rad/s).
+    pub omega: Vector3<f64>,
+}
+
+impl BodyState {
+    fn read(x: &StateVector, o: usize) -> Self {
+        let q = Quaternion::new(x[o + 6], x[o + 7], x[o + 8], x[o + 9]);
+        Self {
+            position: x.fixed_rows::<3>(o).into_owned(),
+            velocity: x.fixed_rows::<3>(o + 3).into_owned(),
+            attitude: UnitQuaternion::new_normalize(q),
+            omega: x.fixed_rows::<3>(o + 10).into_owned(),
+        }
+    }
+
+    fn write(&self, x: &mut StateVector, o: usize) {
+        x.fixed_rows_mut::<3>(o).copy_from(&self.position);
+        x.fixed_rows_mut::<3>(o + 3).copy_from(&self.velocity);
+        let q = self.attitude.quaternion();
+        x[o + 6] = q.w;
+        x[o + 7] = q.i;
+        x[o + 8] = q.j;
+        x[o + 9] = q.k;
+        x.fixed_rows_mut::<3>(o + 10).copy_from(&self.omega);
+    }
+
+    /// Velocity in N of the body point at `r` (body axes).
+    pub fn point_velocity(&self, rot: &Matrix3<f64>, r: &Vector3<f64>) -> Vector3<f64> {
+        self.velocity + rot * self.omega.cross(r)
+    }
+}
+
+/// The state of both platforms.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlantState {
+    /// The state vector [spreader, effector].
+    pub x: StateVector,
+}
+
+/// Forces and moments the cables apply, from one evaluation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CableLoads {
+    /// Cable lengths (m).
+    pub length: [f64; CABLES],
+    /// Cable length rates (m/s): the winch pay-out rate.
+    pub length_rate: [f64; CABLES],
+    /// Force of the cables on the rotator, in N (N).
+    pub rotator_force: Vector3<f64>,
+    /// Moment of the cables on the rotator about O_A, in N (N m).
+    pub rotator_moment: Vector3<f64>,
+}
+
+/// The relative coordinates of the paper: x and x_dot of B and C in A.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RelativeState {
+    /// x = [x_b, Psi_b, x_c, Psi_c].
+    pub x: Vector12,
+    /// dx/dt, with Euler angle rates for the angular coordinates.
+    pub x_dot: Vector12,
+}
+
+impl PlantState {
+    /// Places B and C at the relative coordinates `x` (in A), at rest relative to A.
+    pub fn at_rest_relative(x: &Vector12, rotator: &RotatorMotion) -> Self {
+        let r_a = rotator.rotation();
+        let w_a_n = r_a * rotator.omega();
+        let mut s = StateVector::zeros();
+        for (k, &o) in BODY.iter().enumerate() {
+            let rel = x.fixed_rows::<3>(6 * k).into_owned();
+            let psi = x.fixed_rows::<3>(6 * k + 3).into_owned();
+            let r_rel = crate::kinematics::rotation_zyx(&psi);
+            let r_n = r_a * r_rel;
+            let arm = r_a * rel;
+            let body = BodyState {
+                position: rotator.position + arm,
+                velocity: rotator.velocity + w_a_n.cross(&arm),
+                attitude: UnitQuaternion::from_matrix(&r_n),
+                omega: r_n.transpose() * w_a_n,
+            };
+            body.write(&mut s, o);
+        }
+        Self { x: s }
+    }
+
+    /// Body `k` (0 spreader, 1 effector).
+    pub fn body(&self, k: usize) -> BodyState {
+        BodyState::read(&self.x, BODY[k])
+    }
+
+    /// Renormalizes both quaternions (after each integrator step).
+    pub fn normalize(&mut self) {
+        for &o in &BODY {
+            let b = BodyState::read(&self.x, o);
+            b.write(&mut self.x, o);
+        }
+    }
+
+    /// True when every component is finite.
+    pub fn is_finite(&self) -> bool {
+        self.x.iter().all(|v| v.is_finite())
+    }
+
+    /// The paper's relative coordinates x, x_dot (in A).
+    pub fn relative(&self, rotator: &RotatorMotion) -> RelativeState {
+        let r_a = rotator.rotation();
+        let r_at = r_a.transpose();
+        let w_a = rotator.omega();
+        let mut x = Vector12::zeros();
+        let mut x_dot = Vector12::zeros();
+        for k in 0..2 {
+            let b = self.body(k);
+            let rel = r_at * (b.position - rotator.position);
+            let rel_dot = r_at * (b.velocity - rotator.velocity) - w_a.cross(&rel);
+            let r_rel = r_at * b.attitude.to_rotation_matrix().into_inner();
+            let psi = euler_zyx(&r_rel);
+            // angular velocity of the body relative to A, in body axes
+            let w_rel = b.omega - r_rel.transpose() * w_a;
+            let psi_dot = euler_rate_matrix(&psi)
+                .try_inverse()
+                .map(|p_inv| p_inv * w_rel)
+                .unwrap_or_else(|| Vector3::repeat(f64::NAN));
+            x.fixed_rows_mut::<3>(6 * k).copy_from(&rel);
+            x.fixed_rows_mut::<3>(6 * k + 3).copy_from(&psi);
+            x_dot.fixed_rows_mut::<3>(6 * k).copy_from(&rel_dot);
+            x_dot.fixed_rows_mut::<3>(6 * k + 3).copy_from(&psi_dot);
+        }
+        RelativeState { x, x_dot }
+    }
+}
+
+fn unit_or_zero(v: Vector3<f64>) -> (Vector3<f64>, f64) {
+    let l = v.norm();
+    if l < MIN_CABLE_LENGTH {
+        (Vector3::zeros(), l)
+    } else {
+        (v / l, l)
+    }
+}
+
+/// Accumulates force and moment on a body.
+#[derive(Default, Clone, Copy)]
+struct Wrench {
+    force: Vector3<f64>,
+    moment: Vector3<f64>,
+}
+
+/// The inertial plant.
+pub struct Plant<'a> {
+    params: &'a Params,
+}
+
+impl<'a> Plant<'a> {
+    /// A plant with these parameters.
+    pub fn new(params: &'a Params) -> Self {
+        Self { params }
+    }
+
+    /// Cable wrenches on B and C (force in N frame, moment about the body origin in N frame),
+    /// and the cables' lengths, rates and load on the rotator.
+    fn cable_wrenches(
+        &self,
+        state: &PlantState,
+        rotator: &RotatorMotion,
+        tension: &Vector12,
+    ) -> ([Wrench; 2], CableLoads) {
+        let g = &self.params.geometry;
+        let r_a = rotator.rotation();
+        let w_a_n = r_a * rotator.omega();
+        let spreader = state.body(0);
+        let effector = state.body(1);
+        let r_b = spreader.attitude.to_rotation_matrix().into_inner();
+        let r_c = effector.attitude.to_rotation_matrix().into_inner();
+        let mut on = [Wrench::default(); 2];
+        let mut loads = CableLoads {
+            length: [0.0; CABLES],
+            length_rate: [0.0; CABLES],
+            rotator_force: Vector3::zeros(),
+            rotator_moment: Vector3::zeros(),
+        };
+        for i in 0..CABLES {
+            let t = tension[i];
+            let arm_a = r_a * g.rotator[i];
+            let a_pt = rotator.position + arm_a;
+            let a_vel = rotator.velocity + w_a_n.cross(&arm_a);
+            let arm_b = r_b * g.spreader[i];
+            let b_pt = spreader.position + arm_b;
+            let b_vel = spreader.point_velocity(&r_b, &g.spreader[i]);
+            // first segment: from the rotator point to the spreader point or the pulley
+            let (first_end, first_vel) = if i < 6 {
+                (b_pt, b_vel)
+            } else {
+                let c_local = g.effector[i - 6];
+                (
+                    effector.position + r_c * c_local,
+                    effector.point_velocity(&r_c, &c_local),
+                )
+            };
+            let (up, l1) = unit_or_zero(a_pt - first_end);
+            let mut length = l1;
+            let mut rate = up.dot(&(a_vel - first_vel));
+            let f_rot = -t * up;
+            loads.rotator_force += f_rot;
+            loads.rotator_moment += arm_a.cross(&f_rot);
+            if i < 6 {
+                let f = t * up;
+                on[0].force += f;
+                on[0].moment += arm_b.cross(&f);
+            } else {
+                let (w_hat, l2) = unit_or_zero(b_pt - first_end);
+                length += l2;
+                rate += w_hat.dot(&(b_vel - first_vel));
+                let f_c = t * (up + w_hat);
+                let arm_c = first_end - effector.position;
+                on[1].force += f_c;
+                on[1].moment += arm_c.cross(&f_c);
+                let f_b = -t * w_hat;
+                on[0].force += f_b;
+                on[0].moment += arm_b.cross(&f_b);
+            }
+            loads.length[i] = length;
+            loads.length_rate[i] = rate;
+        }
+        (on, loads)
+    }
+
+    /// Lengths, length rates and the load on the rotator for the given tensions.
+    pub fn cable_loads(
+        &self,
+        state: &PlantState,
+        rotator: &RotatorMotion,
+        tension: &Vector12,
+    ) -> CableLoads {
+        self.cable_wrenches(state, rotator, tension).1
+    }
+
+    /// The time derivative of the state under the applied tensions.
+    pub fn derivative(
+        &self,
+        state: &PlantState,
+        rotator: &RotatorMotion,
+        tension: &Vector12,
+    ) -> StateVector {
+        let (wrenches, _) = self.cable_wrenches(state, rotator, tension);
+        let gravity = Vector3::new(0.0, 0.0, self.params.gravity);
+        let mut dx = StateVector::zeros();
+        for (k, body) in [&self.params.spreader, &self.params.effector]
+            .into_iter()
+            .enumerate()
+        {
+            let o = BODY[k];
+            let s = state.body(k);
+            let q_raw = Quaternion::new(
+                state.x[o + 6],
+                state.x[o + 7],
+                state.x[o + 8],
+                state.x[o + 9],
+            );
+            let rot_t = s.attitude.to_rotation_matrix().into_inner().transpose();
+            let acc = gravity + wrenches[k].force / body.mass;
+            let tau = rot_t * wrenches[k].moment;
+            let omega_dot = euler_equations(body, &s.omega, &tau);
+            let q_dot = q_raw * Quaternion::from_imag(s.omega) * 0.5;
+            dx.fixed_rows_mut::<3>(o).copy_from(&s.velocity);
+            dx.fixed_rows_mut::<3>(o + 3).copy_from(&acc);
+            dx[o + 6] = q_dot.w;
+            dx[o + 7] = q_dot.i;
+            dx[o + 8] = q_dot.j;
+            dx[o + 9] = q_dot.k;
+            dx.fixed_rows_mut::<3>(o + 10).copy_from(&omega_dot);
+        }
+        dx
+    }
+}
+
+/// Euler's equations for principal inertia: dw/dt = I^-1 (tau - w x I w).
+fn euler_equations(body: &Body, omega: &Vector3<f64>, tau: &Vector3<f64>) -> Vector3<f64> {
+    let i = &body.inertia;
+    let h = i.component_mul(omega);
+    (tau - omega.cross(&h)).component_div(i)
+}

@@ -1,0 +1,1 @@
+//! Ship motion from a sea state: wave spectra and response amplitude operators.

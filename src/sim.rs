@@ -1,0 +1,555 @@
+//! The closed loop: plant, controller and a fixed-step RK4 integrator that sub-steps any
+//! communication step.
+//!
+//! A call to [`Simulation::step`] of length h takes n = ceil(h / solver.step) equal RK4 steps.
+//! The result does not depend on how a caller chops time when the chops are multiples of the
+//! solver step. With `control.period` = 0 the control law is evaluated at every RK4 stage
+//! (continuous control, as in the paper's Simulink model); with a period it is sampled at the
+//! start of the first RK4 step at or after each multiple of the period and held (zero-order hold).
+
+use crate::control::{Command, SlidingModeController, TargetSample};
+use crate::kinematics::{KinematicsError, Vector12, CABLES};
+use crate::model::RotatorFrameModel;
+use crate::params::{ParamError, Params};
+use crate::plant::{CableLoads, Plant, PlantState, RelativeState, StateVector};
+use crate::rotator::{RotatorMotion, RotatorTrajectory};
+use nalgebra::Vector3;
+use thiserror::Error;
+
+/// Why a step failed. The simulation's state is left as it was before the step.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum StepError {
+    /// The step size is not a finite positive number.
+    #[error("step size h = {0} must be finite and positive")]
+    BadStepSize(f64),
+    /// An input is not finite.
+    #[error("input {name} = {value} at t = {time} is not finite")]
+    NonFiniteInput {
+        /// Which input.
+        name: &'static str,
+        /// The value.
+        value: f64,
+        /// Simulation time (s).
+        time: f64,
+    },
+    /// The geometry broke down during the step.
+    #[error("at t = {time:.6} s: {source}")]
+    Geometry {
+        /// Simulation time (s).
+        time: f64,
+        /// What failed.
+        source: KinematicsError,
+    },
+    /// The state became non-finite.
+    #[error("the state became non-finite at t = {time:.6} s ({what})")]
+    NonFiniteState {
+        /// Simulation time (s).
+        time: f64,
+        /// Which part.
+        what: &'static str,
+    },
+}
+
+/// The targets in A over a step: x_d, x_dot_d and x_ddot_d at the step's start, extrapolated
+/// with constant acceleration inside the step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Targets {
+    /// Time the sample refers to (s).
+    pub t0: f64,
+    /// The sample at `t0`.
+    pub sample: TargetSample,
+}
+
+impl Targets {
+    /// A fixed set point.
+    pub fn set_point(x: Vector12) -> Self {
+        Self {
+            t0: 0.0,
+            sample: TargetSample {
+                x,
+                v: Vector12::zeros(),
+                a: Vector12::zeros(),
+            },
+        }
+    }
+
+    /// The desired trajectory at time `t`.
+    pub fn at(&self, t: f64) -> TargetSample {
+        let tau = t - self.t0;
+        let s = &self.sample;
+        if tau == 0.0 || (s.v.iter().all(|&v| v == 0.0) && s.a.iter().all(|&a| a == 0.0)) {
+            return *s;
+        }
+        TargetSample {
+            x: s.x + s.v * tau + s.a * (0.5 * tau * tau),
+            v: s.v + s.a * tau,
+            a: s.a,
+        }
+    }
+}
+
+/// What happened to the cable tensions during one `step`.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StepReport {
+    /// RK4 steps taken.
+    pub substeps: u32,
+    /// Control evaluations whose commanded tension was below tension_min, summed over cables.
+    pub slack_count: u32,
+    /// Control evaluations whose commanded tension was above tension_max, summed over cables.
+    pub saturated_count: u32,
+    /// Cables that went slack at any evaluation in the step.
+    pub slack: [bool; CABLES],
+    /// Cables that saturated at any evaluation in the step.
+    pub saturated: [bool; CABLES],
+}
+
+impl StepReport {
+    fn record(&mut self, flags: &Clip) {
+        for i in 0..CABLES {
+            if flags.slack[i] {
+                self.slack[i] = true;
+                self.slack_count += 1;
+            }
+            if flags.saturated[i] {
+                self.saturated[i] = true;
+                self.saturated_count += 1;
+            }
+        }
+    }
+
+    /// True when a tension left [tension_min, tension_max] in this step.
+    pub fn clipped(&self) -> bool {
+        self.slack_count + self.saturated_count > 0
+    }
+}
+
+/// The commanded tensions clipped to the limits, and which cables were clipped.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Clip {
+    applied: Vector12,
+    slack: [bool; CABLES],
+    saturated: [bool; CABLES],
+}
+
+fn clip(cmd: &Vector12, min: f64, max: f64) -> Clip {
+    let mut c = Clip {
+        applied: *cmd,
+        slack: [false; CABLES],
+        saturated: [false; CABLES],
+    };
+    for i in 0..CABLES {
+        if cmd[i] < min {
+            c.applied[i] = min;
+            c.slack[i] = true;
+        } else if cmd[i] > max {
+            c.applied[i] = max;
+            c.saturated[i] = true;
+        }
+    }
+    c
+}
+
+/// Everything the simulation reports at one instant: the FMU's outputs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Outputs {
+    /// Simulation time (s).
+    pub time: f64,
+    /// Tension applied by the plant (N), in [tension_min, tension_max].
+    pub tension: [f64; CABLES],
+    /// Tension the controller asked for (N).
+    pub tension_cmd: [f64; CABLES],
+    /// Cable lengths (m).
+    pub length: [f64; CABLES],
+    /// Cable length rates (m/s).
+    pub length_rate: [f64; CABLES],
+    /// Commanded tension below tension_min.
+    pub slack: [bool; CABLES],
+    /// Commanded tension above tension_max.
+    pub saturated: [bool; CABLES],
+    /// x = [x_b, Psi_b, x_c, Psi_c] in A.
+    pub x: Vector12,
+    /// dx/dt (Euler angle rates for the angles).
+    pub x_dot: Vector12,
+    /// O_C in N (north, east, down).
+    pub effector_ned: Vector3<f64>,
+    /// The cables' force on the rotator, in N (N).
+    pub rotator_force: Vector3<f64>,
+    /// The cables' moment on the rotator about O_A, in N (N m).
+    pub rotator_moment: Vector3<f64>,
+    /// Tracking error x - x_d.
+    pub error: Vector12,
+    /// Sliding surface s.
+    pub surface: Vector12,
+    /// The rotator's motion at this instant.
+    pub rotator: RotatorMotion,
+    /// The desired trajectory at this instant.
+    pub target: TargetSample,
+}
+
+impl Outputs {
+    /// Norm of the position and attitude tracking error.
+    pub fn error_norm(&self) -> f64 {
+        self.error.norm()
+    }
+    /// Norm of the sliding surface.
+    pub fn surface_norm(&self) -> f64 {
+        self.surface.norm()
+    }
+}
+
+/// The closed-loop simulation.
+#[derive(Debug, Clone)]
+pub struct Simulation {
+    params: Params,
+    controller: SlidingModeController,
+    state: PlantState,
+    time: f64,
+    /// Index of the next controller sample when sampled (period > 0).
+    next_sample: u64,
+    /// The held command when sampled.
+    held: Option<Command>,
+    outputs: Outputs,
+}
+
+/// Snapshot of everything that evolves, for FMU state save and restore.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SimulationSnapshot {
+    /// Simulation time (s).
+    pub time: f64,
+    /// Plant state vector.
+    pub state: StateVector,
+    /// Next controller sample index.
+    pub next_sample: u64,
+    /// Held command (tension, surface, error) when sampled.
+    pub held: Option<[Vector12; 3]>,
+}
+
+impl Simulation {
+    /// A simulation starting at `t0` with B and C at `params.initial`, at rest relative to the
+    /// rotator, whose motion at `t0` is `rotator`.
+    pub fn new(
+        params: Params,
+        t0: f64,
+        rotator: &RotatorMotion,
+        targets: &Targets,
+    ) -> Result<Self, ParamError> {
+        params.validate()?;
+        let controller =
+            SlidingModeController::new(&params).map_err(ParamError::ZeroLengthCable)?;
+        let state = PlantState::at_rest_relative(&params.initial, rotator);
+        let mut sim = Self {
+            params,
+            controller,
+            state,
+            time: t0,
+            next_sample: 0,
+            held: None,
+            outputs: blank_outputs(t0),
+        };
+        if sim.params.control.period > 0.0 {
+            sim.next_sample = (t0 / sim.params.control.period - 1e-9).ceil().max(0.0) as u64;
+        }
+        let outputs = sim
+            .evaluate_outputs(rotator, &targets.at(t0), None)
+            .map_err(|e| match e {
+                StepError::Geometry { source, .. } => ParamError::ZeroLengthCable(source),
+                other => ParamError::NotFinite {
+                    name: other.to_string(),
+                    value: f64::NAN,
+                },
+            })?;
+        sim.outputs = outputs;
+        Ok(sim)
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    /// The controller, with its gains.
+    pub fn controller(&self) -> &SlidingModeController {
+        &self.controller
+    }
+
+    /// Simulation time (s).
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// The plant's state.
+    pub fn state(&self) -> &PlantState {
+        &self.state
+    }
+
+    /// The outputs at the current time.
+    pub fn outputs(&self) -> &Outputs {
+        &self.outputs
+    }
+
+    /// Everything that evolves, for save and restore.
+    pub fn snapshot(&self) -> SimulationSnapshot {
+        SimulationSnapshot {
+            time: self.time,
+            state: self.state.x,
+            next_sample: self.next_sample,
+            held: self.held.map(|c| [c.tension, c.surface, c.error]),
+        }
+    }
+
+    /// Restores a snapshot taken from a simulation with the same parameters, and recomputes
+    /// the outputs with the given inputs.
+    pub fn restore<R: RotatorTrajectory>(
+        &mut self,
+        snap: &SimulationSnapshot,
+        rotator: &R,
+        targets: &Targets,
+    ) -> Result<(), StepError> {
+        let mut next = self.clone();
+        next.time = snap.time;
+        next.state = PlantState { x: snap.state };
+        next.next_sample = snap.next_sample;
+        next.held = snap.held.map(|[tension, surface, error]| Command {
+            tension,
+            surface,
+            error,
+        });
+        next.outputs =
+            next.evaluate_outputs(&rotator.at(snap.time), &targets.at(snap.time), None)?;
+        *self = next;
+        Ok(())
+    }
+
+    fn command(
+        &self,
+        state: &PlantState,
+        rotator: &RotatorMotion,
+        target: &TargetSample,
+    ) -> Result<(Command, RelativeState), KinematicsError> {
+        let rel = state.relative(rotator);
+        let model = RotatorFrameModel::new(&self.params, &rel.x, &rel.x_dot, rotator)?;
+        Ok((self.controller.command(&model, &rel, target)?, rel))
+    }
+
+    /// The tension command in force at a stage: the held sample or a fresh evaluation.
+    fn stage_tension(
+        &self,
+        held: &Option<Command>,
+        state: &PlantState,
+        rotator: &RotatorMotion,
+        target: &TargetSample,
+        t: f64,
+    ) -> Result<Clip, StepError> {
+        let cmd = match held {
+            Some(c) => c.tension,
+            None => {
+                self.command(state, rotator, target)
+                    .map_err(|source| StepError::Geometry { time: t, source })?
+                    .0
+                    .tension
+            }
+        };
+        Ok(clip(
+            &cmd,
+            self.params.cable.tension_min,
+            self.params.cable.tension_max,
+        ))
+    }
+
+    /// Advances the simulation by `h` seconds. On error the simulation is left unchanged.
+    pub fn step<R: RotatorTrajectory>(
+        &mut self,
+        h: f64,
+        rotator: &R,
+        targets: &Targets,
+    ) -> Result<StepReport, StepError> {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(StepError::BadStepSize(h));
+        }
+        let dt_max = self.params.solver.step;
+        let n = ((h / dt_max) - 1e-9).ceil().max(1.0);
+        if n > u32::MAX as f64 {
+            return Err(StepError::BadStepSize(h));
+        }
+        let n = n as u32;
+        let dt = h / n as f64;
+        let t_start = self.time;
+        let plant = Plant::new(&self.params);
+        let (min, max) = (self.params.cable.tension_min, self.params.cable.tension_max);
+        let period = self.params.control.period;
+        let mut state = self.state;
+        let mut held = self.held;
+        let mut next_sample = self.next_sample;
+        let mut report = StepReport::default();
+        for k in 0..n {
+            let t = t_start + dt * k as f64;
+            let rot0 = rotator.at(t);
+            check_rotator(&rot0, t)?;
+            let tgt0 = targets.at(t);
+            if period > 0.0 && t >= next_sample as f64 * period - 1e-9 * period {
+                let (cmd, _) = self
+                    .command(&state, &rot0, &tgt0)
+                    .map_err(|source| StepError::Geometry { time: t, source })?;
+                held = Some(cmd);
+                next_sample = (t / period + 1e-9).floor() as u64 + 1;
+            }
+            let sampled = if period > 0.0 { held } else { None };
+            // RK4
+            let stage = |s: &PlantState,
+                         tau: f64,
+                         report: &mut StepReport|
+             -> Result<StateVector, StepError> {
+                let ts = t + tau;
+                let rot = if tau == 0.0 { rot0 } else { rotator.at(ts) };
+                let tgt = targets.at(ts);
+                let c = self.stage_tension(&sampled, s, &rot, &tgt, ts)?;
+                report.record(&c);
+                Ok(plant.derivative(s, &rot, &c.applied))
+            };
+            let k1 = stage(&state, 0.0, &mut report)?;
+            let s2 = PlantState {
+                x: state.x + k1 * (0.5 * dt),
+            };
+            let k2 = stage(&s2, 0.5 * dt, &mut report)?;
+            let s3 = PlantState {
+                x: state.x + k2 * (0.5 * dt),
+            };
+            let k3 = stage(&s3, 0.5 * dt, &mut report)?;
+            let s4 = PlantState {
+                x: state.x + k3 * dt,
+            };
+            let k4 = stage(&s4, dt, &mut report)?;
+            state.x += (k1 + (k2 + k3) * 2.0 + k4) * (dt / 6.0);
+            state.normalize();
+            if !state.is_finite() {
+                return Err(StepError::NonFiniteState {
+                    time: t + dt,
+                    what: "platform state",
+                });
+            }
+            report.substeps += 1;
+        }
+        let _ = (min, max);
+        let t_end = t_start + h;
+        let rot_end = rotator.at(t_end);
+        check_rotator(&rot_end, t_end)?;
+        let mut next = Self {
+            params: self.params,
+            controller: self.controller,
+            state,
+            time: t_end,
+            next_sample,
+            held,
+            outputs: self.outputs,
+        };
+        next.outputs = next.evaluate_outputs(&rot_end, &targets.at(t_end), Some(&report))?;
+        *self = next;
+        Ok(report)
+    }
+
+    fn evaluate_outputs(
+        &self,
+        rotator: &RotatorMotion,
+        target: &TargetSample,
+        report: Option<&StepReport>,
+    ) -> Result<Outputs, StepError> {
+        let t = self.time;
+        let (fresh, rel) = self
+            .command(&self.state, rotator, target)
+            .map_err(|source| StepError::Geometry { time: t, source })?;
+        let cmd = if self.params.control.period > 0.0 {
+            self.held.unwrap_or(fresh)
+        } else {
+            fresh
+        };
+        let c = clip(
+            &cmd.tension,
+            self.params.cable.tension_min,
+            self.params.cable.tension_max,
+        );
+        let loads: CableLoads =
+            Plant::new(&self.params).cable_loads(&self.state, rotator, &c.applied);
+        let effector = self.state.body(1);
+        let mut slack = c.slack;
+        let mut saturated = c.saturated;
+        if let Some(r) = report {
+            for i in 0..CABLES {
+                slack[i] |= r.slack[i];
+                saturated[i] |= r.saturated[i];
+            }
+        }
+        let out = Outputs {
+            time: t,
+            tension: c.applied.into(),
+            tension_cmd: cmd.tension.into(),
+            length: loads.length,
+            length_rate: loads.length_rate,
+            slack,
+            saturated,
+            x: rel.x,
+            x_dot: rel.x_dot,
+            effector_ned: effector.position,
+            rotator_force: loads.rotator_force,
+            rotator_moment: loads.rotator_moment,
+            error: rel.x - target.x,
+            surface: (rel.x_dot - target.v)
+                + self.controller.lambda.component_mul(&(rel.x - target.x)),
+            rotator: *rotator,
+            target: *target,
+        };
+        if !(out.x.iter().chain(out.x_dot.iter()).all(|v| v.is_finite())
+            && out.tension_cmd.iter().all(|v| v.is_finite()))
+        {
+            return Err(StepError::NonFiniteState {
+                time: t,
+                what: "relative state or tension command",
+            });
+        }
+        Ok(out)
+    }
+}
+
+fn check_rotator(r: &RotatorMotion, time: f64) -> Result<(), StepError> {
+    if r.is_finite() {
+        return Ok(());
+    }
+    let fields: [(&'static str, &Vector3<f64>); 6] = [
+        ("rotator position", &r.position),
+        ("rotator attitude", &r.attitude),
+        ("rotator velocity", &r.velocity),
+        ("rotator attitude rate", &r.attitude_rate),
+        ("rotator acceleration", &r.acceleration),
+        ("rotator attitude acceleration", &r.attitude_acc),
+    ];
+    for (name, v) in fields {
+        if let Some(&value) = v.iter().find(|x| !x.is_finite()) {
+            return Err(StepError::NonFiniteInput { name, value, time });
+        }
+    }
+    Ok(())
+}
+
+fn blank_outputs(t: f64) -> Outputs {
+    Outputs {
+        time: t,
+        tension: [0.0; CABLES],
+        tension_cmd: [0.0; CABLES],
+        length: [0.0; CABLES],
+        length_rate: [0.0; CABLES],
+        slack: [false; CABLES],
+        saturated: [false; CABLES],
+        x: Vector12::zeros(),
+        x_dot: Vector12::zeros(),
+        effector_ned: Vector3::zeros(),
+        rotator_force: Vector3::zeros(),
+        rotator_moment: Vector3::zeros(),
+        error: Vector12::zeros(),
+        surface: Vector12::zeros(),
+        rotator: RotatorMotion::at_rest(),
+        target: TargetSample {
+            x: Vector12::zeros(),
+            v: Vector12::zeros(),
+            a: Vector12::zeros(),
+        },
+    }
+}
