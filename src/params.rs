@@ -321,9 +321,9 @@ impl Params {
         }
         positive("control.phi", c.phi)?;
         non_negative("control.period", c.period)?;
-        for i in 0..6 {
-            non_negative(format!("sea.amplitude.{}", AXES[i]), c.sea.amplitude[i])?;
-            non_negative(format!("sea.frequency.{}", AXES[i]), c.sea.frequency[i])?;
+        for (i, axis) in AXES.iter().enumerate() {
+            non_negative(format!("sea.amplitude.{axis}"), c.sea.amplitude[i])?;
+            non_negative(format!("sea.frequency.{axis}"), c.sea.frequency[i])?;
         }
         finite("cable.tension_min", self.cable.tension_min)?;
         finite("cable.tension_max", self.cable.tension_max)?;
@@ -343,7 +343,7 @@ impl Params {
         if let Some((i, &l)) = cable_lengths(&self.geometry, &config)
             .iter()
             .enumerate()
-            .find(|(_, &l)| !(l >= MIN_CABLE_LENGTH))
+            .find(|(_, &l)| l.is_nan() || l < MIN_CABLE_LENGTH)
         {
             return Err(ParamError::ZeroLengthCable(
                 KinematicsError::ZeroLengthCable {
@@ -354,7 +354,7 @@ impl Params {
         }
         let j = structure_matrix(&self.geometry, &config).map_err(ParamError::ZeroLengthCable)?;
         let condition = condition_number(&j);
-        if !(condition <= self.solver.max_condition) {
+        if condition.is_nan() || condition > self.solver.max_condition {
             return Err(ParamError::IllConditioned {
                 condition,
                 limit: self.solver.max_condition,

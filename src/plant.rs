@@ -101,20 +101,34 @@ pub struct RelativeState {
 impl PlantState {
     /// Places B and C at the relative coordinates `x` (in A), at rest relative to A.
     pub fn at_rest_relative(x: &Vector12, rotator: &RotatorMotion) -> Self {
+        Self::from_relative(
+            &RelativeState {
+                x: *x,
+                x_dot: Vector12::zeros(),
+            },
+            rotator,
+        )
+    }
+
+    /// The inertial state of B and C at the relative coordinates and rates `rel` (in A).
+    pub fn from_relative(rel: &RelativeState, rotator: &RotatorMotion) -> Self {
         let r_a = rotator.rotation();
-        let w_a_n = r_a * rotator.omega();
+        let w_a = rotator.omega();
+        let w_a_n = r_a * w_a;
         let mut s = StateVector::zeros();
         for (k, &o) in BODY.iter().enumerate() {
-            let rel = x.fixed_rows::<3>(6 * k).into_owned();
-            let psi = x.fixed_rows::<3>(6 * k + 3).into_owned();
+            let pos = rel.x.fixed_rows::<3>(6 * k).into_owned();
+            let psi = rel.x.fixed_rows::<3>(6 * k + 3).into_owned();
+            let vel = rel.x_dot.fixed_rows::<3>(6 * k).into_owned();
+            let psi_dot = rel.x_dot.fixed_rows::<3>(6 * k + 3).into_owned();
             let r_rel = crate::kinematics::rotation_zyx(&psi);
             let r_n = r_a * r_rel;
-            let arm = r_a * rel;
+            let arm = r_a * pos;
             let body = BodyState {
                 position: rotator.position + arm,
-                velocity: rotator.velocity + w_a_n.cross(&arm),
+                velocity: rotator.velocity + w_a_n.cross(&arm) + r_a * vel,
                 attitude: UnitQuaternion::from_matrix(&r_n),
-                omega: r_n.transpose() * w_a_n,
+                omega: r_rel.transpose() * w_a + euler_rate_matrix(&psi) * psi_dot,
             };
             body.write(&mut s, o);
         }

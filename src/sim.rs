@@ -204,6 +204,9 @@ pub struct Simulation {
     controller: SlidingModeController,
     state: PlantState,
     time: f64,
+    /// Rounding error of `time` (compensated summation), so that many short steps and one long
+    /// step reach the same time to the last bit.
+    time_lo: f64,
     /// Index of the next controller sample when sampled (period > 0).
     next_sample: u64,
     /// The held command when sampled.
@@ -216,6 +219,8 @@ pub struct Simulation {
 pub struct SimulationSnapshot {
     /// Simulation time (s).
     pub time: f64,
+    /// Rounding error of `time`.
+    pub time_lo: f64,
     /// Plant state vector.
     pub state: StateVector,
     /// Next controller sample index.
@@ -242,6 +247,7 @@ impl Simulation {
             controller,
             state,
             time: t0,
+            time_lo: 0.0,
             next_sample: 0,
             held: None,
             outputs: blank_outputs(t0),
@@ -291,6 +297,7 @@ impl Simulation {
     pub fn snapshot(&self) -> SimulationSnapshot {
         SimulationSnapshot {
             time: self.time,
+            time_lo: self.time_lo,
             state: self.state.x,
             next_sample: self.next_sample,
             held: self.held.map(|c| [c.tension, c.surface, c.error]),
@@ -307,6 +314,7 @@ impl Simulation {
     ) -> Result<(), StepError> {
         let mut next = self.clone();
         next.time = snap.time;
+        next.time_lo = snap.time_lo;
         next.state = PlantState { x: snap.state };
         next.next_sample = snap.next_sample;
         next.held = snap.held.map(|[tension, surface, error]| Command {
@@ -375,14 +383,13 @@ impl Simulation {
         let dt = h / n as f64;
         let t_start = self.time;
         let plant = Plant::new(&self.params);
-        let (min, max) = (self.params.cable.tension_min, self.params.cable.tension_max);
         let period = self.params.control.period;
         let mut state = self.state;
         let mut held = self.held;
         let mut next_sample = self.next_sample;
         let mut report = StepReport::default();
         for k in 0..n {
-            let t = t_start + dt * k as f64;
+            let t = t_start + (self.time_lo + dt * k as f64);
             let rot0 = rotator.at(t);
             check_rotator(&rot0, t)?;
             let tgt0 = targets.at(t);
@@ -429,8 +436,7 @@ impl Simulation {
             }
             report.substeps += 1;
         }
-        let _ = (min, max);
-        let t_end = t_start + h;
+        let (t_end, t_end_lo) = two_sum(t_start, self.time_lo + h);
         let rot_end = rotator.at(t_end);
         check_rotator(&rot_end, t_end)?;
         let mut next = Self {
@@ -438,6 +444,7 @@ impl Simulation {
             controller: self.controller,
             state,
             time: t_end,
+            time_lo: t_end_lo,
             next_sample,
             held,
             outputs: self.outputs,
@@ -507,6 +514,14 @@ impl Simulation {
         }
         Ok(out)
     }
+}
+
+/// Knuth's TwoSum: s + e == a + b exactly.
+fn two_sum(a: f64, b: f64) -> (f64, f64) {
+    let s = a + b;
+    let bb = s - a;
+    let e = (a - (s - bb)) + (b - bb);
+    (s, e)
 }
 
 fn check_rotator(r: &RotatorMotion, time: f64) -> Result<(), StepError> {
