@@ -16,7 +16,7 @@
 //! With sat() the tracking error is bounded, not zero (erratum 9). Nothing in the law keeps the
 //! tensions positive: the plant clips them and the step reports it.
 
-use crate::kinematics::{solve_tensions, KinematicsError, Vector12};
+use crate::kinematics::{solve_tensions, KinematicsError, Matrix12, Vector12};
 use crate::model::RotatorFrameModel;
 use crate::params::{Params, Switching};
 use crate::plant::RelativeState;
@@ -90,12 +90,10 @@ impl SlidingModeController {
                 params,
                 &params.initial,
                 &Vector12::zeros(),
-                &crate::rotator::RotatorMotion::at_rest(),
+                &crate::rotator::RotatorFrame::new(&crate::rotator::RotatorMotion::at_rest()),
             )?;
-            let m_inv = model
-                .m
-                .try_inverse()
-                .unwrap_or_else(|| model.m.pseudo_inverse(1e-12).unwrap_or(model.m));
+            // M is invertible away from pitch = +-90 deg (Euler gimbal lock)
+            let m_inv = model.m().try_inverse().unwrap_or_else(Matrix12::zeros);
             let d_bar = disturbance_bound(params);
             let mut k = Vector12::from_column_slice(&c.eta);
             for i in 0..12 {
@@ -139,7 +137,7 @@ impl SlidingModeController {
         });
         let accel =
             target.a - self.lambda.component_mul(&error_rate) - self.k.component_mul(&switch);
-        let wrench = model.f + model.d_gravity + model.m * accel;
+        let wrench = model.f + model.d_gravity + model.m_mul(&accel);
         let tension = solve_tensions(&model.j, &wrench)?;
         Ok(Command {
             tension,

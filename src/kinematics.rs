@@ -84,6 +84,28 @@ pub fn euler_rate_matrix(psi: &Vector3<f64>) -> Matrix3<f64> {
     Matrix3::new(1.0, 0.0, -s2, 0.0, c1, s1 * c2, 0.0, -s1, c1 * c2)
 }
 
+/// The inverse of P(Psi): dPsi/dt = P^-1 * omega. None at pitch = +-90 degrees, where the zyx
+/// Euler angles lock (cos(theta) = 0).
+pub fn euler_rate_matrix_inverse(psi: &Vector3<f64>) -> Option<Matrix3<f64>> {
+    let (s1, c1) = psi.x.sin_cos();
+    let (s2, c2) = psi.y.sin_cos();
+    if c2.abs() < 1e-12 {
+        return None;
+    }
+    let (t2, sec2) = (s2 / c2, 1.0 / c2);
+    Some(Matrix3::new(
+        1.0,
+        s1 * t2,
+        c1 * t2,
+        0.0,
+        c1,
+        -s1,
+        0.0,
+        s1 * sec2,
+        c1 * sec2,
+    ))
+}
+
 /// Time derivative of P(Psi) along dPsi/dt (Eqs. 7-8).
 pub fn euler_rate_matrix_dot(psi: &Vector3<f64>, psi_dot: &Vector3<f64>) -> Matrix3<f64> {
     let (s1, c1) = psi.x.sin_cos();
@@ -194,6 +216,49 @@ pub fn condition_number(j: &Matrix12) -> f64 {
     }
 }
 
+/// Solves A x = b for a 6x6 system by Gaussian elimination with partial pivoting; None when a
+/// pivot is zero or not finite. Written out for speed: it runs twice per control evaluation.
+pub fn solve6(a: &Matrix6<f64>, b: &Vector6) -> Option<Vector6> {
+    let mut m = [[0.0f64; 7]; 6];
+    for (r, row) in m.iter_mut().enumerate() {
+        for (c, v) in row.iter_mut().take(6).enumerate() {
+            *v = a[(r, c)];
+        }
+        row[6] = b[r];
+    }
+    for col in 0..6 {
+        let mut pivot = col;
+        for r in col + 1..6 {
+            if m[r][col].abs() > m[pivot][col].abs() {
+                pivot = r;
+            }
+        }
+        m.swap(col, pivot);
+        let p = m[col][col];
+        if p == 0.0 || !p.is_finite() {
+            return None;
+        }
+        let inv = 1.0 / p;
+        for r in col + 1..6 {
+            let f = m[r][col] * inv;
+            if f != 0.0 {
+                for c in col..7 {
+                    m[r][c] -= f * m[col][c];
+                }
+            }
+        }
+    }
+    let mut x = Vector6::zeros();
+    for r in (0..6).rev() {
+        let mut acc = m[r][6];
+        for c in r + 1..6 {
+            acc -= m[r][c] * x[c];
+        }
+        x[r] = acc / m[r][r];
+    }
+    Some(x)
+}
+
 /// Solves J T = w for the tensions T, using the block upper-triangular shape of J: the
 /// end-effector block (cables 7-12) first, then the spreader block (cables 1-6).
 pub fn solve_tensions(j: &Matrix12, wrench: &Vector12) -> Result<Vector12, KinematicsError> {
@@ -203,11 +268,11 @@ pub fn solve_tensions(j: &Matrix12, wrench: &Vector12) -> Result<Vector12, Kinem
         block,
         condition: condition_number(j),
     };
-    let t_pulley = lower.lu().solve(&w_c).ok_or_else(|| singular("lower"))?;
+    let t_pulley = solve6(&lower, &w_c).ok_or_else(|| singular("lower"))?;
     let upper: Matrix6<f64> = j.fixed_view::<6, 6>(0, 0).into_owned();
     let coupling: Matrix6<f64> = j.fixed_view::<6, 6>(0, 6).into_owned();
     let w_b: Vector6 = wrench.fixed_rows::<6>(0).into_owned() - coupling * t_pulley;
-    let t_direct = upper.lu().solve(&w_b).ok_or_else(|| singular("upper"))?;
+    let t_direct = solve6(&upper, &w_b).ok_or_else(|| singular("upper"))?;
     let mut t = Vector12::zeros();
     t.fixed_rows_mut::<6>(0).copy_from(&t_direct);
     t.fixed_rows_mut::<6>(6).copy_from(&t_pulley);

@@ -23,14 +23,16 @@ use crate::kinematics::{
     Matrix12, Vector12,
 };
 use crate::params::{Body, Params};
-use crate::rotator::RotatorMotion;
+use crate::rotator::RotatorFrame;
 use nalgebra::{Matrix3, Vector3};
 
 /// The terms of Eq. (25) at one state.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RotatorFrameModel {
-    /// Inertia matrix M(x) (block diagonal: m I_3 and R I P per body).
-    pub m: Matrix12,
+    /// Masses of B and C: the translational blocks m I_3 of M.
+    pub mass: [f64; 2],
+    /// The rotational blocks R I P of M, for B and C. M is block diagonal.
+    pub rot_block: [Matrix3<f64>; 2],
     /// Velocity terms F(x, x_dot) that do not depend on the rotator's motion.
     pub f: Vector12,
     /// Disturbance D(x, x_A): every term from the rotator's motion, gravity included.
@@ -109,18 +111,34 @@ impl RotatorFrameModel {
         params: &Params,
         x: &Vector12,
         x_dot: &Vector12,
-        rotator: &RotatorMotion,
+        rotator: &RotatorFrame,
     ) -> Result<Self, KinematicsError> {
-        let config = Configuration::from_coordinates(x);
-        let j = structure_matrix(&params.geometry, &config)?;
-        let r_a_t = rotator.rotation().transpose();
+        Self::with_configuration(
+            params,
+            &Configuration::from_coordinates(x),
+            x,
+            x_dot,
+            rotator,
+        )
+    }
+
+    /// As [`Self::new`], with the relative rotations of x already at hand.
+    pub fn with_configuration(
+        params: &Params,
+        config: &Configuration,
+        x: &Vector12,
+        x_dot: &Vector12,
+        rotator: &RotatorFrame,
+    ) -> Result<Self, KinematicsError> {
+        let j = structure_matrix(&params.geometry, config)?;
+        let r_a_t = rotator.rotation.transpose();
         let a = RotatorInA {
-            accel: r_a_t * rotator.acceleration,
-            omega: rotator.omega(),
-            alpha: rotator.alpha(),
+            accel: r_a_t * rotator.motion.acceleration,
+            omega: rotator.omega,
+            alpha: rotator.alpha,
             gravity: r_a_t * Vector3::new(0.0, 0.0, params.gravity),
         };
-        let mut m = Matrix12::zeros();
+        let mut rot_block = [Matrix3::zeros(); 2];
         let mut f = Vector12::zeros();
         let mut d = Vector12::zeros();
         let mut d_gravity = Vector12::zeros();
@@ -133,17 +151,15 @@ impl RotatorFrameModel {
         {
             let o = 6 * k;
             let t = body_terms(body, x, x_dot, o, r, &a);
-            m.fixed_view_mut::<3, 3>(o, o)
-                .copy_from(&(Matrix3::identity() * body.mass));
-            m.fixed_view_mut::<3, 3>(o + 3, o + 3)
-                .copy_from(&t.rot_block);
+            rot_block[k] = t.rot_block;
             f.fixed_rows_mut::<3>(o + 3).copy_from(&t.f_o);
             d.fixed_rows_mut::<3>(o).copy_from(&(t.d_x + t.gravity));
             d.fixed_rows_mut::<3>(o + 3).copy_from(&t.d_o);
             d_gravity.fixed_rows_mut::<3>(o).copy_from(&t.gravity);
         }
         Ok(Self {
-            m,
+            mass: [params.spreader.mass, params.effector.mass],
+            rot_block,
             f,
             d,
             d_gravity,
@@ -151,10 +167,46 @@ impl RotatorFrameModel {
         })
     }
 
+    /// The full inertia matrix M(x).
+    pub fn m(&self) -> Matrix12 {
+        let mut m = Matrix12::zeros();
+        for k in 0..2 {
+            let o = 6 * k;
+            m.fixed_view_mut::<3, 3>(o, o)
+                .copy_from(&(Matrix3::identity() * self.mass[k]));
+            m.fixed_view_mut::<3, 3>(o + 3, o + 3)
+                .copy_from(&self.rot_block[k]);
+        }
+        m
+    }
+
+    /// M(x) v, block by block.
+    pub fn m_mul(&self, v: &Vector12) -> Vector12 {
+        let mut out = Vector12::zeros();
+        for k in 0..2 {
+            let o = 6 * k;
+            let lin = v.fixed_rows::<3>(o) * self.mass[k];
+            let ang = self.rot_block[k] * v.fixed_rows::<3>(o + 3);
+            out.fixed_rows_mut::<3>(o).copy_from(&lin);
+            out.fixed_rows_mut::<3>(o + 3).copy_from(&ang);
+        }
+        out
+    }
+
     /// The accelerations x_ddot = M^-1 (J T - F - D) for tensions T, or None when M is singular
     /// (pitch at +-90 degrees, the Euler angles' gimbal lock).
     pub fn accelerations(&self, tension: &Vector12) -> Option<Vector12> {
         let rhs = self.j * tension - self.f - self.d;
-        self.m.lu().solve(&rhs)
+        let mut out = Vector12::zeros();
+        for k in 0..2 {
+            let o = 6 * k;
+            let lin = rhs.fixed_rows::<3>(o) / self.mass[k];
+            let ang = self.rot_block[k]
+                .lu()
+                .solve(&rhs.fixed_rows::<3>(o + 3).into_owned())?;
+            out.fixed_rows_mut::<3>(o).copy_from(&lin);
+            out.fixed_rows_mut::<3>(o + 3).copy_from(&ang);
+        }
+        Some(out)
     }
 }

@@ -15,9 +15,12 @@
 //! Invariants the tests check: with zero tension a body falls freely (relative acceleration to
 //! the rotator = g minus the rotator's); a torque-free body keeps its angular momentum in N.
 
-use crate::kinematics::{euler_rate_matrix, euler_zyx, Vector12, CABLES, MIN_CABLE_LENGTH};
+use crate::kinematics::{
+    euler_rate_matrix, euler_rate_matrix_inverse, euler_zyx, Configuration, Vector12, CABLES,
+    MIN_CABLE_LENGTH,
+};
 use crate::params::{Body, Params};
-use crate::rotator::RotatorMotion;
+use crate::rotator::RotatorFrame;
 use nalgebra::{Matrix3, Quaternion, SVector, UnitQuaternion, Vector3};
 
 /// Length of the plant's state vector: per body p(3), v(3), q(4: w, i, j, k), w(3).
@@ -100,7 +103,7 @@ pub struct RelativeState {
 
 impl PlantState {
     /// Places B and C at the relative coordinates `x` (in A), at rest relative to A.
-    pub fn at_rest_relative(x: &Vector12, rotator: &RotatorMotion) -> Self {
+    pub fn at_rest_relative(x: &Vector12, rotator: &RotatorFrame) -> Self {
         Self::from_relative(
             &RelativeState {
                 x: *x,
@@ -111,9 +114,10 @@ impl PlantState {
     }
 
     /// The inertial state of B and C at the relative coordinates and rates `rel` (in A).
-    pub fn from_relative(rel: &RelativeState, rotator: &RotatorMotion) -> Self {
-        let r_a = rotator.rotation();
-        let w_a = rotator.omega();
+    pub fn from_relative(rel: &RelativeState, frame: &RotatorFrame) -> Self {
+        let rotator = &frame.motion;
+        let r_a = frame.rotation;
+        let w_a = frame.omega;
         let w_a_n = r_a * w_a;
         let mut s = StateVector::zeros();
         for (k, &o) in BODY.iter().enumerate() {
@@ -154,12 +158,21 @@ impl PlantState {
     }
 
     /// The paper's relative coordinates x, x_dot (in A).
-    pub fn relative(&self, rotator: &RotatorMotion) -> RelativeState {
-        let r_a = rotator.rotation();
-        let r_at = r_a.transpose();
-        let w_a = rotator.omega();
+    pub fn relative(&self, frame: &RotatorFrame) -> RelativeState {
+        self.relative_with_configuration(frame).0
+    }
+
+    /// The relative coordinates together with the relative rotation matrices they came from.
+    pub fn relative_with_configuration(
+        &self,
+        frame: &RotatorFrame,
+    ) -> (RelativeState, Configuration) {
+        let rotator = &frame.motion;
+        let r_at = frame.rotation.transpose();
+        let w_a = frame.omega;
         let mut x = Vector12::zeros();
         let mut x_dot = Vector12::zeros();
+        let mut rot = [Matrix3::identity(); 2];
         for k in 0..2 {
             let b = self.body(k);
             let rel = r_at * (b.position - rotator.position);
@@ -168,16 +181,22 @@ impl PlantState {
             let psi = euler_zyx(&r_rel);
             // angular velocity of the body relative to A, in body axes
             let w_rel = b.omega - r_rel.transpose() * w_a;
-            let psi_dot = euler_rate_matrix(&psi)
-                .try_inverse()
+            let psi_dot = euler_rate_matrix_inverse(&psi)
                 .map(|p_inv| p_inv * w_rel)
                 .unwrap_or_else(|| Vector3::repeat(f64::NAN));
+            rot[k] = r_rel;
             x.fixed_rows_mut::<3>(6 * k).copy_from(&rel);
             x.fixed_rows_mut::<3>(6 * k + 3).copy_from(&psi);
             x_dot.fixed_rows_mut::<3>(6 * k).copy_from(&rel_dot);
             x_dot.fixed_rows_mut::<3>(6 * k + 3).copy_from(&psi_dot);
         }
-        RelativeState { x, x_dot }
+        let config = Configuration {
+            x_b: x.fixed_rows::<3>(0).into_owned(),
+            r_b: rot[0],
+            x_c: x.fixed_rows::<3>(6).into_owned(),
+            r_c: rot[1],
+        };
+        (RelativeState { x, x_dot }, config)
     }
 }
 
@@ -208,22 +227,56 @@ impl<'a> Plant<'a> {
         Self { params }
     }
 
-    /// Cable wrenches on B and C (force in N frame, moment about the body origin in N frame),
-    /// and the cables' lengths, rates and load on the rotator.
+    /// Cable wrenches on B and C: force in N and moment about the body origin in N.
     fn cable_wrenches(
         &self,
-        state: &PlantState,
-        rotator: &RotatorMotion,
+        bodies: &[(BodyState, Matrix3<f64>); 2],
+        rotator: &RotatorFrame,
         tension: &Vector12,
-    ) -> ([Wrench; 2], CableLoads) {
+    ) -> [Wrench; 2] {
         let g = &self.params.geometry;
-        let r_a = rotator.rotation();
-        let w_a_n = r_a * rotator.omega();
+        let (spreader, r_b) = &bodies[0];
+        let (effector, r_c) = &bodies[1];
+        let mut on = [Wrench::default(); 2];
+        for i in 0..CABLES {
+            let t = tension[i];
+            let a_pt = rotator.motion.position + rotator.rotation * g.rotator[i];
+            let arm_b = r_b * g.spreader[i];
+            let b_pt = spreader.position + arm_b;
+            if i < 6 {
+                let f = t * unit_or_zero(a_pt - b_pt).0;
+                on[0].force += f;
+                on[0].moment += arm_b.cross(&f);
+            } else {
+                let arm_c = r_c * g.effector[i - 6];
+                let c_pt = effector.position + arm_c;
+                let v_hat = unit_or_zero(a_pt - c_pt).0;
+                let w_hat = unit_or_zero(b_pt - c_pt).0;
+                let f_c = t * (v_hat + w_hat);
+                on[1].force += f_c;
+                on[1].moment += arm_c.cross(&f_c);
+                let f_b = -t * w_hat;
+                on[0].force += f_b;
+                on[0].moment += arm_b.cross(&f_b);
+            }
+        }
+        on
+    }
+
+    /// Lengths, length rates and the load on the rotator for the given tensions.
+    pub fn cable_loads(
+        &self,
+        state: &PlantState,
+        frame: &RotatorFrame,
+        tension: &Vector12,
+    ) -> CableLoads {
+        let g = &self.params.geometry;
+        let rotator = &frame.motion;
+        let w_a_n = frame.omega_n();
         let spreader = state.body(0);
         let effector = state.body(1);
         let r_b = spreader.attitude.to_rotation_matrix().into_inner();
         let r_c = effector.attitude.to_rotation_matrix().into_inner();
-        let mut on = [Wrench::default(); 2];
         let mut loads = CableLoads {
             length: [0.0; CABLES],
             length_rate: [0.0; CABLES],
@@ -231,15 +284,13 @@ impl<'a> Plant<'a> {
             rotator_moment: Vector3::zeros(),
         };
         for i in 0..CABLES {
-            let t = tension[i];
-            let arm_a = r_a * g.rotator[i];
+            let arm_a = frame.rotation * g.rotator[i];
             let a_pt = rotator.position + arm_a;
             let a_vel = rotator.velocity + w_a_n.cross(&arm_a);
-            let arm_b = r_b * g.spreader[i];
-            let b_pt = spreader.position + arm_b;
+            let b_pt = spreader.position + r_b * g.spreader[i];
             let b_vel = spreader.point_velocity(&r_b, &g.spreader[i]);
-            // first segment: from the rotator point to the spreader point or the pulley
-            let (first_end, first_vel) = if i < 6 {
+            // the segment leaving the rotator ends at the spreader point or at the pulley
+            let (end, end_vel) = if i < 6 {
                 (b_pt, b_vel)
             } else {
                 let c_local = g.effector[i - 6];
@@ -248,52 +299,36 @@ impl<'a> Plant<'a> {
                     effector.point_velocity(&r_c, &c_local),
                 )
             };
-            let (up, l1) = unit_or_zero(a_pt - first_end);
+            let (up, l1) = unit_or_zero(a_pt - end);
             let mut length = l1;
-            let mut rate = up.dot(&(a_vel - first_vel));
-            let f_rot = -t * up;
+            let mut rate = up.dot(&(a_vel - end_vel));
+            if i >= 6 {
+                let (w_hat, l2) = unit_or_zero(b_pt - end);
+                length += l2;
+                rate += w_hat.dot(&(b_vel - end_vel));
+            }
+            let f_rot = -tension[i] * up;
             loads.rotator_force += f_rot;
             loads.rotator_moment += arm_a.cross(&f_rot);
-            if i < 6 {
-                let f = t * up;
-                on[0].force += f;
-                on[0].moment += arm_b.cross(&f);
-            } else {
-                let (w_hat, l2) = unit_or_zero(b_pt - first_end);
-                length += l2;
-                rate += w_hat.dot(&(b_vel - first_vel));
-                let f_c = t * (up + w_hat);
-                let arm_c = first_end - effector.position;
-                on[1].force += f_c;
-                on[1].moment += arm_c.cross(&f_c);
-                let f_b = -t * w_hat;
-                on[0].force += f_b;
-                on[0].moment += arm_b.cross(&f_b);
-            }
             loads.length[i] = length;
             loads.length_rate[i] = rate;
         }
-        (on, loads)
-    }
-
-    /// Lengths, length rates and the load on the rotator for the given tensions.
-    pub fn cable_loads(
-        &self,
-        state: &PlantState,
-        rotator: &RotatorMotion,
-        tension: &Vector12,
-    ) -> CableLoads {
-        self.cable_wrenches(state, rotator, tension).1
+        loads
     }
 
     /// The time derivative of the state under the applied tensions.
     pub fn derivative(
         &self,
         state: &PlantState,
-        rotator: &RotatorMotion,
+        rotator: &RotatorFrame,
         tension: &Vector12,
     ) -> StateVector {
-        let (wrenches, _) = self.cable_wrenches(state, rotator, tension);
+        let bodies = [0, 1].map(|k| {
+            let b = state.body(k);
+            let r = b.attitude.to_rotation_matrix().into_inner();
+            (b, r)
+        });
+        let wrenches = self.cable_wrenches(&bodies, rotator, tension);
         let gravity = Vector3::new(0.0, 0.0, self.params.gravity);
         let mut dx = StateVector::zeros();
         for (k, body) in [&self.params.spreader, &self.params.effector]
@@ -301,16 +336,15 @@ impl<'a> Plant<'a> {
             .enumerate()
         {
             let o = BODY[k];
-            let s = state.body(k);
+            let (s, rot) = &bodies[k];
             let q_raw = Quaternion::new(
                 state.x[o + 6],
                 state.x[o + 7],
                 state.x[o + 8],
                 state.x[o + 9],
             );
-            let rot_t = s.attitude.to_rotation_matrix().into_inner().transpose();
             let acc = gravity + wrenches[k].force / body.mass;
-            let tau = rot_t * wrenches[k].moment;
+            let tau = rot.transpose() * wrenches[k].moment;
             let omega_dot = euler_equations(body, &s.omega, &tau);
             let q_dot = q_raw * Quaternion::from_imag(s.omega) * 0.5;
             dx.fixed_rows_mut::<3>(o).copy_from(&s.velocity);

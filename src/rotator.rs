@@ -78,6 +78,43 @@ impl RotatorMotion {
     }
 }
 
+/// A rotator sample with its derived kinematics, computed once and shared by the plant, the
+/// model and the controller at one integrator stage.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RotatorFrame {
+    /// The sample.
+    pub motion: RotatorMotion,
+    /// ^N R_A (Eq. 1).
+    pub rotation: Matrix3<f64>,
+    /// Angular velocity of A in A coordinates (Eq. 2).
+    pub omega: Vector3<f64>,
+    /// Angular acceleration of A in A coordinates (Eq. 7).
+    pub alpha: Vector3<f64>,
+}
+
+impl RotatorFrame {
+    /// Derives the kinematics of a sample.
+    pub fn new(motion: &RotatorMotion) -> Self {
+        Self {
+            motion: *motion,
+            rotation: motion.rotation(),
+            omega: motion.omega(),
+            alpha: motion.alpha(),
+        }
+    }
+
+    /// Angular velocity of A in N coordinates.
+    pub fn omega_n(&self) -> Vector3<f64> {
+        self.rotation * self.omega
+    }
+}
+
+impl From<&RotatorMotion> for RotatorFrame {
+    fn from(m: &RotatorMotion) -> Self {
+        Self::new(m)
+    }
+}
+
 /// The rotator's motion as a function of absolute simulation time (s).
 pub trait RotatorTrajectory {
     /// The rotator's motion at time `t`.

@@ -12,7 +12,7 @@ use crate::kinematics::{KinematicsError, Vector12, CABLES};
 use crate::model::RotatorFrameModel;
 use crate::params::{ParamError, Params};
 use crate::plant::{CableLoads, Plant, PlantState, RelativeState, StateVector};
-use crate::rotator::{RotatorMotion, RotatorTrajectory};
+use crate::rotator::{RotatorFrame, RotatorMotion, RotatorTrajectory};
 use nalgebra::Vector3;
 use thiserror::Error;
 
@@ -241,7 +241,8 @@ impl Simulation {
         params.validate()?;
         let controller =
             SlidingModeController::new(&params).map_err(ParamError::ZeroLengthCable)?;
-        let state = PlantState::at_rest_relative(&params.initial, rotator);
+        let frame = RotatorFrame::new(rotator);
+        let state = PlantState::at_rest_relative(&params.initial, &frame);
         let mut sim = Self {
             params,
             controller,
@@ -256,7 +257,7 @@ impl Simulation {
             sim.next_sample = (t0 / sim.params.control.period - 1e-9).ceil().max(0.0) as u64;
         }
         let outputs = sim
-            .evaluate_outputs(rotator, &targets.at(t0), None)
+            .evaluate_outputs(&sim.state, t0, &None, &frame, &targets.at(t0), None)
             .map_err(|e| match e {
                 StepError::Geometry { source, .. } => ParamError::ZeroLengthCable(source),
                 other => ParamError::NotFinite {
@@ -322,8 +323,14 @@ impl Simulation {
             surface,
             error,
         });
-        next.outputs =
-            next.evaluate_outputs(&rotator.at(snap.time), &targets.at(snap.time), None)?;
+        next.outputs = next.evaluate_outputs(
+            &next.state,
+            next.time,
+            &next.held,
+            &RotatorFrame::new(&rotator.at(snap.time)),
+            &targets.at(snap.time),
+            None,
+        )?;
         *self = next;
         Ok(())
     }
@@ -331,11 +338,17 @@ impl Simulation {
     fn command(
         &self,
         state: &PlantState,
-        rotator: &RotatorMotion,
+        rotator: &RotatorFrame,
         target: &TargetSample,
     ) -> Result<(Command, RelativeState), KinematicsError> {
-        let rel = state.relative(rotator);
-        let model = RotatorFrameModel::new(&self.params, &rel.x, &rel.x_dot, rotator)?;
+        let (rel, config) = state.relative_with_configuration(rotator);
+        let model = RotatorFrameModel::with_configuration(
+            &self.params,
+            &config,
+            &rel.x,
+            &rel.x_dot,
+            rotator,
+        )?;
         Ok((self.controller.command(&model, &rel, target)?, rel))
     }
 
@@ -344,7 +357,7 @@ impl Simulation {
         &self,
         held: &Option<Command>,
         state: &PlantState,
-        rotator: &RotatorMotion,
+        rotator: &RotatorFrame,
         target: &TargetSample,
         t: f64,
     ) -> Result<Clip, StepError> {
@@ -388,95 +401,110 @@ impl Simulation {
         let mut held = self.held;
         let mut next_sample = self.next_sample;
         let mut report = StepReport::default();
+        let time_at = |k: u32| t_start + (self.time_lo + dt * k as f64);
+        let frame_at = |t: f64| -> Result<(RotatorFrame, TargetSample), StepError> {
+            let r = rotator.at(t);
+            check_rotator(&r, t)?;
+            Ok((RotatorFrame::new(&r), targets.at(t)))
+        };
+        let mut start = frame_at(time_at(0))?;
         for k in 0..n {
-            let t = t_start + (self.time_lo + dt * k as f64);
-            let rot0 = rotator.at(t);
-            check_rotator(&rot0, t)?;
-            let tgt0 = targets.at(t);
+            let t = time_at(k);
+            let t_next = time_at(k + 1);
+            let mid = frame_at(t + 0.5 * dt)?;
+            let end = frame_at(t_next)?;
             if period > 0.0 && t >= next_sample as f64 * period - 1e-9 * period {
                 let (cmd, _) = self
-                    .command(&state, &rot0, &tgt0)
+                    .command(&state, &start.0, &start.1)
                     .map_err(|source| StepError::Geometry { time: t, source })?;
                 held = Some(cmd);
                 next_sample = (t / period + 1e-9).floor() as u64 + 1;
             }
             let sampled = if period > 0.0 { held } else { None };
-            // RK4
+            // RK4, with the rotator and the targets evaluated once per distinct stage time
             let stage = |s: &PlantState,
-                         tau: f64,
+                         (frame, target): &(RotatorFrame, TargetSample),
+                         ts: f64,
                          report: &mut StepReport|
              -> Result<StateVector, StepError> {
-                let ts = t + tau;
-                let rot = if tau == 0.0 { rot0 } else { rotator.at(ts) };
-                let tgt = targets.at(ts);
-                let c = self.stage_tension(&sampled, s, &rot, &tgt, ts)?;
+                let c = self.stage_tension(&sampled, s, frame, target, ts)?;
                 report.record(&c);
-                Ok(plant.derivative(s, &rot, &c.applied))
+                Ok(plant.derivative(s, frame, &c.applied))
             };
-            let k1 = stage(&state, 0.0, &mut report)?;
+            let k1 = stage(&state, &start, t, &mut report)?;
             let s2 = PlantState {
                 x: state.x + k1 * (0.5 * dt),
             };
-            let k2 = stage(&s2, 0.5 * dt, &mut report)?;
+            let k2 = stage(&s2, &mid, t + 0.5 * dt, &mut report)?;
             let s3 = PlantState {
                 x: state.x + k2 * (0.5 * dt),
             };
-            let k3 = stage(&s3, 0.5 * dt, &mut report)?;
+            let k3 = stage(&s3, &mid, t + 0.5 * dt, &mut report)?;
             let s4 = PlantState {
                 x: state.x + k3 * dt,
             };
-            let k4 = stage(&s4, dt, &mut report)?;
+            let k4 = stage(&s4, &end, t_next, &mut report)?;
             state.x += (k1 + (k2 + k3) * 2.0 + k4) * (dt / 6.0);
             state.normalize();
             if !state.is_finite() {
                 return Err(StepError::NonFiniteState {
-                    time: t + dt,
+                    time: t_next,
                     what: "platform state",
                 });
             }
             report.substeps += 1;
+            start = end;
         }
         let (t_end, t_end_lo) = two_sum(t_start, self.time_lo + h);
         let rot_end = rotator.at(t_end);
         check_rotator(&rot_end, t_end)?;
-        let mut next = Self {
-            params: self.params,
-            controller: self.controller,
-            state,
-            time: t_end,
-            time_lo: t_end_lo,
-            next_sample,
-            held,
-            outputs: self.outputs,
-        };
-        next.outputs = next.evaluate_outputs(&rot_end, &targets.at(t_end), Some(&report))?;
-        *self = next;
+        let rot_end = RotatorFrame::new(&rot_end);
+        let outputs = self.evaluate_outputs(
+            &state,
+            t_end,
+            &held,
+            &rot_end,
+            &targets.at(t_end),
+            Some(&report),
+        )?;
+        self.state = state;
+        self.time = t_end;
+        self.time_lo = t_end_lo;
+        self.next_sample = next_sample;
+        self.held = held;
+        self.outputs = outputs;
         Ok(report)
     }
 
+    /// The outputs at `state` and time `t`, with the command in force there: the held sample
+    /// when the controller is sampled, a fresh evaluation when it is continuous.
     fn evaluate_outputs(
         &self,
-        rotator: &RotatorMotion,
+        state: &PlantState,
+        t: f64,
+        held: &Option<Command>,
+        rotator: &RotatorFrame,
         target: &TargetSample,
         report: Option<&StepReport>,
     ) -> Result<Outputs, StepError> {
-        let t = self.time;
-        let (fresh, rel) = self
-            .command(&self.state, rotator, target)
-            .map_err(|source| StepError::Geometry { time: t, source })?;
-        let cmd = if self.params.control.period > 0.0 {
-            self.held.unwrap_or(fresh)
+        let sampled = if self.params.control.period > 0.0 {
+            *held
         } else {
-            fresh
+            None
+        };
+        let (cmd, rel) = match sampled {
+            Some(c) => (c, state.relative(rotator)),
+            None => self
+                .command(state, rotator, target)
+                .map_err(|source| StepError::Geometry { time: t, source })?,
         };
         let c = clip(
             &cmd.tension,
             self.params.cable.tension_min,
             self.params.cable.tension_max,
         );
-        let loads: CableLoads =
-            Plant::new(&self.params).cable_loads(&self.state, rotator, &c.applied);
-        let effector = self.state.body(1);
+        let loads: CableLoads = Plant::new(&self.params).cable_loads(state, rotator, &c.applied);
+        let effector = state.body(1);
         let mut slack = c.slack;
         let mut saturated = c.saturated;
         if let Some(r) = report {
@@ -501,7 +529,7 @@ impl Simulation {
             error: rel.x - target.x,
             surface: (rel.x_dot - target.v)
                 + self.controller.lambda.component_mul(&(rel.x - target.x)),
-            rotator: *rotator,
+            rotator: rotator.motion,
             target: *target,
         };
         if !(out.x.iter().chain(out.x_dot.iter()).all(|v| v.is_finite())

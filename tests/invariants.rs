@@ -13,7 +13,9 @@
 use cablerobot::kinematics::Vector12;
 use cablerobot::params::{paper_set_point, Params};
 use cablerobot::plant::{Plant, PlantState};
-use cablerobot::rotator::{RotatorMotion, RotatorTrajectory, Sinusoid, SinusoidalMotion};
+use cablerobot::rotator::{
+    RotatorFrame, RotatorMotion, RotatorTrajectory, Sinusoid, SinusoidalMotion,
+};
 use cablerobot::{Simulation, Targets};
 use nalgebra::{Matrix3, Vector3};
 
@@ -36,11 +38,13 @@ fn open_loop<R: RotatorTrajectory>(
     dt: f64,
 ) -> Vector12 {
     let plant = Plant::new(params);
-    let mut s = PlantState::at_rest_relative(&params.initial, &rotator.at(0.0));
+    let mut s = PlantState::at_rest_relative(&params.initial, &RotatorFrame::new(&rotator.at(0.0)));
     let n = (t_end / dt).round() as usize;
     for k in 0..n {
         let t = k as f64 * dt;
-        let f = |x: &PlantState, tau: f64| plant.derivative(x, &rotator.at(t + tau), tension);
+        let f = |x: &PlantState, tau: f64| {
+            plant.derivative(x, &RotatorFrame::new(&rotator.at(t + tau)), tension)
+        };
         let k1 = f(&s, 0.0);
         let k2 = f(
             &PlantState {
@@ -58,7 +62,7 @@ fn open_loop<R: RotatorTrajectory>(
         s.x += (k1 + (k2 + k3) * 2.0 + k4) * (dt / 6.0);
         s.normalize();
     }
-    s.relative(&rotator.at(t_end)).x
+    s.relative(&RotatorFrame::new(&rotator.at(t_end))).x
 }
 
 #[test]
@@ -143,14 +147,14 @@ fn torque_free_tumbling_body_keeps_its_angular_momentum() {
         ..Params::default()
     };
     let plant = Plant::new(&params);
-    let mut s = PlantState::at_rest_relative(&params.initial, &RotatorMotion::at_rest());
+    let rot = RotatorFrame::new(&RotatorMotion::at_rest());
+    let mut s = PlantState::at_rest_relative(&params.initial, &rot);
     // spin the end-effector mostly about its intermediate axis (y, I = 180 is the smallest here,
     // x = 1550 is intermediate): it tumbles
     s.x[13 + 10] = 1.5;
     s.x[13 + 11] = 0.01;
     s.x[13 + 12] = 0.02;
     let zero = Vector12::zeros();
-    let rot = RotatorMotion::at_rest();
     let momentum = |s: &PlantState| {
         let b = s.body(1);
         let r = b.attitude.to_rotation_matrix().into_inner();

@@ -13,7 +13,7 @@ use cablerobot::kinematics::{euler_rate_matrix, euler_rate_matrix_dot, rotation_
 use cablerobot::model::RotatorFrameModel;
 use cablerobot::params::{paper_set_point, Params};
 use cablerobot::plant::{Plant, PlantState, RelativeState};
-use cablerobot::rotator::RotatorMotion;
+use cablerobot::rotator::{RotatorFrame, RotatorMotion};
 use nalgebra::Vector3;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -57,14 +57,15 @@ fn rotator_frame_model_and_inertial_plant_give_the_same_accelerations() {
     let mut worst = 0.0f64;
     for case in 0..500 {
         let (rel, rotator, tension) = random_case(&mut rng);
-        let model = RotatorFrameModel::new(&params, &rel.x, &rel.x_dot, &rotator).unwrap();
+        let frame = RotatorFrame::new(&rotator);
+        let model = RotatorFrameModel::new(&params, &rel.x, &rel.x_dot, &frame).unwrap();
         let x_ddot = model.accelerations(&tension).unwrap();
 
-        let state = PlantState::from_relative(&rel, &rotator);
+        let state = PlantState::from_relative(&rel, &frame);
         // the plant's state reproduces the relative coordinates it was built from
-        let back = state.relative(&rotator);
+        let back = state.relative(&frame);
         assert!((back.x - rel.x).norm() < 1e-12 && (back.x_dot - rel.x_dot).norm() < 1e-12);
-        let dx = plant.derivative(&state, &rotator, &tension);
+        let dx = plant.derivative(&state, &frame, &tension);
 
         let r_a = rotator.rotation();
         let w_a = rotator.omega();
