@@ -239,11 +239,13 @@ pub fn solve6(a: &Matrix6<f64>, b: &Vector6) -> Option<Vector6> {
             return None;
         }
         let inv = 1.0 / p;
-        for r in col + 1..6 {
-            let f = m[r][col] * inv;
+        let (top, bottom) = m.split_at_mut(col + 1);
+        let pivot_row = &top[col];
+        for row in bottom.iter_mut() {
+            let f = row[col] * inv;
             if f != 0.0 {
-                for c in col..7 {
-                    m[r][c] -= f * m[col][c];
+                for (v, pv) in row[col..].iter_mut().zip(&pivot_row[col..]) {
+                    *v -= f * pv;
                 }
             }
         }

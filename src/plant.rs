@@ -173,7 +173,7 @@ impl PlantState {
         let mut x = Vector12::zeros();
         let mut x_dot = Vector12::zeros();
         let mut rot = [Matrix3::identity(); 2];
-        for k in 0..2 {
+        for (k, rot_k) in rot.iter_mut().enumerate() {
             let b = self.body(k);
             let rel = r_at * (b.position - rotator.position);
             let rel_dot = r_at * (b.velocity - rotator.velocity) - w_a.cross(&rel);
@@ -184,7 +184,7 @@ impl PlantState {
             let psi_dot = euler_rate_matrix_inverse(&psi)
                 .map(|p_inv| p_inv * w_rel)
                 .unwrap_or_else(|| Vector3::repeat(f64::NAN));
-            rot[k] = r_rel;
+            *rot_k = r_rel;
             x.fixed_rows_mut::<3>(6 * k).copy_from(&rel);
             x.fixed_rows_mut::<3>(6 * k + 3).copy_from(&psi);
             x_dot.fixed_rows_mut::<3>(6 * k).copy_from(&rel_dot);
