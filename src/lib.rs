@@ -21,6 +21,7 @@ pub mod model;
 pub mod params;
 pub mod plant;
 pub mod rotator;
+pub mod scenario;
 pub mod sea;
 pub mod sim;
 

@@ -363,3 +363,94 @@ impl Params {
         Ok(())
     }
 }
+
+/// A parameter name that [`Params::set`] does not know.
+#[derive(Debug, Clone, PartialEq, Eq, Error)]
+#[error("unknown parameter {0:?}")]
+pub struct UnknownParameter(pub String);
+
+/// Splits "anchor.rotator[3].x" into ("anchor.rotator", 3, "x"); the index is 1-based.
+fn indexed(name: &str) -> Option<(&str, usize, &str)> {
+    let open = name.find('[')?;
+    let close = name[open..].find(']')? + open;
+    let index: usize = name[open + 1..close].parse().ok()?;
+    let rest = name[close + 1..]
+        .strip_prefix('.')
+        .unwrap_or(&name[close + 1..]);
+    Some((&name[..open], index, rest))
+}
+
+const POSE: [&str; 6] = ["x", "y", "z", "roll", "pitch", "yaw"];
+
+impl Params {
+    /// Sets a parameter by its FMU variable name (`spreader.mass`, `anchor.rotator[3].x`,
+    /// `control.lambda[7]`, `initial.effector.z`, ...). Booleans and enumerations take 0 or 1.
+    /// The value is not validated here: call [`Params::validate`] when done.
+    pub fn set(&mut self, name: &str, value: f64) -> Result<(), UnknownParameter> {
+        let unknown = || UnknownParameter(name.to_string());
+        let slot: &mut f64 = match name {
+            "spreader.mass" => &mut self.spreader.mass,
+            "effector.mass" => &mut self.effector.mass,
+            "control.phi" => &mut self.control.phi,
+            "control.period" => &mut self.control.period,
+            "cable.tension_min" => &mut self.cable.tension_min,
+            "cable.tension_max" => &mut self.cable.tension_max,
+            "solver.step" => &mut self.solver.step,
+            "solver.max_condition" => &mut self.solver.max_condition,
+            "gravity" => &mut self.gravity,
+            "control.auto_gains" => {
+                self.control.auto_gains = value != 0.0;
+                return Ok(());
+            }
+            "control.switching" => {
+                self.control.switching = if value == 0.0 {
+                    Switching::Saturation
+                } else {
+                    Switching::Sign
+                };
+                return Ok(());
+            }
+            _ => {
+                if let Some(rest) = name.strip_prefix("sea.amplitude.") {
+                    let i = AXES.iter().position(|a| *a == rest).ok_or_else(unknown)?;
+                    &mut self.control.sea.amplitude[i]
+                } else if let Some(rest) = name.strip_prefix("sea.frequency.") {
+                    let i = AXES.iter().position(|a| *a == rest).ok_or_else(unknown)?;
+                    &mut self.control.sea.frequency[i]
+                } else if let Some(rest) = name.strip_prefix("initial.") {
+                    let (body, coord) = rest.split_once('.').ok_or_else(unknown)?;
+                    let o = match body {
+                        "spreader" => 0,
+                        "effector" => 6,
+                        _ => return Err(unknown()),
+                    };
+                    let i = POSE.iter().position(|a| *a == coord).ok_or_else(unknown)?;
+                    &mut self.initial[o + i]
+                } else {
+                    let (base, index, rest) = indexed(name).ok_or_else(unknown)?;
+                    let i = index.checked_sub(1).ok_or_else(unknown)?;
+                    let xyz = || XYZ.iter().position(|a| *a == rest);
+                    match (base, rest) {
+                        ("spreader.inertia", "") if i < 3 => &mut self.spreader.inertia[i],
+                        ("effector.inertia", "") if i < 3 => &mut self.effector.inertia[i],
+                        ("control.lambda", "") if i < 12 => &mut self.control.lambda[i],
+                        ("control.eta", "") if i < 12 => &mut self.control.eta[i],
+                        ("control.k", "") if i < 12 => &mut self.control.k[i],
+                        ("anchor.rotator", _) if i < 12 => {
+                            &mut self.geometry.rotator[i][xyz().ok_or_else(unknown)?]
+                        }
+                        ("anchor.spreader", _) if i < 12 => {
+                            &mut self.geometry.spreader[i][xyz().ok_or_else(unknown)?]
+                        }
+                        ("anchor.effector", _) if i < 6 => {
+                            &mut self.geometry.effector[i][xyz().ok_or_else(unknown)?]
+                        }
+                        _ => return Err(unknown()),
+                    }
+                }
+            }
+        };
+        *slot = value;
+        Ok(())
+    }
+}

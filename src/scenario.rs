@@ -1,0 +1,591 @@
+//! Scenario files for the native runner `cablesim`, and the run loop behind it.
+//!
+//! A scenario is a TOML file:
+//!
+//! ```toml
+//! name = "paper"
+//! stop_time = 20.0          # s
+//! output_interval = 0.001   # s: the communication step, and one CSV row per interval
+//! input_hold = "exact"      # "exact": the motion is evaluated at every RK4 stage;
+//!                           # "taylor": sampled once per interval and extrapolated with its
+//!                           # rates and accelerations, as an FMI host drives the FMU
+//!
+//! [params]                  # overrides, by FMU variable name
+//! "control.phi" = 0.1
+//!
+//! [rotator]                 # the ship motion: kind = "sinusoids", "csv" or "sea"
+//! kind = "sinusoids"
+//! down = [{ amplitude = 1.0, omega = 1.5707963267948966 }]
+//!
+//! [targets]                 # set points in A; default: the paper's
+//! spreader = [0, 0, 6, 0, 0, 0]
+//! effector = [0, 0, 10, 0, 0, 0]
+//! ```
+//!
+//! A `csv` rotator reads `file` (relative to the scenario file): a `time` column and the FMU's
+//! rotator input names (`rotator.north`, ..., `rotator.yaw`; optionally the rates
+//! `rotator.v_north`, ..., `rotator.yaw_rate` and accelerations `rotator.a_north`, ...,
+//! `rotator.yaw_acc`). Missing derivatives are taken from the table by central differences;
+//! between rows every column is interpolated linearly. A `sea` rotator takes a wave spectrum
+//! (see [`crate::sea`]).
+
+use crate::params::{paper_set_point, ParamError, Params, UnknownParameter};
+use crate::rotator::{RotatorMotion, RotatorTrajectory, Sinusoid, SinusoidalMotion, TaylorHold};
+use crate::sim::{Outputs, Simulation, StepError, Targets};
+use nalgebra::Vector3;
+use serde::Deserialize;
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use thiserror::Error;
+
+/// Why a scenario could not be loaded or run.
+#[derive(Debug, Error)]
+pub enum ScenarioError {
+    /// The file could not be read.
+    #[error("{path}: {source}")]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The OS error.
+        source: std::io::Error,
+    },
+    /// The TOML is malformed or has unknown keys.
+    #[error("{path}: {source}")]
+    Toml {
+        /// The file.
+        path: PathBuf,
+        /// The parser's message.
+        source: toml::de::Error,
+    },
+    /// A value in the scenario is out of range.
+    #[error("{path}: {message}")]
+    Invalid {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong.
+        message: String,
+    },
+    /// A parameter override names no parameter.
+    #[error("{path}: [params] {source}")]
+    UnknownParameter {
+        /// The file.
+        path: PathBuf,
+        /// The name.
+        source: UnknownParameter,
+    },
+    /// The parameters do not validate.
+    #[error("{path}: {source}")]
+    Params {
+        /// The file.
+        path: PathBuf,
+        /// The validation error.
+        source: ParamError,
+    },
+    /// The motion table could not be read.
+    #[error("{path}: {message}")]
+    Csv {
+        /// The table.
+        path: PathBuf,
+        /// What is wrong.
+        message: String,
+    },
+    /// The simulation failed.
+    #[error("{0}")]
+    Step(#[from] StepError),
+}
+
+/// How the runner feeds the rotator motion to the simulation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum InputHold {
+    /// The motion function is evaluated at every integrator stage.
+    #[default]
+    Exact,
+    /// Sampled at each output interval and extrapolated with constant acceleration, exactly as
+    /// the FMU does with inputs set by a host.
+    Taylor,
+}
+
+/// The rotator section of a scenario.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
+pub enum RotatorSpec {
+    /// Sums of sinusoids per axis.
+    Sinusoids {
+        /// Constant offsets of north, east, down, roll, pitch, yaw.
+        #[serde(default)]
+        offset: [f64; 6],
+        /// North (m).
+        #[serde(default)]
+        north: Vec<Sinusoid>,
+        /// East (m).
+        #[serde(default)]
+        east: Vec<Sinusoid>,
+        /// Down (m).
+        #[serde(default)]
+        down: Vec<Sinusoid>,
+        /// Roll (rad).
+        #[serde(default)]
+        roll: Vec<Sinusoid>,
+        /// Pitch (rad).
+        #[serde(default)]
+        pitch: Vec<Sinusoid>,
+        /// Yaw (rad).
+        #[serde(default)]
+        yaw: Vec<Sinusoid>,
+    },
+    /// A time series.
+    Csv {
+        /// The table, relative to the scenario file.
+        file: PathBuf,
+    },
+}
+
+/// The targets section: set points of B and C in A, [x, y, z, roll, pitch, yaw].
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TargetSpec {
+    /// Spreader set point.
+    pub spreader: [f64; 6],
+    /// End-effector set point.
+    pub effector: [f64; 6],
+}
+
+impl Default for TargetSpec {
+    fn default() -> Self {
+        let x = paper_set_point();
+        let mut t = Self {
+            spreader: [0.0; 6],
+            effector: [0.0; 6],
+        };
+        t.spreader.copy_from_slice(&x.as_slice()[..6]);
+        t.effector.copy_from_slice(&x.as_slice()[6..]);
+        t
+    }
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ScenarioFile {
+    name: String,
+    #[serde(default)]
+    description: String,
+    stop_time: f64,
+    #[serde(default = "default_interval")]
+    output_interval: f64,
+    #[serde(default)]
+    input_hold: InputHold,
+    #[serde(default)]
+    params: BTreeMap<String, toml::Value>,
+    rotator: RotatorSpec,
+    #[serde(default)]
+    targets: TargetSpec,
+}
+
+fn default_interval() -> f64 {
+    1e-3
+}
+
+/// The rotator's motion, from any of the scenario's sources.
+#[derive(Debug, Clone)]
+pub enum Motion {
+    /// Sums of sinusoids.
+    Sinusoids(SinusoidalMotion),
+    /// An interpolated table.
+    Table(MotionTable),
+}
+
+impl RotatorTrajectory for Motion {
+    fn at(&self, t: f64) -> RotatorMotion {
+        match self {
+            Motion::Sinusoids(m) => m.at(t),
+            Motion::Table(m) => m.at(t),
+        }
+    }
+}
+
+/// A loaded scenario.
+#[derive(Debug, Clone)]
+pub struct Scenario {
+    /// Its name.
+    pub name: String,
+    /// A sentence on what it shows.
+    pub description: String,
+    /// Stop time (s).
+    pub stop_time: f64,
+    /// Output interval and communication step (s).
+    pub output_interval: f64,
+    /// How the motion is fed.
+    pub input_hold: InputHold,
+    /// The parameters, overrides applied and validated.
+    pub params: Params,
+    /// The rotator's motion.
+    pub motion: Motion,
+    /// The set point.
+    pub targets: Targets,
+}
+
+/// The paper's Sec. 4 scenario, built in (also in `fixtures/paper.toml`).
+pub const PAPER: &str = include_str!("../fixtures/paper.toml");
+
+impl Scenario {
+    /// Loads a scenario: a built-in name (`paper`) or a TOML file.
+    pub fn load(name_or_path: &str) -> Result<Self, ScenarioError> {
+        match name_or_path {
+            "paper" => Self::parse(PAPER, Path::new("fixtures/paper.toml")),
+            path => {
+                let path = Path::new(path);
+                let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Io {
+                    path: path.to_path_buf(),
+                    source,
+                })?;
+                Self::parse(&text, path)
+            }
+        }
+    }
+
+    /// Parses scenario text; `path` locates relative files and names errors.
+    pub fn parse(text: &str, path: &Path) -> Result<Self, ScenarioError> {
+        let file: ScenarioFile = toml::from_str(text).map_err(|source| ScenarioError::Toml {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        let invalid = |message: String| ScenarioError::Invalid {
+            path: path.to_path_buf(),
+            message,
+        };
+        if !(file.stop_time.is_finite() && file.stop_time > 0.0) {
+            return Err(invalid(format!(
+                "stop_time = {} must be finite and positive",
+                file.stop_time
+            )));
+        }
+        if !(file.output_interval.is_finite() && file.output_interval > 0.0) {
+            return Err(invalid(format!(
+                "output_interval = {} must be finite and positive",
+                file.output_interval
+            )));
+        }
+        let mut params = Params::default();
+        for (name, value) in &file.params {
+            let v = match value {
+                toml::Value::Float(f) => *f,
+                toml::Value::Integer(i) => *i as f64,
+                toml::Value::Boolean(b) => f64::from(u8::from(*b)),
+                other => {
+                    return Err(invalid(format!(
+                        "[params] {name} = {other} must be a number or a Boolean"
+                    )))
+                }
+            };
+            params
+                .set(name, v)
+                .map_err(|source| ScenarioError::UnknownParameter {
+                    path: path.to_path_buf(),
+                    source,
+                })?;
+        }
+        params.validate().map_err(|source| ScenarioError::Params {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        let motion = match file.rotator {
+            RotatorSpec::Sinusoids {
+                offset,
+                north,
+                east,
+                down,
+                roll,
+                pitch,
+                yaw,
+            } => Motion::Sinusoids(SinusoidalMotion {
+                offset,
+                axes: [north, east, down, roll, pitch, yaw],
+            }),
+            RotatorSpec::Csv { file: table } => {
+                let table = path.parent().unwrap_or(Path::new(".")).join(table);
+                Motion::Table(MotionTable::read(&table)?)
+            }
+        };
+        let mut x = paper_set_point();
+        x.as_mut_slice()[..6].copy_from_slice(&file.targets.spreader);
+        x.as_mut_slice()[6..].copy_from_slice(&file.targets.effector);
+        Ok(Self {
+            name: file.name,
+            description: file.description,
+            stop_time: file.stop_time,
+            output_interval: file.output_interval,
+            input_hold: file.input_hold,
+            params,
+            motion,
+            targets: Targets::set_point(x),
+        })
+    }
+
+    /// Runs the scenario, calling `each` with the outputs at t = 0 and after every interval.
+    pub fn run(&self, mut each: impl FnMut(&Outputs)) -> Result<RunSummary, ScenarioError> {
+        let mut sim = Simulation::new(self.params, 0.0, &self.motion.at(0.0), &self.targets)
+            .map_err(|source| ScenarioError::Params {
+                path: PathBuf::from(&self.name),
+                source,
+            })?;
+        let mut summary = RunSummary::new(self.stop_time);
+        summary.record(sim.outputs(), 0);
+        each(sim.outputs());
+        let n = (self.stop_time / self.output_interval - 1e-9).ceil() as u64;
+        for k in 0..n {
+            let t0 = k as f64 * self.output_interval;
+            let t1 = ((k + 1) as f64 * self.output_interval).min(self.stop_time);
+            let h = t1 - sim.time();
+            let report = match self.input_hold {
+                InputHold::Exact => sim.step(h, &self.motion, &self.targets)?,
+                InputHold::Taylor => {
+                    let hold = TaylorHold {
+                        t0: sim.time(),
+                        sample: self.motion.at(t0),
+                    };
+                    sim.step(h, &hold, &self.targets)?
+                }
+            };
+            summary.record(sim.outputs(), report.slack_count);
+            each(sim.outputs());
+        }
+        Ok(summary)
+    }
+}
+
+/// What a run did, for the runner's closing lines.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunSummary {
+    /// Lowest applied tension (N).
+    pub tension_min: f64,
+    /// Highest applied tension (N).
+    pub tension_max: f64,
+    /// Control evaluations that asked for less than tension_min, summed over cables.
+    pub slack_events: u64,
+    /// Time after which the error counts as steady (s): min(5 s, half the run).
+    pub settle_time: f64,
+    /// Largest |position error| of B or C after settle_time (m).
+    pub steady_error_max: f64,
+    /// RMS of the end-effector's position error norm after settle_time (m).
+    pub steady_error_rms: f64,
+    sum_sq: f64,
+    count: u64,
+}
+
+impl RunSummary {
+    fn new(stop_time: f64) -> Self {
+        Self {
+            tension_min: f64::INFINITY,
+            tension_max: f64::NEG_INFINITY,
+            slack_events: 0,
+            settle_time: (0.5 * stop_time).min(5.0),
+            steady_error_max: 0.0,
+            steady_error_rms: 0.0,
+            sum_sq: 0.0,
+            count: 0,
+        }
+    }
+
+    fn record(&mut self, o: &Outputs, slack: u32) {
+        for &t in &o.tension {
+            self.tension_min = self.tension_min.min(t);
+            self.tension_max = self.tension_max.max(t);
+        }
+        self.slack_events += u64::from(slack);
+        if o.time >= self.settle_time {
+            for i in [0, 1, 2, 6, 7, 8] {
+                self.steady_error_max = self.steady_error_max.max(o.error[i].abs());
+            }
+            let e: Vector3<f64> = o.error.fixed_rows::<3>(6).into_owned();
+            self.sum_sq += e.norm_squared();
+            self.count += 1;
+            self.steady_error_rms = (self.sum_sq / self.count as f64).sqrt();
+        }
+    }
+}
+
+const AXIS_NAMES: [&str; 6] = ["north", "east", "down", "roll", "pitch", "yaw"];
+const RATE_NAMES: [&str; 6] = [
+    "v_north",
+    "v_east",
+    "v_down",
+    "roll_rate",
+    "pitch_rate",
+    "yaw_rate",
+];
+const ACC_NAMES: [&str; 6] = [
+    "a_north",
+    "a_east",
+    "a_down",
+    "roll_acc",
+    "pitch_acc",
+    "yaw_acc",
+];
+
+/// A rotator motion time series, interpolated linearly.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MotionTable {
+    time: Vec<f64>,
+    /// Per row: pose, rates, accelerations (18 values).
+    rows: Vec<[f64; 18]>,
+}
+
+impl MotionTable {
+    /// Reads a table with a `time` column and rotator input names (module doc).
+    pub fn read(path: &Path) -> Result<Self, ScenarioError> {
+        let fail = |message: String| ScenarioError::Csv {
+            path: path.to_path_buf(),
+            message,
+        };
+        let mut reader = csv::ReaderBuilder::new()
+            .trim(csv::Trim::All)
+            .comment(Some(b'#'))
+            .from_path(path)
+            .map_err(|e| fail(e.to_string()))?;
+        let headers = reader.headers().map_err(|e| fail(e.to_string()))?.clone();
+        let find = |name: &str| headers.iter().position(|h| h == name);
+        let time_col = find("time").ok_or_else(|| fail("no `time` column".into()))?;
+        let mut cols = [None; 18];
+        for i in 0..6 {
+            cols[i] = find(&format!("rotator.{}", AXIS_NAMES[i]));
+            cols[6 + i] = find(&format!("rotator.{}", RATE_NAMES[i]));
+            cols[12 + i] = find(&format!("rotator.{}", ACC_NAMES[i]));
+        }
+        let mut time = Vec::new();
+        let mut rows = Vec::new();
+        for (line, record) in reader.records().enumerate() {
+            let record = record.map_err(|e| fail(e.to_string()))?;
+            let value = |col: usize| -> Result<f64, ScenarioError> {
+                let text = record.get(col).unwrap_or("");
+                let v: f64 = text.parse().map_err(|_| {
+                    fail(format!(
+                        "row {}: column {:?} = {text:?} is not a number",
+                        line + 2,
+                        &headers[col]
+                    ))
+                })?;
+                if v.is_finite() {
+                    Ok(v)
+                } else {
+                    Err(fail(format!(
+                        "row {}: column {:?} is not finite",
+                        line + 2,
+                        &headers[col]
+                    )))
+                }
+            };
+            let t = value(time_col)?;
+            if let Some(&last) = time.last() {
+                if t <= last {
+                    return Err(fail(format!(
+                        "row {}: time {t} does not increase (previous {last})",
+                        line + 2
+                    )));
+                }
+            }
+            let mut row = [0.0; 18];
+            for (i, c) in cols.iter().enumerate() {
+                if let Some(c) = *c {
+                    row[i] = value(c)?;
+                }
+            }
+            time.push(t);
+            rows.push(row);
+        }
+        if time.len() < 2 {
+            return Err(fail("needs at least two rows".into()));
+        }
+        // missing derivatives: central differences of the level below
+        for order in 1..3 {
+            for i in 0..6 {
+                let col = 6 * order + i;
+                if cols[col].is_none() {
+                    let src = col - 6;
+                    let n = time.len();
+                    let diffs: Vec<f64> = (0..n)
+                        .map(|k| {
+                            let (a, b) = (k.saturating_sub(1), (k + 1).min(n - 1));
+                            (rows[b][src] - rows[a][src]) / (time[b] - time[a])
+                        })
+                        .collect();
+                    for (row, d) in rows.iter_mut().zip(diffs) {
+                        row[col] = d;
+                    }
+                }
+            }
+        }
+        Ok(Self { time, rows })
+    }
+
+    fn at(&self, t: f64) -> RotatorMotion {
+        let k = self.time.partition_point(|&x| x <= t);
+        let row = if k == 0 {
+            self.rows[0]
+        } else if k >= self.time.len() {
+            self.rows[self.time.len() - 1]
+        } else {
+            let (t0, t1) = (self.time[k - 1], self.time[k]);
+            let w = (t - t0) / (t1 - t0);
+            let (a, b) = (&self.rows[k - 1], &self.rows[k]);
+            std::array::from_fn(|i| a[i] + w * (b[i] - a[i]))
+        };
+        let v = |o: usize| Vector3::new(row[o], row[o + 1], row[o + 2]);
+        RotatorMotion {
+            position: v(0),
+            attitude: v(3),
+            velocity: v(6),
+            attitude_rate: v(9),
+            acceleration: v(12),
+            attitude_acc: v(15),
+        }
+    }
+}
+
+/// The names of the trajectory CSV's columns after `time`: the FMU's output names.
+pub fn output_columns() -> Vec<String> {
+    let mut c = Vec::new();
+    for field in ["tension", "tension_cmd", "length", "length_rate", "slack"] {
+        for i in 1..=12 {
+            c.push(format!("cable[{i}].{field}"));
+        }
+    }
+    for body in ["spreader", "effector"] {
+        for q in ["x", "y", "z", "roll", "pitch", "yaw"] {
+            c.push(format!("{body}.{q}"));
+        }
+        for q in ["v_x", "v_y", "v_z", "roll_rate", "pitch_rate", "yaw_rate"] {
+            c.push(format!("{body}.{q}"));
+        }
+    }
+    for q in ["north", "east", "down"] {
+        c.push(format!("effector.{q}"));
+    }
+    for q in ["force", "moment"] {
+        for a in ["north", "east", "down"] {
+            c.push(format!("rotator.{q}.{a}"));
+        }
+    }
+    c.push("control.error_norm".into());
+    c.push("control.surface_norm".into());
+    c
+}
+
+/// The values of [`output_columns`] at one instant.
+pub fn output_values(o: &Outputs, out: &mut Vec<f64>) {
+    out.clear();
+    out.extend_from_slice(&o.tension);
+    out.extend_from_slice(&o.tension_cmd);
+    out.extend_from_slice(&o.length);
+    out.extend_from_slice(&o.length_rate);
+    out.extend(o.slack.iter().map(|&s| f64::from(u8::from(s))));
+    for k in 0..2 {
+        out.extend(o.x.iter().skip(6 * k).take(6));
+        out.extend(o.x_dot.iter().skip(6 * k).take(6));
+    }
+    out.extend(o.effector_ned.iter());
+    out.extend(o.rotator_force.iter());
+    out.extend(o.rotator_moment.iter());
+    out.push(o.error_norm());
+    out.push(o.surface_norm());
+}
