@@ -1,0 +1,59 @@
+//! A step allocates nothing on the heap: every vector and matrix is fixed-size. This test
+//! counts allocations with a wrapping global allocator while the closed loop runs.
+
+use cablerobot::params::{paper_set_point, Params};
+use cablerobot::rotator::{RotatorTrajectory, SinusoidalMotion, TaylorHold};
+use cablerobot::{Simulation, Targets};
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+struct Counting;
+
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+#[test]
+fn stepping_allocates_nothing() {
+    for period in [0.0, 1e-3] {
+        let mut params = Params::default();
+        params.control.period = period;
+        let motion = SinusoidalMotion::paper_heave();
+        let targets = Targets::set_point(paper_set_point());
+        let mut sim = Simulation::new(params, 0.0, &motion.at(0.0), &targets).unwrap();
+        sim.step(1e-3, &motion, &targets).unwrap();
+        let before = ALLOCATIONS.load(Ordering::Relaxed);
+        let mut sum = 0.0;
+        for _ in 0..2000 {
+            // as the FMU does: a second-order hold of the sampled motion
+            let hold = TaylorHold {
+                t0: sim.time(),
+                sample: motion.at(sim.time()),
+            };
+            sim.step(1e-3, &hold, &targets).unwrap();
+            sum += sim.outputs().tension[3];
+        }
+        let after = ALLOCATIONS.load(Ordering::Relaxed);
+        assert!(sum > 0.0);
+        assert_eq!(
+            after - before,
+            0,
+            "allocations in 2000 steps with control.period = {period}"
+        );
+    }
+}
