@@ -1,0 +1,302 @@
+//! Ship motion: the sum of the wave components filtered by the RAOs, or prescribed sinusoids.
+
+use super::{check, Dof, SeaError, SeaState, ShipResponse, WaveSpectrum};
+use crate::rotator::{RotatorMotion, RotatorTrajectory, SinusoidalMotion};
+use nalgebra::{Complex, Vector3};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+/// `[prefix.north, prefix.east, ..., prefix.yaw]` as static strings.
+macro_rules! axis_names {
+    ($prefix:literal) => {
+        [
+            concat!($prefix, ".north"),
+            concat!($prefix, ".east"),
+            concat!($prefix, ".down"),
+            concat!($prefix, ".roll"),
+            concat!($prefix, ".pitch"),
+            concat!($prefix, ".yaw"),
+        ]
+    };
+}
+
+/// Simpson intervals per frequency bin when integrating the bin's wave energy.
+const BIN_QUADRATURE: usize = 16;
+/// Simpson intervals of the theoretical variance integrals over the whole band.
+const BAND_QUADRATURE: usize = 40_000;
+
+/// One regular wave and the ship's response to it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WaveComponent {
+    /// Angular frequency omega_i (rad/s).
+    pub omega: f64,
+    /// Phase eps_i (rad) of the wave elevation a_i cos(omega_i t + eps_i).
+    pub phase: f64,
+    /// Wave amplitude a_i (m).
+    pub amplitude: f64,
+    /// Complex amplitude of the upward heave (m): H3(omega_i) a_i.
+    pub heave: Complex<f64>,
+    /// Complex amplitude of roll (rad): H4(omega_i) a_i.
+    pub roll: Complex<f64>,
+    /// Complex amplitude of pitch (rad): H5(omega_i) a_i.
+    pub pitch: Complex<f64>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+enum Source {
+    Waves {
+        sea: SeaState,
+        response: ShipResponse,
+        spectrum: WaveSpectrum,
+        components: Vec<WaveComponent>,
+    },
+    Sinusoids(SinusoidalMotion),
+}
+
+/// The 6-DOF motion of a point on a ship, as a [`RotatorTrajectory`].
+///
+/// The ship's reference point (where the RAOs apply, e.g. the centre of flotation) rests at
+/// the origin of N with the bow to the north. The tracked point sits at `point` in ship axes
+/// (x forward, y starboard, z down) from it; its position, velocity and acceleration include
+/// the lever arm exactly (p = p0 + R r, v = v0 + R (omega x r),
+/// a = a0 + R (alpha x r + omega x (omega x r))). The attitude is that of the ship.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ShipMotion {
+    source: Source,
+    point: Vector3<f64>,
+}
+
+impl ShipMotion {
+    /// The ship's motion in a sea state.
+    ///
+    /// The band [lo, hi] of [`SeaState::frequency_range`] is cut into `components` bins of equal
+    /// width. Component i gets the frequency omega_i = lo + (i + u_i) d_omega with u_i uniform in
+    /// [0, 1) (a frequency anywhere inside its bin), the amplitude a_i = sqrt(2 E_i) with E_i
+    /// the spectrum's energy in the bin (so the wave variance is the band's m0 exactly), and a
+    /// phase eps_i uniform in [0, 2 pi). u_i and eps_i are drawn in that order from
+    /// `ChaCha8Rng::seed_from_u64(seed)`, which yields the same numbers on every platform.
+    ///
+    /// Why equal bins with jitter: equal bins resolve the RAOs evenly across the band, in
+    /// particular the narrow roll resonance (half-power width 2 zeta4 omega4, about 0.09 rad/s),
+    /// which lies off the spectral peak and which equal-energy bins (fine at the peak, coarse
+    /// elsewhere) would cover with one or two components. Exactly equal spacing would make the
+    /// record repeat after 2 pi / d_omega (about 6.5 minutes for sea state 4 with 200
+    /// components); the random position inside each bin makes the frequencies incommensurate,
+    /// so a 3-hour record does not repeat.
+    pub fn new(sea: &SeaState, response: &ShipResponse) -> Result<Self, SeaError> {
+        let spectrum = WaveSpectrum::new(sea)?;
+        response.validate()?;
+        let (lo, hi) = sea.frequency_range();
+        let n = sea.components;
+        let width = (hi - lo) / n as f64;
+        let mut rng = ChaCha8Rng::seed_from_u64(sea.seed);
+        let mut components = Vec::with_capacity(n);
+        for i in 0..n {
+            let u: f64 = rng.random();
+            let phase = std::f64::consts::TAU * rng.random::<f64>();
+            let bin_lo = lo + width * i as f64;
+            let omega = bin_lo + u * width;
+            let energy = spectrum.integrate(bin_lo, bin_lo + width, BIN_QUADRATURE, |_| 1.0);
+            let amplitude = (2.0 * energy).sqrt();
+            components.push(WaveComponent {
+                omega,
+                phase,
+                amplitude,
+                heave: response.rao(Dof::Heave, omega, sea.heading) * amplitude,
+                roll: response.rao(Dof::Roll, omega, sea.heading) * amplitude,
+                pitch: response.rao(Dof::Pitch, omega, sea.heading) * amplitude,
+            });
+        }
+        Ok(Self {
+            source: Source::Waves {
+                sea: sea.clone(),
+                response: response.clone(),
+                spectrum,
+                components,
+            },
+            point: Vector3::zeros(),
+        })
+    }
+
+    /// A ship that follows prescribed sinusoids per axis (north, east, down, roll, pitch, yaw)
+    /// instead of waves. Errors when an amplitude, frequency, phase or offset is not finite.
+    pub fn sinusoidal(motion: SinusoidalMotion) -> Result<Self, SeaError> {
+        const OFFSET: [&str; 6] = axis_names!("sine.offset");
+        const AMPLITUDE: [&str; 6] = axis_names!("sine.amplitude");
+        const OMEGA: [&str; 6] = axis_names!("sine.omega");
+        const PHASE: [&str; 6] = axis_names!("sine.phase");
+        for axis in 0..6 {
+            let offset = motion.offset[axis];
+            check(OFFSET[axis], offset, offset.is_finite(), "finite")?;
+            for s in &motion.axes[axis] {
+                check(
+                    AMPLITUDE[axis],
+                    s.amplitude,
+                    s.amplitude.is_finite(),
+                    "finite",
+                )?;
+                check(OMEGA[axis], s.omega, s.omega.is_finite(), "finite (rad/s)")?;
+                check(PHASE[axis], s.phase, s.phase.is_finite(), "finite (rad)")?;
+            }
+        }
+        Ok(Self {
+            source: Source::Sinusoids(motion),
+            point: Vector3::zeros(),
+        })
+    }
+
+    /// The paper's Sec. 4 motion: heave z_A = 1 m sin(0.5 pi t), nothing else
+    /// ([`SinusoidalMotion::paper_heave`]).
+    pub fn paper_heave() -> Self {
+        Self {
+            source: Source::Sinusoids(SinusoidalMotion::paper_heave()),
+            point: Vector3::zeros(),
+        }
+    }
+
+    /// The same ship motion, tracked at `point` (m, ship axes x forward, y starboard, z down,
+    /// from the reference point). Errors when a coordinate is not finite.
+    pub fn with_point(mut self, point: Vector3<f64>) -> Result<Self, SeaError> {
+        check("ship.point.x", point.x, point.x.is_finite(), "finite (m)")?;
+        check("ship.point.y", point.y, point.y.is_finite(), "finite (m)")?;
+        check("ship.point.z", point.z, point.z.is_finite(), "finite (m)")?;
+        self.point = point;
+        Ok(self)
+    }
+
+    /// The tracked point in ship axes (m).
+    pub fn point(&self) -> Vector3<f64> {
+        self.point
+    }
+
+    /// The wave components (empty for sinusoidal motion).
+    pub fn components(&self) -> &[WaveComponent] {
+        match &self.source {
+            Source::Waves { components, .. } => components,
+            Source::Sinusoids(_) => &[],
+        }
+    }
+
+    /// The sea state this motion was made from (`None` for sinusoidal motion).
+    pub fn sea_state(&self) -> Option<&SeaState> {
+        match &self.source {
+            Source::Waves { sea, .. } => Some(sea),
+            Source::Sinusoids(_) => None,
+        }
+    }
+
+    /// Theoretical variance of `dof` at the reference point (m^2 or rad^2): for waves the
+    /// integral of S(omega) |H(omega)|^2 over the components' band (the long-run variance the
+    /// motion converges to, as the number of components grows), for sinusoids the sum of
+    /// amplitude^2 / 2 of the axis (down, roll or pitch).
+    pub fn variance(&self, dof: Dof) -> f64 {
+        match &self.source {
+            Source::Waves {
+                sea,
+                response,
+                spectrum,
+                ..
+            } => {
+                let (lo, hi) = sea.frequency_range();
+                spectrum.integrate(lo, hi, BAND_QUADRATURE, |w| {
+                    response.rao(dof, w, sea.heading).norm_sqr()
+                })
+            }
+            Source::Sinusoids(m) => {
+                let axis = match dof {
+                    Dof::Heave => 2,
+                    Dof::Roll => 3,
+                    Dof::Pitch => 4,
+                };
+                m.axes[axis]
+                    .iter()
+                    .map(|s| 0.5 * s.amplitude * s.amplitude)
+                    .sum()
+            }
+        }
+    }
+
+    /// Theoretical heave variance (m^2): [`Self::variance`] of [`Dof::Heave`].
+    pub fn heave_variance(&self) -> f64 {
+        self.variance(Dof::Heave)
+    }
+
+    /// Variance of `dof` of the discrete components, sum of |A_i|^2 / 2 (m^2 or rad^2): the
+    /// value a long record converges to for this set of components.
+    pub fn discrete_variance(&self, dof: Dof) -> f64 {
+        match &self.source {
+            Source::Waves { components, .. } => components
+                .iter()
+                .map(|c| {
+                    0.5 * match dof {
+                        Dof::Heave => c.heave.norm_sqr(),
+                        Dof::Roll => c.roll.norm_sqr(),
+                        Dof::Pitch => c.pitch.norm_sqr(),
+                    }
+                })
+                .sum(),
+            Source::Sinusoids(_) => self.variance(dof),
+        }
+    }
+
+    /// Wave elevation (m, up) at the reference point: sum of a_i cos(omega_i t + eps_i);
+    /// 0 for sinusoidal motion.
+    pub fn wave_elevation(&self, t: f64) -> f64 {
+        self.components()
+            .iter()
+            .map(|c| c.amplitude * (c.omega * t + c.phase).cos())
+            .sum()
+    }
+
+    /// The motion of the reference point at time `t` (s).
+    pub fn reference_at(&self, t: f64) -> RotatorMotion {
+        match &self.source {
+            Source::Sinusoids(m) => m.at(t),
+            Source::Waves { components, .. } => {
+                // q(t) = Re[A e^{i theta}] = A.re cos(theta) - A.im sin(theta), theta = omega t + eps.
+                let mut q = [0.0; 3];
+                let mut qd = [0.0; 3];
+                let mut qdd = [0.0; 3];
+                for c in components {
+                    let (s, co) = (c.omega * t + c.phase).sin_cos();
+                    for (k, a) in [c.heave, c.roll, c.pitch].iter().enumerate() {
+                        let x = a.re * co - a.im * s;
+                        q[k] += x;
+                        qd[k] -= c.omega * (a.re * s + a.im * co);
+                        qdd[k] -= c.omega * c.omega * x;
+                    }
+                }
+                RotatorMotion {
+                    position: Vector3::new(0.0, 0.0, -q[0]),
+                    attitude: Vector3::new(q[1], q[2], 0.0),
+                    velocity: Vector3::new(0.0, 0.0, -qd[0]),
+                    attitude_rate: Vector3::new(qd[1], qd[2], 0.0),
+                    acceleration: Vector3::new(0.0, 0.0, -qdd[0]),
+                    attitude_acc: Vector3::new(qdd[1], qdd[2], 0.0),
+                }
+            }
+        }
+    }
+
+    /// The motion of the tracked point at time `t` (s): pose in N (north, east, down; zyx
+    /// Euler roll, pitch, yaw), its exact first and second time derivatives.
+    pub fn at(&self, t: f64) -> RotatorMotion {
+        let mut m = self.reference_at(t);
+        if self.point != Vector3::zeros() {
+            let r = self.point;
+            let rot = m.rotation();
+            let w = m.omega();
+            let alpha = m.alpha();
+            m.position += rot * r;
+            m.velocity += rot * w.cross(&r);
+            m.acceleration += rot * (alpha.cross(&r) + w.cross(&w.cross(&r)));
+        }
+        m
+    }
+}
+
+impl RotatorTrajectory for ShipMotion {
+    fn at(&self, t: f64) -> RotatorMotion {
+        ShipMotion::at(self, t)
+    }
+}

@@ -1,0 +1,472 @@
+//! Ship motion from a sea state: the spectrum, the RAOs, determinism and the derivatives.
+//!
+//! Linear seakeeping says a long record of the ship's heave has the variance
+//! integral S(omega) |H3(omega)|^2 d omega, and a sea's significant wave height is 4 sqrt(m0).
+//! These tests check both on the sampled motion, and that the motion is a reproducible,
+//! smooth function of time whose reported rates and accelerations are its true derivatives.
+
+use cablerobot::rotator::{RotatorMotion, RotatorTrajectory, SinusoidalMotion};
+use cablerobot::sea::{
+    dnv_jonswap_normalization, Dof, SeaError, SeaState, ShipMotion, ShipResponse, Spectrum,
+    WaveSpectrum,
+};
+use nalgebra::Vector3;
+
+/// Three hours sampled every 0.5 s.
+const RECORD: f64 = 3.0 * 3600.0;
+const SAMPLE: f64 = 0.5;
+
+/// Mean and variance of `f` sampled over the record.
+fn sample_stats(f: impl Fn(f64) -> f64) -> (f64, f64) {
+    let n = (RECORD / SAMPLE) as usize;
+    let xs: Vec<f64> = (0..n).map(|i| f(i as f64 * SAMPLE)).collect();
+    let mean = xs.iter().sum::<f64>() / n as f64;
+    let var = xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1) as f64;
+    (mean, var)
+}
+
+fn relative(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs()
+}
+
+#[test]
+fn heave_sample_variance_matches_the_spectrum_integral() {
+    for (name, sea) in [
+        ("sea state 4", SeaState::sea_state_4()),
+        ("sea state 5", SeaState::sea_state_5()),
+    ] {
+        let ship = ShipMotion::new(&sea, &ShipResponse::supply_vessel()).unwrap();
+        let theory = ship.heave_variance();
+        let (mean, sample) = sample_stats(|t| ship.at(t).position.z);
+        let err = relative(sample, theory);
+        println!(
+            "{name}: heave variance sample {sample:.5} m^2, spectrum integral {theory:.5} m^2, \
+             discrete {:.5} m^2, error {:.2} %, mean {mean:.2e} m",
+            ship.discrete_variance(Dof::Heave),
+            100.0 * err
+        );
+        assert!(
+            theory > 0.01,
+            "{name}: heave variance {theory} is implausibly small"
+        );
+        assert!(
+            err < 0.05,
+            "{name}: sample {sample} vs integral {theory} ({:.1} %)",
+            100.0 * err
+        );
+        assert!(
+            mean.abs() < 0.05 * theory.sqrt(),
+            "{name}: heave mean {mean} is not ~0"
+        );
+    }
+}
+
+#[test]
+fn roll_and_pitch_sample_variances_match_their_integrals() {
+    let ship = ShipMotion::new(&SeaState::sea_state_4(), &ShipResponse::supply_vessel()).unwrap();
+    for (dof, axis) in [(Dof::Roll, 0), (Dof::Pitch, 1)] {
+        let theory = ship.variance(dof);
+        let (_, sample) = sample_stats(|t| ship.at(t).attitude[axis]);
+        let err = relative(sample, theory);
+        println!(
+            "{dof:?}: sample std {:.3} deg, theory {:.3} deg, error {:.2} % (variance)",
+            sample.sqrt().to_degrees(),
+            theory.sqrt().to_degrees(),
+            100.0 * err
+        );
+        assert!(err < 0.05, "{dof:?}: sample {sample} vs integral {theory}");
+    }
+}
+
+#[test]
+fn significant_wave_height_is_four_sqrt_m0() {
+    for spectrum in [
+        Spectrum::PiersonMoskowitz,
+        Spectrum::Jonswap { gamma: 1.0 },
+        Spectrum::Jonswap { gamma: 3.3 },
+        Spectrum::Jonswap { gamma: 7.0 },
+    ] {
+        let sea = SeaState::new(2.7, 9.1, 0.0).with_spectrum(spectrum);
+        let hs = 4.0 * WaveSpectrum::new(&sea).unwrap().m0().sqrt();
+        assert!(
+            relative(hs, 2.7) < 1e-6,
+            "{spectrum:?}: 4 sqrt(m0) = {hs}, expected 2.7"
+        );
+
+        // With heave RAO = 1 the heave is the wave elevation: the components hold the band's
+        // energy (99.8 % of m0) and the sampled record gives Hs back.
+        let raft = ShipMotion::new(&sea, &ShipResponse::wave_follower()).unwrap();
+        let hs_components = 4.0 * raft.discrete_variance(Dof::Heave).sqrt();
+        assert!(
+            relative(hs_components, 2.7) < 0.005,
+            "{spectrum:?}: components give Hs {hs_components}"
+        );
+        let (_, var) = sample_stats(|t| -raft.at(t).position.z);
+        let hs_sampled = 4.0 * var.sqrt();
+        println!("{spectrum:?}: Hs from the sampled heave {hs_sampled:.4} m (input 2.7 m)");
+        assert!(
+            relative(hs_sampled, 2.7) < 0.025,
+            "{spectrum:?}: sampled Hs {hs_sampled}"
+        );
+        // The raft's heave and the wave elevation are the same sum.
+        for t in [0.0, 17.3, 1234.5] {
+            assert!((raft.wave_elevation(t) + raft.at(t).position.z).abs() < 1e-9);
+        }
+    }
+}
+
+#[test]
+fn jonswap_normalization_agrees_with_dnv_approximation() {
+    for gamma in [1.0, 2.0, 3.3, 5.0, 7.0] {
+        let sea = SeaState::new(1.0, 8.0, 0.0).with_spectrum(Spectrum::Jonswap { gamma });
+        let c = WaveSpectrum::new(&sea).unwrap().normalization();
+        let dnv = dnv_jonswap_normalization(gamma);
+        // DNV's fit is within 1 % up to gamma 5 and drifts to 1.8 % at gamma 7.
+        let tol = if gamma <= 5.0 { 0.01 } else { 0.02 };
+        assert!(relative(c, dnv) < tol, "gamma {gamma}: C = {c}, DNV {dnv}");
+    }
+    // The peak of JONSWAP 3.3 is 3.3 times that of Pierson-Moskowitz before normalization.
+    let pm =
+        WaveSpectrum::new(&SeaState::new(1.0, 8.0, 0.0).with_spectrum(Spectrum::PiersonMoskowitz))
+            .unwrap();
+    let js = WaveSpectrum::new(&SeaState::new(1.0, 8.0, 0.0)).unwrap();
+    let wp = pm.peak_frequency();
+    let ratio = js.density(wp) / (js.normalization() * pm.density(wp));
+    assert!(relative(ratio, 3.3) < 1e-12, "peak ratio {ratio}");
+}
+
+fn bits(m: &RotatorMotion) -> Vec<u64> {
+    [
+        m.position,
+        m.attitude,
+        m.velocity,
+        m.attitude_rate,
+        m.acceleration,
+        m.attitude_acc,
+    ]
+    .iter()
+    .flat_map(|v| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>())
+    .collect()
+}
+
+#[test]
+fn same_seed_same_motion_other_seed_other_motion() {
+    let sea = SeaState::sea_state_5().with_seed(42);
+    let a = ShipMotion::new(&sea, &ShipResponse::supply_vessel()).unwrap();
+    let b = ShipMotion::new(&sea, &ShipResponse::supply_vessel()).unwrap();
+    let c = ShipMotion::new(&sea.clone().with_seed(43), &ShipResponse::supply_vessel()).unwrap();
+    let mut differs = 0;
+    for i in 0..500 {
+        let t = i as f64 * 3.7;
+        assert_eq!(bits(&a.at(t)), bits(&b.at(t)), "same seed, t = {t}");
+        if (a.at(t).position.z - c.at(t).position.z).abs() > 1e-3 {
+            differs += 1;
+        }
+    }
+    assert!(
+        differs > 400,
+        "seeds 42 and 43 agree at {} of 500 samples",
+        500 - differs
+    );
+}
+
+#[test]
+fn components_are_pinned_for_a_seed() {
+    // The frequencies and phases come from ChaCha8 and IEEE arithmetic only, so they are the
+    // same on every platform and every build. If this fails, the generator or the draw order
+    // changed and every user's seeded sea changes with it.
+    let ship = ShipMotion::new(&SeaState::sea_state_4(), &ShipResponse::supply_vessel()).unwrap();
+    let c = ship.components();
+    assert_eq!(c.len(), 200);
+    let wp = 2.0 * std::f64::consts::PI / 8.8;
+    let width = 4.5 * wp / 200.0;
+    for (i, comp) in c.iter().enumerate() {
+        let lo = 0.5 * wp + width * i as f64;
+        assert!(
+            comp.omega >= lo && comp.omega < lo + width,
+            "component {i} outside its bin"
+        );
+        assert!((0.0..std::f64::consts::TAU).contains(&comp.phase));
+    }
+    let pinned: Vec<(u64, u64)> = c[..3]
+        .iter()
+        .map(|c| (c.omega.to_bits(), c.phase.to_bits()))
+        .collect();
+    assert_eq!(
+        pinned,
+        PINNED_SEA_STATE_4_SEED_0,
+        "{:?}",
+        c[..3]
+            .iter()
+            .map(|c| (c.omega, c.phase))
+            .collect::<Vec<_>>()
+    );
+}
+
+/// (omega, phase) bits of the first three components of sea state 4 with seed 0:
+/// (0.36839043509174, 2.92747251978589), (0.38429583754273, 0.37806658382850),
+/// (0.40325197070548, 3.45280679389361).
+const PINNED_SEA_STATE_4_SEED_0: [(u64, u64); 3] = [
+    (4600307952022730013, 4613774500874639950),
+    (4600594478280935876, 4600482262022110951),
+    (4600935961617928470, 4614957448495198188),
+];
+
+/// Central differences of `f` at `t` with step `h`: (f(t+h) - f(t-h)) / 2h.
+fn central(f: impl Fn(f64) -> Vector3<f64>, t: f64, h: f64) -> Vector3<f64> {
+    (f(t + h) - f(t - h)) / (2.0 * h)
+}
+
+fn check_derivatives(ship: &ShipMotion, label: &str) {
+    let h = 1e-4;
+    for t in [0.0, 3.3, 61.7, 1000.25] {
+        let m = ship.at(t);
+        let pairs: [(&str, Vector3<f64>, Vector3<f64>); 4] = [
+            (
+                "velocity",
+                m.velocity,
+                central(|s| ship.at(s).position, t, h),
+            ),
+            (
+                "attitude_rate",
+                m.attitude_rate,
+                central(|s| ship.at(s).attitude, t, h),
+            ),
+            (
+                "acceleration",
+                m.acceleration,
+                central(|s| ship.at(s).velocity, t, h),
+            ),
+            (
+                "attitude_acc",
+                m.attitude_acc,
+                central(|s| ship.at(s).attitude_rate, t, h),
+            ),
+        ];
+        for (name, exact, fd) in pairs {
+            let scale = exact.norm().max(1e-3);
+            assert!(
+                (exact - fd).norm() < 1e-5 * scale.max(1.0),
+                "{label} t = {t}: {name} {exact:?} vs finite difference {fd:?}"
+            );
+        }
+    }
+}
+
+#[test]
+fn rates_and_accelerations_are_the_derivatives() {
+    let vessel = ShipResponse::supply_vessel();
+    let ship = ShipMotion::new(&SeaState::sea_state_5(), &vessel).unwrap();
+    check_derivatives(&ship, "reference point");
+    // A rotator 20 m aft, 8 m to port and 15 m above the reference point: roll and pitch move
+    // it in all three axes.
+    let offset = ship
+        .clone()
+        .with_point(Vector3::new(-20.0, -8.0, -15.0))
+        .unwrap();
+    check_derivatives(&offset, "offset point");
+    let m = offset.at(100.0);
+    assert!(
+        m.position.x.abs() > 1e-3 && m.velocity.y.abs() > 1e-4,
+        "{m:?}"
+    );
+    check_derivatives(&ShipMotion::paper_heave(), "paper heave");
+}
+
+#[test]
+fn heading_decides_roll_and_pitch() {
+    let vessel = ShipResponse::supply_vessel();
+    let std_deg = |sea: &SeaState, dof| {
+        ShipMotion::new(sea, &vessel)
+            .unwrap()
+            .variance(dof)
+            .sqrt()
+            .to_degrees()
+    };
+    let head = SeaState::new(1.9, 8.8, 0.0);
+    let beam = SeaState::new(1.9, 8.8, std::f64::consts::FRAC_PI_2);
+    assert!(std_deg(&head, Dof::Roll) < 1e-9 && std_deg(&head, Dof::Pitch) > 0.5);
+    assert!(std_deg(&beam, Dof::Pitch) < 1e-9 && std_deg(&beam, Dof::Roll) > 1.0);
+    for (name, sea) in [
+        ("SS4", SeaState::sea_state_4()),
+        ("SS5", SeaState::sea_state_5()),
+    ] {
+        let ship = ShipMotion::new(&sea, &vessel).unwrap();
+        let roll = ship.variance(Dof::Roll).sqrt().to_degrees();
+        let pitch = ship.variance(Dof::Pitch).sqrt().to_degrees();
+        let heave = ship.heave_variance().sqrt();
+        println!("{name}: std heave {heave:.3} m, roll {roll:.2} deg, pitch {pitch:.2} deg");
+        // "A few degrees" of significant amplitude (2 std) in roll and pitch.
+        for (what, s) in [("roll", roll), ("pitch", pitch)] {
+            assert!(
+                (0.5..5.0).contains(&(2.0 * s)),
+                "{name}: significant {what} {} deg",
+                2.0 * s
+            );
+        }
+    }
+}
+
+#[test]
+fn paper_heave_mode_follows_the_sinusoid() {
+    let ship = ShipMotion::paper_heave();
+    let paper = SinusoidalMotion::paper_heave();
+    for i in 0..50 {
+        let t = 0.173 * i as f64;
+        assert_eq!(ship.at(t), paper.at(t));
+        let z = (0.5 * std::f64::consts::PI * t).sin();
+        assert!((ship.at(t).position.z - z).abs() < 1e-12);
+    }
+    assert!((ship.heave_variance() - 0.5).abs() < 1e-15);
+    let traj: &dyn RotatorTrajectory = &ship;
+    assert_eq!(traj.at(0.5), paper.at(0.5));
+}
+
+fn invalid_name(e: SeaError) -> (&'static str, f64) {
+    match e {
+        SeaError::Invalid { name, value, .. } => (name, value),
+        other => panic!("expected SeaError::Invalid, got {other:?}"),
+    }
+}
+
+#[test]
+fn bad_parameters_give_typed_errors_naming_the_value() {
+    let vessel = ShipResponse::supply_vessel();
+    let new = |sea: SeaState| ShipMotion::new(&sea, &vessel).map(|_| ()).unwrap_err();
+    let base = SeaState::sea_state_4();
+
+    let e = new(SeaState {
+        hs: -1.0,
+        ..base.clone()
+    });
+    assert!(e.to_string().contains("sea.hs = -1"), "{e}");
+    assert_eq!(invalid_name(e), ("sea.hs", -1.0));
+    assert_eq!(
+        invalid_name(new(SeaState {
+            hs: f64::INFINITY,
+            ..base.clone()
+        }))
+        .0,
+        "sea.hs"
+    );
+    assert_eq!(
+        invalid_name(new(SeaState {
+            hs: f64::NAN,
+            ..base.clone()
+        }))
+        .0,
+        "sea.hs"
+    );
+    assert_eq!(
+        invalid_name(new(SeaState {
+            tp: 0.0,
+            ..base.clone()
+        })),
+        ("sea.tp", 0.0)
+    );
+    assert_eq!(
+        invalid_name(new(SeaState {
+            tp: f64::NAN,
+            ..base.clone()
+        }))
+        .0,
+        "sea.tp"
+    );
+    assert_eq!(
+        invalid_name(new(SeaState {
+            heading: f64::NAN,
+            ..base.clone()
+        }))
+        .0,
+        "sea.heading"
+    );
+    assert_eq!(
+        invalid_name(new(base
+            .clone()
+            .with_spectrum(Spectrum::Jonswap { gamma: 0.9 }))),
+        ("sea.gamma", 0.9)
+    );
+    assert_eq!(
+        invalid_name(new(base
+            .clone()
+            .with_spectrum(Spectrum::Jonswap { gamma: 11.0 }))),
+        ("sea.gamma", 11.0)
+    );
+    assert_eq!(
+        new(base.clone().with_components(0)),
+        SeaError::Components {
+            value: 0,
+            max: 100_000
+        }
+    );
+    assert!(matches!(
+        new(base.clone().with_components(100_001)),
+        SeaError::Components { value: 100_001, .. }
+    ));
+    assert_eq!(
+        new(SeaState {
+            omega_range: Some((1.0, 0.5)),
+            ..base.clone()
+        }),
+        SeaError::FrequencyRange { lo: 1.0, hi: 0.5 }
+    );
+    assert!(matches!(
+        new(SeaState {
+            omega_range: Some((0.0, 2.0)),
+            ..base.clone()
+        }),
+        SeaError::FrequencyRange { .. }
+    ));
+
+    let bad = |r: ShipResponse| invalid_name(ShipMotion::new(&base, &r).map(|_| ()).unwrap_err());
+    assert_eq!(
+        bad(ShipResponse {
+            roll_damping: 0.0,
+            ..vessel.clone()
+        }),
+        ("rao.roll_damping", 0.0)
+    );
+    assert_eq!(
+        bad(ShipResponse {
+            heave_period: -7.0,
+            ..vessel.clone()
+        }),
+        ("rao.heave_period", -7.0)
+    );
+    assert_eq!(
+        bad(ShipResponse {
+            draft: f64::NAN,
+            ..vessel.clone()
+        })
+        .0,
+        "rao.draft"
+    );
+    assert_eq!(
+        bad(ShipResponse {
+            roll_slope_factor: -0.1,
+            ..vessel.clone()
+        })
+        .0,
+        "rao.roll_slope_factor"
+    );
+
+    let ship = ShipMotion::paper_heave();
+    assert_eq!(
+        invalid_name(
+            ship.with_point(Vector3::new(0.0, f64::NAN, 0.0))
+                .unwrap_err()
+        )
+        .0,
+        "ship.point.y"
+    );
+    let mut sine = SinusoidalMotion::paper_heave();
+    sine.axes[2][0].omega = f64::INFINITY;
+    assert_eq!(
+        invalid_name(ShipMotion::sinusoidal(sine).unwrap_err()).0,
+        "sine.omega.down"
+    );
+
+    // Hs = 0 is a calm sea, not an error.
+    let calm = ShipMotion::new(&SeaState { hs: 0.0, ..base }, &vessel).unwrap();
+    assert_eq!(calm.at(12.0), RotatorMotion::at_rest());
+}
