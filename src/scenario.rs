@@ -31,6 +31,7 @@
 
 use crate::params::{paper_set_point, ParamError, Params, UnknownParameter};
 use crate::rotator::{RotatorMotion, RotatorTrajectory, Sinusoid, SinusoidalMotion, TaylorHold};
+use crate::sea::{SeaState, ShipMotion, ShipResponse};
 use crate::sim::{Outputs, Simulation, StepError, Targets};
 use nalgebra::Vector3;
 use serde::Deserialize;
@@ -139,6 +140,18 @@ pub enum RotatorSpec {
         /// The table, relative to the scenario file.
         file: PathBuf,
     },
+    /// An irregular sea filtered by the vessel's response (see [`crate::sea`]).
+    Sea {
+        /// The sea state.
+        sea: SeaState,
+        /// The vessel's RAOs; default: a supply vessel.
+        #[serde(default)]
+        response: ShipResponse,
+        /// Position of the rotator on the ship relative to the motion reference point, in
+        /// the ship's axes (m).
+        #[serde(default)]
+        point: [f64; 3],
+    },
 }
 
 /// The targets section: set points of B and C in A, [x, y, z, roll, pitch, yaw].
@@ -193,6 +206,8 @@ pub enum Motion {
     Sinusoids(SinusoidalMotion),
     /// An interpolated table.
     Table(MotionTable),
+    /// A wave-driven ship.
+    Sea(Box<ShipMotion>),
 }
 
 impl RotatorTrajectory for Motion {
@@ -200,6 +215,7 @@ impl RotatorTrajectory for Motion {
         match self {
             Motion::Sinusoids(m) => m.at(t),
             Motion::Table(m) => m.at(t),
+            Motion::Sea(m) => m.at(t),
         }
     }
 }
@@ -225,15 +241,20 @@ pub struct Scenario {
     pub targets: Targets,
 }
 
-/// The paper's Sec. 4 scenario, built in (also in `fixtures/paper.toml`).
-pub const PAPER: &str = include_str!("../fixtures/paper.toml");
+/// The built-in scenarios, by name: the files in `fixtures/`.
+pub const BUILT_IN: [(&str, &str); 3] = [
+    ("paper", include_str!("../fixtures/paper.toml")),
+    ("sea-state-4", include_str!("../fixtures/sea-state-4.toml")),
+    ("sea-state-5", include_str!("../fixtures/sea-state-5.toml")),
+];
 
 impl Scenario {
-    /// Loads a scenario: a built-in name (`paper`) or a TOML file.
+    /// Loads a scenario: a built-in name (`paper`, `sea-state-4`, `sea-state-5`) or a TOML file.
     pub fn load(name_or_path: &str) -> Result<Self, ScenarioError> {
-        match name_or_path {
-            "paper" => Self::parse(PAPER, Path::new("fixtures/paper.toml")),
-            path => {
+        match BUILT_IN.iter().find(|(name, _)| *name == name_or_path) {
+            Some((name, text)) => Self::parse(text, Path::new(&format!("fixtures/{name}.toml"))),
+            None => {
+                let path = name_or_path;
                 let path = Path::new(path);
                 let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Io {
                     path: path.to_path_buf(),
@@ -306,6 +327,16 @@ impl Scenario {
                 let table = path.parent().unwrap_or(Path::new(".")).join(table);
                 Motion::Table(MotionTable::read(&table)?)
             }
+            RotatorSpec::Sea {
+                sea,
+                response,
+                point,
+            } => {
+                let ship = ShipMotion::new(&sea, &response)
+                    .and_then(|m| m.with_point(Vector3::from(point)))
+                    .map_err(|e| invalid(format!("[rotator] {e}")))?;
+                Motion::Sea(Box::new(ship))
+            }
         };
         let mut x = paper_set_point();
         x.as_mut_slice()[..6].copy_from_slice(&file.targets.spreader);
@@ -363,6 +394,8 @@ pub struct RunSummary {
     pub tension_max: f64,
     /// Control evaluations that asked for less than tension_min, summed over cables.
     pub slack_events: u64,
+    /// Time of the last output interval with a slack cable (s), if any.
+    pub last_slack: Option<f64>,
     /// Time after which the error counts as steady (s): min(5 s, half the run).
     pub settle_time: f64,
     /// Largest |position error| of B or C after settle_time (m).
@@ -379,6 +412,7 @@ impl RunSummary {
             tension_min: f64::INFINITY,
             tension_max: f64::NEG_INFINITY,
             slack_events: 0,
+            last_slack: None,
             settle_time: (0.5 * stop_time).min(5.0),
             steady_error_max: 0.0,
             steady_error_rms: 0.0,
@@ -393,6 +427,9 @@ impl RunSummary {
             self.tension_max = self.tension_max.max(t);
         }
         self.slack_events += u64::from(slack);
+        if slack > 0 || o.slack.iter().any(|&s| s) {
+            self.last_slack = Some(o.time);
+        }
         if o.time >= self.settle_time {
             for i in [0, 1, 2, 6, 7, 8] {
                 self.steady_error_max = self.steady_error_max.max(o.error[i].abs());

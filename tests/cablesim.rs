@@ -110,3 +110,32 @@ fn bad_scenarios_are_refused_with_a_clear_message() {
         write("name = \"b\"\nstop_time = 1.0\n[rotator]\nkind = \"csv\"\nfile = \"missing.csv\"\n");
     assert!(e.to_string().contains("missing.csv"), "{e}");
 }
+
+#[test]
+fn sea_state_scenarios_are_built_in_and_track_after_the_reaching_phase() {
+    for name in ["sea-state-4", "sea-state-5"] {
+        let mut s = Scenario::load(name).unwrap();
+        s.stop_time = 30.0;
+        let mut worst: f64 = 0.0;
+        let mut heave: f64 = 0.0;
+        let summary = s
+            .run(|o| {
+                if o.time > 5.0 {
+                    worst = worst.max(o.error.fixed_rows::<3>(6).amax());
+                }
+                heave = heave.max(o.rotator.position.z.abs());
+            })
+            .unwrap();
+        assert!(
+            heave > 0.3,
+            "{name}: the ship must move (max heave {heave} m)"
+        );
+        assert!(worst < 0.01, "{name}: end-effector error {worst} m");
+        // slack only while reaching the set point from the initial state
+        assert!(
+            summary.last_slack.is_none_or(|t| t < 1.0),
+            "{name}: {summary:?}"
+        );
+        assert!(summary.tension_min >= 0.0);
+    }
+}

@@ -104,8 +104,14 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         scenario.stop_time / wall
     );
     println!(
-        "  tension: min {:.1} N, max {:.1} N; slack events: {}",
-        summary.tension_min, summary.tension_max, summary.slack_events
+        "  tension: min {:.1} N, max {:.1} N; slack events: {}{}",
+        summary.tension_min,
+        summary.tension_max,
+        summary.slack_events,
+        summary
+            .last_slack
+            .map(|t| format!(" (the last at t = {t:.3} s)"))
+            .unwrap_or_default()
     );
     println!(
         "  steady tracking error (t >= {:.1} s): max {:.2} mm, RMS of the end-effector {:.2} mm",
