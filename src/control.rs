@@ -16,7 +16,7 @@
 //! With sat() the tracking error is bounded, not zero (erratum 9). Nothing in the law keeps the
 //! tensions positive: the plant clips them and the step reports it.
 
-use crate::kinematics::{solve_tensions, KinematicsError, Matrix12, Vector12};
+use crate::kinematics::{KinematicsError, Matrix12, Vector12};
 use crate::model::RotatorFrameModel;
 use crate::params::{Params, Switching};
 use crate::plant::RelativeState;
@@ -138,7 +138,7 @@ impl SlidingModeController {
         let accel =
             target.a - self.lambda.component_mul(&error_rate) - self.k.component_mul(&switch);
         let wrench = model.f + model.d_gravity + model.m_mul(&accel);
-        let tension = solve_tensions(&model.j, &wrench)?;
+        let tension = model.j.solve(&wrench)?;
         Ok(Command {
             tension,
             surface,

@@ -173,32 +173,105 @@ pub fn cable_lengths(geometry: &Geometry, config: &Configuration) -> [f64; CABLE
     l
 }
 
-/// The structure matrix J(x) of Eq. (25), in A, corrected as in the module doc: column i holds
+/// The structure matrix J(x) of Eq. (25), corrected as in the module doc, in A. Column i holds
 /// the wrench of a unit tension in cable i on the spreader (rows 0-5: force, moment about O_B)
-/// and on the end-effector (rows 6-11: force, moment about O_C).
+/// and on the end-effector (rows 6-11: force, moment about O_C). Cables 1-6 never touch C, so
+/// J = [[upper, coupling], [0, lower]] and is kept as its three non-zero 6x6 blocks.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StructureMatrix {
+    /// Spreader rows, cables 1-6.
+    pub upper: Matrix6<f64>,
+    /// Spreader rows, cables 7-12 (the pulley cables' pull on B).
+    pub coupling: Matrix6<f64>,
+    /// End-effector rows, cables 7-12.
+    pub lower: Matrix6<f64>,
+}
+
+impl StructureMatrix {
+    /// The full 12x12 matrix.
+    pub fn matrix(&self) -> Matrix12 {
+        let mut j = Matrix12::zeros();
+        j.fixed_view_mut::<6, 6>(0, 0).copy_from(&self.upper);
+        j.fixed_view_mut::<6, 6>(0, 6).copy_from(&self.coupling);
+        j.fixed_view_mut::<6, 6>(6, 6).copy_from(&self.lower);
+        j
+    }
+
+    /// J T: the wrenches of the tensions T on B and C.
+    pub fn wrench(&self, tension: &Vector12) -> Vector12 {
+        let direct: Vector6 = tension.fixed_rows::<6>(0).into_owned();
+        let pulley: Vector6 = tension.fixed_rows::<6>(6).into_owned();
+        let mut w = Vector12::zeros();
+        w.fixed_rows_mut::<6>(0)
+            .copy_from(&(self.upper * direct + self.coupling * pulley));
+        w.fixed_rows_mut::<6>(6).copy_from(&(self.lower * pulley));
+        w
+    }
+
+    /// 2-norm condition number of J (infinite when singular).
+    pub fn condition_number(&self) -> f64 {
+        condition_number(&self.matrix())
+    }
+
+    /// Solves J T = w for the tensions: the end-effector block (cables 7-12) first, then the
+    /// spreader block (cables 1-6).
+    pub fn solve(&self, wrench: &Vector12) -> Result<Vector12, KinematicsError> {
+        let singular = |block| KinematicsError::SingularStructure {
+            block,
+            condition: self.condition_number(),
+        };
+        let w_c: Vector6 = wrench.fixed_rows::<6>(6).into_owned();
+        let t_pulley = solve6(&self.lower, &w_c).ok_or_else(|| singular("lower"))?;
+        let w_b: Vector6 = wrench.fixed_rows::<6>(0).into_owned() - self.coupling * t_pulley;
+        let t_direct = solve6(&self.upper, &w_b).ok_or_else(|| singular("upper"))?;
+        if !(t_pulley.iter().all(|x| x.is_finite())) {
+            return Err(singular("lower"));
+        }
+        if !(t_direct.iter().all(|x| x.is_finite())) {
+            return Err(singular("upper"));
+        }
+        let mut t = Vector12::zeros();
+        t.fixed_rows_mut::<6>(0).copy_from(&t_direct);
+        t.fixed_rows_mut::<6>(6).copy_from(&t_pulley);
+        Ok(t)
+    }
+}
+
+/// The structure matrix J(x) at a configuration (see [`StructureMatrix`]).
 pub fn structure_matrix(
     geometry: &Geometry,
     config: &Configuration,
-) -> Result<Matrix12, KinematicsError> {
-    let mut j = Matrix12::zeros();
+) -> Result<StructureMatrix, KinematicsError> {
+    let mut j = StructureMatrix {
+        upper: Matrix6::zeros(),
+        coupling: Matrix6::zeros(),
+        lower: Matrix6::zeros(),
+    };
     for i in 0..CABLES {
         let rb = config.r_b * geometry.spreader[i];
         let b = config.x_b + rb;
         if i < 6 {
             let (q_hat, _) = unit(geometry.rotator[i] - b, i + 1)?;
-            j.fixed_view_mut::<3, 1>(0, i).copy_from(&q_hat);
-            j.fixed_view_mut::<3, 1>(3, i).copy_from(&rb.cross(&q_hat));
+            j.upper.fixed_view_mut::<3, 1>(0, i).copy_from(&q_hat);
+            j.upper
+                .fixed_view_mut::<3, 1>(3, i)
+                .copy_from(&rb.cross(&q_hat));
         } else {
-            let rc = config.r_c * geometry.effector[i - 6];
+            let k = i - 6;
+            let rc = config.r_c * geometry.effector[k];
             let c = config.x_c + rc;
             let (v_hat, _) = unit(geometry.rotator[i] - c, i + 1)?;
             let (w_hat, _) = unit(b - c, i + 1)?;
             let on_b = -w_hat;
             let on_c = v_hat + w_hat;
-            j.fixed_view_mut::<3, 1>(0, i).copy_from(&on_b);
-            j.fixed_view_mut::<3, 1>(3, i).copy_from(&rb.cross(&on_b));
-            j.fixed_view_mut::<3, 1>(6, i).copy_from(&on_c);
-            j.fixed_view_mut::<3, 1>(9, i).copy_from(&rc.cross(&on_c));
+            j.coupling.fixed_view_mut::<3, 1>(0, k).copy_from(&on_b);
+            j.coupling
+                .fixed_view_mut::<3, 1>(3, k)
+                .copy_from(&rb.cross(&on_b));
+            j.lower.fixed_view_mut::<3, 1>(0, k).copy_from(&on_c);
+            j.lower
+                .fixed_view_mut::<3, 1>(3, k)
+                .copy_from(&rc.cross(&on_c));
         }
     }
     Ok(j)
@@ -219,6 +292,7 @@ pub fn condition_number(j: &Matrix12) -> f64 {
 /// Solves A x = b for a 6x6 system by Gaussian elimination with partial pivoting; None when a
 /// pivot is zero or not finite. Written out for speed: it runs twice per control evaluation.
 pub fn solve6(a: &Matrix6<f64>, b: &Vector6) -> Option<Vector6> {
+    // rows of the augmented matrix [A | b]
     let mut m = [[0.0f64; 7]; 6];
     for (r, row) in m.iter_mut().enumerate() {
         for (c, v) in row.iter_mut().take(6).enumerate() {
@@ -228,63 +302,35 @@ pub fn solve6(a: &Matrix6<f64>, b: &Vector6) -> Option<Vector6> {
     }
     for col in 0..6 {
         let mut pivot = col;
-        for r in col + 1..6 {
-            if m[r][col].abs() > m[pivot][col].abs() {
+        let mut best = m[col][col].abs();
+        for (r, row) in m.iter().enumerate().skip(col + 1) {
+            if row[col].abs() > best {
+                best = row[col].abs();
                 pivot = r;
             }
         }
-        m.swap(col, pivot);
-        let p = m[col][col];
-        if p == 0.0 || !p.is_finite() {
+        if best == 0.0 || !best.is_finite() {
             return None;
         }
-        let inv = 1.0 / p;
+        m.swap(col, pivot);
         let (top, bottom) = m.split_at_mut(col + 1);
         let pivot_row = &top[col];
+        let inv = 1.0 / pivot_row[col];
         for row in bottom.iter_mut() {
             let f = row[col] * inv;
-            if f != 0.0 {
-                for (v, pv) in row[col..].iter_mut().zip(&pivot_row[col..]) {
-                    *v -= f * pv;
-                }
+            for (v, pv) in row[col..].iter_mut().zip(&pivot_row[col..]) {
+                *v -= f * pv;
             }
         }
     }
-    let mut x = Vector6::zeros();
+    let mut x = [0.0f64; 6];
     for r in (0..6).rev() {
-        let mut acc = m[r][6];
-        for c in r + 1..6 {
-            acc -= m[r][c] * x[c];
+        let row = &m[r];
+        let mut acc = row[6];
+        for (c, xc) in x.iter().enumerate().skip(r + 1) {
+            acc -= row[c] * xc;
         }
-        x[r] = acc / m[r][r];
+        x[r] = acc / row[r];
     }
-    Some(x)
-}
-
-/// Solves J T = w for the tensions T, using the block upper-triangular shape of J: the
-/// end-effector block (cables 7-12) first, then the spreader block (cables 1-6).
-pub fn solve_tensions(j: &Matrix12, wrench: &Vector12) -> Result<Vector12, KinematicsError> {
-    let lower: Matrix6<f64> = j.fixed_view::<6, 6>(6, 6).into_owned();
-    let w_c: Vector6 = wrench.fixed_rows::<6>(6).into_owned();
-    let singular = |block| KinematicsError::SingularStructure {
-        block,
-        condition: condition_number(j),
-    };
-    let t_pulley = solve6(&lower, &w_c).ok_or_else(|| singular("lower"))?;
-    let upper: Matrix6<f64> = j.fixed_view::<6, 6>(0, 0).into_owned();
-    let coupling: Matrix6<f64> = j.fixed_view::<6, 6>(0, 6).into_owned();
-    let w_b: Vector6 = wrench.fixed_rows::<6>(0).into_owned() - coupling * t_pulley;
-    let t_direct = solve6(&upper, &w_b).ok_or_else(|| singular("upper"))?;
-    let mut t = Vector12::zeros();
-    t.fixed_rows_mut::<6>(0).copy_from(&t_direct);
-    t.fixed_rows_mut::<6>(6).copy_from(&t_pulley);
-    if t.iter().all(|x| x.is_finite()) {
-        Ok(t)
-    } else {
-        Err(singular(if t_pulley.iter().all(|x| x.is_finite()) {
-            "upper"
-        } else {
-            "lower"
-        }))
-    }
+    Some(Vector6::from(x))
 }

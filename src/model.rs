@@ -20,7 +20,7 @@
 
 use crate::kinematics::{
     euler_rate_matrix, euler_rate_matrix_dot, structure_matrix, Configuration, KinematicsError,
-    Matrix12, Vector12,
+    Matrix12, StructureMatrix, Vector12,
 };
 use crate::params::{Body, Params};
 use crate::rotator::RotatorFrame;
@@ -40,7 +40,7 @@ pub struct RotatorFrameModel {
     /// The gravity part of D, -m R_A^T g on the force rows: the part the controller knows.
     pub d_gravity: Vector12,
     /// Structure matrix J(x).
-    pub j: Matrix12,
+    pub j: StructureMatrix,
 }
 
 /// One body's blocks: (M rows 6x6 as mass and the 3x3 rotational block, F_O, D force, D_O, gravity force).
@@ -196,7 +196,7 @@ impl RotatorFrameModel {
     /// The accelerations x_ddot = M^-1 (J T - F - D) for tensions T, or None when M is singular
     /// (pitch at +-90 degrees, the Euler angles' gimbal lock).
     pub fn accelerations(&self, tension: &Vector12) -> Option<Vector12> {
-        let rhs = self.j * tension - self.f - self.d;
+        let rhs = self.j.wrench(tension) - self.f - self.d;
         let mut out = Vector12::zeros();
         for k in 0..2 {
             let o = 6 * k;

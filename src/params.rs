@@ -6,8 +6,7 @@
 //! rejects values the model cannot run with, naming the parameter and its value.
 
 use crate::kinematics::{
-    cable_lengths, condition_number, structure_matrix, Configuration, KinematicsError, Vector12,
-    MIN_CABLE_LENGTH,
+    cable_lengths, structure_matrix, Configuration, KinematicsError, Vector12, MIN_CABLE_LENGTH,
 };
 use nalgebra::Vector3;
 use thiserror::Error;
@@ -353,7 +352,7 @@ impl Params {
             ));
         }
         let j = structure_matrix(&self.geometry, &config).map_err(ParamError::ZeroLengthCable)?;
-        let condition = condition_number(&j);
+        let condition = j.condition_number();
         if condition.is_nan() || condition > self.solver.max_condition {
             return Err(ParamError::IllConditioned {
                 condition,
