@@ -1,1 +1,10 @@
-//! The FMI 2.0 Co-Simulation interface (see issue 3).
+//! The FMI 2.0 Co-Simulation interface (issue 3).
+//!
+//! - [`model`]: the safe [`model::Model`] trait every FMU model implements, and the registry of
+//!   models served by this one shared library (picked by GUID at `fmi2Instantiate`).
+//! - [`variables`]: the variable table type that drives value references, get/set checks, the
+//!   generated XML, the GUID and the documentation.
+//! - `ffi`: every `extern "C"` function and all `unsafe` code.
+
+pub mod model;
+pub mod variables;

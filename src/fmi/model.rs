@@ -1,0 +1,306 @@
+//! The safe interface between the FMI glue ([`super::ffi`]) and a model.
+//!
+//! A model is a Rust type implementing [`Model`]. The glue owns everything FMI-generic: the
+//! call-sequence state machine, pointer checks, value-reference lookup in the model's
+//! [`VariableTable`], the causality/variability rules of `fmi2Set*`, NaN and range refusal,
+//! communication-point bookkeeping, the FMU-state envelope (version, GUID, checksum) and the
+//! FMI logger. The model only sees typed, already-checked calls.
+//!
+//! One shared library serves every model in [`registry`]: `fmi2Instantiate` picks the model
+//! whose GUID it is given. Adding a model is one line in [`registry`].
+
+use super::variables::VariableTable;
+use crate::log::LogLevel;
+
+/// Why a model refused a call. The glue turns it into `fmi2Error` (or `fmi2Discard`) and a
+/// logger message carrying the text.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ModelError {
+    /// The call is refused; the model's state is unchanged. Becomes `fmi2Error`.
+    #[error("{0}")]
+    Error(String),
+    /// The step could not be completed, but the model is still usable (`fmi2Discard`):
+    /// the host may retry with another step or restore a saved state.
+    #[error("{0}")]
+    Discard(String),
+}
+
+impl ModelError {
+    /// An `Error` with this message.
+    pub fn error(msg: impl Into<String>) -> Self {
+        Self::Error(msg.into())
+    }
+}
+
+/// Message categories of the FMI logger (the standard ones plus `logDebug`). All are listed in
+/// `LogCategories` of the modelDescription and filtered by `fmi2SetDebugLogging`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Category {
+    /// Lifecycle events: instantiation, initialization, termination, reset.
+    Events,
+    /// Warnings (`logStatusWarning`).
+    Warning,
+    /// Refused calls (`logStatusError`).
+    Error,
+    /// Fatal errors (`logStatusFatal`).
+    Fatal,
+    /// Verbose diagnostics (`logDebug`).
+    Debug,
+}
+
+impl Category {
+    /// Every category, in XML order.
+    pub const ALL: [Category; 5] = [
+        Category::Events,
+        Category::Warning,
+        Category::Error,
+        Category::Fatal,
+        Category::Debug,
+    ];
+
+    /// The category name as listed in the XML.
+    pub fn name(self) -> &'static str {
+        match self {
+            Category::Events => "logEvents",
+            Category::Warning => "logStatusWarning",
+            Category::Error => "logStatusError",
+            Category::Fatal => "logStatusFatal",
+            Category::Debug => "logDebug",
+        }
+    }
+
+    /// Its description in the XML.
+    pub fn description(self) -> &'static str {
+        match self {
+            Category::Events => "Lifecycle events: instantiation, initialization, reset, termination",
+            Category::Warning => "Warnings: the call succeeded with a problem (e.g. the step log failed)",
+            Category::Error => "Refused calls and failed steps, with the offending value",
+            Category::Fatal => "Fatal errors: the instance is unusable",
+            Category::Debug => "Verbose diagnostics",
+        }
+    }
+
+    /// Severity for the MCAP `/log` topic.
+    pub fn level(self) -> LogLevel {
+        match self {
+            Category::Events => LogLevel::Info,
+            Category::Warning => LogLevel::Warning,
+            Category::Error => LogLevel::Error,
+            Category::Fatal => LogLevel::Fatal,
+            Category::Debug => LogLevel::Debug,
+        }
+    }
+}
+
+/// Where a model sends messages for the FMI logger (the glue filters and forwards them).
+pub trait MessageSink {
+    /// Sends `text` under `category`.
+    fn message(&mut self, category: Category, text: &str);
+}
+
+/// Collects messages into a vector (useful for unit tests of a model).
+impl MessageSink for Vec<(Category, String)> {
+    fn message(&mut self, category: Category, text: &str) {
+        self.push((category, text.to_owned()));
+    }
+}
+
+/// What a model is told at instantiation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct InstanceContext {
+    /// The host's `instanceName`.
+    pub instance_name: String,
+    /// The resource directory as a local path, when the host gave one.
+    pub resource_dir: Option<std::path::PathBuf>,
+    /// Wall-clock Unix time (ns) at instantiation.
+    pub instantiated_at_ns: u64,
+}
+
+/// The experiment given by `fmi2SetupExperiment`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Experiment {
+    /// Start time (s).
+    pub start_time: f64,
+    /// Stop time (s), when defined.
+    pub stop_time: Option<f64>,
+    /// Relative tolerance, when defined (unused by fixed-step models).
+    pub tolerance: Option<f64>,
+}
+
+impl Default for Experiment {
+    fn default() -> Self {
+        Self {
+            start_time: 0.0,
+            stop_time: None,
+            tolerance: None,
+        }
+    }
+}
+
+/// A model behind the FMI glue.
+///
+/// Value references passed to the getters and setters are always in the model's table and of
+/// the right type; values are finite and within the declared `min`/`max`; setters are called
+/// only when the FMI rules allow it. A refused call must leave the model unchanged.
+pub trait Model: Send {
+    /// The static description: names, GUID, variable table. Shared by all instances.
+    fn info() -> &'static ModelInfo
+    where
+        Self: Sized;
+
+    /// A new instance with every variable at its start value.
+    fn instantiate(ctx: &InstanceContext) -> Result<Self, ModelError>
+    where
+        Self: Sized;
+
+    /// The same description as [`Model::info`], through the trait object.
+    fn model_info(&self) -> &'static ModelInfo;
+
+    /// Reads a Real variable.
+    fn get_real(&mut self, vr: u32) -> Result<f64, ModelError>;
+    /// Reads an Integer variable.
+    fn get_integer(&mut self, vr: u32) -> Result<i32, ModelError>;
+    /// Reads a Boolean variable.
+    fn get_boolean(&mut self, vr: u32) -> Result<bool, ModelError>;
+    /// Reads a String variable.
+    fn get_string(&mut self, vr: u32) -> Result<String, ModelError>;
+
+    /// Writes a Real variable.
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), ModelError>;
+    /// Writes an Integer variable.
+    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), ModelError>;
+    /// Writes a Boolean variable.
+    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), ModelError>;
+    /// Writes a String variable.
+    fn set_string(&mut self, vr: u32, value: &str) -> Result<(), ModelError>;
+
+    /// `fmi2SetRealInputDerivatives`: the `order`-th (1 or 2) time derivative of a Real input
+    /// at the current communication point. The default refuses.
+    fn set_input_derivative(&mut self, vr: u32, order: u32, value: f64) -> Result<(), ModelError> {
+        let _ = (order, value);
+        Err(ModelError::error(format!(
+            "input derivatives are not supported for {}",
+            self.model_info().table.name(vr)
+        )))
+    }
+
+    /// `fmi2EnterInitializationMode`, after `fmi2SetupExperiment`.
+    fn enter_initialization(
+        &mut self,
+        experiment: &Experiment,
+        log: &mut dyn MessageSink,
+    ) -> Result<(), ModelError>;
+
+    /// `fmi2ExitInitializationMode`: parameters are fixed from now on.
+    fn exit_initialization(&mut self, log: &mut dyn MessageSink) -> Result<(), ModelError>;
+
+    /// `fmi2DoStep` from `t` to `t + h` (already checked: `t` is where the last step ended,
+    /// `h > 0`, within the stop time). On `Err` the model must be unchanged.
+    fn do_step(&mut self, t: f64, h: f64, log: &mut dyn MessageSink) -> Result<(), ModelError>;
+
+    /// `fmi2Terminate`: finish files and logs. Getters still work afterwards.
+    fn terminate(&mut self, log: &mut dyn MessageSink);
+
+    /// `fmi2Reset`: back to the freshly instantiated model, every variable at its start value.
+    fn reset(&mut self, log: &mut dyn MessageSink);
+
+    /// Everything that evolves or was set (parameters, inputs, state), as a pointer-free byte
+    /// payload. The glue wraps it with version, GUID and checksum.
+    fn save_state(&self) -> Vec<u8>;
+
+    /// Restores a payload written by [`Model::save_state`] of the same model. On `Err` the model
+    /// must be unchanged.
+    fn restore_state(&mut self, payload: &[u8]) -> Result<(), ModelError>;
+
+    /// Called for every message the glue sends to the FMI logger (after filtering), so that a
+    /// model can copy it into its own log. `time` is the simulation time (s).
+    fn on_message(&mut self, time: f64, category: Category, text: &str) {
+        let _ = (time, category, text);
+    }
+}
+
+/// Static, shared description of a model.
+#[derive(Debug, Clone)]
+pub struct ModelInfo {
+    /// `modelName` and `modelIdentifier` (the .so and .fmu base name).
+    pub model_identifier: &'static str,
+    /// `description` of the FMU.
+    pub description: &'static str,
+    /// The variable table: the single source of value references, XML and docs.
+    pub table: VariableTable,
+    /// The GUID, a hash of the table (see [`VariableTable::guid`]).
+    pub guid: String,
+    /// DefaultExperiment: start, stop, step (s).
+    pub default_experiment: (f64, f64, f64),
+    /// `canInterpolateInputs` (and input derivatives of order 1 and 2).
+    pub can_interpolate_inputs: bool,
+}
+
+impl ModelInfo {
+    /// A description whose GUID is computed from its table.
+    pub fn new(
+        model_identifier: &'static str,
+        description: &'static str,
+        table: VariableTable,
+        default_experiment: (f64, f64, f64),
+        can_interpolate_inputs: bool,
+    ) -> Self {
+        let guid = table.guid(model_identifier);
+        Self {
+            model_identifier,
+            description,
+            table,
+            guid,
+            default_experiment,
+            can_interpolate_inputs,
+        }
+    }
+}
+
+/// One entry of the registry: a model's description and its constructor.
+#[derive(Clone, Copy)]
+pub struct ModelEntry {
+    /// The model's description.
+    pub info: fn() -> &'static ModelInfo,
+    /// Creates an instance.
+    pub create: fn(&InstanceContext) -> Result<Box<dyn Model>, ModelError>,
+}
+
+impl ModelEntry {
+    /// The entry of model type `M`.
+    pub fn of<M: Model + 'static>() -> Self {
+        Self {
+            info: M::info,
+            create: |ctx| Ok(Box::new(M::instantiate(ctx)?)),
+        }
+    }
+}
+
+impl std::fmt::Debug for ModelEntry {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ModelEntry")
+            .field("model_identifier", &(self.info)().model_identifier)
+            .finish()
+    }
+}
+
+/// Every model this library serves. `fmi2Instantiate` searches it by GUID; `fmu-package`
+/// writes one .fmu per entry.
+pub fn registry() -> Vec<ModelEntry> {
+    vec![
+        // ModelEntry::of::<super::robot::CableRobot>(),
+        // ModelEntry::of::<super::ship::ShipMotion>(),
+    ]
+}
+
+/// The registered model with this GUID.
+pub fn find_by_guid(guid: &str) -> Option<ModelEntry> {
+    registry().into_iter().find(|e| (e.info)().guid == guid)
+}
+
+/// The registered model with this identifier.
+pub fn find_by_identifier(id: &str) -> Option<ModelEntry> {
+    registry()
+        .into_iter()
+        .find(|e| (e.info)().model_identifier == id)
+}
