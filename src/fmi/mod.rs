@@ -8,3 +8,6 @@
 
 pub mod model;
 pub mod variables;
+pub mod robot;
+pub mod state;
+pub mod xml;

@@ -19,8 +19,8 @@ pub enum ModelError {
     /// The call is refused; the model's state is unchanged. Becomes `fmi2Error`.
     #[error("{0}")]
     Error(String),
-    /// The step could not be completed, but the model is still usable (`fmi2Discard`):
-    /// the host may retry with another step or restore a saved state.
+    /// The step could not be completed but the model is intact (`fmi2Discard`): the host may
+    /// read outputs, restore a saved state, reset or terminate.
     #[error("{0}")]
     Discard(String),
 }
@@ -288,7 +288,7 @@ impl std::fmt::Debug for ModelEntry {
 /// writes one .fmu per entry.
 pub fn registry() -> Vec<ModelEntry> {
     vec![
-        // ModelEntry::of::<super::robot::CableRobot>(),
+        ModelEntry::of::<super::robot::CableRobot>(),
         // ModelEntry::of::<super::ship::ShipMotion>(),
     ]
 }
