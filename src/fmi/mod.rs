@@ -11,3 +11,6 @@ pub mod variables;
 pub mod robot;
 pub mod state;
 pub mod xml;
+pub mod instance;
+mod ffi;
+pub mod docs;

@@ -1,0 +1,988 @@
+//! One FMU instance behind the C ABI, in safe Rust: the FMI 2.0 Co-Simulation call-sequence
+//! state machine, the checks every call gets (value references, types, causality/variability
+//! rules, NaN, ranges, communication points), the FMU-state envelope and the FMI logger.
+//!
+//! `ffi` converts pointers to slices and strings and calls the methods here; each method
+//! returns the [`Status`] that goes back to the host and sends a logger message for every
+//! refusal.
+
+use super::model::{
+    Category, Experiment, InstanceContext, Model, ModelEntry, ModelError, ModelInfo,
+};
+use super::state::{self, Reader, Writer};
+use super::variables::{SetPhase, VarType, Variable};
+use std::ffi::CString;
+
+/// fmi2Status.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+#[repr(i32)]
+pub enum Status {
+    /// fmi2OK.
+    Ok = 0,
+    /// fmi2Warning.
+    Warning = 1,
+    /// fmi2Discard.
+    Discard = 2,
+    /// fmi2Error.
+    Error = 3,
+    /// fmi2Fatal.
+    Fatal = 4,
+    /// fmi2Pending.
+    Pending = 5,
+}
+
+/// The states of the FMI 2.0 Co-Simulation state machine.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Phase {
+    /// After fmi2Instantiate or fmi2Reset.
+    Instantiated,
+    /// Between fmi2EnterInitializationMode and fmi2ExitInitializationMode.
+    InitializationMode,
+    /// Ready for fmi2DoStep.
+    StepComplete,
+    /// The last fmi2DoStep returned fmi2Discard.
+    StepFailed,
+    /// After fmi2Terminate.
+    Terminated,
+    /// A call returned fmi2Error.
+    Error,
+    /// A panic was caught: only fmi2FreeInstance is possible.
+    Fatal,
+}
+
+impl Phase {
+    fn name(self) -> &'static str {
+        match self {
+            Phase::Instantiated => "Instantiated",
+            Phase::InitializationMode => "InitializationMode",
+            Phase::StepComplete => "StepComplete",
+            Phase::StepFailed => "StepFailed",
+            Phase::Terminated => "Terminated",
+            Phase::Error => "Error",
+            Phase::Fatal => "Fatal",
+        }
+    }
+    fn code(self) -> u8 {
+        self as u8
+    }
+    fn from_code(c: u8) -> Option<Self> {
+        Some(match c {
+            0 => Phase::Instantiated,
+            1 => Phase::InitializationMode,
+            2 => Phase::StepComplete,
+            3 => Phase::StepFailed,
+            4 => Phase::Terminated,
+            5 => Phase::Error,
+            _ => return None,
+        })
+    }
+}
+
+use Phase::*;
+
+/// Phases in which getters are allowed.
+const GETTERS: &[Phase] = &[InitializationMode, StepComplete, StepFailed, Terminated, Error];
+/// Phases in which FMU-state functions are allowed.
+const STATE_FNS: &[Phase] = &[
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    Error,
+];
+/// Phases in which the status functions are allowed.
+const STATUS_FNS: &[Phase] = &[StepComplete, StepFailed, Terminated, Error];
+
+/// Where the instance's messages go (the host's fmi2CallbackLogger, wrapped by `ffi`).
+pub trait HostLogger: Send {
+    /// Sends one message.
+    fn log(&self, instance_name: &str, status: Status, category: &str, message: &str);
+}
+
+/// Tolerance on `currentCommunicationPoint` (s) around the time the last step ended.
+fn time_tolerance(t: f64) -> f64 {
+    1e-9 * t.abs().max(1.0)
+}
+
+/// A serialized FMU state held in memory (`fmi2FMUstate` points to one).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SavedState {
+    /// The sealed blob.
+    pub bytes: Vec<u8>,
+}
+
+/// fmi2StatusKind.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StatusKind {
+    /// fmi2DoStepStatus.
+    DoStep,
+    /// fmi2PendingStatus.
+    Pending,
+    /// fmi2LastSuccessfulTime.
+    LastSuccessfulTime,
+    /// fmi2Terminated.
+    Terminated,
+}
+
+impl StatusKind {
+    /// From the C enum value.
+    pub fn from_i32(k: i32) -> Option<Self> {
+        Some(match k {
+            0 => Self::DoStep,
+            1 => Self::Pending,
+            2 => Self::LastSuccessfulTime,
+            3 => Self::Terminated,
+            _ => return None,
+        })
+    }
+}
+
+/// Parses an FMI resource location (`file:///dir`, `file:/dir`, `file://localhost/dir`,
+/// percent-encoded) into a local path.
+pub fn resource_path(uri: &str) -> Result<std::path::PathBuf, String> {
+    let rest = uri
+        .strip_prefix("file://localhost/")
+        .map(|r| format!("/{r}"))
+        .or_else(|| uri.strip_prefix("file:///").map(|r| format!("/{r}")))
+        .or_else(|| {
+            uri.strip_prefix("file:/")
+                .filter(|r| !r.starts_with('/'))
+                .map(|r| format!("/{r}"))
+        })
+        .ok_or_else(|| format!("resource location {uri:?} is not a file: URI"))?;
+    let bytes = rest.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        if bytes[i] == b'%' {
+            let hex = rest
+                .get(i + 1..i + 3)
+                .and_then(|h| u8::from_str_radix(h, 16).ok())
+                .ok_or_else(|| format!("resource location {uri:?} has a bad escape at {i}"))?;
+            out.push(hex);
+            i += 3;
+        } else {
+            out.push(bytes[i]);
+            i += 1;
+        }
+    }
+    let s = String::from_utf8(out)
+        .map_err(|_| format!("resource location {uri:?} is not UTF-8 once decoded"))?;
+    Ok(std::path::PathBuf::from(s))
+}
+
+/// One FMU instance.
+pub struct Instance {
+    name: String,
+    logger: Option<Box<dyn HostLogger>>,
+    logging_on: bool,
+    enabled: [bool; Category::ALL.len()],
+    phase: Phase,
+    model: Box<dyn Model>,
+    entry: ModelEntry,
+    ctx: InstanceContext,
+    info: &'static ModelInfo,
+    experiment: Experiment,
+    time: f64,
+    last_successful_time: f64,
+    /// Strings handed out by the last fmi2GetString, valid until the next call.
+    strings: Vec<CString>,
+}
+
+impl std::fmt::Debug for Instance {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Instance")
+            .field("name", &self.name)
+            .field("phase", &self.phase)
+            .field("time", &self.time)
+            .finish()
+    }
+}
+
+/// Why fmi2Instantiate refused.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct InstantiateError(pub String);
+
+impl Instance {
+    /// fmi2Instantiate after the pointer checks: picks the model by GUID.
+    pub fn new(
+        name: &str,
+        fmu_type: i32,
+        guid: &str,
+        resource_location: Option<&str>,
+        logger: Option<Box<dyn HostLogger>>,
+        logging_on: bool,
+    ) -> Result<Self, (InstantiateError, Option<Box<dyn HostLogger>>)> {
+        let fail = |msg: String, logger: Option<Box<dyn HostLogger>>| {
+            if let Some(l) = &logger {
+                l.log(name, Status::Error, Category::Error.name(), &msg);
+            }
+            Err((InstantiateError(msg), logger))
+        };
+        if fmu_type != 1 {
+            return fail(
+                format!(
+                    "fmi2Instantiate: fmuType = {fmu_type} ({}) is not supported; this FMU is Co-Simulation only (fmi2CoSimulation = 1)",
+                    if fmu_type == 0 { "fmi2ModelExchange" } else { "unknown" }
+                ),
+                logger,
+            );
+        }
+        if name.is_empty() {
+            return fail("fmi2Instantiate: instanceName is empty".into(), logger);
+        }
+        let Some(entry) = super::model::find_by_guid(guid) else {
+            let known: Vec<String> = super::model::registry()
+                .iter()
+                .map(|e| format!("{} {}", (e.info)().model_identifier, (e.info)().guid))
+                .collect();
+            return fail(
+                format!(
+                    "fmi2Instantiate: GUID {guid:?} matches no model of this FMU (known: {})",
+                    known.join(", ")
+                ),
+                logger,
+            );
+        };
+        let mut warnings = Vec::new();
+        let resource_dir = match resource_location {
+            None | Some("") => None,
+            Some(uri) => match resource_path(uri) {
+                Ok(p) => Some(p),
+                Err(e) => {
+                    warnings.push(format!("{e}; resources are ignored"));
+                    None
+                }
+            },
+        };
+        let ctx = InstanceContext {
+            instance_name: name.to_owned(),
+            resource_dir,
+            instantiated_at_ns: std::time::SystemTime::now()
+                .duration_since(std::time::UNIX_EPOCH)
+                .map(|d| d.as_nanos() as u64)
+                .unwrap_or(0),
+        };
+        let model = match (entry.create)(&ctx) {
+            Ok(m) => m,
+            Err(e) => return fail(format!("fmi2Instantiate: {e}"), logger),
+        };
+        let info = (entry.info)();
+        let mut inst = Self {
+            name: name.to_owned(),
+            logger,
+            logging_on,
+            enabled: [true; Category::ALL.len()],
+            phase: Instantiated,
+            model,
+            entry,
+            ctx,
+            info,
+            experiment: Experiment::default(),
+            time: 0.0,
+            last_successful_time: 0.0,
+            strings: Vec::new(),
+        };
+        for w in warnings {
+            inst.emit(Category::Warning, &w);
+        }
+        inst.emit(
+            Category::Events,
+            &format!(
+                "instantiated {} {} as {:?}",
+                info.model_identifier, info.guid, inst.name
+            ),
+        );
+        Ok(inst)
+    }
+
+    /// The current phase.
+    pub fn phase(&self) -> Phase {
+        self.phase
+    }
+
+    /// The model's description.
+    pub fn info(&self) -> &'static ModelInfo {
+        self.info
+    }
+
+    fn enabled(&self, c: Category) -> bool {
+        let i = Category::ALL.iter().position(|&k| k == c).unwrap_or(0);
+        match c {
+            // Problems are always reported unless the host switched their category off.
+            Category::Warning | Category::Error | Category::Fatal => {
+                !self.logging_on || self.enabled[i]
+            }
+            _ => self.logging_on && self.enabled[i],
+        }
+    }
+
+    /// Sends a message to the host logger (when its category is enabled) and to the model.
+    pub fn emit(&mut self, c: Category, text: &str) {
+        if !self.enabled(c) {
+            return;
+        }
+        let status = match c {
+            Category::Warning => Status::Warning,
+            Category::Error => Status::Error,
+            Category::Fatal => Status::Fatal,
+            _ => Status::Ok,
+        };
+        if let Some(l) = &self.logger {
+            l.log(&self.name, status, c.name(), text);
+        }
+        self.model.on_message(self.time, c, text);
+    }
+
+    fn emit_all(&mut self, msgs: Vec<(Category, String)>) {
+        for (c, m) in msgs {
+            self.emit(c, &m);
+        }
+    }
+
+    /// Refuses a call: logs it and moves to the Error phase.
+    fn refuse(&mut self, func: &str, msg: &str) -> Status {
+        self.emit(Category::Error, &format!("{func}: {msg}"));
+        if self.phase != Fatal {
+            self.phase = Error;
+        }
+        Status::Error
+    }
+
+    fn check_phase(&mut self, func: &str, allowed: &[Phase]) -> Result<(), Status> {
+        if self.phase == Fatal {
+            self.emit(
+                Category::Fatal,
+                &format!("{func}: the instance is unusable after a fatal error; only fmi2FreeInstance is possible"),
+            );
+            return Err(Status::Fatal);
+        }
+        if allowed.contains(&self.phase) {
+            Ok(())
+        } else {
+            let names: Vec<&str> = allowed.iter().map(|p| p.name()).collect();
+            Err(self.refuse(
+                func,
+                &format!(
+                    "illegal call sequence: called in state {}, allowed in {}",
+                    self.phase.name(),
+                    names.join(", ")
+                ),
+            ))
+        }
+    }
+
+    /// Marks the instance as poisoned after a caught panic.
+    pub fn poison(&mut self, func: &str, what: &str) {
+        self.phase = Fatal;
+        let msg = format!("{func}: internal error (panic: {what}); the instance is unusable");
+        if let Some(l) = &self.logger {
+            l.log(&self.name, Status::Fatal, Category::Fatal.name(), &msg);
+        }
+    }
+
+    fn model_result(&mut self, func: &str, r: Result<(), ModelError>) -> Status {
+        match r {
+            Ok(()) => Status::Ok,
+            Err(ModelError::Error(m)) => self.refuse(func, &m),
+            Err(ModelError::Discard(m)) => {
+                self.emit(Category::Warning, &format!("{func}: {m}"));
+                Status::Discard
+            }
+        }
+    }
+
+    /// fmi2SetDebugLogging.
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Status {
+        const F: &str = "fmi2SetDebugLogging";
+        if let Err(s) = self.check_phase(F, STATE_FNS) {
+            return s;
+        }
+        let mut enabled = [categories.is_empty(); Category::ALL.len()];
+        for c in categories {
+            match Category::ALL.iter().position(|k| k.name() == *c) {
+                Some(i) => enabled[i] = true,
+                None if *c == "logAll" => enabled = [true; Category::ALL.len()],
+                None => {
+                    let names: Vec<&str> = Category::ALL.iter().map(|k| k.name()).collect();
+                    return self.refuse(
+                        F,
+                        &format!("unknown log category {c:?} (known: {}, logAll)", names.join(", ")),
+                    );
+                }
+            }
+        }
+        self.logging_on = on;
+        self.enabled = enabled;
+        Status::Ok
+    }
+
+    /// fmi2SetupExperiment.
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Status {
+        const F: &str = "fmi2SetupExperiment";
+        if let Err(s) = self.check_phase(F, &[Instantiated]) {
+            return s;
+        }
+        if !start.is_finite() {
+            return self.refuse(F, &format!("startTime = {start} is not finite"));
+        }
+        if let Some(stop) = stop {
+            if !(stop.is_finite() && stop >= start) {
+                return self.refuse(
+                    F,
+                    &format!("stopTime = {stop} must be finite and not before startTime = {start}"),
+                );
+            }
+        }
+        if let Some(t) = tolerance {
+            if !(t.is_finite() && t > 0.0) {
+                return self.refuse(F, &format!("tolerance = {t} must be finite and positive"));
+            }
+        }
+        self.experiment = Experiment {
+            start_time: start,
+            stop_time: stop,
+            tolerance,
+        };
+        Status::Ok
+    }
+
+    /// fmi2EnterInitializationMode.
+    pub fn enter_initialization(&mut self) -> Status {
+        const F: &str = "fmi2EnterInitializationMode";
+        if let Err(s) = self.check_phase(F, &[Instantiated]) {
+            return s;
+        }
+        let mut msgs = Vec::new();
+        let exp = self.experiment;
+        let r = self.model.enter_initialization(&exp, &mut msgs);
+        self.emit_all(msgs);
+        if r.is_ok() {
+            self.phase = InitializationMode;
+            self.time = exp.start_time;
+            self.last_successful_time = exp.start_time;
+        }
+        self.model_result(F, r)
+    }
+
+    /// fmi2ExitInitializationMode.
+    pub fn exit_initialization(&mut self) -> Status {
+        const F: &str = "fmi2ExitInitializationMode";
+        if let Err(s) = self.check_phase(F, &[InitializationMode]) {
+            return s;
+        }
+        let mut msgs = Vec::new();
+        let r = self.model.exit_initialization(&mut msgs);
+        self.emit_all(msgs);
+        if r.is_ok() {
+            self.phase = StepComplete;
+            self.emit(
+                Category::Events,
+                &format!("initialized at t = {} s", self.time),
+            );
+        }
+        self.model_result(F, r)
+    }
+
+    /// fmi2Terminate.
+    pub fn terminate(&mut self) -> Status {
+        const F: &str = "fmi2Terminate";
+        if let Err(s) = self.check_phase(F, &[StepComplete, StepFailed]) {
+            return s;
+        }
+        let mut msgs = Vec::new();
+        self.model.terminate(&mut msgs);
+        self.emit_all(msgs);
+        self.phase = Terminated;
+        self.emit(Category::Events, &format!("terminated at t = {} s", self.time));
+        Status::Ok
+    }
+
+    /// fmi2Reset.
+    pub fn reset(&mut self) -> Status {
+        const F: &str = "fmi2Reset";
+        if let Err(s) = self.check_phase(F, STATE_FNS) {
+            return s;
+        }
+        let mut msgs = Vec::new();
+        self.model.reset(&mut msgs);
+        self.emit_all(msgs);
+        self.phase = Instantiated;
+        self.experiment = Experiment::default();
+        self.time = 0.0;
+        self.last_successful_time = 0.0;
+        self.emit(Category::Events, "reset: every variable is at its start value");
+        Status::Ok
+    }
+
+    /// fmi2FreeInstance: finishes the model (its Drop closes logs).
+    pub fn free(self) {
+        drop(self);
+    }
+
+    fn lookup(&mut self, func: &str, vr: u32, ty: VarType) -> Result<&'static Variable, Status> {
+        let info = self.info;
+        match info.table.get(vr) {
+            Some(v) if v.var_type == ty => Ok(v),
+            Some(v) => Err(self.refuse(
+                func,
+                &format!(
+                    "{} (value reference {vr}) is a {}, not a {}",
+                    v.name,
+                    v.var_type.name(),
+                    ty.name()
+                ),
+            )),
+            None => Err(self.refuse(
+                func,
+                &format!(
+                    "unknown value reference {vr} (this model has 0..{})",
+                    info.table.len().saturating_sub(1)
+                ),
+            )),
+        }
+    }
+
+    fn set_phase(&self) -> Option<SetPhase> {
+        match self.phase {
+            Instantiated => Some(SetPhase::Instantiated),
+            InitializationMode => Some(SetPhase::Initialization),
+            StepComplete => Some(SetPhase::Stepping),
+            _ => None,
+        }
+    }
+
+    fn check_set(&mut self, func: &str, vr: u32, ty: VarType, value: Option<f64>) -> Result<(), Status> {
+        let v = self.lookup(func, vr, ty)?;
+        let phase = self.set_phase().expect("checked by check_phase");
+        if !v.settable_in(phase) {
+            return Err(self.refuse(
+                func,
+                &format!(
+                    "{} (causality {}, variability {}) cannot be set in state {}",
+                    v.name,
+                    v.causality.name(),
+                    v.variability.name(),
+                    self.phase.name()
+                ),
+            ));
+        }
+        if let Some(x) = value {
+            if !x.is_finite() {
+                return Err(self.refuse(func, &format!("{} = {x} is not finite", v.name)));
+            }
+            if let Some(min) = v.min {
+                if x < min {
+                    return Err(self.refuse(func, &format!("{} = {x} is below its minimum {min}", v.name)));
+                }
+            }
+            if let Some(max) = v.max {
+                if x > max {
+                    return Err(self.refuse(func, &format!("{} = {x} is above its maximum {max}", v.name)));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn setter<T: Copy>(
+        &mut self,
+        func: &str,
+        ty: VarType,
+        vrs: &[u32],
+        values: &[T],
+        as_f64: impl Fn(T) -> Option<f64>,
+        set: impl Fn(&mut dyn Model, u32, T) -> Result<(), ModelError>,
+    ) -> Status {
+        if let Err(s) = self.check_phase(func, &[Instantiated, InitializationMode, StepComplete]) {
+            return s;
+        }
+        for (&vr, &x) in vrs.iter().zip(values) {
+            if let Err(s) = self.check_set(func, vr, ty, as_f64(x)) {
+                return s;
+            }
+        }
+        for (&vr, &x) in vrs.iter().zip(values) {
+            if let Err(e) = set(self.model.as_mut(), vr, x) {
+                return self.model_result(func, Err(e));
+            }
+        }
+        Status::Ok
+    }
+
+    /// fmi2SetReal.
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
+        self.setter("fmi2SetReal", VarType::Real, vrs, values, Some, |m, vr, x| m.set_real(vr, x))
+    }
+
+    /// fmi2SetInteger.
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Status {
+        self.setter("fmi2SetInteger", VarType::Integer, vrs, values, |x| Some(x as f64), |m, vr, x| {
+            m.set_integer(vr, x)
+        })
+    }
+
+    /// fmi2SetBoolean (any non-zero fmi2Boolean is true).
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Status {
+        self.setter("fmi2SetBoolean", VarType::Boolean, vrs, values, |_| None, |m, vr, x| {
+            m.set_boolean(vr, x)
+        })
+    }
+
+    /// fmi2SetString: `values[i]` is None for a NULL pointer or text that is not UTF-8.
+    pub fn set_string(&mut self, vrs: &[u32], values: &[Option<&str>]) -> Status {
+        const F: &str = "fmi2SetString";
+        if let Some(i) = values.iter().position(Option::is_none) {
+            let name = self.info.table.name(vrs[i]);
+            return self.refuse(F, &format!("value {i} for {name} is NULL or not UTF-8"));
+        }
+        self.setter(F, VarType::String, vrs, values, |_| None, |m, vr, x| {
+            m.set_string(vr, x.unwrap_or_default())
+        })
+    }
+
+    fn getter<T>(
+        &mut self,
+        func: &str,
+        ty: VarType,
+        vrs: &[u32],
+        out: &mut [T],
+        get: impl Fn(&mut dyn Model, u32) -> Result<T, ModelError>,
+    ) -> Status {
+        if let Err(s) = self.check_phase(func, GETTERS) {
+            return s;
+        }
+        for &vr in vrs {
+            if let Err(s) = self.lookup(func, vr, ty) {
+                return s;
+            }
+        }
+        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
+            match get(self.model.as_mut(), vr) {
+                Ok(x) => *o = x,
+                Err(e) => return self.model_result(func, Err(e)),
+            }
+        }
+        Status::Ok
+    }
+
+    /// fmi2GetReal.
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
+        self.getter("fmi2GetReal", VarType::Real, vrs, out, |m, vr| m.get_real(vr))
+    }
+
+    /// fmi2GetInteger.
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
+        self.getter("fmi2GetInteger", VarType::Integer, vrs, out, |m, vr| m.get_integer(vr))
+    }
+
+    /// fmi2GetBoolean.
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Status {
+        self.getter("fmi2GetBoolean", VarType::Boolean, vrs, out, |m, vr| m.get_boolean(vr))
+    }
+
+    /// fmi2GetString: the strings stay valid until the next call on this instance.
+    pub fn get_string(&mut self, vrs: &[u32]) -> Result<&[CString], Status> {
+        let mut texts = vec![String::new(); vrs.len()];
+        let s = self.getter("fmi2GetString", VarType::String, vrs, &mut texts, |m, vr| {
+            m.get_string(vr)
+        });
+        if s != Status::Ok {
+            return Err(s);
+        }
+        self.strings = texts
+            .into_iter()
+            .map(|t| CString::new(t.replace('\0', "")).unwrap_or_default())
+            .collect();
+        Ok(&self.strings)
+    }
+
+    /// fmi2SetRealInputDerivatives.
+    pub fn set_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Status {
+        const F: &str = "fmi2SetRealInputDerivatives";
+        if let Err(s) = self.check_phase(F, &[Instantiated, InitializationMode, StepComplete]) {
+            return s;
+        }
+        for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
+            let v = match self.lookup(F, vr, VarType::Real) {
+                Ok(v) => v,
+                Err(s) => return s,
+            };
+            if v.causality != super::variables::Causality::Input {
+                return self.refuse(F, &format!("{} is not an input", v.name));
+            }
+            if !(order == 1 || order == 2) {
+                return self.refuse(
+                    F,
+                    &format!("derivative order {order} of {} is not supported (1 and 2 are)", v.name),
+                );
+            }
+            if !x.is_finite() {
+                return self.refuse(F, &format!("derivative of order {order} of {} = {x} is not finite", v.name));
+            }
+        }
+        // A dry run on the model's own rules first, so that a refusal changes nothing.
+        let mut probe = match self.probe_model() {
+            Ok(p) => p,
+            Err(s) => return s,
+        };
+        for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
+            if let Err(e) = probe.set_input_derivative(vr, order as u32, x) {
+                return self.model_result(F, Err(e));
+            }
+        }
+        for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
+            if let Err(e) = self.model.set_input_derivative(vr, order as u32, x) {
+                return self.model_result(F, Err(e));
+            }
+        }
+        Status::Ok
+    }
+
+    /// A fresh model of the same kind (for dry runs).
+    fn probe_model(&mut self) -> Result<Box<dyn Model>, Status> {
+        match (self.entry.create)(&self.ctx) {
+            Ok(m) => Ok(m),
+            Err(e) => Err(self.refuse("internal", &e.to_string())),
+        }
+    }
+
+    /// fmi2GetRealOutputDerivatives: not supported (maxOutputDerivativeOrder = 0).
+    pub fn get_output_derivatives(&mut self, vrs: &[u32]) -> Status {
+        const F: &str = "fmi2GetRealOutputDerivatives";
+        if let Err(s) = self.check_phase(F, &[StepComplete, StepFailed, Terminated, Error]) {
+            return s;
+        }
+        let _ = vrs;
+        self.refuse(F, "output derivatives are not supported (maxOutputDerivativeOrder = 0)")
+    }
+
+    /// fmi2GetDirectionalDerivative: not supported.
+    pub fn get_directional_derivative(&mut self) -> Status {
+        const F: &str = "fmi2GetDirectionalDerivative";
+        if let Err(s) = self.check_phase(F, GETTERS) {
+            return s;
+        }
+        self.refuse(F, "directional derivatives are not supported (providesDirectionalDerivative = false)")
+    }
+
+    /// fmi2DoStep.
+    pub fn do_step(&mut self, t: f64, h: f64) -> Status {
+        const F: &str = "fmi2DoStep";
+        if let Err(s) = self.check_phase(F, &[StepComplete]) {
+            return s;
+        }
+        if !t.is_finite() || (t - self.time).abs() > time_tolerance(self.time) {
+            return self.refuse(
+                F,
+                &format!(
+                    "currentCommunicationPoint = {t:.17} but the last step ended at {:.17}",
+                    self.time
+                ),
+            );
+        }
+        if !(h.is_finite() && h > 0.0) {
+            return self.refuse(
+                F,
+                &format!("communicationStepSize = {h} must be finite and positive"),
+            );
+        }
+        if let Some(stop) = self.experiment.stop_time {
+            if t + h > stop + time_tolerance(stop) {
+                return self.refuse(
+                    F,
+                    &format!("step to t = {:.17} goes past stopTime = {stop:.17}", t + h),
+                );
+            }
+        }
+        let mut msgs = Vec::new();
+        let r = self.model.do_step(t, h, &mut msgs);
+        self.emit_all(msgs);
+        match r {
+            Ok(()) => {
+                self.time = t + h;
+                self.last_successful_time = self.time;
+                Status::Ok
+            }
+            Err(ModelError::Discard(m)) => {
+                self.phase = StepFailed;
+                self.emit(
+                    Category::Warning,
+                    &format!("{F}: step from t = {t} with h = {h} discarded: {m}"),
+                );
+                Status::Discard
+            }
+            Err(e) => self.refuse(F, &format!("step from t = {t} with h = {h} failed: {e}")),
+        }
+    }
+
+    /// fmi2CancelStep: steps are synchronous, so there is never one to cancel.
+    pub fn cancel_step(&mut self) -> Status {
+        const F: &str = "fmi2CancelStep";
+        if let Err(s) = self.check_phase(F, STATE_FNS) {
+            return s;
+        }
+        self.refuse(F, "not supported: fmi2DoStep is synchronous (canRunAsynchronuously = false)")
+    }
+
+    /// fmi2GetRealStatus.
+    pub fn real_status(&mut self, kind: i32) -> Result<f64, Status> {
+        const F: &str = "fmi2GetRealStatus";
+        self.check_phase(F, STATUS_FNS)?;
+        match StatusKind::from_i32(kind) {
+            Some(StatusKind::LastSuccessfulTime) => Ok(self.last_successful_time),
+            _ => Err(self.refuse(F, &format!("status kind {kind} has no Real value (fmi2LastSuccessfulTime = 2 has)"))),
+        }
+    }
+
+    /// fmi2GetBooleanStatus.
+    pub fn boolean_status(&mut self, kind: i32) -> Result<bool, Status> {
+        const F: &str = "fmi2GetBooleanStatus";
+        self.check_phase(F, STATUS_FNS)?;
+        match StatusKind::from_i32(kind) {
+            Some(StatusKind::Terminated) => Ok(false),
+            _ => Err(self.refuse(F, &format!("status kind {kind} has no Boolean value (fmi2Terminated = 3 has)"))),
+        }
+    }
+
+    /// fmi2GetStatus, fmi2GetIntegerStatus and fmi2GetStringStatus: nothing is asynchronous.
+    pub fn other_status(&mut self, func: &str, kind: i32) -> Status {
+        if let Err(s) = self.check_phase(func, STATUS_FNS) {
+            return s;
+        }
+        self.refuse(func, &format!("status kind {kind} is not available: fmi2DoStep is synchronous, no step is pending"))
+    }
+
+    fn glue_bytes(&self) -> Vec<u8> {
+        let mut w = Writer::new();
+        w.u32(self.phase.code() as u32);
+        w.f64(self.time);
+        w.f64(self.last_successful_time);
+        w.f64(self.experiment.start_time);
+        w.bool(self.experiment.stop_time.is_some());
+        w.f64(self.experiment.stop_time.unwrap_or(0.0));
+        w.bool(self.experiment.tolerance.is_some());
+        w.f64(self.experiment.tolerance.unwrap_or(0.0));
+        w.into_bytes()
+    }
+
+    /// fmi2GetFMUstate: the sealed state.
+    pub fn get_state(&mut self) -> Result<SavedState, Status> {
+        const F: &str = "fmi2GetFMUstate";
+        self.check_phase(F, STATE_FNS)?;
+        let bytes = state::seal(&self.info.guid, &self.glue_bytes(), &self.model.save_state());
+        Ok(SavedState { bytes })
+    }
+
+    /// Checks a blob fully (envelope and model payload) without touching this instance.
+    fn check_blob(&mut self, func: &str, bytes: &[u8]) -> Result<(), Status> {
+        let (glue, payload) = match state::open(bytes, &self.info.guid) {
+            Ok(x) => x,
+            Err(e) => return Err(self.refuse(func, &e.to_string())),
+        };
+        if let Err(e) = parse_glue(glue) {
+            return Err(self.refuse(func, &e));
+        }
+        let mut probe = self.probe_model()?;
+        if let Err(e) = probe.restore_state(payload) {
+            return Err(self.refuse(func, &e.to_string()));
+        }
+        Ok(())
+    }
+
+    /// fmi2SetFMUstate.
+    pub fn set_state(&mut self, s: &SavedState) -> Status {
+        const F: &str = "fmi2SetFMUstate";
+        if let Err(st) = self.check_phase(F, STATE_FNS) {
+            return st;
+        }
+        let (glue, payload) = match state::open(&s.bytes, &self.info.guid) {
+            Ok(x) => x,
+            Err(e) => return self.refuse(F, &e.to_string()),
+        };
+        let g = match parse_glue(glue) {
+            Ok(g) => g,
+            Err(e) => return self.refuse(F, &e),
+        };
+        if let Err(e) = self.model.restore_state(payload) {
+            return self.refuse(F, &e.to_string());
+        }
+        (self.phase, self.time, self.last_successful_time, self.experiment) = g;
+        Status::Ok
+    }
+
+    /// fmi2DeSerializeFMUstate: a checked copy of the blob.
+    pub fn deserialize_state(&mut self, bytes: &[u8]) -> Result<SavedState, Status> {
+        const F: &str = "fmi2DeSerializeFMUstate";
+        self.check_phase(F, STATE_FNS)?;
+        self.check_blob(F, bytes)?;
+        Ok(SavedState {
+            bytes: bytes.to_vec(),
+        })
+    }
+
+    /// Phase check for the state functions that only read a SavedState.
+    pub fn check_state_call(&mut self, func: &str) -> Result<(), Status> {
+        self.check_phase(func, STATE_FNS)
+    }
+
+    /// Logs a refused call for a reason found by `ffi` (e.g. a NULL pointer).
+    pub fn refuse_call(&mut self, func: &str, msg: &str) -> Status {
+        if self.phase == Fatal {
+            return Status::Fatal;
+        }
+        self.refuse(func, msg)
+    }
+}
+
+type Glue = (Phase, f64, f64, Experiment);
+
+fn parse_glue(glue: &[u8]) -> Result<Glue, String> {
+    let mut r = Reader::new(glue);
+    let e = |e: state::StateError| e.to_string();
+    let code = r.u32().map_err(e)?;
+    let phase = Phase::from_code(code as u8)
+        .filter(|_| code <= u8::MAX as u32)
+        .ok_or_else(|| format!("serialized FMU state holds an unknown phase {code}"))?;
+    let time = r.f64().map_err(e)?;
+    let last = r.f64().map_err(e)?;
+    let start = r.f64().map_err(e)?;
+    let has_stop = r.bool().map_err(e)?;
+    let stop = r.f64().map_err(e)?;
+    let has_tol = r.bool().map_err(e)?;
+    let tol = r.f64().map_err(e)?;
+    r.finish().map_err(e)?;
+    if !(time.is_finite() && last.is_finite() && start.is_finite()) {
+        return Err("serialized FMU state holds a non-finite time".into());
+    }
+    Ok((
+        phase,
+        time,
+        last,
+        Experiment {
+            start_time: start,
+            stop_time: has_stop.then_some(stop),
+            tolerance: has_tol.then_some(tol),
+        },
+    ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn resource_locations_parse() {
+        assert_eq!(resource_path("file:///tmp/a%20b/").unwrap(), std::path::PathBuf::from("/tmp/a b/"));
+        assert_eq!(resource_path("file:/tmp/x").unwrap(), std::path::PathBuf::from("/tmp/x"));
+        assert_eq!(resource_path("file://localhost/tmp/x").unwrap(), std::path::PathBuf::from("/tmp/x"));
+        assert!(resource_path("http://x/y").is_err());
+        assert!(resource_path("file:///a%zz").is_err());
+    }
+}
