@@ -18,7 +18,8 @@ test-rust:
 
 ## The FMU package.
 fmu:
-	@echo "make fmu: not built yet (issue 3)"; exit 2
+	$(CARGO) build --release --lib --bin fmu-package
+	./target/release/fmu-package --lib target/release/libcablerobot.so --out target/fmu
 
 ## Benchmarks, printing their figures.
 bench:

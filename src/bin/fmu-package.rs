@@ -1,1 +1,71 @@
-fn main() {}
+//! Packages every model of the library as an FMI 2.0 Co-Simulation .fmu under target/fmu/.
+//!
+//! `fmu-package [--lib PATH] [--out DIR]` writes `<out>/<modelIdentifier>.fmu` with
+//! modelDescription.xml, binaries/linux64/<modelIdentifier>.so (a copy of the one shared
+//! library) and documentation/index.html.
+//! `fmu-package --write-model-description` rewrites the committed
+//! modelDescription/modelDescription.xml and docs/variables.md instead.
+
+use cablerobot::fmi::{docs, model, robot, xml};
+use std::io::Write;
+use std::path::PathBuf;
+use zip::write::SimpleFileOptions;
+
+fn fail(msg: String) -> ! {
+    eprintln!("fmu-package: {msg}");
+    std::process::exit(1)
+}
+
+fn main() {
+    let mut args = std::env::args().skip(1);
+    let mut lib = PathBuf::from("target/release/libcablerobot.so");
+    let mut out = PathBuf::from("target/fmu");
+    let mut write_md = false;
+    while let Some(a) = args.next() {
+        match a.as_str() {
+            "--lib" => lib = args.next().map(PathBuf::from).unwrap_or_else(|| fail("--lib needs a path".into())),
+            "--out" => out = args.next().map(PathBuf::from).unwrap_or_else(|| fail("--out needs a path".into())),
+            "--write-model-description" => write_md = true,
+            other => fail(format!("unknown argument {other:?} (use --lib PATH, --out DIR, --write-model-description)")),
+        }
+    }
+    if write_md {
+        let entry = model::find_by_identifier(robot::MODEL_IDENTIFIER).expect("robot registered");
+        let info = (entry.info)();
+        for (path, text) in [
+            ("modelDescription/modelDescription.xml", xml::model_description(info)),
+            ("docs/variables.md", docs::markdown_table(info)),
+        ] {
+            let p = PathBuf::from(path);
+            if let Some(d) = p.parent() {
+                std::fs::create_dir_all(d).unwrap_or_else(|e| fail(format!("{}: {e}", d.display())));
+            }
+            std::fs::write(&p, text).unwrap_or_else(|e| fail(format!("{path}: {e}")));
+            println!("wrote {path}");
+        }
+        return;
+    }
+    let so = std::fs::read(&lib).unwrap_or_else(|e| {
+        fail(format!("{}: {e} (build it first: cargo build --release --lib)", lib.display()))
+    });
+    std::fs::create_dir_all(&out).unwrap_or_else(|e| fail(format!("{}: {e}", out.display())));
+    for entry in model::registry() {
+        let info = (entry.info)();
+        let id = info.model_identifier;
+        let path = out.join(format!("{id}.fmu"));
+        let file = std::fs::File::create(&path).unwrap_or_else(|e| fail(format!("{}: {e}", path.display())));
+        let mut z = zip::ZipWriter::new(file);
+        let opts = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
+        let files: [(String, Vec<u8>); 3] = [
+            ("modelDescription.xml".into(), xml::model_description(info).into_bytes()),
+            (format!("binaries/linux64/{id}.so"), so.clone()),
+            ("documentation/index.html".into(), docs::index_html(info).into_bytes()),
+        ];
+        for (name, bytes) in files {
+            z.start_file(name.as_str(), opts).unwrap_or_else(|e| fail(format!("{name}: {e}")));
+            z.write_all(&bytes).unwrap_or_else(|e| fail(format!("{name}: {e}")));
+        }
+        z.finish().unwrap_or_else(|e| fail(format!("{}: {e}", path.display())));
+        println!("wrote {} ({} variables, GUID {})", path.display(), info.table.len(), info.guid);
+    }
+}
