@@ -5,7 +5,10 @@ use super::model::ModelInfo;
 use super::variables::{Causality, Variable};
 
 fn html_escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
 }
 
 fn start_text(v: &Variable) -> String {

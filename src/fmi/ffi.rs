@@ -109,8 +109,7 @@ unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     if n == 0 {
         return Some(&[]);
     }
-    if p.is_null() || !p.is_aligned() || n > isize::MAX as usize / std::mem::size_of::<T>().max(1)
-    {
+    if p.is_null() || !p.is_aligned() || n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
         return None;
     }
     // SAFETY: the host promises `n` readable elements at `p` (FMI contract).
@@ -122,8 +121,7 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     if n == 0 {
         return Some(&mut []);
     }
-    if p.is_null() || !p.is_aligned() || n > isize::MAX as usize / std::mem::size_of::<T>().max(1)
-    {
+    if p.is_null() || !p.is_aligned() || n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
         return None;
     }
     // SAFETY: the host promises `n` writable elements at `p`.
@@ -179,14 +177,24 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let name = unsafe { text(instance_name) };
         let Some(name) = name else {
             if let Some(l) = &logger {
-                l.log("?", Status::Error, "logStatusError", "fmi2Instantiate: instanceName is NULL or not UTF-8");
+                l.log(
+                    "?",
+                    Status::Error,
+                    "logStatusError",
+                    "fmi2Instantiate: instanceName is NULL or not UTF-8",
+                );
             }
             return std::ptr::null_mut();
         };
         // SAFETY: as above.
         let Some(guid) = (unsafe { text(guid) }) else {
             if let Some(l) = &logger {
-                l.log(name, Status::Error, "logStatusError", "fmi2Instantiate: fmuGUID is NULL or not UTF-8");
+                l.log(
+                    name,
+                    Status::Error,
+                    "logStatusError",
+                    "fmi2Instantiate: fmuGUID is NULL or not UTF-8",
+                );
             }
             return std::ptr::null_mut();
         };
@@ -230,7 +238,9 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
             // SAFETY: each is a NUL-terminated string or NULL.
             match unsafe { text(p) } {
                 Some(s) => names.push(s),
-                None => return inst.refuse_call(F, &format!("categories[{i}] is NULL or not UTF-8")),
+                None => {
+                    return inst.refuse_call(F, &format!("categories[{i}] is NULL or not UTF-8"))
+                }
             }
         }
         inst.set_debug_logging(logging_on != 0, &names)
@@ -257,7 +267,9 @@ pub extern "C" fn fmi2SetupExperiment(
 
 #[no_mangle]
 pub extern "C" fn fmi2EnterInitializationMode(c: Component) -> c_int {
-    with_instance(c, "fmi2EnterInitializationMode", |i| i.enter_initialization())
+    with_instance(c, "fmi2EnterInitializationMode", |i| {
+        i.enter_initialization()
+    })
 }
 
 #[no_mangle]
@@ -278,7 +290,12 @@ pub extern "C" fn fmi2Reset(c: Component) -> c_int {
 macro_rules! getter {
     ($fname:ident, $cty:ty, $method:ident, $rty:ty, $conv:expr) => {
         #[no_mangle]
-        pub unsafe extern "C" fn $fname(c: Component, vr: *const VR, n: usize, value: *mut $cty) -> c_int {
+        pub unsafe extern "C" fn $fname(
+            c: Component,
+            vr: *const VR,
+            n: usize,
+            value: *mut $cty,
+        ) -> c_int {
             const F: &str = stringify!($fname);
             with_instance(c, F, |inst| {
                 // SAFETY: `n` elements at each pointer (FMI contract).
@@ -303,10 +320,16 @@ macro_rules! getter {
 }
 
 getter!(fmi2GetInteger, Integer, get_integer, i32, |x| x);
-getter!(fmi2GetBoolean, Boolean, get_boolean, bool, |x: bool| x as c_int);
+getter!(fmi2GetBoolean, Boolean, get_boolean, bool, |x: bool| x
+    as c_int);
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetReal(c: Component, vr: *const VR, n: usize, value: *mut Real) -> c_int {
+pub unsafe extern "C" fn fmi2GetReal(
+    c: Component,
+    vr: *const VR,
+    n: usize,
+    value: *mut Real,
+) -> c_int {
     const F: &str = "fmi2GetReal";
     with_instance(c, F, |inst| {
         // SAFETY: `n` elements at each pointer (FMI contract).
@@ -322,7 +345,12 @@ pub unsafe extern "C" fn fmi2GetReal(c: Component, vr: *const VR, n: usize, valu
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetString(c: Component, vr: *const VR, n: usize, value: *mut Str) -> c_int {
+pub unsafe extern "C" fn fmi2GetString(
+    c: Component,
+    vr: *const VR,
+    n: usize,
+    value: *mut Str,
+) -> c_int {
     const F: &str = "fmi2GetString";
     with_instance(c, F, |inst| {
         // SAFETY: `n` elements at each pointer (FMI contract).
@@ -346,7 +374,12 @@ pub unsafe extern "C" fn fmi2GetString(c: Component, vr: *const VR, n: usize, va
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetReal(c: Component, vr: *const VR, n: usize, value: *const Real) -> c_int {
+pub unsafe extern "C" fn fmi2SetReal(
+    c: Component,
+    vr: *const VR,
+    n: usize,
+    value: *const Real,
+) -> c_int {
     const F: &str = "fmi2SetReal";
     with_instance(c, F, |inst| {
         // SAFETY: `n` elements at each pointer (FMI contract).
@@ -358,7 +391,12 @@ pub unsafe extern "C" fn fmi2SetReal(c: Component, vr: *const VR, n: usize, valu
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetInteger(c: Component, vr: *const VR, n: usize, value: *const Integer) -> c_int {
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: Component,
+    vr: *const VR,
+    n: usize,
+    value: *const Integer,
+) -> c_int {
     const F: &str = "fmi2SetInteger";
     with_instance(c, F, |inst| {
         // SAFETY: `n` elements at each pointer (FMI contract).
@@ -370,7 +408,12 @@ pub unsafe extern "C" fn fmi2SetInteger(c: Component, vr: *const VR, n: usize, v
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetBoolean(c: Component, vr: *const VR, n: usize, value: *const Boolean) -> c_int {
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: Component,
+    vr: *const VR,
+    n: usize,
+    value: *const Boolean,
+) -> c_int {
     const F: &str = "fmi2SetBoolean";
     with_instance(c, F, |inst| {
         // SAFETY: `n` elements at each pointer (FMI contract).
@@ -383,7 +426,12 @@ pub unsafe extern "C" fn fmi2SetBoolean(c: Component, vr: *const VR, n: usize, v
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetString(c: Component, vr: *const VR, n: usize, value: *const Str) -> c_int {
+pub unsafe extern "C" fn fmi2SetString(
+    c: Component,
+    vr: *const VR,
+    n: usize,
+    value: *const Str,
+) -> c_int {
     const F: &str = "fmi2SetString";
     with_instance(c, F, |inst| {
         // SAFETY: `n` elements at each pointer (FMI contract).
@@ -461,7 +509,11 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: Component, state: *mut FmuState) ->
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: Component, state: FmuState, size: *mut usize) -> c_int {
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: Component,
+    state: FmuState,
+    size: *mut usize,
+) -> c_int {
     const F: &str = "fmi2SerializedFMUstateSize";
     with_instance(c, F, |inst| {
         if let Err(s) = inst.check_state_call(F) {
@@ -481,7 +533,12 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: Component, state: FmuStat
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(c: Component, state: FmuState, bytes: *mut c_char, size: usize) -> c_int {
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: Component,
+    state: FmuState,
+    bytes: *mut c_char,
+    size: usize,
+) -> c_int {
     const F: &str = "fmi2SerializeFMUstate";
     with_instance(c, F, |inst| {
         if let Err(s) = inst.check_state_call(F) {
@@ -492,7 +549,10 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(c: Component, state: FmuState, by
             return null_arg(inst, F, "FMUstate");
         };
         if size < s.bytes.len() {
-            let msg = format!("buffer of {size} bytes is too small for the state ({} bytes)", s.bytes.len());
+            let msg = format!(
+                "buffer of {size} bytes is too small for the state ({} bytes)",
+                s.bytes.len()
+            );
             return inst.refuse_call(F, &msg);
         }
         // SAFETY: `size` writable bytes at `bytes` (FMI contract).
@@ -505,7 +565,12 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(c: Component, state: FmuState, by
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: Component, bytes: *const c_char, size: usize, state: *mut FmuState) -> c_int {
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: Component,
+    bytes: *const c_char,
+    size: usize,
+    state: *mut FmuState,
+) -> c_int {
     const F: &str = "fmi2DeSerializeFMUstate";
     with_instance(c, F, |inst| {
         if state.is_null() || !state.is_aligned() {
@@ -540,7 +605,9 @@ pub extern "C" fn fmi2GetDirectionalDerivative(
     _dv_known: *const Real,
     _dv_unknown: *mut Real,
 ) -> c_int {
-    with_instance(c, "fmi2GetDirectionalDerivative", |i| i.get_directional_derivative())
+    with_instance(c, "fmi2GetDirectionalDerivative", |i| {
+        i.get_directional_derivative()
+    })
 }
 
 #[no_mangle]
@@ -554,9 +621,11 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     const F: &str = "fmi2SetRealInputDerivatives";
     with_instance(c, F, |inst| {
         // SAFETY: `n` elements at each pointer (FMI contract).
-        let (Some(vrs), Some(orders), Some(vals)) =
-            (unsafe { slice(vr, n) }, unsafe { slice(order, n) }, unsafe { slice(value, n) })
-        else {
+        let (Some(vrs), Some(orders), Some(vals)) = (
+            unsafe { slice(vr, n) },
+            unsafe { slice(order, n) },
+            unsafe { slice(value, n) },
+        ) else {
             return null_arg(inst, F, "vr, order or value");
         };
         inst.set_input_derivatives(vrs, orders, vals)
@@ -591,17 +660,27 @@ pub extern "C" fn fmi2CancelStep(c: Component) -> c_int {
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetStatus(c: Component, kind: c_int, _value: *mut c_int) -> c_int {
-    with_instance(c, "fmi2GetStatus", |i| i.other_status("fmi2GetStatus", kind))
+    with_instance(c, "fmi2GetStatus", |i| {
+        i.other_status("fmi2GetStatus", kind)
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(c: Component, kind: c_int, _value: *mut Integer) -> c_int {
-    with_instance(c, "fmi2GetIntegerStatus", |i| i.other_status("fmi2GetIntegerStatus", kind))
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: Component,
+    kind: c_int,
+    _value: *mut Integer,
+) -> c_int {
+    with_instance(c, "fmi2GetIntegerStatus", |i| {
+        i.other_status("fmi2GetIntegerStatus", kind)
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetStringStatus(c: Component, kind: c_int, _value: *mut Str) -> c_int {
-    with_instance(c, "fmi2GetStringStatus", |i| i.other_status("fmi2GetStringStatus", kind))
+    with_instance(c, "fmi2GetStringStatus", |i| {
+        i.other_status("fmi2GetStringStatus", kind)
+    })
 }
 
 #[no_mangle]
@@ -623,7 +702,11 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: Component, kind: c_int, value: *mu
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(c: Component, kind: c_int, value: *mut Boolean) -> c_int {
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: Component,
+    kind: c_int,
+    value: *mut Boolean,
+) -> c_int {
     const F: &str = "fmi2GetBooleanStatus";
     with_instance(c, F, |inst| {
         if value.is_null() || !value.is_aligned() {

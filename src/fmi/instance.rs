@@ -81,7 +81,13 @@ impl Phase {
 use Phase::*;
 
 /// Phases in which getters are allowed.
-const GETTERS: &[Phase] = &[InitializationMode, StepComplete, StepFailed, Terminated, Error];
+const GETTERS: &[Phase] = &[
+    InitializationMode,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    Error,
+];
 /// Phases in which FMU-state functions are allowed.
 const STATE_FNS: &[Phase] = &[
     Instantiated,
@@ -408,7 +414,10 @@ impl Instance {
                     let names: Vec<&str> = Category::ALL.iter().map(|k| k.name()).collect();
                     return self.refuse(
                         F,
-                        &format!("unknown log category {c:?} (known: {}, logAll)", names.join(", ")),
+                        &format!(
+                            "unknown log category {c:?} (known: {}, logAll)",
+                            names.join(", ")
+                        ),
                     );
                 }
             }
@@ -500,7 +509,10 @@ impl Instance {
         self.model.terminate(&mut msgs);
         self.emit_all(msgs);
         self.phase = Terminated;
-        self.emit(Category::Events, &format!("terminated at t = {} s", self.time));
+        self.emit(
+            Category::Events,
+            &format!("terminated at t = {} s", self.time),
+        );
         Status::Ok
     }
 
@@ -517,7 +529,10 @@ impl Instance {
         self.experiment = Experiment::default();
         self.time = 0.0;
         self.last_successful_time = 0.0;
-        self.emit(Category::Events, "reset: every variable is at its start value");
+        self.emit(
+            Category::Events,
+            "reset: every variable is at its start value",
+        );
         Status::Ok
     }
 
@@ -558,7 +573,13 @@ impl Instance {
         }
     }
 
-    fn check_set(&mut self, func: &str, vr: u32, ty: VarType, value: Option<f64>) -> Result<(), Status> {
+    fn check_set(
+        &mut self,
+        func: &str,
+        vr: u32,
+        ty: VarType,
+        value: Option<f64>,
+    ) -> Result<(), Status> {
         let v = self.lookup(func, vr, ty)?;
         let phase = self.set_phase().expect("checked by check_phase");
         if !v.settable_in(phase) {
@@ -579,12 +600,18 @@ impl Instance {
             }
             if let Some(min) = v.min {
                 if x < min {
-                    return Err(self.refuse(func, &format!("{} = {x} is below its minimum {min}", v.name)));
+                    return Err(self.refuse(
+                        func,
+                        &format!("{} = {x} is below its minimum {min}", v.name),
+                    ));
                 }
             }
             if let Some(max) = v.max {
                 if x > max {
-                    return Err(self.refuse(func, &format!("{} = {x} is above its maximum {max}", v.name)));
+                    return Err(self.refuse(
+                        func,
+                        &format!("{} = {x} is above its maximum {max}", v.name),
+                    ));
                 }
             }
         }
@@ -618,21 +645,38 @@ impl Instance {
 
     /// fmi2SetReal.
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
-        self.setter("fmi2SetReal", VarType::Real, vrs, values, Some, |m, vr, x| m.set_real(vr, x))
+        self.setter(
+            "fmi2SetReal",
+            VarType::Real,
+            vrs,
+            values,
+            Some,
+            |m, vr, x| m.set_real(vr, x),
+        )
     }
 
     /// fmi2SetInteger.
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Status {
-        self.setter("fmi2SetInteger", VarType::Integer, vrs, values, |x| Some(x as f64), |m, vr, x| {
-            m.set_integer(vr, x)
-        })
+        self.setter(
+            "fmi2SetInteger",
+            VarType::Integer,
+            vrs,
+            values,
+            |x| Some(x as f64),
+            |m, vr, x| m.set_integer(vr, x),
+        )
     }
 
     /// fmi2SetBoolean (any non-zero fmi2Boolean is true).
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Status {
-        self.setter("fmi2SetBoolean", VarType::Boolean, vrs, values, |_| None, |m, vr, x| {
-            m.set_boolean(vr, x)
-        })
+        self.setter(
+            "fmi2SetBoolean",
+            VarType::Boolean,
+            vrs,
+            values,
+            |_| None,
+            |m, vr, x| m.set_boolean(vr, x),
+        )
     }
 
     /// fmi2SetString: `values[i]` is None for a NULL pointer or text that is not UTF-8.
@@ -642,9 +686,14 @@ impl Instance {
             let name = self.info.table.name(vrs[i]);
             return self.refuse(F, &format!("value {i} for {name} is NULL or not UTF-8"));
         }
-        self.setter(F, VarType::String, vrs, values, |_| None, |m, vr, x| {
-            m.set_string(vr, x.unwrap_or_default())
-        })
+        self.setter(
+            F,
+            VarType::String,
+            vrs,
+            values,
+            |_| None,
+            |m, vr, x| m.set_string(vr, x.unwrap_or_default()),
+        )
     }
 
     fn getter<T>(
@@ -674,25 +723,35 @@ impl Instance {
 
     /// fmi2GetReal.
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
-        self.getter("fmi2GetReal", VarType::Real, vrs, out, |m, vr| m.get_real(vr))
+        self.getter("fmi2GetReal", VarType::Real, vrs, out, |m, vr| {
+            m.get_real(vr)
+        })
     }
 
     /// fmi2GetInteger.
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
-        self.getter("fmi2GetInteger", VarType::Integer, vrs, out, |m, vr| m.get_integer(vr))
+        self.getter("fmi2GetInteger", VarType::Integer, vrs, out, |m, vr| {
+            m.get_integer(vr)
+        })
     }
 
     /// fmi2GetBoolean.
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Status {
-        self.getter("fmi2GetBoolean", VarType::Boolean, vrs, out, |m, vr| m.get_boolean(vr))
+        self.getter("fmi2GetBoolean", VarType::Boolean, vrs, out, |m, vr| {
+            m.get_boolean(vr)
+        })
     }
 
     /// fmi2GetString: the strings stay valid until the next call on this instance.
     pub fn get_string(&mut self, vrs: &[u32]) -> Result<&[CString], Status> {
         let mut texts = vec![String::new(); vrs.len()];
-        let s = self.getter("fmi2GetString", VarType::String, vrs, &mut texts, |m, vr| {
-            m.get_string(vr)
-        });
+        let s = self.getter(
+            "fmi2GetString",
+            VarType::String,
+            vrs,
+            &mut texts,
+            |m, vr| m.get_string(vr),
+        );
         if s != Status::Ok {
             return Err(s);
         }
@@ -720,11 +779,20 @@ impl Instance {
             if !(order == 1 || order == 2) {
                 return self.refuse(
                     F,
-                    &format!("derivative order {order} of {} is not supported (1 and 2 are)", v.name),
+                    &format!(
+                        "derivative order {order} of {} is not supported (1 and 2 are)",
+                        v.name
+                    ),
                 );
             }
             if !x.is_finite() {
-                return self.refuse(F, &format!("derivative of order {order} of {} = {x} is not finite", v.name));
+                return self.refuse(
+                    F,
+                    &format!(
+                        "derivative of order {order} of {} = {x} is not finite",
+                        v.name
+                    ),
+                );
             }
         }
         // A dry run on the model's own rules first, so that a refusal changes nothing.
@@ -760,7 +828,10 @@ impl Instance {
             return s;
         }
         let _ = vrs;
-        self.refuse(F, "output derivatives are not supported (maxOutputDerivativeOrder = 0)")
+        self.refuse(
+            F,
+            "output derivatives are not supported (maxOutputDerivativeOrder = 0)",
+        )
     }
 
     /// fmi2GetDirectionalDerivative: not supported.
@@ -769,7 +840,10 @@ impl Instance {
         if let Err(s) = self.check_phase(F, GETTERS) {
             return s;
         }
-        self.refuse(F, "directional derivatives are not supported (providesDirectionalDerivative = false)")
+        self.refuse(
+            F,
+            "directional derivatives are not supported (providesDirectionalDerivative = false)",
+        )
     }
 
     /// fmi2DoStep.
@@ -828,7 +902,10 @@ impl Instance {
         if let Err(s) = self.check_phase(F, STATE_FNS) {
             return s;
         }
-        self.refuse(F, "not supported: fmi2DoStep is synchronous (canRunAsynchronuously = false)")
+        self.refuse(
+            F,
+            "not supported: fmi2DoStep is synchronous (canRunAsynchronuously = false)",
+        )
     }
 
     /// fmi2GetRealStatus.
@@ -837,7 +914,10 @@ impl Instance {
         self.check_phase(F, STATUS_FNS)?;
         match StatusKind::from_i32(kind) {
             Some(StatusKind::LastSuccessfulTime) => Ok(self.last_successful_time),
-            _ => Err(self.refuse(F, &format!("status kind {kind} has no Real value (fmi2LastSuccessfulTime = 2 has)"))),
+            _ => Err(self.refuse(
+                F,
+                &format!("status kind {kind} has no Real value (fmi2LastSuccessfulTime = 2 has)"),
+            )),
         }
     }
 
@@ -847,7 +927,10 @@ impl Instance {
         self.check_phase(F, STATUS_FNS)?;
         match StatusKind::from_i32(kind) {
             Some(StatusKind::Terminated) => Ok(false),
-            _ => Err(self.refuse(F, &format!("status kind {kind} has no Boolean value (fmi2Terminated = 3 has)"))),
+            _ => Err(self.refuse(
+                F,
+                &format!("status kind {kind} has no Boolean value (fmi2Terminated = 3 has)"),
+            )),
         }
     }
 
@@ -876,7 +959,11 @@ impl Instance {
     pub fn get_state(&mut self) -> Result<SavedState, Status> {
         const F: &str = "fmi2GetFMUstate";
         self.check_phase(F, STATE_FNS)?;
-        let bytes = state::seal(&self.info.guid, &self.glue_bytes(), &self.model.save_state());
+        let bytes = state::seal(
+            &self.info.guid,
+            &self.glue_bytes(),
+            &self.model.save_state(),
+        );
         Ok(SavedState { bytes })
     }
 
@@ -913,7 +1000,12 @@ impl Instance {
         if let Err(e) = self.model.restore_state(payload) {
             return self.refuse(F, &e.to_string());
         }
-        (self.phase, self.time, self.last_successful_time, self.experiment) = g;
+        (
+            self.phase,
+            self.time,
+            self.last_successful_time,
+            self.experiment,
+        ) = g;
         Status::Ok
     }
 
@@ -979,9 +1071,18 @@ mod tests {
 
     #[test]
     fn resource_locations_parse() {
-        assert_eq!(resource_path("file:///tmp/a%20b/").unwrap(), std::path::PathBuf::from("/tmp/a b/"));
-        assert_eq!(resource_path("file:/tmp/x").unwrap(), std::path::PathBuf::from("/tmp/x"));
-        assert_eq!(resource_path("file://localhost/tmp/x").unwrap(), std::path::PathBuf::from("/tmp/x"));
+        assert_eq!(
+            resource_path("file:///tmp/a%20b/").unwrap(),
+            std::path::PathBuf::from("/tmp/a b/")
+        );
+        assert_eq!(
+            resource_path("file:/tmp/x").unwrap(),
+            std::path::PathBuf::from("/tmp/x")
+        );
+        assert_eq!(
+            resource_path("file://localhost/tmp/x").unwrap(),
+            std::path::PathBuf::from("/tmp/x")
+        );
         assert!(resource_path("http://x/y").is_err());
         assert!(resource_path("file:///a%zz").is_err());
     }

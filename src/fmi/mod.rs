@@ -6,11 +6,11 @@
 //!   generated XML, the GUID and the documentation.
 //! - `ffi`: every `extern "C"` function and all `unsafe` code.
 
+pub mod docs;
+mod ffi;
+pub mod instance;
 pub mod model;
-pub mod variables;
 pub mod robot;
 pub mod state;
+pub mod variables;
 pub mod xml;
-pub mod instance;
-mod ffi;
-pub mod docs;

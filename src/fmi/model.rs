@@ -72,8 +72,12 @@ impl Category {
     /// Its description in the XML.
     pub fn description(self) -> &'static str {
         match self {
-            Category::Events => "Lifecycle events: instantiation, initialization, reset, termination",
-            Category::Warning => "Warnings: the call succeeded with a problem (e.g. the step log failed)",
+            Category::Events => {
+                "Lifecycle events: instantiation, initialization, reset, termination"
+            }
+            Category::Warning => {
+                "Warnings: the call succeeded with a problem (e.g. the step log failed)"
+            }
             Category::Error => "Refused calls and failed steps, with the offending value",
             Category::Fatal => "Fatal errors: the instance is unusable",
             Category::Debug => "Verbose diagnostics",

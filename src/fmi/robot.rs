@@ -29,7 +29,12 @@ const RATES: [&str; 6] = [
     "yaw_rate",
 ];
 const ACCS: [&str; 6] = [
-    "a_north", "a_east", "a_down", "roll_acc", "pitch_acc", "yaw_acc",
+    "a_north",
+    "a_east",
+    "a_down",
+    "roll_acc",
+    "pitch_acc",
+    "yaw_acc",
 ];
 const POSE: [&str; 6] = ["x", "y", "z", "roll", "pitch", "yaw"];
 const POSE_RATE: [&str; 6] = ["v_x", "v_y", "v_z", "roll_rate", "pitch_rate", "yaw_rate"];
@@ -142,7 +147,10 @@ fn build() -> Tables {
                 0 if i < 3 => format!("Rotator origin O_A, {} coordinate in N (NED)", AXES[i]),
                 0 => format!("Rotator {} angle (zyx Euler, Eq. 1)", AXES[i]),
                 6 => format!("Rate of rotator.{} (see rotator.derivatives)", AXES[i]),
-                _ => format!("Acceleration of rotator.{} (see rotator.derivatives)", AXES[i]),
+                _ => format!(
+                    "Acceleration of rotator.{} (see rotator.derivatives)",
+                    AXES[i]
+                ),
             };
             add(
                 &mut t,
@@ -169,7 +177,11 @@ fn build() -> Tables {
                 };
                 let idx = 6 * b + i;
                 let start = if k == 0 { sp[idx] } else { 0.0 };
-                let kind = ["Desired", "Feed-forward rate of the desired", "Feed-forward acceleration of the desired"][k / 12];
+                let kind = [
+                    "Desired",
+                    "Feed-forward rate of the desired",
+                    "Feed-forward acceleration of the desired",
+                ][k / 12];
                 add(
                     &mut t,
                     Variable::real(format!("target.{body}.{n}"), Causality::Input)
@@ -198,96 +210,441 @@ fn build() -> Tables {
     for i in 0..CABLES {
         let c = i + 1;
         add(&mut t, out(format!("cable[{c}].tension"), VarType::Real, "N", format!("Tension of cable {c} applied by the plant, clipped to [cable.tension_min, cable.tension_max]")), Slot::Out(Out::Tension(i)));
-        add(&mut t, out(format!("cable[{c}].tension_cmd"), VarType::Real, "N", format!("Tension of cable {c} commanded by the sliding-mode controller")), Slot::Out(Out::TensionCmd(i)));
-        add(&mut t, out(format!("cable[{c}].length"), VarType::Real, "m", format!("Length of cable {c} (over the pulley for cables 7-12)")), Slot::Out(Out::Length(i)));
-        add(&mut t, out(format!("cable[{c}].length_rate"), VarType::Real, "m/s", format!("Pay-out rate of cable {c}")), Slot::Out(Out::LengthRate(i)));
-        add(&mut t, out(format!("cable[{c}].slack"), VarType::Boolean, "", format!("Cable {c}: commanded tension below cable.tension_min during the last step")), Slot::Out(Out::Slack(i)));
-        add(&mut t, out(format!("cable[{c}].saturated"), VarType::Boolean, "", format!("Cable {c}: commanded tension above cable.tension_max during the last step")), Slot::Out(Out::Saturated(i)));
+        add(
+            &mut t,
+            out(
+                format!("cable[{c}].tension_cmd"),
+                VarType::Real,
+                "N",
+                format!("Tension of cable {c} commanded by the sliding-mode controller"),
+            ),
+            Slot::Out(Out::TensionCmd(i)),
+        );
+        add(
+            &mut t,
+            out(
+                format!("cable[{c}].length"),
+                VarType::Real,
+                "m",
+                format!("Length of cable {c} (over the pulley for cables 7-12)"),
+            ),
+            Slot::Out(Out::Length(i)),
+        );
+        add(
+            &mut t,
+            out(
+                format!("cable[{c}].length_rate"),
+                VarType::Real,
+                "m/s",
+                format!("Pay-out rate of cable {c}"),
+            ),
+            Slot::Out(Out::LengthRate(i)),
+        );
+        add(
+            &mut t,
+            out(
+                format!("cable[{c}].slack"),
+                VarType::Boolean,
+                "",
+                format!(
+                    "Cable {c}: commanded tension below cable.tension_min during the last step"
+                ),
+            ),
+            Slot::Out(Out::Slack(i)),
+        );
+        add(
+            &mut t,
+            out(
+                format!("cable[{c}].saturated"),
+                VarType::Boolean,
+                "",
+                format!(
+                    "Cable {c}: commanded tension above cable.tension_max during the last step"
+                ),
+            ),
+            Slot::Out(Out::Saturated(i)),
+        );
     }
     for (b, body) in BODIES.iter().enumerate() {
         for i in 0..6 {
             let unit = if i < 3 { "m" } else { "rad" };
-            add(&mut t, out(format!("{body}.{}", POSE[i]), VarType::Real, unit, format!("{body} {} relative to the rotator, in A", POSE[i])), Slot::Out(Out::X(6 * b + i)));
+            add(
+                &mut t,
+                out(
+                    format!("{body}.{}", POSE[i]),
+                    VarType::Real,
+                    unit,
+                    format!("{body} {} relative to the rotator, in A", POSE[i]),
+                ),
+                Slot::Out(Out::X(6 * b + i)),
+            );
         }
         for i in 0..6 {
             let unit = if i < 3 { "m/s" } else { "rad/s" };
-            add(&mut t, out(format!("{body}.{}", POSE_RATE[i]), VarType::Real, unit, format!("Rate of {body}.{} relative to the rotator, in A", POSE[i])), Slot::Out(Out::XDot(6 * b + i)));
+            add(
+                &mut t,
+                out(
+                    format!("{body}.{}", POSE_RATE[i]),
+                    VarType::Real,
+                    unit,
+                    format!("Rate of {body}.{} relative to the rotator, in A", POSE[i]),
+                ),
+                Slot::Out(Out::XDot(6 * b + i)),
+            );
         }
     }
     for i in 0..3 {
-        add(&mut t, out(format!("effector.{}", NED[i]), VarType::Real, "m", format!("End-effector origin O_C, {} coordinate in the inertial frame N", NED[i])), Slot::Out(Out::EffectorNed(i)));
+        add(
+            &mut t,
+            out(
+                format!("effector.{}", NED[i]),
+                VarType::Real,
+                "m",
+                format!(
+                    "End-effector origin O_C, {} coordinate in the inertial frame N",
+                    NED[i]
+                ),
+            ),
+            Slot::Out(Out::EffectorNed(i)),
+        );
     }
     for i in 0..3 {
-        add(&mut t, out(format!("rotator.force.{}", NED[i]), VarType::Real, "N", format!("Cables' force on the rotator (ship), {} component in N", NED[i])), Slot::Out(Out::Force(i)));
+        add(
+            &mut t,
+            out(
+                format!("rotator.force.{}", NED[i]),
+                VarType::Real,
+                "N",
+                format!(
+                    "Cables' force on the rotator (ship), {} component in N",
+                    NED[i]
+                ),
+            ),
+            Slot::Out(Out::Force(i)),
+        );
     }
     for i in 0..3 {
-        add(&mut t, out(format!("rotator.moment.{}", NED[i]), VarType::Real, "N.m", format!("Cables' moment on the rotator about O_A, {} component in N", NED[i])), Slot::Out(Out::Moment(i)));
+        add(
+            &mut t,
+            out(
+                format!("rotator.moment.{}", NED[i]),
+                VarType::Real,
+                "N.m",
+                format!(
+                    "Cables' moment on the rotator about O_A, {} component in N",
+                    NED[i]
+                ),
+            ),
+            Slot::Out(Out::Moment(i)),
+        );
     }
-    add(&mut t, out("control.error_norm".into(), VarType::Real, "", "Norm of the tracking error x - x_d (m and rad mixed)".into()), Slot::Out(Out::ErrorNorm));
-    add(&mut t, out("control.surface_norm".into(), VarType::Real, "", "Norm of the sliding surface s (Eq. 27)".into()), Slot::Out(Out::SurfaceNorm));
+    add(
+        &mut t,
+        out(
+            "control.error_norm".into(),
+            VarType::Real,
+            "",
+            "Norm of the tracking error x - x_d (m and rad mixed)".into(),
+        ),
+        Slot::Out(Out::ErrorNorm),
+    );
+    add(
+        &mut t,
+        out(
+            "control.surface_norm".into(),
+            VarType::Real,
+            "",
+            "Norm of the sliding surface s (Eq. 27)".into(),
+        ),
+        Slot::Out(Out::SurfaceNorm),
+    );
     add(&mut t, out("control.slack_count".into(), VarType::Integer, "", "Controller evaluations in the last step whose command was below cable.tension_min, summed over cables".into()), Slot::Out(Out::SlackCount));
     add(&mut t, out("control.saturated_count".into(), VarType::Integer, "", "Controller evaluations in the last step whose command was above cable.tension_max, summed over cables".into()), Slot::Out(Out::SaturatedCount));
 
     // Parameters.
-    add(&mut t, p_real("spreader.mass".into(), "kg", d.spreader.mass, "Mass of the upper spreader B (Table I)".into()), Slot::Param(|p, _| &mut p.spreader.mass, 0));
-    add(&mut t, p_real("effector.mass".into(), "kg", d.effector.mass, "Mass of the end-effector C with its load (Table I)".into()), Slot::Param(|p, _| &mut p.effector.mass, 0));
+    add(
+        &mut t,
+        p_real(
+            "spreader.mass".into(),
+            "kg",
+            d.spreader.mass,
+            "Mass of the upper spreader B (Table I)".into(),
+        ),
+        Slot::Param(|p, _| &mut p.spreader.mass, 0),
+    );
+    add(
+        &mut t,
+        p_real(
+            "effector.mass".into(),
+            "kg",
+            d.effector.mass,
+            "Mass of the end-effector C with its load (Table I)".into(),
+        ),
+        Slot::Param(|p, _| &mut p.effector.mass, 0),
+    );
     for i in 0..3 {
-        add(&mut t, p_real(format!("spreader.inertia[{}]", i + 1), "kg.m2", d.spreader.inertia[i], format!("Principal moment of inertia {} of B about its body axes", i + 1)), Slot::Param(|p, i| &mut p.spreader.inertia[i], i));
+        add(
+            &mut t,
+            p_real(
+                format!("spreader.inertia[{}]", i + 1),
+                "kg.m2",
+                d.spreader.inertia[i],
+                format!(
+                    "Principal moment of inertia {} of B about its body axes",
+                    i + 1
+                ),
+            ),
+            Slot::Param(|p, i| &mut p.spreader.inertia[i], i),
+        );
     }
     for i in 0..3 {
-        add(&mut t, p_real(format!("effector.inertia[{}]", i + 1), "kg.m2", d.effector.inertia[i], format!("Principal moment of inertia {} of C about its body axes", i + 1)), Slot::Param(|p, i| &mut p.effector.inertia[i], i));
+        add(
+            &mut t,
+            p_real(
+                format!("effector.inertia[{}]", i + 1),
+                "kg.m2",
+                d.effector.inertia[i],
+                format!(
+                    "Principal moment of inertia {} of C about its body axes",
+                    i + 1
+                ),
+            ),
+            Slot::Param(|p, i| &mut p.effector.inertia[i], i),
+        );
     }
     for i in 0..12 {
         for k in 0..3 {
-            add(&mut t, p_real(format!("anchor.rotator[{}].{}", i + 1, XYZ[k]), "m", d.geometry.rotator[i][k], format!("Rotator attachment point A_{} of cable {}, {} in A (Table I)", i + 1, i + 1, XYZ[k])), Slot::Param(|p, j| &mut p.geometry.rotator[j / 3][j % 3], 3 * i + k));
+            add(
+                &mut t,
+                p_real(
+                    format!("anchor.rotator[{}].{}", i + 1, XYZ[k]),
+                    "m",
+                    d.geometry.rotator[i][k],
+                    format!(
+                        "Rotator attachment point A_{} of cable {}, {} in A (Table I)",
+                        i + 1,
+                        i + 1,
+                        XYZ[k]
+                    ),
+                ),
+                Slot::Param(|p, j| &mut p.geometry.rotator[j / 3][j % 3], 3 * i + k),
+            );
         }
     }
     for i in 0..12 {
         for k in 0..3 {
-            add(&mut t, p_real(format!("anchor.spreader[{}].{}", i + 1, XYZ[k]), "m", d.geometry.spreader[i][k], format!("Spreader attachment point B_{} of cable {}, {} in B (Table I)", i + 1, i + 1, XYZ[k])), Slot::Param(|p, j| &mut p.geometry.spreader[j / 3][j % 3], 3 * i + k));
+            add(
+                &mut t,
+                p_real(
+                    format!("anchor.spreader[{}].{}", i + 1, XYZ[k]),
+                    "m",
+                    d.geometry.spreader[i][k],
+                    format!(
+                        "Spreader attachment point B_{} of cable {}, {} in B (Table I)",
+                        i + 1,
+                        i + 1,
+                        XYZ[k]
+                    ),
+                ),
+                Slot::Param(|p, j| &mut p.geometry.spreader[j / 3][j % 3], 3 * i + k),
+            );
         }
     }
     for i in 0..6 {
         for k in 0..3 {
-            add(&mut t, p_real(format!("anchor.effector[{}].{}", i + 1, XYZ[k]), "m", d.geometry.effector[i][k], format!("End-effector pulley point C_{} (cable {} runs over it), {} in C (Table I)", i + 1, i + 7, XYZ[k])), Slot::Param(|p, j| &mut p.geometry.effector[j / 3][j % 3], 3 * i + k));
+            add(
+                &mut t,
+                p_real(
+                    format!("anchor.effector[{}].{}", i + 1, XYZ[k]),
+                    "m",
+                    d.geometry.effector[i][k],
+                    format!(
+                        "End-effector pulley point C_{} (cable {} runs over it), {} in C (Table I)",
+                        i + 1,
+                        i + 7,
+                        XYZ[k]
+                    ),
+                ),
+                Slot::Param(|p, j| &mut p.geometry.effector[j / 3][j % 3], 3 * i + k),
+            );
         }
     }
     for i in 0..12 {
-        add(&mut t, p_real(format!("control.lambda[{}]", i + 1), "1/s", d.control.lambda[i], format!("Sliding surface slope Lambda_{} (Eq. 27)", i + 1)), Slot::Param(|p, i| &mut p.control.lambda[i], i));
+        add(
+            &mut t,
+            p_real(
+                format!("control.lambda[{}]", i + 1),
+                "1/s",
+                d.control.lambda[i],
+                format!("Sliding surface slope Lambda_{} (Eq. 27)", i + 1),
+            ),
+            Slot::Param(|p, i| &mut p.control.lambda[i], i),
+        );
     }
     for i in 0..12 {
-        add(&mut t, p_real(format!("control.eta[{}]", i + 1), "", d.control.eta[i], format!("Reaching margin eta_{} (Eq. 31; m/s2 for positions, rad/s2 for angles)", i + 1)), Slot::Param(|p, i| &mut p.control.eta[i], i));
+        add(
+            &mut t,
+            p_real(
+                format!("control.eta[{}]", i + 1),
+                "",
+                d.control.eta[i],
+                format!(
+                    "Reaching margin eta_{} (Eq. 31; m/s2 for positions, rad/s2 for angles)",
+                    i + 1
+                ),
+            ),
+            Slot::Param(|p, i| &mut p.control.eta[i], i),
+        );
     }
     for i in 0..12 {
-        add(&mut t, p_real(format!("control.k[{}]", i + 1), "", d.control.k[i], format!("Switching gain k_{} used when control.auto_gains is false (m/s2 or rad/s2)", i + 1)), Slot::Param(|p, i| &mut p.control.k[i], i));
+        add(
+            &mut t,
+            p_real(
+                format!("control.k[{}]", i + 1),
+                "",
+                d.control.k[i],
+                format!(
+                    "Switching gain k_{} used when control.auto_gains is false (m/s2 or rad/s2)",
+                    i + 1
+                ),
+            ),
+            Slot::Param(|p, i| &mut p.control.k[i], i),
+        );
     }
     add(&mut t, Variable::boolean("control.auto_gains", Causality::Parameter).start(Value::Boolean(d.control.auto_gains)).describe("Derive the gains k_i from the sea bound (Eq. 31, 35) when true; use control.k otherwise"), Slot::AutoGains);
-    add(&mut t, p_real("control.phi".into(), "", d.control.phi, "Boundary layer thickness Phi of sat(s/Phi) (Eq. 32; the paper gives none)".into()), Slot::Param(|p, _| &mut p.control.phi, 0));
+    add(
+        &mut t,
+        p_real(
+            "control.phi".into(),
+            "",
+            d.control.phi,
+            "Boundary layer thickness Phi of sat(s/Phi) (Eq. 32; the paper gives none)".into(),
+        ),
+        Slot::Param(|p, _| &mut p.control.phi, 0),
+    );
     add(&mut t, Variable::integer("control.switching", Causality::Parameter).start(Value::Integer(0)).range(Some(0.0), Some(1.0)).describe("Switching function: 0 = sat(s/Phi) boundary layer (Eq. 32), 1 = sgn(s) (Eq. 30, chatters)"), Slot::Switching);
-    add(&mut t, p_real("control.period".into(), "s", d.control.period, "Controller sample period; 0 = continuous (evaluated at every integrator stage)".into()), Slot::Param(|p, _| &mut p.control.period, 0));
+    add(
+        &mut t,
+        p_real(
+            "control.period".into(),
+            "s",
+            d.control.period,
+            "Controller sample period; 0 = continuous (evaluated at every integrator stage)".into(),
+        ),
+        Slot::Param(|p, _| &mut p.control.period, 0),
+    );
     for i in 0..6 {
         let unit = if i < 3 { "m" } else { "rad" };
         add(&mut t, p_real(format!("sea.amplitude.{}", AXES[i]), unit, d.control.sea.amplitude[i], format!("Design sea motion: amplitude of the rotator's {} motion behind the disturbance bound (Eq. 35)", AXES[i])), Slot::Param(|p, i| &mut p.control.sea.amplitude[i], i));
     }
     for i in 0..6 {
-        add(&mut t, p_real(format!("sea.frequency.{}", AXES[i]), "rad/s", d.control.sea.frequency[i], format!("Design sea motion: angular frequency of the rotator's {} motion (Eq. 35)", AXES[i])), Slot::Param(|p, i| &mut p.control.sea.frequency[i], i));
+        add(
+            &mut t,
+            p_real(
+                format!("sea.frequency.{}", AXES[i]),
+                "rad/s",
+                d.control.sea.frequency[i],
+                format!(
+                    "Design sea motion: angular frequency of the rotator's {} motion (Eq. 35)",
+                    AXES[i]
+                ),
+            ),
+            Slot::Param(|p, i| &mut p.control.sea.frequency[i], i),
+        );
     }
-    add(&mut t, p_real("cable.tension_min".into(), "N", d.cable.tension_min, "Lowest tension a cable holds; commands below it are clipped and flagged slack".into()), Slot::Param(|p, _| &mut p.cable.tension_min, 0));
-    add(&mut t, p_real("cable.tension_max".into(), "N", d.cable.tension_max, "Highest tension a winch applies; commands above it are clipped and flagged saturated".into()), Slot::Param(|p, _| &mut p.cable.tension_max, 0));
+    add(
+        &mut t,
+        p_real(
+            "cable.tension_min".into(),
+            "N",
+            d.cable.tension_min,
+            "Lowest tension a cable holds; commands below it are clipped and flagged slack".into(),
+        ),
+        Slot::Param(|p, _| &mut p.cable.tension_min, 0),
+    );
+    add(
+        &mut t,
+        p_real(
+            "cable.tension_max".into(),
+            "N",
+            d.cable.tension_max,
+            "Highest tension a winch applies; commands above it are clipped and flagged saturated"
+                .into(),
+        ),
+        Slot::Param(|p, _| &mut p.cable.tension_max, 0),
+    );
     add(&mut t, p_real("solver.step".into(), "s", d.solver.step, "Largest internal RK4 step; each communication step is split into equal sub-steps no longer than this".into()), Slot::Param(|p, _| &mut p.solver.step, 0));
-    add(&mut t, p_real("solver.max_condition".into(), "", d.solver.max_condition, "Largest accepted condition number of the structure matrix J at the initial state".into()), Slot::Param(|p, _| &mut p.solver.max_condition, 0));
-    add(&mut t, p_real("gravity".into(), "m/s2", d.gravity, "Gravitational acceleration, +down in N".into()), Slot::Param(|p, _| &mut p.gravity, 0));
+    add(
+        &mut t,
+        p_real(
+            "solver.max_condition".into(),
+            "",
+            d.solver.max_condition,
+            "Largest accepted condition number of the structure matrix J at the initial state"
+                .into(),
+        ),
+        Slot::Param(|p, _| &mut p.solver.max_condition, 0),
+    );
+    add(
+        &mut t,
+        p_real(
+            "gravity".into(),
+            "m/s2",
+            d.gravity,
+            "Gravitational acceleration, +down in N".into(),
+        ),
+        Slot::Param(|p, _| &mut p.gravity, 0),
+    );
     for (b, body) in BODIES.iter().enumerate() {
         for i in 0..6 {
             let unit = if i < 3 { "m" } else { "rad" };
-            add(&mut t, p_real(format!("initial.{body}.{}", POSE[i]), unit, d.initial[6 * b + i], format!("Initial {body} {} relative to the rotator, in A (at rest relative to A)", POSE[i])), Slot::Param(|p, j| &mut p.initial[j], 6 * b + i));
+            add(
+                &mut t,
+                p_real(
+                    format!("initial.{body}.{}", POSE[i]),
+                    unit,
+                    d.initial[6 * b + i],
+                    format!(
+                        "Initial {body} {} relative to the rotator, in A (at rest relative to A)",
+                        POSE[i]
+                    ),
+                ),
+                Slot::Param(|p, j| &mut p.initial[j], 6 * b + i),
+            );
         }
     }
     add(&mut t, Variable::integer("rotator.derivatives", Causality::Parameter).start(Value::Integer(DerivativeSource::Auto as i32)).range(Some(0.0), Some(3.0)).describe("Source of the rotator's rates and accelerations: 0 = the rate/acceleration inputs as given; 1 = fmi2SetRealInputDerivatives on the pose inputs; 2 = finite differences of the pose history; 3 = auto, per axis: inputs if the host set any rate/acceleration input of that axis, else input derivatives if set, else the pose history"), Slot::Derivatives);
-    add(&mut t, Variable::boolean("log.enabled", Causality::Parameter).start(Value::Boolean(true)).describe("Write the MCAP step log"), Slot::LogEnabled);
-    add(&mut t, Variable::string("log.path", Causality::Parameter).start(Value::String(String::new())).describe("Step log file; empty = <instanceName>.mcap in the working directory"), Slot::LogPath);
-    add(&mut t, Variable::integer("log.decimation", Causality::Parameter).start(Value::Integer(1)).range(Some(1.0), None).describe("Log every Nth communication step"), Slot::LogDecimation);
-    add(&mut t, Variable::real("log.scene_rate", Causality::Parameter).start(Value::Real(30.0)).unit("Hz").range(Some(0.0), None).describe("Rate of the /scene topic (3D view) in the step log"), Slot::LogSceneRate);
+    add(
+        &mut t,
+        Variable::boolean("log.enabled", Causality::Parameter)
+            .start(Value::Boolean(true))
+            .describe("Write the MCAP step log"),
+        Slot::LogEnabled,
+    );
+    add(
+        &mut t,
+        Variable::string("log.path", Causality::Parameter)
+            .start(Value::String(String::new()))
+            .describe("Step log file; empty = <instanceName>.mcap in the working directory"),
+        Slot::LogPath,
+    );
+    add(
+        &mut t,
+        Variable::integer("log.decimation", Causality::Parameter)
+            .start(Value::Integer(1))
+            .range(Some(1.0), None)
+            .describe("Log every Nth communication step"),
+        Slot::LogDecimation,
+    );
+    add(
+        &mut t,
+        Variable::real("log.scene_rate", Causality::Parameter)
+            .start(Value::Real(30.0))
+            .unit("Hz")
+            .range(Some(0.0), None)
+            .describe("Rate of the /scene topic (3D view) in the step log"),
+        Slot::LogSceneRate,
+    );
     add(&mut t, Variable::real("log.epoch", Causality::Parameter).start(Value::Real(0.0)).unit("s").range(Some(0.0), None).describe("Unix time (s) that simulation time 0 maps to in the log; 0 = the wall-clock time at instantiation"), Slot::LogEpoch);
     let info = ModelInfo::new(
         MODEL_IDENTIFIER,
@@ -620,10 +977,20 @@ impl Model for CableRobot {
                     Out::Moment(i) => out.rotator_moment[i],
                     Out::ErrorNorm => out.error_norm(),
                     Out::SurfaceNorm => out.surface_norm(),
-                    _ => return Err(ModelError::error(format!("{} is not a Real", Self::name(vr)))),
+                    _ => {
+                        return Err(ModelError::error(format!(
+                            "{} is not a Real",
+                            Self::name(vr)
+                        )))
+                    }
                 }
             }
-            _ => return Err(ModelError::error(format!("{} is not a Real", Self::name(vr)))),
+            _ => {
+                return Err(ModelError::error(format!(
+                    "{} is not a Real",
+                    Self::name(vr)
+                )))
+            }
         })
     }
 
@@ -640,7 +1007,12 @@ impl Model for CableRobot {
                 self.outputs()?;
                 self.report.saturated_count.min(i32::MAX as u32) as i32
             }
-            _ => return Err(ModelError::error(format!("{} is not an Integer", Self::name(vr)))),
+            _ => {
+                return Err(ModelError::error(format!(
+                    "{} is not an Integer",
+                    Self::name(vr)
+                )))
+            }
         })
     }
 
@@ -650,14 +1022,22 @@ impl Model for CableRobot {
             Slot::LogEnabled => self.log.enabled,
             Slot::Out(Out::Slack(i)) => self.outputs()?.slack[i],
             Slot::Out(Out::Saturated(i)) => self.outputs()?.saturated[i],
-            _ => return Err(ModelError::error(format!("{} is not a Boolean", Self::name(vr)))),
+            _ => {
+                return Err(ModelError::error(format!(
+                    "{} is not a Boolean",
+                    Self::name(vr)
+                )))
+            }
         })
     }
 
     fn get_string(&mut self, vr: u32) -> Result<String, ModelError> {
         match Self::slot(vr)? {
             Slot::LogPath => Ok(self.log.path.clone()),
-            _ => Err(ModelError::error(format!("{} is not a String", Self::name(vr)))),
+            _ => Err(ModelError::error(format!(
+                "{} is not a String",
+                Self::name(vr)
+            ))),
         }
     }
 
@@ -678,7 +1058,12 @@ impl Model for CableRobot {
                 self.targets_in[i] = value;
                 self.invalidate();
             }
-            _ => return Err(ModelError::error(format!("{} cannot be set", Self::name(vr)))),
+            _ => {
+                return Err(ModelError::error(format!(
+                    "{} cannot be set",
+                    Self::name(vr)
+                )))
+            }
         }
         Ok(())
     }
@@ -688,7 +1073,12 @@ impl Model for CableRobot {
             Slot::Switching => self.switching = value,
             Slot::Derivatives => self.derivatives = value,
             Slot::LogDecimation => self.log.decimation = value,
-            _ => return Err(ModelError::error(format!("{} cannot be set", Self::name(vr)))),
+            _ => {
+                return Err(ModelError::error(format!(
+                    "{} cannot be set",
+                    Self::name(vr)
+                )))
+            }
         }
         self.invalidate();
         Ok(())
@@ -698,7 +1088,12 @@ impl Model for CableRobot {
         match Self::slot(vr)? {
             Slot::AutoGains => self.params.control.auto_gains = value,
             Slot::LogEnabled => self.log.enabled = value,
-            _ => return Err(ModelError::error(format!("{} cannot be set", Self::name(vr)))),
+            _ => {
+                return Err(ModelError::error(format!(
+                    "{} cannot be set",
+                    Self::name(vr)
+                )))
+            }
         }
         self.invalidate();
         Ok(())
@@ -707,7 +1102,12 @@ impl Model for CableRobot {
     fn set_string(&mut self, vr: u32, value: &str) -> Result<(), ModelError> {
         match Self::slot(vr)? {
             Slot::LogPath => self.log.path = value.to_owned(),
-            _ => return Err(ModelError::error(format!("{} cannot be set", Self::name(vr)))),
+            _ => {
+                return Err(ModelError::error(format!(
+                    "{} cannot be set",
+                    Self::name(vr)
+                )))
+            }
         }
         Ok(())
     }
@@ -911,7 +1311,9 @@ impl Model for CableRobot {
         next.report.saturated = r.bools().map_err(state_error)?;
         r.finish().map_err(state_error)?;
         if let Some(snap) = snap {
-            let out = outputs.ok_or_else(|| state_error(StateError::Invalid("simulation without outputs".into())))?;
+            let out = outputs.ok_or_else(|| {
+                state_error(StateError::Invalid("simulation without outputs".into()))
+            })?;
             let mut sim = next.build_sim()?;
             sim.restore(
                 &snap,
@@ -937,8 +1339,9 @@ impl Model for CableRobot {
         if let Some(l) = self.logger.as_mut() {
             if let Err(e) = l.log_message(time, category.level(), category.name(), text) {
                 self.logger = None;
-                self.pending_warnings
-                    .push(format!("{e}; the step log is closed, the simulation goes on"));
+                self.pending_warnings.push(format!(
+                    "{e}; the step log is closed, the simulation goes on"
+                ));
             }
         }
     }
@@ -1108,7 +1511,8 @@ mod tests {
         }
         m.set_boolean(table.vr("log.enabled"), false).unwrap();
         let mut log = Vec::new();
-        m.enter_initialization(&Experiment::default(), &mut log).unwrap();
+        m.enter_initialization(&Experiment::default(), &mut log)
+            .unwrap();
         m.exit_initialization(&mut log).unwrap();
         m.do_step(0.0, 0.01, &mut log).unwrap();
         let blob = m.save_state();
@@ -1116,7 +1520,10 @@ mod tests {
         let a = m.get_real(table.vr("cable[4].tension")).unwrap();
         m.restore_state(&blob).unwrap();
         m.do_step(0.01, 0.01, &mut log).unwrap();
-        assert_eq!(m.get_real(table.vr("cable[4].tension")).unwrap().to_bits(), a.to_bits());
+        assert_eq!(
+            m.get_real(table.vr("cable[4].tension")).unwrap().to_bits(),
+            a.to_bits()
+        );
         for n in [0, 10, blob.len() - 1] {
             assert!(m.restore_state(&blob[..n]).is_err());
         }

@@ -18,7 +18,9 @@ const CHECKSUM_LEN: usize = 8;
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum StateError {
     /// Too short for what it says it holds.
-    #[error("serialized FMU state is truncated: needed {needed} more bytes at offset {offset} of {len}")]
+    #[error(
+        "serialized FMU state is truncated: needed {needed} more bytes at offset {offset} of {len}"
+    )]
     Truncated {
         /// Where reading stopped.
         offset: usize,

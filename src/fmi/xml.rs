@@ -59,7 +59,10 @@ fn write<W: io::Write>(w: &mut Writer<W>, info: &ModelInfo) -> io::Result<()> {
         ("modelName", info.model_identifier.into()),
         ("guid", info.guid.clone()),
         ("description", info.description.into()),
-        ("generationTool", format!("{} {}", env!("CARGO_PKG_NAME"), env!("CARGO_PKG_VERSION"))),
+        (
+            "generationTool",
+            format!("{} {}", env!("CARGO_PKG_NAME"), env!("CARGO_PKG_VERSION")),
+        ),
         ("variableNamingConvention", "structured".into()),
         ("numberOfEventIndicators", "0".into()),
     ];
@@ -106,7 +109,10 @@ fn write<W: io::Write>(w: &mut Writer<W>, info: &ModelInfo) -> io::Result<()> {
                 element(
                     w,
                     "Category",
-                    &vec![("name", c.name().into()), ("description", c.description().into())],
+                    &vec![
+                        ("name", c.name().into()),
+                        ("description", c.description().into()),
+                    ],
                 )?;
             }
             Ok(())
@@ -152,7 +158,9 @@ fn write<W: io::Write>(w: &mut Writer<W>, info: &ModelInfo) -> io::Result<()> {
                 if let Some(m) = v.max {
                     t.push(("max", bound(m)));
                 }
-                with_children(w, "ScalarVariable", &a, |w| element(w, v.var_type.name(), &t))?;
+                with_children(w, "ScalarVariable", &a, |w| {
+                    element(w, v.var_type.name(), &t)
+                })?;
             }
             Ok(())
         })?;
@@ -170,7 +178,10 @@ fn write<W: io::Write>(w: &mut Writer<W>, info: &ModelInfo) -> io::Result<()> {
                         element(
                             w,
                             "Unknown",
-                            &vec![("index", (k + 1).to_string()), ("dependencies", String::new())],
+                            &vec![
+                                ("index", (k + 1).to_string()),
+                                ("dependencies", String::new()),
+                            ],
                         )?;
                     }
                     Ok(())

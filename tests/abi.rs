@@ -1,0 +1,970 @@
+//! ABI tests: they load the built shared library (target/release/libcablerobot.so, built by
+//! the test with `cargo build --release --lib` when needed) with libloading and drive it
+//! through the FMI 2.0 C functions, as a host would.
+
+#![allow(clippy::missing_safety_doc)]
+
+use cablerobot::fmi::model::Model;
+use cablerobot::fmi::robot::CableRobot;
+use cablerobot::params::paper_set_point;
+use cablerobot::rotator::{RotatorTrajectory, SinusoidalMotion, TaylorHold};
+use cablerobot::{Params, Simulation, Targets};
+use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::path::PathBuf;
+use std::sync::{Mutex, OnceLock};
+
+type Comp = *mut c_void;
+type LoggerFn = unsafe extern "C" fn(
+    *mut c_void,
+    *const c_char,
+    c_int,
+    *const c_char,
+    *const c_char,
+    *const c_char,
+);
+
+#[repr(C)]
+struct Callbacks {
+    logger: Option<LoggerFn>,
+    allocate: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
+    free: Option<unsafe extern "C" fn(*mut c_void)>,
+    step_finished: Option<unsafe extern "C" fn(*mut c_void, c_int)>,
+    env: *mut c_void,
+}
+
+const OK: c_int = 0;
+const DISCARD: c_int = 2;
+const ERROR: c_int = 3;
+
+/// The messages one instance sent: (status, category, text).
+type Log = Mutex<Vec<(c_int, String, String)>>;
+
+/// The test's logger. fmi2CallbackLogger is variadic; the FMU always calls it with the format
+/// "%s" and one string argument, which this six-argument function receives (x86-64 SysV passes
+/// variadic and fixed pointer arguments the same way).
+unsafe extern "C" fn logger(
+    env: *mut c_void,
+    _name: *const c_char,
+    status: c_int,
+    cat: *const c_char,
+    fmt: *const c_char,
+    msg: *const c_char,
+) {
+    let log = unsafe { &*(env as *const Log) };
+    assert!(!cat.is_null(), "NULL category");
+    let fmt = unsafe { CStr::from_ptr(fmt) }
+        .to_string_lossy()
+        .into_owned();
+    assert_eq!(fmt, "%s");
+    let cat = unsafe { CStr::from_ptr(cat) }
+        .to_string_lossy()
+        .into_owned();
+    let msg = unsafe { CStr::from_ptr(msg) }
+        .to_string_lossy()
+        .into_owned();
+    log.lock().unwrap().push((status, cat, msg));
+}
+
+macro_rules! api {
+    ($($name:ident : $ty:ty),* $(,)?) => {
+        #[allow(non_snake_case)]
+        struct Api { $($name: $ty),* }
+        impl Api {
+            unsafe fn load(lib: &'static libloading::Library) -> Self {
+                Self { $($name: unsafe { *lib.get::<$ty>(concat!(stringify!($name), "\0").as_bytes()).unwrap_or_else(|e| panic!("{}: {e}", stringify!($name))) }),* }
+            }
+        }
+    };
+}
+
+api! {
+    fmi2GetVersion: unsafe extern "C" fn() -> *const c_char,
+    fmi2GetTypesPlatform: unsafe extern "C" fn() -> *const c_char,
+    fmi2Instantiate: unsafe extern "C" fn(*const c_char, c_int, *const c_char, *const c_char, *const Callbacks, c_int, c_int) -> Comp,
+    fmi2FreeInstance: unsafe extern "C" fn(Comp),
+    fmi2SetDebugLogging: unsafe extern "C" fn(Comp, c_int, usize, *const *const c_char) -> c_int,
+    fmi2SetupExperiment: unsafe extern "C" fn(Comp, c_int, f64, f64, c_int, f64) -> c_int,
+    fmi2EnterInitializationMode: unsafe extern "C" fn(Comp) -> c_int,
+    fmi2ExitInitializationMode: unsafe extern "C" fn(Comp) -> c_int,
+    fmi2Terminate: unsafe extern "C" fn(Comp) -> c_int,
+    fmi2Reset: unsafe extern "C" fn(Comp) -> c_int,
+    fmi2GetReal: unsafe extern "C" fn(Comp, *const u32, usize, *mut f64) -> c_int,
+    fmi2SetReal: unsafe extern "C" fn(Comp, *const u32, usize, *const f64) -> c_int,
+    fmi2GetInteger: unsafe extern "C" fn(Comp, *const u32, usize, *mut c_int) -> c_int,
+    fmi2SetInteger: unsafe extern "C" fn(Comp, *const u32, usize, *const c_int) -> c_int,
+    fmi2GetBoolean: unsafe extern "C" fn(Comp, *const u32, usize, *mut c_int) -> c_int,
+    fmi2SetBoolean: unsafe extern "C" fn(Comp, *const u32, usize, *const c_int) -> c_int,
+    fmi2GetString: unsafe extern "C" fn(Comp, *const u32, usize, *mut *const c_char) -> c_int,
+    fmi2SetString: unsafe extern "C" fn(Comp, *const u32, usize, *const *const c_char) -> c_int,
+    fmi2GetFMUstate: unsafe extern "C" fn(Comp, *mut *mut c_void) -> c_int,
+    fmi2SetFMUstate: unsafe extern "C" fn(Comp, *mut c_void) -> c_int,
+    fmi2FreeFMUstate: unsafe extern "C" fn(Comp, *mut *mut c_void) -> c_int,
+    fmi2SerializedFMUstateSize: unsafe extern "C" fn(Comp, *mut c_void, *mut usize) -> c_int,
+    fmi2SerializeFMUstate: unsafe extern "C" fn(Comp, *mut c_void, *mut c_char, usize) -> c_int,
+    fmi2DeSerializeFMUstate: unsafe extern "C" fn(Comp, *const c_char, usize, *mut *mut c_void) -> c_int,
+    fmi2GetDirectionalDerivative: unsafe extern "C" fn(Comp, *const u32, usize, *const u32, usize, *const f64, *mut f64) -> c_int,
+    fmi2SetRealInputDerivatives: unsafe extern "C" fn(Comp, *const u32, usize, *const c_int, *const f64) -> c_int,
+    fmi2GetRealOutputDerivatives: unsafe extern "C" fn(Comp, *const u32, usize, *const c_int, *mut f64) -> c_int,
+    fmi2DoStep: unsafe extern "C" fn(Comp, f64, f64, c_int) -> c_int,
+    fmi2CancelStep: unsafe extern "C" fn(Comp) -> c_int,
+    fmi2GetStatus: unsafe extern "C" fn(Comp, c_int, *mut c_int) -> c_int,
+    fmi2GetRealStatus: unsafe extern "C" fn(Comp, c_int, *mut f64) -> c_int,
+    fmi2GetIntegerStatus: unsafe extern "C" fn(Comp, c_int, *mut c_int) -> c_int,
+    fmi2GetBooleanStatus: unsafe extern "C" fn(Comp, c_int, *mut c_int) -> c_int,
+    fmi2GetStringStatus: unsafe extern "C" fn(Comp, c_int, *mut *const c_char) -> c_int,
+}
+
+fn lib_path() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/release/libcablerobot.so")
+}
+
+fn api() -> &'static Api {
+    static LIB: OnceLock<libloading::Library> = OnceLock::new();
+    static API: OnceLock<Api> = OnceLock::new();
+    API.get_or_init(|| {
+        let lib = LIB.get_or_init(|| {
+            let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+            let st = std::process::Command::new(cargo)
+                .args(["build", "--release", "--lib"])
+                .current_dir(env!("CARGO_MANIFEST_DIR"))
+                .status()
+                .expect("run cargo build --release --lib");
+            assert!(st.success(), "cargo build --release --lib failed");
+            unsafe { libloading::Library::new(lib_path()) }.expect("load libcablerobot.so")
+        });
+        unsafe { Api::load(lib) }
+    })
+}
+
+fn guid() -> CString {
+    CString::new(CableRobot::info().guid.clone()).unwrap()
+}
+
+fn vr(name: &str) -> u32 {
+    CableRobot::info().table.vr(name)
+}
+
+/// One instance with its own log.
+struct Fmu {
+    c: Comp,
+    log: Box<Log>,
+    _cb: Box<Callbacks>,
+}
+
+unsafe impl Send for Fmu {}
+
+impl Fmu {
+    fn new(name: &str) -> Self {
+        Self::try_new(name, 1, &guid()).expect("instantiate")
+    }
+
+    fn try_new(name: &str, kind: c_int, guid: &CStr) -> Result<Self, Vec<(c_int, String, String)>> {
+        let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
+        let cb = Box::new(Callbacks {
+            logger: Some(logger),
+            allocate: None,
+            free: None,
+            step_finished: None,
+            env: &*log as *const Log as *mut c_void,
+        });
+        let name = CString::new(name).unwrap();
+        let c = unsafe {
+            (api().fmi2Instantiate)(
+                name.as_ptr(),
+                kind,
+                guid.as_ptr(),
+                std::ptr::null(),
+                &*cb,
+                0,
+                0,
+            )
+        };
+        if c.is_null() {
+            return Err(log.lock().unwrap().clone());
+        }
+        Ok(Self { c, log, _cb: cb })
+    }
+
+    fn messages(&self) -> Vec<(c_int, String, String)> {
+        self.log.lock().unwrap().clone()
+    }
+
+    fn last_message(&self) -> String {
+        self.messages()
+            .last()
+            .map(|m| m.2.clone())
+            .unwrap_or_default()
+    }
+
+    fn set_real(&self, names: &[&str], values: &[f64]) -> c_int {
+        let vrs: Vec<u32> = names.iter().map(|n| vr(n)).collect();
+        unsafe { (api().fmi2SetReal)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) }
+    }
+
+    fn get_real(&self, name: &str) -> f64 {
+        let mut x = f64::NAN;
+        let v = vr(name);
+        let s = unsafe { (api().fmi2GetReal)(self.c, &v, 1, &mut x) };
+        assert_eq!(s, OK, "get {name}: {}", self.last_message());
+        x
+    }
+
+    fn get_reals(&self, vrs: &[u32]) -> Vec<f64> {
+        let mut x = vec![f64::NAN; vrs.len()];
+        let s = unsafe { (api().fmi2GetReal)(self.c, vrs.as_ptr(), vrs.len(), x.as_mut_ptr()) };
+        assert_eq!(s, OK, "{}", self.last_message());
+        x
+    }
+
+    fn set_bool(&self, name: &str, b: bool) -> c_int {
+        let v = vr(name);
+        let x = b as c_int;
+        unsafe { (api().fmi2SetBoolean)(self.c, &v, 1, &x) }
+    }
+
+    /// Setup, log off, initialization at t = 0 with stop time 20 s, the heave at t = 0 given as
+    /// pose, rate and acceleration inputs (the platforms start at rest relative to the rotator).
+    fn init(&self) {
+        self.init_with(|f| {
+            let m = SinusoidalMotion::paper_heave().at(0.0);
+            let s = f.set_real(
+                &["rotator.down", "rotator.v_down", "rotator.a_down"],
+                &[m.position[2], m.velocity[2], m.acceleration[2]],
+            );
+            assert_eq!(s, OK);
+        })
+    }
+
+    /// As `init`, with `inputs` called in initialization mode.
+    fn init_with(&self, inputs: impl Fn(&Fmu)) {
+        unsafe {
+            assert_eq!(
+                (api().fmi2SetupExperiment)(self.c, 0, 0.0, 0.0, 1, 20.0),
+                OK
+            );
+            assert_eq!(self.set_bool("log.enabled", false), OK);
+            assert_eq!((api().fmi2EnterInitializationMode)(self.c), OK);
+            inputs(self);
+            assert_eq!(
+                (api().fmi2ExitInitializationMode)(self.c),
+                OK,
+                "{}",
+                self.last_message()
+            );
+        }
+    }
+
+    fn set_derivatives(&self, t: f64) {
+        let m = SinusoidalMotion::paper_heave().at(t);
+        assert_eq!(self.set_real(&["rotator.down"], &[m.position[2]]), OK);
+        let down = vr("rotator.down");
+        let v = [down, down];
+        let o = [1, 2];
+        let x = [m.velocity[2], m.acceleration[2]];
+        unsafe {
+            assert_eq!(
+                (api().fmi2SetRealInputDerivatives)(self.c, v.as_ptr(), 2, o.as_ptr(), x.as_ptr()),
+                OK
+            )
+        };
+    }
+
+    /// Sets the paper heave at `t` (pose, rate and acceleration of down) and steps by h.
+    fn heave_step(&self, t: f64, h: f64) -> c_int {
+        let m = SinusoidalMotion::paper_heave().at(t);
+        let s = self.set_real(
+            &["rotator.down", "rotator.v_down", "rotator.a_down"],
+            &[m.position[2], m.velocity[2], m.acceleration[2]],
+        );
+        assert_eq!(s, OK, "{}", self.last_message());
+        unsafe { (api().fmi2DoStep)(self.c, t, h, 1) }
+    }
+
+    fn do_step(&self, t: f64, h: f64) -> c_int {
+        unsafe { (api().fmi2DoStep)(self.c, t, h, 1) }
+    }
+}
+
+impl Drop for Fmu {
+    fn drop(&mut self) {
+        unsafe { (api().fmi2FreeInstance)(self.c) };
+    }
+}
+
+fn output_vrs() -> Vec<u32> {
+    let mut v: Vec<u32> = (1..=12)
+        .map(|i| vr(&format!("cable[{i}].tension")))
+        .collect();
+    for n in [
+        "spreader.z",
+        "effector.z",
+        "effector.down",
+        "rotator.force.down",
+        "control.error_norm",
+    ] {
+        v.push(vr(n));
+    }
+    v
+}
+
+/// Runs `n` heave steps of `h` from `t0`, returning the outputs after each.
+fn run(f: &Fmu, t0: f64, n: usize, h: f64) -> Vec<Vec<f64>> {
+    let vrs = output_vrs();
+    (0..n)
+        .map(|k| {
+            let t = t0 + k as f64 * h;
+            assert_eq!(f.heave_step(t, h), OK, "step at {t}: {}", f.last_message());
+            f.get_reals(&vrs)
+        })
+        .collect()
+}
+
+fn bits(rows: &[Vec<f64>]) -> Vec<Vec<u64>> {
+    rows.iter()
+        .map(|r| r.iter().map(|x| x.to_bits()).collect())
+        .collect()
+}
+
+#[test]
+fn version_and_platform() {
+    unsafe {
+        assert_eq!(
+            CStr::from_ptr((api().fmi2GetVersion)()).to_str().unwrap(),
+            "2.0"
+        );
+        assert_eq!(
+            CStr::from_ptr((api().fmi2GetTypesPlatform)())
+                .to_str()
+                .unwrap(),
+            "default"
+        );
+    }
+}
+
+#[test]
+fn full_lifecycle_matches_the_core_bit_for_bit() {
+    let f = Fmu::new("life");
+    f.init();
+    let h = 1e-3;
+    let n = 1000;
+    let rows = run(&f, 0.0, n, h);
+    // The same run on the core directly, with the same second-order hold.
+    let heave = SinusoidalMotion::paper_heave();
+    let mut sim = Simulation::new(
+        Params::default(),
+        0.0,
+        &heave.at(0.0),
+        &Targets::set_point(paper_set_point()),
+    )
+    .unwrap();
+    for k in 0..n {
+        let t = k as f64 * h;
+        let hold = TaylorHold {
+            t0: t,
+            sample: heave.at(t),
+        };
+        sim.step(
+            h,
+            &hold,
+            &Targets {
+                t0: t,
+                sample: Targets::set_point(paper_set_point()).sample,
+            },
+        )
+        .unwrap();
+    }
+    let o = sim.outputs();
+    for i in 0..12 {
+        assert_eq!(
+            rows[n - 1][i].to_bits(),
+            o.tension[i].to_bits(),
+            "cable {}",
+            i + 1
+        );
+        assert!(o.tension[i] > 0.0);
+    }
+    assert_eq!(rows[n - 1][14].to_bits(), o.effector_ned[2].to_bits());
+    let mut t = f64::NAN;
+    unsafe {
+        assert_eq!((api().fmi2GetRealStatus)(f.c, 2, &mut t), OK);
+        assert!((t - 1.0).abs() < 1e-12, "last successful time {t}");
+        let mut term = 7;
+        assert_eq!((api().fmi2GetBooleanStatus)(f.c, 3, &mut term), OK);
+        assert_eq!(term, 0);
+        assert_eq!((api().fmi2Terminate)(f.c), OK);
+    }
+    // Getters still work after Terminate; DoStep does not.
+    assert_eq!(
+        f.get_real("cable[1].tension").to_bits(),
+        o.tension[0].to_bits()
+    );
+    assert_eq!(f.do_step(1.0, h), ERROR);
+    // Booleans, Integers and Strings.
+    unsafe {
+        let v = [vr("cable[1].slack"), vr("log.enabled")];
+        let mut b = [7; 2];
+        assert_eq!(
+            (api().fmi2GetBoolean)(f.c, v.as_ptr(), 2, b.as_mut_ptr()),
+            OK
+        );
+        assert_eq!(b, [0, 0]);
+        let v = [vr("rotator.derivatives"), vr("log.decimation")];
+        let mut i = [7; 2];
+        assert_eq!(
+            (api().fmi2GetInteger)(f.c, v.as_ptr(), 2, i.as_mut_ptr()),
+            OK
+        );
+        assert_eq!(i, [3, 1]);
+        let v = vr("log.path");
+        let mut s: *const c_char = std::ptr::null();
+        assert_eq!((api().fmi2GetString)(f.c, &v, 1, &mut s), OK);
+        assert_eq!(CStr::from_ptr(s).to_str().unwrap(), "");
+    }
+}
+
+#[test]
+fn instantiate_refuses_wrong_guid_model_exchange_and_null_callbacks() {
+    let bad = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
+    let log = Fmu::try_new("g", 1, &bad)
+        .err()
+        .expect("wrong GUID refused");
+    assert!(
+        log.iter()
+            .any(|(s, c, m)| *s == ERROR && c == "logStatusError" && m.contains("GUID")),
+        "{log:?}"
+    );
+    let log = Fmu::try_new("me", 0, &guid())
+        .err()
+        .expect("ModelExchange refused");
+    assert!(
+        log.iter().any(|(_, _, m)| m.contains("fmi2ModelExchange")),
+        "{log:?}"
+    );
+    unsafe {
+        let name = CString::new("x").unwrap();
+        let c = (api().fmi2Instantiate)(
+            name.as_ptr(),
+            1,
+            guid().as_ptr(),
+            std::ptr::null(),
+            std::ptr::null(),
+            0,
+            0,
+        );
+        assert!(c.is_null(), "NULL callbacks refused");
+        let cb = Callbacks {
+            logger: None,
+            allocate: None,
+            free: None,
+            step_finished: None,
+            env: std::ptr::null_mut(),
+        };
+        let c = (api().fmi2Instantiate)(
+            std::ptr::null(),
+            1,
+            guid().as_ptr(),
+            std::ptr::null(),
+            &cb,
+            0,
+            0,
+        );
+        assert!(c.is_null(), "NULL instanceName refused");
+        // A NULL logger is fine, and so are file: resource locations.
+        let res = CString::new("file:///tmp/some%20dir/resources").unwrap();
+        let c = (api().fmi2Instantiate)(name.as_ptr(), 1, guid().as_ptr(), res.as_ptr(), &cb, 0, 1);
+        assert!(!c.is_null());
+        assert_eq!(
+            (api().fmi2DoStep)(c, 0.0, 0.1, 1),
+            ERROR,
+            "no logger, still refused"
+        );
+        (api().fmi2FreeInstance)(c);
+        (api().fmi2FreeInstance)(std::ptr::null_mut());
+        assert_eq!((api().fmi2DoStep)(std::ptr::null_mut(), 0.0, 0.1, 1), ERROR);
+    }
+}
+
+#[test]
+fn calls_in_the_wrong_state_are_refused_with_a_message() {
+    let f = Fmu::new("seq");
+    assert_eq!(f.do_step(0.0, 0.01), ERROR);
+    let m = f.last_message();
+    assert!(
+        m.contains("fmi2DoStep") && m.contains("Instantiated"),
+        "{m}"
+    );
+    // After an Error only Reset, FreeInstance, SetFMUstate and getters are allowed.
+    unsafe {
+        assert_eq!((api().fmi2EnterInitializationMode)(f.c), ERROR);
+        assert!(
+            f.last_message().contains("state Error"),
+            "{}",
+            f.last_message()
+        );
+        assert_eq!((api().fmi2Reset)(f.c), OK);
+        assert_eq!((api().fmi2ExitInitializationMode)(f.c), ERROR);
+        assert!(f.last_message().contains("fmi2ExitInitializationMode"));
+        assert_eq!((api().fmi2Reset)(f.c), OK);
+    }
+    f.init();
+    unsafe {
+        assert_eq!((api().fmi2SetupExperiment)(f.c, 0, 0.0, 0.0, 0, 0.0), ERROR);
+    }
+}
+
+#[test]
+fn bad_values_are_refused_naming_the_variable_and_change_nothing() {
+    let f = Fmu::new("bad");
+    f.init();
+    assert_eq!(run(&f, 0.0, 10, 1e-3).len(), 10);
+    let before = f.get_real("target.effector.z");
+    let reset_and_init = |f: &Fmu| unsafe {
+        assert_eq!((api().fmi2Reset)(f.c), OK);
+        f.init();
+    };
+    // NaN in a batch: nothing of the batch is applied.
+    assert_eq!(
+        f.set_real(
+            &["target.effector.z", "target.spreader.z"],
+            &[12.0, f64::NAN]
+        ),
+        ERROR
+    );
+    assert!(
+        f.last_message().contains("target.spreader.z") && f.last_message().contains("NaN"),
+        "{}",
+        f.last_message()
+    );
+    assert_eq!(
+        f.get_real("target.effector.z"),
+        before,
+        "refused batch left values unchanged"
+    );
+    reset_and_init(&f);
+    assert_eq!(f.set_real(&["rotator.down"], &[f64::INFINITY]), ERROR);
+    assert!(f.last_message().contains("rotator.down"));
+    reset_and_init(&f);
+    // Unknown value reference.
+    let v = 99_999u32;
+    let x = 1.0;
+    assert_eq!(unsafe { (api().fmi2SetReal)(f.c, &v, 1, &x) }, ERROR);
+    assert!(f.last_message().contains("99999"), "{}", f.last_message());
+    reset_and_init(&f);
+    // A fixed parameter after initialization, an output at any time.
+    assert_eq!(f.set_real(&["spreader.mass"], &[120.0]), ERROR);
+    assert!(
+        f.last_message().contains("spreader.mass") && f.last_message().contains("StepComplete"),
+        "{}",
+        f.last_message()
+    );
+    reset_and_init(&f);
+    assert_eq!(f.set_real(&["cable[3].tension"], &[1.0]), ERROR);
+    assert!(f.last_message().contains("cable[3].tension"));
+    reset_and_init(&f);
+    // Wrong type.
+    assert_eq!(f.set_bool("spreader.mass", true), ERROR);
+    assert!(f.last_message().contains("spreader.mass") && f.last_message().contains("Real"));
+    reset_and_init(&f);
+    // NULL arrays with n > 0 are errors; n = 0 with NULL is fine.
+    unsafe {
+        assert_eq!(
+            (api().fmi2SetReal)(f.c, std::ptr::null(), 0, std::ptr::null()),
+            OK
+        );
+        assert_eq!(
+            (api().fmi2GetReal)(f.c, std::ptr::null(), 0, std::ptr::null_mut()),
+            OK
+        );
+        assert_eq!(
+            (api().fmi2SetReal)(f.c, std::ptr::null(), 2, std::ptr::null()),
+            ERROR
+        );
+        assert!(f.last_message().contains("NULL"));
+        assert_eq!((api().fmi2Reset)(f.c), OK);
+        f.init();
+        let v = vr("cable[1].tension");
+        assert_eq!((api().fmi2GetReal)(f.c, &v, 1, std::ptr::null_mut()), ERROR);
+        assert_eq!((api().fmi2Reset)(f.c), OK);
+        f.init();
+        let mut size = 0usize;
+        assert_eq!(
+            (api().fmi2SerializedFMUstateSize)(f.c, std::ptr::null_mut(), &mut size),
+            ERROR
+        );
+        assert_eq!((api().fmi2Reset)(f.c), OK);
+        f.init();
+    }
+    // Communication points and step sizes.
+    assert_eq!(f.do_step(0.5, 0.01), ERROR);
+    assert!(f.last_message().contains("currentCommunicationPoint"));
+    reset_and_init(&f);
+    for h in [0.0, -1e-3, f64::NAN, f64::INFINITY] {
+        assert_eq!(f.do_step(0.0, h), ERROR, "h = {h}");
+        assert!(f.last_message().contains("communicationStepSize"));
+        reset_and_init(&f);
+    }
+    assert_eq!(f.do_step(0.0, 25.0), ERROR);
+    assert!(f.last_message().contains("stopTime"));
+    reset_and_init(&f);
+    // fmpy's float sums: a tiny mismatch in t is accepted.
+    assert_eq!(f.do_step(0.0, 0.009999999999999998), OK);
+    assert_eq!(f.do_step(0.01 + 1e-15, 0.01), OK);
+    // Integer ranges.
+    unsafe {
+        assert_eq!((api().fmi2Reset)(f.c), OK);
+        let v = vr("control.switching");
+        let x = 5;
+        assert_eq!((api().fmi2SetInteger)(f.c, &v, 1, &x), ERROR);
+        assert!(
+            f.last_message().contains("control.switching") && f.last_message().contains("maximum")
+        );
+        assert_eq!((api().fmi2Reset)(f.c), OK);
+    }
+    // A bad parameter is refused at fmi2ExitInitializationMode with its name.
+    unsafe {
+        assert_eq!(f.set_real(&["spreader.mass"], &[-1.0]), OK);
+        assert_eq!((api().fmi2EnterInitializationMode)(f.c), OK);
+        assert_eq!((api().fmi2ExitInitializationMode)(f.c), ERROR);
+        assert!(
+            f.last_message().contains("spreader.mass = -1"),
+            "{}",
+            f.last_message()
+        );
+        assert_eq!((api().fmi2Reset)(f.c), OK);
+        assert_eq!(
+            f.get_real_after_init("spreader.mass"),
+            100.0,
+            "reset restores start values"
+        );
+    }
+    // Unsupported functions say so.
+    unsafe {
+        f.init();
+        assert_eq!(
+            (api().fmi2GetDirectionalDerivative)(
+                f.c,
+                std::ptr::null(),
+                0,
+                std::ptr::null(),
+                0,
+                std::ptr::null(),
+                std::ptr::null_mut()
+            ),
+            ERROR
+        );
+        assert!(
+            f.last_message().contains("not supported"),
+            "{}",
+            f.last_message()
+        );
+        assert_eq!((api().fmi2Reset)(f.c), OK);
+        f.init();
+        let v = vr("cable[1].tension");
+        let o = 1;
+        let mut x = 0.0;
+        assert_eq!(
+            (api().fmi2GetRealOutputDerivatives)(f.c, &v, 1, &o, &mut x),
+            ERROR
+        );
+        assert!(f.last_message().contains("not supported"));
+        assert_eq!((api().fmi2Reset)(f.c), OK);
+        f.init();
+        assert_eq!((api().fmi2CancelStep)(f.c), ERROR);
+        assert_eq!((api().fmi2Reset)(f.c), OK);
+        f.init();
+        let mut st = 0;
+        assert_eq!((api().fmi2GetStatus)(f.c, 0, &mut st), ERROR);
+        assert_eq!((api().fmi2Reset)(f.c), OK);
+        let cats = [c"logNoSuch".as_ptr()];
+        assert_eq!((api().fmi2SetDebugLogging)(f.c, 1, 1, cats.as_ptr()), ERROR);
+        assert!(f.last_message().contains("logNoSuch"));
+    }
+    // Every refusal came with an error message under logStatusError.
+    let msgs = f.messages();
+    assert!(msgs
+        .iter()
+        .filter(|m| m.0 == ERROR)
+        .all(|m| m.1 == "logStatusError" && !m.2.is_empty()));
+}
+
+impl Fmu {
+    /// Enters initialization mode to read a parameter, then resets.
+    fn get_real_after_init(&self, name: &str) -> f64 {
+        unsafe {
+            assert_eq!((api().fmi2EnterInitializationMode)(self.c), OK);
+            let x = self.get_real(name);
+            assert_eq!((api().fmi2Reset)(self.c), OK);
+            x
+        }
+    }
+}
+
+#[test]
+fn debug_logging_filters_categories() {
+    let f = Fmu::new("dbg");
+    unsafe {
+        let cats = [c"logEvents".as_ptr()];
+        assert_eq!((api().fmi2SetDebugLogging)(f.c, 1, 1, cats.as_ptr()), OK);
+        f.init();
+        assert!(f.messages().iter().any(|m| m.1 == "logEvents"));
+        let n = f.messages().len();
+        assert_eq!((api().fmi2SetDebugLogging)(f.c, 0, 0, std::ptr::null()), OK);
+        assert_eq!((api().fmi2Terminate)(f.c), OK);
+        assert_eq!(f.messages().len(), n, "events are off");
+        assert_eq!(f.do_step(0.0, 0.1), ERROR);
+        assert_eq!(f.messages().len(), n + 1, "errors are still reported");
+    }
+}
+
+#[test]
+fn reset_and_reinitialization_repeat_the_run() {
+    let f = Fmu::new("reset");
+    f.init();
+    let a = run(&f, 0.0, 200, 1e-3);
+    unsafe { assert_eq!((api().fmi2Reset)(f.c), OK) };
+    f.init();
+    let b = run(&f, 0.0, 200, 1e-3);
+    assert_eq!(bits(&a), bits(&b));
+}
+
+#[test]
+fn two_instances_on_two_threads_match_a_serial_run() {
+    let serial = {
+        let f = Fmu::new("serial");
+        f.init();
+        run(&f, 0.0, 500, 1e-3)
+    };
+    let handles: Vec<_> = (0..2)
+        .map(|k| {
+            std::thread::spawn(move || {
+                let f = Fmu::new(&format!("thread{k}"));
+                f.init();
+                run(&f, 0.0, 500, 1e-3)
+            })
+        })
+        .collect();
+    for h in handles {
+        assert_eq!(bits(&h.join().unwrap()), bits(&serial));
+    }
+}
+
+#[test]
+fn state_round_trip_in_process_and_through_bytes() {
+    let f = Fmu::new("state");
+    f.init();
+    let h = 1e-3;
+    run(&f, 0.0, 200, h);
+    let mut s: *mut c_void = std::ptr::null_mut();
+    unsafe { assert_eq!((api().fmi2GetFMUstate)(f.c, &mut s), OK) };
+    let t0 = 200.0 * h;
+    let ahead = run(&f, t0, 100, h);
+    unsafe { assert_eq!((api().fmi2SetFMUstate)(f.c, s), OK) };
+    assert_eq!(
+        bits(&run(&f, t0, 100, h)),
+        bits(&ahead),
+        "in-process restore continues bit for bit"
+    );
+
+    // Through bytes into another instance.
+    let mut size = 0usize;
+    let blob = unsafe {
+        assert_eq!((api().fmi2SerializedFMUstateSize)(f.c, s, &mut size), OK);
+        let mut buf = vec![0u8; size];
+        assert_eq!(
+            (api().fmi2SerializeFMUstate)(f.c, s, buf.as_mut_ptr() as *mut c_char, size),
+            OK
+        );
+        assert_eq!(
+            (api().fmi2SerializeFMUstate)(f.c, s, buf.as_mut_ptr() as *mut c_char, size - 1),
+            ERROR
+        );
+        assert_eq!((api().fmi2Reset)(f.c), OK);
+        buf
+    };
+    let g = Fmu::new("other");
+    g.init();
+    let mut s2: *mut c_void = std::ptr::null_mut();
+    unsafe {
+        assert_eq!(
+            (api().fmi2DeSerializeFMUstate)(
+                g.c,
+                blob.as_ptr() as *const c_char,
+                blob.len(),
+                &mut s2
+            ),
+            OK
+        );
+        assert_eq!((api().fmi2SetFMUstate)(g.c, s2), OK);
+    }
+    assert_eq!(
+        bits(&run(&g, t0, 100, h)),
+        bits(&ahead),
+        "restored from bytes continues bit for bit"
+    );
+
+    // Damaged and foreign blobs are refused and change nothing.
+    let probe = output_vrs();
+    unsafe { assert_eq!((api().fmi2SetFMUstate)(g.c, s2), OK) };
+    let now = g.get_reals(&probe);
+    let foreign = {
+        let info = CableRobot::info();
+        let (glue, model) = cablerobot::fmi::state::open(&blob, &info.guid).unwrap();
+        cablerobot::fmi::state::seal("{11111111-2222-3333-4444-555555555555}", glue, model)
+    };
+    let mut damaged: Vec<(String, Vec<u8>)> =
+        vec![("foreign GUID".into(), foreign), ("empty".into(), vec![])];
+    for n in [1, 8, 12, blob.len() / 2, blob.len() - 1] {
+        damaged.push((format!("truncated to {n}"), blob[..n].to_vec()));
+    }
+    for i in [0, 9, 20, 60, blob.len() / 2, blob.len() - 1] {
+        let mut b = blob.clone();
+        b[i] ^= 0x04;
+        damaged.push((format!("bit flip at {i}"), b));
+    }
+    let mut extended = blob.clone();
+    extended.push(0);
+    damaged.push(("trailing byte".into(), extended));
+    for (what, b) in &damaged {
+        let mut s3: *mut c_void = std::ptr::null_mut();
+        let st = unsafe {
+            (api().fmi2DeSerializeFMUstate)(g.c, b.as_ptr() as *const c_char, b.len(), &mut s3)
+        };
+        assert_eq!(st, ERROR, "{what}");
+        assert!(s3.is_null(), "{what}");
+        assert!(
+            g.last_message().contains("serialized FMU state"),
+            "{what}: {}",
+            g.last_message()
+        );
+        assert_eq!(
+            bits(&[g.get_reals(&probe)]),
+            bits(&[now.clone()]),
+            "{what}: instance unchanged"
+        );
+        // Back to a usable instance from the good state.
+        unsafe { assert_eq!((api().fmi2SetFMUstate)(g.c, s2), OK) };
+    }
+    assert_eq!(
+        bits(&run(&g, t0, 100, h)),
+        bits(&ahead),
+        "still continues bit for bit"
+    );
+    unsafe {
+        assert_eq!((api().fmi2FreeFMUstate)(f.c, &mut s), OK);
+        assert!(s.is_null());
+        assert_eq!((api().fmi2FreeFMUstate)(g.c, &mut s2), OK);
+        assert_eq!(
+            (api().fmi2FreeFMUstate)(g.c, &mut s2),
+            OK,
+            "freeing NULL is fine"
+        );
+    }
+}
+
+#[test]
+fn input_derivatives_drive_the_step_like_rate_inputs() {
+    // Heave given as pose + fmi2SetRealInputDerivatives equals pose + rate/acceleration inputs.
+    let a = Fmu::new("rates");
+    a.init();
+    let expect = run(&a, 0.0, 300, 1e-3);
+    let b = Fmu::new("derivs");
+    b.init_with(|f| f.set_derivatives(0.0));
+    let vrs = output_vrs();
+    let down = vr("rotator.down");
+    let mut got = Vec::new();
+    for k in 0..300 {
+        let t = k as f64 * 1e-3;
+        b.set_derivatives(t);
+        assert_eq!(b.do_step(t, 1e-3), OK);
+        got.push(b.get_reals(&vrs));
+    }
+    assert_eq!(bits(&got), bits(&expect));
+    // Order 3 is refused.
+    let v = down;
+    let o = 3;
+    let x = 0.0;
+    unsafe {
+        assert_eq!(
+            (api().fmi2SetRealInputDerivatives)(b.c, &v, 1, &o, &x),
+            ERROR
+        )
+    };
+    assert!(b.last_message().contains("order 3"));
+}
+
+#[test]
+fn pose_only_host_gets_the_dynamics_from_the_history() {
+    // Only rotator.down connected: rates and accelerations come from the pose history.
+    let a = Fmu::new("full");
+    a.init();
+    let expect = run(&a, 0.0, 3000, 1e-3);
+    let b = Fmu::new("pose-only");
+    b.init_with(|_| ());
+    let vrs = output_vrs();
+    let mut last = Vec::new();
+    for k in 0..3000 {
+        let t = k as f64 * 1e-3;
+        let m = SinusoidalMotion::paper_heave().at(t);
+        assert_eq!(b.set_real(&["rotator.down"], &[m.position[2]]), OK);
+        assert_eq!(b.do_step(t, 1e-3), OK);
+        last = b.get_reals(&vrs);
+    }
+    for i in 0..12 {
+        let (x, y) = (last[i], expect[2999][i]);
+        assert!(
+            (x - y).abs() <= 0.01 * y.abs(),
+            "cable {}: {x} vs {y}",
+            i + 1
+        );
+    }
+}
+
+#[test]
+fn geometry_breakdown_is_a_discard_or_error_with_a_message() {
+    // Drive the target far outside the workspace: tensions stay within limits and are flagged,
+    // and a failing step says why instead of returning NaN.
+    let f = Fmu::new("edge");
+    f.init();
+    assert_eq!(
+        f.set_real(&["target.effector.x", "target.spreader.x"], &[40.0, 40.0]),
+        OK
+    );
+    let mut t = 0.0;
+    for _ in 0..3000 {
+        let s = f.do_step(t, 1e-3);
+        if s != OK {
+            assert!(s == DISCARD || s == ERROR);
+            assert!(!f.last_message().is_empty());
+            return;
+        }
+        t += 1e-3;
+        for i in 1..=12 {
+            let x = f.get_real(&format!("cable[{i}].tension"));
+            assert!(
+                x.is_finite() && (0.0..=10_000.0).contains(&x),
+                "cable {i}: {x}"
+            );
+        }
+    }
+    let v = vr("control.saturated_count");
+    let mut n = 0;
+    unsafe { assert_eq!((api().fmi2GetInteger)(f.c, &v, 1, &mut n), OK) };
+    let v2 = vr("control.slack_count");
+    let mut m = 0;
+    unsafe { assert_eq!((api().fmi2GetInteger)(f.c, &v2, 1, &mut m), OK) };
+    assert!(n + m > 0, "an unreachable target clips tensions");
+}
+
+#[test]
+fn model_description_is_up_to_date() {
+    let path =
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("modelDescription/modelDescription.xml");
+    let committed = std::fs::read_to_string(&path).unwrap_or_default();
+    let fresh = cablerobot::fmi::xml::model_description(CableRobot::info());
+    assert!(
+        committed == fresh,
+        "modelDescription/modelDescription.xml is stale: regenerate it with `{}`",
+        cablerobot::fmi::xml::REGENERATE
+    );
+    assert!(fresh.contains(&CableRobot::info().guid));
+}
