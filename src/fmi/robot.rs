@@ -1,6 +1,8 @@
 //! The two-stage cable robot as an FMI model: its variable table and the mapping of variables to
 //! the core's [`Params`], rotator and target inputs, and [`Outputs`].
 
+#![allow(clippy::needless_range_loop)] // one index runs over several parallel arrays
+
 use super::model::{
     Category, Experiment, InstanceContext, MessageSink, Model, ModelError, ModelInfo,
 };
@@ -685,7 +687,7 @@ pub struct CableRobot {
     input_der: [f64; 12],
     input_der_set: [bool; 6],
     /// Poses at the last communication points (time, pose), newest last, at most 3.
-    history: Vec<(f64, [f64; 6])>,
+    history: History,
     targets_in: [f64; 36],
     start_time: f64,
     sim: Option<Simulation>,
@@ -717,7 +719,7 @@ impl CableRobot {
             rotator_set: [false; 18],
             input_der: [0.0; 12],
             input_der_set: [false; 6],
-            history: Vec::new(),
+            history: History::default(),
             targets_in,
             start_time: 0.0,
             sim: None,
@@ -742,22 +744,12 @@ impl CableRobot {
 
     /// The rotator's motion at communication point `t` from the inputs, per `rotator.derivatives`,
     /// and the pose history including this point.
-    fn rotator_at(&self, t: f64) -> (RotatorMotion, Vec<(f64, [f64; 6])>) {
+    fn rotator_at(&self, t: f64) -> (RotatorMotion, History) {
         let mut pose = [0.0; 6];
         pose.copy_from_slice(&self.rotator_in[..6]);
-        let mut history = self.history.clone();
-        match history.last() {
-            Some(&(tl, _)) if (tl - t).abs() <= 1e-12 * t.abs().max(1.0) => {
-                history.pop();
-            }
-            _ => {}
-        }
-        history.retain(|&(th, _)| th < t);
-        history.push((t, pose));
-        if history.len() > 3 {
-            history.remove(0);
-        }
-        let (est_v, est_a) = estimate(&history);
+        let mut history = self.history;
+        history.push(t, pose);
+        let (est_v, est_a) = estimate(history.points());
         let mode = DerivativeSource::from_i32(self.derivatives);
         let mut rate = [0.0; 6];
         let mut acc = [0.0; 6];
@@ -896,6 +888,36 @@ impl CableRobot {
 impl Drop for CableRobot {
     fn drop(&mut self) {
         let _ = self.finish_log();
+    }
+}
+
+/// The pose inputs at the last (up to) three communication points, times increasing.
+#[derive(Debug, Clone, Copy, Default)]
+struct History {
+    pts: [(f64, [f64; 6]); 3],
+    len: usize,
+}
+
+impl History {
+    fn points(&self) -> &[(f64, [f64; 6])] {
+        &self.pts[..self.len]
+    }
+
+    /// Adds the pose at `t`, dropping points at or after `t` (a restart or a repeated point).
+    fn push(&mut self, t: f64, pose: [f64; 6]) {
+        while self.len > 0 {
+            let tl = self.pts[self.len - 1].0;
+            if tl < t && (t - tl) > 1e-12 * t.abs().max(1.0) {
+                break;
+            }
+            self.len -= 1;
+        }
+        if self.len == 3 {
+            self.pts.rotate_left(1);
+            self.len = 2;
+        }
+        self.pts[self.len] = (t, pose);
+        self.len += 1;
     }
 }
 
@@ -1216,8 +1238,8 @@ impl Model for CableRobot {
         w.bools(&self.rotator_set);
         w.f64s(&self.input_der);
         w.bools(&self.input_der_set);
-        w.u32(self.history.len() as u32);
-        for (t, p) in &self.history {
+        w.u32(self.history.points().len() as u32);
+        for (t, p) in self.history.points() {
             w.f64(*t);
             w.f64s(p);
         }
@@ -1274,7 +1296,7 @@ impl Model for CableRobot {
         for _ in 0..n {
             let t = r.f64().map_err(state_error)?;
             let p = r.f64s().map_err(state_error)?;
-            next.history.push((t, p));
+            next.history.push(t, p);
         }
         next.targets_in = r.f64s().map_err(state_error)?;
         next.start_time = r.f64().map_err(state_error)?;
