@@ -23,22 +23,38 @@ fn main() {
     let mut write_md = false;
     while let Some(a) = args.next() {
         match a.as_str() {
-            "--lib" => lib = args.next().map(PathBuf::from).unwrap_or_else(|| fail("--lib needs a path".into())),
-            "--out" => out = args.next().map(PathBuf::from).unwrap_or_else(|| fail("--out needs a path".into())),
+            "--lib" => {
+                lib = args
+                    .next()
+                    .map(PathBuf::from)
+                    .unwrap_or_else(|| fail("--lib needs a path".into()))
+            }
+            "--out" => {
+                out = args
+                    .next()
+                    .map(PathBuf::from)
+                    .unwrap_or_else(|| fail("--out needs a path".into()))
+            }
             "--write-model-description" => write_md = true,
-            other => fail(format!("unknown argument {other:?} (use --lib PATH, --out DIR, --write-model-description)")),
+            other => fail(format!(
+                "unknown argument {other:?} (use --lib PATH, --out DIR, --write-model-description)"
+            )),
         }
     }
     if write_md {
         let entry = model::find_by_identifier(robot::MODEL_IDENTIFIER).expect("robot registered");
         let info = (entry.info)();
         for (path, text) in [
-            ("modelDescription/modelDescription.xml", xml::model_description(info)),
+            (
+                "modelDescription/modelDescription.xml",
+                xml::model_description(info),
+            ),
             ("docs/variables.md", docs::markdown_table(info)),
         ] {
             let p = PathBuf::from(path);
             if let Some(d) = p.parent() {
-                std::fs::create_dir_all(d).unwrap_or_else(|e| fail(format!("{}: {e}", d.display())));
+                std::fs::create_dir_all(d)
+                    .unwrap_or_else(|e| fail(format!("{}: {e}", d.display())));
             }
             std::fs::write(&p, text).unwrap_or_else(|e| fail(format!("{path}: {e}")));
             println!("wrote {path}");
@@ -46,26 +62,45 @@ fn main() {
         return;
     }
     let so = std::fs::read(&lib).unwrap_or_else(|e| {
-        fail(format!("{}: {e} (build it first: cargo build --release --lib)", lib.display()))
+        fail(format!(
+            "{}: {e} (build it first: cargo build --release --lib)",
+            lib.display()
+        ))
     });
     std::fs::create_dir_all(&out).unwrap_or_else(|e| fail(format!("{}: {e}", out.display())));
     for entry in model::registry() {
         let info = (entry.info)();
         let id = info.model_identifier;
         let path = out.join(format!("{id}.fmu"));
-        let file = std::fs::File::create(&path).unwrap_or_else(|e| fail(format!("{}: {e}", path.display())));
+        let file = std::fs::File::create(&path)
+            .unwrap_or_else(|e| fail(format!("{}: {e}", path.display())));
         let mut z = zip::ZipWriter::new(file);
-        let opts = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
+        let opts =
+            SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
         let files: [(String, Vec<u8>); 3] = [
-            ("modelDescription.xml".into(), xml::model_description(info).into_bytes()),
+            (
+                "modelDescription.xml".into(),
+                xml::model_description(info).into_bytes(),
+            ),
             (format!("binaries/linux64/{id}.so"), so.clone()),
-            ("documentation/index.html".into(), docs::index_html(info).into_bytes()),
+            (
+                "documentation/index.html".into(),
+                docs::index_html(info).into_bytes(),
+            ),
         ];
         for (name, bytes) in files {
-            z.start_file(name.as_str(), opts).unwrap_or_else(|e| fail(format!("{name}: {e}")));
-            z.write_all(&bytes).unwrap_or_else(|e| fail(format!("{name}: {e}")));
+            z.start_file(name.as_str(), opts)
+                .unwrap_or_else(|e| fail(format!("{name}: {e}")));
+            z.write_all(&bytes)
+                .unwrap_or_else(|e| fail(format!("{name}: {e}")));
         }
-        z.finish().unwrap_or_else(|e| fail(format!("{}: {e}", path.display())));
-        println!("wrote {} ({} variables, GUID {})", path.display(), info.table.len(), info.guid);
+        z.finish()
+            .unwrap_or_else(|e| fail(format!("{}: {e}", path.display())));
+        println!(
+            "wrote {} ({} variables, GUID {})",
+            path.display(),
+            info.table.len(),
+            info.guid
+        );
     }
 }
