@@ -463,7 +463,7 @@ fn bad_parameters_give_typed_errors_naming_the_value() {
     sine.axes[2][0].omega = f64::INFINITY;
     assert_eq!(
         invalid_name(ShipMotion::sinusoidal(sine).unwrap_err()).0,
-        "sine.omega.down"
+        "sine.down.omega"
     );
 
     // Hs = 0 is a calm sea, not an error.

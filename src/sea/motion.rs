@@ -6,16 +6,17 @@ use nalgebra::{Complex, Vector3};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-/// `[prefix.north, prefix.east, ..., prefix.yaw]` as static strings.
+/// `[sine.north.FIELD, sine.east.FIELD, ..., sine.yaw.FIELD]` as static strings: the names of
+/// the ShipMotion FMU's sinusoid parameters.
 macro_rules! axis_names {
-    ($prefix:literal) => {
+    ($field:literal) => {
         [
-            concat!($prefix, ".north"),
-            concat!($prefix, ".east"),
-            concat!($prefix, ".down"),
-            concat!($prefix, ".roll"),
-            concat!($prefix, ".pitch"),
-            concat!($prefix, ".yaw"),
+            concat!("sine.north.", $field),
+            concat!("sine.east.", $field),
+            concat!("sine.down.", $field),
+            concat!("sine.roll.", $field),
+            concat!("sine.pitch.", $field),
+            concat!("sine.yaw.", $field),
         ]
     };
 }
@@ -121,10 +122,10 @@ impl ShipMotion {
     /// A ship that follows prescribed sinusoids per axis (north, east, down, roll, pitch, yaw)
     /// instead of waves. Errors when an amplitude, frequency, phase or offset is not finite.
     pub fn sinusoidal(motion: SinusoidalMotion) -> Result<Self, SeaError> {
-        const OFFSET: [&str; 6] = axis_names!("sine.offset");
-        const AMPLITUDE: [&str; 6] = axis_names!("sine.amplitude");
-        const OMEGA: [&str; 6] = axis_names!("sine.omega");
-        const PHASE: [&str; 6] = axis_names!("sine.phase");
+        const OFFSET: [&str; 6] = axis_names!("offset");
+        const AMPLITUDE: [&str; 6] = axis_names!("amplitude");
+        const OMEGA: [&str; 6] = axis_names!("omega");
+        const PHASE: [&str; 6] = axis_names!("phase");
         for axis in 0..6 {
             let offset = motion.offset[axis];
             check(OFFSET[axis], offset, offset.is_finite(), "finite")?;

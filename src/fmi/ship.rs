@@ -1,0 +1,907 @@
+//! The companion `ShipMotion` FMU: the 6-DOF motion of a point on a ship, from a sea state
+//! ([`crate::sea`]) or from prescribed sinusoids (the paper's heave by default).
+//!
+//! Its outputs carry the names of the robot's rotator inputs (`rotator.north`, ...,
+//! `rotator.yaw_acc`), so every connection in a system structure is name to same name. It has
+//! no inputs: the motion is a function of time and the parameters, evaluated exactly (pose,
+//! Euler rates and accelerations are analytic derivatives of the same sum) at each
+//! communication point. `ship.mode` picks the source:
+//!
+//! - 0: irregular waves from the sea state `sea.*` through the RAOs `rao.*`
+//!   (defaults: sea state 4, Hs 1.9 m, Tp 8.8 s, JONSWAP 3.3, waves 40 deg off the starboard
+//!   bow, a supply vessel's RAOs);
+//! - 1: the paper's heave, `down = 1 m sin(0.5 pi t)`, nothing else;
+//! - 2: one sinusoid per axis, `sine.<axis>.offset + sine.<axis>.amplitude
+//!   sin(sine.<axis>.omega t + sine.<axis>.phase)` (defaults: the paper's heave).
+//!
+//! `ship.point.x|y|z` place the tracked point (the rotator) in ship axes relative to the ship's
+//! reference point; roll and pitch then move it in all three axes.
+
+use super::model::{Experiment, InstanceContext, MessageSink, Model, ModelError, ModelInfo};
+use super::state::{Reader, StateError, Writer};
+use super::variables::{Causality, Initial, Value, Variable, VariableTable};
+use crate::rotator::{RotatorMotion, Sinusoid, SinusoidalMotion};
+use crate::sea::{self, Dof, SeaState, ShipResponse, Spectrum};
+use nalgebra::Vector3;
+use std::sync::OnceLock;
+
+/// The model identifier: the .fmu and .so base name.
+pub const MODEL_IDENTIFIER: &str = "ShipMotion";
+
+const AXES: [&str; 6] = ["north", "east", "down", "roll", "pitch", "yaw"];
+const RATES: [&str; 6] = [
+    "v_north",
+    "v_east",
+    "v_down",
+    "roll_rate",
+    "pitch_rate",
+    "yaw_rate",
+];
+const ACCS: [&str; 6] = [
+    "a_north",
+    "a_east",
+    "a_down",
+    "roll_acc",
+    "pitch_acc",
+    "yaw_acc",
+];
+const XYZ: [&str; 3] = ["x", "y", "z"];
+const SINE_FIELDS: [&str; 4] = ["amplitude", "omega", "phase", "offset"];
+
+/// `ship.mode`: where the motion comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Mode {
+    /// 0: irregular waves from the sea state through the RAOs.
+    Waves = 0,
+    /// 1: the paper's heave 1 m sin(0.5 pi t).
+    PaperHeave = 1,
+    /// 2: one sinusoid per axis from the `sine.*` parameters.
+    Sinusoids = 2,
+}
+
+/// Every parameter of the model, as set through FMI.
+#[derive(Debug, Clone, PartialEq)]
+struct ShipParams {
+    mode: i32,
+    hs: f64,
+    tp: f64,
+    heading: f64,
+    spectrum: i32,
+    gamma: f64,
+    seed: i32,
+    components: i32,
+    omega_min: f64,
+    omega_max: f64,
+    response: ShipResponse,
+    point: [f64; 3],
+    /// Per axis (north, east, down, roll, pitch, yaw): amplitude, omega, phase, offset.
+    sine: [[f64; 4]; 6],
+}
+
+impl Default for ShipParams {
+    fn default() -> Self {
+        let sea = SeaState::sea_state_4();
+        let mut sine = [[0.0; 4]; 6];
+        let paper = SinusoidalMotion::paper_heave();
+        for (axis, s) in paper.axes.iter().enumerate() {
+            if let Some(s) = s.first() {
+                sine[axis] = [s.amplitude, s.omega, s.phase, paper.offset[axis]];
+            }
+        }
+        Self {
+            mode: Mode::Waves as i32,
+            hs: sea.hs,
+            tp: sea.tp,
+            heading: sea.heading,
+            spectrum: 0,
+            gamma: sea.spectrum.gamma(),
+            seed: 0,
+            components: sea.components as i32,
+            omega_min: 0.0,
+            omega_max: 0.0,
+            response: ShipResponse::supply_vessel(),
+            point: [0.0; 3],
+            sine,
+        }
+    }
+}
+
+impl ShipParams {
+    /// The sea state of mode 0. `sea.omega_min` / `sea.omega_max` equal to 0 take the default
+    /// band [0.5, 5] omega_p.
+    fn sea_state(&self) -> SeaState {
+        let spectrum = if self.spectrum == 1 {
+            Spectrum::PiersonMoskowitz
+        } else {
+            Spectrum::Jonswap { gamma: self.gamma }
+        };
+        let mut sea = SeaState::new(self.hs, self.tp, self.heading).with_spectrum(spectrum);
+        sea.seed = u64::from(self.seed.max(0) as u32);
+        sea.components = usize::try_from(self.components).unwrap_or(0);
+        if self.omega_min != 0.0 || self.omega_max != 0.0 {
+            let (lo, hi) = sea.frequency_range();
+            sea.omega_range = Some((
+                if self.omega_min != 0.0 {
+                    self.omega_min
+                } else {
+                    lo
+                },
+                if self.omega_max != 0.0 {
+                    self.omega_max
+                } else {
+                    hi
+                },
+            ));
+        }
+        sea
+    }
+
+    /// The motion these parameters describe, or the error naming the refused value.
+    fn motion(&self) -> Result<sea::ShipMotion, ModelError> {
+        let refused = |e: sea::SeaError| ModelError::error(format!("parameters refused: {e}"));
+        let motion = match self.mode {
+            0 => sea::ShipMotion::new(&self.sea_state(), &self.response).map_err(refused)?,
+            1 => sea::ShipMotion::paper_heave(),
+            2 => {
+                let mut m = SinusoidalMotion::default();
+                for (axis, [amplitude, omega, phase, offset]) in self.sine.iter().copied().enumerate() {
+                    m.offset[axis] = offset;
+                    if amplitude != 0.0 {
+                        m.axes[axis].push(Sinusoid {
+                            amplitude,
+                            omega,
+                            phase,
+                        });
+                    }
+                }
+                sea::ShipMotion::sinusoidal(m).map_err(refused)?
+            }
+            other => {
+                return Err(ModelError::error(format!(
+                    "parameters refused: invalid ship.mode = {other}: must be 0 (waves), 1 (paper heave) or 2 (sinusoids)"
+                )))
+            }
+        };
+        let [x, y, z] = self.point;
+        motion.with_point(Vector3::new(x, y, z)).map_err(refused)
+    }
+}
+
+/// Where a variable lives.
+#[derive(Debug, Clone, Copy)]
+enum Slot {
+    /// A Real parameter.
+    Real(fn(&mut ShipParams) -> &mut f64),
+    /// A Real parameter indexed by `usize` (point and sine arrays).
+    RealAt(fn(&mut ShipParams, usize) -> &mut f64, usize),
+    /// An Integer parameter.
+    Int(fn(&mut ShipParams) -> &mut i32),
+    /// Output: 0..6 pose, 6..12 rates, 12..18 accelerations, in the order of `AXES`.
+    Motion(usize),
+    /// Output: wave elevation at the reference point.
+    Elevation,
+    /// Calculated parameter: the theoretical standard deviation of a degree of freedom.
+    Std(Dof),
+}
+
+struct Tables {
+    info: ModelInfo,
+    slots: Vec<Slot>,
+}
+
+fn real_param(name: impl Into<String>, unit: &'static str, start: f64, desc: &str) -> Variable {
+    let v = Variable::real(name, Causality::Parameter)
+        .start(Value::Real(start))
+        .describe(desc);
+    if unit.is_empty() {
+        v
+    } else {
+        v.unit(unit)
+    }
+}
+
+fn int_param(name: &str, start: i32, min: f64, max: f64, desc: &str) -> Variable {
+    Variable::integer(name, Causality::Parameter)
+        .start(Value::Integer(start))
+        .range(Some(min), Some(max))
+        .describe(desc)
+}
+
+fn build() -> Tables {
+    let d = ShipParams::default();
+    let mut t = VariableTable::new();
+    let mut slots = Vec::new();
+    let mut add = |t: &mut VariableTable, v: Variable, s: Slot| {
+        t.add(v);
+        slots.push(s);
+    };
+
+    // Outputs: the motion of the tracked point, named as the robot's rotator inputs.
+    for (k, names) in [(0, AXES), (6, RATES), (12, ACCS)] {
+        for (i, n) in names.iter().enumerate() {
+            let (unit, what) = match (k, i < 3) {
+                (0, true) => (
+                    "m",
+                    format!(
+                        "Tracked point (rotator O_A), {} coordinate in N (NED)",
+                        AXES[i]
+                    ),
+                ),
+                (0, false) => ("rad", format!("Ship {} angle (zyx Euler, Eq. 1)", AXES[i])),
+                (6, true) => ("m/s", format!("Time derivative of rotator.{}", AXES[i])),
+                (6, false) => (
+                    "rad/s",
+                    format!("Time derivative of rotator.{} (Euler angle rate)", AXES[i]),
+                ),
+                (_, true) => (
+                    "m/s2",
+                    format!("Second time derivative of rotator.{}", AXES[i]),
+                ),
+                (_, false) => (
+                    "rad/s2",
+                    format!("Second time derivative of rotator.{}", AXES[i]),
+                ),
+            };
+            add(
+                &mut t,
+                Variable::real(format!("rotator.{n}"), Causality::Output)
+                    .unit(unit)
+                    .describe(what),
+                Slot::Motion(k + i),
+            );
+        }
+    }
+    add(
+        &mut t,
+        Variable::real("wave.elevation", Causality::Output)
+            .unit("m")
+            .describe("Wave elevation (up) at the ship's reference point; 0 unless ship.mode = 0"),
+        Slot::Elevation,
+    );
+
+    // Parameters.
+    add(&mut t, int_param("ship.mode", d.mode, 0.0, 2.0, "Motion source: 0 = irregular waves from sea.* through rao.*; 1 = the paper's heave, down = 1 m sin(0.5 pi t); 2 = one sinusoid per axis from sine.*"), Slot::Int(|p| &mut p.mode));
+    add(
+        &mut t,
+        real_param(
+            "sea.hs",
+            "m",
+            d.hs,
+            "Significant wave height Hs = 4 sqrt(m0) (default: sea state 4)",
+        )
+        .range(Some(0.0), None),
+        Slot::Real(|p| &mut p.hs),
+    );
+    add(
+        &mut t,
+        real_param(
+            "sea.tp",
+            "s",
+            d.tp,
+            "Peak period Tp of the wave spectrum (> 0)",
+        )
+        .range(Some(0.0), None),
+        Slot::Real(|p| &mut p.tp),
+    );
+    add(&mut t, real_param("sea.heading", "rad", d.heading, "Direction the waves come from, relative to the bow, positive to starboard: 0 = head seas, pi/2 = beam seas from starboard, pi = following seas"), Slot::Real(|p| &mut p.heading));
+    add(
+        &mut t,
+        int_param(
+            "sea.spectrum",
+            d.spectrum,
+            0.0,
+            1.0,
+            "Wave spectrum: 0 = JONSWAP with peak factor sea.gamma, 1 = Pierson-Moskowitz",
+        ),
+        Slot::Int(|p| &mut p.spectrum),
+    );
+    add(
+        &mut t,
+        real_param(
+            "sea.gamma",
+            "",
+            d.gamma,
+            "JONSWAP peak enhancement factor gamma (1 = Pierson-Moskowitz shape)",
+        )
+        .range(Some(1.0), Some(SeaState::MAX_GAMMA)),
+        Slot::Real(|p| &mut p.gamma),
+    );
+    add(&mut t, int_param("sea.seed", d.seed, 0.0, f64::from(i32::MAX), "Seed of the ChaCha8 generator of the wave frequencies and phases: the same seed gives the same motion"), Slot::Int(|p| &mut p.seed));
+    add(&mut t, int_param("sea.components", d.components, 1.0, SeaState::MAX_COMPONENTS as f64, "Number of regular wave components (equal frequency bins, a random frequency inside each)"), Slot::Int(|p| &mut p.components));
+    add(
+        &mut t,
+        real_param(
+            "sea.omega_min",
+            "rad/s",
+            d.omega_min,
+            "Lower end of the components' frequency band; 0 = 0.5 omega_p",
+        )
+        .range(Some(0.0), None),
+        Slot::Real(|p| &mut p.omega_min),
+    );
+    add(
+        &mut t,
+        real_param(
+            "sea.omega_max",
+            "rad/s",
+            d.omega_max,
+            "Upper end of the components' frequency band; 0 = 5 omega_p",
+        )
+        .range(Some(0.0), None),
+        Slot::Real(|p| &mut p.omega_max),
+    );
+    let r = &d.response;
+    add(
+        &mut t,
+        real_param(
+            "rao.heave_period",
+            "s",
+            r.heave_period,
+            "Heave natural period T3 of the RAO's second-order filter (0 = none)",
+        )
+        .range(Some(0.0), None),
+        Slot::Real(|p| &mut p.response.heave_period),
+    );
+    add(
+        &mut t,
+        real_param(
+            "rao.heave_damping",
+            "",
+            r.heave_damping,
+            "Heave damping ratio zeta3 (> 0)",
+        )
+        .range(Some(0.0), None),
+        Slot::Real(|p| &mut p.response.heave_damping),
+    );
+    add(
+        &mut t,
+        real_param(
+            "rao.roll_period",
+            "s",
+            r.roll_period,
+            "Roll natural period T4 (0 = none)",
+        )
+        .range(Some(0.0), None),
+        Slot::Real(|p| &mut p.response.roll_period),
+    );
+    add(
+        &mut t,
+        real_param(
+            "rao.roll_damping",
+            "",
+            r.roll_damping,
+            "Roll damping ratio zeta4 (> 0)",
+        )
+        .range(Some(0.0), None),
+        Slot::Real(|p| &mut p.response.roll_damping),
+    );
+    add(
+        &mut t,
+        real_param(
+            "rao.roll_slope_factor",
+            "",
+            r.roll_slope_factor,
+            "Effective wave slope coefficient kappa of roll",
+        )
+        .range(Some(0.0), None),
+        Slot::Real(|p| &mut p.response.roll_slope_factor),
+    );
+    add(
+        &mut t,
+        real_param(
+            "rao.pitch_period",
+            "s",
+            r.pitch_period,
+            "Pitch natural period T5 (0 = none)",
+        )
+        .range(Some(0.0), None),
+        Slot::Real(|p| &mut p.response.pitch_period),
+    );
+    add(
+        &mut t,
+        real_param(
+            "rao.pitch_damping",
+            "",
+            r.pitch_damping,
+            "Pitch damping ratio zeta5 (> 0)",
+        )
+        .range(Some(0.0), None),
+        Slot::Real(|p| &mut p.response.pitch_damping),
+    );
+    add(
+        &mut t,
+        real_param(
+            "rao.draft",
+            "m",
+            r.draft,
+            "Draft d of the depth factor exp(-k d) of every RAO",
+        )
+        .range(Some(0.0), None),
+        Slot::Real(|p| &mut p.response.draft),
+    );
+    for (i, axis) in XYZ.iter().enumerate() {
+        add(&mut t, real_param(format!("ship.point.{axis}"), "m", d.point[i], &format!("Tracked point (the rotator) relative to the ship's reference point, {axis} in ship axes (x forward, y starboard, z down)")), Slot::RealAt(|p, i| &mut p.point[i], i));
+    }
+    for (axis, name) in AXES.iter().enumerate() {
+        for (f, field) in SINE_FIELDS.iter().enumerate() {
+            let unit = match (f, axis < 3) {
+                (1, _) => "rad/s",
+                (2, _) => "rad",
+                (_, true) => "m",
+                (_, false) => "rad",
+            };
+            let what = match f {
+                0 => format!("ship.mode 2: amplitude of the {name} sinusoid"),
+                1 => format!("ship.mode 2: angular frequency of the {name} sinusoid"),
+                2 => format!(
+                    "ship.mode 2: phase of the {name} sinusoid (amplitude sin(omega t + phase))"
+                ),
+                _ => format!("ship.mode 2: constant offset of {name}"),
+            };
+            add(
+                &mut t,
+                real_param(format!("sine.{name}.{field}"), unit, d.sine[axis][f], &what),
+                Slot::RealAt(|p, j| &mut p.sine[j / 4][j % 4], 4 * axis + f),
+            );
+        }
+    }
+
+    // Calculated parameters: what the sea state means for the ship.
+    for (dof, name, unit) in [
+        (Dof::Heave, "heave", "m"),
+        (Dof::Roll, "roll", "rad"),
+        (Dof::Pitch, "pitch", "rad"),
+    ] {
+        add(
+            &mut t,
+            Variable::real(format!("stats.{name}_std"), Causality::CalculatedParameter)
+                .initial(Initial::Calculated)
+                .unit(unit)
+                .describe(format!("Theoretical standard deviation of {name} at the reference point: sqrt of the integral of S(omega) |RAO|^2 (ship.mode 0) or amplitude / sqrt(2) (modes 1, 2)")),
+            Slot::Std(dof),
+        );
+    }
+
+    let info = ModelInfo::new(
+        MODEL_IDENTIFIER,
+        "6-DOF motion of a point on a supply vessel from a sea state (JONSWAP or Pierson-Moskowitz waves through heave, roll and pitch RAOs) or from prescribed sinusoids, named to connect to the cable robot's rotator inputs",
+        t,
+        (0.0, 20.0, 0.001),
+        false,
+    );
+    Tables { info, slots }
+}
+
+fn tables() -> &'static Tables {
+    static T: OnceLock<Tables> = OnceLock::new();
+    T.get_or_init(build)
+}
+
+/// One instance of the ship-motion model.
+#[derive(Debug, Clone)]
+pub struct ShipMotion {
+    params: ShipParams,
+    /// Start time from `fmi2SetupExperiment`.
+    start_time: f64,
+    /// Current time (the last communication point reached).
+    time: f64,
+    /// The motion, built at `fmi2ExitInitializationMode` (or provisionally for getters in
+    /// initialization mode, then dropped when a parameter changes).
+    motion: Option<sea::ShipMotion>,
+    /// True after `fmi2ExitInitializationMode`.
+    initialized: bool,
+}
+
+impl ShipMotion {
+    fn fresh() -> Self {
+        Self {
+            params: ShipParams::default(),
+            start_time: 0.0,
+            time: 0.0,
+            motion: None,
+            initialized: false,
+        }
+    }
+
+    fn slot(vr: u32) -> Result<Slot, ModelError> {
+        tables()
+            .slots
+            .get(vr as usize)
+            .copied()
+            .ok_or_else(|| ModelError::error(format!("unknown value reference {vr}")))
+    }
+
+    fn name(vr: u32) -> String {
+        tables().info.table.name(vr)
+    }
+
+    /// The motion, built from the parameters when needed.
+    fn motion(&mut self) -> Result<&sea::ShipMotion, ModelError> {
+        if self.motion.is_none() {
+            self.motion = Some(self.params.motion()?);
+        }
+        Ok(self.motion.as_ref().expect("set above"))
+    }
+
+    /// A parameter changed: drop a provisional motion.
+    fn invalidate(&mut self) {
+        if !self.initialized {
+            self.motion = None;
+        }
+    }
+
+    /// The motion at the current time, checked finite.
+    fn sample(&mut self) -> Result<RotatorMotion, ModelError> {
+        let t = self.time;
+        let m = self.motion()?.at(t);
+        if m.is_finite() {
+            Ok(m)
+        } else {
+            Err(ModelError::error(format!(
+                "the ship motion at t = {t} s is not finite: {m:?}"
+            )))
+        }
+    }
+
+    fn write_params(&self, w: &mut Writer) {
+        let mut p = self.params.clone();
+        for s in &tables().slots {
+            match *s {
+                Slot::Real(f) => w.f64(*f(&mut p)),
+                Slot::RealAt(f, i) => w.f64(*f(&mut p, i)),
+                Slot::Int(f) => w.i32(*f(&mut p)),
+                _ => {}
+            }
+        }
+    }
+
+    fn read_params(&mut self, r: &mut Reader<'_>) -> Result<(), StateError> {
+        for s in &tables().slots {
+            match *s {
+                Slot::Real(f) => *f(&mut self.params) = r.f64()?,
+                Slot::RealAt(f, i) => *f(&mut self.params, i) = r.f64()?,
+                Slot::Int(f) => *f(&mut self.params) = r.i32()?,
+                _ => {}
+            }
+        }
+        Ok(())
+    }
+}
+
+fn state_error(e: StateError) -> ModelError {
+    ModelError::error(e.to_string())
+}
+
+impl Model for ShipMotion {
+    fn info() -> &'static ModelInfo {
+        &tables().info
+    }
+
+    fn instantiate(_ctx: &InstanceContext) -> Result<Self, ModelError> {
+        Ok(Self::fresh())
+    }
+
+    fn model_info(&self) -> &'static ModelInfo {
+        &tables().info
+    }
+
+    fn get_real(&mut self, vr: u32) -> Result<f64, ModelError> {
+        Ok(match Self::slot(vr)? {
+            Slot::Real(f) => *f(&mut self.params.clone()),
+            Slot::RealAt(f, i) => *f(&mut self.params.clone(), i),
+            Slot::Motion(k) => {
+                let m = self.sample()?;
+                let v = [
+                    m.position,
+                    m.attitude,
+                    m.velocity,
+                    m.attitude_rate,
+                    m.acceleration,
+                    m.attitude_acc,
+                ][k / 3];
+                v[k % 3]
+            }
+            Slot::Elevation => {
+                let t = self.time;
+                self.motion()?.wave_elevation(t)
+            }
+            Slot::Std(dof) => self.motion()?.variance(dof).sqrt(),
+            Slot::Int(_) => {
+                return Err(ModelError::error(format!(
+                    "{} is not a Real",
+                    Self::name(vr)
+                )))
+            }
+        })
+    }
+
+    fn get_integer(&mut self, vr: u32) -> Result<i32, ModelError> {
+        match Self::slot(vr)? {
+            Slot::Int(f) => Ok(*f(&mut self.params.clone())),
+            _ => Err(ModelError::error(format!(
+                "{} is not an Integer",
+                Self::name(vr)
+            ))),
+        }
+    }
+
+    fn get_boolean(&mut self, vr: u32) -> Result<bool, ModelError> {
+        Err(ModelError::error(format!(
+            "{} is not a Boolean",
+            Self::name(vr)
+        )))
+    }
+
+    fn get_string(&mut self, vr: u32) -> Result<String, ModelError> {
+        Err(ModelError::error(format!(
+            "{} is not a String",
+            Self::name(vr)
+        )))
+    }
+
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), ModelError> {
+        match Self::slot(vr)? {
+            Slot::Real(f) => *f(&mut self.params) = value,
+            Slot::RealAt(f, i) => *f(&mut self.params, i) = value,
+            _ => {
+                return Err(ModelError::error(format!(
+                    "{} cannot be set",
+                    Self::name(vr)
+                )))
+            }
+        }
+        self.invalidate();
+        Ok(())
+    }
+
+    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), ModelError> {
+        match Self::slot(vr)? {
+            Slot::Int(f) => *f(&mut self.params) = value,
+            _ => {
+                return Err(ModelError::error(format!(
+                    "{} cannot be set",
+                    Self::name(vr)
+                )))
+            }
+        }
+        self.invalidate();
+        Ok(())
+    }
+
+    fn set_boolean(&mut self, vr: u32, _value: bool) -> Result<(), ModelError> {
+        Err(ModelError::error(format!(
+            "{} cannot be set",
+            Self::name(vr)
+        )))
+    }
+
+    fn set_string(&mut self, vr: u32, _value: &str) -> Result<(), ModelError> {
+        Err(ModelError::error(format!(
+            "{} cannot be set",
+            Self::name(vr)
+        )))
+    }
+
+    fn enter_initialization(
+        &mut self,
+        experiment: &Experiment,
+        _log: &mut dyn MessageSink,
+    ) -> Result<(), ModelError> {
+        self.start_time = experiment.start_time;
+        self.time = experiment.start_time;
+        Ok(())
+    }
+
+    fn exit_initialization(&mut self, _log: &mut dyn MessageSink) -> Result<(), ModelError> {
+        let motion = self.params.motion()?;
+        let first = motion.at(self.start_time);
+        if !first.is_finite() {
+            return Err(ModelError::error(format!(
+                "the ship motion at the start time {} s is not finite",
+                self.start_time
+            )));
+        }
+        self.motion = Some(motion);
+        self.time = self.start_time;
+        self.initialized = true;
+        Ok(())
+    }
+
+    fn do_step(&mut self, t: f64, h: f64, _log: &mut dyn MessageSink) -> Result<(), ModelError> {
+        if !self.initialized {
+            return Err(ModelError::error("fmi2DoStep before initialization"));
+        }
+        let end = t + h;
+        let m = self.motion()?.at(end);
+        if !m.is_finite() {
+            return Err(ModelError::error(format!(
+                "the ship motion at t = {end} s is not finite"
+            )));
+        }
+        self.time = end;
+        Ok(())
+    }
+
+    fn terminate(&mut self, _log: &mut dyn MessageSink) {}
+
+    fn reset(&mut self, _log: &mut dyn MessageSink) {
+        *self = Self::fresh();
+    }
+
+    fn save_state(&self) -> Vec<u8> {
+        let mut w = Writer::new();
+        self.write_params(&mut w);
+        w.f64(self.start_time);
+        w.f64(self.time);
+        w.bool(self.initialized);
+        w.into_bytes()
+    }
+
+    fn restore_state(&mut self, payload: &[u8]) -> Result<(), ModelError> {
+        let mut r = Reader::new(payload);
+        let mut next = Self::fresh();
+        next.read_params(&mut r).map_err(state_error)?;
+        next.start_time = r.f64().map_err(state_error)?;
+        next.time = r.f64().map_err(state_error)?;
+        next.initialized = r.bool().map_err(state_error)?;
+        r.finish().map_err(state_error)?;
+        if !(next.start_time.is_finite() && next.time.is_finite()) {
+            return Err(state_error(StateError::Invalid(format!(
+                "times {} and {} s are not finite",
+                next.start_time, next.time
+            ))));
+        }
+        if next.initialized {
+            // The motion is a pure function of the parameters: rebuild it.
+            next.motion = Some(next.params.motion()?);
+        }
+        *self = next;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rotator::RotatorTrajectory;
+
+    fn ctx() -> InstanceContext {
+        InstanceContext {
+            instance_name: "ship".into(),
+            resource_dir: None,
+            instantiated_at_ns: 0,
+        }
+    }
+
+    fn vr(name: &str) -> u32 {
+        tables().info.table.vr(name)
+    }
+
+    fn run(m: &mut ShipMotion, steps: usize, h: f64) {
+        let mut log = Vec::new();
+        m.enter_initialization(&Experiment::default(), &mut log)
+            .unwrap();
+        m.exit_initialization(&mut log).unwrap();
+        for i in 0..steps {
+            m.do_step(i as f64 * h, h, &mut log).unwrap();
+        }
+    }
+
+    #[test]
+    fn every_variable_has_a_slot_and_the_outputs_match_the_robot_inputs() {
+        let t = tables();
+        assert_eq!(t.slots.len(), t.info.table.len());
+        for v in t.info.table.variables() {
+            if let Some(u) = v.unit {
+                assert!(super::super::variables::base_units(u).is_some(), "{u}");
+            }
+        }
+        let robot = super::super::robot::CableRobot::info();
+        let mut n = 0;
+        for v in robot
+            .table
+            .variables()
+            .iter()
+            .filter(|v| v.causality == Causality::Input && v.name.starts_with("rotator."))
+        {
+            let mine = t
+                .info
+                .table
+                .by_name(&v.name)
+                .unwrap_or_else(|| panic!("no output {}", v.name));
+            assert_eq!(mine.causality, Causality::Output, "{}", v.name);
+            assert_eq!(mine.unit, v.unit, "{}", v.name);
+            n += 1;
+        }
+        assert_eq!(n, 18);
+    }
+
+    #[test]
+    fn outputs_follow_the_sea_state_motion() {
+        let mut m = ShipMotion::instantiate(&ctx()).unwrap();
+        m.set_integer(vr("sea.seed"), 7).unwrap();
+        m.set_real(vr("ship.point.z"), -12.0).unwrap();
+        run(&mut m, 250, 0.04);
+        let expected = sea::ShipMotion::new(
+            &SeaState::sea_state_4().with_seed(7),
+            &ShipResponse::supply_vessel(),
+        )
+        .unwrap()
+        .with_point(Vector3::new(0.0, 0.0, -12.0))
+        .unwrap()
+        .at(10.0);
+        let get = |m: &mut ShipMotion, n: &str| m.get_real(vr(n)).unwrap();
+        assert_eq!(get(&mut m, "rotator.down"), expected.position.z);
+        assert_eq!(get(&mut m, "rotator.north"), expected.position.x);
+        assert_eq!(get(&mut m, "rotator.roll"), expected.attitude.x);
+        assert_eq!(get(&mut m, "rotator.pitch_rate"), expected.attitude_rate.y);
+        assert_eq!(get(&mut m, "rotator.a_down"), expected.acceleration.z);
+        assert_eq!(get(&mut m, "rotator.roll_acc"), expected.attitude_acc.x);
+        assert!(
+            get(&mut m, "rotator.roll").abs() > 0.0 && get(&mut m, "rotator.north").abs() > 0.0
+        );
+        let heave_std = get(&mut m, "stats.heave_std");
+        assert!((0.2..0.5).contains(&heave_std), "heave std {heave_std}");
+    }
+
+    #[test]
+    fn paper_mode_gives_the_paper_heave() {
+        for mode in [1, 2] {
+            let mut m = ShipMotion::instantiate(&ctx()).unwrap();
+            m.set_integer(vr("ship.mode"), mode).unwrap();
+            run(&mut m, 37, 0.01);
+            let t = 0.37;
+            let p = SinusoidalMotion::paper_heave().at(t);
+            for (name, x) in [
+                ("rotator.down", p.position.z),
+                ("rotator.v_down", p.velocity.z),
+                ("rotator.a_down", p.acceleration.z),
+                ("rotator.roll", 0.0),
+                ("rotator.north", 0.0),
+            ] {
+                let got = m.get_real(vr(name)).unwrap();
+                assert!((got - x).abs() < 1e-12, "mode {mode}: {name} {got} vs {x}");
+            }
+        }
+    }
+
+    #[test]
+    fn bad_parameters_are_refused_at_initialization_with_the_value() {
+        let mut m = ShipMotion::instantiate(&ctx()).unwrap();
+        m.set_real(vr("sea.tp"), 0.0).unwrap();
+        let mut log = Vec::new();
+        m.enter_initialization(&Experiment::default(), &mut log)
+            .unwrap();
+        let e = m.exit_initialization(&mut log).unwrap_err();
+        assert!(e.to_string().contains("sea.tp = 0"), "{e}");
+        m.set_real(vr("sea.tp"), 8.8).unwrap();
+        m.set_real(vr("rao.roll_damping"), 0.0).unwrap();
+        let e = m.exit_initialization(&mut log).unwrap_err();
+        assert!(e.to_string().contains("rao.roll_damping = 0"), "{e}");
+        m.set_real(vr("rao.roll_damping"), 0.08).unwrap();
+        m.exit_initialization(&mut log).unwrap();
+    }
+
+    #[test]
+    fn state_round_trips_and_reset_restores_the_defaults() {
+        let mut m = ShipMotion::instantiate(&ctx()).unwrap();
+        m.set_real(vr("sea.hs"), 3.25).unwrap();
+        run(&mut m, 10, 0.1);
+        let blob = m.save_state();
+        let mut log = Vec::new();
+        m.do_step(1.0, 0.1, &mut log).unwrap();
+        let a = m.get_real(vr("rotator.a_down")).unwrap();
+        m.restore_state(&blob).unwrap();
+        assert_eq!(m.get_real(vr("sea.hs")).unwrap(), 3.25);
+        m.do_step(1.0, 0.1, &mut log).unwrap();
+        assert_eq!(
+            m.get_real(vr("rotator.a_down")).unwrap().to_bits(),
+            a.to_bits()
+        );
+        for n in [0, 8, blob.len() - 1] {
+            assert!(m.restore_state(&blob[..n]).is_err());
+        }
+        m.reset(&mut log);
+        assert_eq!(m.get_real(vr("sea.hs")).unwrap(), 1.9);
+    }
+}
