@@ -11,6 +11,7 @@ mod ffi;
 pub mod instance;
 pub mod model;
 pub mod robot;
+pub mod ship;
 pub mod state;
 pub mod variables;
 pub mod xml;

@@ -293,7 +293,7 @@ impl std::fmt::Debug for ModelEntry {
 pub fn registry() -> Vec<ModelEntry> {
     vec![
         ModelEntry::of::<super::robot::CableRobot>(),
-        // ModelEntry::of::<super::ship::ShipMotion>(),
+        ModelEntry::of::<super::ship::ShipMotion>(),
     ]
 }
 
