@@ -14,13 +14,13 @@ fn logging_and_compressing_start_no_thread() {
     let params = Params::default();
     let mut logger = StepLogger::open(&config(&path, 1, 30.0), &context(&params, vec![])).unwrap();
     let after_open = thread_count();
-    // 3 s at 1 ms: three flushed chunks at least, each compressed with zstd.
+    // 3 s at 1 ms: three flushed chunks at least, each LZ4-compressed.
     run_paper(&mut logger, 3000);
     let during = thread_count();
     logger.finish().unwrap();
     let bytes = std::fs::read(&path).unwrap();
     let summary = mcap::Summary::read(&bytes).unwrap().unwrap();
     assert!(summary.chunk_indexes.len() >= 3);
-    assert!(summary.chunk_indexes.iter().all(|c| c.compression == "zstd"));
+    assert!(summary.chunk_indexes.iter().all(|c| c.compression == "lz4"));
     assert_eq!((after_open, during, thread_count()), (before, before, before), "threads in /proc/self/task");
 }

@@ -21,8 +21,11 @@
 //! the attachment `modelDescription.xml` (`application/xml`).
 //!
 //! # Writing
-//! - Chunks are zstd-compressed on the calling thread (`compression_threads = 0`): the logger
-//!   never starts a thread.
+//! - Chunks are LZ4-compressed on the calling thread: the logger never starts a thread. LZ4,
+//!   not zstd: on the paper scenario zstd (level 1, single-threaded) cost about 11 us a step,
+//!   doubling the cost of a simulated step, for 637 bytes a step against LZ4's ~720; LZ4 costs
+//!   next to nothing over writing uncompressed (1128 bytes a step). zstd is not even compiled
+//!   in, so its worker threads cannot start.
 //! - Memory stays constant: messages go to chunks of at most [`CHUNK_SIZE`] bytes
 //!   (uncompressed) that are written out as they close; what grows is only the chunk index
 //!   (about 100 bytes a chunk, one chunk per simulated second).
@@ -210,6 +213,7 @@ pub struct StepLogger {
     scene_clock: Option<(f64, u64)>,
     last_flush: Option<f64>,
     scene: scene::SceneBuilder,
+    state: State,
     buf: Vec<u8>,
 }
 
@@ -228,12 +232,11 @@ impl std::fmt::Debug for StepLogger {
     }
 }
 
-/// The MCAP writer options the logger uses: zstd on the calling thread, 1 MiB chunks.
+/// The MCAP writer options the logger uses: LZ4 chunks of 1 MiB, compressed on the calling
+/// thread.
 pub fn write_options() -> WriteOptions {
     WriteOptions::new()
-        .compression(Some(mcap::Compression::Zstd))
-        .compression_threads(0)
-        .compression_level(1)
+        .compression(Some(mcap::Compression::Lz4))
         .chunk_size(Some(CHUNK_SIZE))
         .library(concat!("two-stage-cable-robot ", env!("CARGO_PKG_VERSION")))
 }
@@ -332,6 +335,7 @@ impl StepLogger {
                 p.cable.tension_min,
                 p.cable.tension_max,
             ),
+            state: State::default(),
             buf: Vec::with_capacity(4096),
         })
     }
@@ -384,7 +388,8 @@ impl StepLogger {
             publish_time: t,
         };
         self.buf.clear();
-        prost::Message::encode(&State::from_outputs(o), &mut self.buf)
+        self.state.fill(o);
+        prost::Message::encode(&self.state, &mut self.buf)
             .map_err(|e| mcap::McapError::Io(std::io::Error::other(e)))?;
         w.write_to_known_channel(&header(self.channels.state, self.seq.state), &self.buf)?;
         self.seq.state = self.seq.state.wrapping_add(1);

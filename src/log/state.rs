@@ -255,6 +255,17 @@ fn ned(v: &nalgebra::Vector3<f64>) -> Ned {
 impl State {
     /// The state message of one step.
     pub fn from_outputs(o: &Outputs) -> Self {
+        let mut s = Self::default();
+        s.fill(o);
+        s
+    }
+
+    /// Overwrites this message with the step `o`, reusing the arrays' memory.
+    pub fn fill(&mut self, o: &Outputs) {
+        fn set<T: Copy>(v: &mut Vec<T>, from: &[T]) {
+            v.clear();
+            v.extend_from_slice(from);
+        }
         let r = &o.rotator;
         let (x, xd) = (o.x.as_slice(), o.x_dot.as_slice());
         let (tx, tv, ta) = (
@@ -262,9 +273,8 @@ impl State {
             o.target.v.as_slice(),
             o.target.a.as_slice(),
         );
-        Self {
-            time: o.time,
-            rotator: Some(Rotator {
+        self.time = o.time;
+        self.rotator = Some(Rotator {
                 north: r.position.x,
                 east: r.position.y,
                 down: r.position.z,
@@ -283,25 +293,24 @@ impl State {
                 roll_acc: r.attitude_acc.x,
                 pitch_acc: r.attitude_acc.y,
                 yaw_acc: r.attitude_acc.z,
-            }),
-            target_spreader: Some(target(&tx[0..6], &tv[0..6], &ta[0..6])),
-            target_effector: Some(target(&tx[6..12], &tv[6..12], &ta[6..12])),
-            tension: o.tension.to_vec(),
-            tension_cmd: o.tension_cmd.to_vec(),
-            length: o.length.to_vec(),
-            length_rate: o.length_rate.to_vec(),
-            slack: o.slack.to_vec(),
-            saturated: o.saturated.to_vec(),
-            spreader: Some(platform(&x[0..6], &xd[0..6])),
-            effector: Some(platform(&x[6..12], &xd[6..12])),
-            error: o.error.as_slice().to_vec(),
-            surface: o.surface.as_slice().to_vec(),
-            error_norm: o.error_norm(),
-            surface_norm: o.surface_norm(),
-            effector_ned: Some(ned(&o.effector_ned)),
-            rotator_force: Some(ned(&o.rotator_force)),
-            rotator_moment: Some(ned(&o.rotator_moment)),
-        }
+        });
+        self.target_spreader = Some(target(&tx[0..6], &tv[0..6], &ta[0..6]));
+        self.target_effector = Some(target(&tx[6..12], &tv[6..12], &ta[6..12]));
+        set(&mut self.tension, &o.tension);
+        set(&mut self.tension_cmd, &o.tension_cmd);
+        set(&mut self.length, &o.length);
+        set(&mut self.length_rate, &o.length_rate);
+        set(&mut self.slack, &o.slack);
+        set(&mut self.saturated, &o.saturated);
+        self.spreader = Some(platform(&x[0..6], &xd[0..6]));
+        self.effector = Some(platform(&x[6..12], &xd[6..12]));
+        set(&mut self.error, o.error.as_slice());
+        set(&mut self.surface, o.surface.as_slice());
+        self.error_norm = o.error_norm();
+        self.surface_norm = o.surface_norm();
+        self.effector_ned = Some(ned(&o.effector_ned));
+        self.rotator_force = Some(ned(&o.rotator_force));
+        self.rotator_moment = Some(ned(&o.rotator_moment));
     }
 }
 
