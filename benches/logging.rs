@@ -23,7 +23,10 @@ fn out_dir() -> PathBuf {
 }
 
 fn open(path: &Path, params: &Params) -> StepLogger {
-    let parameters = vec![("spreader.mass".to_string(), params.spreader.mass.to_string())];
+    let parameters = vec![(
+        "spreader.mass".to_string(),
+        params.spreader.mass.to_string(),
+    )];
     StepLogger::open(
         &LogConfig {
             enabled: true,
@@ -92,8 +95,16 @@ fn main() {
     let bytes = std::fs::metadata(&path).unwrap().len();
     let per_step = |d: Duration| d.as_secs_f64() / STEPS as f64 * 1e6;
     println!("paper scenario, 20 s at 1 ms ({STEPS} steps), best of {repeats}:");
-    println!("  log off: {:8.3} s  ({:.2} us/step)", off.as_secs_f64(), per_step(off));
-    println!("  log on:  {:8.3} s  ({:.2} us/step)", on.as_secs_f64(), per_step(on));
+    println!(
+        "  log off: {:8.3} s  ({:.2} us/step)",
+        off.as_secs_f64(),
+        per_step(off)
+    );
+    println!(
+        "  log on:  {:8.3} s  ({:.2} us/step)",
+        on.as_secs_f64(),
+        per_step(on)
+    );
     println!(
         "  overhead ratio: {:.3}x (target <= 1.25x)",
         on.as_secs_f64() / off.as_secs_f64()

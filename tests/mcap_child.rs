@@ -46,13 +46,19 @@ fn child() {
             errors += 1;
         }
         k += 1;
-        if k % 10 == 0 {
+        if k.is_multiple_of(10) {
             writeln!(out, "t {}", sim.time()).unwrap();
             out.flush().unwrap();
         }
     }
     let finished = logger.finish();
-    writeln!(out, "done errors {errors} t {} finish_ok {}", sim.time(), finished.is_ok()).unwrap();
+    writeln!(
+        out,
+        "done errors {errors} t {} finish_ok {}",
+        sim.time(),
+        finished.is_ok()
+    )
+    .unwrap();
 }
 
 fn child_command(path: &std::path::Path) -> Command {
@@ -89,16 +95,20 @@ fn a_killed_writer_leaves_a_log_readable_up_to_the_last_flush_and_recoverable() 
     assert!(reported >= 2.5, "the child reported t = {reported}");
 
     let bytes = std::fs::read(&path).unwrap();
-    assert!(mcap::Summary::read(&bytes).is_err() || mcap::Summary::read(&bytes).unwrap().is_none(),
-        "a killed writer leaves no summary");
+    assert!(
+        mcap::Summary::read(&bytes).is_err() || mcap::Summary::read(&bytes).unwrap().is_none(),
+        "a killed writer leaves no summary"
+    );
     // Read linearly until the first unreadable record.
     let mut states = Vec::new();
     let mut stopped = false;
-    for m in mcap::MessageStream::new_with_options(&bytes, mcap::read::Options::IgnoreEndMagic.into()).unwrap() {
+    for m in
+        mcap::MessageStream::new_with_options(&bytes, mcap::read::Options::IgnoreEndMagic.into())
+            .unwrap()
+    {
         match m {
-            Ok(m) if m.channel.topic == "/state" => states.push(
-                <cablerobot::log::State as prost::Message>::decode(m.data.as_ref()).unwrap(),
-            ),
+            Ok(m) if m.channel.topic == "/state" => states
+                .push(<cablerobot::log::State as prost::Message>::decode(m.data.as_ref()).unwrap()),
             Ok(_) => {}
             Err(_) => {
                 stopped = true;
@@ -124,7 +134,12 @@ fn a_killed_writer_leaves_a_log_readable_up_to_the_last_flush_and_recoverable() 
         let o = sim.outputs();
         assert_eq!(s.time.to_bits(), o.time.to_bits(), "message {k}");
         for i in 0..12 {
-            assert_eq!(s.tension[i].to_bits(), o.tension[i].to_bits(), "message {k} cable {}", i + 1);
+            assert_eq!(
+                s.tension[i].to_bits(),
+                o.tension[i].to_bits(),
+                "message {k} cable {}",
+                i + 1
+            );
         }
     }
     // The loss is bounded by the flush interval (plus one step).
@@ -139,11 +154,21 @@ fn a_killed_writer_leaves_a_log_readable_up_to_the_last_flush_and_recoverable() 
     assert!(report.truncated);
     assert_eq!((report.metadata, report.attachments), (1, 1));
     let fixed = std::fs::read(&out).unwrap();
-    let summary = mcap::Summary::read(&fixed).unwrap().expect("an indexed file");
+    let summary = mcap::Summary::read(&fixed)
+        .unwrap()
+        .expect("an indexed file");
     let stats = summary.stats.as_ref().unwrap();
     assert_eq!(stats.message_count, report.messages);
-    let state_channel = summary.channels.values().find(|c| c.topic == "/state").unwrap().id;
-    assert_eq!(stats.channel_message_counts[&state_channel], states.len() as u64);
+    let state_channel = summary
+        .channels
+        .values()
+        .find(|c| c.topic == "/state")
+        .unwrap()
+        .id;
+    assert_eq!(
+        stats.channel_message_counts[&state_channel],
+        states.len() as u64
+    );
     assert!(!summary.chunk_indexes.is_empty());
     // The index is usable: read every chunk through it.
     let mut indexed = 0;
@@ -173,15 +198,34 @@ fn a_disk_error_mid_run_stops_the_log_and_the_simulation_goes_on() {
         .output()
         .unwrap();
     let stdout = String::from_utf8_lossy(&output.stdout);
-    assert!(output.status.success(), "child failed: {:?}\n{}", output.status, String::from_utf8_lossy(&output.stderr));
+    assert!(
+        output.status.success(),
+        "child failed: {:?}\n{}",
+        output.status,
+        String::from_utf8_lossy(&output.stderr)
+    );
     let errors: Vec<&str> = stdout.lines().filter(|l| l.starts_with("error ")).collect();
-    assert_eq!(errors.len(), 1, "one error reported, then the log is off: {errors:?}");
-    assert!(errors[0].contains("fsize.mcap"), "the error names the file: {}", errors[0]);
-    let done = stdout.lines().find(|l| l.starts_with("done ")).expect("the child finished");
+    assert_eq!(
+        errors.len(),
+        1,
+        "one error reported, then the log is off: {errors:?}"
+    );
+    assert!(
+        errors[0].contains("fsize.mcap"),
+        "the error names the file: {}",
+        errors[0]
+    );
+    let done = stdout
+        .lines()
+        .find(|l| l.starts_with("done "))
+        .expect("the child finished");
     let words: Vec<&str> = done.split_whitespace().collect();
     assert_eq!(words[2], "1", "{done}");
     let t: f64 = words[4].parse().unwrap();
-    assert!((t - 3.0).abs() < 1e-6, "the simulation ran on to 3 s: {done}");
+    assert!(
+        (t - 3.0).abs() < 1e-6,
+        "the simulation ran on to 3 s: {done}"
+    );
     assert!(done.ends_with("finish_ok true"), "{done}");
     assert!(std::fs::metadata(&path).unwrap().len() <= 256 * 1024);
 }

@@ -15,11 +15,19 @@ use prost::Message;
 fn two_seconds_of_the_paper_scenario_read_back_exactly() {
     let path = tmp_path("paper-2s.mcap");
     let params = Params::default();
-    let mut logger =
-        StepLogger::open(&config(&path, 1, 30.0), &context(&params, parameters(&params))).unwrap();
+    let mut logger = StepLogger::open(
+        &config(&path, 1, 30.0),
+        &context(&params, parameters(&params)),
+    )
+    .unwrap();
     let outputs = run_paper(&mut logger, 2000);
     logger
-        .log_message(1.5, LogLevel::Warning, "logStatusWarning", "a warning at 1.5 s")
+        .log_message(
+            1.5,
+            LogLevel::Warning,
+            "logStatusWarning",
+            "a warning at 1.5 s",
+        )
         .unwrap();
     logger.finish().unwrap();
     let bytes = std::fs::read(&path).unwrap();
@@ -49,7 +57,12 @@ fn two_seconds_of_the_paper_scenario_read_back_exactly() {
     // Log times: epoch + simulation time, strictly increasing per topic, never 0.
     for (topic, ms) in &topics {
         for w in ms.windows(2) {
-            assert!(w[1].log_time > w[0].log_time, "{topic}: {} then {}", w[0].log_time, w[1].log_time);
+            assert!(
+                w[1].log_time > w[0].log_time,
+                "{topic}: {} then {}",
+                w[0].log_time,
+                w[1].log_time
+            );
             assert_eq!(w[1].sequence, w[0].sequence + 1, "{topic}");
         }
         for m in ms {
@@ -58,12 +71,23 @@ fn two_seconds_of_the_paper_scenario_read_back_exactly() {
         }
     }
     for (m, o) in topics["/state"].iter().zip(&outputs) {
-        assert_eq!(m.log_time, EPOCH_NS + (o.time * 1e9).round() as u64, "t = {}", o.time);
+        assert_eq!(
+            m.log_time,
+            EPOCH_NS + (o.time * 1e9).round() as u64,
+            "t = {}",
+            o.time
+        );
         let s = State::decode(m.data.as_slice()).unwrap();
         assert_eq!(s.time.to_bits(), o.time.to_bits());
         assert_eq!(s.tension.len(), 12);
         for i in 0..12 {
-            assert_eq!(s.tension[i].to_bits(), o.tension[i].to_bits(), "cable {} at t = {}", i + 1, o.time);
+            assert_eq!(
+                s.tension[i].to_bits(),
+                o.tension[i].to_bits(),
+                "cable {} at t = {}",
+                i + 1,
+                o.time
+            );
             assert_eq!(s.tension_cmd[i].to_bits(), o.tension_cmd[i].to_bits());
             assert_eq!(s.length[i].to_bits(), o.length[i].to_bits());
             assert_eq!(s.slack[i], o.slack[i]);
@@ -91,7 +115,12 @@ fn two_seconds_of_the_paper_scenario_read_back_exactly() {
             .iter()
             .map(|t| (t.parent_frame_id.clone(), t.child_frame_id.clone()))
             .collect();
-        let expect = [("map", "world"), ("world", "rotator"), ("rotator", "spreader"), ("spreader", "effector")];
+        let expect = [
+            ("map", "world"),
+            ("world", "rotator"),
+            ("rotator", "spreader"),
+            ("spreader", "effector"),
+        ];
         assert_eq!(chain.len(), expect.len());
         for (c, e) in chain.iter().zip(expect) {
             assert_eq!((c.0.as_str(), c.1.as_str()), e);
@@ -120,7 +149,11 @@ fn two_seconds_of_the_paper_scenario_read_back_exactly() {
     assert_eq!(a.data.as_ref(), MODEL_DESCRIPTION.as_bytes());
     let stats = summary.stats.unwrap();
     assert_eq!(stats.message_count, msgs.len() as u64);
-    assert!(stats.chunk_count >= 2, "chunks flushed every simulated second: {}", stats.chunk_count);
+    assert!(
+        stats.chunk_count >= 2,
+        "chunks flushed every simulated second: {}",
+        stats.chunk_count
+    );
 }
 
 #[test]
@@ -140,10 +173,18 @@ fn decimation_and_scene_rate_set_the_counts() {
         let topics = by_topic(&msgs);
         let logged: Vec<_> = outputs.iter().step_by(decimation as usize).collect();
         let states = &topics["/state"];
-        assert_eq!(states.len(), 1001usize.div_ceil(decimation as usize), "decimation {decimation}");
+        assert_eq!(
+            states.len(),
+            1001usize.div_ceil(decimation as usize),
+            "decimation {decimation}"
+        );
         for (m, o) in states.iter().zip(&logged) {
             let s = State::decode(m.data.as_slice()).unwrap();
-            assert_eq!(s.time.to_bits(), o.time.to_bits(), "decimation {decimation}");
+            assert_eq!(
+                s.time.to_bits(),
+                o.time.to_bits(),
+                "decimation {decimation}"
+            );
         }
         let times: Vec<f64> = logged.iter().map(|o| o.time).collect();
         let scenes = expected_scenes(&times, rate);
@@ -164,8 +205,7 @@ fn decimation_and_scene_rate_set_the_counts() {
 fn the_state_schema_in_the_file_decodes_the_messages_by_field_name() {
     let path = tmp_path("reflect.mcap");
     let params = Params::default();
-    let mut logger =
-        StepLogger::open(&config(&path, 1, 30.0), &context(&params, vec![])).unwrap();
+    let mut logger = StepLogger::open(&config(&path, 1, 30.0), &context(&params, vec![])).unwrap();
     let outputs = run_paper(&mut logger, 50);
     logger.finish().unwrap();
     let bytes = std::fs::read(&path).unwrap();
@@ -186,14 +226,26 @@ fn the_state_schema_in_the_file_decodes_the_messages_by_field_name() {
     let list = tension.as_list().unwrap();
     assert_eq!(list.len(), 12);
     for (i, v) in list.iter().enumerate() {
-        assert_eq!(v.as_f64().unwrap().to_bits(), o.tension[i].to_bits(), "tension[{i}]");
+        assert_eq!(
+            v.as_f64().unwrap().to_bits(),
+            o.tension[i].to_bits(),
+            "tension[{i}]"
+        );
     }
     let get = |path: &[&str]| -> f64 {
         let mut msg = m.clone();
         for p in &path[..path.len() - 1] {
-            msg = msg.get_field_by_name(p).unwrap().as_message().unwrap().clone();
+            msg = msg
+                .get_field_by_name(p)
+                .unwrap()
+                .as_message()
+                .unwrap()
+                .clone();
         }
-        msg.get_field_by_name(path[path.len() - 1]).unwrap().as_f64().unwrap()
+        msg.get_field_by_name(path[path.len() - 1])
+            .unwrap()
+            .as_f64()
+            .unwrap()
     };
     assert_eq!(get(&["time"]), o.time);
     assert_eq!(get(&["spreader", "z"]), o.x[2]);
@@ -223,11 +275,19 @@ fn finish_is_idempotent_and_later_calls_write_nothing() {
     logger.finish().unwrap();
     assert!(!logger.is_active());
     run_paper(&mut logger, 10);
-    logger.log_message(0.0, LogLevel::Info, "x", "after finish").unwrap();
+    logger
+        .log_message(0.0, LogLevel::Info, "x", "after finish")
+        .unwrap();
     drop(logger);
     assert_eq!(std::fs::metadata(&path).unwrap().len(), len);
     let bytes = std::fs::read(&path).unwrap();
-    assert_eq!(read_messages(&bytes).iter().filter(|m| m.topic == "/state").count(), 11);
+    assert_eq!(
+        read_messages(&bytes)
+            .iter()
+            .filter(|m| m.topic == "/state")
+            .count(),
+        11
+    );
 }
 
 #[test]
@@ -238,7 +298,9 @@ fn dropping_an_unfinished_logger_finishes_the_file() {
     run_paper(&mut logger, 10);
     drop(logger);
     let bytes = std::fs::read(&path).unwrap();
-    let summary = mcap::Summary::read(&bytes).unwrap().expect("a summary: the file was finished");
+    let summary = mcap::Summary::read(&bytes)
+        .unwrap()
+        .expect("a summary: the file was finished");
     assert_eq!(summary.stats.unwrap().message_count, 11 + 1 + 1);
 }
 
@@ -253,7 +315,13 @@ fn reopening_the_same_path_overwrites_the_old_log() {
         logger.finish().unwrap();
     }
     let bytes = std::fs::read(&path).unwrap();
-    assert_eq!(read_messages(&bytes).iter().filter(|m| m.topic == "/state").count(), 11);
+    assert_eq!(
+        read_messages(&bytes)
+            .iter()
+            .filter(|m| m.topic == "/state")
+            .count(),
+        11
+    );
 }
 
 #[test]
@@ -262,7 +330,10 @@ fn an_unwritable_path_is_an_error_naming_it_and_the_simulation_goes_on() {
     let path = std::path::Path::new("/nonexistent-dir/sub/robot.mcap");
     let err = StepLogger::open(&config(path, 1, 30.0), &context(&params, vec![])).unwrap_err();
     assert!(matches!(err, LogError::Io { .. }), "{err:?}");
-    assert!(err.to_string().contains("/nonexistent-dir/sub/robot.mcap"), "{err}");
+    assert!(
+        err.to_string().contains("/nonexistent-dir/sub/robot.mcap"),
+        "{err}"
+    );
     // The simulation itself is untouched by the failed log: it runs the scenario on.
     let dir = tmp_path("a-directory");
     std::fs::create_dir_all(&dir).unwrap();
@@ -277,9 +348,12 @@ fn bad_settings_are_errors_naming_the_value() {
     let err = StepLogger::open(&config(&path, 0, 30.0), &context(&params, vec![])).unwrap_err();
     assert!(err.to_string().contains("log.decimation = 0"), "{err}");
     for rate in [-1.0, f64::NAN, f64::INFINITY] {
-        let err =
-            StepLogger::open(&config(&path, 1, rate), &context(&params, vec![])).unwrap_err();
-        assert!(err.to_string().contains(&format!("log.scene_rate = {rate}")), "{err}");
+        let err = StepLogger::open(&config(&path, 1, rate), &context(&params, vec![])).unwrap_err();
+        assert!(
+            err.to_string()
+                .contains(&format!("log.scene_rate = {rate}")),
+            "{err}"
+        );
     }
 }
 
@@ -332,6 +406,9 @@ fn a_finished_log_recovers_to_the_same_messages() {
     let b = read_messages(&std::fs::read(&out).unwrap());
     assert_eq!(a.len(), b.len());
     for (x, y) in a.iter().zip(&b) {
-        assert_eq!((&x.topic, x.log_time, &x.data), (&y.topic, y.log_time, &y.data));
+        assert_eq!(
+            (&x.topic, x.log_time, &x.data),
+            (&y.topic, y.log_time, &y.data)
+        );
     }
 }

@@ -22,5 +22,9 @@ fn logging_and_compressing_start_no_thread() {
     let summary = mcap::Summary::read(&bytes).unwrap().unwrap();
     assert!(summary.chunk_indexes.len() >= 3);
     assert!(summary.chunk_indexes.iter().all(|c| c.compression == "lz4"));
-    assert_eq!((after_open, during, thread_count()), (before, before, before), "threads in /proc/self/task");
+    assert_eq!(
+        (after_open, during, thread_count()),
+        (before, before, before),
+        "threads in /proc/self/task"
+    );
 }

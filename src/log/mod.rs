@@ -278,7 +278,11 @@ impl StepLogger {
             .map_err(mcap_err)?;
         let no_meta = BTreeMap::new();
         let state_schema = w
-            .add_schema(STATE_SCHEMA_NAME, "protobuf", &state::state_descriptor_set())
+            .add_schema(
+                STATE_SCHEMA_NAME,
+                "protobuf",
+                &state::state_descriptor_set(),
+            )
             .map_err(mcap_err)?;
         let tf_schema =
             foxglove_schema::<foxglove::messages::FrameTransforms>(&mut w).map_err(mcap_err)?;
@@ -330,11 +334,7 @@ impl StepLogger {
             calls: 0,
             scene_clock: None,
             last_flush: None,
-            scene: scene::SceneBuilder::new(
-                &p.geometry,
-                p.cable.tension_min,
-                p.cable.tension_max,
-            ),
+            scene: scene::SceneBuilder::new(&p.geometry, p.cable.tension_min, p.cable.tension_max),
             state: State::default(),
             buf: Vec::with_capacity(4096),
         })

@@ -149,7 +149,12 @@ fn hull_xy(points: &[Vector3<f64>]) -> Vec<Vector3<f64>> {
         return pts;
     }
     let start = (0..pts.len())
-        .min_by(|&i, &j| pts[i].x.total_cmp(&pts[j].x).then(pts[i].y.total_cmp(&pts[j].y)))
+        .min_by(|&i, &j| {
+            pts[i]
+                .x
+                .total_cmp(&pts[j].x)
+                .then(pts[i].y.total_cmp(&pts[j].y))
+        })
         .unwrap_or(0);
     let cross = |o: &Vector3<f64>, a: &Vector3<f64>, b: &Vector3<f64>| {
         (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x)
@@ -267,8 +272,8 @@ impl SceneBuilder {
             texts,
             ..Default::default()
         };
-        let block = |frame: &str, (centre, size): (Vector3<f64>, Vector3<f64>), c: Color| {
-            SceneEntity {
+        let block =
+            |frame: &str, (centre, size): (Vector3<f64>, Vector3<f64>), c: Color| SceneEntity {
                 timestamp: Some(ts),
                 frame_id: frame.into(),
                 id: frame.into(),
@@ -279,14 +284,13 @@ impl SceneBuilder {
                     color: Some(c),
                 }],
                 ..Default::default()
-            }
-        };
+            };
         let spreader = block("spreader", self.spreader_box, color(0.9, 0.6, 0.1, 0.6));
         let effector = block("effector", self.effector_box, color(0.2, 0.7, 0.3, 0.6));
         let hull: Vec<Point3> = self.rotator_hull.iter().map(point).collect();
         let mut fill = Vec::new();
         for k in 1..hull.len().saturating_sub(1) {
-            fill.extend([hull[0].clone(), hull[k].clone(), hull[k + 1].clone()]);
+            fill.extend([hull[0], hull[k], hull[k + 1]]);
         }
         let rotator = SceneEntity {
             timestamp: Some(ts),

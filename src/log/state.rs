@@ -275,24 +275,24 @@ impl State {
         );
         self.time = o.time;
         self.rotator = Some(Rotator {
-                north: r.position.x,
-                east: r.position.y,
-                down: r.position.z,
-                roll: r.attitude.x,
-                pitch: r.attitude.y,
-                yaw: r.attitude.z,
-                v_north: r.velocity.x,
-                v_east: r.velocity.y,
-                v_down: r.velocity.z,
-                roll_rate: r.attitude_rate.x,
-                pitch_rate: r.attitude_rate.y,
-                yaw_rate: r.attitude_rate.z,
-                a_north: r.acceleration.x,
-                a_east: r.acceleration.y,
-                a_down: r.acceleration.z,
-                roll_acc: r.attitude_acc.x,
-                pitch_acc: r.attitude_acc.y,
-                yaw_acc: r.attitude_acc.z,
+            north: r.position.x,
+            east: r.position.y,
+            down: r.position.z,
+            roll: r.attitude.x,
+            pitch: r.attitude.y,
+            yaw: r.attitude.z,
+            v_north: r.velocity.x,
+            v_east: r.velocity.y,
+            v_down: r.velocity.z,
+            roll_rate: r.attitude_rate.x,
+            pitch_rate: r.attitude_rate.y,
+            yaw_rate: r.attitude_rate.z,
+            a_north: r.acceleration.x,
+            a_east: r.acceleration.y,
+            a_down: r.acceleration.z,
+            roll_acc: r.attitude_acc.x,
+            pitch_acc: r.attitude_acc.y,
+            yaw_acc: r.attitude_acc.z,
         });
         self.target_spreader = Some(target(&tx[0..6], &tv[0..6], &ta[0..6]));
         self.target_effector = Some(target(&tx[6..12], &tv[6..12], &ta[6..12]));
@@ -314,7 +314,13 @@ impl State {
     }
 }
 
-fn field(name: &str, number: i32, ty: Type, label: Label, type_name: Option<&str>) -> FieldDescriptorProto {
+fn field(
+    name: &str,
+    number: i32,
+    ty: Type,
+    label: Label,
+    type_name: Option<&str>,
+) -> FieldDescriptorProto {
     FieldDescriptorProto {
         name: Some(name.to_string()),
         number: Some(number),
@@ -339,13 +345,39 @@ fn doubles_message(name: &str, fields: &[&str]) -> DescriptorProto {
 }
 
 const PLATFORM_FIELDS: [&str; 12] = [
-    "x", "y", "z", "roll", "pitch", "yaw", "v_x", "v_y", "v_z", "roll_rate", "pitch_rate",
+    "x",
+    "y",
+    "z",
+    "roll",
+    "pitch",
+    "yaw",
+    "v_x",
+    "v_y",
+    "v_z",
+    "roll_rate",
+    "pitch_rate",
     "yaw_rate",
 ];
 const TARGET_ACC_FIELDS: [&str; 6] = ["a_x", "a_y", "a_z", "roll_acc", "pitch_acc", "yaw_acc"];
 const ROTATOR_FIELDS: [&str; 18] = [
-    "north", "east", "down", "roll", "pitch", "yaw", "v_north", "v_east", "v_down", "roll_rate",
-    "pitch_rate", "yaw_rate", "a_north", "a_east", "a_down", "roll_acc", "pitch_acc", "yaw_acc",
+    "north",
+    "east",
+    "down",
+    "roll",
+    "pitch",
+    "yaw",
+    "v_north",
+    "v_east",
+    "v_down",
+    "roll_rate",
+    "pitch_rate",
+    "yaw_rate",
+    "a_north",
+    "a_east",
+    "a_down",
+    "roll_acc",
+    "pitch_acc",
+    "yaw_acc",
 ];
 
 /// The `FileDescriptorSet` of `cablerobot.State` (the MCAP schema data, encoding `protobuf`).

@@ -35,13 +35,22 @@ pub fn parameters(p: &Params) -> Vec<(String, String)> {
     let mut v = vec![
         ("spreader.mass".to_string(), p.spreader.mass.to_string()),
         ("effector.mass".to_string(), p.effector.mass.to_string()),
-        ("cable.tension_min".to_string(), p.cable.tension_min.to_string()),
-        ("cable.tension_max".to_string(), p.cable.tension_max.to_string()),
+        (
+            "cable.tension_min".to_string(),
+            p.cable.tension_min.to_string(),
+        ),
+        (
+            "cable.tension_max".to_string(),
+            p.cable.tension_max.to_string(),
+        ),
         ("solver.step".to_string(), p.solver.step.to_string()),
     ];
     for (i, a) in p.geometry.rotator.iter().enumerate() {
         for (axis, value) in ["x", "y", "z"].iter().zip(a.iter()) {
-            v.push((format!("anchor.rotator[{}].{axis}", i + 1), value.to_string()));
+            v.push((
+                format!("anchor.rotator[{}].{axis}", i + 1),
+                value.to_string(),
+            ));
         }
     }
     v
@@ -115,7 +124,9 @@ pub fn by_topic(msgs: &[Msg]) -> HashMap<String, Vec<&Msg>> {
 
 /// The metadata records of an indexed file, by name.
 pub fn read_metadata(bytes: &[u8]) -> BTreeMap<String, BTreeMap<String, String>> {
-    let summary = mcap::Summary::read(bytes).unwrap().expect("a summary section");
+    let summary = mcap::Summary::read(bytes)
+        .unwrap()
+        .expect("a summary section");
     summary
         .metadata_indexes
         .iter()
