@@ -9,8 +9,9 @@
 //! (tension_min) to red (twice the largest tension of the first logged step, at most
 //! tension_max); a slack cable (commanded tension below tension_min) is drawn thin and grey
 //! with a "slack" label. The spreader and the end-effector are boxes spanning their
-//! attachment points, locked to their frames; the rotator is the outline and fill of its
-//! anchors' convex hull (the triangle of Table I).
+//! attachment points, locked to their frames; the rotator is the outline and fill of the
+//! convex hull of the upper cables' anchors A_1..A_6 (the triangle of Table I; the lower
+//! cables' anchors A_7, A_8 lie outside it).
 
 use crate::kinematics::{rotation_zyx, CABLES};
 use crate::params::Geometry;
@@ -203,7 +204,7 @@ impl SceneBuilder {
             scale_high: None,
             spreader_box: bounding_box(&geometry.spreader, 0.2),
             effector_box: bounding_box(&geometry.effector, 0.5),
-            rotator_hull: hull_xy(&geometry.rotator),
+            rotator_hull: hull_xy(&geometry.rotator[..6]),
         }
     }
 
@@ -325,8 +326,8 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_rotator_hull_of_table_one_is_its_triangle() {
-        let hull = hull_xy(&Geometry::table_one().rotator);
+    fn the_upper_anchors_of_table_one_make_a_triangle() {
+        let hull = hull_xy(&Geometry::table_one().rotator[..6]);
         assert_eq!(hull.len(), 3, "{hull:?}");
         for corner in [(0.0, 3.6), (-3.1, -1.8), (3.1, -1.8)] {
             assert!(hull
