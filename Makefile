@@ -5,16 +5,34 @@ PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
 FMU := target/fmu/TwoStageCableRobot.fmu
+SHIP_FMU := target/fmu/ShipMotion.fmu
+# pytest options for the host tests, e.g. `make test-host PYTEST_ARGS="-k osp -x"`
+PYTEST_ARGS ?=
 
 .PHONY: all test test-rust test-host fmu bench demo venv clean fmt lint
 
 all: fmu
 
 ## Every test: Rust unit and integration tests, then the host tests (fmpy, libcosim).
-test: test-rust
+test: test-rust test-host
 
 test-rust:
 	$(CARGO) test --release --all-targets
+
+## The Python environment of the host tests and the demo: .venv with the pinned requirements.
+## Rebuilt when requirements.txt changes; the stamp file marks a complete install.
+venv: $(VENV)/.installed
+
+$(VENV)/.installed: requirements.txt
+	test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet -r requirements.txt
+	touch $@
+
+## Host tests: the real FMUs in fmpy and libcosim (tests/host). pytest's exit code 5 (no test
+## collected) is a failure here, like any other non-zero code.
+test-host: fmu venv
+	$(PY) -m pytest tests/host -ra $(PYTEST_ARGS); rc=$$?; \
+	if [ $$rc -eq 5 ]; then echo "test-host: pytest collected no tests"; fi; exit $$rc
 
 ## The FMU package.
 fmu:
@@ -25,8 +43,8 @@ bench:
 	@echo "make bench: not built yet"; exit 2
 
 ## The main job: scenarios in real FMI hosts, CSV, MCAP and plots under out/.
-demo:
-	@echo "make demo: not built yet (issue 6)"; exit 2
+demo: fmu venv
+	$(PY) scripts/demo.py
 
 lint:
 	$(CARGO) fmt --all -- --check

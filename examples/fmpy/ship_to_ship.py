@@ -1,0 +1,81 @@
+#!/usr/bin/env python3
+"""Ship to ship: the load follows a deck point on a second ship (a moving target).
+
+The robot's ship (the rotator) heaves h1(t) = 0.5 m sin(2 pi t / 8 s). The second ship's deck
+point, 10 m below the rotator on average, heaves h2(t) = 0.8 m sin(2 pi t / 9 s + 0.7) and
+sways (east) s2(t) = 0.3 m sin(2 pi t / 11 s). The robot regulates in the rotator frame A, so
+the target in A is the second ship's motion relative to the first (erratum 11):
+
+    target.effector.z = 10 m + h2 - h1,    target.effector.y = s2,
+
+with the feed-forward rates target.effector.v_z, v_y and accelerations a_z, a_y, as a relative
+motion sensor would give them. The spreader keeps its set point (z_b = 6 m). The run starts
+from the paper's initial state (z_b = 5 m, z_c = 8 m at rest).
+
+    .venv/bin/python examples/fmpy/ship_to_ship.py --stop 30 --out out/examples
+
+prints how closely the load follows the second ship's deck in the inertial frame N.
+"""
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
+import cablehost  # noqa: E402
+
+W1, A1 = 2 * np.pi / 8.0, 0.5
+W2, A2, P2 = 2 * np.pi / 9.0, 0.8, 0.7
+WS, AS = 2 * np.pi / 11.0, 0.3
+
+
+def sine(a, w, p, t):
+    """a sin(w t + p) and its first two derivatives."""
+    return a * np.sin(w * t + p), a * w * np.cos(w * t + p), -a * w * w * np.sin(w * t + p)
+
+
+def inputs(stop, dt=1e-3):
+    t = np.arange(int(round(stop / dt)) + 1) * dt
+    h1, h2, s2 = sine(A1, W1, 0, t), sine(A2, W2, P2, t), sine(AS, WS, 0, t)
+    return cablehost.table(
+        [
+            ("time", t),
+            ("rotator.down", h1[0]), ("rotator.v_down", h1[1]), ("rotator.a_down", h1[2]),
+            ("target.effector.z", 10.0 + h2[0] - h1[0]),
+            ("target.effector.v_z", h2[1] - h1[1]),
+            ("target.effector.a_z", h2[2] - h1[2]),
+            ("target.effector.y", s2[0]), ("target.effector.v_y", s2[1]), ("target.effector.a_y", s2[2]),
+        ]
+    )
+
+
+def deck_error(data):
+    """The load's position minus the second ship's deck point, in N (m), shape (n, 2): east, down."""
+    t = data["time"]
+    return np.stack([data["effector.east"] - sine(AS, WS, 0, t)[0],
+                     data["effector.down"] - (10.0 + sine(A2, W2, P2, t)[0])], axis=-1)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--stop", type=float, default=30.0, help="stop time (s), default 30")
+    ap.add_argument("--out", type=Path, default=Path("out/examples"), help="output folder")
+    ap.add_argument("--fmu", type=Path, default=cablehost.robot_fmu(), help="the robot FMU")
+    a = ap.parse_args(argv)
+    a.out.mkdir(parents=True, exist_ok=True)
+    data = cablehost.simulate(a.fmu, a.stop, inputs(a.stop), log_path=a.out / "ship-to-ship.mcap")
+    cablehost.write_csv(data, a.out / "ship-to-ship.csv")
+    cablehost.plot(data, a.out / "ship-to-ship.png", "Ship to ship: the load follows a second ship's deck (fmpy)")
+    print(cablehost.format_summary("ship-to-ship", cablehost.summary(data)))
+    late = data["time"] >= min(5.0, a.stop / 2)
+    e = np.abs(deck_error(data)[late])
+    print(f"  load vs the second ship's deck in N after settling: max |east| {1e3 * e[:, 0].max():.2f} mm, "
+          f"max |down| {1e3 * e[:, 1].max():.2f} mm")
+    print(f"  files: {a.out / 'ship-to-ship.csv'}, {a.out / 'ship-to-ship.mcap'}, {a.out / 'ship-to-ship.png'}")
+    return data
+
+
+if __name__ == "__main__":
+    main()

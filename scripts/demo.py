@@ -1,0 +1,74 @@
+#!/usr/bin/env python3
+"""`make demo`: the paper's scenario in fmpy and a sea-state-4 run in libcosim with ShipMotion.
+
+Writes under out/ (or --out):
+  paper.csv, paper.mcap, paper.png                 the paper's Sec. 4 scenario, fmpy, 20 s
+  sea-state-4.csv, sea-state-4.mcap, sea-state-4.png
+                                                   examples/osp/OspSystemStructure.xml in
+                                                   libcosim: ShipMotion (sea state 4) drives
+                                                   the robot, 120 s
+and prints where they are and a summary of each run.
+"""
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import cablehost  # noqa: E402
+
+OSP = cablehost.ROOT / "examples/osp/OspSystemStructure.xml"
+
+
+def paper(out: Path, stop: float) -> dict:
+    t0 = time.perf_counter()
+    data = cablehost.simulate(cablehost.robot_fmu(), stop, cablehost.heave_input(stop), log_path=out / "paper.mcap")
+    wall = time.perf_counter() - t0
+    cablehost.write_csv(data, out / "paper.csv")
+    cablehost.plot(data, out / "paper.png", "Paper scenario (Sec. 4): 1 m rotator heave at 0.25 Hz, in fmpy")
+    return {"name": "paper (fmpy)", "data": data, "wall": wall,
+            "files": [out / "paper.csv", out / "paper.mcap", out / "paper.png"]}
+
+
+def sea_state_4(out: Path, stop: float) -> dict:
+    t0 = time.perf_counter()
+    config = cablehost.osp_config(OSP, out / "osp", {
+        "TwoStageCableRobot.fmu": cablehost.robot_fmu(), "ShipMotion.fmu": cablehost.ship_fmu()})
+    run = cablehost.OspRun(config)
+    run.set_initial("robot", "log.enabled", True)
+    run.set_initial("robot", "log.path", str((out / "sea-state-4.mcap").resolve()))
+    data = cablehost.osp_data(run, stop, step=0.01)
+    del run  # frees the instances, which finishes the MCAP file
+    wall = time.perf_counter() - t0
+    cablehost.write_csv(data, out / "sea-state-4.csv")
+    cablehost.plot(data, out / "sea-state-4.png", "Sea state 4 from the ShipMotion FMU, in libcosim (OSP)")
+    return {"name": "sea state 4 (libcosim)", "data": data, "wall": wall,
+            "files": [out / "sea-state-4.csv", out / "sea-state-4.mcap", out / "sea-state-4.png"]}
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--out", type=Path, default=cablehost.ROOT / "out", help="output folder (default out/)")
+    ap.add_argument("--paper-stop", type=float, default=20.0, help="paper scenario length (s)")
+    ap.add_argument("--sea-stop", type=float, default=120.0, help="sea-state-4 run length (s)")
+    a = ap.parse_args(argv)
+    a.out.mkdir(parents=True, exist_ok=True)
+    runs = [paper(a.out, a.paper_stop), sea_state_4(a.out, a.sea_stop)]
+    print()
+    for r in runs:
+        print(cablehost.format_summary(r["name"], cablehost.summary(r["data"])))
+        print(f"  wall time: {r['wall']:.1f} s")
+        for f in r["files"]:
+            if not f.is_file():
+                print(f"  MISSING: {f}")
+                return 1
+            print(f"  {f}  ({f.stat().st_size / 1e6:.2f} MB)")
+        print()
+    print("Open the .mcap files in Foxglove (https://app.foxglove.dev, drag and drop) with the layout")
+    print("examples/foxglove/layout.json; the .png files are the figures, the .csv files the data.")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,61 @@
+"""examples/osp/OspSystemStructure.xml in libcosim (libcosimpy): ShipMotion drives the robot."""
+
+import numpy as np
+import pytest
+from conftest import ROOT
+
+import cablehost
+
+STOP = 20.0
+STEP = 0.01  # the BaseStepSize of examples/osp/OspSystemStructure.xml
+OUTPUTS = cablehost.RECORDED + cablehost.ROTATOR_RATES + cablehost.ROTATOR_ACCS
+
+
+@pytest.fixture(scope="module")
+def osp_run(robot_fmu, ship_fmu, tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("osp")
+    config = cablehost.osp_config(
+        ROOT / "examples/osp/OspSystemStructure.xml",
+        tmp,
+        {"TwoStageCableRobot.fmu": robot_fmu, "ShipMotion.fmu": ship_fmu},
+    )
+    run = cablehost.OspRun(config)
+    assert set(run.slaves) == {"ship", "robot"}, run.slaves
+    return cablehost.osp_data(run, STOP, STEP)
+
+
+def test_the_ship_moves_the_rotator(osp_run):
+    d = osp_run
+    late = d["time"] >= 5.0
+    heave = np.ptp(d["rotator.down"][late])
+    assert heave > 0.3, f"the ship FMU's heave reached the robot with only {heave:.3f} m peak to peak"
+    # the rates are connected too, not left at their start values
+    assert np.ptp(d["rotator.v_down"][late]) > 0.05
+
+
+def test_the_robot_tracks_its_set_point_while_the_ship_moves(osp_run):
+    d = osp_run
+    tens = np.stack([d[n] for n in cablehost.TENSIONS], axis=-1)
+    assert np.all(np.isfinite(tens)) and tens.min() > 0.0, f"min tension {tens.min()} N"
+    late = d["time"] >= 5.0
+    err = cablehost.tracking_error(d)[late]
+    worst = np.abs(err[:, 6:9]).max()
+    assert worst < 0.02, f"effector position error up to {worst:.4f} m in A while the ship moves"
+    assert np.abs(err[:, 0:3]).max() < 0.02
+    # the load follows the ship in N: its inertial heave is the rotator's (erratum 11)
+    follow = d["effector.down"][late] - d["rotator.down"][late]
+    assert np.ptp(follow) < 0.05 + 0.1 * np.ptp(d["rotator.down"][late])
+
+
+def test_the_reported_load_on_the_ship_is_the_sum_of_the_cable_forces(robot_fmu, osp_run):
+    d = osp_run
+    force, moment = cablehost.cable_load_on_rotator(d, cablehost.geometry(robot_fmu))
+    reported = np.stack([d[n] for n in cablehost.ROTATOR_FORCE], axis=-1)
+    reported_m = np.stack([d[n] for n in cablehost.ROTATOR_MOMENT], axis=-1)
+    scale = np.abs(force).max()
+    assert np.abs(reported - force).max() <= 1e-9 * scale, f"force mismatch {np.abs(reported - force).max()} N"
+    assert np.abs(reported_m - moment).max() <= 5e-9 * scale, f"moment mismatch {np.abs(reported_m - moment).max()} N m"
+    # the weight of spreader and load, 5886 N, pulls the ship down (+down in NED)
+    late = d["time"] >= 5.0
+    mean_down = d["rotator.force.down"][late].mean()
+    assert abs(mean_down - 600.0 * 9.81) < 0.03 * 600.0 * 9.81, f"mean rotator.force.down {mean_down} N"
