@@ -267,13 +267,17 @@ def osp_config(src: Path, dst_dir: Path, fmus: dict[str, Path]) -> Path:
 
 
 class OspRun:
-    """A libcosim execution of an OspSystemStructure.xml, with a last-value observer."""
+    """A libcosim execution of an OspSystemStructure.xml (or, with `ssp`, an .ssp archive or
+    SystemStructure.ssd), with a last-value observer."""
 
-    def __init__(self, config: Path):
+    def __init__(self, config: Path, ssp: bool = False):
         from libcosimpy.CosimExecution import CosimExecution
         from libcosimpy.CosimObserver import CosimObserver
 
-        self.execution = CosimExecution.from_osp_config_file(str(config))
+        if ssp:
+            self.execution = CosimExecution.from_ssp_file(str(config))
+        else:
+            self.execution = CosimExecution.from_osp_config_file(str(config))
         self.observer = CosimObserver.create_last_value()
         if not self.execution.add_observer(self.observer):
             raise RuntimeError("libcosim: cannot add an observer")

@@ -59,3 +59,25 @@ def test_the_reported_load_on_the_ship_is_the_sum_of_the_cable_forces(robot_fmu,
     late = d["time"] >= 5.0
     mean_down = d["rotator.force.down"][late].mean()
     assert abs(mean_down - 600.0 * 9.81) < 0.03 * 600.0 * 9.81, f"mean rotator.force.down {mean_down} N"
+
+
+def test_the_ssp_equivalent_runs_the_same_system(robot_fmu, ship_fmu, osp_run, tmp_path, monkeypatch):
+    import make_ssp
+
+    monkeypatch.setenv("ROBOT_FMU", str(robot_fmu))
+    monkeypatch.setenv("SHIP_FMU", str(ship_fmu))
+    assert (ROOT / "examples/ssp/SystemStructure.ssd").read_text() == make_ssp.ssd_text(), (
+        "examples/ssp/SystemStructure.ssd is stale: run `.venv/bin/python scripts/make_ssp.py`"
+    )
+    archive = make_ssp.pack(tmp_path / "ship-and-robot.ssp")
+    d = cablehost.osp_data(cablehost.OspRun(archive, ssp=True), 5.0, STEP)
+    n = len(d)
+    for name in cablehost.TENSIONS + cablehost.STATES + ["rotator.down"]:
+        assert np.array_equal(d[name], osp_run[name][:n]), f"{name}: the SSP run differs from the OSP run"
+
+
+def test_the_feedback_variant_uses_the_same_model_descriptions():
+    for name in ("TwoStageCableRobot_OspModelDescription.xml", "ShipMotion_OspModelDescription.xml"):
+        a = (ROOT / "examples/osp" / name).read_text()
+        b = (ROOT / "examples/osp/feedback" / name).read_text()
+        assert a == b, f"examples/osp/feedback/{name} differs from examples/osp/{name}: copy it"

@@ -1,28 +1,25 @@
 <?xml version="1.0" encoding="utf-8"?>
-<!-- ShipMotion drives the cable robot's rotator in libcosim (Open Simulation Platform).
-     Run:   cosim run OspSystemStructure.xml -d 60
-     or in Python (libcosimpy): CosimExecution.from_osp_config_file("OspSystemStructure.xml").
-     The FMU sources are relative to this file: build them first with `make fmu`.
-     The ship's six motion groups (pose, Euler rates, accelerations in NED) connect one to one to
-     the robot's rotator inputs, so the robot uses the exact rates and accelerations inside its
-     steps. The ship FMU's parameters select the sea state; here a sea state 4 (Hs 1.9 m). -->
+<!-- Two-way coupling: the robot's load on the ship fed back to a vessel model.
+     The robot gets the ship's motion at the crane point (here from ShipMotion, or from your
+     vessel model's own motion outputs) and returns rotator.force.north|east|down (N) and
+     rotator.moment.north|east|down (N m, about the rotator origin), both in the inertial NED
+     frame, as an external load on the vessel.
+
+     "vessel" is YOUR vessel model: replace source="Vessel.fmu" with it and name its external
+     load inputs in Vessel_OspModelDescription.xml (a Force group "external force" and a Torque
+     group "external moment", three variables each, NED order). If your vessel model also
+     outputs the crane point's motion, connect its six motion groups to the robot instead of
+     ShipMotion's and drop the "ship" simulator.
+     The cables' load is applied one communication step late (co-simulation): keep the step
+     small against the vessel's natural periods (10 ms here). -->
 <OspSystemStructure xmlns="http://opensimulationplatform.com/MSMI/OSPSystemStructure" version="0.1">
     <StartTime>0.0</StartTime>
     <BaseStepSize>0.01</BaseStepSize>
     <Algorithm>fixedStep</Algorithm>
     <Simulators>
-        <Simulator name="ship" source="../../target/fmu/ShipMotion.fmu" stepSize="0.01">
-            <InitialValues>
-@SHIP_INITIAL@
-            </InitialValues>
-        </Simulator>
-        <Simulator name="robot" source="../../target/fmu/TwoStageCableRobot.fmu" stepSize="0.01">
-            <InitialValues>
-                <InitialValue variable="log.enabled">
-                    <Boolean value="false"/>
-                </InitialValue>
-            </InitialValues>
-        </Simulator>
+        <Simulator name="ship" source="../../../target/fmu/ShipMotion.fmu" stepSize="0.01"/>
+        <Simulator name="robot" source="../../../target/fmu/TwoStageCableRobot.fmu" stepSize="0.01"/>
+        <Simulator name="vessel" source="Vessel.fmu" stepSize="0.01"/>
     </Simulators>
     <Connections>
         <VariableGroupConnection>
@@ -48,6 +45,14 @@
         <VariableGroupConnection>
             <VariableGroup simulator="ship" name="angular acceleration"/>
             <VariableGroup simulator="robot" name="rotator angular acceleration"/>
+        </VariableGroupConnection>
+        <VariableGroupConnection>
+            <VariableGroup simulator="robot" name="rotator force"/>
+            <VariableGroup simulator="vessel" name="external force"/>
+        </VariableGroupConnection>
+        <VariableGroupConnection>
+            <VariableGroup simulator="robot" name="rotator moment"/>
+            <VariableGroup simulator="vessel" name="external moment"/>
         </VariableGroupConnection>
     </Connections>
 </OspSystemStructure>
