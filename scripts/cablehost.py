@@ -504,24 +504,25 @@ def plot(data: np.ndarray, path: Path, title: str, targets=None) -> None:
     t = data["time"]
     targets = _targets(data, targets)
     err = tracking_error(data, targets)
-    fig, ax = plt.subplots(3, 2, figsize=(13, 11), constrained_layout=True)
-    fig.suptitle(title, fontsize=13)
+    fig = plt.figure(figsize=(14, 12), constrained_layout=True)
+    gs = fig.add_gridspec(3, 2, height_ratios=[1, 1, 1.15])
+    ax = [[fig.add_subplot(gs[r, c]) for c in range(2)] for r in range(2)]
+    fig.suptitle(title, fontsize=14)
 
     def target_of(name):
         v = targets[name]
         return np.full_like(t, v) if np.isscalar(v) else v
 
-    a = ax[0, 0]
-    for p, c in zip(("z",), ("C0",), strict=True):
-        a.plot(t, data[f"spreader.{p}"], c, label="spreader $z_b$")
-        a.plot(t, target_of(f"target.spreader.{p}"), c + "--", lw=1, label="set point $z_{b,d}$")
+    a = ax[0][0]
+    a.plot(t, data["spreader.z"], "C0", label="spreader $z_b$")
+    a.plot(t, target_of("target.spreader.z"), "C0--", lw=1, label="set point $z_{b,d}$")
     a.plot(t, data["effector.z"], "C1", label="effector $z_c$")
     a.plot(t, target_of("target.effector.z"), "C1--", lw=1, label="set point $z_{c,d}$")
     a.set(title="Vertical positions in the rotator frame A", xlabel="time (s)", ylabel="z, down (m)")
     a.invert_yaxis()
     a.legend(loc="best", fontsize=8)
 
-    a = ax[0, 1]
+    a = ax[0][1]
     for k, p in enumerate(("x", "y", "z")):
         a.plot(t, 1e3 * err[:, k], f"C{k}", lw=1, label=f"spreader {p}")
         a.plot(t, 1e3 * err[:, 6 + k], f"C{k}--", lw=1, label=f"effector {p}")
@@ -529,29 +530,28 @@ def plot(data: np.ndarray, path: Path, title: str, targets=None) -> None:
     a.set_ylim(*_robust_limits(1e3 * err[:, [0, 1, 2, 6, 7, 8]], t))
     a.legend(loc="best", fontsize=8, ncol=2)
 
-    a = ax[1, 0]
+    a = ax[1][0]
     for k, p in enumerate(ANGLES):
         a.plot(t, np.degrees(data[f"spreader.{p}"]), f"C{k}", lw=1, label=f"spreader {p}")
         a.plot(t, np.degrees(data[f"effector.{p}"]), f"C{k}--", lw=1, label=f"effector {p}")
     a.set(title="Attitudes in A (set point 0)", xlabel="time (s)", ylabel="angle (deg)")
     a.legend(loc="best", fontsize=8, ncol=2)
 
-    a = ax[1, 1]
-    a.plot(t, data["rotator.down"], "k", lw=1, label="rotator heave $z_A$ (down)")
+    a = ax[1][1]
+    late = t >= min(5.0, t[-1] / 2)
+    a.plot(t, data["rotator.down"], "k", lw=1.5, label="rotator heave $z_A$ (down)")
     for k, n in enumerate(EFFECTOR_NED):
-        a.plot(t, data[n] - data[n][0], f"C{k}", lw=1, label=f"load {n.split('.')[1]} (from start)")
+        a.plot(t, data[n] - data[n][late].mean(), f"C{k}", lw=1, label=f"load {n.split('.')[1]} (about its settled mean)")
     a.set(title="Ship motion and the load's inertial motion in N", xlabel="time (s)", ylabel="displacement (m)")
     a.legend(loc="best", fontsize=8)
 
-    a = fig.add_subplot(3, 1, 3)
-    ax[2, 0].remove()
-    ax[2, 1].remove()
+    a = fig.add_subplot(gs[2, :])
     cmap = plt.get_cmap("tab20")
     for i, n in enumerate(TENSIONS):
         a.plot(t, data[n], color=cmap(i), lw=0.8, label=f"$T_{{{i + 1}}}$")
     a.set(title="Cable tensions", xlabel="time (s)", ylabel="tension (N)")
     a.set_ylim(bottom=0)
-    a.legend(loc="upper right", fontsize=8, ncol=6)
+    a.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize=9, ncol=1, title="cable")
     for a in fig.axes:
         a.grid(True, alpha=0.3)
     path.parent.mkdir(parents=True, exist_ok=True)
