@@ -103,7 +103,9 @@ def test_state_tensions_equal_the_fmu_outputs_bit_for_bit(logged):
     assert checked > 100
 
 
-def test_metadata_holds_the_parameters(logged):
+def test_metadata_holds_the_parameters(logged, robot_fmu):
+    from fmpy import read_model_description
+
     _, _, _, _, metadata, _ = logged
     merged = {k: v for md in metadata.values() for k, v in md.items()}
     for name in ("spreader.mass", "effector.mass", "log.decimation", "anchor.rotator[1].x", "control.phi"):
@@ -111,7 +113,7 @@ def test_metadata_holds_the_parameters(logged):
     assert float(merged["spreader.mass"]) == 100.0
     assert float(merged["effector.mass"]) == 500.0
     assert float(merged["log.decimation"]) == DECIMATION
-    assert any("guid" in k.lower() for k in merged), f"no GUID in the metadata: {sorted(merged)}"
+    assert merged.get("guid") == read_model_description(str(robot_fmu)).guid, f"metadata guid {merged.get('guid')!r}"
 
 
 _classes = {}
