@@ -272,8 +272,11 @@ class OspRun:
 
     def __init__(self, config: Path, ssp: bool = False):
         from libcosimpy.CosimExecution import CosimExecution
+        from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
         from libcosimpy.CosimObserver import CosimObserver
 
+        # libcosim prints every FMI Library call at its default level; keep warnings and errors
+        log_output_level(CosimLogLevel.WARNING)
         if ssp:
             self.execution = CosimExecution.from_ssp_file(str(config))
         else:
