@@ -17,7 +17,9 @@ the format fmpy's ``simulate_fmu`` returns, so results from fmpy and libcosim lo
 
 from __future__ import annotations
 
+import contextlib
 import csv
+import io
 import math
 import os
 import re
@@ -229,6 +231,19 @@ def simulate(
     else:
         sv.setdefault("log.enabled", True)
         sv.setdefault("log.path", str(log_path))
+    # fmpy prints a warning for every input the table leaves out; those keep their start
+    # values on purpose here, so only other messages are passed on
+    buf = io.StringIO()
+    try:
+        with contextlib.redirect_stdout(buf):
+            return _simulate(simulate_fmu, fmu, stop, input, dt, sv, outputs)
+    finally:
+        for line in buf.getvalue().splitlines():
+            if not line.startswith("Warning: missing input for variable"):
+                print(line)
+
+
+def _simulate(simulate_fmu, fmu, stop, input, dt, sv, outputs):
     return simulate_fmu(
         str(require(fmu)),
         start_time=0.0,

@@ -22,8 +22,14 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import cablehost  # noqa: E402
 
 SSD = cablehost.ROOT / "examples/ssp/SystemStructure.ssd"
-SHIP_PARAMETERS = {"sea.hs": 2.0, "sea.tp": 8.0}  # sea state 4, as in the OSP example
-ROBOT_PARAMETERS = {"log.enabled": False}
+# sea state 4 and the controller's disturbance bound, as in examples/osp/OspSystemStructure.xml
+SHIP_PARAMETERS = {"ship.mode": 0, "sea.hs": 1.9, "sea.tp": 8.8, "sea.heading": 0.6981317007977318, "sea.seed": 4}
+ROBOT_PARAMETERS = {
+    "sea.amplitude.down": 1.0, "sea.frequency.down": 0.714,
+    "sea.amplitude.roll": 0.05, "sea.frequency.roll": 0.571,
+    "sea.amplitude.pitch": 0.03, "sea.frequency.pitch": 0.714,
+    "log.enabled": False,
+}
 
 
 def connector(name, kind, typ="Real"):
@@ -33,8 +39,12 @@ def connector(name, kind, typ="Real"):
 def parameters(values):
     rows = []
     for k, v in values.items():
-        typ = "Boolean" if isinstance(v, bool) else "Real"
-        val = str(v).lower() if isinstance(v, bool) else repr(float(v))
+        if isinstance(v, bool):
+            typ, val = "Boolean", str(v).lower()
+        elif isinstance(v, int):
+            typ, val = "Integer", str(v)
+        else:
+            typ, val = "Real", repr(float(v))
         rows.append(f'                                    <ssv:Parameter name="{k}"><ssv:{typ} value="{val}"/></ssv:Parameter>')
     return "\n".join(rows)
 

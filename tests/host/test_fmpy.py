@@ -43,28 +43,26 @@ def test_paper_scenario_is_reproducible_bit_for_bit(robot_fmu, paper_run):
 
 
 def native_trajectory(tmp_path):
-    """The native runner's paper trajectory (time plus FMU output names), or None while the
-    runner is not built."""
+    """The native runner's paper trajectory (time plus FMU output names), with the rotator
+    motion sampled once per 1 ms interval and extrapolated with its rates and accelerations
+    (input_hold = "taylor"): what the FMU does with the inputs fmpy sets."""
     exe = os.environ.get("CABLESIM", str(ROOT / "target/release/cablesim"))
     cmd = [exe] if os.path.isfile(exe) else ["cargo", "run", "--release", "--quiet", "--bin", "cablesim", "--"]
+    paper = (ROOT / "fixtures/paper.toml").read_text()
+    assert "stop_time = 20.0" in paper, "fixtures/paper.toml changed: update this test"
+    scenario = tmp_path / "paper-taylor.toml"
+    scenario.write_text(paper.replace("stop_time = 20.0", f'stop_time = {PAPER_STOP}\ninput_hold = "taylor"'))
     out = tmp_path / "native"
-    r = subprocess.run(
-        cmd + ["run", "--scenario", "paper", "--out", str(out)],
-        cwd=ROOT, capture_output=True, text=True,
-    )
-    if "not built yet" in r.stderr:
-        return None
+    r = subprocess.run(cmd + ["run", "--scenario", str(scenario), "--out", str(out)],
+                       cwd=ROOT, capture_output=True, text=True)
     assert r.returncode == 0, f"{' '.join(cmd)} failed ({r.returncode}):\n{r.stderr}"
     return np.genfromtxt(out / "trajectory.csv", delimiter=",", names=True, deletechars="")
 
 
 def test_paper_scenario_reproduces_the_native_runner(paper_run, tmp_path):
     ref = native_trajectory(tmp_path)
-    if ref is None:
-        pytest.skip("TODO: the native runner (cablesim run --scenario paper) is not built yet")
     common = [n for n in paper_run.dtype.names if n in ref.dtype.names and n != "time"]
     assert set(cablehost.TENSIONS) <= set(common), f"the runner's CSV lacks tensions: {ref.dtype.names}"
-    # the runner covers the whole 20 s scenario; compare the first PAPER_STOP seconds
     idx = np.searchsorted(ref["time"], paper_run["time"] - 1e-9)
     assert np.allclose(ref["time"][idx], paper_run["time"], atol=1e-9, rtol=0)
     for n in common:
