@@ -399,13 +399,25 @@ def geometry(fmu: Path) -> dict[str, np.ndarray]:
     return {"rotator": pts("rotator", 12), "spreader": pts("spreader", 12), "effector": pts("effector", 6)}
 
 
-def cable_load_on_rotator(data: np.ndarray, geo: dict[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+def cable_load_on_rotator(data: np.ndarray, geo: dict[str, np.ndarray], hold: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
     """The cables' force (N) and moment about O_A (N m) on the rotator, in N, from the recorded
     tensions, poses and rotator attitude: for each cable i, T_i times the unit vector from its
     rotator point A_i to the far end of its first segment (spreader point B_i for cables 1-6, the
     pulley at effector point C_(i-6) for cables 7-12); the moment is (R_A a_i) x f_i.
-    Returns arrays of shape (n, 3)."""
-    r_a = rot_zyx(data["rotator.roll"], data["rotator.pitch"], data["rotator.yaw"])
+    Returns arrays of shape (n, 3).
+
+    `hold` (s): the recorded rotator inputs are the sample the FMU got at the start of the
+    communication step that ends at each row (libcosim reports an input's value as set before
+    the step); the FMU extrapolates that sample over the step with its rates and accelerations
+    (a second-order hold), so the attitude at the row's time is angle + rate h + acc h^2 / 2.
+    fmpy rows need hold = 0 only when the rotator does not rotate."""
+    att = []
+    for a in ANGLES:
+        x = np.asarray(data[f"rotator.{a}"], dtype=float)
+        if hold:
+            x = x + data[f"rotator.{a}_rate"] * hold + 0.5 * data[f"rotator.{a}_acc"] * hold**2
+        att.append(x)
+    r_a = rot_zyx(*att)
     x_b = np.stack([data[f"spreader.{c}"] for c in "xyz"], axis=-1)
     x_c = np.stack([data[f"effector.{c}"] for c in "xyz"], axis=-1)
     r_b = rot_zyx(data["spreader.roll"], data["spreader.pitch"], data["spreader.yaw"])

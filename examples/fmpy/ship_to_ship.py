@@ -10,7 +10,9 @@ the target in A is the second ship's motion relative to the first (erratum 11):
 
 with the feed-forward rates target.effector.v_z, v_y and accelerations a_z, a_y, as a relative
 motion sensor would give them. The spreader keeps its set point (z_b = 6 m). The run starts
-from the paper's initial state (z_b = 5 m, z_c = 8 m at rest).
+from the paper's initial state (z_b = 5 m, z_c = 8 m at rest); the relative motion is faded in
+over the first RAMP = 6 s (a smooth cosine window w(t), its rates and accelerations included)
+so that the reaching phase and the moving target do not add up to slack cables.
 
     .venv/bin/python examples/fmpy/ship_to_ship.py --stop 30 --out out/examples
 
@@ -29,6 +31,7 @@ import cablehost  # noqa: E402
 W1, A1 = 2 * np.pi / 8.0, 0.5
 W2, A2, P2 = 2 * np.pi / 9.0, 0.8, 0.7
 WS, AS = 2 * np.pi / 11.0, 0.3
+RAMP = 6.0
 
 
 def sine(a, w, p, t):
@@ -36,17 +39,33 @@ def sine(a, w, p, t):
     return a * np.sin(w * t + p), a * w * np.cos(w * t + p), -a * w * w * np.sin(w * t + p)
 
 
+def window(t):
+    """w(t) = (1 - cos(pi t / RAMP)) / 2 up to RAMP, then 1; and its two derivatives."""
+    on = t < RAMP
+    k = np.pi / RAMP
+    w = np.where(on, 0.5 * (1 - np.cos(k * t)), 1.0)
+    dw = np.where(on, 0.5 * k * np.sin(k * t), 0.0)
+    ddw = np.where(on, 0.5 * k * k * np.cos(k * t), 0.0)
+    return w, dw, ddw
+
+
+def faded(w, r):
+    """w r with its first two derivatives (product rule)."""
+    return w[0] * r[0], w[1] * r[0] + w[0] * r[1], w[2] * r[0] + 2 * w[1] * r[1] + w[0] * r[2]
+
+
 def inputs(stop, dt=1e-3):
     t = np.arange(int(round(stop / dt)) + 1) * dt
     h1, h2, s2 = sine(A1, W1, 0, t), sine(A2, W2, P2, t), sine(AS, WS, 0, t)
+    w = window(t)
+    z = faded(w, [a - b for a, b in zip(h2, h1, strict=True)])
+    y = faded(w, s2)
     return cablehost.table(
         [
             ("time", t),
             ("rotator.down", h1[0]), ("rotator.v_down", h1[1]), ("rotator.a_down", h1[2]),
-            ("target.effector.z", 10.0 + h2[0] - h1[0]),
-            ("target.effector.v_z", h2[1] - h1[1]),
-            ("target.effector.a_z", h2[2] - h1[2]),
-            ("target.effector.y", s2[0]), ("target.effector.v_y", s2[1]), ("target.effector.a_y", s2[2]),
+            ("target.effector.z", 10.0 + z[0]), ("target.effector.v_z", z[1]), ("target.effector.a_z", z[2]),
+            ("target.effector.y", y[0]), ("target.effector.v_y", y[1]), ("target.effector.a_y", y[2]),
         ]
     )
 
@@ -69,9 +88,9 @@ def main(argv=None):
     cablehost.write_csv(data, a.out / "ship-to-ship.csv")
     cablehost.plot(data, a.out / "ship-to-ship.png", "Ship to ship: the load follows a second ship's deck (fmpy)")
     print(cablehost.format_summary("ship-to-ship", cablehost.summary(data)))
-    late = data["time"] >= min(5.0, a.stop / 2)
+    late = data["time"] >= min(RAMP, a.stop / 2)
     e = np.abs(deck_error(data)[late])
-    print(f"  load vs the second ship's deck in N after settling: max |east| {1e3 * e[:, 0].max():.2f} mm, "
+    print(f"  load vs the second ship's deck in N after the fade-in: max |east| {1e3 * e[:, 0].max():.2f} mm, "
           f"max |down| {1e3 * e[:, 1].max():.2f} mm")
     print(f"  files: {a.out / 'ship-to-ship.csv'}, {a.out / 'ship-to-ship.mcap'}, {a.out / 'ship-to-ship.png'}")
     return data

@@ -65,11 +65,12 @@ def test_per_topic_counts_follow_steps_and_decimation(logged):
     _, _, _, messages, _, _ = logged
     steps = round(STOP / DT)
     expected = steps / DECIMATION
-    for topic in ("/state", "/tf"):
+    n = len(by_topic(messages, "/state"))
+    assert abs(n - expected) <= 1, f"/state: {n} messages for {steps} steps at decimation {DECIMATION}"
+    # the 3D view's topics, /scene and the transforms it needs, go at log.scene_rate
+    for topic in ("/scene", "/tf"):
         n = len(by_topic(messages, topic))
-        assert abs(n - expected) <= 1, f"{topic}: {n} messages for {steps} steps at decimation {DECIMATION}"
-    n_scene = len(by_topic(messages, "/scene"))
-    assert abs(n_scene - STOP * SCENE_RATE) <= 1, f"/scene: {n_scene} messages in {STOP} s at {SCENE_RATE} Hz"
+        assert abs(n - STOP * SCENE_RATE) <= 1, f"{topic}: {n} messages in {STOP} s at {SCENE_RATE} Hz"
 
 
 def test_log_times_increase_and_equal_epoch_plus_simulation_time(logged):

@@ -49,7 +49,8 @@ def test_the_robot_tracks_its_set_point_while_the_ship_moves(osp_run):
 
 def test_the_reported_load_on_the_ship_is_the_sum_of_the_cable_forces(robot_fmu, osp_run):
     d = osp_run
-    force, moment = cablehost.cable_load_on_rotator(d, cablehost.geometry(robot_fmu))
+    # the attitude inside the FMU at each row: its inputs from the step's start, held over it
+    force, moment = cablehost.cable_load_on_rotator(d, cablehost.geometry(robot_fmu), hold=STEP)
     reported = np.stack([d[n] for n in cablehost.ROTATOR_FORCE], axis=-1)
     reported_m = np.stack([d[n] for n in cablehost.ROTATOR_MOMENT], axis=-1)
     scale = np.abs(force).max()
