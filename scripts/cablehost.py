@@ -244,7 +244,7 @@ def simulate(
 
 
 def _simulate(simulate_fmu, fmu, stop, input, dt, sv, outputs):
-    return simulate_fmu(
+    result = simulate_fmu(
         str(require(fmu)),
         start_time=0.0,
         stop_time=stop,
@@ -256,6 +256,13 @@ def _simulate(simulate_fmu, fmu, stop, input, dt, sv, outputs):
         start_values=sv,
         validate=False,
     )
+    # fmpy records after each step the inputs it set at the step's start; put the inputs'
+    # values at each row's own time instead, so that they line up with the outputs
+    if input is not None:
+        for name in input.dtype.names:
+            if name != "time" and name in result.dtype.names:
+                result[name] = np.interp(result["time"], input["time"], input[name])
+    return result
 
 
 # ----------------------------------------------------------------------------------------------
@@ -579,7 +586,13 @@ def plot(data: np.ndarray, path: Path, title: str, targets=None) -> None:
     cmap = plt.get_cmap("tab20")
     for i, n in enumerate(TENSIONS):
         a.plot(t, data[n], color=cmap(i), lw=0.8, label=f"$T_{{{i + 1}}}$")
-    a.set(title="Cable tensions", xlabel="time (s)", ylabel="tension (N)")
+    pairs = [(i, j) for i in range(CABLES) for j in range(i + 1, CABLES)
+             if np.max(np.abs(data[TENSIONS[i]] - data[TENSIONS[j]])) < 1e-6 * max(1.0, np.max(data[TENSIONS[i]]))]
+    note = ""
+    if pairs:
+        note = " (equal by symmetry, drawn on top of each other: " + ", ".join(
+            f"$T_{{{i + 1}}} = T_{{{j + 1}}}$" for i, j in pairs) + ")"
+    a.set(title="Cable tensions" + note, xlabel="time (s)", ylabel="tension (N)")
     a.set_ylim(bottom=0)
     a.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize=9, ncol=1, title="cable")
     for a in fig.axes:
@@ -592,7 +605,7 @@ def plot(data: np.ndarray, path: Path, title: str, targets=None) -> None:
 def _robust_limits(y: np.ndarray, t: np.ndarray) -> tuple[float, float]:
     """Limits that show the steady error and the start of the transient (the first second of a
     5 m reaching phase would otherwise flatten everything)."""
-    late = y[t >= min(2.0, t[-1] / 2)]
+    late = y[t >= min(5.0, t[-1] / 2)]
     lo, hi = float(late.min()), float(late.max())
     pad = max(hi - lo, 1.0) * 0.6
     return lo - pad, hi + pad
