@@ -67,7 +67,9 @@ unsafe extern "C" fn logger(
 
 macro_rules! api {
     ($($name:ident : $ty:ty),* $(,)?) => {
-        #[allow(non_snake_case)]
+        // every exported function is loaded (a missing symbol fails the test), some are only
+        // resolved, not called
+        #[allow(non_snake_case, dead_code)]
         struct Api { $($name: $ty),* }
         impl Api {
             unsafe fn load(lib: &'static libloading::Library) -> Self {
@@ -374,14 +376,9 @@ fn full_lifecycle_matches_the_core_bit_for_bit() {
         .unwrap();
     }
     let o = sim.outputs();
-    for i in 0..12 {
-        assert_eq!(
-            rows[n - 1][i].to_bits(),
-            o.tension[i].to_bits(),
-            "cable {}",
-            i + 1
-        );
-        assert!(o.tension[i] > 0.0);
+    for (i, (&got, &want)) in rows[n - 1].iter().zip(&o.tension).enumerate().take(12) {
+        assert_eq!(got.to_bits(), want.to_bits(), "cable {}", i + 1);
+        assert!(want > 0.0);
     }
     assert_eq!(rows[n - 1][14].to_bits(), o.effector_ned[2].to_bits());
     let mut t = f64::NAN;
@@ -838,7 +835,7 @@ fn state_round_trip_in_process_and_through_bytes() {
         );
         assert_eq!(
             bits(&[g.get_reals(&probe)]),
-            bits(&[now.clone()]),
+            bits(std::slice::from_ref(&now)),
             "{what}: instance unchanged"
         );
         // Back to a usable instance from the good state.

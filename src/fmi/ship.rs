@@ -490,6 +490,12 @@ pub struct ShipMotion {
     motion: Option<sea::ShipMotion>,
     /// True after `fmi2ExitInitializationMode`.
     initialized: bool,
+    /// The motion at the last sampled time: a host reads all 18 outputs of one instant, and
+    /// each read would otherwise sum every wave component again.
+    last_sample: Option<(f64, RotatorMotion)>,
+    /// Standard deviations of heave, roll and pitch (spectral integrals, costly): computed once
+    /// per motion.
+    stats: Option<[f64; 3]>,
 }
 
 impl ShipMotion {
@@ -500,6 +506,8 @@ impl ShipMotion {
             time: 0.0,
             motion: None,
             initialized: false,
+            last_sample: None,
+            stats: None,
         }
     }
 
@@ -518,7 +526,7 @@ impl ShipMotion {
     /// The motion, built from the parameters when needed.
     fn motion(&mut self) -> Result<&sea::ShipMotion, ModelError> {
         if self.motion.is_none() {
-            self.motion = Some(self.params.motion()?);
+            self.set_motion(self.params.motion()?);
         }
         Ok(self.motion.as_ref().expect("set above"))
     }
@@ -527,14 +535,43 @@ impl ShipMotion {
     fn invalidate(&mut self) {
         if !self.initialized {
             self.motion = None;
+            self.last_sample = None;
+            self.stats = None;
         }
+    }
+
+    fn set_motion(&mut self, motion: sea::ShipMotion) {
+        self.motion = Some(motion);
+        self.last_sample = None;
+        self.stats = None;
+    }
+
+    /// Standard deviation of heave, roll or pitch, from the spectrum.
+    fn std(&mut self, dof: Dof) -> Result<f64, ModelError> {
+        if self.stats.is_none() {
+            let m = self.motion()?;
+            let s = [Dof::Heave, Dof::Roll, Dof::Pitch].map(|d| m.variance(d).sqrt());
+            self.stats = Some(s);
+        }
+        let s = self.stats.expect("set above");
+        Ok(match dof {
+            Dof::Heave => s[0],
+            Dof::Roll => s[1],
+            Dof::Pitch => s[2],
+        })
     }
 
     /// The motion at the current time, checked finite.
     fn sample(&mut self) -> Result<RotatorMotion, ModelError> {
         let t = self.time;
+        if let Some((at, m)) = self.last_sample {
+            if at == t {
+                return Ok(m);
+            }
+        }
         let m = self.motion()?.at(t);
         if m.is_finite() {
+            self.last_sample = Some((t, m));
             Ok(m)
         } else {
             Err(ModelError::error(format!(
@@ -605,7 +642,7 @@ impl Model for ShipMotion {
                 let t = self.time;
                 self.motion()?.wave_elevation(t)
             }
-            Slot::Std(dof) => self.motion()?.variance(dof).sqrt(),
+            Slot::Std(dof) => self.std(dof)?,
             Slot::Int(_) => {
                 return Err(ModelError::error(format!(
                     "{} is not a Real",
@@ -701,7 +738,7 @@ impl Model for ShipMotion {
                 self.start_time
             )));
         }
-        self.motion = Some(motion);
+        self.set_motion(motion);
         self.time = self.start_time;
         self.initialized = true;
         Ok(())
