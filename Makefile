@@ -17,7 +17,7 @@ all: fmu
 test: test-rust test-host
 
 test-rust:
-	$(CARGO) test --release --all-targets
+	$(CARGO) test --release
 
 ## The Python environment of the host tests and the demo: .venv with the pinned requirements.
 ## Rebuilt when requirements.txt changes; the stamp file marks a complete install.
@@ -41,7 +41,9 @@ fmu:
 
 ## Benchmarks, printing their figures.
 bench:
-	@echo "make bench: not built yet"; exit 2
+	$(CARGO) bench --bench core
+	$(CARGO) bench --bench abi
+	$(CARGO) bench --bench logging
 
 ## The main job: scenarios in real FMI hosts, CSV, MCAP and plots under out/.
 demo: fmu venv

@@ -1,0 +1,127 @@
+//! Cross-check style fixtures of the paper's scenario (FMI cross-check layout):
+//! `fixtures/TwoStageCableRobot_in.csv` (the inputs a host sets at each communication point),
+//! `fixtures/TwoStageCableRobot_ref.csv` (reference outputs from the native runner, fed the
+//! same way) and `fixtures/TwoStageCableRobot_ref.opt` (start, stop, step, tolerance).
+//!
+//! The committed files must equal a fresh generation; `UPDATE_FIXTURES=1 cargo test --release
+//! --test fixtures` rewrites them.
+
+use cablerobot::rotator::RotatorTrajectory;
+use cablerobot::scenario::{InputHold, Scenario};
+use std::path::Path;
+
+const STEP: f64 = 0.01;
+const REF_COLUMNS: [&str; 16] = [
+    "spreader.z",
+    "effector.z",
+    "cable[1].tension",
+    "cable[2].tension",
+    "cable[3].tension",
+    "cable[4].tension",
+    "cable[5].tension",
+    "cable[6].tension",
+    "cable[7].tension",
+    "cable[8].tension",
+    "cable[9].tension",
+    "cable[10].tension",
+    "cable[11].tension",
+    "cable[12].tension",
+    "rotator.force.down",
+    "control.error_norm",
+];
+
+fn generate() -> (String, String, String) {
+    let mut s = Scenario::load("paper").unwrap();
+    s.input_hold = InputHold::Taylor;
+    s.output_interval = STEP;
+    let names = cablerobot::scenario::output_columns();
+    let cols: Vec<usize> = REF_COLUMNS
+        .iter()
+        .map(|c| names.iter().position(|n| n == c).expect(c))
+        .collect();
+    let mut input = String::from("time,rotator.down,rotator.v_down,rotator.a_down\n");
+    let mut reference = String::from("time");
+    for c in REF_COLUMNS {
+        reference += ",";
+        reference += c;
+    }
+    reference += "\n";
+    let mut values = Vec::new();
+    let mut buf = ryu::Buffer::new();
+    let motion = s.motion.clone();
+    s.run(|o| {
+        // the sample the runner hands to the second-order hold at this communication point
+        let r = motion.at(o.time);
+        for (k, v) in [o.time, r.position.z, r.velocity.z, r.acceleration.z]
+            .into_iter()
+            .enumerate()
+        {
+            if k > 0 {
+                input += ",";
+            }
+            input += buf.format(v);
+        }
+        input += "\n";
+        cablerobot::scenario::output_values(o, &mut values);
+        reference += buf.format(o.time);
+        for &c in &cols {
+            reference += ",";
+            reference += buf.format(values[c]);
+        }
+        reference += "\n";
+    })
+    .unwrap();
+    let opt = format!(
+        "StartTime,0.0\nStopTime,{:.1}\nStepSize,{STEP}\nRelTol,1e-6\n",
+        s.stop_time
+    );
+    (input, reference, opt)
+}
+
+fn numbers(text: &str) -> Vec<Vec<f64>> {
+    text.lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect()
+}
+
+#[test]
+fn cross_check_fixtures_match_a_fresh_run() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures");
+    let (input, reference, opt) = generate();
+    let files = [
+        ("TwoStageCableRobot_in.csv", input),
+        ("TwoStageCableRobot_ref.csv", reference),
+        ("TwoStageCableRobot_ref.opt", opt),
+    ];
+    if std::env::var_os("UPDATE_FIXTURES").is_some() {
+        for (name, text) in &files {
+            std::fs::write(dir.join(name), text).unwrap();
+        }
+    }
+    let regenerate = "regenerate with `UPDATE_FIXTURES=1 cargo test --release --test fixtures`";
+    for (name, fresh) in &files {
+        let committed = std::fs::read_to_string(dir.join(name))
+            .unwrap_or_else(|e| panic!("fixtures/{name}: {e}; {regenerate}"));
+        assert_eq!(
+            committed.lines().next(),
+            fresh.lines().next(),
+            "fixtures/{name}: header differs; {regenerate}"
+        );
+        if name.ends_with(".opt") {
+            assert_eq!(&committed, fresh, "fixtures/{name} differs; {regenerate}");
+            continue;
+        }
+        let (a, b) = (numbers(&committed), numbers(fresh));
+        assert_eq!(a.len(), b.len(), "fixtures/{name}: row count; {regenerate}");
+        for (k, (ra, rb)) in a.iter().zip(&b).enumerate() {
+            for (x, y) in ra.iter().zip(rb) {
+                assert!(
+                    (x - y).abs() <= 1e-9 * x.abs().max(1.0),
+                    "fixtures/{name} row {}: {x} vs {y}; {regenerate}",
+                    k + 2
+                );
+            }
+        }
+    }
+}
