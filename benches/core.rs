@@ -33,10 +33,15 @@ fn main() {
         "core: paper scenario, {} s simulated, RK4 at 1 ms, {runs} runs each (median)",
         steps / 1000
     );
+    // BENCH_MODE=continuous or sampled runs one of the two
+    let mode = std::env::var("BENCH_MODE").unwrap_or_default();
     for (label, period) in [
         ("continuous control", 0.0),
         ("control sampled at 1 kHz", 1e-3),
     ] {
+        if (mode == "continuous" && period > 0.0) || (mode == "sampled" && period == 0.0) {
+            continue;
+        }
         let per_step = median((0..runs).map(|_| run(period, steps)).collect());
         println!(
             "  {label:26}: {:7.3} us per step, real-time factor {:7.0}x",

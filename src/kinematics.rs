@@ -292,12 +292,12 @@ pub fn condition_number(j: &Matrix12) -> f64 {
 /// Solves A x = b for a 6x6 system by Gaussian elimination with partial pivoting; None when a
 /// pivot is zero or not finite. Written out for speed: it runs twice per control evaluation.
 pub fn solve6(a: &Matrix6<f64>, b: &Vector6) -> Option<Vector6> {
-    // rows of the augmented matrix [A | b]
-    let mut m = [[0.0f64; 7]; 6];
+    // rows of the augmented matrix [A | b | 0], padded to 8 so that every row operation has a
+    // constant length (unrolled and vectorized); entries left of the pivot are already zero
+    let mut m = [[0.0f64; 8]; 6];
+    let at = a.transpose();
     for (r, row) in m.iter_mut().enumerate() {
-        for (c, v) in row.iter_mut().take(6).enumerate() {
-            *v = a[(r, c)];
-        }
+        row[..6].copy_from_slice(&at.as_slice()[6 * r..6 * r + 6]);
         row[6] = b[r];
     }
     for col in 0..6 {
@@ -309,16 +309,15 @@ pub fn solve6(a: &Matrix6<f64>, b: &Vector6) -> Option<Vector6> {
                 pivot = r;
             }
         }
-        if best == 0.0 || !best.is_finite() {
+        if !(best > 0.0 && best.is_finite()) {
             return None;
         }
         m.swap(col, pivot);
-        let (top, bottom) = m.split_at_mut(col + 1);
-        let pivot_row = &top[col];
-        let inv = 1.0 / pivot_row[col];
-        for row in bottom.iter_mut() {
+        let p = m[col];
+        let inv = 1.0 / p[col];
+        for row in m.iter_mut().skip(col + 1) {
             let f = row[col] * inv;
-            for (v, pv) in row[col..].iter_mut().zip(&pivot_row[col..]) {
+            for (v, pv) in row.iter_mut().zip(p.iter()) {
                 *v -= f * pv;
             }
         }
@@ -327,8 +326,8 @@ pub fn solve6(a: &Matrix6<f64>, b: &Vector6) -> Option<Vector6> {
     for r in (0..6).rev() {
         let row = &m[r];
         let mut acc = row[6];
-        for (c, xc) in x.iter().enumerate().skip(r + 1) {
-            acc -= row[c] * xc;
+        for c in r + 1..6 {
+            acc -= row[c] * x[c];
         }
         x[r] = acc / row[r];
     }
