@@ -4,7 +4,8 @@
 //! modelDescription.xml, binaries/linux64/<modelIdentifier>.so (a copy of the one shared
 //! library) and documentation/index.html.
 //! `fmu-package --write-model-description` rewrites the committed
-//! modelDescription/modelDescription.xml and docs/variables.md instead.
+//! modelDescription/modelDescription.xml, docs/variables.md, docs/ship-variables.md and the
+//! variable tables in README.md instead.
 
 use cablerobot::fmi::{docs, model, robot, xml};
 use std::io::Write;
@@ -59,6 +60,19 @@ fn main() {
             std::fs::write(&p, text).unwrap_or_else(|e| fail(format!("{path}: {e}")));
             println!("wrote {path}");
         }
+        let ship = model::find_by_identifier("ShipMotion").map(|e| (e.info)());
+        if let Some(ship) = ship {
+            std::fs::write("docs/ship-variables.md", docs::markdown_table(ship))
+                .unwrap_or_else(|e| fail(format!("docs/ship-variables.md: {e}")));
+            println!("wrote docs/ship-variables.md");
+        }
+        let readme = std::fs::read_to_string("README.md")
+            .unwrap_or_else(|e| fail(format!("README.md: {e}")));
+        let infos: Vec<_> = std::iter::once(info).chain(ship).collect();
+        let updated = docs::splice_readme(&readme, &docs::readme_section(&infos))
+            .unwrap_or_else(|| fail("README.md has no generated-variables markers".into()));
+        std::fs::write("README.md", updated).unwrap_or_else(|e| fail(format!("README.md: {e}")));
+        println!("wrote the variable tables in README.md");
         return;
     }
     let so = std::fs::read(&lib).unwrap_or_else(|e| {

@@ -15,10 +15,11 @@ fn start_text(v: &Variable) -> String {
     v.start_xml().unwrap_or_default()
 }
 
-const ORDER: [(Causality, &str); 3] = [
+const ORDER: [(Causality, &str); 4] = [
     (Causality::Input, "Inputs"),
     (Causality::Output, "Outputs"),
     (Causality::Parameter, "Parameters"),
+    (Causality::CalculatedParameter, "Calculated parameters"),
 ];
 
 /// The variable table in Markdown, grouped by causality.
@@ -32,7 +33,19 @@ pub fn markdown_table(info: &ModelInfo) -> String {
     );
     for (c, title) in ORDER {
         s.push_str(&format!("\n## {title}\n\n| name | vr | type | variability | start | unit | description |\n| --- | --- | --- | --- | --- | --- | --- |\n"));
-        for v in info.table.variables().iter().filter(|v| v.causality == c) {
+        let mut rows = info
+            .table
+            .variables()
+            .iter()
+            .filter(|v| v.causality == c)
+            .peekable();
+        if rows.peek().is_none() {
+            // no variables of this causality: drop the heading and table header again
+            let cut = s.rfind(&format!("\n## {title}\n")).unwrap_or(s.len());
+            s.truncate(cut);
+            continue;
+        }
+        for v in rows {
             s.push_str(&format!(
                 "| `{}` | {} | {} | {} | {} | {} | {} |\n",
                 v.name,
@@ -46,6 +59,32 @@ pub fn markdown_table(info: &ModelInfo) -> String {
         }
     }
     s
+}
+
+/// Marks the start of the generated variable tables in README.md.
+pub const README_BEGIN: &str =
+    "<!-- BEGIN GENERATED variables: `cargo run --release --bin fmu-package -- --write-model-description` -->";
+/// Marks their end.
+pub const README_END: &str = "<!-- END GENERATED variables -->";
+
+/// The variable tables of the given models for README.md, headings one level down.
+pub fn readme_section(infos: &[&ModelInfo]) -> String {
+    let mut s = String::new();
+    for info in infos {
+        let table = markdown_table(info).replace("\n## ", "\n#### ");
+        let table = table.replacen("# ", "### ", 1);
+        s.push_str(&table);
+        s.push('\n');
+    }
+    s
+}
+
+/// `text` with everything between [`README_BEGIN`] and [`README_END`] replaced by `body`, or
+/// None when the markers are missing.
+pub fn splice_readme(text: &str, body: &str) -> Option<String> {
+    let start = text.find(README_BEGIN)? + README_BEGIN.len();
+    let end = text[start..].find(README_END)? + start;
+    Some(format!("{}\n\n{}{}", &text[..start], body, &text[end..]))
 }
 
 /// documentation/index.html: what the FMU is, frames, equations with the paper's numbers,
@@ -87,7 +126,19 @@ T = J^-1 [ F + D_known + M ( x_ddot_d - Lambda (x_dot - x_dot_d) - K sat(s / Phi
 "#);
     for (c, title) in ORDER {
         s.push_str(&format!("<h2>{title}</h2>\n<table><tr><th>name</th><th>vr</th><th>type</th><th>variability</th><th>start</th><th>unit</th><th>description</th></tr>\n"));
-        for v in info.table.variables().iter().filter(|v| v.causality == c) {
+        let mut rows = info
+            .table
+            .variables()
+            .iter()
+            .filter(|v| v.causality == c)
+            .peekable();
+        if rows.peek().is_none() {
+            // no variables of this causality: drop the heading and table header again
+            let cut = s.rfind(&format!("\n## {title}\n")).unwrap_or(s.len());
+            s.truncate(cut);
+            continue;
+        }
+        for v in rows {
             s.push_str(&format!(
                 "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
                 html_escape(&v.name),
