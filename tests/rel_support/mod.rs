@@ -1,0 +1,398 @@
+//! Shared host side of the reliability tests (fuzz_abi, state_blobs, reliability,
+//! valgrind_lifecycle): loads the built target/release/libcablerobot.so with libloading and
+//! wraps the FMI 2.0 C functions, with a logger that records every message per instance.
+//!
+//! The logger never panics (it is called from inside the FMU, across the C ABI): anything odd
+//! about a call (a NULL category or text, a format other than "%s") is recorded as a fault and
+//! checked by the tests afterwards.
+
+#![allow(dead_code, clippy::missing_safety_doc)]
+
+use cablerobot::fmi::model::{Model, ModelInfo};
+use cablerobot::fmi::robot::CableRobot;
+use cablerobot::fmi::ship::ShipMotion;
+use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::path::PathBuf;
+use std::sync::{Mutex, OnceLock};
+
+pub type Comp = *mut c_void;
+pub type LoggerFn = unsafe extern "C" fn(
+    *mut c_void,
+    *const c_char,
+    c_int,
+    *const c_char,
+    *const c_char,
+    *const c_char,
+);
+
+#[repr(C)]
+pub struct Callbacks {
+    pub logger: Option<LoggerFn>,
+    pub allocate: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
+    pub free: Option<unsafe extern "C" fn(*mut c_void)>,
+    pub step_finished: Option<unsafe extern "C" fn(*mut c_void, c_int)>,
+    pub env: *mut c_void,
+}
+
+pub const OK: c_int = 0;
+pub const WARNING: c_int = 1;
+pub const DISCARD: c_int = 2;
+pub const ERROR: c_int = 3;
+pub const FATAL: c_int = 4;
+
+/// One logged message: (status, category, text).
+pub type Msg = (c_int, String, String);
+
+/// What the logger of one instance saw.
+#[derive(Default)]
+pub struct LogBook {
+    pub msgs: Vec<Msg>,
+    /// Calls with a NULL category/format/message or a format other than "%s".
+    pub faults: Vec<String>,
+    /// Total number of messages (kept when `msgs` is trimmed).
+    pub count: usize,
+    /// Keep at most this many messages (0 = all).
+    pub keep: usize,
+}
+
+pub type Log = Mutex<LogBook>;
+
+unsafe fn opt_text(p: *const c_char) -> Option<String> {
+    if p.is_null() {
+        None
+    } else {
+        Some(unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
+    }
+}
+
+/// The test's fmi2CallbackLogger. It is variadic in C; the FMU always calls it with "%s" and one
+/// string, which this six-argument function receives (x86-64 SysV passes them alike).
+pub unsafe extern "C" fn logger(
+    env: *mut c_void,
+    _name: *const c_char,
+    status: c_int,
+    cat: *const c_char,
+    fmt: *const c_char,
+    msg: *const c_char,
+) {
+    if env.is_null() {
+        return;
+    }
+    let log = unsafe { &*(env as *const Log) };
+    let Ok(mut book) = log.lock() else { return };
+    let (cat, fmt, msg) = unsafe { (opt_text(cat), opt_text(fmt), opt_text(msg)) };
+    if fmt.as_deref() != Some("%s") {
+        book.faults.push(format!("format {fmt:?}"));
+    }
+    if cat.is_none() || msg.is_none() {
+        book.faults.push(format!("NULL category or message: {cat:?} {msg:?}"));
+    }
+    book.count += 1;
+    let keep = book.keep;
+    if keep > 0 && book.msgs.len() >= keep {
+        let n = book.msgs.len() - keep / 2;
+        book.msgs.drain(..n);
+    }
+    book.msgs
+        .push((status, cat.unwrap_or_default(), msg.unwrap_or_default()));
+}
+
+macro_rules! api {
+    ($($name:ident : $ty:ty),* $(,)?) => {
+        #[allow(non_snake_case)]
+        pub struct Api { $(pub $name: $ty),* }
+        impl Api {
+            unsafe fn load(lib: &'static libloading::Library) -> Self {
+                Self { $($name: unsafe { *lib.get::<$ty>(concat!(stringify!($name), "\0").as_bytes()).unwrap_or_else(|e| panic!("{}: {e}", stringify!($name))) }),* }
+            }
+        }
+    };
+}
+
+api! {
+    fmi2GetVersion: unsafe extern "C" fn() -> *const c_char,
+    fmi2GetTypesPlatform: unsafe extern "C" fn() -> *const c_char,
+    fmi2Instantiate: unsafe extern "C" fn(*const c_char, c_int, *const c_char, *const c_char, *const Callbacks, c_int, c_int) -> Comp,
+    fmi2FreeInstance: unsafe extern "C" fn(Comp),
+    fmi2SetDebugLogging: unsafe extern "C" fn(Comp, c_int, usize, *const *const c_char) -> c_int,
+    fmi2SetupExperiment: unsafe extern "C" fn(Comp, c_int, f64, f64, c_int, f64) -> c_int,
+    fmi2EnterInitializationMode: unsafe extern "C" fn(Comp) -> c_int,
+    fmi2ExitInitializationMode: unsafe extern "C" fn(Comp) -> c_int,
+    fmi2Terminate: unsafe extern "C" fn(Comp) -> c_int,
+    fmi2Reset: unsafe extern "C" fn(Comp) -> c_int,
+    fmi2GetReal: unsafe extern "C" fn(Comp, *const u32, usize, *mut f64) -> c_int,
+    fmi2SetReal: unsafe extern "C" fn(Comp, *const u32, usize, *const f64) -> c_int,
+    fmi2GetInteger: unsafe extern "C" fn(Comp, *const u32, usize, *mut c_int) -> c_int,
+    fmi2SetInteger: unsafe extern "C" fn(Comp, *const u32, usize, *const c_int) -> c_int,
+    fmi2GetBoolean: unsafe extern "C" fn(Comp, *const u32, usize, *mut c_int) -> c_int,
+    fmi2SetBoolean: unsafe extern "C" fn(Comp, *const u32, usize, *const c_int) -> c_int,
+    fmi2GetString: unsafe extern "C" fn(Comp, *const u32, usize, *mut *const c_char) -> c_int,
+    fmi2SetString: unsafe extern "C" fn(Comp, *const u32, usize, *const *const c_char) -> c_int,
+    fmi2GetFMUstate: unsafe extern "C" fn(Comp, *mut *mut c_void) -> c_int,
+    fmi2SetFMUstate: unsafe extern "C" fn(Comp, *mut c_void) -> c_int,
+    fmi2FreeFMUstate: unsafe extern "C" fn(Comp, *mut *mut c_void) -> c_int,
+    fmi2SerializedFMUstateSize: unsafe extern "C" fn(Comp, *mut c_void, *mut usize) -> c_int,
+    fmi2SerializeFMUstate: unsafe extern "C" fn(Comp, *mut c_void, *mut c_char, usize) -> c_int,
+    fmi2DeSerializeFMUstate: unsafe extern "C" fn(Comp, *const c_char, usize, *mut *mut c_void) -> c_int,
+    fmi2GetDirectionalDerivative: unsafe extern "C" fn(Comp, *const u32, usize, *const u32, usize, *const f64, *mut f64) -> c_int,
+    fmi2SetRealInputDerivatives: unsafe extern "C" fn(Comp, *const u32, usize, *const c_int, *const f64) -> c_int,
+    fmi2GetRealOutputDerivatives: unsafe extern "C" fn(Comp, *const u32, usize, *const c_int, *mut f64) -> c_int,
+    fmi2DoStep: unsafe extern "C" fn(Comp, f64, f64, c_int) -> c_int,
+    fmi2CancelStep: unsafe extern "C" fn(Comp) -> c_int,
+    fmi2GetStatus: unsafe extern "C" fn(Comp, c_int, *mut c_int) -> c_int,
+    fmi2GetRealStatus: unsafe extern "C" fn(Comp, c_int, *mut f64) -> c_int,
+    fmi2GetIntegerStatus: unsafe extern "C" fn(Comp, c_int, *mut c_int) -> c_int,
+    fmi2GetBooleanStatus: unsafe extern "C" fn(Comp, c_int, *mut c_int) -> c_int,
+    fmi2GetStringStatus: unsafe extern "C" fn(Comp, c_int, *mut *const c_char) -> c_int,
+}
+
+pub fn lib_path() -> PathBuf {
+    match std::env::var_os("CABLEROBOT_SO") {
+        Some(p) => PathBuf::from(p),
+        None => PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/release/libcablerobot.so"),
+    }
+}
+
+/// The library's functions; builds the .so first (`cargo build --release --lib`, a no-op when
+/// it is fresh) unless CABLEROBOT_SO names a prebuilt one (the valgrind run).
+pub fn api() -> &'static Api {
+    static LIB: OnceLock<libloading::Library> = OnceLock::new();
+    static API: OnceLock<Api> = OnceLock::new();
+    API.get_or_init(|| {
+        let lib = LIB.get_or_init(|| {
+            if std::env::var_os("CABLEROBOT_SO").is_none() {
+                let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+                let st = std::process::Command::new(cargo)
+                    .args(["build", "--release", "--lib"])
+                    .current_dir(env!("CARGO_MANIFEST_DIR"))
+                    .status()
+                    .expect("run cargo build --release --lib");
+                assert!(st.success(), "cargo build --release --lib failed");
+            }
+            unsafe { libloading::Library::new(lib_path()) }.expect("load libcablerobot.so")
+        });
+        unsafe { Api::load(lib) }
+    })
+}
+
+/// The two models served by the library.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    Robot,
+    Ship,
+}
+
+impl Kind {
+    pub fn info(self) -> &'static ModelInfo {
+        match self {
+            Kind::Robot => CableRobot::info(),
+            Kind::Ship => ShipMotion::info(),
+        }
+    }
+    pub fn guid(self) -> CString {
+        CString::new(self.info().guid.clone()).unwrap()
+    }
+    pub fn vr(self, name: &str) -> u32 {
+        self.info().table.vr(name)
+    }
+}
+
+/// One instance with its own log.
+pub struct Fmu {
+    pub c: Comp,
+    pub kind: Kind,
+    pub log: Box<Log>,
+    _cb: Box<Callbacks>,
+}
+
+unsafe impl Send for Fmu {}
+
+impl Fmu {
+    pub fn new(kind: Kind, name: &str) -> Self {
+        Self::try_new(kind, name, &kind.guid(), true).expect("instantiate")
+    }
+
+    /// Instantiates a co-simulation instance; with `with_logger` false the callbacks carry no
+    /// logger.
+    pub fn try_new(kind: Kind, name: &str, guid: &CStr, with_logger: bool) -> Result<Self, Vec<Msg>> {
+        let log: Box<Log> = Box::new(Mutex::new(LogBook::default()));
+        let cb = Box::new(Callbacks {
+            logger: if with_logger { Some(logger) } else { None },
+            allocate: None,
+            free: None,
+            step_finished: None,
+            env: &*log as *const Log as *mut c_void,
+        });
+        let name = CString::new(name).unwrap();
+        let c = unsafe {
+            (api().fmi2Instantiate)(name.as_ptr(), 1, guid.as_ptr(), std::ptr::null(), &*cb, 0, 0)
+        };
+        if c.is_null() {
+            return Err(log.lock().unwrap().msgs.clone());
+        }
+        Ok(Self {
+            c,
+            kind,
+            log,
+            _cb: cb,
+        })
+    }
+
+    pub fn count(&self) -> usize {
+        self.log.lock().unwrap().count
+    }
+
+    pub fn messages(&self) -> Vec<Msg> {
+        self.log.lock().unwrap().msgs.clone()
+    }
+
+    pub fn faults(&self) -> Vec<String> {
+        self.log.lock().unwrap().faults.clone()
+    }
+
+    pub fn last_message(&self) -> String {
+        self.log
+            .lock()
+            .unwrap()
+            .msgs
+            .last()
+            .map(|m| m.2.clone())
+            .unwrap_or_default()
+    }
+
+    pub fn vr(&self, name: &str) -> u32 {
+        self.kind.vr(name)
+    }
+
+    pub fn set_real(&self, names: &[&str], values: &[f64]) -> c_int {
+        let vrs: Vec<u32> = names.iter().map(|n| self.vr(n)).collect();
+        unsafe { (api().fmi2SetReal)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) }
+    }
+
+    pub fn set_int(&self, name: &str, x: i32) -> c_int {
+        let v = self.vr(name);
+        unsafe { (api().fmi2SetInteger)(self.c, &v, 1, &x) }
+    }
+
+    pub fn set_bool(&self, name: &str, b: bool) -> c_int {
+        let v = self.vr(name);
+        let x = b as c_int;
+        unsafe { (api().fmi2SetBoolean)(self.c, &v, 1, &x) }
+    }
+
+    pub fn get_real(&self, name: &str) -> f64 {
+        self.get_reals(&[self.vr(name)])[0]
+    }
+
+    pub fn get_reals(&self, vrs: &[u32]) -> Vec<f64> {
+        let mut x = vec![f64::NAN; vrs.len()];
+        let s = unsafe { (api().fmi2GetReal)(self.c, vrs.as_ptr(), vrs.len(), x.as_mut_ptr()) };
+        assert_eq!(s, OK, "{}", self.last_message());
+        x
+    }
+
+    pub fn get_int(&self, name: &str) -> i32 {
+        let v = self.vr(name);
+        let mut x = 0;
+        let s = unsafe { (api().fmi2GetInteger)(self.c, &v, 1, &mut x) };
+        assert_eq!(s, OK, "{}", self.last_message());
+        x
+    }
+
+    pub fn get_bools(&self, vrs: &[u32]) -> Vec<c_int> {
+        let mut x = vec![7; vrs.len()];
+        let s = unsafe { (api().fmi2GetBoolean)(self.c, vrs.as_ptr(), vrs.len(), x.as_mut_ptr()) };
+        assert_eq!(s, OK, "{}", self.last_message());
+        x
+    }
+
+    /// Setup (start 0, stop `stop`), log off for the robot, initialization; `inputs` runs in
+    /// initialization mode.
+    pub fn init_with(&self, stop: Option<f64>, inputs: impl Fn(&Fmu)) {
+        unsafe {
+            let (d, s) = (stop.is_some() as c_int, stop.unwrap_or(0.0));
+            assert_eq!((api().fmi2SetupExperiment)(self.c, 0, 0.0, 0.0, d, s), OK);
+            if self.kind == Kind::Robot {
+                assert_eq!(self.set_bool("log.enabled", false), OK);
+            }
+            assert_eq!((api().fmi2EnterInitializationMode)(self.c), OK);
+            inputs(self);
+            assert_eq!(
+                (api().fmi2ExitInitializationMode)(self.c),
+                OK,
+                "{}",
+                self.last_message()
+            );
+        }
+    }
+
+    pub fn init(&self) {
+        self.init_with(None, |_| ())
+    }
+
+    pub fn do_step(&self, t: f64, h: f64) -> c_int {
+        unsafe { (api().fmi2DoStep)(self.c, t, h, 1) }
+    }
+
+    pub fn reset(&self) -> c_int {
+        unsafe { (api().fmi2Reset)(self.c) }
+    }
+
+    /// Every Real variable of the model, by value reference (outputs, inputs, parameters).
+    pub fn all_real_vrs(&self) -> Vec<u32> {
+        use cablerobot::fmi::variables::VarType;
+        self.kind
+            .info()
+            .table
+            .variables()
+            .iter()
+            .filter(|v| v.var_type == VarType::Real)
+            .map(|v| v.vr)
+            .collect()
+    }
+
+    pub fn all_vrs_of(&self, t: cablerobot::fmi::variables::VarType) -> Vec<u32> {
+        self.kind
+            .info()
+            .table
+            .variables()
+            .iter()
+            .filter(|v| v.var_type == t)
+            .map(|v| v.vr)
+            .collect()
+    }
+
+    /// Every Real, Integer and Boolean value as bits, for bit-for-bit comparison of twins.
+    pub fn snapshot_bits(&self) -> Vec<u64> {
+        use cablerobot::fmi::variables::VarType;
+        let mut out: Vec<u64> = self
+            .get_reals(&self.all_real_vrs())
+            .iter()
+            .map(|x| x.to_bits())
+            .collect();
+        for v in self.all_vrs_of(VarType::Integer) {
+            let mut x = 0;
+            let s = unsafe { (api().fmi2GetInteger)(self.c, &v, 1, &mut x) };
+            assert_eq!(s, OK, "{}", self.last_message());
+            out.push(x as u64);
+        }
+        for x in self.get_bools(&self.all_vrs_of(VarType::Boolean)) {
+            out.push(x as u64);
+        }
+        out
+    }
+}
+
+impl Drop for Fmu {
+    fn drop(&mut self) {
+        unsafe { (api().fmi2FreeInstance)(self.c) };
+    }
+}
+
+/// Resident set size of this process in bytes, from /proc/self/statm.
+pub fn rss_bytes() -> u64 {
+    let s = std::fs::read_to_string("/proc/self/statm").unwrap();
+    let pages: u64 = s.split_whitespace().nth(1).unwrap().parse().unwrap();
+    // SAFETY-free: the page size on x86-64 Linux.
+    pages * 4096
+}
