@@ -215,7 +215,11 @@ impl Seq<'_> {
         self.stats.findings.push(f);
     }
 
-    fn vrs_vals<T: Copy>(&mut self, ty: VarType, mut val: impl FnMut(&mut ChaCha8Rng, u32) -> T) -> (Vec<u32>, Vec<T>) {
+    fn vrs_vals<T: Copy>(
+        &mut self,
+        ty: VarType,
+        mut val: impl FnMut(&mut ChaCha8Rng, u32) -> T,
+    ) -> (Vec<u32>, Vec<T>) {
         let info = self.fmu.kind.info();
         let n = match self.r.random_range(0..10) {
             0 => 0,
@@ -244,20 +248,20 @@ impl Seq<'_> {
             self.stats.steps_ok += 1;
             let vrs = self.fmu.all_real_vrs();
             let mut x = vec![0.0; vrs.len()];
-            let g = unsafe { (api().fmi2GetReal)(self.fmu.c, vrs.as_ptr(), vrs.len(), x.as_mut_ptr()) };
+            let g =
+                unsafe { (api().fmi2GetReal)(self.fmu.c, vrs.as_ptr(), vrs.len(), x.as_mut_ptr()) };
             if g != OK {
                 self.finding(format!("fmi2GetReal after an OK step: {g}"));
             }
             // inputs may hold whatever the host set; outputs and states must be finite
             for (v, x) in vrs.iter().zip(&x) {
                 let var = self.fmu.kind.info().table.get(*v).unwrap();
-                let is_out = matches!(
-                    var.causality,
-                    cablerobot::fmi::variables::Causality::Output
-                );
+                let is_out = matches!(var.causality, cablerobot::fmi::variables::Causality::Output);
                 if is_out && !x.is_finite() {
                     let n = var.name.clone();
-                    self.finding(format!("after fmi2DoStep(t={t}, h={h}) OK, output {n} = {x}"));
+                    self.finding(format!(
+                        "after fmi2DoStep(t={t}, h={h}) OK, output {n} = {x}"
+                    ));
                     break;
                 }
             }
@@ -270,29 +274,39 @@ impl Seq<'_> {
         match k {
             0..=3 => {
                 let tol = self.r.random::<bool>() as c_int;
-                let start = if self.r.random_range(0..4) == 0 { weird_f64(&mut self.r, 0.0) } else { 0.0 };
+                let start = if self.r.random_range(0..4) == 0 {
+                    weird_f64(&mut self.r, 0.0)
+                } else {
+                    0.0
+                };
                 let (sd, stop) = match self.r.random_range(0..6) {
                     0 => (0, 0.0),
                     1 => (1, weird_f64(&mut self.r, 10.0)),
                     _ => (1, self.r.random_range(0.5..30.0)),
                 };
                 let tv = weird_f64(&mut self.r, 1e-6);
-                let s = self.call(&format!("fmi2SetupExperiment({tol},{tv},{start},{sd},{stop})"), |c| unsafe {
-                    (api().fmi2SetupExperiment)(c, tol, tv, start, sd, stop)
-                });
+                let s = self.call(
+                    &format!("fmi2SetupExperiment({tol},{tv},{start},{sd},{stop})"),
+                    |c| unsafe { (api().fmi2SetupExperiment)(c, tol, tv, start, sd, stop) },
+                );
                 if s == OK {
                     self.t = start;
                 }
             }
             4..=8 => {
-                self.call("fmi2EnterInitializationMode", |c| unsafe { (api().fmi2EnterInitializationMode)(c) });
+                self.call("fmi2EnterInitializationMode", |c| unsafe {
+                    (api().fmi2EnterInitializationMode)(c)
+                });
             }
             9..=13 => {
-                self.call("fmi2ExitInitializationMode", |c| unsafe { (api().fmi2ExitInitializationMode)(c) });
+                self.call("fmi2ExitInitializationMode", |c| unsafe {
+                    (api().fmi2ExitInitializationMode)(c)
+                });
             }
             14..=34 => self.step_once(),
             35..=46 => {
-                let (vrs, vals) = self.vrs_vals(VarType::Real, |r, v| weird_f64(r, typical_of(info, v)));
+                let (vrs, vals) =
+                    self.vrs_vals(VarType::Real, |r, v| weird_f64(r, typical_of(info, v)));
                 let (pv, pd) = (pick_ptr(&mut self.r), pick_ptr(&mut self.r));
                 let (mut vb, mut db) = (vrs.clone(), vals.clone());
                 vb.push(0);
@@ -316,10 +330,11 @@ impl Seq<'_> {
                 });
             }
             53..=56 => {
-                let (vrs, vals) = self.vrs_vals(VarType::Boolean, |r, _| match r.random_range(0..4) {
-                    0 => weird_int(r),
-                    _ => 0,
-                });
+                let (vrs, vals) =
+                    self.vrs_vals(VarType::Boolean, |r, _| match r.random_range(0..4) {
+                        0 => weird_int(r),
+                        _ => 0,
+                    });
                 let (mut vb, mut db) = (vrs.clone(), vals.clone());
                 vb.push(0);
                 db.push(0);
@@ -333,16 +348,18 @@ impl Seq<'_> {
             57..=58 => {
                 let tmp = self.tmp.clone();
                 let (vrs, vals) = self.vrs_vals(VarType::String, |r, _| r.random_range(0..6u8));
-                let owned: Vec<CString> = vals
-                    .iter()
-                    .map(|&k| match k {
-                        0 => CString::new(tmp.join("a.mcap").to_string_lossy().into_owned()).unwrap(),
-                        1 => CString::new("/nonexistent-dir/x.mcap").unwrap(),
-                        2 => CString::new(vec![0xffu8, 0xfe, b'x']).unwrap(),
-                        3 => CString::new(tmp.to_string_lossy().into_owned()).unwrap(),
-                        _ => CString::new(tmp.join("b.mcap").to_string_lossy().into_owned()).unwrap(),
-                    })
-                    .collect();
+                let owned: Vec<CString> =
+                    vals.iter()
+                        .map(|&k| match k {
+                            0 => CString::new(tmp.join("a.mcap").to_string_lossy().into_owned())
+                                .unwrap(),
+                            1 => CString::new("/nonexistent-dir/x.mcap").unwrap(),
+                            2 => CString::new(vec![0xffu8, 0xfe, b'x']).unwrap(),
+                            3 => CString::new(tmp.to_string_lossy().into_owned()).unwrap(),
+                            _ => CString::new(tmp.join("b.mcap").to_string_lossy().into_owned())
+                                .unwrap(),
+                        })
+                        .collect();
                 let mut ptrs: Vec<*const c_char> = owned
                     .iter()
                     .zip(&vals)
@@ -352,12 +369,18 @@ impl Seq<'_> {
                 let pd = pick_ptr(&mut self.r);
                 let n = vrs.len();
                 let b = ptr_of(&mut ptrs, &pd);
-                self.call(&format!("fmi2SetString({vrs:?}, kinds {vals:?})"), |c| unsafe {
-                    (api().fmi2SetString)(c, vrs.as_ptr(), n, b)
-                });
+                self.call(
+                    &format!("fmi2SetString({vrs:?}, kinds {vals:?})"),
+                    |c| unsafe { (api().fmi2SetString)(c, vrs.as_ptr(), n, b) },
+                );
             }
             59..=66 => {
-                let ty = [VarType::Real, VarType::Integer, VarType::Boolean, VarType::String][self.r.random_range(0..4)];
+                let ty = [
+                    VarType::Real,
+                    VarType::Integer,
+                    VarType::Boolean,
+                    VarType::String,
+                ][self.r.random_range(0..4)];
                 let (vrs, _) = self.vrs_vals(ty, |_, _| 0u8);
                 let n = vrs.len();
                 let (pv, po) = (pick_ptr(&mut self.r), pick_ptr(&mut self.r));
@@ -368,17 +391,23 @@ impl Seq<'_> {
                     VarType::Real => {
                         let mut out = vec![0.0f64; n + 1];
                         let o = ptr_of(&mut out, &po);
-                        self.call(&format!("fmi2GetReal({vrs:?})"), |c| unsafe { (api().fmi2GetReal)(c, a, n, o) });
+                        self.call(&format!("fmi2GetReal({vrs:?})"), |c| unsafe {
+                            (api().fmi2GetReal)(c, a, n, o)
+                        });
                     }
                     VarType::Integer => {
                         let mut out = vec![0 as c_int; n + 1];
                         let o = ptr_of(&mut out, &po);
-                        self.call(&format!("fmi2GetInteger({vrs:?})"), |c| unsafe { (api().fmi2GetInteger)(c, a, n, o) });
+                        self.call(&format!("fmi2GetInteger({vrs:?})"), |c| unsafe {
+                            (api().fmi2GetInteger)(c, a, n, o)
+                        });
                     }
                     VarType::Boolean => {
                         let mut out = vec![7 as c_int; n + 1];
                         let o = ptr_of(&mut out, &po);
-                        let s = self.call(&format!("fmi2GetBoolean({vrs:?})"), |c| unsafe { (api().fmi2GetBoolean)(c, a, n, o) });
+                        let s = self.call(&format!("fmi2GetBoolean({vrs:?})"), |c| unsafe {
+                            (api().fmi2GetBoolean)(c, a, n, o)
+                        });
                         if s == OK && out[..n].iter().any(|&b| b != 0 && b != 1) {
                             self.finding(format!("fmi2GetBoolean({vrs:?}) gave {out:?}"));
                         }
@@ -386,7 +415,9 @@ impl Seq<'_> {
                     VarType::String => {
                         let mut out = vec![std::ptr::null::<c_char>(); n + 1];
                         let o = ptr_of(&mut out, &po);
-                        let s = self.call(&format!("fmi2GetString({vrs:?})"), |c| unsafe { (api().fmi2GetString)(c, a, n, o) });
+                        let s = self.call(&format!("fmi2GetString({vrs:?})"), |c| unsafe {
+                            (api().fmi2GetString)(c, a, n, o)
+                        });
                         if s == OK {
                             for p in &out[..n] {
                                 if p.is_null() {
@@ -401,15 +432,22 @@ impl Seq<'_> {
                 }
             }
             67..=70 => {
-                let mut st: *mut c_void = if self.r.random_range(0..4) == 0 && !self.states.is_empty() {
-                    self.states[self.r.random_range(0..self.states.len())]
-                } else {
-                    std::ptr::null_mut()
-                };
+                let mut st: *mut c_void =
+                    if self.r.random_range(0..4) == 0 && !self.states.is_empty() {
+                        self.states[self.r.random_range(0..self.states.len())]
+                    } else {
+                        std::ptr::null_mut()
+                    };
                 let reuse = !st.is_null();
                 let null_out = self.r.random_range(0..20) == 0;
-                let p: *mut *mut c_void = if null_out { std::ptr::null_mut() } else { &mut st };
-                let s = self.call("fmi2GetFMUstate", |c| unsafe { (api().fmi2GetFMUstate)(c, p) });
+                let p: *mut *mut c_void = if null_out {
+                    std::ptr::null_mut()
+                } else {
+                    &mut st
+                };
+                let s = self.call("fmi2GetFMUstate", |c| unsafe {
+                    (api().fmi2GetFMUstate)(c, p)
+                });
                 if s == OK && !reuse && !st.is_null() {
                     self.states.push(st);
                 }
@@ -420,7 +458,9 @@ impl Seq<'_> {
                     _ if self.states.is_empty() => std::ptr::null_mut(),
                     _ => self.states[self.r.random_range(0..self.states.len())],
                 };
-                let s = self.call("fmi2SetFMUstate", |c| unsafe { (api().fmi2SetFMUstate)(c, st) });
+                let s = self.call("fmi2SetFMUstate", |c| unsafe {
+                    (api().fmi2SetFMUstate)(c, st)
+                });
                 if s == OK {
                     let mut t = 0.0;
                     if unsafe { (api().fmi2GetRealStatus)(self.fmu.c, 2, &mut t) } == OK {
@@ -432,7 +472,9 @@ impl Seq<'_> {
                 if !self.states.is_empty() {
                     let i = self.r.random_range(0..self.states.len());
                     let mut st = self.states.swap_remove(i);
-                    let s = self.call("fmi2FreeFMUstate", |c| unsafe { (api().fmi2FreeFMUstate)(c, &mut st) });
+                    let s = self.call("fmi2FreeFMUstate", |c| unsafe {
+                        (api().fmi2FreeFMUstate)(c, &mut st)
+                    });
                     if s != OK || !st.is_null() {
                         // keep it for the final cleanup
                         if !st.is_null() {
@@ -441,7 +483,9 @@ impl Seq<'_> {
                     }
                 } else {
                     let mut st: *mut c_void = std::ptr::null_mut();
-                    self.call("fmi2FreeFMUstate(NULL state)", |c| unsafe { (api().fmi2FreeFMUstate)(c, &mut st) });
+                    self.call("fmi2FreeFMUstate(NULL state)", |c| unsafe {
+                        (api().fmi2FreeFMUstate)(c, &mut st)
+                    });
                 }
             }
             76..=79 => {
@@ -461,10 +505,15 @@ impl Seq<'_> {
                         _ => size,
                     };
                     let mut buf = vec![0u8; cap + 1];
-                    let pb = if self.r.random_range(0..15) == 0 { std::ptr::null_mut() } else { buf.as_mut_ptr() as *mut c_char };
-                    let s = self.call(&format!("fmi2SerializeFMUstate(size {cap} of {size})"), |c| unsafe {
-                        (api().fmi2SerializeFMUstate)(c, st, pb, cap)
-                    });
+                    let pb = if self.r.random_range(0..15) == 0 {
+                        std::ptr::null_mut()
+                    } else {
+                        buf.as_mut_ptr() as *mut c_char
+                    };
+                    let s = self.call(
+                        &format!("fmi2SerializeFMUstate(size {cap} of {size})"),
+                        |c| unsafe { (api().fmi2SerializeFMUstate)(c, st, pb, cap) },
+                    );
                     if s == OK {
                         buf.truncate(size);
                         self.blobs.push(buf);
@@ -495,10 +544,18 @@ impl Seq<'_> {
                 }
                 let mut st: *mut c_void = std::ptr::null_mut();
                 let nullb = self.r.random_range(0..15) == 0;
-                let pb = if nullb { std::ptr::null() } else { blob.as_ptr() as *const c_char };
-                let s = self.call(&format!("fmi2DeSerializeFMUstate({} bytes, mutation {how})", blob.len()), |c| unsafe {
-                    (api().fmi2DeSerializeFMUstate)(c, pb, blob.len(), &mut st)
-                });
+                let pb = if nullb {
+                    std::ptr::null()
+                } else {
+                    blob.as_ptr() as *const c_char
+                };
+                let s = self.call(
+                    &format!(
+                        "fmi2DeSerializeFMUstate({} bytes, mutation {how})",
+                        blob.len()
+                    ),
+                    |c| unsafe { (api().fmi2DeSerializeFMUstate)(c, pb, blob.len(), &mut st) },
+                );
                 if s == OK {
                     self.states.push(st);
                 } else if !st.is_null() {
@@ -506,25 +563,43 @@ impl Seq<'_> {
                 }
             }
             85..=86 => {
-                let v = self.fmu.vr(if self.fmu.kind == Kind::Robot { "rotator.down" } else { "sea.hs" });
+                let v = self.fmu.vr(if self.fmu.kind == Kind::Robot {
+                    "rotator.down"
+                } else {
+                    "sea.hs"
+                });
                 let (vrs, _) = self.vrs_vals(VarType::Real, |_, _| 0u8);
                 let mut vrs = vrs;
                 vrs.push(v);
-                let orders: Vec<c_int> = vrs.iter().map(|_| [1, 2, 0, 3, -1][self.r.random_range(0..5)]).collect();
+                let orders: Vec<c_int> = vrs
+                    .iter()
+                    .map(|_| [1, 2, 0, 3, -1][self.r.random_range(0..5)])
+                    .collect();
                 let vals: Vec<f64> = vrs.iter().map(|_| weird_f64(&mut self.r, 0.1)).collect();
                 let po = pick_ptr(&mut self.r);
                 let mut ob = orders.clone();
                 ob.push(0);
                 let o = ptr_of(&mut ob, &po);
-                self.call(&format!("fmi2SetRealInputDerivatives({vrs:?}, {orders:?}, {vals:?})"), |c| unsafe {
-                    (api().fmi2SetRealInputDerivatives)(c, vrs.as_ptr(), vrs.len(), o, vals.as_ptr())
-                });
+                self.call(
+                    &format!("fmi2SetRealInputDerivatives({vrs:?}, {orders:?}, {vals:?})"),
+                    |c| unsafe {
+                        (api().fmi2SetRealInputDerivatives)(
+                            c,
+                            vrs.as_ptr(),
+                            vrs.len(),
+                            o,
+                            vals.as_ptr(),
+                        )
+                    },
+                );
             }
             87 => {
                 let v = self.fmu.all_real_vrs()[0];
                 let o = 1;
                 let mut x = 0.0;
-                self.call("fmi2GetRealOutputDerivatives", |c| unsafe { (api().fmi2GetRealOutputDerivatives)(c, &v, 1, &o, &mut x) });
+                self.call("fmi2GetRealOutputDerivatives", |c| unsafe {
+                    (api().fmi2GetRealOutputDerivatives)(c, &v, 1, &o, &mut x)
+                });
             }
             88 => {
                 let v = self.fmu.all_real_vrs()[0];
@@ -544,27 +619,38 @@ impl Seq<'_> {
                     0 => {
                         let mut x = 0;
                         let p: *mut c_int = if null { std::ptr::null_mut() } else { &mut x };
-                        self.call(&format!("fmi2GetStatus({kind})"), |c| unsafe { (api().fmi2GetStatus)(c, kind, p) });
+                        self.call(&format!("fmi2GetStatus({kind})"), |c| unsafe {
+                            (api().fmi2GetStatus)(c, kind, p)
+                        });
                     }
                     1 => {
                         let mut x = 0.0;
                         let p: *mut f64 = if null { std::ptr::null_mut() } else { &mut x };
-                        self.call(&format!("fmi2GetRealStatus({kind})"), |c| unsafe { (api().fmi2GetRealStatus)(c, kind, p) });
+                        self.call(&format!("fmi2GetRealStatus({kind})"), |c| unsafe {
+                            (api().fmi2GetRealStatus)(c, kind, p)
+                        });
                     }
                     2 => {
                         let mut x = 0;
                         let p: *mut c_int = if null { std::ptr::null_mut() } else { &mut x };
-                        self.call(&format!("fmi2GetIntegerStatus({kind})"), |c| unsafe { (api().fmi2GetIntegerStatus)(c, kind, p) });
+                        self.call(&format!("fmi2GetIntegerStatus({kind})"), |c| unsafe {
+                            (api().fmi2GetIntegerStatus)(c, kind, p)
+                        });
                     }
                     3 => {
                         let mut x = 0;
                         let p: *mut c_int = if null { std::ptr::null_mut() } else { &mut x };
-                        self.call(&format!("fmi2GetBooleanStatus({kind})"), |c| unsafe { (api().fmi2GetBooleanStatus)(c, kind, p) });
+                        self.call(&format!("fmi2GetBooleanStatus({kind})"), |c| unsafe {
+                            (api().fmi2GetBooleanStatus)(c, kind, p)
+                        });
                     }
                     _ => {
                         let mut x: *const c_char = std::ptr::null();
-                        let p: *mut *const c_char = if null { std::ptr::null_mut() } else { &mut x };
-                        self.call(&format!("fmi2GetStringStatus({kind})"), |c| unsafe { (api().fmi2GetStringStatus)(c, kind, p) });
+                        let p: *mut *const c_char =
+                            if null { std::ptr::null_mut() } else { &mut x };
+                        self.call(&format!("fmi2GetStringStatus({kind})"), |c| unsafe {
+                            (api().fmi2GetStringStatus)(c, kind, p)
+                        });
                     }
                 }
             }
@@ -575,18 +661,33 @@ impl Seq<'_> {
                     &[],
                     &["logAll"],
                     &["logStatusError", "logStatusWarning", "logStatusFatal"],
-                    &["logEvents", "logStatusError", "logStatusWarning", "logStatusFatal"],
+                    &[
+                        "logEvents",
+                        "logStatusError",
+                        "logStatusWarning",
+                        "logStatusFatal",
+                    ],
                     &["logNoSuchCategory"],
-                    &["logDebug", "logStatusWarning", "logStatusError", "logStatusFatal"],
+                    &[
+                        "logDebug",
+                        "logStatusWarning",
+                        "logStatusError",
+                        "logStatusFatal",
+                    ],
                 ];
                 let cats = choices[self.r.random_range(0..choices.len())];
                 let on = self.r.random::<bool>();
                 let cs: Vec<CString> = cats.iter().map(|s| CString::new(*s).unwrap()).collect();
                 let ps: Vec<*const c_char> = cs.iter().map(|c| c.as_ptr()).collect();
-                let pp = if self.r.random_range(0..10) == 0 && !ps.is_empty() { std::ptr::null() } else { ps.as_ptr() };
-                let s = self.call(&format!("fmi2SetDebugLogging({on}, {cats:?})"), |c| unsafe {
-                    (api().fmi2SetDebugLogging)(c, on as c_int, ps.len(), pp)
-                });
+                let pp = if self.r.random_range(0..10) == 0 && !ps.is_empty() {
+                    std::ptr::null()
+                } else {
+                    ps.as_ptr()
+                };
+                let s = self.call(
+                    &format!("fmi2SetDebugLogging({on}, {cats:?})"),
+                    |c| unsafe { (api().fmi2SetDebugLogging)(c, on as c_int, ps.len(), pp) },
+                );
                 if s == OK {
                     self.mirror = LogMirror {
                         on,
@@ -663,7 +764,11 @@ impl Seq<'_> {
 
 fn run_sequence(seed: u64, stats: &mut Stats, tmp: &std::path::Path) {
     let mut r = ChaCha8Rng::seed_from_u64(seed);
-    let kind = if r.random::<bool>() { Kind::Robot } else { Kind::Ship };
+    let kind = if r.random::<bool>() {
+        Kind::Robot
+    } else {
+        Kind::Ship
+    };
     stats.sequences += 1;
     // Sometimes a bad instantiation first: wrong GUID, the other model's GUID with a typo,
     // ModelExchange, NULL name, no logger or NULL callbacks. All return NULL or an instance.
@@ -678,7 +783,10 @@ fn run_sequence(seed: u64, stats: &mut Stats, tmp: &std::path::Path) {
         seed,
         stats,
         fmu,
-        mirror: LogMirror { on: false, cats: vec![] },
+        mirror: LogMirror {
+            on: false,
+            cats: vec![],
+        },
         t: 0.0,
         states: Vec::new(),
         blobs: Vec::new(),
@@ -728,17 +836,42 @@ fn bad_instantiate(r: &mut ChaCha8Rng, kind: Kind, stats: &mut Stats) {
     bad[i] = if bad[i] == b'0' { b'1' } else { b'0' };
     let bad = CString::new(bad).unwrap();
     let name = c"bad";
-    let (n, g, fmu_type, cbp, res): (*const c_char, *const c_char, c_int, *const Callbacks, *const c_char) =
-        match r.random_range(0..7) {
-            0 => (name.as_ptr(), bad.as_ptr(), 1, &cb, std::ptr::null()),
-            1 => (std::ptr::null(), good.as_ptr(), 1, &cb, std::ptr::null()),
-            2 => (name.as_ptr(), std::ptr::null(), 1, &cb, std::ptr::null()),
-            3 => (name.as_ptr(), good.as_ptr(), 0, &cb, std::ptr::null()),
-            4 => (name.as_ptr(), good.as_ptr(), 1, std::ptr::null(), std::ptr::null()),
-            5 => (name.as_ptr(), good.as_ptr(), 1, &cb, c"http://no/such".as_ptr()),
-            _ => (name.as_ptr(), good.as_ptr(), 7, &cb, c"file:///nonexistent%zz".as_ptr()),
-        };
-    let c = unsafe { (api().fmi2Instantiate)(n, fmu_type, g, res, cbp, 0, r.random::<bool>() as c_int) };
+    let (n, g, fmu_type, cbp, res): (
+        *const c_char,
+        *const c_char,
+        c_int,
+        *const Callbacks,
+        *const c_char,
+    ) = match r.random_range(0..7) {
+        0 => (name.as_ptr(), bad.as_ptr(), 1, &cb, std::ptr::null()),
+        1 => (std::ptr::null(), good.as_ptr(), 1, &cb, std::ptr::null()),
+        2 => (name.as_ptr(), std::ptr::null(), 1, &cb, std::ptr::null()),
+        3 => (name.as_ptr(), good.as_ptr(), 0, &cb, std::ptr::null()),
+        4 => (
+            name.as_ptr(),
+            good.as_ptr(),
+            1,
+            std::ptr::null(),
+            std::ptr::null(),
+        ),
+        5 => (
+            name.as_ptr(),
+            good.as_ptr(),
+            1,
+            &cb,
+            c"http://no/such".as_ptr(),
+        ),
+        _ => (
+            name.as_ptr(),
+            good.as_ptr(),
+            7,
+            &cb,
+            c"file:///nonexistent%zz".as_ptr(),
+        ),
+    };
+    let c = unsafe {
+        (api().fmi2Instantiate)(n, fmu_type, g, res, cbp, 0, r.random::<bool>() as c_int)
+    };
     stats.calls += 1;
     if c.is_null() {
         let book = log.lock().unwrap();
@@ -752,7 +885,10 @@ fn bad_instantiate(r: &mut ChaCha8Rng, kind: Kind, stats: &mut Stats) {
     }
     // calls on NULL and on a freed-then-NULL component are refused without a crash
     unsafe {
-        assert_eq!((api().fmi2DoStep)(std::ptr::null_mut(), 0.0, 1e-3, 1), ERROR);
+        assert_eq!(
+            (api().fmi2DoStep)(std::ptr::null_mut(), 0.0, 1e-3, 1),
+            ERROR
+        );
         assert_eq!((api().fmi2Reset)(std::ptr::null_mut()), ERROR);
         (api().fmi2FreeInstance)(std::ptr::null_mut());
     }
@@ -778,7 +914,10 @@ fn fuzz_the_fmi_calls_of_both_models() {
                 last = now;
                 since = Instant::now();
             } else if since.elapsed() > Duration::from_secs(60) {
-                eprintln!("HANG: no call returned for 60 s; in progress: {}", CURRENT.lock().unwrap());
+                eprintln!(
+                    "HANG: no call returned for 60 s; in progress: {}",
+                    CURRENT.lock().unwrap()
+                );
                 std::process::abort();
             }
         }
@@ -837,12 +976,21 @@ fn fuzz_the_fmi_calls_of_both_models() {
         stats.status[4],
         stats.findings.len()
     );
-    assert!(stats.status[3] > 0 && stats.status[0] > 0, "the fuzzer reached both refusals and successes");
+    assert!(
+        stats.status[3] > 0 && stats.status[0] > 0,
+        "the fuzzer reached both refusals and successes"
+    );
     assert!(stats.steps_ok > 0, "some steps succeeded");
     assert!(
         stats.findings.is_empty(),
         "{} findings, first 20:\n{}",
         stats.findings.len(),
-        stats.findings.iter().take(20).cloned().collect::<Vec<_>>().join("\n")
+        stats
+            .findings
+            .iter()
+            .take(20)
+            .cloned()
+            .collect::<Vec<_>>()
+            .join("\n")
     );
 }

@@ -14,7 +14,10 @@ fn heave(t: f64) -> [f64; 3] {
 }
 
 fn heave_step(f: &Fmu, t: f64, h: f64) -> i32 {
-    let s = f.set_real(&["rotator.down", "rotator.v_down", "rotator.a_down"], &heave(t));
+    let s = f.set_real(
+        &["rotator.down", "rotator.v_down", "rotator.a_down"],
+        &heave(t),
+    );
     assert_eq!(s, OK, "{}", f.last_message());
     f.do_step(t, h)
 }
@@ -22,7 +25,13 @@ fn heave_step(f: &Fmu, t: f64, h: f64) -> i32 {
 fn robot(name: &str) -> Fmu {
     let f = Fmu::new(Kind::Robot, name);
     f.init_with(None, |f| {
-        assert_eq!(f.set_real(&["rotator.down", "rotator.v_down", "rotator.a_down"], &heave(0.0)), OK);
+        assert_eq!(
+            f.set_real(
+                &["rotator.down", "rotator.v_down", "rotator.a_down"],
+                &heave(0.0)
+            ),
+            OK
+        );
     });
     f
 }
@@ -41,10 +50,23 @@ struct Edge {
 /// number or a cable.
 fn drive_to(name: &str, targets: &[(&str, f64)], steps: usize) -> Edge {
     let f = robot(name);
-    let (tmin, tmax) = (f.get_real("cable.tension_min"), f.get_real("cable.tension_max"));
-    let tension: Vec<u32> = (1..=12).map(|i| f.vr(&format!("cable[{i}].tension"))).collect();
-    let slack: Vec<u32> = (1..=12).map(|i| f.vr(&format!("cable[{i}].slack"))).collect();
-    let mut e = Edge { ok_steps: 0, refused: None, saturated: 0, slack: 0, slack_flagged: false };
+    let (tmin, tmax) = (
+        f.get_real("cable.tension_min"),
+        f.get_real("cable.tension_max"),
+    );
+    let tension: Vec<u32> = (1..=12)
+        .map(|i| f.vr(&format!("cable[{i}].tension")))
+        .collect();
+    let slack: Vec<u32> = (1..=12)
+        .map(|i| f.vr(&format!("cable[{i}].slack")))
+        .collect();
+    let mut e = Edge {
+        ok_steps: 0,
+        refused: None,
+        saturated: 0,
+        slack: 0,
+        slack_flagged: false,
+    };
     for k in 0..steps {
         let t = k as f64 * H;
         if k == 100 {
@@ -66,8 +88,18 @@ fn drive_to(name: &str, targets: &[(&str, f64)], steps: usize) -> Edge {
         let x = f.get_reals(&tension);
         let b = f.get_bools(&slack);
         for i in 0..12 {
-            assert!(x[i].is_finite() && x[i] >= 0.0 && x[i] <= tmax * (1.0 + 1e-12), "t = {t}: cable {} tension {}", i + 1, x[i]);
-            assert!(x[i] == 0.0 || x[i] >= tmin * (1.0 - 1e-12) || b[i] == 1, "t = {t}: cable {} below tension_min unflagged: {}", i + 1, x[i]);
+            assert!(
+                x[i].is_finite() && x[i] >= 0.0 && x[i] <= tmax * (1.0 + 1e-12),
+                "t = {t}: cable {} tension {}",
+                i + 1,
+                x[i]
+            );
+            assert!(
+                x[i] == 0.0 || x[i] >= tmin * (1.0 - 1e-12) || b[i] == 1,
+                "t = {t}: cable {} below tension_min unflagged: {}",
+                i + 1,
+                x[i]
+            );
             if b[i] == 1 {
                 e.slack_flagged = true;
             }
@@ -85,9 +117,21 @@ fn drive_to(name: &str, targets: &[(&str, f64)], steps: usize) -> Edge {
 fn targets_at_the_edge_of_the_workspace_clip_and_flag_tensions() {
     // Far to the side, far below, and above the spreader: out of reach of the cables.
     for (name, targets) in [
-        ("side", vec![("target.effector.x", 40.0), ("target.spreader.x", 40.0)]),
-        ("side-y", vec![("target.effector.y", 40.0), ("target.spreader.y", 40.0)]),
-        ("tilt", vec![("target.effector.roll", 1.4), ("target.spreader.pitch", 1.4)]),
+        (
+            "side",
+            vec![("target.effector.x", 40.0), ("target.spreader.x", 40.0)],
+        ),
+        (
+            "side-y",
+            vec![("target.effector.y", 40.0), ("target.spreader.y", 40.0)],
+        ),
+        (
+            "tilt",
+            vec![
+                ("target.effector.roll", 1.4),
+                ("target.spreader.pitch", 1.4),
+            ],
+        ),
     ] {
         let e = drive_to(name, &targets, 3000);
         eprintln!(
@@ -105,8 +149,15 @@ fn targets_at_the_edge_of_the_workspace_clip_and_flag_tensions() {
 fn near_singular_geometry_is_refused_with_a_clear_status() {
     // The end effector pulled up to the spreader's height: the lower cables lie flat and the
     // structure matrix approaches singularity.
-    let e = drive_to("flat", &[("target.effector.z", 6.0), ("target.spreader.z", 6.0)], 4000);
-    eprintln!("flat: {} OK steps, refused {:?}, saturated {}, slack {}", e.ok_steps, e.refused, e.saturated, e.slack);
+    let e = drive_to(
+        "flat",
+        &[("target.effector.z", 6.0), ("target.spreader.z", 6.0)],
+        4000,
+    );
+    eprintln!(
+        "flat: {} OK steps, refused {:?}, saturated {}, slack {}",
+        e.ok_steps, e.refused, e.saturated, e.slack
+    );
     // (every OK step was checked inside drive_to: tensions within limits, no NaN)
     assert!(e.ok_steps > 0);
     // A geometry that is singular from the start: every anchor of the effector at one point.
@@ -117,7 +168,10 @@ fn near_singular_geometry_is_refused_with_a_clear_status() {
     assert_eq!(f.set_bool("log.enabled", false), OK);
     for i in 1..=6 {
         for a in ["x", "y"] {
-            assert_eq!(f.set_real(&[&format!("anchor.effector[{i}].{a}")], &[0.0]), OK);
+            assert_eq!(
+                f.set_real(&[&format!("anchor.effector[{i}].{a}")], &[0.0]),
+                OK
+            );
         }
     }
     unsafe {
@@ -126,15 +180,23 @@ fn near_singular_geometry_is_refused_with_a_clear_status() {
         let m = f.last_message();
         eprintln!("degenerate anchors: status {s}: {m}");
         assert_eq!(s, ERROR, "{m}");
-        assert!(m.contains("condition") || m.contains("anchor") || m.contains("singular"), "{m}");
+        assert!(
+            m.contains("condition") || m.contains("anchor") || m.contains("singular"),
+            "{m}"
+        );
     }
 }
 
 /// Eight different instances' tension histories, 10,000 steps each.
 fn history(i: usize) -> Vec<u64> {
     let f = robot(&format!("c{i}"));
-    assert_eq!(f.set_real(&["target.effector.z"], &[10.0 + 0.05 * i as f64]), OK);
-    let tension: Vec<u32> = (1..=12).map(|k| f.vr(&format!("cable[{k}].tension"))).collect();
+    assert_eq!(
+        f.set_real(&["target.effector.z"], &[10.0 + 0.05 * i as f64]),
+        OK
+    );
+    let tension: Vec<u32> = (1..=12)
+        .map(|k| f.vr(&format!("cable[{k}].tension")))
+        .collect();
     let mut out = Vec::with_capacity(120_000);
     for k in 0..10_000 {
         assert_eq!(heave_step(&f, k as f64 * H, H), OK, "{}", f.last_message());
@@ -152,12 +214,20 @@ fn eight_instances_on_two_threads_match_serial_runs() {
         .map(|th| {
             std::thread::spawn(move || {
                 let ids: Vec<usize> = (0..8).filter(|i| i % 2 == th).collect();
-                let fs: Vec<Fmu> = ids.iter().map(|&i| {
-                    let f = robot(&format!("p{i}"));
-                    assert_eq!(f.set_real(&["target.effector.z"], &[10.0 + 0.05 * i as f64]), OK);
-                    f
-                }).collect();
-                let tension: Vec<u32> = (1..=12).map(|k| fs[0].vr(&format!("cable[{k}].tension"))).collect();
+                let fs: Vec<Fmu> = ids
+                    .iter()
+                    .map(|&i| {
+                        let f = robot(&format!("p{i}"));
+                        assert_eq!(
+                            f.set_real(&["target.effector.z"], &[10.0 + 0.05 * i as f64]),
+                            OK
+                        );
+                        f
+                    })
+                    .collect();
+                let tension: Vec<u32> = (1..=12)
+                    .map(|k| fs[0].vr(&format!("cable[{k}].tension")))
+                    .collect();
                 let mut out: Vec<Vec<u64>> = vec![Vec::with_capacity(120_000); fs.len()];
                 for k in 0..10_000 {
                     for (f, o) in fs.iter().zip(out.iter_mut()) {
@@ -214,8 +284,15 @@ fn instantiate_free_cycles_leave_memory_flat() {
     }
     let after = rss_bytes();
     let grown = after as f64 - before as f64;
-    eprintln!("RSS before {} KiB, after 100 cycles {} KiB", before / 1024, after / 1024);
-    assert!(grown < 1024.0 * 1024.0, "RSS grew by {grown} bytes over 100 instantiate/free cycles");
+    eprintln!(
+        "RSS before {} KiB, after 100 cycles {} KiB",
+        before / 1024,
+        after / 1024
+    );
+    assert!(
+        grown < 1024.0 * 1024.0,
+        "RSS grew by {grown} bytes over 100 instantiate/free cycles"
+    );
 }
 
 #[test]
@@ -225,7 +302,10 @@ fn a_denormal_step_is_refused_or_stays_finite() {
     let f = robot("denormal");
     let s = f.do_step(0.0, 5e-324);
     let e = f.get_real("control.error_norm");
-    assert!(s != OK || e.is_finite(), "status {s}, control.error_norm = {e}");
+    assert!(
+        s != OK || e.is_finite(),
+        "status {s}, control.error_norm = {e}"
+    );
 }
 
 #[test]
@@ -234,6 +314,10 @@ fn step_status_names_the_cause_for_nan_free_outputs() {
     // at fmi2SetReal with its name).
     let f = robot("nan");
     assert_eq!(f.set_real(&["target.effector.z"], &[f64::NAN]), ERROR);
-    assert!(f.last_message().contains("target.effector.z"), "{}", f.last_message());
+    assert!(
+        f.last_message().contains("target.effector.z"),
+        "{}",
+        f.last_message()
+    );
     let _ = Arc::new(());
 }

@@ -34,7 +34,10 @@ fn heave(t: f64) -> [f64; 3] {
 /// One ordinary step of either model at time t.
 fn step(f: &Fmu, t: f64) -> i32 {
     if f.kind == Kind::Robot {
-        let s = f.set_real(&["rotator.down", "rotator.v_down", "rotator.a_down"], &heave(t));
+        let s = f.set_real(
+            &["rotator.down", "rotator.v_down", "rotator.a_down"],
+            &heave(t),
+        );
         assert_eq!(s, OK, "{}", f.last_message());
     }
     f.do_step(t, H)
@@ -44,7 +47,13 @@ fn started(kind: Kind, name: &str, n: usize) -> Fmu {
     let f = Fmu::new(kind, name);
     f.init_with(Some(100.0), |f| {
         if f.kind == Kind::Robot {
-            assert_eq!(f.set_real(&["rotator.down", "rotator.v_down", "rotator.a_down"], &heave(0.0)), OK);
+            assert_eq!(
+                f.set_real(
+                    &["rotator.down", "rotator.v_down", "rotator.a_down"],
+                    &heave(0.0)
+                ),
+                OK
+            );
         }
     });
     for k in 0..n {
@@ -55,7 +64,12 @@ fn started(kind: Kind, name: &str, n: usize) -> Fmu {
 
 fn get_state(f: &Fmu) -> *mut c_void {
     let mut s: *mut c_void = std::ptr::null_mut();
-    assert_eq!(unsafe { (api().fmi2GetFMUstate)(f.c, &mut s) }, OK, "{}", f.last_message());
+    assert_eq!(
+        unsafe { (api().fmi2GetFMUstate)(f.c, &mut s) },
+        OK,
+        "{}",
+        f.last_message()
+    );
     s
 }
 
@@ -64,7 +78,10 @@ fn serialize(f: &Fmu, s: *mut c_void) -> Vec<u8> {
     unsafe {
         assert_eq!((api().fmi2SerializedFMUstateSize)(f.c, s, &mut n), OK);
         let mut b = vec![0u8; n];
-        assert_eq!((api().fmi2SerializeFMUstate)(f.c, s, b.as_mut_ptr() as *mut c_char, n), OK);
+        assert_eq!(
+            (api().fmi2SerializeFMUstate)(f.c, s, b.as_mut_ptr() as *mut c_char, n),
+            OK
+        );
         b
     }
 }
@@ -95,31 +112,66 @@ fn blobs_are_refused_and_change_nothing(kind: Kind, resealed: bool) -> (usize, u
     let n0 = 300;
     let f = started(kind, "victim", n0);
     let twin = started(kind, "twin", n0);
-    let other_kind = if kind == Kind::Robot { Kind::Ship } else { Kind::Robot };
+    let other_kind = if kind == Kind::Robot {
+        Kind::Ship
+    } else {
+        Kind::Robot
+    };
     let other = started(other_kind, "other", 10);
     let guid = kind.info().guid.clone();
 
     let keep = get_state(&f);
     let blob = serialize(&f, keep);
-    assert_eq!(blob, serialize(&twin, get_state_leak(&twin)), "twins start equal");
+    assert_eq!(
+        blob,
+        serialize(&twin, get_state_leak(&twin)),
+        "twins start equal"
+    );
     let (glue, model) = state::open(&blob, &guid).unwrap();
     let (glue, model) = (glue.to_vec(), model.to_vec());
 
     let mut r = ChaCha8Rng::seed_from_u64(5);
     let mut bad: Vec<(String, Vec<u8>)> = vec![
         ("empty".into(), vec![]),
-        ("garbage".into(), (0..blob.len()).map(|_| r.random()).collect()),
-        ("other model's state".into(), serialize(&other, get_state_leak(&other))),
-        ("another GUID".into(), state::seal("{11111111-2222-3333-4444-555555555555}", &glue, &model)),
-        ("format version 2, valid checksum".into(), reseal_with_version(&blob, 2)),
-        ("format version 0, valid checksum".into(), reseal_with_version(&blob, 0)),
+        (
+            "garbage".into(),
+            (0..blob.len()).map(|_| r.random()).collect(),
+        ),
+        (
+            "other model's state".into(),
+            serialize(&other, get_state_leak(&other)),
+        ),
+        (
+            "another GUID".into(),
+            state::seal("{11111111-2222-3333-4444-555555555555}", &glue, &model),
+        ),
+        (
+            "format version 2, valid checksum".into(),
+            reseal_with_version(&blob, 2),
+        ),
+        (
+            "format version 0, valid checksum".into(),
+            reseal_with_version(&blob, 0),
+        ),
         ("trailing byte".into(), [blob.clone(), vec![0]].concat()),
-        ("trailing 100 bytes".into(), [blob.clone(), vec![7; 100]].concat()),
-        ("glue empty, resealed".into(), state::seal(&guid, &[], &model)),
-        ("model empty, resealed".into(), state::seal(&guid, &glue, &[])),
+        (
+            "trailing 100 bytes".into(),
+            [blob.clone(), vec![7; 100]].concat(),
+        ),
+        (
+            "glue empty, resealed".into(),
+            state::seal(&guid, &[], &model),
+        ),
+        (
+            "model empty, resealed".into(),
+            state::seal(&guid, &glue, &[]),
+        ),
     ];
     for n in 0..blob.len() {
-        bad.push((format!("truncated to {n} of {}", blob.len()), blob[..n].to_vec()));
+        bad.push((
+            format!("truncated to {n} of {}", blob.len()),
+            blob[..n].to_vec(),
+        ));
     }
     for i in 0..blob.len() {
         let mut b = blob.clone();
@@ -129,20 +181,35 @@ fn blobs_are_refused_and_change_nothing(kind: Kind, resealed: bool) -> (usize, u
     // Re-sealed mutations: only the content checks can catch these.
     let mut maybe: Vec<(String, Vec<u8>)> = Vec::new();
     for n in (0..model.len()).step_by(7) {
-        bad.push((format!("model truncated to {n}, resealed"), state::seal(&guid, &glue, &model[..n])));
+        bad.push((
+            format!("model truncated to {n}, resealed"),
+            state::seal(&guid, &glue, &model[..n]),
+        ));
     }
     for n in 0..glue.len() {
-        bad.push((format!("glue truncated to {n}, resealed"), state::seal(&guid, &glue[..n], &model)));
+        bad.push((
+            format!("glue truncated to {n}, resealed"),
+            state::seal(&guid, &glue[..n], &model),
+        ));
     }
-    bad.push(("model extended, resealed".into(), state::seal(&guid, &glue, &[model.clone(), vec![0; 8]].concat())));
+    bad.push((
+        "model extended, resealed".into(),
+        state::seal(&guid, &glue, &[model.clone(), vec![0; 8]].concat()),
+    ));
     for (i, v) in [(8usize, f64::NAN), (16, f64::INFINITY), (24, f64::NAN)] {
         let mut g = glue.clone();
         g[i - 4..i + 4].copy_from_slice(&v.to_le_bytes());
-        bad.push((format!("glue time at {} = {v}, resealed", i - 4), state::seal(&guid, &g, &model)));
+        bad.push((
+            format!("glue time at {} = {v}, resealed", i - 4),
+            state::seal(&guid, &g, &model),
+        ));
     }
     let mut g = glue.clone();
     g[0..4].copy_from_slice(&77u32.to_le_bytes());
-    bad.push(("glue phase 77, resealed".into(), state::seal(&guid, &g, &model)));
+    bad.push((
+        "glue phase 77, resealed".into(),
+        state::seal(&guid, &g, &model),
+    ));
     for _ in 0..300 {
         let mut m = model.clone();
         let i = r.random_range(0..m.len().saturating_sub(8).max(1));
@@ -151,7 +218,10 @@ fn blobs_are_refused_and_change_nothing(kind: Kind, resealed: bool) -> (usize, u
             1 => m[i..i + 8].copy_from_slice(&f64::INFINITY.to_le_bytes()),
             _ => m[i] ^= 1 << r.random_range(0..8),
         }
-        maybe.push((format!("model bytes {i}.. overwritten, resealed"), state::seal(&guid, &glue, &m)));
+        maybe.push((
+            format!("model bytes {i}.. overwritten, resealed"),
+            state::seal(&guid, &glue, &m),
+        ));
     }
 
     let before = f.snapshot_bits();
@@ -160,7 +230,9 @@ fn blobs_are_refused_and_change_nothing(kind: Kind, resealed: bool) -> (usize, u
     let mut offer = |what: &str, b: &[u8], must_refuse: bool| {
         let mut s: *mut c_void = std::ptr::null_mut();
         let n0 = f.count();
-        let st = unsafe { (api().fmi2DeSerializeFMUstate)(f.c, b.as_ptr() as *const c_char, b.len(), &mut s) };
+        let st = unsafe {
+            (api().fmi2DeSerializeFMUstate)(f.c, b.as_ptr() as *const c_char, b.len(), &mut s)
+        };
         if st == OK {
             assert!(!must_refuse, "{what}: accepted");
             accepted += 1;
@@ -174,11 +246,18 @@ fn blobs_are_refused_and_change_nothing(kind: Kind, resealed: bool) -> (usize, u
                     for (v, x) in f.all_real_vrs().iter().zip(f.get_reals(&f.all_real_vrs())) {
                         let var = kind.info().table.get(*v).unwrap();
                         if var.causality == cablerobot::fmi::variables::Causality::Output {
-                            assert!(x.is_finite(), "{what}: accepted, stepped OK, {} = {x}", var.name);
+                            assert!(
+                                x.is_finite(),
+                                "{what}: accepted, stepped OK, {} = {x}",
+                                var.name
+                            );
                         }
                     }
                 } else {
-                    assert!(f.count() > n0, "{what}: step status {st2} without a message");
+                    assert!(
+                        f.count() > n0,
+                        "{what}: step status {st2} without a message"
+                    );
                 }
             } else {
                 assert!(f.count() > n0, "{what}: set status {sst} without a message");
@@ -189,7 +268,11 @@ fn blobs_are_refused_and_change_nothing(kind: Kind, resealed: bool) -> (usize, u
             assert_eq!(st, ERROR, "{what}");
             assert!(s.is_null(), "{what}: a state was handed out");
             assert!(f.count() > n0, "{what}: refused without a logger message");
-            assert!(f.last_message().contains("fmi2DeSerializeFMUstate"), "{what}: {}", f.last_message());
+            assert!(
+                f.last_message().contains("fmi2DeSerializeFMUstate"),
+                "{what}: {}",
+                f.last_message()
+            );
             assert_eq!(f.snapshot_bits(), before, "{what}: values changed");
             assert_eq!(model_section(&f), model, "{what}: model state changed");
         }
@@ -210,7 +293,11 @@ fn blobs_are_refused_and_change_nothing(kind: Kind, resealed: bool) -> (usize, u
         assert_eq!(step(&f, t), OK, "{}", f.last_message());
         assert_eq!(step(&twin, t), OK);
     }
-    assert_eq!(f.snapshot_bits(), twin.snapshot_bits(), "after 200 more steps");
+    assert_eq!(
+        f.snapshot_bits(),
+        twin.snapshot_bits(),
+        "after 200 more steps"
+    );
     free_state(&f, keep);
     (refused, accepted)
 }
@@ -250,9 +337,16 @@ fn a_refused_blob_leaves_the_error_phase_until_a_good_state_or_reset() {
     let keep = get_state(&f);
     let junk = [0u8; 40];
     let mut s: *mut c_void = std::ptr::null_mut();
-    assert_eq!(unsafe { (api().fmi2DeSerializeFMUstate)(f.c, junk.as_ptr() as *const c_char, 40, &mut s) }, ERROR);
+    assert_eq!(
+        unsafe { (api().fmi2DeSerializeFMUstate)(f.c, junk.as_ptr() as *const c_char, 40, &mut s) },
+        ERROR
+    );
     assert_eq!(f.do_step(10.0 * H, H), ERROR);
-    assert!(f.last_message().contains("illegal call sequence"), "{}", f.last_message());
+    assert!(
+        f.last_message().contains("illegal call sequence"),
+        "{}",
+        f.last_message()
+    );
     assert_eq!(unsafe { (api().fmi2SetFMUstate)(f.c, keep) }, OK);
     assert_eq!(step(&f, 10.0 * H), OK);
     free_state(&f, keep);

@@ -85,7 +85,8 @@ pub unsafe extern "C" fn logger(
         book.faults.push(format!("format {fmt:?}"));
     }
     if cat.is_none() || msg.is_none() {
-        book.faults.push(format!("NULL category or message: {cat:?} {msg:?}"));
+        book.faults
+            .push(format!("NULL category or message: {cat:?} {msg:?}"));
     }
     book.count += 1;
     let keep = book.keep;
@@ -214,7 +215,12 @@ impl Fmu {
 
     /// Instantiates a co-simulation instance; with `with_logger` false the callbacks carry no
     /// logger.
-    pub fn try_new(kind: Kind, name: &str, guid: &CStr, with_logger: bool) -> Result<Self, Vec<Msg>> {
+    pub fn try_new(
+        kind: Kind,
+        name: &str,
+        guid: &CStr,
+        with_logger: bool,
+    ) -> Result<Self, Vec<Msg>> {
         let log: Box<Log> = Box::new(Mutex::new(LogBook::default()));
         let cb = Box::new(Callbacks {
             logger: if with_logger { Some(logger) } else { None },
@@ -225,7 +231,15 @@ impl Fmu {
         });
         let name = CString::new(name).unwrap();
         let c = unsafe {
-            (api().fmi2Instantiate)(name.as_ptr(), 1, guid.as_ptr(), std::ptr::null(), &*cb, 0, 0)
+            (api().fmi2Instantiate)(
+                name.as_ptr(),
+                1,
+                guid.as_ptr(),
+                std::ptr::null(),
+                &*cb,
+                0,
+                0,
+            )
         };
         if c.is_null() {
             return Err(log.lock().unwrap().msgs.clone());
