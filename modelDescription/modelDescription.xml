@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TwoStageCableRobot" guid="{0ee0ec7f-7320-6dd0-b728-6e208b3a11ca}" description="NIST two-stage cable robot (spreader B and end-effector C hung by 12 cables from a rotator on a moving ship) with the paper&apos;s sliding-mode controller" generationTool="two-stage-cable-robot 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TwoStageCableRobot" guid="{506b397e-c991-3435-1aa8-93bed699abd2}" description="NIST two-stage cable robot (spreader B and end-effector C hung by 12 cables from a rotator on a moving ship) with the paper&apos;s sliding-mode controller" generationTool="two-stage-cable-robot 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TwoStageCableRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -106,112 +106,112 @@
       <Real start="0" unit="rad/s2"/>
     </ScalarVariable>
     <ScalarVariable name="target.spreader.x" valueReference="18" description="Desired spreader x in A" causality="input" variability="continuous">
-      <Real start="0" unit="m"/>
+      <Real start="0" unit="m" min="-1000" max="1000"/>
     </ScalarVariable>
     <ScalarVariable name="target.spreader.y" valueReference="19" description="Desired spreader y in A" causality="input" variability="continuous">
-      <Real start="0" unit="m"/>
+      <Real start="0" unit="m" min="-1000" max="1000"/>
     </ScalarVariable>
     <ScalarVariable name="target.spreader.z" valueReference="20" description="Desired spreader z in A" causality="input" variability="continuous">
-      <Real start="6" unit="m"/>
+      <Real start="6" unit="m" min="-1000" max="1000"/>
     </ScalarVariable>
     <ScalarVariable name="target.spreader.roll" valueReference="21" description="Desired spreader roll in A" causality="input" variability="continuous">
-      <Real start="0" unit="rad"/>
+      <Real start="0" unit="rad" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="target.spreader.pitch" valueReference="22" description="Desired spreader pitch in A" causality="input" variability="continuous">
-      <Real start="0" unit="rad"/>
+      <Real start="0" unit="rad" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="target.spreader.yaw" valueReference="23" description="Desired spreader yaw in A" causality="input" variability="continuous">
-      <Real start="0" unit="rad"/>
+      <Real start="0" unit="rad" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="target.effector.x" valueReference="24" description="Desired effector x in A" causality="input" variability="continuous">
-      <Real start="0" unit="m"/>
+      <Real start="0" unit="m" min="-1000" max="1000"/>
     </ScalarVariable>
     <ScalarVariable name="target.effector.y" valueReference="25" description="Desired effector y in A" causality="input" variability="continuous">
-      <Real start="0" unit="m"/>
+      <Real start="0" unit="m" min="-1000" max="1000"/>
     </ScalarVariable>
     <ScalarVariable name="target.effector.z" valueReference="26" description="Desired effector z in A" causality="input" variability="continuous">
-      <Real start="10" unit="m"/>
+      <Real start="10" unit="m" min="-1000" max="1000"/>
     </ScalarVariable>
     <ScalarVariable name="target.effector.roll" valueReference="27" description="Desired effector roll in A" causality="input" variability="continuous">
-      <Real start="0" unit="rad"/>
+      <Real start="0" unit="rad" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="target.effector.pitch" valueReference="28" description="Desired effector pitch in A" causality="input" variability="continuous">
-      <Real start="0" unit="rad"/>
+      <Real start="0" unit="rad" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="target.effector.yaw" valueReference="29" description="Desired effector yaw in A" causality="input" variability="continuous">
-      <Real start="0" unit="rad"/>
+      <Real start="0" unit="rad" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="target.spreader.v_x" valueReference="30" description="Feed-forward rate of the desired spreader x in A" causality="input" variability="continuous">
-      <Real start="0" unit="m/s"/>
+      <Real start="0" unit="m/s" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="target.spreader.v_y" valueReference="31" description="Feed-forward rate of the desired spreader y in A" causality="input" variability="continuous">
-      <Real start="0" unit="m/s"/>
+      <Real start="0" unit="m/s" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="target.spreader.v_z" valueReference="32" description="Feed-forward rate of the desired spreader z in A" causality="input" variability="continuous">
-      <Real start="0" unit="m/s"/>
+      <Real start="0" unit="m/s" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="target.spreader.roll_rate" valueReference="33" description="Feed-forward rate of the desired spreader roll in A" causality="input" variability="continuous">
-      <Real start="0" unit="rad/s"/>
+      <Real start="0" unit="rad/s" min="-10" max="10"/>
     </ScalarVariable>
     <ScalarVariable name="target.spreader.pitch_rate" valueReference="34" description="Feed-forward rate of the desired spreader pitch in A" causality="input" variability="continuous">
-      <Real start="0" unit="rad/s"/>
+      <Real start="0" unit="rad/s" min="-10" max="10"/>
     </ScalarVariable>
     <ScalarVariable name="target.spreader.yaw_rate" valueReference="35" description="Feed-forward rate of the desired spreader yaw in A" causality="input" variability="continuous">
-      <Real start="0" unit="rad/s"/>
+      <Real start="0" unit="rad/s" min="-10" max="10"/>
     </ScalarVariable>
     <ScalarVariable name="target.effector.v_x" valueReference="36" description="Feed-forward rate of the desired effector x in A" causality="input" variability="continuous">
-      <Real start="0" unit="m/s"/>
+      <Real start="0" unit="m/s" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="target.effector.v_y" valueReference="37" description="Feed-forward rate of the desired effector y in A" causality="input" variability="continuous">
-      <Real start="0" unit="m/s"/>
+      <Real start="0" unit="m/s" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="target.effector.v_z" valueReference="38" description="Feed-forward rate of the desired effector z in A" causality="input" variability="continuous">
-      <Real start="0" unit="m/s"/>
+      <Real start="0" unit="m/s" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="target.effector.roll_rate" valueReference="39" description="Feed-forward rate of the desired effector roll in A" causality="input" variability="continuous">
-      <Real start="0" unit="rad/s"/>
+      <Real start="0" unit="rad/s" min="-10" max="10"/>
     </ScalarVariable>
     <ScalarVariable name="target.effector.pitch_rate" valueReference="40" description="Feed-forward rate of the desired effector pitch in A" causality="input" variability="continuous">
-      <Real start="0" unit="rad/s"/>
+      <Real start="0" unit="rad/s" min="-10" max="10"/>
     </ScalarVariable>
     <ScalarVariable name="target.effector.yaw_rate" valueReference="41" description="Feed-forward rate of the desired effector yaw in A" causality="input" variability="continuous">
-      <Real start="0" unit="rad/s"/>
+      <Real start="0" unit="rad/s" min="-10" max="10"/>
     </ScalarVariable>
     <ScalarVariable name="target.spreader.a_x" valueReference="42" description="Feed-forward acceleration of the desired spreader x in A" causality="input" variability="continuous">
-      <Real start="0" unit="m/s2"/>
+      <Real start="0" unit="m/s2" min="-1000" max="1000"/>
     </ScalarVariable>
     <ScalarVariable name="target.spreader.a_y" valueReference="43" description="Feed-forward acceleration of the desired spreader y in A" causality="input" variability="continuous">
-      <Real start="0" unit="m/s2"/>
+      <Real start="0" unit="m/s2" min="-1000" max="1000"/>
     </ScalarVariable>
     <ScalarVariable name="target.spreader.a_z" valueReference="44" description="Feed-forward acceleration of the desired spreader z in A" causality="input" variability="continuous">
-      <Real start="0" unit="m/s2"/>
+      <Real start="0" unit="m/s2" min="-1000" max="1000"/>
     </ScalarVariable>
     <ScalarVariable name="target.spreader.roll_acc" valueReference="45" description="Feed-forward acceleration of the desired spreader roll in A" causality="input" variability="continuous">
-      <Real start="0" unit="rad/s2"/>
+      <Real start="0" unit="rad/s2" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="target.spreader.pitch_acc" valueReference="46" description="Feed-forward acceleration of the desired spreader pitch in A" causality="input" variability="continuous">
-      <Real start="0" unit="rad/s2"/>
+      <Real start="0" unit="rad/s2" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="target.spreader.yaw_acc" valueReference="47" description="Feed-forward acceleration of the desired spreader yaw in A" causality="input" variability="continuous">
-      <Real start="0" unit="rad/s2"/>
+      <Real start="0" unit="rad/s2" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="target.effector.a_x" valueReference="48" description="Feed-forward acceleration of the desired effector x in A" causality="input" variability="continuous">
-      <Real start="0" unit="m/s2"/>
+      <Real start="0" unit="m/s2" min="-1000" max="1000"/>
     </ScalarVariable>
     <ScalarVariable name="target.effector.a_y" valueReference="49" description="Feed-forward acceleration of the desired effector y in A" causality="input" variability="continuous">
-      <Real start="0" unit="m/s2"/>
+      <Real start="0" unit="m/s2" min="-1000" max="1000"/>
     </ScalarVariable>
     <ScalarVariable name="target.effector.a_z" valueReference="50" description="Feed-forward acceleration of the desired effector z in A" causality="input" variability="continuous">
-      <Real start="0" unit="m/s2"/>
+      <Real start="0" unit="m/s2" min="-1000" max="1000"/>
     </ScalarVariable>
     <ScalarVariable name="target.effector.roll_acc" valueReference="51" description="Feed-forward acceleration of the desired effector roll in A" causality="input" variability="continuous">
-      <Real start="0" unit="rad/s2"/>
+      <Real start="0" unit="rad/s2" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="target.effector.pitch_acc" valueReference="52" description="Feed-forward acceleration of the desired effector pitch in A" causality="input" variability="continuous">
-      <Real start="0" unit="rad/s2"/>
+      <Real start="0" unit="rad/s2" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="target.effector.yaw_acc" valueReference="53" description="Feed-forward acceleration of the desired effector yaw in A" causality="input" variability="continuous">
-      <Real start="0" unit="rad/s2"/>
+      <Real start="0" unit="rad/s2" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="cable[1].tension" valueReference="54" description="Tension of cable 1 applied by the plant, clipped to [cable.tension_min, cable.tension_max]" causality="output" variability="continuous">
       <Real unit="N"/>

@@ -40,6 +40,20 @@ pub enum KinematicsError {
         /// The segment length (m).
         length: f64,
     },
+    /// The commanded tensions left the winches' range at a configuration whose structure matrix
+    /// is worse conditioned than `solver.max_condition`: the load is near a singular pose, where
+    /// the cables cannot hold it, and the commands are meaningless.
+    #[error("commanded tension {tension:.4e} N in cable[{cable}] at a near-singular configuration: the structure matrix J has condition number {condition:.4e}, above solver.max_condition = {limit:.4e}")]
+    IllConditioned {
+        /// The cable with the largest commanded tension magnitude (1-based).
+        cable: usize,
+        /// Its commanded tension (N).
+        tension: f64,
+        /// Condition number of J.
+        condition: f64,
+        /// solver.max_condition.
+        limit: f64,
+    },
     /// The structure matrix cannot be inverted.
     #[error("the structure matrix J is singular in its {block} block (condition number {condition:.3e})")]
     SingularStructure {

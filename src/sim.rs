@@ -186,14 +186,25 @@ pub struct Outputs {
     pub target: TargetSample,
 }
 
+/// Euclidean norm computed without overflow: scaled by the largest component, so that huge
+/// but finite errors (a target 1e300 m away) give a finite norm.
+fn scaled_norm(v: &Vector12) -> f64 {
+    let m = v.amax();
+    if m == 0.0 || !m.is_finite() {
+        m
+    } else {
+        m * (v / m).norm()
+    }
+}
+
 impl Outputs {
     /// Norm of the position and attitude tracking error.
     pub fn error_norm(&self) -> f64 {
-        self.error.norm()
+        scaled_norm(&self.error)
     }
     /// Norm of the sliding surface.
     pub fn surface_norm(&self) -> f64 {
-        self.surface.norm()
+        scaled_norm(&self.surface)
     }
 }
 
@@ -349,7 +360,29 @@ impl Simulation {
             &rel.x_dot,
             rotator,
         )?;
-        Ok((self.controller.command(&model, &rel, target)?, rel))
+        let cmd = self.controller.command(&model, &rel, target)?;
+        // commands beyond the winches' range: check that J is not near singular, where they
+        // would be meaningless (the SVD runs only in this rare case)
+        let (cable, tension) = cmd
+            .tension
+            .iter()
+            .copied()
+            .enumerate()
+            .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
+            .unwrap_or((0, 0.0));
+        if tension.abs() > self.params.cable.tension_max {
+            let condition = model.j.condition_number();
+            let limit = self.params.solver.max_condition;
+            if condition.is_nan() || condition > limit {
+                return Err(KinematicsError::IllConditioned {
+                    cable: cable + 1,
+                    tension,
+                    condition,
+                    limit,
+                });
+            }
+        }
+        Ok((cmd, rel))
     }
 
     /// The tension command in force at a stage: the held sample or a fresh evaluation.

@@ -184,11 +184,15 @@ fn build() -> Tables {
                     "Feed-forward rate of the desired",
                     "Feed-forward acceleration of the desired",
                 ][k / 12];
+                // generous physical bounds: the cables are about 10 m long; a target beyond
+                // them is refused with its name instead of overflowing the error norms
+                let bound = [1e3, 1e2, 1e3][k / 12] * if i < 3 { 1.0 } else { 0.1 };
                 add(
                     &mut t,
                     Variable::real(format!("target.{body}.{n}"), Causality::Input)
                         .start(Value::Real(start))
                         .unit(unit)
+                        .range(Some(-bound), Some(bound))
                         .describe(format!("{kind} {body} {} in A", POSE[i])),
                     Slot::Target(k + idx),
                 );
@@ -695,6 +699,8 @@ pub struct CableRobot {
     report: StepReport,
     logger: Option<StepLogger>,
     pending_warnings: Vec<String>,
+    /// Slack and saturation warnings sent so far.
+    clip_warnings: u32,
 }
 
 impl CableRobot {
@@ -727,6 +733,7 @@ impl CableRobot {
             report: StepReport::default(),
             logger: None,
             pending_warnings: Vec::new(),
+            clip_warnings: 0,
         }
     }
 
@@ -861,6 +868,51 @@ impl CableRobot {
         out
     }
 
+    /// A logStatusWarning when a cable goes slack or saturates (a transition from the previous
+    /// step), so that a lost tension is never silent; the first [`CLIP_WARNINGS`] transitions
+    /// are reported, then one note says that the rest are only in the outputs.
+    fn warn_clipping(&mut self, report: &StepReport, o: &Outputs, log: &mut dyn MessageSink) {
+        if self.clip_warnings > CLIP_WARNINGS {
+            return;
+        }
+        let limits = &self.params.cable;
+        let mut parts = Vec::new();
+        for i in 0..12 {
+            if report.slack[i] && !self.report.slack[i] {
+                parts.push(format!(
+                    "cable[{}] went slack (commanded {:.1} N, below cable.tension_min = {} N)",
+                    i + 1,
+                    o.tension_cmd[i],
+                    limits.tension_min
+                ));
+            }
+            if report.saturated[i] && !self.report.saturated[i] {
+                parts.push(format!(
+                    "cable[{}] saturated (commanded {:.1} N, above cable.tension_max = {} N)",
+                    i + 1,
+                    o.tension_cmd[i],
+                    limits.tension_max
+                ));
+            }
+        }
+        if parts.is_empty() {
+            return;
+        }
+        self.clip_warnings += 1;
+        let mut text = format!(
+            "t = {:.6} s: {}; the plant applies the clipped tension",
+            o.time,
+            parts.join(", ")
+        );
+        if self.clip_warnings > CLIP_WARNINGS {
+            text.push_str(
+                " (further slack and saturation warnings are not sent; see cable[i].slack, \
+                 cable[i].saturated and control.slack_count)",
+            );
+        }
+        log.message(Category::Warning, &text);
+    }
+
     fn flush_warnings(&mut self, log: &mut dyn MessageSink) {
         for w in self.pending_warnings.drain(..) {
             log.message(Category::Warning, &w);
@@ -950,6 +1002,9 @@ fn estimate(h: &[(f64, [f64; 6])]) -> ([f64; 6], [f64; 6]) {
     }
     (v, a)
 }
+
+/// How many slack or saturation transitions are reported through the FMI logger.
+const CLIP_WARNINGS: u32 = 50;
 
 fn step_error(e: StepError) -> ModelError {
     match e {
@@ -1210,7 +1265,9 @@ impl Model for CableRobot {
             .as_mut()
             .ok_or_else(|| ModelError::error("fmi2DoStep before initialization"))?;
         let report = sim.step(h, &hold, &targets).map_err(step_error)?;
-        self.outputs = Some(*sim.outputs());
+        let outputs = *sim.outputs();
+        self.warn_clipping(&report, &outputs, log);
+        self.outputs = Some(outputs);
         self.report = report;
         self.history = history;
         self.log_outputs(log);
@@ -1281,7 +1338,9 @@ impl Model for CableRobot {
     }
 
     fn restore_state(&mut self, payload: &[u8]) -> Result<(), ModelError> {
-        let mut r = Reader::new(payload);
+        // every real of the robot's state is finite when saved (inputs and parameters are
+        // checked when set, the simulation's state after each step)
+        let mut r = Reader::finite_only(payload);
         let mut next = Self::fresh(&self.ctx);
         next.read_params(&mut r)?;
         next.rotator_in = r.f64s().map_err(state_error)?;

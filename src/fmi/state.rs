@@ -122,12 +122,26 @@ impl Writer {
 pub struct Reader<'a> {
     buf: &'a [u8],
     pos: usize,
+    finite: bool,
 }
 
 impl<'a> Reader<'a> {
     /// A reader at the start of `buf`.
     pub fn new(buf: &'a [u8]) -> Self {
-        Self { buf, pos: 0 }
+        Self {
+            buf,
+            pos: 0,
+            finite: false,
+        }
+    }
+
+    /// A reader that refuses NaN and infinite f64: for payloads where every real value is
+    /// finite by construction, so a non-finite one means a damaged or forged blob.
+    pub fn finite_only(buf: &'a [u8]) -> Self {
+        Self {
+            finite: true,
+            ..Self::new(buf)
+        }
     }
     fn take(&mut self, n: usize) -> Result<&'a [u8], StateError> {
         if self.buf.len() - self.pos < n {
@@ -148,7 +162,14 @@ impl<'a> Reader<'a> {
     }
     /// A f64.
     pub fn f64(&mut self) -> Result<f64, StateError> {
-        Ok(f64::from_bits(u64::from_le_bytes(self.array()?)))
+        let offset = self.pos;
+        let x = f64::from_bits(u64::from_le_bytes(self.array()?));
+        if self.finite && !x.is_finite() {
+            return Err(StateError::Invalid(format!(
+                "the real value at byte {offset} of the model state is {x}: every stored real must be finite"
+            )));
+        }
+        Ok(x)
     }
     /// `N` f64.
     pub fn f64s<const N: usize>(&mut self) -> Result<[f64; N], StateError> {
