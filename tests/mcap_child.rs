@@ -79,12 +79,13 @@ fn a_killed_writer_leaves_a_log_readable_up_to_the_last_flush_and_recoverable() 
     let mut child = child_command(&path).spawn().unwrap();
     let mut lines = BufReader::new(child.stdout.take().unwrap()).lines();
     let mut reported = 0.0f64;
-    // Kill it (SIGKILL) mid-run, between flushes: at 2.5 s of simulated time.
+    // Kill it (SIGKILL) mid-run, between flushes: at 2.5 flush intervals of simulated time.
+    let kill_at = 2.5 * FLUSH_INTERVAL;
     for line in lines.by_ref() {
         let line = line.unwrap();
         if let Some(t) = line.strip_prefix("t ") {
             reported = t.parse().unwrap();
-            if reported >= 2.5 {
+            if reported >= kill_at {
                 break;
             }
         }
@@ -92,7 +93,7 @@ fn a_killed_writer_leaves_a_log_readable_up_to_the_last_flush_and_recoverable() 
     child.kill().unwrap();
     let status = child.wait().unwrap();
     assert!(!status.success(), "the child was killed: {status:?}");
-    assert!(reported >= 2.5, "the child reported t = {reported}");
+    assert!(reported >= kill_at, "the child reported t = {reported}");
 
     let bytes = std::fs::read(&path).unwrap();
     assert!(

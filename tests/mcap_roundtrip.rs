@@ -412,3 +412,29 @@ fn a_finished_log_recovers_to_the_same_messages() {
         );
     }
 }
+
+#[test]
+fn the_direct_state_encoder_writes_what_prost_writes_and_keeps_negative_zero() {
+    let path = tmp_path("encoder.mcap");
+    let params = Params::default();
+    let mut logger = StepLogger::open(&config(&path, 1, 0.0), &context(&params, vec![])).unwrap();
+    let outputs = run_paper(&mut logger, 300);
+    let mut buf = Vec::new();
+    for o in outputs.iter().step_by(7) {
+        buf.clear();
+        cablerobot::log::state::encode(o, &mut buf);
+        let expected = cablerobot::log::State::from_outputs(o);
+        // No -0.0 in these steps: the same bytes as prost's encoder.
+        assert_eq!(buf, expected.encode_to_vec(), "t = {}", o.time);
+    }
+    let mut o = outputs[100];
+    o.x_dot[2] = -0.0;
+    o.rotator.velocity.y = -0.0;
+    o.tension[4] = -0.0;
+    buf.clear();
+    cablerobot::log::state::encode(&o, &mut buf);
+    let s = cablerobot::log::State::decode(buf.as_slice()).unwrap();
+    assert_eq!(s.spreader.unwrap().v_z.to_bits(), (-0.0f64).to_bits());
+    assert_eq!(s.rotator.unwrap().v_east.to_bits(), (-0.0f64).to_bits());
+    assert_eq!(s.tension[4].to_bits(), (-0.0f64).to_bits());
+}

@@ -3,7 +3,7 @@
 
 mod mcap_support;
 
-use cablerobot::log::StepLogger;
+use cablerobot::log::{LogCompression, StepLogger};
 use cablerobot::params::Params;
 use mcap_support::*;
 
@@ -12,10 +12,17 @@ fn logging_and_compressing_start_no_thread() {
     let before = thread_count();
     let path = tmp_path("threads.mcap");
     let params = Params::default();
-    let mut logger = StepLogger::open(&config(&path, 1, 30.0), &context(&params, vec![])).unwrap();
+    // LZ4, the compressing option (the FMU writes uncompressed chunks, which start no thread
+    // either).
+    let mut cfg = config(&path, 1, 30.0);
+    cfg.compression = LogCompression::Lz4;
+    let mut logger = StepLogger::open(&cfg, &context(&params, vec![])).unwrap();
     let after_open = thread_count();
-    // 3 s at 1 ms: three flushed chunks at least, each LZ4-compressed.
-    run_paper(&mut logger, 3000);
+    // 3 s at 1 ms, flushed every second: three LZ4-compressed chunks at least.
+    for _ in 0..3 {
+        run_paper(&mut logger, 1000);
+        logger.flush().unwrap();
+    }
     let during = thread_count();
     logger.finish().unwrap();
     let bytes = std::fs::read(&path).unwrap();

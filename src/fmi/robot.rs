@@ -843,6 +843,7 @@ impl CableRobot {
             decimation: self.log.decimation.max(1) as u32,
             scene_rate: self.log.scene_rate,
             epoch_ns,
+            compression: crate::log::LogCompression::None,
         }
     }
 

@@ -62,9 +62,10 @@ pub use state::{State, STATE_SCHEMA_NAME};
 
 /// Close and write out the open chunk every this many seconds of simulation time: the most a
 /// killed process can lose.
-pub const FLUSH_INTERVAL: f64 = 1.0;
-/// Target uncompressed chunk size (bytes).
-pub const CHUNK_SIZE: u64 = 1 << 20;
+pub const FLUSH_INTERVAL: f64 = 10.0;
+/// Target uncompressed chunk size (bytes): large enough that [`FLUSH_INTERVAL`], not the size,
+/// closes the chunks of a 1 ms run (10 s of the paper scenario is about 11 MiB).
+pub const CHUNK_SIZE: u64 = 32 << 20;
 /// Name of the metadata record that holds the parameters.
 pub const METADATA_NAME: &str = "two-stage-cable-robot";
 /// Name of the modelDescription.xml attachment.
@@ -131,6 +132,19 @@ pub struct LogConfig {
     pub scene_rate: f64,
     /// `log.epoch`: Unix time (ns) that simulation time 0 maps to.
     pub epoch_ns: u64,
+    /// Chunk compression (the FMU uses [`LogCompression::None`], see the module docs).
+    pub compression: LogCompression,
+}
+
+/// How the log's chunks are compressed (always on the calling thread).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum LogCompression {
+    /// Uncompressed chunks: the cheapest to write (the FMU's choice).
+    #[default]
+    None,
+    /// LZ4 frames (liblz4's default level): about a third fewer bytes for about three times
+    /// the logger's cost per step.
+    Lz4,
 }
 
 /// Severity of a `/log` message (mirrors foxglove.Log levels).
@@ -213,7 +227,6 @@ pub struct StepLogger {
     scene_clock: Option<(f64, u64)>,
     last_flush: Option<f64>,
     scene: scene::SceneBuilder,
-    state: State,
     buf: Vec<u8>,
 }
 
@@ -232,11 +245,14 @@ impl std::fmt::Debug for StepLogger {
     }
 }
 
-/// The MCAP writer options the logger uses: LZ4 chunks of 1 MiB, compressed on the calling
-/// thread.
-pub fn write_options() -> WriteOptions {
+/// The MCAP writer options the logger uses: chunks of up to [`CHUNK_SIZE`] bytes, compressed
+/// (if at all) on the calling thread.
+pub fn write_options(compression: LogCompression) -> WriteOptions {
     WriteOptions::new()
-        .compression(Some(mcap::Compression::Lz4))
+        .compression(match compression {
+            LogCompression::None => None,
+            LogCompression::Lz4 => Some(mcap::Compression::Lz4),
+        })
         .chunk_size(Some(CHUNK_SIZE))
         .library(concat!("two-stage-cable-robot ", env!("CARGO_PKG_VERSION")))
 }
@@ -273,7 +289,7 @@ impl StepLogger {
             source,
         })?;
         let mcap_err = |e| LogError::from_mcap(&path, e);
-        let mut w = write_options()
+        let mut w = write_options(config.compression)
             .create(BufWriter::with_capacity(64 * 1024, file))
             .map_err(mcap_err)?;
         let no_meta = BTreeMap::new();
@@ -335,7 +351,6 @@ impl StepLogger {
             scene_clock: None,
             last_flush: None,
             scene: scene::SceneBuilder::new(&p.geometry, p.cable.tension_min, p.cable.tension_max),
-            state: State::default(),
             buf: Vec::with_capacity(4096),
         })
     }
@@ -388,9 +403,7 @@ impl StepLogger {
             publish_time: t,
         };
         self.buf.clear();
-        self.state.fill(o);
-        prost::Message::encode(&self.state, &mut self.buf)
-            .map_err(|e| mcap::McapError::Io(std::io::Error::other(e)))?;
+        state::encode(o, &mut self.buf);
         w.write_to_known_channel(&header(self.channels.state, self.seq.state), &self.buf)?;
         self.seq.state = self.seq.state.wrapping_add(1);
 

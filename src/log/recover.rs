@@ -36,7 +36,7 @@ pub fn recover(input: &Path, output: &Path) -> Result<RecoverReport, LogError> {
     let bytes = std::fs::read(input).map_err(io_err(input))?;
     let out = File::create(output).map_err(io_err(output))?;
     let mcap_err = |e| LogError::from_mcap(output, e);
-    let mut w = super::write_options()
+    let mut w = super::write_options(super::LogCompression::Lz4)
         .create(BufWriter::new(out))
         .map_err(mcap_err)?;
     let mut report = RecoverReport::default();

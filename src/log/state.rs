@@ -314,6 +314,168 @@ impl State {
     }
 }
 
+/// Appends the `/state` message of step `o` to `buf`: the protobuf bytes of
+/// [`State::from_outputs`]`(o)`, written directly (no intermediate message, no allocation once
+/// `buf` has grown to a message's size, about 1.4 KiB at most).
+///
+/// The same wire format as prost's (proto3, fields in tag order, packed arrays), with one
+/// difference that keeps every double bit for bit: a singular double is left out only when its
+/// bits are those of +0.0, so -0.0 is written (prost leaves it out and readers then see +0.0).
+pub fn encode(o: &Outputs, buf: &mut Vec<u8>) {
+    let r = &o.rotator;
+    let v3 = |v: &nalgebra::Vector3<f64>| [v.x, v.y, v.z];
+    let mut rotator = [0.0; 18];
+    for (k, v) in [
+        &r.position,
+        &r.attitude,
+        &r.velocity,
+        &r.attitude_rate,
+        &r.acceleration,
+        &r.attitude_acc,
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        rotator[3 * k..3 * k + 3].copy_from_slice(&v3(v));
+    }
+    let (x, xd) = (o.x.as_slice(), o.x_dot.as_slice());
+    let (tx, tv, ta) = (
+        o.target.x.as_slice(),
+        o.target.v.as_slice(),
+        o.target.a.as_slice(),
+    );
+    let target = |i: usize| {
+        let mut t = [0.0; 18];
+        t[0..6].copy_from_slice(&tx[i..i + 6]);
+        t[6..12].copy_from_slice(&tv[i..i + 6]);
+        t[12..18].copy_from_slice(&ta[i..i + 6]);
+        t
+    };
+    let platform = |i: usize| {
+        let mut p = [0.0; 12];
+        p[0..6].copy_from_slice(&x[i..i + 6]);
+        p[6..12].copy_from_slice(&xd[i..i + 6]);
+        p
+    };
+    let mut w = wire::Out::new();
+    w.double(1, o.time);
+    w.doubles_message18(2, &rotator);
+    w.doubles_message18(3, &target(0));
+    w.doubles_message18(4, &target(6));
+    w.packed_doubles(5, &o.tension);
+    w.packed_doubles(6, &o.tension_cmd);
+    w.packed_doubles(7, &o.length);
+    w.packed_doubles(8, &o.length_rate);
+    w.packed_bools(9, &o.slack);
+    w.packed_bools(10, &o.saturated);
+    w.doubles_message(11, &platform(0));
+    w.doubles_message(12, &platform(6));
+    w.packed_doubles(13, o.error.as_slice());
+    w.packed_doubles(14, o.surface.as_slice());
+    w.double(15, o.error_norm());
+    w.double(16, o.surface_norm());
+    w.doubles_message(17, &v3(&o.effector_ned));
+    w.doubles_message(18, &v3(&o.rotator_force));
+    w.doubles_message(19, &v3(&o.rotator_moment));
+    buf.extend_from_slice(w.bytes());
+}
+
+/// The few protobuf wire-format pieces [`encode`] needs, written into a stack buffer that holds
+/// the largest `/state` message.
+mod wire {
+    const FIXED64: u32 = 1;
+    const LEN: u32 = 2;
+    /// More than the largest `/state` message (every field present: 1442 bytes).
+    const CAPACITY: usize = 1536;
+
+    pub struct Out {
+        bytes: [u8; CAPACITY],
+        len: usize,
+    }
+
+    impl Out {
+        pub fn new() -> Self {
+            Self {
+                bytes: [0; CAPACITY],
+                len: 0,
+            }
+        }
+
+        pub fn bytes(&self) -> &[u8] {
+            &self.bytes[..self.len]
+        }
+
+        fn put(&mut self, b: &[u8]) {
+            self.bytes[self.len..self.len + b.len()].copy_from_slice(b);
+            self.len += b.len();
+        }
+
+        fn varint(&mut self, mut v: usize) {
+            while v >= 0x80 {
+                self.put(&[(v as u8) | 0x80]);
+                v >>= 7;
+            }
+            self.put(&[v as u8]);
+        }
+
+        fn key(&mut self, field: u32, wire_type: u32) {
+            self.varint(((field << 3) | wire_type) as usize);
+        }
+
+        /// A singular double, left out when it is +0.0 (bit for bit).
+        pub fn double(&mut self, field: u32, v: f64) {
+            if v.to_bits() != 0 {
+                self.key(field, FIXED64);
+                self.put(&v.to_le_bytes());
+            }
+        }
+
+        /// A message of doubles numbered 1, 2, ... in the order of `values` (at most 15, so
+        /// every key takes one byte).
+        pub fn doubles_message<const N: usize>(&mut self, field: u32, values: &[f64; N]) {
+            const { assert!(N <= 15) };
+            let present = values.iter().filter(|v| v.to_bits() != 0).count();
+            self.key(field, LEN);
+            self.varint(9 * present);
+            for (n, &v) in (1..).zip(values) {
+                self.double(n, v);
+            }
+        }
+
+        /// A message of 18 doubles (fields 16..=18 take two-byte keys).
+        pub fn doubles_message18(&mut self, field: u32, values: &[f64; 18]) {
+            let len: usize = (1..)
+                .zip(values)
+                .filter(|(_, v)| v.to_bits() != 0)
+                .map(|(n, _)| if n < 16 { 9 } else { 10 })
+                .sum();
+            self.key(field, LEN);
+            self.varint(len);
+            for (n, &v) in (1..).zip(values) {
+                self.double(n, v);
+            }
+        }
+
+        /// A packed repeated double (always written: the arrays are never empty).
+        pub fn packed_doubles(&mut self, field: u32, values: &[f64]) {
+            self.key(field, LEN);
+            self.varint(8 * values.len());
+            for v in values {
+                self.put(&v.to_le_bytes());
+            }
+        }
+
+        /// A packed repeated bool.
+        pub fn packed_bools(&mut self, field: u32, values: &[bool]) {
+            self.key(field, LEN);
+            self.varint(values.len());
+            for &b in values {
+                self.put(&[u8::from(b)]);
+            }
+        }
+    }
+}
+
 fn field(
     name: &str,
     number: i32,

@@ -1,7 +1,7 @@
 //! Helpers shared by the MCAP log tests: drive the core with the logger, read a log back.
 #![allow(dead_code)]
 
-use cablerobot::log::{LogConfig, LogContext, StepLogger};
+use cablerobot::log::{LogCompression, LogConfig, LogContext, StepLogger};
 use cablerobot::params::{paper_set_point, Params};
 use cablerobot::rotator::{RotatorTrajectory, SinusoidalMotion};
 use cablerobot::{Outputs, Simulation, Targets};
@@ -27,6 +27,7 @@ pub fn config(path: &Path, decimation: u32, scene_rate: f64) -> LogConfig {
         decimation,
         scene_rate,
         epoch_ns: EPOCH_NS,
+        compression: LogCompression::None,
     }
 }
 
