@@ -424,8 +424,28 @@ fn the_direct_state_encoder_writes_what_prost_writes_and_keeps_negative_zero() {
         buf.clear();
         cablerobot::log::state::encode(o, &mut buf);
         let expected = cablerobot::log::State::from_outputs(o);
-        // No -0.0 in these steps: the same bytes as prost's encoder.
-        assert_eq!(buf, expected.encode_to_vec(), "t = {}", o.time);
+        let decoded = cablerobot::log::State::decode(buf.as_slice()).unwrap();
+        // The same message as prost's (re-encoded by prost, which drops -0.0 on both sides)...
+        assert_eq!(
+            decoded.encode_to_vec(),
+            expected.encode_to_vec(),
+            "t = {}",
+            o.time
+        );
+        // ... and every double bit for bit, -0.0 included (the outputs hold some at rest).
+        let bits = |s: &cablerobot::log::State| {
+            let mut v: Vec<u64> = [s.time, s.error_norm, s.surface_norm]
+                .iter()
+                .chain(&s.tension)
+                .chain(&s.length_rate)
+                .chain(&s.error)
+                .map(|x| x.to_bits())
+                .collect();
+            let p = s.spreader.unwrap();
+            v.extend([p.x, p.roll, p.yaw, p.v_z, p.yaw_rate].map(f64::to_bits));
+            v
+        };
+        assert_eq!(bits(&decoded), bits(&expected), "t = {}", o.time);
     }
     let mut o = outputs[100];
     o.x_dot[2] = -0.0;
