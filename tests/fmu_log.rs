@@ -1,0 +1,613 @@
+//! The step log as an FMI host gets it: these tests load the built shared library
+//! (target/release/libcablerobot.so, built by the test with `cargo build --release --lib`) with
+//! libloading, run the robot FMU through the FMI 2.0 C functions with `log.*` set, and read the
+//! MCAP file back with the Rust mcap reader. `the_fmu_log_reads_back` leaves its file at
+//! target/tmp/fmu-log/robot.mcap for the Node check (tests/node/check.mjs).
+
+#![allow(clippy::missing_safety_doc)]
+
+use cablerobot::fmi::model::Model;
+use cablerobot::fmi::robot::CableRobot;
+use cablerobot::log::{State, FLUSH_INTERVAL, METADATA_NAME};
+use cablerobot::rotator::{RotatorTrajectory, SinusoidalMotion};
+use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::path::{Path, PathBuf};
+use std::sync::{Mutex, OnceLock};
+
+type Comp = *mut c_void;
+type LoggerFn = unsafe extern "C" fn(
+    *mut c_void,
+    *const c_char,
+    c_int,
+    *const c_char,
+    *const c_char,
+    *const c_char,
+);
+
+#[repr(C)]
+struct Callbacks {
+    logger: Option<LoggerFn>,
+    allocate: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
+    free: Option<unsafe extern "C" fn(*mut c_void)>,
+    step_finished: Option<unsafe extern "C" fn(*mut c_void, c_int)>,
+    env: *mut c_void,
+}
+
+const OK: c_int = 0;
+const WARNING: c_int = 1;
+
+/// The messages one instance sent: (status, category, text).
+type Log = Mutex<Vec<(c_int, String, String)>>;
+
+/// The test's logger. fmi2CallbackLogger is variadic; the FMU always calls it with the format
+/// "%s" and one string argument, which this six-argument function receives (x86-64 SysV passes
+/// variadic and fixed pointer arguments the same way).
+unsafe extern "C" fn logger(
+    env: *mut c_void,
+    _name: *const c_char,
+    status: c_int,
+    cat: *const c_char,
+    fmt: *const c_char,
+    msg: *const c_char,
+) {
+    let log = unsafe { &*(env as *const Log) };
+    assert!(!cat.is_null(), "NULL category");
+    let fmt = unsafe { CStr::from_ptr(fmt) }
+        .to_string_lossy()
+        .into_owned();
+    assert_eq!(fmt, "%s");
+    let cat = unsafe { CStr::from_ptr(cat) }
+        .to_string_lossy()
+        .into_owned();
+    let msg = unsafe { CStr::from_ptr(msg) }
+        .to_string_lossy()
+        .into_owned();
+    log.lock().unwrap().push((status, cat, msg));
+}
+
+macro_rules! api {
+    ($($name:ident : $ty:ty),* $(,)?) => {
+        // every exported function is loaded (a missing symbol fails the test), some are only
+        // resolved, not called
+        #[allow(non_snake_case, dead_code)]
+        struct Api { $($name: $ty),* }
+        impl Api {
+            unsafe fn load(lib: &'static libloading::Library) -> Self {
+                Self { $($name: unsafe { *lib.get::<$ty>(concat!(stringify!($name), "\0").as_bytes()).unwrap_or_else(|e| panic!("{}: {e}", stringify!($name))) }),* }
+            }
+        }
+    };
+}
+
+api! {
+    fmi2GetVersion: unsafe extern "C" fn() -> *const c_char,
+    fmi2GetTypesPlatform: unsafe extern "C" fn() -> *const c_char,
+    fmi2Instantiate: unsafe extern "C" fn(*const c_char, c_int, *const c_char, *const c_char, *const Callbacks, c_int, c_int) -> Comp,
+    fmi2FreeInstance: unsafe extern "C" fn(Comp),
+    fmi2SetDebugLogging: unsafe extern "C" fn(Comp, c_int, usize, *const *const c_char) -> c_int,
+    fmi2SetupExperiment: unsafe extern "C" fn(Comp, c_int, f64, f64, c_int, f64) -> c_int,
+    fmi2EnterInitializationMode: unsafe extern "C" fn(Comp) -> c_int,
+    fmi2ExitInitializationMode: unsafe extern "C" fn(Comp) -> c_int,
+    fmi2Terminate: unsafe extern "C" fn(Comp) -> c_int,
+    fmi2Reset: unsafe extern "C" fn(Comp) -> c_int,
+    fmi2GetReal: unsafe extern "C" fn(Comp, *const u32, usize, *mut f64) -> c_int,
+    fmi2SetReal: unsafe extern "C" fn(Comp, *const u32, usize, *const f64) -> c_int,
+    fmi2GetInteger: unsafe extern "C" fn(Comp, *const u32, usize, *mut c_int) -> c_int,
+    fmi2SetInteger: unsafe extern "C" fn(Comp, *const u32, usize, *const c_int) -> c_int,
+    fmi2GetBoolean: unsafe extern "C" fn(Comp, *const u32, usize, *mut c_int) -> c_int,
+    fmi2SetBoolean: unsafe extern "C" fn(Comp, *const u32, usize, *const c_int) -> c_int,
+    fmi2GetString: unsafe extern "C" fn(Comp, *const u32, usize, *mut *const c_char) -> c_int,
+    fmi2SetString: unsafe extern "C" fn(Comp, *const u32, usize, *const *const c_char) -> c_int,
+    fmi2GetFMUstate: unsafe extern "C" fn(Comp, *mut *mut c_void) -> c_int,
+    fmi2SetFMUstate: unsafe extern "C" fn(Comp, *mut c_void) -> c_int,
+    fmi2FreeFMUstate: unsafe extern "C" fn(Comp, *mut *mut c_void) -> c_int,
+    fmi2SerializedFMUstateSize: unsafe extern "C" fn(Comp, *mut c_void, *mut usize) -> c_int,
+    fmi2SerializeFMUstate: unsafe extern "C" fn(Comp, *mut c_void, *mut c_char, usize) -> c_int,
+    fmi2DeSerializeFMUstate: unsafe extern "C" fn(Comp, *const c_char, usize, *mut *mut c_void) -> c_int,
+    fmi2GetDirectionalDerivative: unsafe extern "C" fn(Comp, *const u32, usize, *const u32, usize, *const f64, *mut f64) -> c_int,
+    fmi2SetRealInputDerivatives: unsafe extern "C" fn(Comp, *const u32, usize, *const c_int, *const f64) -> c_int,
+    fmi2GetRealOutputDerivatives: unsafe extern "C" fn(Comp, *const u32, usize, *const c_int, *mut f64) -> c_int,
+    fmi2DoStep: unsafe extern "C" fn(Comp, f64, f64, c_int) -> c_int,
+    fmi2CancelStep: unsafe extern "C" fn(Comp) -> c_int,
+    fmi2GetStatus: unsafe extern "C" fn(Comp, c_int, *mut c_int) -> c_int,
+    fmi2GetRealStatus: unsafe extern "C" fn(Comp, c_int, *mut f64) -> c_int,
+    fmi2GetIntegerStatus: unsafe extern "C" fn(Comp, c_int, *mut c_int) -> c_int,
+    fmi2GetBooleanStatus: unsafe extern "C" fn(Comp, c_int, *mut c_int) -> c_int,
+    fmi2GetStringStatus: unsafe extern "C" fn(Comp, c_int, *mut *const c_char) -> c_int,
+}
+
+fn lib_path() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/release/libcablerobot.so")
+}
+
+fn api() -> &'static Api {
+    static LIB: OnceLock<libloading::Library> = OnceLock::new();
+    static API: OnceLock<Api> = OnceLock::new();
+    API.get_or_init(|| {
+        let lib = LIB.get_or_init(|| {
+            // The child processes use the library their parent built.
+            if std::env::var_os(CHILD_ENV).is_some() {
+                return unsafe { libloading::Library::new(lib_path()) }
+                    .expect("load libcablerobot.so");
+            }
+            let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+            let st = std::process::Command::new(cargo)
+                .args(["build", "--release", "--lib"])
+                .current_dir(env!("CARGO_MANIFEST_DIR"))
+                .status()
+                .expect("run cargo build --release --lib");
+            assert!(st.success(), "cargo build --release --lib failed");
+            unsafe { libloading::Library::new(lib_path()) }.expect("load libcablerobot.so")
+        });
+        unsafe { Api::load(lib) }
+    })
+}
+
+fn guid() -> CString {
+    CString::new(CableRobot::info().guid.clone()).unwrap()
+}
+
+fn vr(name: &str) -> u32 {
+    CableRobot::info().table.vr(name)
+}
+
+const H: f64 = 1e-3;
+/// 2025-01-01T00:00:00Z in Unix seconds (the `log.epoch` the tests set).
+const EPOCH_S: f64 = 1_735_689_600.0;
+const EPOCH_NS: u64 = 1_735_689_600_000_000_000;
+/// Set in the SIGKILL child: run the FMU until killed.
+const CHILD_ENV: &str = "FMU_LOG_CHILD";
+
+fn dir() -> PathBuf {
+    let d = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/tmp/fmu-log");
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn tension_vrs() -> Vec<u32> {
+    (1..=12)
+        .map(|c| vr(&format!("cable[{c}].tension")))
+        .collect()
+}
+
+/// One instance of the robot FMU with its own message list.
+struct Fmu {
+    c: Comp,
+    log: Box<Log>,
+    _cb: Box<Callbacks>,
+    freed: bool,
+}
+
+impl Fmu {
+    fn new(name: &str) -> Self {
+        let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
+        let cb = Box::new(Callbacks {
+            logger: Some(logger),
+            allocate: None,
+            free: None,
+            step_finished: None,
+            env: &*log as *const Log as *mut c_void,
+        });
+        let cname = CString::new(name).unwrap();
+        let c = unsafe {
+            (api().fmi2Instantiate)(
+                cname.as_ptr(),
+                1,
+                guid().as_ptr(),
+                std::ptr::null(),
+                &*cb,
+                0,
+                1,
+            )
+        };
+        assert!(!c.is_null(), "instantiate: {:?}", log.lock().unwrap());
+        Self {
+            c,
+            log,
+            _cb: cb,
+            freed: false,
+        }
+    }
+
+    fn messages(&self) -> Vec<(c_int, String, String)> {
+        self.log.lock().unwrap().clone()
+    }
+
+    fn set_real(&self, name: &str, x: f64) {
+        let v = vr(name);
+        assert_eq!(
+            unsafe { (api().fmi2SetReal)(self.c, &v, 1, &x) },
+            OK,
+            "set {name}"
+        );
+    }
+
+    fn set_int(&self, name: &str, x: c_int) {
+        let v = vr(name);
+        assert_eq!(
+            unsafe { (api().fmi2SetInteger)(self.c, &v, 1, &x) },
+            OK,
+            "set {name}"
+        );
+    }
+
+    fn set_bool(&self, name: &str, b: bool) {
+        let v = vr(name);
+        let x = b as c_int;
+        assert_eq!(
+            unsafe { (api().fmi2SetBoolean)(self.c, &v, 1, &x) },
+            OK,
+            "set {name}"
+        );
+    }
+
+    fn set_string(&self, name: &str, s: &str) {
+        let v = vr(name);
+        let s = CString::new(s).unwrap();
+        let p = s.as_ptr();
+        assert_eq!(
+            unsafe { (api().fmi2SetString)(self.c, &v, 1, &p) },
+            OK,
+            "set {name}"
+        );
+    }
+
+    fn tensions(&self) -> Vec<f64> {
+        let vrs = tension_vrs();
+        let mut x = vec![f64::NAN; 12];
+        let s = unsafe { (api().fmi2GetReal)(self.c, vrs.as_ptr(), 12, x.as_mut_ptr()) };
+        assert_eq!(s, OK);
+        x
+    }
+
+    /// The heave at time t as the rotator pose input.
+    fn set_heave(&self, t: f64) {
+        self.set_real(
+            "rotator.down",
+            SinusoidalMotion::paper_heave().at(t).position[2],
+        );
+    }
+
+    /// Setup and initialization at t = 0 with the log settings made by `log`; returns the
+    /// status of fmi2ExitInitializationMode.
+    fn init(&self, log: impl Fn(&Fmu)) -> c_int {
+        unsafe {
+            assert_eq!((api().fmi2SetupExperiment)(self.c, 0, 0.0, 0.0, 0, 0.0), OK);
+            log(self);
+            assert_eq!((api().fmi2EnterInitializationMode)(self.c), OK);
+            self.set_heave(0.0);
+            (api().fmi2ExitInitializationMode)(self.c)
+        }
+    }
+
+    /// Steps k0+1..=k0+n of 1 ms; returns the tensions after each and the statuses.
+    fn steps(&self, k0: usize, n: usize) -> (Vec<Vec<f64>>, Vec<c_int>) {
+        let (mut tensions, mut statuses) = (Vec::new(), Vec::new());
+        for k in k0..k0 + n {
+            let t = k as f64 * H;
+            self.set_heave(t);
+            statuses.push(unsafe { (api().fmi2DoStep)(self.c, t, H, 1) });
+            tensions.push(self.tensions());
+        }
+        (tensions, statuses)
+    }
+
+    fn terminate(&self) -> c_int {
+        unsafe { (api().fmi2Terminate)(self.c) }
+    }
+
+    fn free(&mut self) {
+        if !self.freed {
+            self.freed = true;
+            unsafe { (api().fmi2FreeInstance)(self.c) };
+        }
+    }
+}
+
+impl Drop for Fmu {
+    fn drop(&mut self) {
+        self.free();
+    }
+}
+
+fn set_log(f: &Fmu, path: &Path, decimation: c_int) {
+    f.set_bool("log.enabled", true);
+    f.set_string("log.path", path.to_str().unwrap());
+    f.set_int("log.decimation", decimation);
+    f.set_real("log.scene_rate", 30.0);
+    f.set_real("log.epoch", EPOCH_S);
+}
+
+struct Read {
+    /// (topic, schema, log_time, data) in file order.
+    msgs: Vec<(String, String, u64, Vec<u8>)>,
+}
+
+fn read(bytes: &[u8]) -> Read {
+    let msgs = mcap::MessageStream::new(bytes)
+        .unwrap()
+        .map(|m| {
+            let m = m.unwrap();
+            (
+                m.channel.topic.clone(),
+                m.channel.schema.as_ref().unwrap().name.clone(),
+                m.log_time,
+                m.data.into_owned(),
+            )
+        })
+        .collect();
+    Read { msgs }
+}
+
+impl Read {
+    fn states(&self) -> Vec<(u64, State)> {
+        self.msgs
+            .iter()
+            .filter(|m| m.0 == "/state")
+            .map(|m| {
+                (
+                    m.2,
+                    <State as prost::Message>::decode(m.3.as_slice()).unwrap(),
+                )
+            })
+            .collect()
+    }
+    fn count(&self, topic: &str) -> usize {
+        self.msgs.iter().filter(|m| m.0 == topic).count()
+    }
+}
+
+fn metadata(bytes: &[u8]) -> std::collections::BTreeMap<String, String> {
+    let summary = mcap::Summary::read(bytes).unwrap().expect("a summary");
+    let i = summary
+        .metadata_indexes
+        .iter()
+        .find(|i| i.name == METADATA_NAME)
+        .expect("the parameter metadata");
+    mcap::read::metadata(bytes, i).unwrap().metadata
+}
+
+#[test]
+fn the_fmu_log_reads_back() {
+    let path = dir().join("robot.mcap");
+    let _ = std::fs::remove_file(&path);
+    let mut f = Fmu::new("robot");
+    assert_eq!(f.init(|f| set_log(f, &path, 2)), OK, "{:?}", f.messages());
+    let mut tensions = vec![f.tensions()];
+    let steps = 2999;
+    let (after, statuses) = f.steps(0, steps);
+    tensions.extend(after);
+    assert!(statuses.iter().all(|&s| s == OK));
+    assert_eq!(f.terminate(), OK);
+    let bytes = std::fs::read(&path).unwrap();
+    // Finished at fmi2Terminate: indexed, with statistics.
+    let summary = mcap::Summary::read(&bytes)
+        .unwrap()
+        .expect("indexed after fmi2Terminate");
+    assert!(!summary.chunk_indexes.is_empty());
+    f.free();
+    assert_eq!(
+        std::fs::read(&path).unwrap(),
+        bytes,
+        "fmi2FreeInstance left the file alone"
+    );
+
+    let r = read(&bytes);
+    // Calls 0 (initialization) .. 2999 (steps), every 2nd logged.
+    let states = r.states();
+    assert_eq!(states.len(), (steps + 1).div_ceil(2));
+    for (topic, schema) in [
+        ("/state", "cablerobot.State"),
+        ("/tf", "foxglove.FrameTransforms"),
+        ("/scene", "foxglove.SceneUpdate"),
+        ("/log", "foxglove.Log"),
+    ] {
+        assert!(
+            r.msgs
+                .iter()
+                .filter(|m| m.0 == topic)
+                .all(|m| m.1 == schema),
+            "{topic}: {schema}"
+        );
+    }
+    // Scenes at 30 Hz over 3 s of logged steps (every 2 ms): 90 + the first.
+    let scenes = r.count("/scene");
+    assert!((89..=91).contains(&scenes), "{scenes} scenes");
+    assert_eq!(r.count("/tf"), scenes);
+    assert!(
+        r.count("/log") >= 1,
+        "the 'step log opened' message is in /log"
+    );
+    let stats = summary.stats.as_ref().unwrap();
+    assert_eq!(stats.message_count as usize, r.msgs.len());
+
+    let mut last = 0;
+    for (k, (log_time, s)) in states.iter().enumerate() {
+        assert!(*log_time > last, "log times increase");
+        last = *log_time;
+        assert_eq!(*log_time, EPOCH_NS + (s.time * 1e9).round() as u64);
+        assert!(
+            (s.time - 2.0 * k as f64 * H).abs() < 1e-9,
+            "state {k} at t = {}",
+            s.time
+        );
+        let want = &tensions[2 * k];
+        for c in 0..12 {
+            assert_eq!(
+                s.tension[c].to_bits(),
+                want[c].to_bits(),
+                "state {k} cable {}",
+                c + 1
+            );
+        }
+    }
+
+    let meta = metadata(&bytes);
+    assert_eq!(meta["guid"], CableRobot::info().guid);
+    assert_eq!(meta["crate_version"], env!("CARGO_PKG_VERSION"));
+    assert_eq!(meta["instance_name"], "robot");
+    assert_eq!(meta["log.decimation"], "2");
+    assert_eq!(meta["log.path"], path.to_str().unwrap());
+    for name in [
+        "spreader.mass",
+        "effector.mass",
+        "cable.tension_max",
+        "log.scene_rate",
+    ] {
+        assert!(meta.contains_key(name), "metadata has {name}");
+    }
+    let att = summary
+        .attachment_indexes
+        .iter()
+        .find(|a| a.name == "modelDescription.xml")
+        .expect("modelDescription.xml attached");
+    let a = mcap::read::attachment(&bytes, att).unwrap();
+    assert!(String::from_utf8_lossy(&a.data).contains(&CableRobot::info().guid));
+}
+
+#[test]
+fn an_unwritable_log_path_warns_and_the_simulation_goes_on() {
+    for path in ["/nonexistent-dir/robot.mcap", "/proc/robot.mcap"] {
+        let f = Fmu::new("unwritable");
+        let status = f.init(|f| set_log(f, Path::new(path), 1));
+        assert!(status == OK || status == WARNING, "{status}");
+        let warnings: Vec<_> = f
+            .messages()
+            .into_iter()
+            .filter(|m| m.0 == WARNING)
+            .collect();
+        assert_eq!(warnings.len(), 1, "{warnings:?}");
+        assert!(
+            warnings[0].2.contains(path),
+            "the warning names {path}: {}",
+            warnings[0].2
+        );
+        let (tensions, statuses) = f.steps(0, 200);
+        assert!(statuses.iter().all(|&s| s == OK), "{statuses:?}");
+        assert!(tensions.iter().flatten().all(|t| t.is_finite() && *t >= 0.0));
+        assert_eq!(f.terminate(), OK);
+        assert!(!Path::new(path).exists());
+    }
+}
+
+#[test]
+fn reset_and_a_new_initialization_overwrite_the_log() {
+    let path = dir().join("reset.mcap");
+    let _ = std::fs::remove_file(&path);
+    let f = Fmu::new("reset");
+    assert_eq!(f.init(|f| set_log(f, &path, 1)), OK);
+    f.steps(0, 1500);
+    assert_eq!(unsafe { (api().fmi2Reset)(f.c) }, OK);
+    // fmi2Reset finished the first file.
+    let first = std::fs::read(&path).unwrap();
+    assert!(mcap::Summary::read(&first).unwrap().is_some());
+    assert_eq!(read(&first).count("/state"), 1501);
+    // Reset restores the defaults: set the log again, run a shorter second run.
+    assert_eq!(f.init(|f| set_log(f, &path, 1)), OK);
+    let (tensions, _) = f.steps(0, 300);
+    assert_eq!(f.terminate(), OK);
+    let second = std::fs::read(&path).unwrap();
+    let r = read(&second);
+    let states = r.states();
+    assert_eq!(states.len(), 301, "the second run overwrote the first");
+    assert_eq!(states[0].1.time, 0.0);
+    assert_eq!(
+        states[300].1.tension[0].to_bits(),
+        tensions[299][0].to_bits()
+    );
+    assert!(mcap::Summary::read(&second).unwrap().is_some());
+}
+
+/// The SIGKILL child: the FMU with the default log path (cwd/<instanceName>.mcap) stepping
+/// until killed, printing "t <time>" every 10 steps.
+#[test]
+#[ignore = "run by a_killed_host_leaves_a_log_readable_up_to_the_last_flush as a child"]
+fn child() {
+    if std::env::var_os(CHILD_ENV).is_none() {
+        return;
+    }
+    let f = Fmu::new("killed");
+    assert_eq!(
+        f.init(|f| {
+            f.set_real("log.epoch", EPOCH_S);
+        }),
+        OK
+    );
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    let mut k = 0;
+    loop {
+        f.steps(k, 10);
+        k += 10;
+        writeln!(out, "t {}", k as f64 * H).unwrap();
+        out.flush().unwrap();
+    }
+}
+
+#[test]
+fn a_killed_host_leaves_a_log_readable_up_to_the_last_flush() {
+    use std::io::{BufRead, BufReader};
+    api(); // build the library before the child loads it
+    let cwd = dir().join("child");
+    std::fs::create_dir_all(&cwd).unwrap();
+    let path = cwd.join("killed.mcap");
+    let _ = std::fs::remove_file(&path);
+    let mut child = std::process::Command::new(std::env::current_exe().unwrap())
+        .args(["child", "--exact", "--ignored", "--nocapture", "--quiet"])
+        .env(CHILD_ENV, "1")
+        .current_dir(&cwd)
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let kill_at = 2.5 * FLUSH_INTERVAL;
+    let mut reported = 0.0;
+    for line in BufReader::new(child.stdout.take().unwrap()).lines() {
+        if let Some(t) = line.unwrap().strip_prefix("t ") {
+            reported = t.parse().unwrap();
+            if reported >= kill_at {
+                break;
+            }
+        }
+    }
+    child.kill().unwrap(); // SIGKILL
+    assert!(!child.wait().unwrap().success());
+    assert!(reported >= kill_at, "the child reported t = {reported}");
+    // The empty log.path put the file in the child's working directory.
+    let bytes = std::fs::read(&path).expect("cwd/<instanceName>.mcap");
+    let mut last = f64::NAN;
+    let mut n = 0;
+    for m in
+        mcap::MessageStream::new_with_options(&bytes, mcap::read::Options::IgnoreEndMagic.into())
+            .unwrap()
+    {
+        match m {
+            Ok(m) if m.channel.topic == "/state" => {
+                let s = <State as prost::Message>::decode(m.data.as_ref()).unwrap();
+                assert_eq!(m.log_time, EPOCH_NS + (s.time * 1e9).round() as u64);
+                last = s.time;
+                n += 1;
+            }
+            Ok(_) => {}
+            Err(_) => break,
+        }
+    }
+    println!("killed at t = {reported} s; {n} /state messages up to t = {last} s readable");
+    assert!(
+        last >= reported - FLUSH_INTERVAL - 0.02,
+        "lost more than {FLUSH_INTERVAL} s: last readable t = {last}, reported t = {reported}"
+    );
+    let fixed = cwd.join("killed.recovered.mcap");
+    let report = cablerobot::log::recover(&path, &fixed).unwrap();
+    assert_eq!(report.metadata, 1);
+    let out = std::fs::read(&fixed).unwrap();
+    let summary = mcap::Summary::read(&out).unwrap().expect("an indexed file");
+    let stats = summary.stats.unwrap();
+    let id = summary
+        .channels
+        .values()
+        .find(|c| c.topic == "/state")
+        .unwrap()
+        .id;
+    assert_eq!(stats.channel_message_counts[&id], n);
+    assert_eq!(metadata(&out)["instance_name"], "killed");
+}
