@@ -3,6 +3,8 @@
 // metadata and the attachment.
 //
 //   cd tests/node && npm ci --silent && node check.mjs FILE [STATE_MESSAGES]
+// e.g. on the FMU's log left by `cargo test --release --test fmu_log`:
+//   node check.mjs ../../target/tmp/fmu-log/robot.mcap 1500
 import { open } from "node:fs/promises";
 import { McapIndexedReader } from "@mcap/core";
 import lz4 from "lz4js";
@@ -66,7 +68,9 @@ for await (const m of reader.readMessages({ validateCrcs: true })) {
   const topic = reader.channelsById.get(m.channelId).topic;
   counts.set(topic, (counts.get(topic) ?? 0) + 1);
   const prev = last.get(topic);
-  if ((prev !== undefined && m.logTime <= prev) || m.logTime === 0n) {
+  // /state, /tf and /scene have one message per instant; /log may hold several.
+  const backwards = topic === "/log" ? m.logTime < prev : m.logTime <= prev;
+  if ((prev !== undefined && backwards) || m.logTime === 0n) {
     check(false, `${topic}: log time ${m.logTime} after ${prev}`);
   }
   last.set(topic, m.logTime);
@@ -78,7 +82,7 @@ check(BigInt(total) === stats?.messageCount, `read ${total} messages, statistics
 for (const [topic, id] of topics) {
   check(BigInt(counts.get(topic) ?? 0) === (stats?.channelMessageCounts.get(id) ?? 0n), `${topic}: count matches statistics`);
 }
-check(last.size === counts.size, "log times increase on every topic and are never 0");
+check(last.size === counts.size, "log times increase on every topic (never back on /log) and are never 0");
 check((counts.get("/state") ?? 0) > 0 && (counts.get("/scene") ?? 0) > 0 && (counts.get("/tf") ?? 0) > 0, "state, tf and scene messages present");
 if (expectedStates !== undefined) {
   check(counts.get("/state") === Number(expectedStates), `/state: ${counts.get("/state")} messages, expected ${expectedStates}`);
