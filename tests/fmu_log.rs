@@ -432,13 +432,8 @@ fn the_fmu_log_reads_back() {
             s.time
         );
         let want = &tensions[2 * k];
-        for c in 0..12 {
-            assert_eq!(
-                s.tension[c].to_bits(),
-                want[c].to_bits(),
-                "state {k} cable {}",
-                c + 1
-            );
+        for (c, (got, want)) in s.tension.iter().zip(want).enumerate() {
+            assert_eq!(got.to_bits(), want.to_bits(), "state {k} cable {}", c + 1);
         }
     }
 
@@ -484,7 +479,10 @@ fn an_unwritable_log_path_warns_and_the_simulation_goes_on() {
         );
         let (tensions, statuses) = f.steps(0, 200);
         assert!(statuses.iter().all(|&s| s == OK), "{statuses:?}");
-        assert!(tensions.iter().flatten().all(|t| t.is_finite() && *t >= 0.0));
+        assert!(tensions
+            .iter()
+            .flatten()
+            .all(|t| t.is_finite() && *t >= 0.0));
         assert_eq!(f.terminate(), OK);
         assert!(!Path::new(path).exists());
     }

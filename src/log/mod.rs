@@ -20,27 +20,50 @@
 //! FMI name plus `guid`, `crate_version` and `instance_name`, and the modelDescription.xml as
 //! the attachment `modelDescription.xml` (`application/xml`).
 //!
+//! # Parameters (the FMU's `log.*` variables)
+//! - `log.enabled` (Boolean, default true): write the step log. Off: no file is touched.
+//! - `log.path` (String, default empty): the log file. Empty means `<instanceName>.mcap` in
+//!   the host process's working directory. A relative path is relative to that directory too.
+//! - `log.decimation` (Integer >= 1, default 1): log every Nth communication point (see above).
+//! - `log.scene_rate` (Real, Hz, default 30): rate of `/tf` and `/scene`; 0 leaves them out.
+//! - `log.epoch` (Real, Unix seconds, default 0): the time simulation time 0 maps to; 0 means
+//!   the wall-clock time at `fmi2Instantiate`, so Foxglove shows real dates. Log times are
+//!   never 0.
+//!
+//! The file opens at `fmi2ExitInitializationMode` (parameters are fixed by then).
+//!
 //! # Writing
-//! - Chunks are LZ4-compressed on the calling thread: the logger never starts a thread. LZ4,
-//!   not zstd: on the paper scenario zstd (level 1, single-threaded) cost about 11 us a step,
-//!   doubling the cost of a simulated step, for 637 bytes a step against LZ4's ~720; LZ4 costs
-//!   next to nothing over writing uncompressed (1128 bytes a step). zstd is not even compiled
-//!   in, so its worker threads cannot start.
-//! - Memory stays constant: messages go to chunks of at most [`CHUNK_SIZE`] bytes
-//!   (uncompressed) that are written out as they close; what grows is only the chunk index
-//!   (about 100 bytes a chunk, one chunk per simulated second).
+//! - Chunks are written uncompressed by the FMU ([`LogCompression::None`]); LZ4 is available
+//!   to library users ([`LogCompression::Lz4`]). Either way nothing runs off the calling
+//!   thread: the logger never starts a thread and zstd (whose encoder starts worker threads)
+//!   is not compiled in. Measured on the paper scenario (`cargo bench --bench logging`): the
+//!   logger costs about 8 k instructions a step uncompressed (a ratio of about 1.1 to the run
+//!   with logging off, 1123 bytes a step), while LZ4 at liblz4's default level adds about
+//!   22 k instructions a step (ratio about 1.5-1.7) to save a third of the bytes (722 bytes a
+//!   step); LZ4's fast levels cost about as much for much less saving. An MCAP file can be
+//!   compressed afterwards (`mcap compress`) when disk space matters more than step cost.
+//! - `/state` is encoded by [`state::encode`] straight into a reused buffer: no allocation per
+//!   step and every double bit for bit (-0.0 included).
+//! - Memory stays nearly constant: messages go straight to the file through a 64 KiB buffer;
+//!   what grows is only the summary's chunk index (under 1 KiB per chunk, one chunk per
+//!   [`FLUSH_INTERVAL`] = 10 s of simulation time: about 0.35 MiB per simulated hour).
 //! - Crash safety: the open chunk is closed and handed to the OS (`write`) every
-//!   [`FLUSH_INTERVAL`] seconds of simulation time and whenever it reaches [`CHUNK_SIZE`]. A
+//!   [`FLUSH_INTERVAL`] seconds of simulation time (and whenever it reaches [`CHUNK_SIZE`]). A
 //!   process killed at any moment (SIGKILL) leaves a file that a linear reader reads up to the
-//!   last flush: at most the last [`FLUSH_INTERVAL`] s of simulation time is lost. [`recover`]
-//!   turns such a file into a valid indexed one.
-//! - Errors: an unwritable path makes [`StepLogger::open`] fail; a write error later makes the
-//!   call that met it return [`LogError`], and the logger then stops writing (later calls do
-//!   nothing and return `Ok`, [`StepLogger::is_active`] turns false). It never panics.
+//!   last flush: at most the last [`FLUSH_INTERVAL`] = 10 s of simulation time is lost.
+//!   [`recover`] turns such a file into a valid indexed one (tests/mcap_child.rs and
+//!   tests/fmu_log.rs kill a writer and check both).
+//! - Errors: an unwritable path makes [`StepLogger::open`] fail (the FMU sends a
+//!   `logStatusWarning` naming the path and goes on without a log; fmi2ExitInitializationMode
+//!   still returns fmi2OK); a write error later makes the call that met it return [`LogError`],
+//!   and the logger then stops writing (later calls do nothing and return `Ok`,
+//!   [`StepLogger::is_active`] turns false). It never panics.
 //! - [`StepLogger::finish`] writes the summary and index once; later calls, and dropping the
-//!   logger, do nothing more. Dropping an unfinished logger finishes it.
-//! - A new [`StepLogger::open`] on the same path (after `fmi2Reset` and a new initialization)
-//!   truncates and overwrites the old file.
+//!   logger, do nothing more. Dropping an unfinished logger finishes it. The FMU finishes the
+//!   file at `fmi2Terminate`; `fmi2FreeInstance` after that leaves the file alone (and
+//!   finishes it if Terminate was skipped).
+//! - `fmi2Reset` finishes the file; the next initialization opens `log.path` again, which
+//!   truncates and overwrites the old file (use a new `log.path` to keep both).
 
 pub mod recover;
 pub mod scene;
