@@ -412,3 +412,49 @@ fn a_finished_log_recovers_to_the_same_messages() {
         );
     }
 }
+
+#[test]
+fn the_direct_state_encoder_writes_what_prost_writes_and_keeps_negative_zero() {
+    let path = tmp_path("encoder.mcap");
+    let params = Params::default();
+    let mut logger = StepLogger::open(&config(&path, 1, 0.0), &context(&params, vec![])).unwrap();
+    let outputs = run_paper(&mut logger, 300);
+    let mut buf = Vec::new();
+    for o in outputs.iter().step_by(7) {
+        buf.clear();
+        cablerobot::log::state::encode(o, &mut buf);
+        let expected = cablerobot::log::State::from_outputs(o);
+        let decoded = cablerobot::log::State::decode(buf.as_slice()).unwrap();
+        // The same message as prost's (re-encoded by prost, which drops -0.0 on both sides)...
+        assert_eq!(
+            decoded.encode_to_vec(),
+            expected.encode_to_vec(),
+            "t = {}",
+            o.time
+        );
+        // ... and every double bit for bit, -0.0 included (the outputs hold some at rest).
+        let bits = |s: &cablerobot::log::State| {
+            let mut v: Vec<u64> = [s.time, s.error_norm, s.surface_norm]
+                .iter()
+                .chain(&s.tension)
+                .chain(&s.length_rate)
+                .chain(&s.error)
+                .map(|x| x.to_bits())
+                .collect();
+            let p = s.spreader.unwrap();
+            v.extend([p.x, p.roll, p.yaw, p.v_z, p.yaw_rate].map(f64::to_bits));
+            v
+        };
+        assert_eq!(bits(&decoded), bits(&expected), "t = {}", o.time);
+    }
+    let mut o = outputs[100];
+    o.x_dot[2] = -0.0;
+    o.rotator.velocity.y = -0.0;
+    o.tension[4] = -0.0;
+    buf.clear();
+    cablerobot::log::state::encode(&o, &mut buf);
+    let s = cablerobot::log::State::decode(buf.as_slice()).unwrap();
+    assert_eq!(s.spreader.unwrap().v_z.to_bits(), (-0.0f64).to_bits());
+    assert_eq!(s.rotator.unwrap().v_east.to_bits(), (-0.0f64).to_bits());
+    assert_eq!(s.tension[4].to_bits(), (-0.0f64).to_bits());
+}
