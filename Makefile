@@ -9,15 +9,24 @@ SHIP_FMU := target/fmu/ShipMotion.fmu
 # pytest options for the host tests, e.g. `make test-host PYTEST_ARGS="-k osp -x"`
 PYTEST_ARGS ?=
 
-.PHONY: all test test-rust test-host fmu bench demo venv clean fmt lint
+.PHONY: all test test-rust test-node test-valgrind test-host fmu bench demo venv clean fmt lint
 
 all: fmu
 
 ## Every test: Rust unit and integration tests, then the host tests (fmpy, libcosim).
-test: test-rust test-host
+test: test-rust test-node test-valgrind test-host
 
 test-rust:
 	$(CARGO) test --release
+
+## The step log of an FMU run (left by tests/fmu_log.rs) opened with @mcap/core's indexed
+## reader under Node: the reader Foxglove itself uses.
+test-node: test-rust
+	cd tests/node && npm ci --silent --no-audit --no-fund && node check.mjs ../../target/tmp/fmu-log/robot.mcap 1500
+
+## valgrind memcheck of the ABI lifecycle with bad calls (installs valgrind if missing).
+test-valgrind:
+	scripts/valgrind.sh
 
 ## The Python environment of the host tests and the demo: .venv with the pinned requirements.
 ## Rebuilt when requirements.txt changes; the stamp file marks a complete install.

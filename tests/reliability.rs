@@ -255,49 +255,6 @@ fn eight_instances_on_two_threads_match_serial_runs() {
 }
 
 #[test]
-fn instantiate_free_cycles_leave_memory_flat() {
-    let cycle = |k: usize| {
-        for kind in [Kind::Robot, Kind::Ship] {
-            let f = Fmu::new(kind, &format!("m{k}"));
-            f.init();
-            for j in 0..20 {
-                if kind == Kind::Robot {
-                    assert_eq!(heave_step(&f, j as f64 * H, H), OK);
-                } else {
-                    assert_eq!(f.do_step(j as f64 * H, H), OK);
-                }
-            }
-            let mut s: *mut std::ffi::c_void = std::ptr::null_mut();
-            unsafe {
-                assert_eq!((api().fmi2GetFMUstate)(f.c, &mut s), OK);
-                assert_eq!((api().fmi2FreeFMUstate)(f.c, &mut s), OK);
-                assert_eq!((api().fmi2Terminate)(f.c), OK);
-            }
-        }
-    };
-    for k in 0..20 {
-        cycle(k);
-    }
-    let before = rss_bytes();
-    for k in 0..100 {
-        cycle(k);
-    }
-    let after = rss_bytes();
-    let grown = after as f64 - before as f64;
-    eprintln!(
-        "RSS before {} KiB, after 100 cycles {} KiB",
-        before / 1024,
-        after / 1024
-    );
-    assert!(
-        grown < 1024.0 * 1024.0,
-        "RSS grew by {grown} bytes over 100 instantiate/free cycles"
-    );
-}
-
-#[test]
-#[ignore = "bug: fmi2DoStep with a denormal communicationStepSize (5e-324) returns fmi2OK \
-            with control.error_norm = inf (found by tests/fuzz_abi.rs, seed 1000451)"]
 fn a_denormal_step_is_refused_or_stays_finite() {
     let f = robot("denormal");
     let s = f.do_step(0.0, 5e-324);

@@ -315,8 +315,6 @@ fn robot_refuses_damaged_and_foreign_blobs_and_stays_unchanged() {
 }
 
 #[test]
-#[ignore = "bug: a re-sealed robot state with a float overwritten (valid checksum) is accepted, \
-            and the next fmi2DoStep returns fmi2OK with control.error_norm = inf"]
 fn robot_resealed_states_step_finite_or_refuse() {
     let (refused, accepted) = blobs_are_refused_and_change_nothing(Kind::Robot, true);
     eprintln!("robot: {refused} blobs refused, {accepted} re-sealed mutations accepted");

@@ -1,0 +1,63 @@
+//! 100 instantiate/free cycles of both models leave the process's memory flat. In a test
+//! binary of its own, so that no other test allocates while RSS is measured.
+
+mod rel_support;
+
+use rel_support::*;
+
+const H: f64 = 1e-3;
+
+fn heave(t: f64) -> [f64; 3] {
+    let w = 0.5 * std::f64::consts::PI;
+    [(w * t).sin(), w * (w * t).cos(), -w * w * (w * t).sin()]
+}
+
+fn heave_step(f: &Fmu, t: f64, h: f64) -> i32 {
+    let s = f.set_real(
+        &["rotator.down", "rotator.v_down", "rotator.a_down"],
+        &heave(t),
+    );
+    assert_eq!(s, OK, "{}", f.last_message());
+    f.do_step(t, h)
+}
+
+#[test]
+fn instantiate_free_cycles_leave_memory_flat() {
+    let cycle = |k: usize| {
+        for kind in [Kind::Robot, Kind::Ship] {
+            let f = Fmu::new(kind, &format!("m{k}"));
+            f.init();
+            for j in 0..20 {
+                if kind == Kind::Robot {
+                    assert_eq!(heave_step(&f, j as f64 * H, H), OK);
+                } else {
+                    assert_eq!(f.do_step(j as f64 * H, H), OK);
+                }
+            }
+            let mut s: *mut std::ffi::c_void = std::ptr::null_mut();
+            unsafe {
+                assert_eq!((api().fmi2GetFMUstate)(f.c, &mut s), OK);
+                assert_eq!((api().fmi2FreeFMUstate)(f.c, &mut s), OK);
+                assert_eq!((api().fmi2Terminate)(f.c), OK);
+            }
+        }
+    };
+    for k in 0..20 {
+        cycle(k);
+    }
+    let before = rss_bytes();
+    for k in 0..100 {
+        cycle(k);
+    }
+    let after = rss_bytes();
+    let grown = after as f64 - before as f64;
+    eprintln!(
+        "RSS before {} KiB, after 100 cycles {} KiB",
+        before / 1024,
+        after / 1024
+    );
+    assert!(
+        grown < 1024.0 * 1024.0,
+        "RSS grew by {grown} bytes over 100 instantiate/free cycles"
+    );
+}
