@@ -12,29 +12,10 @@ use cablerobot::log::{State, FLUSH_INTERVAL, METADATA_NAME};
 use cablerobot::rotator::{RotatorTrajectory, SinusoidalMotion};
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::path::{Path, PathBuf};
-use std::sync::{Mutex, OnceLock};
+use std::sync::Mutex;
 
-type Comp = *mut c_void;
-type LoggerFn = unsafe extern "C" fn(
-    *mut c_void,
-    *const c_char,
-    c_int,
-    *const c_char,
-    *const c_char,
-    *const c_char,
-);
-
-#[repr(C)]
-struct Callbacks {
-    logger: Option<LoggerFn>,
-    allocate: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
-    free: Option<unsafe extern "C" fn(*mut c_void)>,
-    step_finished: Option<unsafe extern "C" fn(*mut c_void, c_int)>,
-    env: *mut c_void,
-}
-
-const OK: c_int = 0;
-const WARNING: c_int = 1;
+mod ffi_api;
+use ffi_api::*;
 
 /// The messages one instance sent: (status, category, text).
 type Log = Mutex<Vec<(c_int, String, String)>>;
@@ -63,84 +44,6 @@ unsafe extern "C" fn logger(
         .to_string_lossy()
         .into_owned();
     log.lock().unwrap().push((status, cat, msg));
-}
-
-macro_rules! api {
-    ($($name:ident : $ty:ty),* $(,)?) => {
-        // every exported function is loaded (a missing symbol fails the test), some are only
-        // resolved, not called
-        #[allow(non_snake_case, dead_code)]
-        struct Api { $($name: $ty),* }
-        impl Api {
-            unsafe fn load(lib: &'static libloading::Library) -> Self {
-                Self { $($name: unsafe { *lib.get::<$ty>(concat!(stringify!($name), "\0").as_bytes()).unwrap_or_else(|e| panic!("{}: {e}", stringify!($name))) }),* }
-            }
-        }
-    };
-}
-
-api! {
-    fmi2GetVersion: unsafe extern "C" fn() -> *const c_char,
-    fmi2GetTypesPlatform: unsafe extern "C" fn() -> *const c_char,
-    fmi2Instantiate: unsafe extern "C" fn(*const c_char, c_int, *const c_char, *const c_char, *const Callbacks, c_int, c_int) -> Comp,
-    fmi2FreeInstance: unsafe extern "C" fn(Comp),
-    fmi2SetDebugLogging: unsafe extern "C" fn(Comp, c_int, usize, *const *const c_char) -> c_int,
-    fmi2SetupExperiment: unsafe extern "C" fn(Comp, c_int, f64, f64, c_int, f64) -> c_int,
-    fmi2EnterInitializationMode: unsafe extern "C" fn(Comp) -> c_int,
-    fmi2ExitInitializationMode: unsafe extern "C" fn(Comp) -> c_int,
-    fmi2Terminate: unsafe extern "C" fn(Comp) -> c_int,
-    fmi2Reset: unsafe extern "C" fn(Comp) -> c_int,
-    fmi2GetReal: unsafe extern "C" fn(Comp, *const u32, usize, *mut f64) -> c_int,
-    fmi2SetReal: unsafe extern "C" fn(Comp, *const u32, usize, *const f64) -> c_int,
-    fmi2GetInteger: unsafe extern "C" fn(Comp, *const u32, usize, *mut c_int) -> c_int,
-    fmi2SetInteger: unsafe extern "C" fn(Comp, *const u32, usize, *const c_int) -> c_int,
-    fmi2GetBoolean: unsafe extern "C" fn(Comp, *const u32, usize, *mut c_int) -> c_int,
-    fmi2SetBoolean: unsafe extern "C" fn(Comp, *const u32, usize, *const c_int) -> c_int,
-    fmi2GetString: unsafe extern "C" fn(Comp, *const u32, usize, *mut *const c_char) -> c_int,
-    fmi2SetString: unsafe extern "C" fn(Comp, *const u32, usize, *const *const c_char) -> c_int,
-    fmi2GetFMUstate: unsafe extern "C" fn(Comp, *mut *mut c_void) -> c_int,
-    fmi2SetFMUstate: unsafe extern "C" fn(Comp, *mut c_void) -> c_int,
-    fmi2FreeFMUstate: unsafe extern "C" fn(Comp, *mut *mut c_void) -> c_int,
-    fmi2SerializedFMUstateSize: unsafe extern "C" fn(Comp, *mut c_void, *mut usize) -> c_int,
-    fmi2SerializeFMUstate: unsafe extern "C" fn(Comp, *mut c_void, *mut c_char, usize) -> c_int,
-    fmi2DeSerializeFMUstate: unsafe extern "C" fn(Comp, *const c_char, usize, *mut *mut c_void) -> c_int,
-    fmi2GetDirectionalDerivative: unsafe extern "C" fn(Comp, *const u32, usize, *const u32, usize, *const f64, *mut f64) -> c_int,
-    fmi2SetRealInputDerivatives: unsafe extern "C" fn(Comp, *const u32, usize, *const c_int, *const f64) -> c_int,
-    fmi2GetRealOutputDerivatives: unsafe extern "C" fn(Comp, *const u32, usize, *const c_int, *mut f64) -> c_int,
-    fmi2DoStep: unsafe extern "C" fn(Comp, f64, f64, c_int) -> c_int,
-    fmi2CancelStep: unsafe extern "C" fn(Comp) -> c_int,
-    fmi2GetStatus: unsafe extern "C" fn(Comp, c_int, *mut c_int) -> c_int,
-    fmi2GetRealStatus: unsafe extern "C" fn(Comp, c_int, *mut f64) -> c_int,
-    fmi2GetIntegerStatus: unsafe extern "C" fn(Comp, c_int, *mut c_int) -> c_int,
-    fmi2GetBooleanStatus: unsafe extern "C" fn(Comp, c_int, *mut c_int) -> c_int,
-    fmi2GetStringStatus: unsafe extern "C" fn(Comp, c_int, *mut *const c_char) -> c_int,
-}
-
-fn lib_path() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/release/libcablerobot.so")
-}
-
-fn api() -> &'static Api {
-    static LIB: OnceLock<libloading::Library> = OnceLock::new();
-    static API: OnceLock<Api> = OnceLock::new();
-    API.get_or_init(|| {
-        let lib = LIB.get_or_init(|| {
-            // The child processes use the library their parent built.
-            if std::env::var_os(CHILD_ENV).is_some() {
-                return unsafe { libloading::Library::new(lib_path()) }
-                    .expect("load libcablerobot.so");
-            }
-            let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-            let st = std::process::Command::new(cargo)
-                .args(["build", "--release", "--lib"])
-                .current_dir(env!("CARGO_MANIFEST_DIR"))
-                .status()
-                .expect("run cargo build --release --lib");
-            assert!(st.success(), "cargo build --release --lib failed");
-            unsafe { libloading::Library::new(lib_path()) }.expect("load libcablerobot.so")
-        });
-        unsafe { Api::load(lib) }
-    })
 }
 
 fn guid() -> CString {
