@@ -18,6 +18,7 @@ pub mod fmi;
 pub mod kinematics;
 pub mod log;
 pub mod model;
+pub mod names;
 pub mod params;
 pub mod plant;
 pub mod rotator;

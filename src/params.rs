@@ -288,8 +288,7 @@ fn non_negative(name: impl Into<String>, value: f64) -> Result<(), ParamError> {
     }
 }
 
-const AXES: [&str; 6] = ["north", "east", "down", "roll", "pitch", "yaw"];
-const XYZ: [&str; 3] = ["x", "y", "z"];
+use crate::names::{POSE, ROTATOR_AXES as AXES, XYZ};
 
 impl Params {
     /// Checks every value; the error names the first bad parameter (FMU variable names).
@@ -378,8 +377,6 @@ fn indexed(name: &str) -> Option<(&str, usize, &str)> {
         .unwrap_or(&name[close + 1..]);
     Some((&name[..open], index, rest))
 }
-
-const POSE: [&str; 6] = ["x", "y", "z", "roll", "pitch", "yaw"];
 
 impl Params {
     /// Sets a parameter by its FMU variable name (`spreader.mass`, `anchor.rotator[3].x`,

@@ -442,23 +442,10 @@ impl RunSummary {
     }
 }
 
-const AXIS_NAMES: [&str; 6] = ["north", "east", "down", "roll", "pitch", "yaw"];
-const RATE_NAMES: [&str; 6] = [
-    "v_north",
-    "v_east",
-    "v_down",
-    "roll_rate",
-    "pitch_rate",
-    "yaw_rate",
-];
-const ACC_NAMES: [&str; 6] = [
-    "a_north",
-    "a_east",
-    "a_down",
-    "roll_acc",
-    "pitch_acc",
-    "yaw_acc",
-];
+use crate::names::{
+    BODIES, NED, POSE, POSE_RATES, ROTATOR_ACCS as ACC_NAMES, ROTATOR_AXES as AXIS_NAMES,
+    ROTATOR_RATES as RATE_NAMES,
+};
 
 /// A rotator motion time series, interpolated linearly.
 #[derive(Debug, Clone, PartialEq)]
@@ -587,19 +574,16 @@ pub fn output_columns() -> Vec<String> {
             c.push(format!("cable[{i}].{field}"));
         }
     }
-    for body in ["spreader", "effector"] {
-        for q in ["x", "y", "z", "roll", "pitch", "yaw"] {
-            c.push(format!("{body}.{q}"));
-        }
-        for q in ["v_x", "v_y", "v_z", "roll_rate", "pitch_rate", "yaw_rate"] {
+    for body in BODIES {
+        for q in POSE.iter().chain(&POSE_RATES) {
             c.push(format!("{body}.{q}"));
         }
     }
-    for q in ["north", "east", "down"] {
+    for q in NED {
         c.push(format!("effector.{q}"));
     }
     for q in ["force", "moment"] {
-        for a in ["north", "east", "down"] {
+        for a in NED {
             c.push(format!("rotator.{q}.{a}"));
         }
     }

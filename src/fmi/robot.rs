@@ -21,29 +21,10 @@ use std::sync::OnceLock;
 /// The model identifier: the .fmu and .so base name.
 pub const MODEL_IDENTIFIER: &str = "TwoStageCableRobot";
 
-const AXES: [&str; 6] = ["north", "east", "down", "roll", "pitch", "yaw"];
-const RATES: [&str; 6] = [
-    "v_north",
-    "v_east",
-    "v_down",
-    "roll_rate",
-    "pitch_rate",
-    "yaw_rate",
-];
-const ACCS: [&str; 6] = [
-    "a_north",
-    "a_east",
-    "a_down",
-    "roll_acc",
-    "pitch_acc",
-    "yaw_acc",
-];
-const POSE: [&str; 6] = ["x", "y", "z", "roll", "pitch", "yaw"];
-const POSE_RATE: [&str; 6] = ["v_x", "v_y", "v_z", "roll_rate", "pitch_rate", "yaw_rate"];
-const POSE_ACC: [&str; 6] = ["a_x", "a_y", "a_z", "roll_acc", "pitch_acc", "yaw_acc"];
-const XYZ: [&str; 3] = ["x", "y", "z"];
-const NED: [&str; 3] = ["north", "east", "down"];
-const BODIES: [&str; 2] = ["spreader", "effector"];
+use crate::names::{
+    BODIES, NED, POSE, POSE_ACCS as POSE_ACC, POSE_RATES as POSE_RATE, ROTATOR_ACCS as ACCS,
+    ROTATOR_AXES as AXES, ROTATOR_RATES as RATES, XYZ,
+};
 
 /// How the rotator's rates and accelerations are obtained (`rotator.derivatives`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

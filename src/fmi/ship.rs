@@ -28,24 +28,7 @@ use std::sync::OnceLock;
 /// The model identifier: the .fmu and .so base name.
 pub const MODEL_IDENTIFIER: &str = "ShipMotion";
 
-const AXES: [&str; 6] = ["north", "east", "down", "roll", "pitch", "yaw"];
-const RATES: [&str; 6] = [
-    "v_north",
-    "v_east",
-    "v_down",
-    "roll_rate",
-    "pitch_rate",
-    "yaw_rate",
-];
-const ACCS: [&str; 6] = [
-    "a_north",
-    "a_east",
-    "a_down",
-    "roll_acc",
-    "pitch_acc",
-    "yaw_acc",
-];
-const XYZ: [&str; 3] = ["x", "y", "z"];
+use crate::names::{ROTATOR_ACCS as ACCS, ROTATOR_AXES as AXES, ROTATOR_RATES as RATES, XYZ};
 const SINE_FIELDS: [&str; 4] = ["amplitude", "omega", "phase", "offset"];
 
 /// `ship.mode`: where the motion comes from.
