@@ -44,6 +44,10 @@ pub enum ParamError {
     /// A cable has zero length at the initial state.
     #[error("at the initial state, {0}")]
     ZeroLengthCable(KinematicsError),
+    /// The controller or the outputs cannot be evaluated at the initial state with the initial
+    /// inputs (a geometry failure, or a non-finite rotator input).
+    #[error("at the initial state: {0}")]
+    InitialState(String),
     /// The structure matrix at the initial state is singular or too badly conditioned.
     #[error("the structure matrix J at the initial state has condition number {condition:.4e}, above solver.max_condition = {limit:.4e}: the geometry is singular or nearly so")]
     IllConditioned {

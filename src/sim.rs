@@ -22,6 +22,17 @@ pub enum StepError {
     /// The step size is not a finite positive number.
     #[error("step size h = {0} must be finite and positive")]
     BadStepSize(f64),
+    /// The step would take more internal steps than [`MAX_SUBSTEPS`] (minutes of computing in
+    /// one call: the host would look hung).
+    #[error("step size h = {h} s needs {substeps:.3e} solver steps of solver.step = {dt} s, more than {MAX_SUBSTEPS:.0e} in one call: take shorter communication steps")]
+    TooLong {
+        /// The step size (s).
+        h: f64,
+        /// The internal steps it needs.
+        substeps: f64,
+        /// solver.step (s).
+        dt: f64,
+    },
     /// An input is not finite.
     #[error("input {name} = {value} at t = {time} is not finite")]
     NonFiniteInput {
@@ -49,6 +60,10 @@ pub enum StepError {
         what: &'static str,
     },
 }
+
+/// The most solver steps one call to [`Simulation::step`] takes (about a day of simulated time
+/// at 1 ms, a few minutes of computing).
+pub const MAX_SUBSTEPS: f64 = 1e8;
 
 /// The targets in A over a step: x_d, x_dot_d and x_ddot_d at the step's start, extrapolated
 /// with constant acceleration inside the step.
@@ -269,13 +284,7 @@ impl Simulation {
         }
         let outputs = sim
             .evaluate_outputs(&sim.state, t0, &None, &frame, &targets.at(t0), None)
-            .map_err(|e| match e {
-                StepError::Geometry { source, .. } => ParamError::ZeroLengthCable(source),
-                other => ParamError::NotFinite {
-                    name: other.to_string(),
-                    value: f64::NAN,
-                },
-            })?;
+            .map_err(|e| ParamError::InitialState(e.to_string()))?;
         sim.outputs = outputs;
         Ok(sim)
     }
@@ -422,8 +431,12 @@ impl Simulation {
         }
         let dt_max = self.params.solver.step;
         let n = ((h / dt_max) - 1e-9).ceil().max(1.0);
-        if n > u32::MAX as f64 {
-            return Err(StepError::BadStepSize(h));
+        if n > MAX_SUBSTEPS {
+            return Err(StepError::TooLong {
+                h,
+                substeps: n,
+                dt: dt_max,
+            });
         }
         let n = n as u32;
         let dt = h / n as f64;

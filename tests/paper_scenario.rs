@@ -41,3 +41,26 @@ fn paper_scenario_tracks_the_set_point_with_tensions_in_the_papers_range() {
     assert!(tmin >= 200.0 && tmax <= 1200.0);
     assert!(angle_max < 1e-9);
 }
+
+#[test]
+fn bad_step_sizes_are_refused_and_change_nothing() {
+    let motion = SinusoidalMotion::paper_heave();
+    let targets = Targets::set_point(paper_set_point());
+    let mut sim = Simulation::new(Params::default(), 0.0, &motion.at(0.0), &targets).unwrap();
+    let before = *sim.state();
+    for h in [0.0, -1e-3, f64::NAN, f64::INFINITY] {
+        let e = sim.step(h, &motion, &targets).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            cablerobot::StepError::BadStepSize(h).to_string()
+        );
+    }
+    // a day in one call would take minutes of computing: refused with advice
+    let e = sim.step(1e6, &motion, &targets).unwrap_err();
+    assert!(
+        e.to_string().contains("take shorter communication steps"),
+        "{e}"
+    );
+    assert_eq!(*sim.state(), before);
+    assert_eq!(sim.time(), 0.0);
+}
