@@ -6,7 +6,7 @@ Writes under out/ (or --out):
   sea-state-4.csv, sea-state-4.mcap, sea-state-4.png
                                                    examples/osp/OspSystemStructure.xml in
                                                    libcosim: ShipMotion (sea state 4) drives
-                                                   the robot, 60 s
+                                                   the robot, 300 s
 and prints where they are and a summary of each run.
 """
 
@@ -51,7 +51,7 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", type=Path, default=cablehost.ROOT / "out", help="output folder (default out/)")
     ap.add_argument("--paper-stop", type=float, default=20.0, help="paper scenario length (s)")
-    ap.add_argument("--sea-stop", type=float, default=60.0, help="sea-state-4 run length (s)")
+    ap.add_argument("--sea-stop", type=float, default=300.0, help="sea-state-4 run length (s)")
     a = ap.parse_args(argv)
     a.out.mkdir(parents=True, exist_ok=True)
     runs = [paper(a.out, a.paper_stop), sea_state_4(a.out, a.sea_stop)]
