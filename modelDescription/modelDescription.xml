@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TwoStageCableRobot" guid="{506b397e-c991-3435-1aa8-93bed699abd2}" description="NIST two-stage cable robot (spreader B and end-effector C hung by 12 cables from a rotator on a moving ship) with the paper&apos;s sliding-mode controller" generationTool="two-stage-cable-robot 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TwoStageCableRobot" guid="{4a2a1b1d-8829-8a46-6cdd-5a9518a330d7}" description="NIST two-stage cable robot (spreader B and end-effector C hung by 12 cables from a rotator on a moving ship) with the paper&apos;s sliding-mode controller" generationTool="two-stage-cable-robot 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TwoStageCableRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -1053,10 +1053,13 @@
     <ScalarVariable name="log.decimation" valueReference="333" description="Log every Nth communication step" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="1"/>
     </ScalarVariable>
-    <ScalarVariable name="log.scene_rate" valueReference="334" description="Rate of the /scene topic (3D view) in the step log" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="log.compression" valueReference="334" description="Chunk compression of the step log: 0 = none (cheapest to write, about 1.1 kB per logged step), 1 = LZ4 (about a third smaller, about three times the logger&apos;s cost)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0" min="0" max="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="log.scene_rate" valueReference="335" description="Rate of the /scene topic (3D view) in the step log" causality="parameter" variability="fixed" initial="exact">
       <Real start="30" unit="Hz" min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="log.epoch" valueReference="335" description="Unix time (s) that simulation time 0 maps to in the log; 0 = the wall-clock time at instantiation" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="log.epoch" valueReference="336" description="Unix time (s) that simulation time 0 maps to in the log; 0 = the wall-clock time at instantiation" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="s" min="0"/>
     </ScalarVariable>
   </ModelVariables>

@@ -512,3 +512,35 @@ fn a_killed_host_leaves_a_log_readable_up_to_the_last_flush() {
     assert_eq!(stats.channel_message_counts[&id], n);
     assert_eq!(metadata(&out)["instance_name"], "killed");
 }
+
+#[test]
+fn log_compression_one_writes_lz4_chunks_that_read_back() {
+    let path = dir().join("lz4.mcap");
+    let _ = std::fs::remove_file(&path);
+    let f = Fmu::new("lz4");
+    assert_eq!(
+        f.init(|f| {
+            set_log(f, &path, 1);
+            f.set_int("log.compression", 1);
+        }),
+        OK
+    );
+    let (tensions, _) = f.steps(0, 500);
+    assert_eq!(f.terminate(), OK);
+    let bytes = std::fs::read(&path).unwrap();
+    let summary = mcap::Summary::read(&bytes).unwrap().expect("a summary");
+    assert!(!summary.chunk_indexes.is_empty());
+    assert!(summary.chunk_indexes.iter().all(|c| c.compression == "lz4"));
+    let states = read(&bytes).states();
+    assert_eq!(states.len(), 501);
+    assert_eq!(
+        states[500].1.tension[3].to_bits(),
+        tensions[499][3].to_bits()
+    );
+    // out of range: refused by name
+    let g = Fmu::new("lz4-bad");
+    unsafe { assert_eq!((api().fmi2SetupExperiment)(g.c, 0, 0.0, 0.0, 0, 0.0), OK) };
+    let vr = vr("log.compression");
+    let v: c_int = 7;
+    assert_eq!(unsafe { (api().fmi2SetInteger)(g.c, &vr, 1, &v) }, ERROR);
+}

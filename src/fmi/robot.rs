@@ -63,6 +63,7 @@ enum Slot {
     LogEnabled,
     LogPath,
     LogDecimation,
+    LogCompression,
     LogSceneRate,
     LogEpoch,
     /// rotator input: 0..6 pose, 6..12 rates, 12..18 accelerations.
@@ -625,6 +626,14 @@ fn build() -> Tables {
     );
     add(
         &mut t,
+        Variable::integer("log.compression", Causality::Parameter)
+            .start(Value::Integer(0))
+            .range(Some(0.0), Some(1.0))
+            .describe("Chunk compression of the step log: 0 = none (cheapest to write, about 1.1 kB per logged step), 1 = LZ4 (about a third smaller, about three times the logger's cost)"),
+        Slot::LogCompression,
+    );
+    add(
+        &mut t,
         Variable::real("log.scene_rate", Causality::Parameter)
             .start(Value::Real(30.0))
             .unit("Hz")
@@ -654,6 +663,7 @@ struct LogSettings {
     enabled: bool,
     path: String,
     decimation: i32,
+    compression: i32,
     scene_rate: f64,
     epoch: f64,
 }
@@ -699,6 +709,7 @@ impl CableRobot {
                 enabled: true,
                 path: String::new(),
                 decimation: 1,
+                compression: 0,
                 scene_rate: 30.0,
                 epoch: 0.0,
             },
@@ -831,7 +842,11 @@ impl CableRobot {
             decimation: self.log.decimation.max(1) as u32,
             scene_rate: self.log.scene_rate,
             epoch_ns,
-            compression: crate::log::LogCompression::None,
+            compression: if self.log.compression == 1 {
+                crate::log::LogCompression::Lz4
+            } else {
+                crate::log::LogCompression::None
+            },
         }
     }
 
@@ -1058,6 +1073,7 @@ impl Model for CableRobot {
             Slot::Switching => self.switching,
             Slot::Derivatives => self.derivatives,
             Slot::LogDecimation => self.log.decimation,
+            Slot::LogCompression => self.log.compression,
             Slot::Out(Out::SlackCount) => {
                 self.outputs()?;
                 self.report.slack_count.min(i32::MAX as u32) as i32
@@ -1132,6 +1148,7 @@ impl Model for CableRobot {
             Slot::Switching => self.switching = value,
             Slot::Derivatives => self.derivatives = value,
             Slot::LogDecimation => self.log.decimation = value,
+            Slot::LogCompression => self.log.compression = value,
             _ => {
                 return Err(ModelError::error(format!(
                     "{} cannot be set",
@@ -1432,6 +1449,7 @@ impl CableRobot {
                 Slot::LogEnabled => w.bool(m.log.enabled),
                 Slot::LogPath => w.str(&m.log.path),
                 Slot::LogDecimation => w.i32(m.log.decimation),
+                Slot::LogCompression => w.i32(m.log.compression),
                 Slot::LogSceneRate => w.f64(m.log.scene_rate),
                 Slot::LogEpoch => w.f64(m.log.epoch),
                 _ => {}
@@ -1456,6 +1474,7 @@ impl CableRobot {
                 Slot::LogEnabled => self.log.enabled = r.bool().map_err(e)?,
                 Slot::LogPath => self.log.path = r.str().map_err(e)?.to_owned(),
                 Slot::LogDecimation => self.log.decimation = r.i32().map_err(e)?,
+                Slot::LogCompression => self.log.compression = r.i32().map_err(e)?,
                 Slot::LogSceneRate => self.log.scene_rate = r.f64().map_err(e)?,
                 Slot::LogEpoch => self.log.epoch = r.f64().map_err(e)?,
                 _ => {}
