@@ -16,43 +16,6 @@ use std::sync::Mutex;
 mod ffi_api;
 use ffi_api::*;
 
-/// The messages one instance sent: (status, category, text).
-type Log = Mutex<Vec<(c_int, String, String)>>;
-
-/// The test's logger. fmi2CallbackLogger is variadic; the FMU always calls it with the format
-/// "%s" and one string argument, which this six-argument function receives (x86-64 SysV passes
-/// variadic and fixed pointer arguments the same way).
-unsafe extern "C" fn logger(
-    env: *mut c_void,
-    _name: *const c_char,
-    status: c_int,
-    cat: *const c_char,
-    fmt: *const c_char,
-    msg: *const c_char,
-) {
-    let log = unsafe { &*(env as *const Log) };
-    assert!(!cat.is_null(), "NULL category");
-    let fmt = unsafe { CStr::from_ptr(fmt) }
-        .to_string_lossy()
-        .into_owned();
-    assert_eq!(fmt, "%s");
-    let cat = unsafe { CStr::from_ptr(cat) }
-        .to_string_lossy()
-        .into_owned();
-    let msg = unsafe { CStr::from_ptr(msg) }
-        .to_string_lossy()
-        .into_owned();
-    log.lock().unwrap().push((status, cat, msg));
-}
-
-fn guid() -> CString {
-    CString::new(CableRobot::info().guid.clone()).unwrap()
-}
-
-fn vr(name: &str) -> u32 {
-    CableRobot::info().table.vr(name)
-}
-
 /// One instance with its own log.
 struct Fmu {
     c: Comp,

@@ -10,49 +10,12 @@ use cablerobot::fmi::model::Model;
 use cablerobot::fmi::robot::CableRobot;
 use cablerobot::log::{State, FLUSH_INTERVAL, METADATA_NAME};
 use cablerobot::rotator::{RotatorTrajectory, SinusoidalMotion};
-use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::ffi::{c_int, c_void, CString};
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
 mod ffi_api;
 use ffi_api::*;
-
-/// The messages one instance sent: (status, category, text).
-type Log = Mutex<Vec<(c_int, String, String)>>;
-
-/// The test's logger. fmi2CallbackLogger is variadic; the FMU always calls it with the format
-/// "%s" and one string argument, which this six-argument function receives (x86-64 SysV passes
-/// variadic and fixed pointer arguments the same way).
-unsafe extern "C" fn logger(
-    env: *mut c_void,
-    _name: *const c_char,
-    status: c_int,
-    cat: *const c_char,
-    fmt: *const c_char,
-    msg: *const c_char,
-) {
-    let log = unsafe { &*(env as *const Log) };
-    assert!(!cat.is_null(), "NULL category");
-    let fmt = unsafe { CStr::from_ptr(fmt) }
-        .to_string_lossy()
-        .into_owned();
-    assert_eq!(fmt, "%s");
-    let cat = unsafe { CStr::from_ptr(cat) }
-        .to_string_lossy()
-        .into_owned();
-    let msg = unsafe { CStr::from_ptr(msg) }
-        .to_string_lossy()
-        .into_owned();
-    log.lock().unwrap().push((status, cat, msg));
-}
-
-fn guid() -> CString {
-    CString::new(CableRobot::info().guid.clone()).unwrap()
-}
-
-fn vr(name: &str) -> u32 {
-    CableRobot::info().table.vr(name)
-}
 
 const H: f64 = 1e-3;
 /// 2025-01-01T00:00:00Z in Unix seconds (the `log.epoch` the tests set).
