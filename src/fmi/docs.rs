@@ -22,6 +22,23 @@ const ORDER: [(Causality, &str); 4] = [
     (Causality::CalculatedParameter, "Calculated parameters"),
 ];
 
+/// The variables grouped by causality, in [`ORDER`], leaving out empty groups.
+fn groups(info: &ModelInfo) -> Vec<(&'static str, Vec<&Variable>)> {
+    ORDER
+        .iter()
+        .map(|&(c, title)| {
+            let rows: Vec<&Variable> = info
+                .table
+                .variables()
+                .iter()
+                .filter(|v| v.causality == c)
+                .collect();
+            (title, rows)
+        })
+        .filter(|(_, rows)| !rows.is_empty())
+        .collect()
+}
+
 /// The variable table in Markdown, grouped by causality.
 pub fn markdown_table(info: &ModelInfo) -> String {
     let mut s = format!(
@@ -31,20 +48,8 @@ pub fn markdown_table(info: &ModelInfo) -> String {
         info.guid,
         info.table.len()
     );
-    for (c, title) in ORDER {
+    for (title, rows) in groups(info) {
         s.push_str(&format!("\n## {title}\n\n| name | vr | type | variability | start | unit | description |\n| --- | --- | --- | --- | --- | --- | --- |\n"));
-        let mut rows = info
-            .table
-            .variables()
-            .iter()
-            .filter(|v| v.causality == c)
-            .peekable();
-        if rows.peek().is_none() {
-            // no variables of this causality: drop the heading and table header again
-            let cut = s.rfind(&format!("\n## {title}\n")).unwrap_or(s.len());
-            s.truncate(cut);
-            continue;
-        }
         for v in rows {
             s.push_str(&format!(
                 "| `{}` | {} | {} | {} | {} | {} | {} |\n",
@@ -124,20 +129,8 @@ T = J^-1 [ F + D_known + M ( x_ddot_d - Lambda (x_dot - x_dot_d) - K sat(s / Phi
 <h2>Logging</h2>
 <p>Messages go to the FMI logger under logEvents, logStatusWarning, logStatusError, logStatusFatal and logDebug (fmi2SetDebugLogging filters them; warnings and errors are always sent when debug logging is off). With <code>log.enabled</code> the instance writes an MCAP step log to <code>log.path</code> (empty: &lt;instanceName&gt;.mcap in the working directory), every <code>log.decimation</code>-th step, with the 3D scene at <code>log.scene_rate</code> Hz; <code>log.epoch</code> is the Unix time of t = 0 (0: the wall-clock time at instantiation).</p>
 "#);
-    for (c, title) in ORDER {
+    for (title, rows) in groups(info) {
         s.push_str(&format!("<h2>{title}</h2>\n<table><tr><th>name</th><th>vr</th><th>type</th><th>variability</th><th>start</th><th>unit</th><th>description</th></tr>\n"));
-        let mut rows = info
-            .table
-            .variables()
-            .iter()
-            .filter(|v| v.causality == c)
-            .peekable();
-        if rows.peek().is_none() {
-            // no variables of this causality: drop the heading and table header again
-            let cut = s.rfind(&format!("\n## {title}\n")).unwrap_or(s.len());
-            s.truncate(cut);
-            continue;
-        }
         for v in rows {
             s.push_str(&format!(
                 "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
