@@ -394,17 +394,18 @@ impl Simulation {
         Ok((cmd, rel))
     }
 
-    /// The tension command in force at a stage: the held sample or a fresh evaluation.
+    /// The tension command in force at a stage: the held (or already known) command, or a
+    /// fresh evaluation.
     fn stage_tension(
         &self,
-        held: &Option<Command>,
+        held: Option<&Vector12>,
         state: &PlantState,
         rotator: &RotatorFrame,
         target: &TargetSample,
         t: f64,
     ) -> Result<Clip, StepError> {
         let cmd = match held {
-            Some(c) => c.tension,
+            Some(c) => *c,
             None => {
                 self.command(state, rotator, target)
                     .map_err(|source| StepError::Geometry { time: t, source })?
@@ -466,30 +467,42 @@ impl Simulation {
                 held = Some(cmd);
                 next_sample = (t / period + 1e-9).floor() as u64 + 1;
             }
-            let sampled = if period > 0.0 { held } else { None };
+            let sampled = if period > 0.0 {
+                held.map(|c| c.tension)
+            } else {
+                None
+            };
             // RK4, with the rotator and the targets evaluated once per distinct stage time
             let stage = |s: &PlantState,
                          (frame, target): &(RotatorFrame, TargetSample),
                          ts: f64,
+                         known: Option<&Vector12>,
                          report: &mut StepReport|
              -> Result<StateVector, StepError> {
-                let c = self.stage_tension(&sampled, s, frame, target, ts)?;
+                let c = self.stage_tension(sampled.as_ref().or(known), s, frame, target, ts)?;
                 report.record(&c);
                 Ok(plant.derivative(s, frame, &c.applied))
             };
-            let k1 = stage(&state, &start, t, &mut report)?;
+            // continuous control: the first stage of a call is the state, time and inputs the
+            // outputs were computed at, unless the host changed the inputs in between
+            let known = (k == 0
+                && period == 0.0
+                && self.outputs.rotator == start.0.motion
+                && self.outputs.target == start.1)
+                .then(|| Vector12::from(self.outputs.tension_cmd));
+            let k1 = stage(&state, &start, t, known.as_ref(), &mut report)?;
             let s2 = PlantState {
                 x: state.x + k1 * (0.5 * dt),
             };
-            let k2 = stage(&s2, &mid, t + 0.5 * dt, &mut report)?;
+            let k2 = stage(&s2, &mid, t + 0.5 * dt, None, &mut report)?;
             let s3 = PlantState {
                 x: state.x + k2 * (0.5 * dt),
             };
-            let k3 = stage(&s3, &mid, t + 0.5 * dt, &mut report)?;
+            let k3 = stage(&s3, &mid, t + 0.5 * dt, None, &mut report)?;
             let s4 = PlantState {
                 x: state.x + k3 * dt,
             };
-            let k4 = stage(&s4, &end, t_next, &mut report)?;
+            let k4 = stage(&s4, &end, t_next, None, &mut report)?;
             state.x += (k1 + (k2 + k3) * 2.0 + k4) * (dt / 6.0);
             state.normalize();
             if !state.is_finite() {
@@ -502,15 +515,18 @@ impl Simulation {
             start = end;
         }
         let (t_end, t_end_lo) = two_sum(t_start, self.time_lo + h);
-        let rot_end = rotator.at(t_end);
-        check_rotator(&rot_end, t_end)?;
-        let rot_end = RotatorFrame::new(&rot_end);
+        // the last stage's inputs serve the outputs when n dt rounds to h
+        let (rot_end, target_end) = if time_at(n) == t_end {
+            start
+        } else {
+            frame_at(t_end)?
+        };
         let outputs = self.evaluate_outputs(
             &state,
             t_end,
             &held,
             &rot_end,
-            &targets.at(t_end),
+            &target_end,
             Some(&report),
         )?;
         self.state = state;
