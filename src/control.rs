@@ -114,6 +114,7 @@ impl SlidingModeController {
     }
 
     /// Evaluates the control law at the measured relative state.
+    #[inline]
     pub fn command(
         &self,
         model: &RotatorFrameModel,

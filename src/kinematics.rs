@@ -66,10 +66,15 @@ pub enum KinematicsError {
 
 /// Rotation matrix of Eq. (1): R = Rz(phi) Ry(theta) Rx(psi), for Psi = (psi, theta, phi).
 pub fn rotation_zyx(psi: &Vector3<f64>) -> Matrix3<f64> {
-    let (s1, c1) = psi.x.sin_cos();
-    let (s2, c2) = psi.y.sin_cos();
+    rotation_zyx_with_trig(psi).0
+}
+
+/// [`rotation_zyx`] together with the roll and pitch trigonometry it used, for P and dP/dt.
+pub fn rotation_zyx_with_trig(psi: &Vector3<f64>) -> (Matrix3<f64>, EulerTrig) {
+    let t = EulerTrig::from_angles(psi);
+    let (s1, c1, s2, c2) = (t.s1, t.c1, t.s2, t.c2);
     let (s3, c3) = psi.z.sin_cos();
-    Matrix3::new(
+    let r = Matrix3::new(
         c2 * c3,
         s1 * s2 * c3 - s3 * c1,
         c1 * s2 * c3 + s3 * s1,
@@ -79,7 +84,8 @@ pub fn rotation_zyx(psi: &Vector3<f64>) -> Matrix3<f64> {
         -s2,
         s1 * c2,
         c1 * c2,
-    )
+    );
+    (r, t)
 }
 
 /// The zyx Euler angles (roll, pitch, yaw) of a rotation matrix: the inverse of [`rotation_zyx`]
@@ -91,51 +97,106 @@ pub fn euler_zyx(r: &Matrix3<f64>) -> Vector3<f64> {
     Vector3::new(roll, pitch, yaw)
 }
 
+/// Below this cos(pitch), roll and pitch are read from the angles rather than from R: at
+/// gimbal lock R no longer separates roll from yaw.
+const GIMBAL_LOCK_COS: f64 = 1e-9;
+
+/// Sines and cosines of roll (1) and pitch (2): everything P, P^-1 and dP/dt depend on.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EulerTrig {
+    /// sin(roll).
+    pub s1: f64,
+    /// cos(roll).
+    pub c1: f64,
+    /// sin(pitch).
+    pub s2: f64,
+    /// cos(pitch).
+    pub c2: f64,
+}
+
+impl EulerTrig {
+    /// From the angles Psi = (roll, pitch, yaw).
+    pub fn from_angles(psi: &Vector3<f64>) -> Self {
+        let (s1, c1) = psi.x.sin_cos();
+        let (s2, c2) = psi.y.sin_cos();
+        Self { s1, c1, s2, c2 }
+    }
+
+    /// Read off a rotation matrix R = Rz Ry Rx, whose bottom row is (-s2, s1 c2, c1 c2), with no
+    /// trigonometric function calls; `psi` (the angles of R) serves at gimbal lock.
+    pub fn from_rotation(r: &Matrix3<f64>, psi: &Vector3<f64>) -> Self {
+        let (r21, r22) = (r[(2, 1)], r[(2, 2)]);
+        let c2 = (r21 * r21 + r22 * r22).sqrt();
+        if c2.is_nan() || c2 <= GIMBAL_LOCK_COS {
+            return Self::from_angles(psi);
+        }
+        let inv = 1.0 / c2;
+        Self {
+            s1: r21 * inv,
+            c1: r22 * inv,
+            s2: -r[(2, 0)],
+            c2,
+        }
+    }
+
+    /// P(Psi) of Eqs. (2)-(4): body angular velocity = P * dPsi/dt.
+    pub fn p(&self) -> Matrix3<f64> {
+        let Self { s1, c1, s2, c2 } = *self;
+        Matrix3::new(1.0, 0.0, -s2, 0.0, c1, s1 * c2, 0.0, -s1, c1 * c2)
+    }
+
+    /// P^-1, or None at pitch = +-90 degrees, where the zyx Euler angles lock.
+    pub fn p_inverse(&self) -> Option<Matrix3<f64>> {
+        let Self { s1, c1, s2, c2 } = *self;
+        if c2.abs() < 1e-12 {
+            return None;
+        }
+        let (t2, sec2) = (s2 / c2, 1.0 / c2);
+        Some(Matrix3::new(
+            1.0,
+            s1 * t2,
+            c1 * t2,
+            0.0,
+            c1,
+            -s1,
+            0.0,
+            s1 * sec2,
+            c1 * sec2,
+        ))
+    }
+
+    /// dP/dt along the angle rates dPsi/dt (Eqs. 7-8).
+    pub fn p_dot(&self, psi_dot: &Vector3<f64>) -> Matrix3<f64> {
+        let Self { s1, c1, s2, c2 } = *self;
+        let (d1, d2) = (psi_dot.x, psi_dot.y);
+        Matrix3::new(
+            0.0,
+            0.0,
+            -c2 * d2,
+            0.0,
+            -s1 * d1,
+            c1 * c2 * d1 - s1 * s2 * d2,
+            0.0,
+            -c1 * d1,
+            -s1 * c2 * d1 - c1 * s2 * d2,
+        )
+    }
+}
+
 /// The matrix P(Psi) of Eqs. (2)-(4): body angular velocity = P * dPsi/dt.
 pub fn euler_rate_matrix(psi: &Vector3<f64>) -> Matrix3<f64> {
-    let (s1, c1) = psi.x.sin_cos();
-    let (s2, c2) = psi.y.sin_cos();
-    Matrix3::new(1.0, 0.0, -s2, 0.0, c1, s1 * c2, 0.0, -s1, c1 * c2)
+    EulerTrig::from_angles(psi).p()
 }
 
 /// The inverse of P(Psi): dPsi/dt = P^-1 * omega. None at pitch = +-90 degrees, where the zyx
 /// Euler angles lock (cos(theta) = 0).
 pub fn euler_rate_matrix_inverse(psi: &Vector3<f64>) -> Option<Matrix3<f64>> {
-    let (s1, c1) = psi.x.sin_cos();
-    let (s2, c2) = psi.y.sin_cos();
-    if c2.abs() < 1e-12 {
-        return None;
-    }
-    let (t2, sec2) = (s2 / c2, 1.0 / c2);
-    Some(Matrix3::new(
-        1.0,
-        s1 * t2,
-        c1 * t2,
-        0.0,
-        c1,
-        -s1,
-        0.0,
-        s1 * sec2,
-        c1 * sec2,
-    ))
+    EulerTrig::from_angles(psi).p_inverse()
 }
 
 /// Time derivative of P(Psi) along dPsi/dt (Eqs. 7-8).
 pub fn euler_rate_matrix_dot(psi: &Vector3<f64>, psi_dot: &Vector3<f64>) -> Matrix3<f64> {
-    let (s1, c1) = psi.x.sin_cos();
-    let (s2, c2) = psi.y.sin_cos();
-    let (d1, d2) = (psi_dot.x, psi_dot.y);
-    Matrix3::new(
-        0.0,
-        0.0,
-        -c2 * d2,
-        0.0,
-        -s1 * d1,
-        c1 * c2 * d1 - s1 * s2 * d2,
-        0.0,
-        -c1 * d1,
-        -s1 * c2 * d1 - c1 * s2 * d2,
-    )
+    EulerTrig::from_angles(psi).p_dot(psi_dot)
 }
 
 /// Poses of the spreader B and the end-effector C relative to the rotator A, in A.
@@ -164,12 +225,13 @@ impl Configuration {
 }
 
 /// Unit vector and length of `v`, or the zero-length error for `cable`.
+#[inline]
 fn unit(v: Vector3<f64>, cable: usize) -> Result<(Vector3<f64>, f64), KinematicsError> {
     let length = v.norm();
     if length < MIN_CABLE_LENGTH || !length.is_finite() {
         return Err(KinematicsError::ZeroLengthCable { cable, length });
     }
-    Ok((v / length, length))
+    Ok((v * (1.0 / length), length))
 }
 
 /// Cable lengths l(X) of Eq. (14) (m).
@@ -229,6 +291,7 @@ impl StructureMatrix {
 
     /// Solves J T = w for the tensions: the end-effector block (cables 7-12) first, then the
     /// spreader block (cables 1-6).
+    #[inline]
     pub fn solve(&self, wrench: &Vector12) -> Result<Vector12, KinematicsError> {
         let singular = |block| KinematicsError::SingularStructure {
             block,
@@ -252,6 +315,7 @@ impl StructureMatrix {
 }
 
 /// The structure matrix J(x) at a configuration (see [`StructureMatrix`]).
+#[inline]
 pub fn structure_matrix(
     geometry: &Geometry,
     config: &Configuration,
@@ -304,46 +368,63 @@ pub fn condition_number(j: &Matrix12) -> f64 {
 }
 
 /// Solves A x = b for a 6x6 system by Gaussian elimination with partial pivoting; None when a
-/// pivot is zero or not finite. Written out for speed: it runs twice per control evaluation.
+/// pivot is zero or not finite. It runs twice per control evaluation, so it works in place on
+/// A's columns (nalgebra's storage order), one const-generic elimination step per column so
+/// that every loop has a constant trip count and unrolls.
 pub fn solve6(a: &Matrix6<f64>, b: &Vector6) -> Option<Vector6> {
-    // rows of the augmented matrix [A | b | 0], padded to 8 so that every row operation has a
-    // constant length (unrolled and vectorized); entries left of the pivot are already zero
-    let mut m = [[0.0f64; 8]; 6];
-    let at = a.transpose();
-    for (r, row) in m.iter_mut().enumerate() {
-        row[..6].copy_from_slice(&at.as_slice()[6 * r..6 * r + 6]);
-        row[6] = b[r];
-    }
-    for col in 0..6 {
-        let mut pivot = col;
-        let mut best = m[col][col].abs();
-        for (r, row) in m.iter().enumerate().skip(col + 1) {
-            if row[col].abs() > best {
-                best = row[col].abs();
-                pivot = r;
-            }
-        }
-        if !(best > 0.0 && best.is_finite()) {
-            return None;
-        }
-        m.swap(col, pivot);
-        let p = m[col];
-        let inv = 1.0 / p[col];
-        for row in m.iter_mut().skip(col + 1) {
-            let f = row[col] * inv;
-            for (v, pv) in row.iter_mut().zip(p.iter()) {
-                *v -= f * pv;
-            }
-        }
-    }
-    let mut x = [0.0f64; 6];
+    // col[c][r] = A[(r, c)]; below the diagonal, column k ends up holding the multipliers
+    let mut col: [[f64; 6]; 6] = (*a).into();
+    let mut x: [f64; 6] = (*b).into();
+    eliminate::<0>(&mut col, &mut x)?;
+    eliminate::<1>(&mut col, &mut x)?;
+    eliminate::<2>(&mut col, &mut x)?;
+    eliminate::<3>(&mut col, &mut x)?;
+    eliminate::<4>(&mut col, &mut x)?;
+    eliminate::<5>(&mut col, &mut x)?;
     for r in (0..6).rev() {
-        let row = &m[r];
-        let mut acc = row[6];
+        let mut acc = x[r];
         for c in r + 1..6 {
-            acc -= row[c] * x[c];
+            acc -= col[c][r] * x[c];
         }
-        x[r] = acc / row[r];
+        x[r] = acc / col[r][r];
     }
     Some(Vector6::from(x))
+}
+
+/// Step K of [`solve6`]: picks the pivot of column K, swaps it into row K and eliminates
+/// column K below the diagonal (of A and of the right-hand side x).
+#[inline(always)]
+// indices with a constant K are the textbook form here, and they unroll
+#[allow(clippy::needless_range_loop)]
+fn eliminate<const K: usize>(col: &mut [[f64; 6]; 6], x: &mut [f64; 6]) -> Option<()> {
+    let mut p = K;
+    for r in K + 1..6 {
+        if col[K][r].abs() > col[K][p].abs() {
+            p = r;
+        }
+    }
+    let pivot = col[K][p];
+    if !(pivot.abs() > 0.0 && pivot.is_finite()) {
+        return None;
+    }
+    if p != K {
+        for c in col.iter_mut().skip(K) {
+            c.swap(K, p);
+        }
+        x.swap(K, p);
+    }
+    let inv = 1.0 / pivot;
+    for r in K + 1..6 {
+        col[K][r] *= inv;
+    }
+    for c in K + 1..6 {
+        let f = col[c][K];
+        for r in K + 1..6 {
+            col[c][r] -= col[K][r] * f;
+        }
+    }
+    for r in K + 1..6 {
+        x[r] -= col[K][r] * x[K];
+    }
+    Some(())
 }

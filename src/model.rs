@@ -14,19 +14,22 @@
 //!   I_A = R I R^T.
 //!
 //! D collects every term that depends on the rotator's motion, gravity included (erratum 6:
-//! printed Eq. 34 has the sign of the acceleration term wrong). The plant (`plant.rs`) is written
+//! printed Eq. 34 has the sign of the acceleration term wrong). The controller knows only its
+//! gravity part, so [`RotatorFrameModel`] holds M, F, that part and J, and [`disturbance`]
+//! evaluates the whole of D where it is wanted (the tests). The plant (`plant.rs`) is written
 //! independently, in the inertial frame with quaternions; the tests show both give the same
 //! accelerations.
 
 use crate::kinematics::{
-    euler_rate_matrix, euler_rate_matrix_dot, structure_matrix, Configuration, KinematicsError,
-    Matrix12, StructureMatrix, Vector12,
+    structure_matrix, Configuration, EulerTrig, KinematicsError, StructureMatrix, Vector12,
 };
 use crate::params::{Body, Params};
 use crate::rotator::RotatorFrame;
 use nalgebra::{Matrix3, Vector3};
 
-/// The terms of Eq. (25) at one state.
+/// The terms of Eq. (25) the controller knows at one state: M, F, the gravity part of D and J.
+/// The rest of D, the rotator's motion, is the disturbance the sliding mode rejects; it is
+/// evaluated on its own by [`disturbance`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RotatorFrameModel {
     /// Masses of B and C: the translational blocks m I_3 of M.
@@ -35,78 +38,63 @@ pub struct RotatorFrameModel {
     pub rot_block: [Matrix3<f64>; 2],
     /// Velocity terms F(x, x_dot) that do not depend on the rotator's motion.
     pub f: Vector12,
-    /// Disturbance D(x, x_A): every term from the rotator's motion, gravity included.
-    pub d: Vector12,
     /// The gravity part of D, -m R_A^T g on the force rows: the part the controller knows.
     pub d_gravity: Vector12,
     /// Structure matrix J(x).
     pub j: StructureMatrix,
 }
 
-/// One body's blocks: (M rows 6x6 as mass and the 3x3 rotational block, F_O, D force, D_O, gravity force).
-struct BodyTerms {
-    rot_block: Matrix3<f64>,
-    f_o: Vector3<f64>,
-    d_x: Vector3<f64>,
-    d_o: Vector3<f64>,
-    gravity: Vector3<f64>,
+/// One body's coordinates in x and x_dot, with the trigonometry of its angles.
+struct BodyCoordinates {
+    pos: Vector3<f64>,
+    vel: Vector3<f64>,
+    psi_dot: Vector3<f64>,
+    /// ^A R of the body.
+    r: Matrix3<f64>,
+    trig: EulerTrig,
 }
 
-/// The rotator's motion as the model needs it, all in A coordinates.
-struct RotatorInA {
-    /// Acceleration of O_A.
-    accel: Vector3<f64>,
-    /// Angular velocity w_A.
-    omega: Vector3<f64>,
-    /// Angular acceleration alpha_A.
-    alpha: Vector3<f64>,
-    /// Gravity.
-    gravity: Vector3<f64>,
-}
+impl BodyCoordinates {
+    /// Body `k` (0 spreader, 1 effector) of x, x_dot, with its rotation `r`.
+    fn new(x: &Vector12, x_dot: &Vector12, k: usize, r: &Matrix3<f64>) -> Self {
+        let o = 6 * k;
+        let psi = x.fixed_rows::<3>(o + 3).into_owned();
+        Self {
+            pos: x.fixed_rows::<3>(o).into_owned(),
+            vel: x_dot.fixed_rows::<3>(o).into_owned(),
+            psi_dot: x_dot.fixed_rows::<3>(o + 3).into_owned(),
+            r: *r,
+            trig: EulerTrig::from_rotation(r, &psi),
+        }
+    }
 
-/// One body's terms, for its coordinates `o..o+6` of x and x_dot.
-fn body_terms(
-    body: &Body,
-    x: &Vector12,
-    x_dot: &Vector12,
-    o: usize,
-    r: &Matrix3<f64>,
-    a: &RotatorInA,
-) -> BodyTerms {
-    let pos = x.fixed_rows::<3>(o).into_owned();
-    let psi = x.fixed_rows::<3>(o + 3).into_owned();
-    let vel = x_dot.fixed_rows::<3>(o).into_owned();
-    let psi_dot = x_dot.fixed_rows::<3>(o + 3).into_owned();
-    let m = body.mass;
-    let inertia = Matrix3::from_diagonal(&body.inertia);
-    let p = euler_rate_matrix(&psi);
-    let p_dot = euler_rate_matrix_dot(&psi, &psi_dot);
-    let omega = p * psi_dot;
-    let (w_a, alpha_a) = (a.omega, a.alpha);
-
-    let d_x =
-        m * (a.accel + alpha_a.cross(&pos) + w_a.cross(&w_a.cross(&pos)) + 2.0 * w_a.cross(&vel));
-    let gravity = -m * a.gravity;
-
-    let r_omega = r * omega;
-    let r_i = r * inertia;
-    let i_a = r_i * r.transpose();
-    let f_o = r_i * p_dot * psi_dot + r_omega.cross(&(r_i * omega));
-    let d_o = i_a * alpha_a
-        + i_a * w_a.cross(&r_omega)
-        + (w_a + r_omega).cross(&(i_a * w_a))
-        + w_a.cross(&(r_i * omega));
-    BodyTerms {
-        rot_block: r_i * p,
-        f_o,
-        d_x,
-        d_o,
-        gravity,
+    /// omega = P dPsi/dt: the angular velocity relative to A, in body axes.
+    fn omega(&self) -> Vector3<f64> {
+        self.trig.p() * self.psi_dot
     }
 }
 
+/// The rotator's motion in A coordinates, and gravity.
+fn rotator_in_a(params: &Params, rotator: &RotatorFrame) -> [Vector3<f64>; 4] {
+    let r_a_t = rotator.rotation.transpose();
+    [
+        r_a_t * rotator.motion.acceleration,
+        rotator.omega,
+        rotator.alpha,
+        r_a_t * Vector3::new(0.0, 0.0, params.gravity),
+    ]
+}
+
+/// The bodies in the order of x: the spreader's parameters and rotation, the end-effector's.
+fn bodies<'a>(params: &'a Params, config: &'a Configuration) -> [(&'a Body, &'a Matrix3<f64>); 2] {
+    [
+        (&params.spreader, &config.r_b),
+        (&params.effector, &config.r_c),
+    ]
+}
+
 impl RotatorFrameModel {
-    /// Evaluates M, F, D and J at x, x_dot for the given rotator motion.
+    /// Evaluates M, F, the gravity term and J at x, x_dot for the given rotator motion.
     pub fn new(
         params: &Params,
         x: &Vector12,
@@ -123,6 +111,10 @@ impl RotatorFrameModel {
     }
 
     /// As [`Self::new`], with the relative rotations of x already at hand.
+    ///
+    /// Moment rows, with omega and the inertia in body axes (R (a x b) = R a x R b):
+    /// R I P Psi_ddot + F_O, where F_O = R (I dP dPsi + omega x I omega).
+    #[inline]
     pub fn with_configuration(
         params: &Params,
         config: &Configuration,
@@ -131,45 +123,40 @@ impl RotatorFrameModel {
         rotator: &RotatorFrame,
     ) -> Result<Self, KinematicsError> {
         let j = structure_matrix(&params.geometry, config)?;
-        let r_a_t = rotator.rotation.transpose();
-        let a = RotatorInA {
-            accel: r_a_t * rotator.motion.acceleration,
-            omega: rotator.omega,
-            alpha: rotator.alpha,
-            gravity: r_a_t * Vector3::new(0.0, 0.0, params.gravity),
-        };
-        let mut rot_block = [Matrix3::zeros(); 2];
-        let mut f = Vector12::zeros();
-        let mut d = Vector12::zeros();
-        let mut d_gravity = Vector12::zeros();
-        for (k, (body, r)) in [
-            (&params.spreader, &config.r_b),
-            (&params.effector, &config.r_c),
-        ]
-        .into_iter()
-        .enumerate()
-        {
-            let o = 6 * k;
-            let t = body_terms(body, x, x_dot, o, r, &a);
-            rot_block[k] = t.rot_block;
-            f.fixed_rows_mut::<3>(o + 3).copy_from(&t.f_o);
-            d.fixed_rows_mut::<3>(o).copy_from(&(t.d_x + t.gravity));
-            d.fixed_rows_mut::<3>(o + 3).copy_from(&t.d_o);
-            d_gravity.fixed_rows_mut::<3>(o).copy_from(&t.gravity);
-        }
-        Ok(Self {
+        let gravity = rotator_in_a(params, rotator)[3];
+        let mut model = Self {
             mass: [params.spreader.mass, params.effector.mass],
-            rot_block,
-            f,
-            d,
-            d_gravity,
+            rot_block: [Matrix3::zeros(); 2],
+            f: Vector12::zeros(),
+            d_gravity: Vector12::zeros(),
             j,
-        })
+        };
+        for (k, (body, r)) in bodies(params, config).into_iter().enumerate() {
+            let o = 6 * k;
+            let b = BodyCoordinates::new(x, x_dot, k, r);
+            let omega = b.omega();
+            let i_omega = body.inertia.component_mul(&omega);
+            let i_p_dot_psi_dot = body
+                .inertia
+                .component_mul(&(b.trig.p_dot(&b.psi_dot) * b.psi_dot));
+            // R diag(I): R with its columns scaled
+            let r_i = Matrix3::from_fn(|row, col| b.r[(row, col)] * body.inertia[col]);
+            model.rot_block[k] = r_i * b.trig.p();
+            model
+                .f
+                .fixed_rows_mut::<3>(o + 3)
+                .copy_from(&(b.r * (i_p_dot_psi_dot + omega.cross(&i_omega))));
+            model
+                .d_gravity
+                .fixed_rows_mut::<3>(o)
+                .copy_from(&(-body.mass * gravity));
+        }
+        Ok(model)
     }
 
     /// The full inertia matrix M(x).
-    pub fn m(&self) -> Matrix12 {
-        let mut m = Matrix12::zeros();
+    pub fn m(&self) -> crate::kinematics::Matrix12 {
+        let mut m = crate::kinematics::Matrix12::zeros();
         for k in 0..2 {
             let o = 6 * k;
             m.fixed_view_mut::<3, 3>(o, o)
@@ -181,6 +168,7 @@ impl RotatorFrameModel {
     }
 
     /// M(x) v, block by block.
+    #[inline]
     pub fn m_mul(&self, v: &Vector12) -> Vector12 {
         let mut out = Vector12::zeros();
         for k in 0..2 {
@@ -193,10 +181,11 @@ impl RotatorFrameModel {
         out
     }
 
-    /// The accelerations x_ddot = M^-1 (J T - F - D) for tensions T, or None when M is singular
-    /// (pitch at +-90 degrees, the Euler angles' gimbal lock).
-    pub fn accelerations(&self, tension: &Vector12) -> Option<Vector12> {
-        let rhs = self.j.wrench(tension) - self.f - self.d;
+    /// The accelerations x_ddot = M^-1 (J T - F - D) for tensions T and the disturbance D of
+    /// [`disturbance`], or None when M is singular (pitch at +-90 degrees, the Euler angles'
+    /// gimbal lock).
+    pub fn accelerations(&self, tension: &Vector12, d: &Vector12) -> Option<Vector12> {
+        let rhs = self.j.wrench(tension) - self.f - d;
         let mut out = Vector12::zeros();
         for k in 0..2 {
             let o = 6 * k;
@@ -209,4 +198,42 @@ impl RotatorFrameModel {
         }
         Some(out)
     }
+}
+
+/// The disturbance D(x, x_A) of Eq. (25): every term from the rotator's motion, gravity
+/// included, for the tests and analyses (the controller only knows the gravity part).
+///
+/// With w_b = R^T w_A and a_b = R^T alpha_A the rotator's rates in body axes, the moment rows
+/// of the module doc become D_O = R (I a_b + I (w_b x omega) + (w_b + omega) x I w_b
+/// + w_b x I omega).
+pub fn disturbance(
+    params: &Params,
+    config: &Configuration,
+    x: &Vector12,
+    x_dot: &Vector12,
+    rotator: &RotatorFrame,
+) -> Vector12 {
+    let [accel, w_a, alpha_a, gravity] = rotator_in_a(params, rotator);
+    let mut d = Vector12::zeros();
+    for (k, (body, r)) in bodies(params, config).into_iter().enumerate() {
+        let o = 6 * k;
+        let b = BodyCoordinates::new(x, x_dot, k, r);
+        let m = body.mass;
+        let d_x = m
+            * (accel
+                + alpha_a.cross(&b.pos)
+                + w_a.cross(&w_a.cross(&b.pos))
+                + 2.0 * w_a.cross(&b.vel))
+            - m * gravity;
+        let omega = b.omega();
+        let (w_b, a_b) = (b.r.transpose() * w_a, b.r.transpose() * alpha_a);
+        let inertia = |v: Vector3<f64>| body.inertia.component_mul(&v);
+        let d_o = b.r
+            * (inertia(a_b + w_b.cross(&omega))
+                + (w_b + omega).cross(&inertia(w_b))
+                + w_b.cross(&inertia(omega)));
+        d.fixed_rows_mut::<3>(o).copy_from(&d_x);
+        d.fixed_rows_mut::<3>(o + 3).copy_from(&d_o);
+    }
+    d
 }

@@ -6,7 +6,9 @@
 //! [`RotatorTrajectory`] gives it at any time, which is what the integrator asks for at each
 //! Runge-Kutta stage.
 
-use crate::kinematics::{euler_rate_matrix, euler_rate_matrix_dot, rotation_zyx};
+use crate::kinematics::{
+    euler_rate_matrix, euler_rate_matrix_dot, rotation_zyx, rotation_zyx_with_trig,
+};
 use nalgebra::{Matrix3, Vector3};
 
 /// One sample of the rotator's motion, all in the inertial NED frame N.
@@ -95,11 +97,15 @@ pub struct RotatorFrame {
 impl RotatorFrame {
     /// Derives the kinematics of a sample.
     pub fn new(motion: &RotatorMotion) -> Self {
+        // as RotatorMotion::{rotation, omega, alpha}, sharing one set of sines and cosines
+        let (rotation, trig) = rotation_zyx_with_trig(&motion.attitude);
+        let p = trig.p();
         Self {
             motion: *motion,
-            rotation: motion.rotation(),
-            omega: motion.omega(),
-            alpha: motion.alpha(),
+            rotation,
+            omega: p * motion.attitude_rate,
+            alpha: trig.p_dot(&motion.attitude_rate) * motion.attitude_rate
+                + p * motion.attitude_acc,
         }
     }
 

@@ -355,6 +355,7 @@ impl Simulation {
         Ok(())
     }
 
+    #[inline]
     fn command(
         &self,
         state: &PlantState,
@@ -396,6 +397,7 @@ impl Simulation {
 
     /// The tension command in force at a stage: the held (or already known) command, or a
     /// fresh evaluation.
+    #[inline]
     fn stage_tension(
         &self,
         held: Option<&Vector12>,
@@ -521,14 +523,8 @@ impl Simulation {
         } else {
             frame_at(t_end)?
         };
-        let outputs = self.evaluate_outputs(
-            &state,
-            t_end,
-            &held,
-            &rot_end,
-            &target_end,
-            Some(&report),
-        )?;
+        let outputs =
+            self.evaluate_outputs(&state, t_end, &held, &rot_end, &target_end, Some(&report))?;
         self.state = state;
         self.time = t_end;
         self.time_lo = t_end_lo;

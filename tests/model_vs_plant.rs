@@ -9,8 +9,10 @@
 //! and compared with the plant's dv/dt and R_B dw/dt. Agreement to 1e-9 relative tests both the
 //! plant and the paper's derivation (with the errata of paper-notes.md applied).
 
-use cablerobot::kinematics::{euler_rate_matrix, euler_rate_matrix_dot, rotation_zyx, Vector12};
-use cablerobot::model::RotatorFrameModel;
+use cablerobot::kinematics::{
+    euler_rate_matrix, euler_rate_matrix_dot, rotation_zyx, Configuration, Vector12,
+};
+use cablerobot::model::{disturbance, RotatorFrameModel};
 use cablerobot::params::{paper_set_point, Params};
 use cablerobot::plant::{Plant, PlantState, RelativeState};
 use cablerobot::rotator::{RotatorFrame, RotatorMotion};
@@ -59,7 +61,9 @@ fn rotator_frame_model_and_inertial_plant_give_the_same_accelerations() {
         let (rel, rotator, tension) = random_case(&mut rng);
         let frame = RotatorFrame::new(&rotator);
         let model = RotatorFrameModel::new(&params, &rel.x, &rel.x_dot, &frame).unwrap();
-        let x_ddot = model.accelerations(&tension).unwrap();
+        let config = Configuration::from_coordinates(&rel.x);
+        let d = disturbance(&params, &config, &rel.x, &rel.x_dot, &frame);
+        let x_ddot = model.accelerations(&tension, &d).unwrap();
 
         let state = PlantState::from_relative(&rel, &frame);
         // the plant's state reproduces the relative coordinates it was built from

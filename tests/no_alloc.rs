@@ -5,22 +5,35 @@ use cablerobot::params::{paper_set_point, Params};
 use cablerobot::rotator::{RotatorTrajectory, SinusoidalMotion, TaylorHold};
 use cablerobot::{Simulation, Targets};
 use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 struct Counting;
 
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
 
+thread_local! {
+    /// Only the stepping thread counts: libtest's own thread prints and allocates while a test
+    /// runs, which made a global count flaky on a loaded machine.
+    static COUNTING: Cell<bool> = const { Cell::new(false) };
+}
+
+fn count() {
+    if COUNTING.with(Cell::get) {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+    }
+}
+
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        count();
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
         unsafe { System.dealloc(ptr, layout) }
     }
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        count();
         unsafe { System.realloc(ptr, layout, new_size) }
     }
 }
@@ -38,6 +51,7 @@ fn stepping_allocates_nothing() {
         let mut sim = Simulation::new(params, 0.0, &motion.at(0.0), &targets).unwrap();
         sim.step(1e-3, &motion, &targets).unwrap();
         let before = ALLOCATIONS.load(Ordering::Relaxed);
+        COUNTING.with(|c| c.set(true));
         let mut sum = 0.0;
         for _ in 0..2000 {
             // as the FMU does: a second-order hold of the sampled motion
@@ -48,6 +62,7 @@ fn stepping_allocates_nothing() {
             sim.step(1e-3, &hold, &targets).unwrap();
             sum += sim.outputs().tension[3];
         }
+        COUNTING.with(|c| c.set(false));
         let after = ALLOCATIONS.load(Ordering::Relaxed);
         assert!(sum > 0.0);
         assert_eq!(
