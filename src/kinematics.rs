@@ -325,34 +325,33 @@ pub fn structure_matrix(
         coupling: Matrix6::zeros(),
         lower: Matrix6::zeros(),
     };
-    for i in 0..CABLES {
+    // cables 1-6: A_i straight to B_i
+    for i in 0..6 {
         let rb = config.r_b * geometry.spreader[i];
-        let b = config.x_b + rb;
-        if i < 6 {
-            let (q_hat, _) = unit(geometry.rotator[i] - b, i + 1)?;
-            j.upper.fixed_view_mut::<3, 1>(0, i).copy_from(&q_hat);
-            j.upper
-                .fixed_view_mut::<3, 1>(3, i)
-                .copy_from(&rb.cross(&q_hat));
-        } else {
-            let k = i - 6;
-            let rc = config.r_c * geometry.effector[k];
-            let c = config.x_c + rc;
-            let (v_hat, _) = unit(geometry.rotator[i] - c, i + 1)?;
-            let (w_hat, _) = unit(b - c, i + 1)?;
-            let on_b = -w_hat;
-            let on_c = v_hat + w_hat;
-            j.coupling.fixed_view_mut::<3, 1>(0, k).copy_from(&on_b);
-            j.coupling
-                .fixed_view_mut::<3, 1>(3, k)
-                .copy_from(&rb.cross(&on_b));
-            j.lower.fixed_view_mut::<3, 1>(0, k).copy_from(&on_c);
-            j.lower
-                .fixed_view_mut::<3, 1>(3, k)
-                .copy_from(&rc.cross(&on_c));
-        }
+        let (q_hat, _) = unit(geometry.rotator[i] - (config.x_b + rb), i + 1)?;
+        set_wrench_column(&mut j.upper, i, &q_hat, &rb);
+    }
+    // cables 7-12: A_i down to the pulley at C_k and up to B_i
+    for k in 0..6 {
+        let i = k + 6;
+        let rb = config.r_b * geometry.spreader[i];
+        let rc = config.r_c * geometry.effector[k];
+        let c = config.x_c + rc;
+        let (v_hat, _) = unit(geometry.rotator[i] - c, i + 1)?;
+        let (w_hat, _) = unit((config.x_b + rb) - c, i + 1)?;
+        set_wrench_column(&mut j.coupling, k, &-w_hat, &rb);
+        set_wrench_column(&mut j.lower, k, &(v_hat + w_hat), &rc);
     }
     Ok(j)
+}
+
+/// Column `i` of a J block: the wrench (force, moment about the body origin) of a unit pull
+/// `force` at the point `arm` from the body origin.
+#[inline(always)]
+fn set_wrench_column(block: &mut Matrix6<f64>, i: usize, force: &Vector3<f64>, arm: &Vector3<f64>) {
+    let moment = arm.cross(force);
+    block.as_mut_slice()[6 * i..6 * i + 6]
+        .copy_from_slice(&[force.x, force.y, force.z, moment.x, moment.y, moment.z]);
 }
 
 /// 2-norm condition number of a 12x12 matrix (infinite when singular).

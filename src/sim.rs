@@ -373,13 +373,8 @@ impl Simulation {
         let cmd = self.controller.command(&model, &rel, target)?;
         // commands beyond the winches' range: check that J is not near singular, where they
         // would be meaningless (the SVD runs only in this rare case)
-        let (cable, tension) = cmd
-            .tension
-            .iter()
-            .copied()
-            .enumerate()
-            .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
-            .unwrap_or((0, 0.0));
+        let cable = cmd.tension.iamax();
+        let tension = cmd.tension[cable];
         if tension.abs() > self.params.cable.tension_max {
             let condition = model.j.condition_number();
             let limit = self.params.solver.max_condition;
