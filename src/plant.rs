@@ -44,6 +44,62 @@ pub struct BodyState {
     pub omega: Vector3<f64>,
 }
 
+/// The rotation matrix of q / |q|.
+///
+/// The integrator's stage states (x + k dt/2) carry quaternions slightly off unit length, so q is
+/// not assumed to be a unit quaternion; dividing its quadratic form by |q|^2 keeps the matrix
+/// orthogonal without the square root that normalizing q would take.
+fn rotation_matrix(q: &Quaternion<f64>) -> Matrix3<f64> {
+    let (w, i, j, k) = (q.w, q.i, q.j, q.k);
+    let s = 2.0 / q.norm_squared();
+    let (si, sj, sk) = (s * i, s * j, s * k);
+    let (ii, jj, kk) = (si * i, sj * j, sk * k);
+    let (ij, ik, jk) = (si * j, si * k, sj * k);
+    let (wi, wj, wk) = (si * w, sj * w, sk * w);
+    Matrix3::new(
+        1.0 - (jj + kk),
+        ij - wk,
+        ik + wj,
+        ij + wk,
+        1.0 - (ii + kk),
+        jk - wi,
+        ik - wj,
+        jk + wi,
+        1.0 - (ii + jj),
+    )
+}
+
+/// One body's state as the dynamics read it from the state vector: the quaternion as stored
+/// (not renormalized) and its rotation matrix.
+struct Pose {
+    position: Vector3<f64>,
+    velocity: Vector3<f64>,
+    /// The stored quaternion, body to N.
+    quaternion: Quaternion<f64>,
+    /// The rotation of the normalized quaternion: body to N.
+    rotation: Matrix3<f64>,
+    /// Angular velocity in body axes.
+    omega: Vector3<f64>,
+}
+
+impl Pose {
+    fn read(x: &StateVector, o: usize) -> Self {
+        let quaternion = Quaternion::new(x[o + 6], x[o + 7], x[o + 8], x[o + 9]);
+        Self {
+            position: x.fixed_rows::<3>(o).into_owned(),
+            velocity: x.fixed_rows::<3>(o + 3).into_owned(),
+            rotation: rotation_matrix(&quaternion),
+            quaternion,
+            omega: x.fixed_rows::<3>(o + 10).into_owned(),
+        }
+    }
+
+    /// Both bodies: [spreader, effector].
+    fn both(x: &StateVector) -> [Self; 2] {
+        BODY.map(|o| Self::read(x, o))
+    }
+}
+
 impl BodyState {
     fn read(x: &StateVector, o: usize) -> Self {
         let q = Quaternion::new(x[o + 6], x[o + 7], x[o + 8], x[o + 9]);
@@ -147,8 +203,7 @@ impl PlantState {
     /// Renormalizes both quaternions (after each integrator step).
     pub fn normalize(&mut self) {
         for &o in &BODY {
-            let b = BodyState::read(&self.x, o);
-            b.write(&mut self.x, o);
+            self.x.fixed_rows_mut::<4>(o + 6).normalize_mut();
         }
     }
 
@@ -173,18 +228,17 @@ impl PlantState {
         let mut x = Vector12::zeros();
         let mut x_dot = Vector12::zeros();
         let mut rot = [Matrix3::identity(); 2];
-        for (k, rot_k) in rot.iter_mut().enumerate() {
-            let b = self.body(k);
+        for (k, b) in Pose::both(&self.x).iter().enumerate() {
             let rel = r_at * (b.position - rotator.position);
             let rel_dot = r_at * (b.velocity - rotator.velocity) - w_a.cross(&rel);
-            let r_rel = r_at * b.attitude.to_rotation_matrix().into_inner();
+            let r_rel = r_at * b.rotation;
             let psi = euler_zyx(&r_rel);
             // angular velocity of the body relative to A, in body axes
             let w_rel = b.omega - r_rel.transpose() * w_a;
             let psi_dot = euler_rate_matrix_inverse(&psi)
                 .map(|p_inv| p_inv * w_rel)
                 .unwrap_or_else(|| Vector3::repeat(f64::NAN));
-            *rot_k = r_rel;
+            rot[k] = r_rel;
             x.fixed_rows_mut::<3>(6 * k).copy_from(&rel);
             x.fixed_rows_mut::<3>(6 * k + 3).copy_from(&psi);
             x_dot.fixed_rows_mut::<3>(6 * k).copy_from(&rel_dot);
@@ -230,13 +284,13 @@ impl<'a> Plant<'a> {
     /// Cable wrenches on B and C: force in N and moment about the body origin in N.
     fn cable_wrenches(
         &self,
-        bodies: &[(BodyState, Matrix3<f64>); 2],
+        bodies: &[Pose; 2],
         rotator: &RotatorFrame,
         tension: &Vector12,
     ) -> [Wrench; 2] {
         let g = &self.params.geometry;
-        let (spreader, r_b) = &bodies[0];
-        let (effector, r_c) = &bodies[1];
+        let [spreader, effector] = bodies;
+        let (r_b, r_c) = (&spreader.rotation, &effector.rotation);
         let mut on = [Wrench::default(); 2];
         for i in 0..CABLES {
             let t = tension[i];
@@ -273,10 +327,8 @@ impl<'a> Plant<'a> {
         let g = &self.params.geometry;
         let rotator = &frame.motion;
         let w_a_n = frame.omega_n();
-        let spreader = state.body(0);
-        let effector = state.body(1);
-        let r_b = spreader.attitude.to_rotation_matrix().into_inner();
-        let r_c = effector.attitude.to_rotation_matrix().into_inner();
+        let [spreader, effector] = Pose::both(&state.x);
+        let (r_b, r_c) = (spreader.rotation, effector.rotation);
         let mut loads = CableLoads {
             length: [0.0; CABLES],
             length_rate: [0.0; CABLES],
@@ -288,7 +340,7 @@ impl<'a> Plant<'a> {
             let a_pt = rotator.position + arm_a;
             let a_vel = rotator.velocity + w_a_n.cross(&arm_a);
             let b_pt = spreader.position + r_b * g.spreader[i];
-            let b_vel = spreader.point_velocity(&r_b, &g.spreader[i]);
+            let b_vel = spreader.velocity + r_b * spreader.omega.cross(&g.spreader[i]);
             // the segment leaving the rotator ends at the spreader point or at the pulley
             let (end, end_vel) = if i < 6 {
                 (b_pt, b_vel)
@@ -296,7 +348,7 @@ impl<'a> Plant<'a> {
                 let c_local = g.effector[i - 6];
                 (
                     effector.position + r_c * c_local,
-                    effector.point_velocity(&r_c, &c_local),
+                    effector.velocity + r_c * effector.omega.cross(&c_local),
                 )
             };
             let (up, l1) = unit_or_zero(a_pt - end);
@@ -323,11 +375,7 @@ impl<'a> Plant<'a> {
         rotator: &RotatorFrame,
         tension: &Vector12,
     ) -> StateVector {
-        let bodies = [0, 1].map(|k| {
-            let b = state.body(k);
-            let r = b.attitude.to_rotation_matrix().into_inner();
-            (b, r)
-        });
+        let bodies = Pose::both(&state.x);
         let wrenches = self.cable_wrenches(&bodies, rotator, tension);
         let gravity = Vector3::new(0.0, 0.0, self.params.gravity);
         let mut dx = StateVector::zeros();
@@ -336,17 +384,11 @@ impl<'a> Plant<'a> {
             .enumerate()
         {
             let o = BODY[k];
-            let (s, rot) = &bodies[k];
-            let q_raw = Quaternion::new(
-                state.x[o + 6],
-                state.x[o + 7],
-                state.x[o + 8],
-                state.x[o + 9],
-            );
+            let s = &bodies[k];
             let acc = gravity + wrenches[k].force / body.mass;
-            let tau = rot.transpose() * wrenches[k].moment;
+            let tau = s.rotation.transpose() * wrenches[k].moment;
             let omega_dot = euler_equations(body, &s.omega, &tau);
-            let q_dot = q_raw * Quaternion::from_imag(s.omega) * 0.5;
+            let q_dot = s.quaternion * Quaternion::from_imag(s.omega) * 0.5;
             dx.fixed_rows_mut::<3>(o).copy_from(&s.velocity);
             dx.fixed_rows_mut::<3>(o + 3).copy_from(&acc);
             dx[o + 6] = q_dot.w;
