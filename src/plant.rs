@@ -19,7 +19,7 @@ use crate::kinematics::{
     euler_rate_matrix, euler_rate_matrix_inverse, euler_zyx, Configuration, Vector12, CABLES,
     MIN_CABLE_LENGTH,
 };
-use crate::params::{Body, Params};
+use crate::params::{Body, Geometry, Params};
 use crate::rotator::RotatorFrame;
 use nalgebra::{Matrix3, Quaternion, SVector, UnitQuaternion, Vector3};
 
@@ -96,7 +96,7 @@ impl Pose {
 
     /// Both bodies: [spreader, effector].
     fn both(x: &StateVector) -> [Self; 2] {
-        BODY.map(|o| Self::read(x, o))
+        [Self::read(x, BODY[0]), Self::read(x, BODY[1])]
     }
 }
 
@@ -254,13 +254,98 @@ impl PlantState {
     }
 }
 
-fn unit_or_zero(v: Vector3<f64>) -> (Vector3<f64>, f64) {
-    let l = v.norm();
-    if l < MIN_CABLE_LENGTH {
-        (Vector3::zeros(), l)
-    } else {
-        (v / l, l)
+/// Cables of each kind: 1-6 run straight from the rotator to the spreader, 7-12 over a pulley.
+const PER_KIND: usize = CABLES / 2;
+
+/// One 3-vector per cable of a kind, stored axis by axis (a struct of arrays) so that the loops
+/// over the cables compile to packed SIMD arithmetic, two cables at a time.
+#[derive(Debug, Default, Clone, Copy)]
+struct PerCable {
+    x: [f64; PER_KIND],
+    y: [f64; PER_KIND],
+    z: [f64; PER_KIND],
+}
+
+impl PerCable {
+    fn from_vectors(v: &[Vector3<f64>]) -> Self {
+        let mut s = Self::default();
+        for (i, v) in v.iter().enumerate() {
+            s.set(i, v);
+        }
+        s
     }
+
+    fn get(&self, i: usize) -> Vector3<f64> {
+        Vector3::new(self.x[i], self.y[i], self.z[i])
+    }
+
+    fn set(&mut self, i: usize, v: &Vector3<f64>) {
+        (self.x[i], self.y[i], self.z[i]) = (v.x, v.y, v.z);
+    }
+
+    /// The sum over the cables.
+    fn sum(&self) -> Vector3<f64> {
+        Vector3::new(sum6(&self.x), sum6(&self.y), sum6(&self.z))
+    }
+}
+
+/// The sum of six numbers, added pairwise so that it vectorizes.
+fn sum6(v: &[f64; PER_KIND]) -> f64 {
+    (v[0] + v[2] + v[4]) + (v[1] + v[3] + v[5])
+}
+
+/// The cable anchor points of Table I in their bodies' axes, by cable kind.
+struct Anchors {
+    /// Cables 1-6: rotator points A_i.
+    direct_a: PerCable,
+    /// Cables 1-6: spreader points B_i.
+    direct_b: PerCable,
+    /// Cables 7-12: rotator points A_i.
+    pulley_a: PerCable,
+    /// Cables 7-12: spreader points B_i.
+    pulley_b: PerCable,
+    /// Cables 7-12: end-effector pulleys C_k.
+    pulley_c: PerCable,
+}
+
+impl Anchors {
+    fn new(g: &Geometry) -> Self {
+        let (direct, pulley) = (0..PER_KIND, PER_KIND..CABLES);
+        Self {
+            direct_a: PerCable::from_vectors(&g.rotator[direct.clone()]),
+            direct_b: PerCable::from_vectors(&g.spreader[direct]),
+            pulley_a: PerCable::from_vectors(&g.rotator[pulley.clone()]),
+            pulley_b: PerCable::from_vectors(&g.spreader[pulley]),
+            pulley_c: PerCable::from_vectors(&g.effector),
+        }
+    }
+}
+
+/// A rigid body's placement in N as the cable loops need it.
+struct Placement<'p> {
+    position: &'p Vector3<f64>,
+    rotation: &'p Matrix3<f64>,
+}
+
+impl Placement<'_> {
+    /// The arm in N from the body origin to the body point `local`, and the point itself.
+    fn place(&self, local: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+        let arm = self.rotation * local;
+        (arm, self.position + arm)
+    }
+}
+
+/// A cable segment's vector `d` (m), its length and 1 / length: 0 for a segment shorter than
+/// [`MIN_CABLE_LENGTH`], whose direction is undefined, so that it pulls nowhere and its length
+/// rate is 0.
+fn segment(d: Vector3<f64>) -> (Vector3<f64>, f64, f64) {
+    let length = d.norm();
+    let inv_length = if length < MIN_CABLE_LENGTH {
+        0.0
+    } else {
+        1.0 / length
+    };
+    (d, length, inv_length)
 }
 
 /// Accumulates force and moment on a body.
@@ -270,15 +355,49 @@ struct Wrench {
     moment: Vector3<f64>,
 }
 
+/// Forces of one cable kind at their attachment points, with their moments about the body
+/// origin, both in N.
+#[derive(Default)]
+struct PointForces {
+    force: PerCable,
+    moment: PerCable,
+}
+
+impl PointForces {
+    fn set(&mut self, i: usize, arm: &Vector3<f64>, f: &Vector3<f64>) {
+        self.force.set(i, f);
+        self.moment.set(i, &arm.cross(f));
+    }
+
+    /// Adds a second force at the same point.
+    fn add(&mut self, i: usize, arm: &Vector3<f64>, f: &Vector3<f64>) {
+        self.force.set(i, &(self.force.get(i) + f));
+        self.moment.set(i, &(self.moment.get(i) + arm.cross(f)));
+    }
+
+    /// The total, as a wrench about the body origin.
+    fn total(&self) -> Wrench {
+        Wrench {
+            force: self.force.sum(),
+            moment: self.moment.sum(),
+        }
+    }
+}
+
 /// The inertial plant.
 pub struct Plant<'a> {
     params: &'a Params,
+    /// The anchor points of `params.geometry`, laid out for the loops over the cables.
+    anchors: Anchors,
 }
 
 impl<'a> Plant<'a> {
     /// A plant with these parameters.
     pub fn new(params: &'a Params) -> Self {
-        Self { params }
+        Self {
+            params,
+            anchors: Anchors::new(&params.geometry),
+        }
     }
 
     /// Cable wrenches on B and C: force in N and moment about the body origin in N.
@@ -288,33 +407,33 @@ impl<'a> Plant<'a> {
         rotator: &RotatorFrame,
         tension: &Vector12,
     ) -> [Wrench; 2] {
-        let g = &self.params.geometry;
-        let [spreader, effector] = bodies;
-        let (r_b, r_c) = (&spreader.rotation, &effector.rotation);
-        let mut on = [Wrench::default(); 2];
-        for i in 0..CABLES {
-            let t = tension[i];
-            let a_pt = rotator.motion.position + rotator.rotation * g.rotator[i];
-            let arm_b = r_b * g.spreader[i];
-            let b_pt = spreader.position + arm_b;
-            if i < 6 {
-                let f = t * unit_or_zero(a_pt - b_pt).0;
-                on[0].force += f;
-                on[0].moment += arm_b.cross(&f);
-            } else {
-                let arm_c = r_c * g.effector[i - 6];
-                let c_pt = effector.position + arm_c;
-                let v_hat = unit_or_zero(a_pt - c_pt).0;
-                let w_hat = unit_or_zero(b_pt - c_pt).0;
-                let f_c = t * (v_hat + w_hat);
-                on[1].force += f_c;
-                on[1].moment += arm_c.cross(&f_c);
-                let f_b = -t * w_hat;
-                on[0].force += f_b;
-                on[0].moment += arm_b.cross(&f_b);
-            }
+        let (a, b, c) = placements(rotator, bodies);
+        let an = &self.anchors;
+        // Each loop runs over one cable kind with no dependence between the cables, so that it
+        // vectorizes; the sums over the cables come after.
+        // on_b[i] holds the forces of cables i and 6 + i on the spreader, whose points B_i and
+        // B_6+i are distinct: their moments are summed last
+        let mut on_b = PointForces::default();
+        for i in 0..PER_KIND {
+            let (_, a_pt) = a.place(&an.direct_a.get(i));
+            let (arm_b, b_pt) = b.place(&an.direct_b.get(i));
+            let (d, _, inv) = segment(a_pt - b_pt);
+            on_b.set(i, &arm_b, &(d * (tension[i] * inv)));
         }
-        on
+        // a pulley cable pulls C_k toward A_i and toward B_i, and B_i toward C_k
+        let mut on_c = PointForces::default();
+        for i in 0..PER_KIND {
+            let t = tension[PER_KIND + i];
+            let (_, a_pt) = a.place(&an.pulley_a.get(i));
+            let (arm_b, b_pt) = b.place(&an.pulley_b.get(i));
+            let (arm_c, c_pt) = c.place(&an.pulley_c.get(i));
+            let (up, _, inv_up) = segment(a_pt - c_pt);
+            let (down, _, inv_down) = segment(b_pt - c_pt);
+            let f_down = down * (t * inv_down);
+            on_b.add(i, &arm_b, &-f_down);
+            on_c.set(i, &arm_c, &(up * (t * inv_up) + f_down));
+        }
+        [on_b.total(), on_c.total()]
     }
 
     /// Lengths, length rates and the load on the rotator for the given tensions.
@@ -324,48 +443,48 @@ impl<'a> Plant<'a> {
         frame: &RotatorFrame,
         tension: &Vector12,
     ) -> CableLoads {
-        let g = &self.params.geometry;
-        let rotator = &frame.motion;
-        let w_a_n = frame.omega_n();
-        let [spreader, effector] = Pose::both(&state.x);
-        let (r_b, r_c) = (spreader.rotation, effector.rotation);
-        let mut loads = CableLoads {
-            length: [0.0; CABLES],
-            length_rate: [0.0; CABLES],
-            rotator_force: Vector3::zeros(),
-            rotator_moment: Vector3::zeros(),
-        };
-        for i in 0..CABLES {
-            let arm_a = frame.rotation * g.rotator[i];
-            let a_pt = rotator.position + arm_a;
-            let a_vel = rotator.velocity + w_a_n.cross(&arm_a);
-            let b_pt = spreader.position + r_b * g.spreader[i];
-            let b_vel = spreader.velocity + r_b * spreader.omega.cross(&g.spreader[i]);
-            // the segment leaving the rotator ends at the spreader point or at the pulley
-            let (end, end_vel) = if i < 6 {
-                (b_pt, b_vel)
-            } else {
-                let c_local = g.effector[i - 6];
-                (
-                    effector.position + r_c * c_local,
-                    effector.velocity + r_c * effector.omega.cross(&c_local),
-                )
-            };
-            let (up, l1) = unit_or_zero(a_pt - end);
-            let mut length = l1;
-            let mut rate = up.dot(&(a_vel - end_vel));
-            if i >= 6 {
-                let (w_hat, l2) = unit_or_zero(b_pt - end);
-                length += l2;
-                rate += w_hat.dot(&(b_vel - end_vel));
-            }
-            let f_rot = -tension[i] * up;
-            loads.rotator_force += f_rot;
-            loads.rotator_moment += arm_a.cross(&f_rot);
-            loads.length[i] = length;
-            loads.length_rate[i] = rate;
+        let bodies = Pose::both(&state.x);
+        let (a, b, c) = placements(frame, &bodies);
+        let [spreader, effector] = &bodies;
+        let an = &self.anchors;
+        // point velocities v + w x arm, with the angular velocities in N
+        let velocity = |v: &Vector3<f64>, w: &Vector3<f64>, arm: &Vector3<f64>| v + w.cross(arm);
+        let (v_a, w_a) = (&frame.motion.velocity, frame.omega_n());
+        let (v_b, w_b) = (&spreader.velocity, spreader.rotation * spreader.omega);
+        let (v_c, w_c) = (&effector.velocity, effector.rotation * effector.omega);
+        let mut length = [0.0; CABLES];
+        let mut length_rate = [0.0; CABLES];
+        // the forces of the segments leaving the rotator on it, at its points A_i
+        let mut on_a = PointForces::default();
+        for i in 0..PER_KIND {
+            let (arm_a, a_pt) = a.place(&an.direct_a.get(i));
+            let (arm_b, b_pt) = b.place(&an.direct_b.get(i));
+            let (d, l, inv) = segment(a_pt - b_pt);
+            let rel_vel = velocity(v_a, &w_a, &arm_a) - velocity(v_b, &w_b, &arm_b);
+            length[i] = l;
+            length_rate[i] = d.dot(&rel_vel) * inv;
+            on_a.set(i, &arm_a, &(d * (-tension[i] * inv)));
         }
-        loads
+        for i in 0..PER_KIND {
+            let (arm_a, a_pt) = a.place(&an.pulley_a.get(i));
+            let (arm_b, b_pt) = b.place(&an.pulley_b.get(i));
+            let (arm_c, c_pt) = c.place(&an.pulley_c.get(i));
+            let (up, l_up, inv_up) = segment(a_pt - c_pt);
+            let (down, l_down, inv_down) = segment(b_pt - c_pt);
+            let vel_c = velocity(v_c, &w_c, &arm_c);
+            let up_vel = velocity(v_a, &w_a, &arm_a) - vel_c;
+            let down_vel = velocity(v_b, &w_b, &arm_b) - vel_c;
+            length[PER_KIND + i] = l_up + l_down;
+            length_rate[PER_KIND + i] = up.dot(&up_vel) * inv_up + down.dot(&down_vel) * inv_down;
+            on_a.add(i, &arm_a, &(up * (-tension[PER_KIND + i] * inv_up)));
+        }
+        let on_a = on_a.total();
+        CableLoads {
+            length,
+            length_rate,
+            rotator_force: on_a.force,
+            rotator_moment: on_a.moment,
+        }
     }
 
     /// The time derivative of the state under the applied tensions.
@@ -399,6 +518,19 @@ impl<'a> Plant<'a> {
         }
         dx
     }
+}
+
+/// The placements of the rotator, the spreader and the end-effector.
+fn placements<'p>(
+    rotator: &'p RotatorFrame,
+    bodies: &'p [Pose; 2],
+) -> (Placement<'p>, Placement<'p>, Placement<'p>) {
+    let place = |position, rotation| Placement { position, rotation };
+    (
+        place(&rotator.motion.position, &rotator.rotation),
+        place(&bodies[0].position, &bodies[0].rotation),
+        place(&bodies[1].position, &bodies[1].rotation),
+    )
 }
 
 /// Euler's equations for principal inertia: dw/dt = I^-1 (tau - w x I w).
