@@ -16,8 +16,7 @@
 //! the rotator = g minus the rotator's); a torque-free body keeps its angular momentum in N.
 
 use crate::kinematics::{
-    euler_rate_matrix, euler_rate_matrix_inverse, euler_zyx, Configuration, Vector12, CABLES,
-    MIN_CABLE_LENGTH,
+    euler_rate_matrix, euler_zyx, Configuration, Vector12, CABLES, MIN_CABLE_LENGTH,
 };
 use crate::params::{Body, Geometry, Params};
 use crate::rotator::RotatorFrame;
@@ -235,9 +234,7 @@ impl PlantState {
             let psi = euler_zyx(&r_rel);
             // angular velocity of the body relative to A, in body axes
             let w_rel = b.omega - r_rel.transpose() * w_a;
-            let psi_dot = euler_rate_matrix_inverse(&psi)
-                .map(|p_inv| p_inv * w_rel)
-                .unwrap_or_else(|| Vector3::repeat(f64::NAN));
+            let psi_dot = euler_rates(&r_rel, &w_rel);
             rot[k] = r_rel;
             x.fixed_rows_mut::<3>(6 * k).copy_from(&rel);
             x.fixed_rows_mut::<3>(6 * k + 3).copy_from(&psi);
@@ -518,6 +515,27 @@ impl<'a> Plant<'a> {
         }
         dx
     }
+}
+
+/// The zyx Euler angle rates dPsi/dt = P(Psi)^-1 w of a body with attitude `r` (= R(Psi)) and
+/// angular velocity `w` in body axes, as [`euler_rate_matrix_inverse`](crate::kinematics::euler_rate_matrix_inverse) gives them, but with the
+/// sines and cosines of roll and pitch read from the bottom row of `r` instead of recomputed from
+/// the angles: r[2,.] = (-sin(pitch), sin(roll) cos(pitch), cos(roll) cos(pitch)). NaN at pitch
+/// = +-90 degrees, where the angles lock.
+fn euler_rates(r: &Matrix3<f64>, w: &Vector3<f64>) -> Vector3<f64> {
+    let (sin_pitch, r21, r22) = (-r[(2, 0)], r[(2, 1)], r[(2, 2)]);
+    let cos_pitch_sq = r21 * r21 + r22 * r22;
+    let cos_pitch = cos_pitch_sq.sqrt();
+    if cos_pitch < 1e-12 {
+        return Vector3::repeat(f64::NAN);
+    }
+    // sin(roll) w_y + cos(roll) w_z, times cos(pitch)
+    let yaw_rate = (r21 * w.y + r22 * w.z) / cos_pitch_sq;
+    Vector3::new(
+        w.x + sin_pitch * yaw_rate,
+        (r22 * w.y - r21 * w.z) / cos_pitch,
+        yaw_rate,
+    )
 }
 
 /// The placements of the rotator, the spreader and the end-effector.
