@@ -2,7 +2,8 @@
 //! inertial NED frame N, written independently of the controller's rotator-frame model.
 //!
 //! Each body has its position p and velocity v in N, a unit quaternion q (body to N, free of
-//! gimbal lock) and its angular velocity w in body axes:
+//! gimbal lock; renormalized after each integrator step, so that the stage states in between
+//! stand for the attitude of q / |q|) and its angular velocity w in body axes:
 //!
 //!   m dv/dt = m g + sum of cable forces,           dp/dt = v,
 //!   I dw/dt = tau - w x (I w)  (Euler's equations), dq/dt = q (x) (0, w) / 2.
@@ -46,7 +47,7 @@ pub struct BodyState {
 /// The rotation matrix of q / |q|.
 ///
 /// The integrator's stage states (x + k dt/2) carry quaternions slightly off unit length, so q is
-/// not assumed to be a unit quaternion; dividing its quadratic form by |q|^2 keeps the matrix
+/// not assumed to be a unit quaternion; scaling the quadratic terms by 2 / |q|^2 keeps the matrix
 /// orthogonal without the square root that normalizing q would take.
 fn rotation_matrix(q: &Quaternion<f64>) -> Matrix3<f64> {
     let (w, i, j, k) = (q.w, q.i, q.j, q.k);
@@ -332,28 +333,28 @@ impl Placement<'_> {
     }
 }
 
-/// A cable segment's vector `d` (m), its length and 1 / length: 0 for a segment shorter than
+/// The length of a cable segment `d` (m) and 1 / length: 0 for a segment shorter than
 /// [`MIN_CABLE_LENGTH`], whose direction is undefined, so that it pulls nowhere and its length
-/// rate is 0.
-fn segment(d: Vector3<f64>) -> (Vector3<f64>, f64, f64) {
+/// rate is 0. Scaling by 1 / length takes one division per segment rather than three.
+fn length_and_inverse(d: &Vector3<f64>) -> (f64, f64) {
     let length = d.norm();
     let inv_length = if length < MIN_CABLE_LENGTH {
         0.0
     } else {
         1.0 / length
     };
-    (d, length, inv_length)
+    (length, inv_length)
 }
 
-/// Accumulates force and moment on a body.
+/// Force and moment on a body.
 #[derive(Default, Clone, Copy)]
 struct Wrench {
     force: Vector3<f64>,
     moment: Vector3<f64>,
 }
 
-/// Forces of one cable kind at their attachment points, with their moments about the body
-/// origin, both in N.
+/// Cable forces at six attachment points, one slot per cable of a kind, with their moments about
+/// the body origin, both in N. A slot may collect the forces of two cables, each at its own arm.
 #[derive(Default)]
 struct PointForces {
     force: PerCable,
@@ -407,14 +408,14 @@ impl<'a> Plant<'a> {
         let (a, b, c) = placements(rotator, bodies);
         let an = &self.anchors;
         // Each loop runs over one cable kind with no dependence between the cables, so that it
-        // vectorizes; the sums over the cables come after.
-        // on_b[i] holds the forces of cables i and 6 + i on the spreader, whose points B_i and
-        // B_6+i are distinct: their moments are summed last
+        // vectorizes; the sums over the cables come after. Slot i of on_b collects the pulls of
+        // cables i + 1 and i + 7 on the spreader.
         let mut on_b = PointForces::default();
         for i in 0..PER_KIND {
             let (_, a_pt) = a.place(&an.direct_a.get(i));
             let (arm_b, b_pt) = b.place(&an.direct_b.get(i));
-            let (d, _, inv) = segment(a_pt - b_pt);
+            let d = a_pt - b_pt;
+            let (_, inv) = length_and_inverse(&d);
             on_b.set(i, &arm_b, &(d * (tension[i] * inv)));
         }
         // a pulley cable pulls C_k toward A_i and toward B_i, and B_i toward C_k
@@ -424,8 +425,9 @@ impl<'a> Plant<'a> {
             let (_, a_pt) = a.place(&an.pulley_a.get(i));
             let (arm_b, b_pt) = b.place(&an.pulley_b.get(i));
             let (arm_c, c_pt) = c.place(&an.pulley_c.get(i));
-            let (up, _, inv_up) = segment(a_pt - c_pt);
-            let (down, _, inv_down) = segment(b_pt - c_pt);
+            let (up, down) = (a_pt - c_pt, b_pt - c_pt);
+            let (_, inv_up) = length_and_inverse(&up);
+            let (_, inv_down) = length_and_inverse(&down);
             let f_down = down * (t * inv_down);
             on_b.add(i, &arm_b, &-f_down);
             on_c.set(i, &arm_c, &(up * (t * inv_up) + f_down));
@@ -451,12 +453,14 @@ impl<'a> Plant<'a> {
         let (v_c, w_c) = (&effector.velocity, effector.rotation * effector.omega);
         let mut length = [0.0; CABLES];
         let mut length_rate = [0.0; CABLES];
-        // the forces of the segments leaving the rotator on it, at its points A_i
+        // the pulls of the segments leaving the rotator, at its points A_i; slot i collects
+        // cables i + 1 and i + 7
         let mut on_a = PointForces::default();
         for i in 0..PER_KIND {
             let (arm_a, a_pt) = a.place(&an.direct_a.get(i));
             let (arm_b, b_pt) = b.place(&an.direct_b.get(i));
-            let (d, l, inv) = segment(a_pt - b_pt);
+            let d = a_pt - b_pt;
+            let (l, inv) = length_and_inverse(&d);
             let rel_vel = velocity(v_a, &w_a, &arm_a) - velocity(v_b, &w_b, &arm_b);
             length[i] = l;
             length_rate[i] = d.dot(&rel_vel) * inv;
@@ -466,8 +470,9 @@ impl<'a> Plant<'a> {
             let (arm_a, a_pt) = a.place(&an.pulley_a.get(i));
             let (arm_b, b_pt) = b.place(&an.pulley_b.get(i));
             let (arm_c, c_pt) = c.place(&an.pulley_c.get(i));
-            let (up, l_up, inv_up) = segment(a_pt - c_pt);
-            let (down, l_down, inv_down) = segment(b_pt - c_pt);
+            let (up, down) = (a_pt - c_pt, b_pt - c_pt);
+            let (l_up, inv_up) = length_and_inverse(&up);
+            let (l_down, inv_down) = length_and_inverse(&down);
             let vel_c = velocity(v_c, &w_c, &arm_c);
             let up_vel = velocity(v_a, &w_a, &arm_a) - vel_c;
             let down_vel = velocity(v_b, &w_b, &arm_b) - vel_c;
@@ -518,10 +523,13 @@ impl<'a> Plant<'a> {
 }
 
 /// The zyx Euler angle rates dPsi/dt = P(Psi)^-1 w of a body with attitude `r` (= R(Psi)) and
-/// angular velocity `w` in body axes, as [`euler_rate_matrix_inverse`](crate::kinematics::euler_rate_matrix_inverse) gives them, but with the
+/// angular velocity `w` in body axes, as [`euler_rate_matrix_inverse`] gives them, but with the
 /// sines and cosines of roll and pitch read from the bottom row of `r` instead of recomputed from
-/// the angles: r[2,.] = (-sin(pitch), sin(roll) cos(pitch), cos(roll) cos(pitch)). NaN at pitch
-/// = +-90 degrees, where the angles lock.
+/// the angles (which saves two sin_cos per body):
+/// r[2,.] = (-sin(pitch), sin(roll) cos(pitch), cos(roll) cos(pitch)).
+/// NaN at pitch = +-90 degrees, where the angles lock.
+///
+/// [`euler_rate_matrix_inverse`]: crate::kinematics::euler_rate_matrix_inverse
 fn euler_rates(r: &Matrix3<f64>, w: &Vector3<f64>) -> Vector3<f64> {
     let (sin_pitch, r21, r22) = (-r[(2, 0)], r[(2, 1)], r[(2, 2)]);
     let cos_pitch_sq = r21 * r21 + r22 * r22;
