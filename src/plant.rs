@@ -2,7 +2,8 @@
 //! inertial NED frame N, written independently of the controller's rotator-frame model.
 //!
 //! Each body has its position p and velocity v in N, a unit quaternion q (body to N, free of
-//! gimbal lock) and its angular velocity w in body axes:
+//! gimbal lock; renormalized after each integrator step, so that the stage states in between
+//! stand for the attitude of q / |q|) and its angular velocity w in body axes:
 //!
 //!   m dv/dt = m g + sum of cable forces,           dp/dt = v,
 //!   I dw/dt = tau - w x (I w)  (Euler's equations), dq/dt = q (x) (0, w) / 2.
@@ -16,10 +17,9 @@
 //! the rotator = g minus the rotator's); a torque-free body keeps its angular momentum in N.
 
 use crate::kinematics::{
-    euler_rate_matrix, euler_rate_matrix_inverse, euler_zyx, Configuration, Vector12, CABLES,
-    MIN_CABLE_LENGTH,
+    euler_rate_matrix, euler_zyx, Configuration, Vector12, CABLES, MIN_CABLE_LENGTH,
 };
-use crate::params::{Body, Params};
+use crate::params::{Body, Geometry, Params};
 use crate::rotator::RotatorFrame;
 use nalgebra::{Matrix3, Quaternion, SVector, UnitQuaternion, Vector3};
 
@@ -42,6 +42,62 @@ pub struct BodyState {
     pub attitude: UnitQuaternion<f64>,
     /// Angular velocity in body axes (rad/s).
     pub omega: Vector3<f64>,
+}
+
+/// The rotation matrix of q / |q|.
+///
+/// The integrator's stage states (x + k dt/2) carry quaternions slightly off unit length, so q is
+/// not assumed to be a unit quaternion; scaling the quadratic terms by 2 / |q|^2 keeps the matrix
+/// orthogonal without the square root that normalizing q would take.
+fn rotation_matrix(q: &Quaternion<f64>) -> Matrix3<f64> {
+    let (w, i, j, k) = (q.w, q.i, q.j, q.k);
+    let s = 2.0 / q.norm_squared();
+    let (si, sj, sk) = (s * i, s * j, s * k);
+    let (ii, jj, kk) = (si * i, sj * j, sk * k);
+    let (ij, ik, jk) = (si * j, si * k, sj * k);
+    let (wi, wj, wk) = (si * w, sj * w, sk * w);
+    Matrix3::new(
+        1.0 - (jj + kk),
+        ij - wk,
+        ik + wj,
+        ij + wk,
+        1.0 - (ii + kk),
+        jk - wi,
+        ik - wj,
+        jk + wi,
+        1.0 - (ii + jj),
+    )
+}
+
+/// One body's state as the dynamics read it from the state vector: the quaternion as stored
+/// (not renormalized) and its rotation matrix.
+struct Pose {
+    position: Vector3<f64>,
+    velocity: Vector3<f64>,
+    /// The stored quaternion, body to N.
+    quaternion: Quaternion<f64>,
+    /// The rotation of the normalized quaternion: body to N.
+    rotation: Matrix3<f64>,
+    /// Angular velocity in body axes.
+    omega: Vector3<f64>,
+}
+
+impl Pose {
+    fn read(x: &StateVector, o: usize) -> Self {
+        let quaternion = Quaternion::new(x[o + 6], x[o + 7], x[o + 8], x[o + 9]);
+        Self {
+            position: x.fixed_rows::<3>(o).into_owned(),
+            velocity: x.fixed_rows::<3>(o + 3).into_owned(),
+            rotation: rotation_matrix(&quaternion),
+            quaternion,
+            omega: x.fixed_rows::<3>(o + 10).into_owned(),
+        }
+    }
+
+    /// Both bodies: [spreader, effector].
+    fn both(x: &StateVector) -> [Self; 2] {
+        [Self::read(x, BODY[0]), Self::read(x, BODY[1])]
+    }
 }
 
 impl BodyState {
@@ -147,8 +203,7 @@ impl PlantState {
     /// Renormalizes both quaternions (after each integrator step).
     pub fn normalize(&mut self) {
         for &o in &BODY {
-            let b = BodyState::read(&self.x, o);
-            b.write(&mut self.x, o);
+            self.x.fixed_rows_mut::<4>(o + 6).normalize_mut();
         }
     }
 
@@ -173,18 +228,15 @@ impl PlantState {
         let mut x = Vector12::zeros();
         let mut x_dot = Vector12::zeros();
         let mut rot = [Matrix3::identity(); 2];
-        for (k, rot_k) in rot.iter_mut().enumerate() {
-            let b = self.body(k);
+        for (k, b) in Pose::both(&self.x).iter().enumerate() {
             let rel = r_at * (b.position - rotator.position);
             let rel_dot = r_at * (b.velocity - rotator.velocity) - w_a.cross(&rel);
-            let r_rel = r_at * b.attitude.to_rotation_matrix().into_inner();
+            let r_rel = r_at * b.rotation;
             let psi = euler_zyx(&r_rel);
             // angular velocity of the body relative to A, in body axes
             let w_rel = b.omega - r_rel.transpose() * w_a;
-            let psi_dot = euler_rate_matrix_inverse(&psi)
-                .map(|p_inv| p_inv * w_rel)
-                .unwrap_or_else(|| Vector3::repeat(f64::NAN));
-            *rot_k = r_rel;
+            let psi_dot = euler_rates(&r_rel, &w_rel);
+            rot[k] = r_rel;
             x.fixed_rows_mut::<3>(6 * k).copy_from(&rel);
             x.fixed_rows_mut::<3>(6 * k + 3).copy_from(&psi);
             x_dot.fixed_rows_mut::<3>(6 * k).copy_from(&rel_dot);
@@ -200,67 +252,187 @@ impl PlantState {
     }
 }
 
-fn unit_or_zero(v: Vector3<f64>) -> (Vector3<f64>, f64) {
-    let l = v.norm();
-    if l < MIN_CABLE_LENGTH {
-        (Vector3::zeros(), l)
-    } else {
-        (v / l, l)
+/// Cables of each kind: 1-6 run straight from the rotator to the spreader, 7-12 over a pulley.
+const PER_KIND: usize = CABLES / 2;
+
+/// One 3-vector per cable of a kind, stored axis by axis (a struct of arrays) so that the loops
+/// over the cables compile to packed SIMD arithmetic, two cables at a time.
+#[derive(Debug, Default, Clone, Copy)]
+struct PerCable {
+    x: [f64; PER_KIND],
+    y: [f64; PER_KIND],
+    z: [f64; PER_KIND],
+}
+
+impl PerCable {
+    fn from_vectors(v: &[Vector3<f64>]) -> Self {
+        let mut s = Self::default();
+        for (i, v) in v.iter().enumerate() {
+            s.set(i, v);
+        }
+        s
+    }
+
+    fn get(&self, i: usize) -> Vector3<f64> {
+        Vector3::new(self.x[i], self.y[i], self.z[i])
+    }
+
+    fn set(&mut self, i: usize, v: &Vector3<f64>) {
+        (self.x[i], self.y[i], self.z[i]) = (v.x, v.y, v.z);
+    }
+
+    /// The sum over the cables.
+    fn sum(&self) -> Vector3<f64> {
+        Vector3::new(sum6(&self.x), sum6(&self.y), sum6(&self.z))
     }
 }
 
-/// Accumulates force and moment on a body.
+/// The sum of six numbers, added pairwise so that it vectorizes.
+fn sum6(v: &[f64; PER_KIND]) -> f64 {
+    (v[0] + v[2] + v[4]) + (v[1] + v[3] + v[5])
+}
+
+/// The cable anchor points of Table I in their bodies' axes, by cable kind.
+struct Anchors {
+    /// Cables 1-6: rotator points A_i.
+    direct_a: PerCable,
+    /// Cables 1-6: spreader points B_i.
+    direct_b: PerCable,
+    /// Cables 7-12: rotator points A_i.
+    pulley_a: PerCable,
+    /// Cables 7-12: spreader points B_i.
+    pulley_b: PerCable,
+    /// Cables 7-12: end-effector pulleys C_k.
+    pulley_c: PerCable,
+}
+
+impl Anchors {
+    fn new(g: &Geometry) -> Self {
+        let (direct, pulley) = (0..PER_KIND, PER_KIND..CABLES);
+        Self {
+            direct_a: PerCable::from_vectors(&g.rotator[direct.clone()]),
+            direct_b: PerCable::from_vectors(&g.spreader[direct]),
+            pulley_a: PerCable::from_vectors(&g.rotator[pulley.clone()]),
+            pulley_b: PerCable::from_vectors(&g.spreader[pulley]),
+            pulley_c: PerCable::from_vectors(&g.effector),
+        }
+    }
+}
+
+/// A rigid body's placement in N as the cable loops need it.
+struct Placement<'p> {
+    position: &'p Vector3<f64>,
+    rotation: &'p Matrix3<f64>,
+}
+
+impl Placement<'_> {
+    /// The arm in N from the body origin to the body point `local`, and the point itself.
+    fn place(&self, local: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+        let arm = self.rotation * local;
+        (arm, self.position + arm)
+    }
+}
+
+/// The length of a cable segment `d` (m) and 1 / length: 0 for a segment shorter than
+/// [`MIN_CABLE_LENGTH`], whose direction is undefined, so that it pulls nowhere and its length
+/// rate is 0. Scaling by 1 / length takes one division per segment rather than three.
+fn length_and_inverse(d: &Vector3<f64>) -> (f64, f64) {
+    let length = d.norm();
+    let inv_length = if length < MIN_CABLE_LENGTH {
+        0.0
+    } else {
+        1.0 / length
+    };
+    (length, inv_length)
+}
+
+/// Force and moment on a body.
 #[derive(Default, Clone, Copy)]
 struct Wrench {
     force: Vector3<f64>,
     moment: Vector3<f64>,
 }
 
+/// Cable forces at six attachment points, one slot per cable of a kind, with their moments about
+/// the body origin, both in N. A slot may collect the forces of two cables, each at its own arm.
+#[derive(Default)]
+struct PointForces {
+    force: PerCable,
+    moment: PerCable,
+}
+
+impl PointForces {
+    fn set(&mut self, i: usize, arm: &Vector3<f64>, f: &Vector3<f64>) {
+        self.force.set(i, f);
+        self.moment.set(i, &arm.cross(f));
+    }
+
+    /// Adds a second force at the same point.
+    fn add(&mut self, i: usize, arm: &Vector3<f64>, f: &Vector3<f64>) {
+        self.force.set(i, &(self.force.get(i) + f));
+        self.moment.set(i, &(self.moment.get(i) + arm.cross(f)));
+    }
+
+    /// The total, as a wrench about the body origin.
+    fn total(&self) -> Wrench {
+        Wrench {
+            force: self.force.sum(),
+            moment: self.moment.sum(),
+        }
+    }
+}
+
 /// The inertial plant.
 pub struct Plant<'a> {
     params: &'a Params,
+    /// The anchor points of `params.geometry`, laid out for the loops over the cables.
+    anchors: Anchors,
 }
 
 impl<'a> Plant<'a> {
     /// A plant with these parameters.
     pub fn new(params: &'a Params) -> Self {
-        Self { params }
+        Self {
+            params,
+            anchors: Anchors::new(&params.geometry),
+        }
     }
 
     /// Cable wrenches on B and C: force in N and moment about the body origin in N.
     fn cable_wrenches(
         &self,
-        bodies: &[(BodyState, Matrix3<f64>); 2],
+        bodies: &[Pose; 2],
         rotator: &RotatorFrame,
         tension: &Vector12,
     ) -> [Wrench; 2] {
-        let g = &self.params.geometry;
-        let (spreader, r_b) = &bodies[0];
-        let (effector, r_c) = &bodies[1];
-        let mut on = [Wrench::default(); 2];
-        for i in 0..CABLES {
-            let t = tension[i];
-            let a_pt = rotator.motion.position + rotator.rotation * g.rotator[i];
-            let arm_b = r_b * g.spreader[i];
-            let b_pt = spreader.position + arm_b;
-            if i < 6 {
-                let f = t * unit_or_zero(a_pt - b_pt).0;
-                on[0].force += f;
-                on[0].moment += arm_b.cross(&f);
-            } else {
-                let arm_c = r_c * g.effector[i - 6];
-                let c_pt = effector.position + arm_c;
-                let v_hat = unit_or_zero(a_pt - c_pt).0;
-                let w_hat = unit_or_zero(b_pt - c_pt).0;
-                let f_c = t * (v_hat + w_hat);
-                on[1].force += f_c;
-                on[1].moment += arm_c.cross(&f_c);
-                let f_b = -t * w_hat;
-                on[0].force += f_b;
-                on[0].moment += arm_b.cross(&f_b);
-            }
+        let (a, b, c) = placements(rotator, bodies);
+        let an = &self.anchors;
+        // Each loop runs over one cable kind with no dependence between the cables, so that it
+        // vectorizes; the sums over the cables come after. Slot i of on_b collects the pulls of
+        // cables i + 1 and i + 7 on the spreader.
+        let mut on_b = PointForces::default();
+        for i in 0..PER_KIND {
+            let (_, a_pt) = a.place(&an.direct_a.get(i));
+            let (arm_b, b_pt) = b.place(&an.direct_b.get(i));
+            let d = a_pt - b_pt;
+            let (_, inv) = length_and_inverse(&d);
+            on_b.set(i, &arm_b, &(d * (tension[i] * inv)));
         }
-        on
+        // a pulley cable pulls C_k toward A_i and toward B_i, and B_i toward C_k
+        let mut on_c = PointForces::default();
+        for i in 0..PER_KIND {
+            let t = tension[PER_KIND + i];
+            let (_, a_pt) = a.place(&an.pulley_a.get(i));
+            let (arm_b, b_pt) = b.place(&an.pulley_b.get(i));
+            let (arm_c, c_pt) = c.place(&an.pulley_c.get(i));
+            let (up, down) = (a_pt - c_pt, b_pt - c_pt);
+            let (_, inv_up) = length_and_inverse(&up);
+            let (_, inv_down) = length_and_inverse(&down);
+            let f_down = down * (t * inv_down);
+            on_b.add(i, &arm_b, &-f_down);
+            on_c.set(i, &arm_c, &(up * (t * inv_up) + f_down));
+        }
+        [on_b.total(), on_c.total()]
     }
 
     /// Lengths, length rates and the load on the rotator for the given tensions.
@@ -270,50 +442,51 @@ impl<'a> Plant<'a> {
         frame: &RotatorFrame,
         tension: &Vector12,
     ) -> CableLoads {
-        let g = &self.params.geometry;
-        let rotator = &frame.motion;
-        let w_a_n = frame.omega_n();
-        let spreader = state.body(0);
-        let effector = state.body(1);
-        let r_b = spreader.attitude.to_rotation_matrix().into_inner();
-        let r_c = effector.attitude.to_rotation_matrix().into_inner();
-        let mut loads = CableLoads {
-            length: [0.0; CABLES],
-            length_rate: [0.0; CABLES],
-            rotator_force: Vector3::zeros(),
-            rotator_moment: Vector3::zeros(),
-        };
-        for i in 0..CABLES {
-            let arm_a = frame.rotation * g.rotator[i];
-            let a_pt = rotator.position + arm_a;
-            let a_vel = rotator.velocity + w_a_n.cross(&arm_a);
-            let b_pt = spreader.position + r_b * g.spreader[i];
-            let b_vel = spreader.point_velocity(&r_b, &g.spreader[i]);
-            // the segment leaving the rotator ends at the spreader point or at the pulley
-            let (end, end_vel) = if i < 6 {
-                (b_pt, b_vel)
-            } else {
-                let c_local = g.effector[i - 6];
-                (
-                    effector.position + r_c * c_local,
-                    effector.point_velocity(&r_c, &c_local),
-                )
-            };
-            let (up, l1) = unit_or_zero(a_pt - end);
-            let mut length = l1;
-            let mut rate = up.dot(&(a_vel - end_vel));
-            if i >= 6 {
-                let (w_hat, l2) = unit_or_zero(b_pt - end);
-                length += l2;
-                rate += w_hat.dot(&(b_vel - end_vel));
-            }
-            let f_rot = -tension[i] * up;
-            loads.rotator_force += f_rot;
-            loads.rotator_moment += arm_a.cross(&f_rot);
-            loads.length[i] = length;
-            loads.length_rate[i] = rate;
+        let bodies = Pose::both(&state.x);
+        let (a, b, c) = placements(frame, &bodies);
+        let [spreader, effector] = &bodies;
+        let an = &self.anchors;
+        // point velocities v + w x arm, with the angular velocities in N
+        let velocity = |v: &Vector3<f64>, w: &Vector3<f64>, arm: &Vector3<f64>| v + w.cross(arm);
+        let (v_a, w_a) = (&frame.motion.velocity, frame.omega_n());
+        let (v_b, w_b) = (&spreader.velocity, spreader.rotation * spreader.omega);
+        let (v_c, w_c) = (&effector.velocity, effector.rotation * effector.omega);
+        let mut length = [0.0; CABLES];
+        let mut length_rate = [0.0; CABLES];
+        // the pulls of the segments leaving the rotator, at its points A_i; slot i collects
+        // cables i + 1 and i + 7
+        let mut on_a = PointForces::default();
+        for i in 0..PER_KIND {
+            let (arm_a, a_pt) = a.place(&an.direct_a.get(i));
+            let (arm_b, b_pt) = b.place(&an.direct_b.get(i));
+            let d = a_pt - b_pt;
+            let (l, inv) = length_and_inverse(&d);
+            let rel_vel = velocity(v_a, &w_a, &arm_a) - velocity(v_b, &w_b, &arm_b);
+            length[i] = l;
+            length_rate[i] = d.dot(&rel_vel) * inv;
+            on_a.set(i, &arm_a, &(d * (-tension[i] * inv)));
         }
-        loads
+        for i in 0..PER_KIND {
+            let (arm_a, a_pt) = a.place(&an.pulley_a.get(i));
+            let (arm_b, b_pt) = b.place(&an.pulley_b.get(i));
+            let (arm_c, c_pt) = c.place(&an.pulley_c.get(i));
+            let (up, down) = (a_pt - c_pt, b_pt - c_pt);
+            let (l_up, inv_up) = length_and_inverse(&up);
+            let (l_down, inv_down) = length_and_inverse(&down);
+            let vel_c = velocity(v_c, &w_c, &arm_c);
+            let up_vel = velocity(v_a, &w_a, &arm_a) - vel_c;
+            let down_vel = velocity(v_b, &w_b, &arm_b) - vel_c;
+            length[PER_KIND + i] = l_up + l_down;
+            length_rate[PER_KIND + i] = up.dot(&up_vel) * inv_up + down.dot(&down_vel) * inv_down;
+            on_a.add(i, &arm_a, &(up * (-tension[PER_KIND + i] * inv_up)));
+        }
+        let on_a = on_a.total();
+        CableLoads {
+            length,
+            length_rate,
+            rotator_force: on_a.force,
+            rotator_moment: on_a.moment,
+        }
     }
 
     /// The time derivative of the state under the applied tensions.
@@ -323,11 +496,7 @@ impl<'a> Plant<'a> {
         rotator: &RotatorFrame,
         tension: &Vector12,
     ) -> StateVector {
-        let bodies = [0, 1].map(|k| {
-            let b = state.body(k);
-            let r = b.attitude.to_rotation_matrix().into_inner();
-            (b, r)
-        });
+        let bodies = Pose::both(&state.x);
         let wrenches = self.cable_wrenches(&bodies, rotator, tension);
         let gravity = Vector3::new(0.0, 0.0, self.params.gravity);
         let mut dx = StateVector::zeros();
@@ -336,17 +505,11 @@ impl<'a> Plant<'a> {
             .enumerate()
         {
             let o = BODY[k];
-            let (s, rot) = &bodies[k];
-            let q_raw = Quaternion::new(
-                state.x[o + 6],
-                state.x[o + 7],
-                state.x[o + 8],
-                state.x[o + 9],
-            );
+            let s = &bodies[k];
             let acc = gravity + wrenches[k].force / body.mass;
-            let tau = rot.transpose() * wrenches[k].moment;
+            let tau = s.rotation.transpose() * wrenches[k].moment;
             let omega_dot = euler_equations(body, &s.omega, &tau);
-            let q_dot = q_raw * Quaternion::from_imag(s.omega) * 0.5;
+            let q_dot = s.quaternion * Quaternion::from_imag(s.omega) * 0.5;
             dx.fixed_rows_mut::<3>(o).copy_from(&s.velocity);
             dx.fixed_rows_mut::<3>(o + 3).copy_from(&acc);
             dx[o + 6] = q_dot.w;
@@ -357,6 +520,43 @@ impl<'a> Plant<'a> {
         }
         dx
     }
+}
+
+/// The zyx Euler angle rates dPsi/dt = P(Psi)^-1 w of a body with attitude `r` (= R(Psi)) and
+/// angular velocity `w` in body axes, as [`euler_rate_matrix_inverse`] gives them, but with the
+/// sines and cosines of roll and pitch read from the bottom row of `r` instead of recomputed from
+/// the angles (which saves two sin_cos per body):
+/// r[2,.] = (-sin(pitch), sin(roll) cos(pitch), cos(roll) cos(pitch)).
+/// NaN at pitch = +-90 degrees, where the angles lock.
+///
+/// [`euler_rate_matrix_inverse`]: crate::kinematics::euler_rate_matrix_inverse
+fn euler_rates(r: &Matrix3<f64>, w: &Vector3<f64>) -> Vector3<f64> {
+    let (sin_pitch, r21, r22) = (-r[(2, 0)], r[(2, 1)], r[(2, 2)]);
+    let cos_pitch_sq = r21 * r21 + r22 * r22;
+    let cos_pitch = cos_pitch_sq.sqrt();
+    if cos_pitch < 1e-12 {
+        return Vector3::repeat(f64::NAN);
+    }
+    // sin(roll) w_y + cos(roll) w_z, times cos(pitch)
+    let yaw_rate = (r21 * w.y + r22 * w.z) / cos_pitch_sq;
+    Vector3::new(
+        w.x + sin_pitch * yaw_rate,
+        (r22 * w.y - r21 * w.z) / cos_pitch,
+        yaw_rate,
+    )
+}
+
+/// The placements of the rotator, the spreader and the end-effector.
+fn placements<'p>(
+    rotator: &'p RotatorFrame,
+    bodies: &'p [Pose; 2],
+) -> (Placement<'p>, Placement<'p>, Placement<'p>) {
+    let place = |position, rotation| Placement { position, rotation };
+    (
+        place(&rotator.motion.position, &rotator.rotation),
+        place(&bodies[0].position, &bodies[0].rotation),
+        place(&bodies[1].position, &bodies[1].rotation),
+    )
 }
 
 /// Euler's equations for principal inertia: dw/dt = I^-1 (tau - w x I w).
