@@ -366,20 +366,20 @@ pub fn condition_number(j: &Matrix12) -> f64 {
     }
 }
 
-/// Solves A x = b for a 6x6 system by Gaussian elimination with partial pivoting; None when a
-/// pivot is zero or not finite. It runs twice per control evaluation, so it works in place on
+/// Solves A x = b for a 6x6 system by Gaussian elimination with partial pivoting; None when A
+/// is singular (a zero pivot) or the solution is not finite. It runs twice per control evaluation, so it works in place on
 /// A's columns (nalgebra's storage order), one const-generic elimination step per column so
 /// that every loop has a constant trip count and unrolls.
 pub fn solve6(a: &Matrix6<f64>, b: &Vector6) -> Option<Vector6> {
     // col[c][r] = A[(r, c)]; below the diagonal, column k ends up holding the multipliers
     let mut col: [[f64; 6]; 6] = (*a).into();
     let mut x: [f64; 6] = (*b).into();
-    eliminate::<0>(&mut col, &mut x)?;
-    eliminate::<1>(&mut col, &mut x)?;
-    eliminate::<2>(&mut col, &mut x)?;
-    eliminate::<3>(&mut col, &mut x)?;
-    eliminate::<4>(&mut col, &mut x)?;
-    eliminate::<5>(&mut col, &mut x)?;
+    eliminate::<0>(&mut col, &mut x);
+    eliminate::<1>(&mut col, &mut x);
+    eliminate::<2>(&mut col, &mut x);
+    eliminate::<3>(&mut col, &mut x);
+    eliminate::<4>(&mut col, &mut x);
+    eliminate::<5>(&mut col, &mut x);
     for r in (0..6).rev() {
         let mut acc = x[r];
         for c in r + 1..6 {
@@ -387,7 +387,9 @@ pub fn solve6(a: &Matrix6<f64>, b: &Vector6) -> Option<Vector6> {
         }
         x[r] = acc / col[r][r];
     }
-    Some(Vector6::from(x))
+    // a zero or non-finite pivot spreads inf or NaN to the whole solution, so one check here
+    // does for all six pivots
+    x.iter().all(|v| v.is_finite()).then(|| Vector6::from(x))
 }
 
 /// Step K of [`solve6`]: picks the pivot of column K, swaps it into row K and eliminates
@@ -395,7 +397,7 @@ pub fn solve6(a: &Matrix6<f64>, b: &Vector6) -> Option<Vector6> {
 #[inline(always)]
 // indices with a constant K are the textbook form here, and they unroll
 #[allow(clippy::needless_range_loop)]
-fn eliminate<const K: usize>(col: &mut [[f64; 6]; 6], x: &mut [f64; 6]) -> Option<()> {
+fn eliminate<const K: usize>(col: &mut [[f64; 6]; 6], x: &mut [f64; 6]) {
     let mut p = K;
     for r in K + 1..6 {
         if col[K][r].abs() > col[K][p].abs() {
@@ -403,9 +405,6 @@ fn eliminate<const K: usize>(col: &mut [[f64; 6]; 6], x: &mut [f64; 6]) -> Optio
         }
     }
     let pivot = col[K][p];
-    if !(pivot.abs() > 0.0 && pivot.is_finite()) {
-        return None;
-    }
     if p != K {
         for c in col.iter_mut().skip(K) {
             c.swap(K, p);
@@ -425,5 +424,4 @@ fn eliminate<const K: usize>(col: &mut [[f64; 6]; 6], x: &mut [f64; 6]) -> Optio
     for r in K + 1..6 {
         x[r] -= col[K][r] * x[K];
     }
-    Some(())
 }

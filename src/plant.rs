@@ -293,6 +293,7 @@ fn sum6(v: &[f64; PER_KIND]) -> f64 {
 }
 
 /// The cable anchor points of Table I in their bodies' axes, by cable kind.
+#[derive(Debug, Clone)]
 struct Anchors {
     /// Cables 1-6: rotator points A_i.
     direct_a: PerCable,
@@ -382,18 +383,22 @@ impl PointForces {
     }
 }
 
-/// The inertial plant.
-pub struct Plant<'a> {
-    params: &'a Params,
+/// The inertial plant: the bodies, gravity and the cable anchor points, copied out of the
+/// parameters once (a simulation keeps one plant for its whole run).
+#[derive(Debug, Clone)]
+pub struct Plant {
+    bodies: [Body; 2],
+    gravity: f64,
     /// The anchor points of `params.geometry`, laid out for the loops over the cables.
     anchors: Anchors,
 }
 
-impl<'a> Plant<'a> {
+impl Plant {
     /// A plant with these parameters.
-    pub fn new(params: &'a Params) -> Self {
+    pub fn new(params: &Params) -> Self {
         Self {
-            params,
+            bodies: [params.spreader, params.effector],
+            gravity: params.gravity,
             anchors: Anchors::new(&params.geometry),
         }
     }
@@ -498,12 +503,9 @@ impl<'a> Plant<'a> {
     ) -> StateVector {
         let bodies = Pose::both(&state.x);
         let wrenches = self.cable_wrenches(&bodies, rotator, tension);
-        let gravity = Vector3::new(0.0, 0.0, self.params.gravity);
+        let gravity = Vector3::new(0.0, 0.0, self.gravity);
         let mut dx = StateVector::zeros();
-        for (k, body) in [&self.params.spreader, &self.params.effector]
-            .into_iter()
-            .enumerate()
-        {
+        for (k, body) in self.bodies.iter().enumerate() {
             let o = BODY[k];
             let s = &bodies[k];
             let acc = gravity + wrenches[k].force / body.mass;

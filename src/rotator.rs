@@ -51,6 +51,7 @@ impl RotatorMotion {
     }
 
     /// True when every component is finite.
+    #[inline]
     pub fn is_finite(&self) -> bool {
         [
             &self.position,
@@ -96,6 +97,7 @@ pub struct RotatorFrame {
 
 impl RotatorFrame {
     /// Derives the kinematics of a sample.
+    #[inline]
     pub fn new(motion: &RotatorMotion) -> Self {
         // as RotatorMotion::{rotation, omega, alpha}, sharing one set of sines and cosines
         let (rotation, trig) = rotation_zyx_with_trig(&motion.attitude);

@@ -8,7 +8,7 @@
 //! start of the first RK4 step at or after each multiple of the period and held (zero-order hold).
 
 use crate::control::{Command, SlidingModeController, TargetSample};
-use crate::kinematics::{KinematicsError, Vector12, CABLES};
+use crate::kinematics::{Configuration, KinematicsError, Vector12, CABLES};
 use crate::model::RotatorFrameModel;
 use crate::params::{ParamError, Params};
 use crate::plant::{CableLoads, Plant, PlantState, RelativeState, StateVector};
@@ -89,6 +89,7 @@ impl Targets {
     }
 
     /// The desired trajectory at time `t`.
+    #[inline]
     pub fn at(&self, t: f64) -> TargetSample {
         let tau = t - self.t0;
         let s = &self.sample;
@@ -227,6 +228,7 @@ impl Outputs {
 #[derive(Debug, Clone)]
 pub struct Simulation {
     params: Params,
+    plant: Plant,
     controller: SlidingModeController,
     state: PlantState,
     time: f64,
@@ -238,6 +240,9 @@ pub struct Simulation {
     /// The held command when sampled.
     held: Option<Command>,
     outputs: Outputs,
+    /// The relative coordinates (and rotations) the outputs were computed from: at `state` and
+    /// the rotator motion `outputs.rotator`.
+    relative: (RelativeState, Configuration),
 }
 
 /// Snapshot of everything that evolves, for FMU state save and restore.
@@ -270,6 +275,7 @@ impl Simulation {
         let frame = RotatorFrame::new(rotator);
         let state = PlantState::at_rest_relative(&params.initial, &frame);
         let mut sim = Self {
+            plant: Plant::new(&params),
             params,
             controller,
             state,
@@ -278,14 +284,14 @@ impl Simulation {
             next_sample: 0,
             held: None,
             outputs: blank_outputs(t0),
+            relative: state.relative_with_configuration(&frame),
         };
         if sim.params.control.period > 0.0 {
             sim.next_sample = (t0 / sim.params.control.period - 1e-9).ceil().max(0.0) as u64;
         }
-        let outputs = sim
+        (sim.outputs, sim.relative) = sim
             .evaluate_outputs(&sim.state, t0, &None, &frame, &targets.at(t0), None)
             .map_err(|e| ParamError::InitialState(e.to_string()))?;
-        sim.outputs = outputs;
         Ok(sim)
     }
 
@@ -343,7 +349,7 @@ impl Simulation {
             surface,
             error,
         });
-        next.outputs = next.evaluate_outputs(
+        (next.outputs, next.relative) = next.evaluate_outputs(
             &next.state,
             next.time,
             &next.held,
@@ -356,13 +362,18 @@ impl Simulation {
     }
 
     #[inline]
+    /// The control law at `state`, with the relative coordinates `known` when they are at hand.
     fn command(
         &self,
         state: &PlantState,
         rotator: &RotatorFrame,
         target: &TargetSample,
-    ) -> Result<(Command, RelativeState), KinematicsError> {
-        let (rel, config) = state.relative_with_configuration(rotator);
+        known: Option<&(RelativeState, Configuration)>,
+    ) -> Result<(Command, (RelativeState, Configuration)), KinematicsError> {
+        let (rel, config) = match known {
+            Some(k) => *k,
+            None => state.relative_with_configuration(rotator),
+        };
         let model = RotatorFrameModel::with_configuration(
             &self.params,
             &config,
@@ -387,7 +398,7 @@ impl Simulation {
                 });
             }
         }
-        Ok((cmd, rel))
+        Ok((cmd, (rel, config)))
     }
 
     /// The tension command in force at a stage: the held (or already known) command, or a
@@ -404,17 +415,22 @@ impl Simulation {
         let cmd = match held {
             Some(c) => *c,
             None => {
-                self.command(state, rotator, target)
+                self.command(state, rotator, target, None)
                     .map_err(|source| StepError::Geometry { time: t, source })?
                     .0
                     .tension
             }
         };
-        Ok(clip(
-            &cmd,
+        Ok(self.clip(&cmd))
+    }
+
+    /// The commanded tensions clipped to the winches' range.
+    fn clip(&self, cmd: &Vector12) -> Clip {
+        clip(
+            cmd,
             self.params.cable.tension_min,
             self.params.cable.tension_max,
-        ))
+        )
     }
 
     /// Advances the simulation by `h` seconds. On error the simulation is left unchanged.
@@ -439,7 +455,7 @@ impl Simulation {
         let n = n as u32;
         let dt = h / n as f64;
         let t_start = self.time;
-        let plant = Plant::new(&self.params);
+        let plant = &self.plant;
         let period = self.params.control.period;
         let mut state = self.state;
         let mut held = self.held;
@@ -458,14 +474,18 @@ impl Simulation {
             let mid = frame_at(t + 0.5 * dt)?;
             let end = frame_at(t_next)?;
             if period > 0.0 && t >= next_sample as f64 * period - 1e-9 * period {
+                // the first sample of a call is taken where the outputs were computed
+                let known_relative =
+                    (k == 0 && self.outputs.rotator == start.0.motion).then_some(&self.relative);
                 let (cmd, _) = self
-                    .command(&state, &start.0, &start.1)
+                    .command(&state, &start.0, &start.1, known_relative)
                     .map_err(|source| StepError::Geometry { time: t, source })?;
                 held = Some(cmd);
                 next_sample = (t / period + 1e-9).floor() as u64 + 1;
             }
+            // the held command is clipped once for the four stages
             let sampled = if period > 0.0 {
-                held.map(|c| c.tension)
+                held.map(|c| self.clip(&c.tension))
             } else {
                 None
             };
@@ -476,7 +496,10 @@ impl Simulation {
                          known: Option<&Vector12>,
                          report: &mut StepReport|
              -> Result<StateVector, StepError> {
-                let c = self.stage_tension(sampled.as_ref().or(known), s, frame, target, ts)?;
+                let c = match sampled {
+                    Some(c) => c,
+                    None => self.stage_tension(known, s, frame, target, ts)?,
+                };
                 report.record(&c);
                 Ok(plant.derivative(s, frame, &c.applied))
             };
@@ -518,7 +541,7 @@ impl Simulation {
         } else {
             frame_at(t_end)?
         };
-        let outputs =
+        let (outputs, relative) =
             self.evaluate_outputs(&state, t_end, &held, &rot_end, &target_end, Some(&report))?;
         self.state = state;
         self.time = t_end;
@@ -526,6 +549,7 @@ impl Simulation {
         self.next_sample = next_sample;
         self.held = held;
         self.outputs = outputs;
+        self.relative = relative;
         Ok(report)
     }
 
@@ -539,24 +563,25 @@ impl Simulation {
         rotator: &RotatorFrame,
         target: &TargetSample,
         report: Option<&StepReport>,
-    ) -> Result<Outputs, StepError> {
+    ) -> Result<(Outputs, (RelativeState, Configuration)), StepError> {
         let sampled = if self.params.control.period > 0.0 {
             *held
         } else {
             None
         };
-        let (cmd, rel) = match sampled {
-            Some(c) => (c, state.relative(rotator)),
+        let (cmd, relative) = match sampled {
+            Some(c) => (c, state.relative_with_configuration(rotator)),
             None => self
-                .command(state, rotator, target)
+                .command(state, rotator, target, None)
                 .map_err(|source| StepError::Geometry { time: t, source })?,
         };
+        let rel = &relative.0;
         let c = clip(
             &cmd.tension,
             self.params.cable.tension_min,
             self.params.cable.tension_max,
         );
-        let loads: CableLoads = Plant::new(&self.params).cable_loads(state, rotator, &c.applied);
+        let loads: CableLoads = self.plant.cable_loads(state, rotator, &c.applied);
         let effector = state.body(1);
         let mut slack = c.slack;
         let mut saturated = c.saturated;
@@ -593,7 +618,7 @@ impl Simulation {
                 what: "relative state or tension command",
             });
         }
-        Ok(out)
+        Ok((out, relative))
     }
 }
 
