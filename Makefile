@@ -9,7 +9,7 @@ SHIP_FMU := target/fmu/ShipMotion.fmu
 # pytest options for the host tests, e.g. `make test-host PYTEST_ARGS="-k osp -x"`
 PYTEST_ARGS ?=
 
-.PHONY: all test test-rust test-node test-valgrind test-host fmu bench demo venv clean fmt lint
+.PHONY: all test test-rust test-node test-valgrind test-host fmu bench bench-instructions demo venv clean fmt lint
 
 all: fmu
 
@@ -53,6 +53,10 @@ bench:
 	$(CARGO) bench --bench core
 	$(CARGO) bench --bench abi
 	$(CARGO) bench --bench logging
+
+# instructions per core step (callgrind): repeatable where wall times are not
+bench-instructions:
+	scripts/bench-instructions.sh
 
 ## The main job: scenarios in real FMI hosts, CSV, MCAP and plots under out/.
 demo: fmu venv
