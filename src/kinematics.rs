@@ -315,34 +315,52 @@ impl StructureMatrix {
 }
 
 /// The structure matrix J(x) at a configuration (see [`StructureMatrix`]).
-#[inline]
 pub fn structure_matrix(
     geometry: &Geometry,
     config: &Configuration,
 ) -> Result<StructureMatrix, KinematicsError> {
-    let mut j = StructureMatrix {
-        upper: Matrix6::zeros(),
-        coupling: Matrix6::zeros(),
-        lower: Matrix6::zeros(),
-    };
-    // cables 1-6: A_i straight to B_i
-    for i in 0..6 {
-        let rb = config.r_b * geometry.spreader[i];
-        let (q_hat, _) = unit(geometry.rotator[i] - (config.x_b + rb), i + 1)?;
-        set_wrench_column(&mut j.upper, i, &q_hat, &rb);
-    }
-    // cables 7-12: A_i down to the pulley at C_k and up to B_i
-    for k in 0..6 {
-        let i = k + 6;
-        let rb = config.r_b * geometry.spreader[i];
-        let rc = config.r_c * geometry.effector[k];
-        let c = config.x_c + rc;
-        let (v_hat, _) = unit(geometry.rotator[i] - c, i + 1)?;
-        let (w_hat, _) = unit((config.x_b + rb) - c, i + 1)?;
-        set_wrench_column(&mut j.coupling, k, &-w_hat, &rb);
-        set_wrench_column(&mut j.lower, k, &(v_hat + w_hat), &rc);
-    }
+    let mut j = StructureMatrix::zeros();
+    j.update(geometry, config)?;
     Ok(j)
+}
+
+impl StructureMatrix {
+    /// All three blocks zero.
+    pub fn zeros() -> Self {
+        Self {
+            upper: Matrix6::zeros(),
+            coupling: Matrix6::zeros(),
+            lower: Matrix6::zeros(),
+        }
+    }
+
+    /// Re-evaluates J in place at a configuration; on error (a zero-length cable) J is left
+    /// partly updated.
+    #[inline]
+    pub fn update(
+        &mut self,
+        geometry: &Geometry,
+        config: &Configuration,
+    ) -> Result<(), KinematicsError> {
+        // cables 1-6: A_i straight to B_i
+        for i in 0..6 {
+            let rb = config.r_b * geometry.spreader[i];
+            let (q_hat, _) = unit(geometry.rotator[i] - (config.x_b + rb), i + 1)?;
+            set_wrench_column(&mut self.upper, i, &q_hat, &rb);
+        }
+        // cables 7-12: A_i down to the pulley at C_k and up to B_i
+        for k in 0..6 {
+            let i = k + 6;
+            let rb = config.r_b * geometry.spreader[i];
+            let rc = config.r_c * geometry.effector[k];
+            let c = config.x_c + rc;
+            let (v_hat, _) = unit(geometry.rotator[i] - c, i + 1)?;
+            let (w_hat, _) = unit((config.x_b + rb) - c, i + 1)?;
+            set_wrench_column(&mut self.coupling, k, &-w_hat, &rb);
+            set_wrench_column(&mut self.lower, k, &(v_hat + w_hat), &rc);
+        }
+        Ok(())
+    }
 }
 
 /// Column `i` of a J block: the wrench (force, moment about the body origin) of a unit pull

@@ -20,9 +20,7 @@
 //! independently, in the inertial frame with quaternions; the tests show both give the same
 //! accelerations.
 
-use crate::kinematics::{
-    structure_matrix, Configuration, EulerTrig, KinematicsError, StructureMatrix, Vector12,
-};
+use crate::kinematics::{Configuration, EulerTrig, KinematicsError, StructureMatrix, Vector12};
 use crate::params::{Body, Params};
 use crate::rotator::RotatorFrame;
 use nalgebra::{Matrix3, Vector3};
@@ -114,7 +112,6 @@ impl RotatorFrameModel {
     ///
     /// Moment rows, with omega and the inertia in body axes (R (a x b) = R a x R b):
     /// R I P Psi_ddot + F_O, where F_O = R (I dP dPsi + omega x I omega).
-    #[inline]
     pub fn with_configuration(
         params: &Params,
         config: &Configuration,
@@ -122,15 +119,37 @@ impl RotatorFrameModel {
         x_dot: &Vector12,
         rotator: &RotatorFrame,
     ) -> Result<Self, KinematicsError> {
-        let j = structure_matrix(&params.geometry, config)?;
-        let gravity = rotator_in_a(params, rotator)[3];
-        let mut model = Self {
-            mass: [params.spreader.mass, params.effector.mass],
+        let mut model = Self::zeros();
+        model.update(params, config, x, x_dot, rotator)?;
+        Ok(model)
+    }
+
+    /// A model with every term zero, to [`Self::update`].
+    pub fn zeros() -> Self {
+        Self {
+            mass: [0.0; 2],
             rot_block: [Matrix3::zeros(); 2],
             f: Vector12::zeros(),
             d_gravity: Vector12::zeros(),
-            j,
-        };
+            j: StructureMatrix::zeros(),
+        }
+    }
+
+    /// Re-evaluates the model in place at a new state (as [`Self::with_configuration`], without
+    /// moving a kilobyte of terms around at every controller evaluation).
+    #[inline]
+    pub fn update(
+        &mut self,
+        params: &Params,
+        config: &Configuration,
+        x: &Vector12,
+        x_dot: &Vector12,
+        rotator: &RotatorFrame,
+    ) -> Result<(), KinematicsError> {
+        self.j.update(&params.geometry, config)?;
+        self.mass = [params.spreader.mass, params.effector.mass];
+        let gravity = rotator_in_a(params, rotator)[3];
+        let model = self;
         for (k, (body, r)) in bodies(params, config).into_iter().enumerate() {
             let o = 6 * k;
             let b = BodyCoordinates::new(x, x_dot, k, r);
@@ -151,7 +170,7 @@ impl RotatorFrameModel {
                 .fixed_rows_mut::<3>(o)
                 .copy_from(&(-body.mass * gravity));
         }
-        Ok(model)
+        Ok(())
     }
 
     /// The full inertia matrix M(x).

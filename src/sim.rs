@@ -289,9 +289,12 @@ impl Simulation {
         if sim.params.control.period > 0.0 {
             sim.next_sample = (t0 / sim.params.control.period - 1e-9).ceil().max(0.0) as u64;
         }
-        (sim.outputs, sim.relative) = sim
-            .evaluate_outputs(&sim.state, t0, &None, &frame, &targets.at(t0), None)
+        let target = targets.at(t0);
+        let (cmd, relative) = sim
+            .output_basis(&sim.state, t0, &None, &frame, &target)
             .map_err(|e| ParamError::InitialState(e.to_string()))?;
+        sim.write_outputs(&cmd, &relative.0, &frame, &target, None);
+        sim.relative = relative;
         Ok(sim)
     }
 
@@ -349,14 +352,12 @@ impl Simulation {
             surface,
             error,
         });
-        (next.outputs, next.relative) = next.evaluate_outputs(
-            &next.state,
-            next.time,
-            &next.held,
-            &RotatorFrame::new(&rotator.at(snap.time)),
-            &targets.at(snap.time),
-            None,
-        )?;
+        let frame = RotatorFrame::new(&rotator.at(snap.time));
+        let target = targets.at(snap.time);
+        let (cmd, relative) =
+            next.output_basis(&next.state, next.time, &next.held, &frame, &target)?;
+        next.write_outputs(&cmd, &relative.0, &frame, &target, None);
+        next.relative = relative;
         *self = next;
         Ok(())
     }
@@ -374,13 +375,8 @@ impl Simulation {
             Some(k) => *k,
             None => state.relative_with_configuration(rotator),
         };
-        let model = RotatorFrameModel::with_configuration(
-            &self.params,
-            &config,
-            &rel.x,
-            &rel.x_dot,
-            rotator,
-        )?;
+        let mut model = RotatorFrameModel::zeros();
+        model.update(&self.params, &config, &rel.x, &rel.x_dot, rotator)?;
         let cmd = self.controller.command(&model, &rel, target)?;
         // commands beyond the winches' range: check that J is not near singular, where they
         // would be meaningless (the SVD runs only in this rare case)
@@ -536,34 +532,36 @@ impl Simulation {
         }
         let (t_end, t_end_lo) = two_sum(t_start, self.time_lo + h);
         // the last stage's inputs serve the outputs when n dt rounds to h
+        let exact_end;
         let (rot_end, target_end) = if time_at(n) == t_end {
-            start
+            (&start.0, &start.1)
         } else {
-            frame_at(t_end)?
+            exact_end = frame_at(t_end)?;
+            (&exact_end.0, &exact_end.1)
         };
-        let (outputs, relative) =
-            self.evaluate_outputs(&state, t_end, &held, &rot_end, &target_end, Some(&report))?;
+        let (cmd, relative) = self.output_basis(&state, t_end, &held, rot_end, target_end)?;
+        // nothing fails from here on: commit the step
         self.state = state;
         self.time = t_end;
         self.time_lo = t_end_lo;
         self.next_sample = next_sample;
         self.held = held;
-        self.outputs = outputs;
+        self.write_outputs(&cmd, &relative.0, rot_end, target_end, Some(&report));
         self.relative = relative;
         Ok(report)
     }
 
-    /// The outputs at `state` and time `t`, with the command in force there: the held sample
-    /// when the controller is sampled, a fresh evaluation when it is continuous.
-    fn evaluate_outputs(
+    /// The command in force at `state` and time `t` and the relative coordinates there: the
+    /// fallible part of the outputs. The command is the held sample when the controller is
+    /// sampled, a fresh evaluation when it is continuous.
+    fn output_basis(
         &self,
         state: &PlantState,
         t: f64,
         held: &Option<Command>,
         rotator: &RotatorFrame,
         target: &TargetSample,
-        report: Option<&StepReport>,
-    ) -> Result<(Outputs, (RelativeState, Configuration)), StepError> {
+    ) -> Result<(Command, (RelativeState, Configuration)), StepError> {
         let sampled = if self.params.control.period > 0.0 {
             *held
         } else {
@@ -576,49 +574,54 @@ impl Simulation {
                 .map_err(|source| StepError::Geometry { time: t, source })?,
         };
         let rel = &relative.0;
-        let c = clip(
-            &cmd.tension,
-            self.params.cable.tension_min,
-            self.params.cable.tension_max,
-        );
-        let loads: CableLoads = self.plant.cable_loads(state, rotator, &c.applied);
-        let effector = state.body(1);
-        let mut slack = c.slack;
-        let mut saturated = c.saturated;
-        if let Some(r) = report {
-            for i in 0..CABLES {
-                slack[i] |= r.slack[i];
-                saturated[i] |= r.saturated[i];
-            }
-        }
-        let out = Outputs {
-            time: t,
-            tension: c.applied.into(),
-            tension_cmd: cmd.tension.into(),
-            length: loads.length,
-            length_rate: loads.length_rate,
-            slack,
-            saturated,
-            x: rel.x,
-            x_dot: rel.x_dot,
-            effector_ned: effector.position,
-            rotator_force: loads.rotator_force,
-            rotator_moment: loads.rotator_moment,
-            error: rel.x - target.x,
-            surface: (rel.x_dot - target.v)
-                + self.controller.lambda.component_mul(&(rel.x - target.x)),
-            rotator: rotator.motion,
-            target: *target,
-        };
-        if !(out.x.iter().chain(out.x_dot.iter()).all(|v| v.is_finite())
-            && out.tension_cmd.iter().all(|v| v.is_finite()))
+        if !(rel.x.iter().chain(rel.x_dot.iter()).all(|v| v.is_finite())
+            && cmd.tension.iter().all(|v| v.is_finite()))
         {
             return Err(StepError::NonFiniteState {
                 time: t,
                 what: "relative state or tension command",
             });
         }
-        Ok((out, relative))
+        Ok((cmd, relative))
+    }
+
+    /// Writes the outputs at the current state and time from their basis, in place (they are
+    /// large enough for copies to show in a step's cost).
+    fn write_outputs(
+        &mut self,
+        cmd: &Command,
+        rel: &RelativeState,
+        rotator: &RotatorFrame,
+        target: &TargetSample,
+        report: Option<&StepReport>,
+    ) {
+        let c = self.clip(&cmd.tension);
+        let loads: CableLoads = self.plant.cable_loads(&self.state, rotator, &c.applied);
+        let effector_ned = self.state.body(1).position;
+        let lambda = self.controller.lambda;
+        let o = &mut self.outputs;
+        o.time = self.time;
+        o.tension = c.applied.into();
+        o.tension_cmd = cmd.tension.into();
+        o.length = loads.length;
+        o.length_rate = loads.length_rate;
+        o.slack = c.slack;
+        o.saturated = c.saturated;
+        if let Some(r) = report {
+            for i in 0..CABLES {
+                o.slack[i] |= r.slack[i];
+                o.saturated[i] |= r.saturated[i];
+            }
+        }
+        o.x = rel.x;
+        o.x_dot = rel.x_dot;
+        o.effector_ned = effector_ned;
+        o.rotator_force = loads.rotator_force;
+        o.rotator_moment = loads.rotator_moment;
+        o.error = rel.x - target.x;
+        o.surface = (rel.x_dot - target.v) + lambda.component_mul(&o.error);
+        o.rotator = rotator.motion;
+        o.target = *target;
     }
 }
 
