@@ -10,6 +10,8 @@
 
 use cablerobot::scenario::{output_columns, output_values, Scenario};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use std::fs::File;
+use std::io::{BufWriter, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::{Duration, Instant};
@@ -46,11 +48,12 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     let scenario = Scenario::load(&scenario_name)?;
     std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
     let csv_path = out.join("trajectory.csv");
+    let csv_error = |e: std::io::Error| format!("{}: {e}", csv_path.display());
+    // plain comma-separated numbers: no field needs quoting, and formatting the rows is most of
+    // a 1 ms-output run's time
     let mut writer =
-        csv::Writer::from_path(&csv_path).map_err(|e| format!("{}: {e}", csv_path.display()))?;
-    let mut header = vec!["time".to_string()];
-    header.extend(output_columns());
-    writer.write_record(&header)?;
+        BufWriter::with_capacity(1 << 16, File::create(&csv_path).map_err(&csv_error)?);
+    writeln!(writer, "time,{}", output_columns().join(",")).map_err(&csv_error)?;
 
     // the bar appears only when the run takes longer than a second
     let bar = ProgressBar::with_draw_target(
@@ -64,22 +67,24 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     bar.set_message(scenario.name.clone());
     let started = Instant::now();
     let mut shown = false;
-    let mut values = Vec::with_capacity(header.len());
-    let mut record = csv::StringRecord::with_capacity(header.len() * 24, header.len());
+    let mut values = Vec::new();
+    let mut row = Vec::new();
     let mut write_error = None;
     let summary = scenario.run(|o| {
         if write_error.is_some() {
             return;
         }
         output_values(o, &mut values);
-        record.clear();
         // shortest representation that reads back to the same bits
         let mut buf = ryu::Buffer::new();
-        record.push_field(buf.format(o.time));
+        row.clear();
+        row.extend_from_slice(buf.format(o.time).as_bytes());
         for &v in &values {
-            record.push_field(buf.format(v));
+            row.push(b',');
+            row.extend_from_slice(buf.format(v).as_bytes());
         }
-        if let Err(e) = writer.write_record(&record) {
+        row.push(b'\n');
+        if let Err(e) = writer.write_all(&row) {
             write_error = Some(e);
         }
         if !shown && started.elapsed() > Duration::from_secs(1) {
@@ -90,11 +95,9 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     })?;
     bar.finish_and_clear();
     if let Some(e) = write_error {
-        return Err(format!("{}: {e}", csv_path.display()).into());
+        return Err(csv_error(e).into());
     }
-    writer
-        .flush()
-        .map_err(|e| format!("{}: {e}", csv_path.display()))?;
+    writer.flush().map_err(&csv_error)?;
     let wall = started.elapsed().as_secs_f64();
     println!("scenario {}: {}", scenario.name, scenario.description);
     println!(
