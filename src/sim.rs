@@ -6,6 +6,11 @@
 //! solver step. With `control.period` = 0 the control law is evaluated at every RK4 stage
 //! (continuous control, as in the paper's Simulink model); with a period it is sampled at the
 //! start of the first RK4 step at or after each multiple of the period and held (zero-order hold).
+//!
+//! The outputs of a call are evaluated at its end state with its inputs. When the next call
+//! starts from the same inputs there (a trajectory stepped natively, or inputs a host left
+//! alone), its first stage reuses them: the command with continuous control, the relative
+//! coordinates with sampled control: what a fresh evaluation of the same state and inputs gives.
 
 use crate::control::{Command, SlidingModeController, TargetSample};
 use crate::kinematics::{Configuration, KinematicsError, Vector12, CABLES};
@@ -362,8 +367,8 @@ impl Simulation {
         Ok(())
     }
 
-    #[inline]
     /// The control law at `state`, with the relative coordinates `known` when they are at hand.
+    #[inline]
     fn command(
         &self,
         state: &PlantState,
