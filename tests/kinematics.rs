@@ -1,0 +1,115 @@
+//! The fast paths of the kinematics against their textbook forms: the hand-written 6x6
+//! elimination against nalgebra's LU, the Euler-angle trigonometry read off a rotation matrix
+//! against sin/cos of the angles, and the in-place structure matrix against a fresh one.
+
+use cablerobot::kinematics::{
+    euler_rate_matrix, euler_rate_matrix_dot, euler_rate_matrix_inverse, rotation_zyx, solve6,
+    structure_matrix, Configuration, EulerTrig, StructureMatrix, Vector12, Vector6,
+};
+use cablerobot::params::{paper_set_point, Params};
+use nalgebra::{Matrix3, Matrix6, Vector3};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+fn angles(rng: &mut ChaCha8Rng, pitch_max: f64) -> Vector3<f64> {
+    Vector3::new(
+        rng.random_range(-3.1..3.1),
+        rng.random_range(-pitch_max..pitch_max),
+        rng.random_range(-3.1..3.1),
+    )
+}
+
+#[test]
+fn solve6_agrees_with_lu_and_refuses_singular_systems() {
+    let mut rng = ChaCha8Rng::seed_from_u64(6);
+    let mut worst = 0.0f64;
+    for _ in 0..2000 {
+        let a = Matrix6::from_fn(|_, _| rng.random_range(-1.0..1.0));
+        let b = Vector6::from_fn(|_, _| rng.random_range(-10.0..10.0));
+        let want = a.lu().solve(&b).expect("a random matrix is regular");
+        let got = solve6(&a, &b).expect("regular");
+        // the residual, relative to the size of the system
+        let residual = (a * got - b).norm() / (a.norm() * got.norm() + b.norm());
+        worst = worst.max(residual);
+        assert!(
+            (got - want).norm() <= 1e-8 * (1.0 + want.norm()),
+            "{got} vs {want}"
+        );
+    }
+    assert!(worst < 1e-14, "worst relative residual {worst:e}");
+
+    // partial pivoting: a zero leading entry is no obstacle
+    let mut a = Matrix6::identity();
+    a.swap_rows(0, 3);
+    let b = Vector6::new(1.0, 2.0, 3.0, 4.0, 5.0, 6.0);
+    assert_eq!(
+        solve6(&a, &b),
+        Some(Vector6::new(4.0, 2.0, 3.0, 1.0, 5.0, 6.0))
+    );
+
+    // singular (two equal rows, a zero column) and non-finite systems give None
+    let mut a = Matrix6::from_fn(|r, c| (r * 6 + c) as f64 + 1.0);
+    a.set_row(4, &a.row(1).clone_owned());
+    assert_eq!(solve6(&a, &b), None);
+    let mut a = Matrix6::identity();
+    a.set_column(2, &Vector6::zeros());
+    assert_eq!(solve6(&a, &b), None);
+    let mut a = Matrix6::identity();
+    a[(1, 1)] = f64::NAN;
+    assert_eq!(solve6(&a, &b), None);
+    assert_eq!(
+        solve6(&Matrix6::identity(), &Vector6::repeat(f64::INFINITY)),
+        None
+    );
+}
+
+#[test]
+fn euler_trigonometry_from_the_rotation_matrix_matches_the_angles() {
+    let mut rng = ChaCha8Rng::seed_from_u64(7);
+    for _ in 0..2000 {
+        let psi = angles(&mut rng, 1.5);
+        let psi_dot = angles(&mut rng, 1.0);
+        let r = rotation_zyx(&psi);
+        let from_r = EulerTrig::from_rotation(&r, &psi);
+        let close = |a: &Matrix3<f64>, b: &Matrix3<f64>| (a - b).amax() < 1e-12;
+        assert!(close(&from_r.p(), &euler_rate_matrix(&psi)), "P at {psi}");
+        assert!(close(
+            &from_r.p_dot(&psi_dot),
+            &euler_rate_matrix_dot(&psi, &psi_dot)
+        ));
+        let p_inv = from_r.p_inverse().expect("pitch below 90 degrees");
+        let want = euler_rate_matrix_inverse(&psi).expect("pitch below 90 degrees");
+        assert!(
+            (p_inv - want).amax() < 1e-9 * (1.0 + want.amax()),
+            "P^-1 at {psi}"
+        );
+        assert!((p_inv * from_r.p() - Matrix3::identity()).amax() < 1e-9);
+    }
+    // at gimbal lock R cannot tell roll from yaw: the angles serve, and P^-1 does not exist
+    let locked = Vector3::new(0.3, std::f64::consts::FRAC_PI_2, -0.2);
+    let t = EulerTrig::from_rotation(&rotation_zyx(&locked), &locked);
+    assert_eq!(t, EulerTrig::from_angles(&locked));
+    assert!(t.p_inverse().is_none());
+}
+
+#[test]
+fn structure_matrix_updated_in_place_equals_a_fresh_one() {
+    let params = Params::default();
+    let mut rng = ChaCha8Rng::seed_from_u64(8);
+    let mut j = StructureMatrix::zeros();
+    for _ in 0..200 {
+        let mut x: Vector12 = paper_set_point();
+        for i in 0..12 {
+            x[i] += rng.random_range(-0.2..0.2);
+        }
+        let config = Configuration::from_coordinates(&x);
+        j.update(&params.geometry, &config).unwrap();
+        let fresh = structure_matrix(&params.geometry, &config).unwrap();
+        assert_eq!(j, fresh);
+        // a unit tension in a direct cable pulls the spreader along a unit vector
+        for c in 0..6 {
+            let force = j.upper.fixed_view::<3, 1>(0, c).norm();
+            assert!((force - 1.0).abs() < 1e-12, "cable {} pulls {force}", c + 1);
+        }
+    }
+}
