@@ -367,22 +367,18 @@ impl Simulation {
         Ok(())
     }
 
-    /// The control law at `state`, with the relative coordinates `known` when they are at hand.
+    /// The control law at the relative coordinates `rel` (with their rotations `config`).
     #[inline]
     fn command(
         &self,
-        state: &PlantState,
+        rel: &RelativeState,
+        config: &Configuration,
         rotator: &RotatorFrame,
         target: &TargetSample,
-        known: Option<&(RelativeState, Configuration)>,
-    ) -> Result<(Command, (RelativeState, Configuration)), KinematicsError> {
-        let (rel, config) = match known {
-            Some(k) => *k,
-            None => state.relative_with_configuration(rotator),
-        };
+    ) -> Result<Command, KinematicsError> {
         let mut model = RotatorFrameModel::zeros();
-        model.update(&self.params, &config, &rel.x, &rel.x_dot, rotator)?;
-        let cmd = self.controller.command(&model, &rel, target)?;
+        model.update(&self.params, config, &rel.x, &rel.x_dot, rotator)?;
+        let cmd = self.controller.command(&model, rel, target)?;
         // commands beyond the winches' range: check that J is not near singular, where they
         // would be meaningless (the SVD runs only in this rare case)
         let cable = cmd.tension.iamax();
@@ -399,7 +395,7 @@ impl Simulation {
                 });
             }
         }
-        Ok((cmd, (rel, config)))
+        Ok(cmd)
     }
 
     /// The tension command in force at a stage: the held (or already known) command, or a
@@ -416,9 +412,9 @@ impl Simulation {
         let cmd = match held {
             Some(c) => *c,
             None => {
-                self.command(state, rotator, target, None)
+                let (rel, config) = state.relative_with_configuration(rotator);
+                self.command(&rel, &config, rotator, target)
                     .map_err(|source| StepError::Geometry { time: t, source })?
-                    .0
                     .tension
             }
         };
@@ -476,10 +472,15 @@ impl Simulation {
             let end = frame_at(t_next)?;
             if period > 0.0 && t >= next_sample as f64 * period - 1e-9 * period {
                 // the first sample of a call is taken where the outputs were computed
-                let known_relative =
-                    (k == 0 && self.outputs.rotator == start.0.motion).then_some(&self.relative);
-                let (cmd, _) = self
-                    .command(&state, &start.0, &start.1, known_relative)
+                let fresh;
+                let (rel, config) = if k == 0 && self.outputs.rotator == start.0.motion {
+                    (&self.relative.0, &self.relative.1)
+                } else {
+                    fresh = state.relative_with_configuration(&start.0);
+                    (&fresh.0, &fresh.1)
+                };
+                let cmd = self
+                    .command(rel, config, &start.0, &start.1)
                     .map_err(|source| StepError::Geometry { time: t, source })?;
                 held = Some(cmd);
                 next_sample = (t / period + 1e-9).floor() as u64 + 1;
@@ -572,10 +573,11 @@ impl Simulation {
         } else {
             None
         };
-        let (cmd, relative) = match sampled {
-            Some(c) => (c, state.relative_with_configuration(rotator)),
+        let relative = state.relative_with_configuration(rotator);
+        let cmd = match sampled {
+            Some(c) => c,
             None => self
-                .command(state, rotator, target, None)
+                .command(&relative.0, &relative.1, rotator, target)
                 .map_err(|source| StepError::Geometry { time: t, source })?,
         };
         let rel = &relative.0;
