@@ -183,6 +183,27 @@ impl EulerTrig {
     }
 }
 
+/// The zyx Euler angle rates dPsi/dt = P(Psi)^-1 w of a body with attitude `r` (= R(Psi)) and
+/// angular velocity `w` in body axes: [`EulerTrig::p_inverse`] applied without building the
+/// matrix, with the sines and cosines of roll and pitch taken from the bottom row of `r`,
+/// r[2,.] = (-sin(pitch), sin(roll) cos(pitch), cos(roll) cos(pitch)). NaN at pitch = +-90
+/// degrees, where the angles lock.
+pub fn euler_rates(r: &Matrix3<f64>, w: &Vector3<f64>) -> Vector3<f64> {
+    let (sin_pitch, r21, r22) = (-r[(2, 0)], r[(2, 1)], r[(2, 2)]);
+    let cos_pitch_sq = r21 * r21 + r22 * r22;
+    let cos_pitch = cos_pitch_sq.sqrt();
+    if cos_pitch < 1e-12 {
+        return Vector3::repeat(f64::NAN);
+    }
+    // sin(roll) w_y + cos(roll) w_z, times cos(pitch)
+    let yaw_rate = (r21 * w.y + r22 * w.z) / cos_pitch_sq;
+    Vector3::new(
+        w.x + sin_pitch * yaw_rate,
+        (r22 * w.y - r21 * w.z) / cos_pitch,
+        yaw_rate,
+    )
+}
+
 /// The matrix P(Psi) of Eqs. (2)-(4): body angular velocity = P * dPsi/dt.
 pub fn euler_rate_matrix(psi: &Vector3<f64>) -> Matrix3<f64> {
     EulerTrig::from_angles(psi).p()

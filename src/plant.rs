@@ -17,7 +17,7 @@
 //! the rotator = g minus the rotator's); a torque-free body keeps its angular momentum in N.
 
 use crate::kinematics::{
-    euler_rate_matrix, euler_zyx, Configuration, Vector12, CABLES, MIN_CABLE_LENGTH,
+    euler_rate_matrix, euler_rates, euler_zyx, Configuration, Vector12, CABLES, MIN_CABLE_LENGTH,
 };
 use crate::params::{Body, Geometry, Params};
 use crate::rotator::RotatorFrame;
@@ -121,11 +121,6 @@ impl BodyState {
         x[o + 9] = q.k;
         x.fixed_rows_mut::<3>(o + 10).copy_from(&self.omega);
     }
-
-    /// Velocity in N of the body point at `r` (body axes).
-    pub fn point_velocity(&self, rot: &Matrix3<f64>, r: &Vector3<f64>) -> Vector3<f64> {
-        self.velocity + rot * self.omega.cross(r)
-    }
 }
 
 /// The state of both platforms.
@@ -198,6 +193,11 @@ impl PlantState {
     /// Body `k` (0 spreader, 1 effector).
     pub fn body(&self, k: usize) -> BodyState {
         BodyState::read(&self.x, BODY[k])
+    }
+
+    /// The position in N of body `k`'s origin (without reading, and normalizing, its attitude).
+    pub fn position(&self, k: usize) -> Vector3<f64> {
+        self.x.fixed_rows::<3>(BODY[k]).into_owned()
     }
 
     /// Renormalizes both quaternions (after each integrator step).
@@ -522,30 +522,6 @@ impl Plant {
         }
         dx
     }
-}
-
-/// The zyx Euler angle rates dPsi/dt = P(Psi)^-1 w of a body with attitude `r` (= R(Psi)) and
-/// angular velocity `w` in body axes, as [`euler_rate_matrix_inverse`] gives them, but with the
-/// sines and cosines of roll and pitch read from the bottom row of `r` instead of recomputed from
-/// the angles (which saves two sin_cos per body):
-/// r[2,.] = (-sin(pitch), sin(roll) cos(pitch), cos(roll) cos(pitch)).
-/// NaN at pitch = +-90 degrees, where the angles lock.
-///
-/// [`euler_rate_matrix_inverse`]: crate::kinematics::euler_rate_matrix_inverse
-fn euler_rates(r: &Matrix3<f64>, w: &Vector3<f64>) -> Vector3<f64> {
-    let (sin_pitch, r21, r22) = (-r[(2, 0)], r[(2, 1)], r[(2, 2)]);
-    let cos_pitch_sq = r21 * r21 + r22 * r22;
-    let cos_pitch = cos_pitch_sq.sqrt();
-    if cos_pitch < 1e-12 {
-        return Vector3::repeat(f64::NAN);
-    }
-    // sin(roll) w_y + cos(roll) w_z, times cos(pitch)
-    let yaw_rate = (r21 * w.y + r22 * w.z) / cos_pitch_sq;
-    Vector3::new(
-        w.x + sin_pitch * yaw_rate,
-        (r22 * w.y - r21 * w.z) / cos_pitch,
-        yaw_rate,
-    )
 }
 
 /// The placements of the rotator, the spreader and the end-effector.

@@ -6,9 +6,7 @@
 //! [`RotatorTrajectory`] gives it at any time, which is what the integrator asks for at each
 //! Runge-Kutta stage.
 
-use crate::kinematics::{
-    euler_rate_matrix, euler_rate_matrix_dot, rotation_zyx, rotation_zyx_with_trig,
-};
+use crate::kinematics::{rotation_zyx, rotation_zyx_with_trig};
 use nalgebra::{Matrix3, Vector3};
 
 /// One sample of the rotator's motion, all in the inertial NED frame N.
@@ -39,15 +37,15 @@ impl RotatorMotion {
         rotation_zyx(&self.attitude)
     }
 
-    /// Angular velocity of A relative to N, in A coordinates: P_A * dPsi_A/dt (Eq. 2).
+    /// Angular velocity of A relative to N, in A coordinates: P_A * dPsi_A/dt (Eq. 2). Where
+    /// the rotation is wanted too, [`RotatorFrame::new`] gives all three at once.
     pub fn omega(&self) -> Vector3<f64> {
-        euler_rate_matrix(&self.attitude) * self.attitude_rate
+        RotatorFrame::new(self).omega
     }
 
     /// Angular acceleration of A relative to N, in A coordinates: dP_A dPsi_A + P_A ddPsi_A (Eq. 7).
     pub fn alpha(&self) -> Vector3<f64> {
-        euler_rate_matrix_dot(&self.attitude, &self.attitude_rate) * self.attitude_rate
-            + euler_rate_matrix(&self.attitude) * self.attitude_acc
+        RotatorFrame::new(self).alpha
     }
 
     /// True when every component is finite.
@@ -99,7 +97,7 @@ impl RotatorFrame {
     /// Derives the kinematics of a sample.
     #[inline]
     pub fn new(motion: &RotatorMotion) -> Self {
-        // as RotatorMotion::{rotation, omega, alpha}, sharing one set of sines and cosines
+        // Eqs. 1, 2 and 7 from one set of sines and cosines
         let (rotation, trig) = rotation_zyx_with_trig(&motion.attitude);
         let p = trig.p();
         Self {

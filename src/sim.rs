@@ -245,9 +245,9 @@ pub struct Simulation {
     /// The held command when sampled.
     held: Option<Command>,
     outputs: Outputs,
-    /// The relative coordinates (and rotations) the outputs were computed from: at `state` and
-    /// the rotator motion `outputs.rotator`.
-    relative: (RelativeState, Configuration),
+    /// The relative rotations behind `outputs.x` (at `state` and the rotator motion
+    /// `outputs.rotator`), so that the next call can start from them.
+    configuration: Configuration,
 }
 
 /// Snapshot of everything that evolves, for FMU state save and restore.
@@ -279,6 +279,8 @@ impl Simulation {
             SlidingModeController::new(&params).map_err(ParamError::ZeroLengthCable)?;
         let frame = RotatorFrame::new(rotator);
         let state = PlantState::at_rest_relative(&params.initial, &frame);
+        // replaced by the outputs' below
+        let configuration = Configuration::from_coordinates(&params.initial);
         let mut sim = Self {
             plant: Plant::new(&params),
             params,
@@ -289,7 +291,7 @@ impl Simulation {
             next_sample: 0,
             held: None,
             outputs: blank_outputs(t0),
-            relative: state.relative_with_configuration(&frame),
+            configuration,
         };
         if sim.params.control.period > 0.0 {
             sim.next_sample = (t0 / sim.params.control.period - 1e-9).ceil().max(0.0) as u64;
@@ -299,7 +301,7 @@ impl Simulation {
             .output_basis(&sim.state, t0, &None, &frame, &target)
             .map_err(|e| ParamError::InitialState(e.to_string()))?;
         sim.write_outputs(&cmd, &relative.0, &frame, &target, None);
-        sim.relative = relative;
+        sim.configuration = relative.1;
         Ok(sim)
     }
 
@@ -362,7 +364,7 @@ impl Simulation {
         let (cmd, relative) =
             next.output_basis(&next.state, next.time, &next.held, &frame, &target)?;
         next.write_outputs(&cmd, &relative.0, &frame, &target, None);
-        next.relative = relative;
+        next.configuration = relative.1;
         *self = next;
         Ok(())
     }
@@ -472,15 +474,20 @@ impl Simulation {
             let end = frame_at(t_next)?;
             if period > 0.0 && t >= next_sample as f64 * period - 1e-9 * period {
                 // the first sample of a call is taken where the outputs were computed
-                let fresh;
                 let (rel, config) = if k == 0 && self.outputs.rotator == start.0.motion {
-                    (&self.relative.0, &self.relative.1)
+                    let o = &self.outputs;
+                    (
+                        RelativeState {
+                            x: o.x,
+                            x_dot: o.x_dot,
+                        },
+                        self.configuration,
+                    )
                 } else {
-                    fresh = state.relative_with_configuration(&start.0);
-                    (&fresh.0, &fresh.1)
+                    state.relative_with_configuration(&start.0)
                 };
                 let cmd = self
-                    .command(rel, config, &start.0, &start.1)
+                    .command(&rel, &config, &start.0, &start.1)
                     .map_err(|source| StepError::Geometry { time: t, source })?;
                 held = Some(cmd);
                 next_sample = (t / period + 1e-9).floor() as u64 + 1;
@@ -553,7 +560,7 @@ impl Simulation {
         self.next_sample = next_sample;
         self.held = held;
         self.write_outputs(&cmd, &relative.0, rot_end, target_end, Some(&report));
-        self.relative = relative;
+        self.configuration = relative.1;
         Ok(report)
     }
 
@@ -604,7 +611,7 @@ impl Simulation {
     ) {
         let c = self.clip(&cmd.tension);
         let loads: CableLoads = self.plant.cable_loads(&self.state, rotator, &c.applied);
-        let effector_ned = self.state.body(1).position;
+        let effector_ned = self.state.position(1);
         let lambda = self.controller.lambda;
         let o = &mut self.outputs;
         o.time = self.time;

@@ -1,7 +1,7 @@
 //! Ship motion: the sum of the wave components filtered by the RAOs, or prescribed sinusoids.
 
 use super::{check, Dof, SeaError, SeaState, ShipResponse, WaveSpectrum};
-use crate::rotator::{RotatorMotion, RotatorTrajectory, SinusoidalMotion};
+use crate::rotator::{RotatorFrame, RotatorMotion, RotatorTrajectory, SinusoidalMotion};
 use nalgebra::{Complex, Vector3};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -285,9 +285,12 @@ impl ShipMotion {
         let mut m = self.reference_at(t);
         if self.point != Vector3::zeros() {
             let r = self.point;
-            let rot = m.rotation();
-            let w = m.omega();
-            let alpha = m.alpha();
+            let RotatorFrame {
+                rotation: rot,
+                omega: w,
+                alpha,
+                ..
+            } = RotatorFrame::new(&m);
             m.position += rot * r;
             m.velocity += rot * w.cross(&r);
             m.acceleration += rot * (alpha.cross(&r) + w.cross(&w.cross(&r)));
