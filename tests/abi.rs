@@ -11,7 +11,6 @@ use cablerobot::rotator::{RotatorTrajectory, SinusoidalMotion, TaylorHold};
 use cablerobot::{Params, Simulation, Targets};
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::path::PathBuf;
-use std::sync::Mutex;
 
 mod ffi_api;
 use ffi_api::*;
@@ -31,29 +30,7 @@ impl Fmu {
     }
 
     fn try_new(name: &str, kind: c_int, guid: &CStr) -> Result<Self, Vec<(c_int, String, String)>> {
-        let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
-        let cb = Box::new(Callbacks {
-            logger: Some(logger),
-            allocate: None,
-            free: None,
-            step_finished: None,
-            env: &*log as *const Log as *mut c_void,
-        });
-        let name = CString::new(name).unwrap();
-        let c = unsafe {
-            (api().fmi2Instantiate)(
-                name.as_ptr(),
-                kind,
-                guid.as_ptr(),
-                std::ptr::null(),
-                &*cb,
-                0,
-                0,
-            )
-        };
-        if c.is_null() {
-            return Err(log.lock().unwrap().clone());
-        }
+        let (c, log, cb) = instantiate(name, kind, guid, 0)?;
         Ok(Self { c, log, _cb: cb })
     }
 

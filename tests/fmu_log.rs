@@ -10,9 +10,8 @@ use cablerobot::fmi::model::Model;
 use cablerobot::fmi::robot::CableRobot;
 use cablerobot::log::{State, FLUSH_INTERVAL, METADATA_NAME};
 use cablerobot::rotator::{RotatorTrajectory, SinusoidalMotion};
-use std::ffi::{c_int, c_void, CString};
+use std::ffi::{c_int, CString};
 use std::path::{Path, PathBuf};
-use std::sync::Mutex;
 
 mod ffi_api;
 use ffi_api::*;
@@ -46,27 +45,8 @@ struct Fmu {
 
 impl Fmu {
     fn new(name: &str) -> Self {
-        let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
-        let cb = Box::new(Callbacks {
-            logger: Some(logger),
-            allocate: None,
-            free: None,
-            step_finished: None,
-            env: &*log as *const Log as *mut c_void,
-        });
-        let cname = CString::new(name).unwrap();
-        let c = unsafe {
-            (api().fmi2Instantiate)(
-                cname.as_ptr(),
-                1,
-                guid().as_ptr(),
-                std::ptr::null(),
-                &*cb,
-                0,
-                1,
-            )
-        };
-        assert!(!c.is_null(), "instantiate: {:?}", log.lock().unwrap());
+        let (c, log, cb) =
+            instantiate(name, 1, &guid(), 1).unwrap_or_else(|m| panic!("instantiate: {m:?}"));
         Self {
             c,
             log,

@@ -143,6 +143,44 @@ pub unsafe extern "C" fn logger(
     log.lock().unwrap().push((status, cat, msg));
 }
 
+/// An instance, its message list and the callbacks it points into.
+pub type Instantiated = (Comp, Box<Log>, Box<Callbacks>);
+
+/// fmi2Instantiate for co-simulation (`kind` 1) or another kind, with the recording logger:
+/// the instance, its message list and the callbacks it points into (keep both alive as long as
+/// the instance), or the messages of a refusal.
+pub fn instantiate(
+    name: &str,
+    kind: c_int,
+    guid: &CStr,
+    logging_on: c_int,
+) -> Result<Instantiated, Vec<(c_int, String, String)>> {
+    let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
+    let cb = Box::new(Callbacks {
+        logger: Some(logger),
+        allocate: None,
+        free: None,
+        step_finished: None,
+        env: &*log as *const Log as *mut c_void,
+    });
+    let name = CString::new(name).unwrap();
+    let c = unsafe {
+        (api().fmi2Instantiate)(
+            name.as_ptr(),
+            kind,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &*cb,
+            0,
+            logging_on,
+        )
+    };
+    if c.is_null() {
+        return Err(log.lock().unwrap().clone());
+    }
+    Ok((c, log, cb))
+}
+
 pub fn guid() -> CString {
     CString::new(CableRobot::info().guid.clone()).unwrap()
 }
