@@ -28,13 +28,16 @@ test-node: test-rust
 test-valgrind:
 	scripts/valgrind.sh
 
-## The Python environment of the host tests and the demo: .venv with the pinned requirements.
-## Rebuilt when requirements.txt changes; the stamp file marks a complete install.
+## The Python environment of the host tests and the demo: .venv with the pinned requirements
+## and the host package python/cablerobot_host. Rebuilt when either changes; the stamp file
+## marks a complete install.
+HOST_PKG := python/cablerobot_host
 venv: $(VENV)/.installed
 
-$(VENV)/.installed: requirements.txt
+$(VENV)/.installed: requirements.txt $(HOST_PKG)/pyproject.toml $(wildcard $(HOST_PKG)/src/cablerobot_host/*.py)
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet -r requirements.txt
+	$(PY) -m pip install --quiet --no-deps --force-reinstall ./$(HOST_PKG)
 	touch $@
 
 ## Host tests: the real FMUs in fmpy and libcosim (tests/host). pytest's exit code 5 (no test

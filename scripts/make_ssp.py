@@ -10,18 +10,20 @@ connection is listed.
     .venv/bin/python scripts/make_ssp.py --pack out/ship-and-robot.ssp
 
 The archive holds SystemStructure.ssd and resources/ShipMotion.fmu,
-resources/TwoStageCableRobot.fmu (taken from $SHIP_FMU / $ROBOT_FMU or target/fmu/).
+resources/TwoStageCableRobot.fmu (--ship / --robot, default $SHIP_FMU / $ROBOT_FMU or
+target/fmu/). The connectors are read from the two FMUs' model descriptions: every ship output
+that is a robot input, and the robot's load on the ship and cable tensions.
 """
 
 import argparse
-import sys
+import os
 import zipfile
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import cablehost  # noqa: E402
+import cablerobot_host as host
 
-SSD = cablehost.ROOT / "examples/ssp/SystemStructure.ssd"
+ROOT = Path(__file__).resolve().parent.parent
+SSD = ROOT / "examples/ssp/SystemStructure.ssd"
 # sea state 4 and the controller's disturbance bound, as in examples/osp/OspSystemStructure.xml
 SHIP_PARAMETERS = {"ship.mode": 0, "sea.hs": 1.9, "sea.tp": 8.8, "sea.heading": 0.6981317007977318, "sea.seed": 4}
 ROBOT_PARAMETERS = {
@@ -63,12 +65,14 @@ def binding(values):
                 </ssd:ParameterBindings>"""
 
 
-def ssd_text() -> str:
-    names = cablehost.ROTATOR_INPUTS
+def ssd_text(robot_fmu: Path, ship_fmu: Path) -> str:
+    robot = host.RobotNames.of(host.Model(robot_fmu))
+    ship_outputs = set(host.Model(ship_fmu).outputs)
+    names = [n for n in robot.rotator_inputs if n in ship_outputs]
     ship_c = "\n".join(connector(n, "output") for n in names)
     robot_c = "\n".join(
         [connector(n, "input") for n in names]
-        + [connector(n, "output") for n in cablehost.ROTATOR_FORCE + cablehost.ROTATOR_MOMENT + cablehost.TENSIONS]
+        + [connector(n, "output") for n in robot.rotator_force + robot.rotator_moment + robot.tensions]
     )
     conns = "\n".join(
         f'            <ssd:Connection startElement="ship" startConnector="{n}" endElement="robot" endConnector="{n}"/>'
@@ -114,23 +118,28 @@ def ssd_text() -> str:
 """
 
 
-def pack(dst: Path) -> Path:
+def pack(dst: Path, ssd: Path, robot_fmu: Path, ship_fmu: Path) -> Path:
+    """An .ssp archive of `ssd` and the two FMUs."""
     dst.parent.mkdir(parents=True, exist_ok=True)
     with zipfile.ZipFile(dst, "w", zipfile.ZIP_DEFLATED) as z:
-        z.write(SSD, "SystemStructure.ssd")
-        z.write(cablehost.require(cablehost.ship_fmu()), "resources/ShipMotion.fmu")
-        z.write(cablehost.require(cablehost.robot_fmu()), "resources/TwoStageCableRobot.fmu")
+        z.write(ssd, "SystemStructure.ssd")
+        z.write(host.require(ship_fmu), "resources/ShipMotion.fmu")
+        z.write(host.require(robot_fmu), "resources/TwoStageCableRobot.fmu")
     return dst
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    fmus = ROOT / "target/fmu"
+    ap.add_argument("--robot", type=Path, default=Path(os.environ.get("ROBOT_FMU", fmus / "TwoStageCableRobot.fmu")))
+    ap.add_argument("--ship", type=Path, default=Path(os.environ.get("SHIP_FMU", fmus / "ShipMotion.fmu")))
+    ap.add_argument("--ssd", type=Path, default=SSD, help="where to write the .ssd (default examples/ssp/)")
     ap.add_argument("--pack", type=Path, help="also write an .ssp archive here")
     a = ap.parse_args(argv)
-    SSD.parent.mkdir(parents=True, exist_ok=True)
-    SSD.write_text(ssd_text())
+    a.ssd.parent.mkdir(parents=True, exist_ok=True)
+    a.ssd.write_text(ssd_text(host.require(a.robot), host.require(a.ship)))
     if a.pack:
-        print(pack(a.pack))
+        print(pack(a.pack, a.ssd, a.robot, a.ship))
 
 
 if __name__ == "__main__":

@@ -29,9 +29,9 @@ import time
 from collections import Counter
 from pathlib import Path
 
+import cablerobot_host as host
+
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "scripts"))
-import cablehost  # noqa: E402
 
 
 def rss_mib() -> float:
@@ -104,8 +104,12 @@ def main(argv=None):
         mcap_path.unlink()
 
     wall0 = time.time()
-    ship, sv = slave(cablehost.ship_fmu(), "ship")
-    robot, rv = slave(cablehost.robot_fmu(), "robot")
+    fmus = ROOT / "target/fmu"
+    ship_path = Path(os.environ.get("SHIP_FMU", fmus / "ShipMotion.fmu"))
+    robot_path = Path(os.environ.get("ROBOT_FMU", fmus / "TwoStageCableRobot.fmu"))
+    names = host.RobotNames.of(host.Model(host.require(robot_path)))
+    ship, sv = slave(host.require(ship_path), "ship")
+    robot, rv = slave(robot_path, "robot")
     stop = a.hours * 3600.0
     n = int(round(stop / a.dt))
     for fmu in (ship, robot):
@@ -120,16 +124,17 @@ def main(argv=None):
     # the ship's outputs that are robot inputs
     links = [(sv[k].valueReference, rv[k].valueReference) for k in sv
              if sv[k].causality == "output" and k in rv and rv[k].causality == "input"]
-    assert len(links) == 18, links
+    assert len(links) == len(names.rotator_inputs), links
     ship_out = [s for s, _ in links]
     robot_in = [r for _, r in links]
     robot.setReal(robot_in, ship.getReal(ship_out))
     for fmu in (ship, robot):
         fmu.exitInitializationMode()
 
-    tens = [rv[f"cable[{i}].tension"].valueReference for i in range(1, 13)]
-    cmds = [rv[f"cable[{i}].tension_cmd"].valueReference for i in range(1, 13)]
-    slack = [rv[f"cable[{i}].slack"].valueReference for i in range(1, 13)]
+    tens = [rv[n].valueReference for n in names.tensions]
+    cmds = [rv[n].valueReference for n in host.Model(robot_path).indexed("cable[#].tension_cmd", "output")]
+    slack = [rv[n].valueReference for n in names.slack]
+    n_cables = len(tens)
     outs = [v.valueReference for v in rv.values() if v.causality == "output" and v.type == "Real"]
     out_names = {v.valueReference: k for k, v in rv.items()}
     roll_vr, pitch_vr = sv["rotator.roll"].valueReference, sv["rotator.pitch"].valueReference
@@ -137,7 +142,7 @@ def main(argv=None):
 
     rss = [(0.0, rss_mib())]
     tmin, tmax, cmin, cmax = math.inf, -math.inf, math.inf, -math.inf
-    slack_prev = [False] * 12
+    slack_prev = [False] * n_cables
     slack_events = 0
     slack_steps = 0
     roll_max = pitch_max = err_max = 0.0
@@ -170,7 +175,7 @@ def main(argv=None):
         cmin, cmax = min(cmin, *cv), max(cmax, *cv)
         err_max = max(err_max, robot.getReal([err_vr])[0])
         sl = robot.getBoolean(slack)
-        for i in range(12):
+        for i in range(n_cables):
             if sl[i]:
                 slack_steps += 1
                 if not slack_prev[i]:

@@ -1,34 +1,62 @@
-"""Fixtures for the host tests: the real FMUs (built by `make fmu`) in real hosts.
+"""Fixtures for the host tests: the real FMUs (built by `make fmu`) in real hosts, through the
+host package cablerobot_host (installed into .venv by `make venv`).
 
-ROBOT_FMU and SHIP_FMU override the FMU paths (default target/fmu/*.fmu).
+ROBOT_FMU and SHIP_FMU override the FMU paths (default target/fmu/*.fmu); CABLESIM the native
+runner (default target/release/cablesim, else `cargo run`).
 """
 
-import sys
+import os
+import subprocess
 from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "scripts"))
+import cablerobot_host as host
 
-import cablehost  # noqa: E402
+ROOT = Path(__file__).resolve().parents[2]
 
 #: The paper scenario's length in the host tests (s). The controller reaches its boundary
 #: layer in about 2 s; 6 s cover the transient and one and a half heave periods.
 PAPER_STOP = 6.0
 
 
+def fmu_path(env: str, name: str) -> Path:
+    return host.require(Path(os.environ.get(env, ROOT / "target/fmu" / name)).resolve())
+
+
+def cablesim(*args, check: bool = True) -> subprocess.CompletedProcess:
+    """The native runner with `args`; with `check`, its failure fails the test."""
+    exe = os.environ.get("CABLESIM", str(ROOT / "target/release/cablesim"))
+    cmd = [exe] if os.path.isfile(exe) else ["cargo", "run", "--release", "--quiet", "--bin", "cablesim", "--"]
+    r = subprocess.run(cmd + [str(a) for a in args], cwd=ROOT, capture_output=True, text=True)
+    if check:
+        assert r.returncode == 0, f"{' '.join(cmd)} failed ({r.returncode}):\n{r.stderr}"
+    return r
+
+
 @pytest.fixture(scope="session")
 def robot_fmu() -> Path:
-    return cablehost.require(cablehost.robot_fmu())
+    return fmu_path("ROBOT_FMU", "TwoStageCableRobot.fmu")
 
 
 @pytest.fixture(scope="session")
 def ship_fmu() -> Path:
-    return cablehost.require(cablehost.ship_fmu())
+    return fmu_path("SHIP_FMU", "ShipMotion.fmu")
 
 
 @pytest.fixture(scope="session")
-def paper_run(robot_fmu):
+def robot(robot_fmu) -> host.Model:
+    """The robot FMU's model description."""
+    return host.Model(robot_fmu)
+
+
+@pytest.fixture(scope="session")
+def names(robot) -> host.RobotNames:
+    """The robot's name groups, found in its model description."""
+    return host.RobotNames.of(robot)
+
+
+@pytest.fixture(scope="session")
+def paper_run(robot_fmu, names):
     """The paper's scenario in fmpy, heave given as rotator.down, v_down and a_down."""
-    return cablehost.simulate(robot_fmu, PAPER_STOP, cablehost.heave_input(PAPER_STOP))
+    return host.simulate(robot_fmu, PAPER_STOP, host.heave_input(names, PAPER_STOP))

@@ -1,30 +1,21 @@
 """The cross-check fixtures in fmpy: fixtures/TwoStageCableRobot_in.csv fed at the step size of
 _ref.opt reproduces _ref.csv (written by the native runner, `tests/fixtures.rs`) within RelTol."""
 
-import csv
-from pathlib import Path
-
 import numpy as np
+from conftest import ROOT
 
-import cablehost
+import cablerobot_host as host
 
-FIXTURES = Path(__file__).resolve().parents[2] / "fixtures"
-
-
-def read_csv(path: Path) -> np.ndarray:
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    data = np.array(rows[1:], dtype=float)
-    return cablehost.table([(h, data[:, i]) for i, h in enumerate(rows[0])])
+FIXTURES = ROOT / "fixtures"
 
 
 def test_fmpy_reproduces_the_cross_check_reference(robot_fmu):
     opt = dict(line.strip().split(",") for line in open(FIXTURES / "TwoStageCableRobot_ref.opt"))
     stop, step, rtol = float(opt["StopTime"]), float(opt["StepSize"]), float(opt["RelTol"])
-    inputs = read_csv(FIXTURES / "TwoStageCableRobot_in.csv")
-    ref = read_csv(FIXTURES / "TwoStageCableRobot_ref.csv")
+    inputs = host.read_csv(FIXTURES / "TwoStageCableRobot_in.csv")
+    ref = host.read_csv(FIXTURES / "TwoStageCableRobot_ref.csv")
     names = [n for n in ref.dtype.names if n != "time"]
-    run = cablehost.simulate(robot_fmu, stop, inputs, dt=step, outputs=names)
+    run = host.simulate(robot_fmu, stop, inputs, dt=step, outputs=names)
     assert len(run) == len(ref)
     assert np.allclose(run["time"], ref["time"], rtol=0, atol=1e-9)
     for n in names:

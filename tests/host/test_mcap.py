@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from mcap.reader import make_reader
 
-import cablehost
+import cablerobot_host as host
 
 STOP = 1.0
 DT = 1e-3
@@ -23,13 +23,13 @@ SCHEMAS = {
 
 
 @pytest.fixture(scope="module")
-def logged(robot_fmu, tmp_path_factory):
+def logged(robot_fmu, names, tmp_path_factory):
     """A 1 s paper run with the log on, every 4th step, the scene at 10 Hz, a fixed epoch."""
     path = tmp_path_factory.mktemp("mcap") / "run.mcap"
-    data = cablehost.simulate(
+    data = host.simulate(
         robot_fmu,
         STOP,
-        cablehost.heave_input(STOP, DT),
+        host.heave_input(names, STOP, DT),
         DT,
         start_values={
             "log.decimation": DECIMATION,
@@ -90,7 +90,7 @@ def test_log_times_increase_and_equal_epoch_plus_simulation_time(logged):
         assert abs((m.log_time - epoch_ns) * 1e-9 - msg.time) < 1e-6, f"log time {m.log_time} vs state time {msg.time}"
 
 
-def test_state_tensions_equal_the_fmu_outputs_bit_for_bit(logged):
+def test_state_tensions_equal_the_fmu_outputs_bit_for_bit(logged, names):
     data, _, _, messages, _, _ = logged
     t = data["time"]
     checked = 0
@@ -98,7 +98,7 @@ def test_state_tensions_equal_the_fmu_outputs_bit_for_bit(logged):
         msg = decode(s, m)
         i = int(np.argmin(np.abs(t - msg.time)))
         assert abs(t[i] - msg.time) < 1e-9, f"/state at t = {msg.time} is not a communication point"
-        expect = [data[n][i] for n in cablehost.TENSIONS]
+        expect = [data[n][i] for n in names.tensions]
         assert list(msg.tension) == expect, f"t = {msg.time}: /state tensions {list(msg.tension)} != outputs {expect}"
         checked += 1
     assert checked > 100
@@ -136,7 +136,7 @@ def decode(schema, message):
     return cls.FromString(message.data)
 
 
-def test_log_off_writes_no_file(robot_fmu, tmp_path, monkeypatch):
+def test_log_off_writes_no_file(robot_fmu, names, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
-    cablehost.simulate(robot_fmu, 0.01, cablehost.heave_input(0.01), start_values={"log.enabled": False})
+    host.simulate(robot_fmu, 0.01, host.heave_input(names, 0.01), start_values={"log.enabled": False})
     assert list(Path(tmp_path).glob("*.mcap")) == []

@@ -1,27 +1,29 @@
 """examples/osp/OspSystemStructure.xml in libcosim (libcosimpy): ShipMotion drives the robot."""
 
+import subprocess
+import sys
+
 import numpy as np
 import pytest
 from conftest import ROOT
 
-import cablehost
+import cablerobot_host as host
 
 STOP = 20.0
 STEP = 0.01  # the BaseStepSize of examples/osp/OspSystemStructure.xml
-OUTPUTS = cablehost.RECORDED + cablehost.ROTATOR_RATES + cablehost.ROTATOR_ACCS
 
 
 @pytest.fixture(scope="module")
-def osp_run(robot_fmu, ship_fmu, tmp_path_factory):
+def osp_run(robot_fmu, ship_fmu, names, tmp_path_factory):
     tmp = tmp_path_factory.mktemp("osp")
-    config = cablehost.osp_config(
+    config = host.osp_config(
         ROOT / "examples/osp/OspSystemStructure.xml",
         tmp,
         {"TwoStageCableRobot.fmu": robot_fmu, "ShipMotion.fmu": ship_fmu},
     )
-    run = cablehost.OspRun(config)
+    run = host.OspRun(config)
     assert set(run.slaves) == {"ship", "robot"}, run.slaves
-    return cablehost.osp_data(run, STOP, STEP)
+    return run.run(STOP, STEP, names.recorded)
 
 
 def test_the_ship_moves_the_rotator(osp_run):
@@ -33,26 +35,26 @@ def test_the_ship_moves_the_rotator(osp_run):
     assert np.ptp(d["rotator.v_down"][late]) > 0.05
 
 
-def test_the_robot_tracks_its_set_point_while_the_ship_moves(osp_run):
+def test_the_robot_tracks_its_set_point_while_the_ship_moves(osp_run, names):
     d = osp_run
-    tens = np.stack([d[n] for n in cablehost.TENSIONS], axis=-1)
+    tens = host.tensions(d, names)
     assert np.all(np.isfinite(tens)) and tens.min() > 0.0, f"min tension {tens.min()} N"
     late = d["time"] >= 5.0
-    err = cablehost.tracking_error(d)[late]
-    worst = np.abs(err[:, 6:9]).max()
-    assert worst < 0.02, f"effector position error up to {worst:.4f} m in A while the ship moves"
-    assert np.abs(err[:, 0:3]).max() < 0.02
+    err = host.tracking_error(d, names)
+    for body in ("effector", "spreader"):
+        worst = max(np.abs(err[n][late]).max() for n in names.body(body)[0])
+        assert worst < 0.02, f"{body} position error up to {worst:.4f} m in A while the ship moves"
     # the load follows the ship in N: its inertial heave is the rotator's (erratum 11)
     follow = d["effector.down"][late] - d["rotator.down"][late]
     assert np.ptp(follow) < 0.05 + 0.1 * np.ptp(d["rotator.down"][late])
 
 
-def test_the_reported_load_on_the_ship_is_the_sum_of_the_cable_forces(robot_fmu, osp_run):
+def test_the_reported_load_on_the_ship_is_the_sum_of_the_cable_forces(robot, names, osp_run):
     d = osp_run
     # the attitude inside the FMU at each row: its inputs from the step's start, held over it
-    force, moment = cablehost.cable_load_on_rotator(d, cablehost.geometry(robot_fmu), hold=STEP)
-    reported = np.stack([d[n] for n in cablehost.ROTATOR_FORCE], axis=-1)
-    reported_m = np.stack([d[n] for n in cablehost.ROTATOR_MOMENT], axis=-1)
+    force, moment = host.cable_load_on_rotator(d, names, host.geometry(robot), hold=STEP)
+    reported = np.stack([d[n] for n in names.rotator_force], axis=-1)
+    reported_m = np.stack([d[n] for n in names.rotator_moment], axis=-1)
     scale = np.abs(force).max()
     assert np.abs(reported - force).max() <= 1e-9 * scale, f"force mismatch {np.abs(reported - force).max()} N"
     assert np.abs(reported_m - moment).max() <= 5e-9 * scale, f"moment mismatch {np.abs(reported_m - moment).max()} N m"
@@ -62,18 +64,17 @@ def test_the_reported_load_on_the_ship_is_the_sum_of_the_cable_forces(robot_fmu,
     assert abs(mean_down - 600.0 * 9.81) < 0.03 * 600.0 * 9.81, f"mean rotator.force.down {mean_down} N"
 
 
-def test_the_ssp_equivalent_runs_the_same_system(robot_fmu, ship_fmu, osp_run, tmp_path, monkeypatch):
-    import make_ssp
-
-    monkeypatch.setenv("ROBOT_FMU", str(robot_fmu))
-    monkeypatch.setenv("SHIP_FMU", str(ship_fmu))
-    assert (ROOT / "examples/ssp/SystemStructure.ssd").read_text() == make_ssp.ssd_text(), (
+def test_the_ssp_equivalent_runs_the_same_system(robot_fmu, ship_fmu, names, osp_run, tmp_path):
+    ssd, archive = tmp_path / "SystemStructure.ssd", tmp_path / "ship-and-robot.ssp"
+    r = subprocess.run([sys.executable, str(ROOT / "scripts/make_ssp.py"), "--robot", robot_fmu, "--ship", ship_fmu,
+                        "--ssd", ssd, "--pack", archive], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert (ROOT / "examples/ssp/SystemStructure.ssd").read_text() == ssd.read_text(), (
         "examples/ssp/SystemStructure.ssd is stale: run `.venv/bin/python scripts/make_ssp.py`"
     )
-    archive = make_ssp.pack(tmp_path / "ship-and-robot.ssp")
-    d = cablehost.osp_data(cablehost.OspRun(archive, ssp=True), 5.0, STEP)
+    d = host.OspRun(archive, ssp=True).run(5.0, STEP, names.recorded)
     n = len(d)
-    for name in cablehost.TENSIONS + cablehost.STATES + ["rotator.down"]:
+    for name in names.tensions + names.states + ("rotator.down",):
         assert np.array_equal(d[name], osp_run[name][:n]), f"{name}: the SSP run differs from the OSP run"
 
 
