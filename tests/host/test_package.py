@@ -117,7 +117,7 @@ def test_the_motion_reader_agrees_with_the_native_runner(names, tmp_path, text, 
 def test_missing_derivatives_are_central_differences(names, tmp_path):
     t = np.linspace(0.0, 1.0, 11)
     p = tmp_path / "quadratic.csv"
-    p.write_text("time,rotator.down,rotator.v_roll_is_ignored\n" + "".join(f"{a!r},{a * a!r},0\n" for a in t))
+    p.write_text("time,rotator.down,rotator.v_roll_is_ignored\n" + "".join(f"{float(a)!r},{float(a * a)!r},0\n" for a in t))
     m = host.read_motion_table(p, names.rotator_pose, names.rotator_rates, names.rotator_accs)
     rate, acc = names.derivatives_of("rotator.down")
     assert np.allclose(m[rate][1:-1], 2 * t[1:-1], rtol=0, atol=1e-12)  # exact for a parabola
