@@ -139,3 +139,114 @@ fn sea_state_scenarios_are_built_in_and_track_after_the_reaching_phase() {
         assert!(summary.tension_min >= 0.0);
     }
 }
+
+fn sea_scenario(dir: &Path, name: &str, hs: f64, stop_time: f64) -> std::path::PathBuf {
+    let p = dir.join(format!("{name}.toml"));
+    std::fs::write(
+        &p,
+        format!(
+            "name = \"{name}\"\nstop_time = {stop_time:?}\noutput_interval = 0.1\n\
+             [params]\n\"sea.amplitude.down\" = 1.7\n\"sea.frequency.down\" = 0.648\n\
+             \"sea.amplitude.roll\" = 0.09\n\"sea.frequency.roll\" = 0.571\n\
+             \"sea.amplitude.pitch\" = 0.05\n\"sea.frequency.pitch\" = 0.648\n\
+             [rotator]\nkind = \"sea\"\n[rotator.sea]\nhs = {hs:?}\ntp = 9.7\n\
+             heading = 0.698\nseed = 11\n"
+        ),
+    )
+    .unwrap();
+    p
+}
+
+fn run_cablesim(scenario: &Path, out: &Path) -> (Option<i32>, serde_json::Value, String) {
+    let run = Command::new(env!("CARGO_BIN_EXE_cablesim"))
+        .args(["run", "--scenario"])
+        .arg(scenario)
+        .arg("--out")
+        .arg(out)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&run.stderr).into_owned();
+    let summary = std::fs::read_to_string(out.join("summary.json"))
+        .map(|t| serde_json::from_str(&t).unwrap())
+        .unwrap_or(serde_json::Value::Null);
+    (run.status.code(), summary, stderr)
+}
+
+#[test]
+fn a_completed_run_writes_its_summary_and_exits_0() {
+    let dir = tmpdir("summary-calm");
+    let s = sea_scenario(&dir, "calm", 1.0, 12.0);
+    let (code, v, stderr) = run_cablesim(&s, &dir.join("out"));
+    assert_eq!(code, Some(0), "{stderr}");
+    // no progress bar when stderr is not a terminal
+    assert!(stderr.is_empty(), "{stderr}");
+    assert_eq!(v["outcome"], "completed");
+    assert!(v["control_lost"].is_null());
+    assert_eq!(v["time_completed"], 12.0);
+    assert_eq!(v["seed"], 11);
+    assert_eq!(v["samples"], 121);
+    let e = v["tracking"]["effector"]["position"]["max"]
+        .as_f64()
+        .unwrap();
+    let rms = v["tracking"]["effector"]["position"]["rms"]
+        .as_f64()
+        .unwrap();
+    assert!(
+        e > 0.0 && e < 0.05 && rms <= e,
+        "effector error {e} m, rms {rms}"
+    );
+    let t_min = v["tension"]["min"].as_f64().unwrap();
+    let t_max = v["tension"]["max"].as_f64().unwrap();
+    assert!(0.0 < t_min && t_min < t_max && t_max < 10_000.0);
+    let margin = v["tension"]["least_margin"].as_f64().unwrap();
+    assert!(margin > 0.0 && margin <= t_min, "{margin}");
+    let down = &v["ship_load"]["force"]["down"];
+    // the hanging robot (600 kg) pulls the rotator down by about its weight
+    let (lo, hi) = (down["min"].as_f64().unwrap(), down["max"].as_f64().unwrap());
+    assert!(lo < 600.0 * 9.81 && 600.0 * 9.81 < hi, "{lo} {hi}");
+    assert!(v["allocation_active_time"].is_null());
+    assert_eq!(v["params"]["sea.amplitude.down"], 1.7);
+    assert_eq!(v["params"]["cable.tension_max"], 10_000.0);
+}
+
+#[test]
+fn a_loss_of_control_is_a_result_with_exit_code_3_and_bad_input_is_2() {
+    let dir = tmpdir("summary-rough");
+    let s = sea_scenario(&dir, "rough", 6.0, 60.0);
+    let out = dir.join("out");
+    let (code, v, stderr) = run_cablesim(&s, &out);
+    assert_eq!(code, Some(3), "{stderr}");
+    assert!(stderr.contains("control lost"), "{stderr}");
+    assert_eq!(v["outcome"], "control_lost");
+    let t = v["time_completed"].as_f64().unwrap();
+    assert!(t > 0.0 && t < 60.0, "{t}");
+    assert_eq!(v["control_lost"]["time"].as_f64().unwrap(), t);
+    assert!(
+        v["control_lost"]["reason"]
+            .as_str()
+            .unwrap()
+            .contains("t = "),
+        "{v}"
+    );
+    // the trajectory up to the loss is kept
+    let rows = std::fs::read_to_string(out.join("trajectory.csv"))
+        .unwrap()
+        .lines()
+        .count();
+    assert_eq!(rows as u64, 1 + v["samples"].as_u64().unwrap());
+
+    std::fs::write(
+        dir.join("bad.toml"),
+        "name = \"b\"\nstop_time = -1.0\n[rotator]\nkind = \"sinusoids\"\n",
+    )
+    .unwrap();
+    let (code, v, stderr) = run_cablesim(&dir.join("bad.toml"), &dir.join("bad"));
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(stderr.contains("stop_time = -1"), "{stderr}");
+    assert!(v.is_null());
+    let run = Command::new(env!("CARGO_BIN_EXE_cablesim"))
+        .arg("fly")
+        .output()
+        .unwrap();
+    assert_eq!(run.status.code(), Some(2));
+}

@@ -5,45 +5,81 @@
 //! cablesim run --scenario FILE.toml --out DIR
 //! ```
 //!
-//! Writes `DIR/trajectory.csv` (a `time` column and the FMU's output names) and prints a
-//! summary: tension range, slack events and the steady tracking error.
+//! Writes `DIR/trajectory.csv` (a `time` column and the FMU's output names) and
+//! `DIR/summary.json` (see `cablerobot::summary`), and prints a summary: tension range, slack
+//! events and the steady tracking error. A run longer than a second shows a progress bar on
+//! stderr when stderr is a terminal.
+//!
+//! Exit codes: 0 the run completed; 3 control was lost (the simulation's step failed: the
+//! summary and the trajectory up to that instant are written, and the summary says why);
+//! 2 bad input (usage, scenario file, parameters); 1 any other failure (e.g. writing files).
 
-use cablerobot::scenario::{output_columns, output_values, Scenario};
+use cablerobot::scenario::{output_columns, output_values, Motion, Scenario, ScenarioError};
+use cablerobot::summary::SummaryBuilder;
+use cablerobot::StepError;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::fs::File;
-use std::io::{BufWriter, Write};
+use std::io::{BufWriter, IsTerminal, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::{Duration, Instant};
 
 const USAGE: &str = "usage: cablesim run --scenario (paper | FILE.toml) --out DIR";
 
+/// Exit code of a run that lost control.
+const CONTROL_LOST: u8 = 3;
+/// Exit code of bad input.
+const BAD_INPUT: u8 = 2;
+
 fn main() -> ExitCode {
     match run() {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(code) => code,
         Err(e) => {
             eprintln!("cablesim: {e}");
-            ExitCode::FAILURE
+            // usage and scenario errors are bad input; the rest (files) tool failures
+            let bad_input =
+                e.is::<pico_args::Error>() || e.is::<ScenarioError>() || e.is::<BadInput>();
+            ExitCode::from(if bad_input { BAD_INPUT } else { 1 })
         }
     }
 }
 
-fn run() -> Result<(), Box<dyn std::error::Error>> {
+/// A usage error.
+#[derive(Debug)]
+struct BadInput(String);
+
+impl std::fmt::Display for BadInput {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for BadInput {}
+
+/// A step error that means the robot is out of control, not that the input was bad.
+fn is_loss_of_control(e: &ScenarioError) -> bool {
+    matches!(
+        e,
+        ScenarioError::Step(StepError::Geometry { .. } | StepError::NonFiniteState { .. })
+    )
+}
+
+fn run() -> Result<ExitCode, Box<dyn std::error::Error>> {
     let mut args = pico_args::Arguments::from_env();
     if args.contains(["-h", "--help"]) {
         println!("{USAGE}");
-        return Ok(());
+        return Ok(ExitCode::SUCCESS);
     }
     match args.subcommand()?.as_deref() {
         Some("run") => {}
-        Some(other) => return Err(format!("unknown command {other:?}\n{USAGE}").into()),
-        None => return Err(USAGE.into()),
+        Some(other) => return Err(BadInput(format!("unknown command {other:?}\n{USAGE}")).into()),
+        None => return Err(BadInput(USAGE.into()).into()),
     }
     let scenario_name: String = args.value_from_str("--scenario")?;
     let out: PathBuf = args.value_from_str("--out")?;
     let rest = args.finish();
     if !rest.is_empty() {
-        return Err(format!("unexpected arguments {rest:?}\n{USAGE}").into());
+        return Err(BadInput(format!("unexpected arguments {rest:?}\n{USAGE}")).into());
     }
     let scenario = Scenario::load(&scenario_name)?;
     std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
@@ -66,11 +102,19 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     );
     bar.set_message(scenario.name.clone());
     let started = Instant::now();
-    let mut shown = false;
+    // hidden unless stderr is a terminal: a campaign's log gets no bar
+    let mut shown = !std::io::stderr().is_terminal();
+    let seed = match &scenario.motion {
+        Motion::Sea(m) => m.sea_state().map(|s| s.seed),
+        _ => None,
+    };
+    let mut summary_builder =
+        SummaryBuilder::new(&scenario.name, &scenario.params, scenario.stop_time).seed(seed);
     let mut values = Vec::new();
     let mut row = Vec::new();
     let mut write_error = None;
-    let summary = scenario.run(|o| {
+    let result = scenario.run(|o| {
+        summary_builder.record(o);
         if write_error.is_some() {
             return;
         }
@@ -92,12 +136,32 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
             shown = true;
         }
         bar.set_position((o.time * 1000.0) as u64);
-    })?;
+    });
     bar.finish_and_clear();
     if let Some(e) = write_error {
         return Err(csv_error(e).into());
     }
     writer.flush().map_err(&csv_error)?;
+    let lost = match &result {
+        Err(e) if is_loss_of_control(e) => {
+            summary_builder.lost_control(e.to_string());
+            true
+        }
+        _ => false,
+    };
+    let summary_path = out.join("summary.json");
+    std::fs::write(&summary_path, summary_builder.finish().to_json())
+        .map_err(|e| format!("{}: {e}", summary_path.display()))?;
+    if lost {
+        eprintln!("cablesim: control lost: {}", result.unwrap_err());
+        println!(
+            "  wrote {} and {}",
+            csv_path.display(),
+            summary_path.display()
+        );
+        return Ok(ExitCode::from(CONTROL_LOST));
+    }
+    let summary = result?;
     let wall = started.elapsed().as_secs_f64();
     println!("scenario {}: {}", scenario.name, scenario.description);
     println!(
@@ -122,6 +186,10 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         summary.steady_error_max * 1e3,
         summary.steady_error_rms * 1e3
     );
-    println!("  wrote {}", csv_path.display());
-    Ok(())
+    println!(
+        "  wrote {} and {}",
+        csv_path.display(),
+        summary_path.display()
+    );
+    Ok(ExitCode::SUCCESS)
 }
