@@ -35,6 +35,7 @@ venv: $(VENV)/.installed
 $(VENV)/.installed: requirements.txt
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet -r requirements.txt
+	$(PY) -m pip install --quiet -e python/cableops
 	touch $@
 
 ## Host tests: the real FMUs in fmpy and libcosim (tests/host). pytest's exit code 5 (no test

@@ -1,0 +1,3 @@
+from cableops.cli import main
+
+raise SystemExit(main())

@@ -1,0 +1,128 @@
+"""`cableops run CAMPAIGN.toml --out DIR [--scheduler ADDRESS] [--workers N]`."""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from cableops import campaign as cp
+
+EXIT_OK, EXIT_FAILURE, EXIT_BAD_INPUT = 0, 1, 2
+
+
+def find_cablesim(explicit: str | None) -> str:
+    """--cablesim, then $CABLESIM, then target/release/cablesim of the repository this package
+    lives in or of the current directory, then `cablesim` on PATH."""
+    candidates = [explicit, os.environ.get("CABLESIM")]
+    here = Path(__file__).resolve()
+    candidates += [str(p / "target/release/cablesim") for p in [*here.parents, Path.cwd()]]
+    candidates.append(shutil.which("cablesim"))
+    for c in candidates:
+        if c and Path(c).is_file() and os.access(c, os.X_OK):
+            return str(Path(c).resolve())
+    if explicit:
+        raise cp.CampaignError(f"--cablesim {explicit}: not an executable file")
+    raise cp.CampaignError(
+        "cablesim not found: build it (cargo build --release --bin cablesim), or pass "
+        "--cablesim PATH or set CABLESIM"
+    )
+
+
+def check_variants(campaign: cp.Campaign, cablesim: str) -> None:
+    """Runs one output interval of each variant so that a parameter cablesim refuses is
+    reported at the campaign's line before any cluster starts."""
+    with tempfile.TemporaryDirectory(prefix="cableops-check-") as tmp:
+        for v in range(len(campaign.variants)):
+            case = cp.Case(v, campaign.tp[0], campaign.headings[0], 0.0, campaign.seeds[0])
+            scenario = Path(tmp) / "check.toml"
+            scenario.write_text(campaign.scenario_toml(case, stop_time=campaign.output_interval))
+            proc = subprocess.run(
+                [cablesim, "run", "--scenario", str(scenario), "--out", tmp],
+                capture_output=True, text=True, timeout=120,
+            )
+            if proc.returncode == 2:
+                msg = proc.stderr.strip().removeprefix("cablesim: ")
+                msg = msg.replace(f"{scenario}: ", "")
+                raise cp.param_error(campaign, v, msg)
+
+
+def start_client(args):
+    from distributed import Client, LocalCluster
+
+    if args.scheduler:
+        return Client(args.scheduler), None
+    n = args.workers or os.cpu_count() or 1
+    cluster = LocalCluster(
+        n_workers=n,
+        threads_per_worker=1,
+        processes=True,
+        dashboard_address=None,
+        silence_logs=logging.ERROR,
+        # workers are recycled: each restarts after its lifetime (staggered)
+        lifetime=args.worker_lifetime,
+        lifetime_stagger="1 minute",
+        lifetime_restart=True,
+    )
+    return Client(cluster), cluster
+
+
+def cmd_run(args) -> int:
+    from cableops import driver, plots, results
+
+    campaign = cp.load(args.campaign)
+    cablesim = find_cablesim(args.cablesim)
+    check_variants(campaign, cablesim)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    started = time.monotonic()
+    client, cluster = start_client(args)
+    try:
+        n_workers = len(client.scheduler_info()["workers"])
+        print(f"cableops: {campaign.name}: {n_workers} workers, cablesim {cablesim}",
+              file=sys.stderr, flush=True)
+        result = driver.run(campaign, out, client, cablesim)
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+    written = results.write(campaign, out, result)
+    pngs = plots.write(out, written)
+    op = written["operability"]
+    wall = time.monotonic() - started
+    print(f"cableops: {op['cases']} cases ({op['cases_failed']} failed) in {wall:.1f} s; "
+          f"operability {op['operability_percent']:.1f} % of the year "
+          f"(scatter: {Path(op['scatter']['source']).name})")
+    for p in ["cases.csv", "limits.csv", "operability.json", *[x.name for x in pngs]]:
+        print(f"  wrote {out / p}")
+    return EXIT_OK
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="cableops", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True)
+    run = sub.add_parser("run", help="run a campaign")
+    run.add_argument("campaign", help="campaign file (TOML)")
+    run.add_argument("--out", required=True, help="output directory (reruns resume in it)")
+    run.add_argument("--scheduler", help="address of a running Dask scheduler")
+    run.add_argument("--workers", type=int, help="LocalCluster workers (default: one per core)")
+    run.add_argument("--cablesim", help="the cablesim binary (default: $CABLESIM, "
+                     "target/release/cablesim, PATH)")
+    run.add_argument("--worker-lifetime", default="1 hour",
+                     help="LocalCluster workers restart after this long (default 1 hour)")
+    args = parser.parse_args(argv)
+    try:
+        return cmd_run(args)
+    except cp.CampaignError as e:
+        print(f"cableops: {e}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

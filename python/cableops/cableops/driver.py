@@ -1,0 +1,185 @@
+"""The campaign loop: cells (variant x Tp x heading) ask for Hs levels, each level runs every
+seed as a Dask task, and a level passes only when every seed passes.
+
+With a grid a cell asks for all its levels at once. With bisection it asks for the bounds
+first, then the middle of the bracket [highest pass below the lowest failure, lowest failure]
+until the bracket is narrower than the tolerance. The sequence is deterministic, so a rerun
+asks for the same cases and finds the finished ones in DIR/cases/.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+import time
+from collections import defaultdict
+from pathlib import Path
+
+from distributed import as_completed
+
+from cableops.campaign import Campaign, Case
+from cableops.case import CRASHED, ERROR, OK, TIMEOUT, read_record, run_case
+
+HS_DIGITS = 3  # Hs levels are rounded to the millimetre: stable case ids
+
+
+class Cell:
+    """The Hs levels of one (variant, Tp, heading)."""
+
+    def __init__(self, campaign: Campaign, key: tuple[int, float, float]):
+        self.key = key
+        self.campaign = campaign
+        self.passes: set[float] = set()
+        self.fails: set[float] = set()
+        self.outstanding: set[float] = set()
+        self.done = False
+
+    def first(self) -> list[float]:
+        c = self.campaign
+        return list(c.hs_grid) if c.hs_grid is not None else [c.hs_min, c.hs_max]
+
+    def bracket(self) -> tuple[float | None, float | None]:
+        """(limit: highest passing Hs below the lowest failing one, lowest failing Hs)."""
+        fail = min(self.fails) if self.fails else None
+        below = [h for h in self.passes if fail is None or h < fail]
+        return (max(below) if below else None), fail
+
+    def record(self, hs: float, passed: bool) -> list[float]:
+        """Takes a level's verdict; returns the next levels to run."""
+        self.outstanding.discard(hs)
+        (self.passes if passed else self.fails).add(hs)
+        if self.outstanding:
+            return []
+        c = self.campaign
+        lo, hi = self.bracket()
+        if c.hs_grid is not None or hi is None or lo is None or hi - lo <= c.hs_tolerance:
+            self.done = True
+            return []
+        mid = round(0.5 * (lo + hi), HS_DIGITS)
+        if mid in (lo, hi):
+            self.done = True
+            return []
+        return [mid]
+
+
+def case_verdict(campaign: Campaign, record: dict) -> tuple[bool, str]:
+    status = record.get("status")
+    if status in (CRASHED, TIMEOUT, ERROR):
+        # no answer about the robot: counted as a failure, never as a pass
+        return False, f"{status}: {record.get('stderr', '').strip().splitlines()[-1:]}"
+    return campaign.criteria.verdict(record["summary"])
+
+
+def run(campaign: Campaign, out: Path, client, cablesim: str, log=None) -> dict:
+    """Runs the campaign to the end; returns {"records": [...], "cells": {key: Cell}}."""
+    log = log or (lambda msg: print(msg, file=sys.stderr, flush=True))
+    cases_dir = out / "cases"
+    cases_dir.mkdir(parents=True, exist_ok=True)
+    cells = {
+        (v, tp, h): Cell(campaign, (v, tp, h))
+        for v in range(len(campaign.variants))
+        for tp in campaign.tp
+        for h in campaign.headings
+    }
+    levels: dict[tuple, dict[int, dict]] = defaultdict(dict)  # (cell key, hs) -> seed -> record
+    records: dict[str, dict] = {}
+    specs: dict[str, dict] = {}
+    futures = as_completed([], with_results=True, raise_errors=False)
+    submitted = 0
+    stats = {"done": 0, "reused": 0, "failed": 0, "running": 0}
+    started = time.monotonic()
+    ready: list[tuple] = []
+    last_report = [0.0]
+
+    def report(force=False):
+        now = time.monotonic()
+        if not force and now - last_report[0] < 1.0:
+            return
+        last_report[0] = now
+        cells_done = sum(c.done for c in cells.values())
+        log(
+            f"[{now - started:6.1f} s] cases: {stats['done']} done"
+            f" ({stats['reused']} from an earlier run), {stats['failed']} failed,"
+            f" {stats['running']} remaining; cells {cells_done}/{len(cells)} resolved"
+        )
+
+    def finish(record: dict, reused: bool):
+        records[record["id"]] = record
+        case = Case(**record["case"])
+        passed, why = case_verdict(campaign, record)
+        record["verdict"] = "pass" if passed else "fail"
+        record["why"] = why
+        stats["done"] += 1
+        stats["reused"] += reused
+        stats["failed"] += not passed
+        level = levels[(case.cell(), case.hs)]
+        level[case.seed] = record
+        if len(level) == len(campaign.seeds):
+            ready.append((case.cell(), case.hs))
+
+    def request(cell: Cell, hs: float):
+        nonlocal submitted
+        hs = round(float(hs), HS_DIGITS)
+        if hs in cell.outstanding or hs in cell.passes or hs in cell.fails:
+            return
+        cell.outstanding.add(hs)
+        v, tp, heading = cell.key
+        for seed in campaign.seeds:
+            case = Case(variant=v, tp=tp, heading=heading, hs=hs, seed=seed)
+            cid = campaign.case_id(case)
+            if cid in records:
+                finish(records[cid], True)
+                continue
+            old = read_record(cases_dir / f"{cid}.json")
+            if old is not None and old.get("case") == case.__dict__:
+                finish(old, True)
+                continue
+            spec = {
+                "id": cid,
+                "case": case.__dict__,
+                "scenario": campaign.scenario_toml(case),
+                "cablesim": cablesim,
+                "timeout": campaign.timeout,
+                "cases_dir": str(cases_dir.resolve()),
+            }
+            specs[cid] = spec
+            futures.add(client.submit(run_case, spec, key=f"cableops-{cid}", pure=False))
+            submitted += 1
+            stats["running"] += 1
+
+    for cell in cells.values():
+        for hs in cell.first():
+            request(cell, hs)
+
+    while True:
+        while ready:
+            key, hs = ready.pop()
+            level = levels[(key, hs)]
+            passed = all(r["verdict"] == "pass" for r in level.values())
+            for nxt in cells[key].record(hs, passed):
+                request(cells[key], nxt)
+        report()
+        if futures.is_empty():
+            break
+        future, record = next(futures)
+        stats["running"] -= 1
+        if isinstance(record, BaseException):
+            # the task itself failed (e.g. its worker died too often): kept in memory only,
+            # so that a rerun tries the case again
+            cid = future.key.removeprefix("cableops-")
+            record = {"id": cid, "case": specs[cid]["case"], "status": CRASHED,
+                      "exit_code": None, "summary": None, "stderr": repr(record)}
+        finish(record, False)
+    report(force=True)
+    return {"records": list(records.values()), "cells": cells, "levels": levels}
+
+
+def wilson(failures: int, n: int, z: float = 1.959964) -> tuple[float, float]:
+    """The Wilson score interval of a binomial share (95 % by default)."""
+    if n == 0:
+        return (0.0, 1.0)
+    p = failures / n
+    d = 1 + z * z / n
+    center = (p + z * z / (2 * n)) / d
+    half = z / d * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
+    return (max(0.0, center - half), min(1.0, center + half))
