@@ -41,7 +41,7 @@ $(VENV)/.installed: requirements.txt
 ## Host tests: the real FMUs in fmpy and libcosim (tests/host). pytest's exit code 5 (no test
 ## collected) is a failure here, like any other non-zero code.
 test-host: fmu venv
-	$(PY) -m pytest tests/host -ra $(PYTEST_ARGS); rc=$$?; \
+	$(PY) -m pytest tests/host tests/ops -ra $(PYTEST_ARGS); rc=$$?; \
 	if [ $$rc -eq 5 ]; then echo "test-host: pytest collected no tests"; fi; exit $$rc
 
 ## The FMU package.
