@@ -9,7 +9,7 @@ SHIP_FMU := target/fmu/ShipMotion.fmu
 # pytest options for the host tests, e.g. `make test-host PYTEST_ARGS="-k osp -x"`
 PYTEST_ARGS ?=
 
-.PHONY: all test test-rust test-node test-valgrind test-host fmu bench bench-instructions demo venv clean fmt lint
+.PHONY: all test test-rust test-node test-valgrind test-host fmu bench bench-ops bench-instructions demo venv clean fmt lint
 
 all: fmu
 
@@ -54,6 +54,11 @@ bench:
 	$(CARGO) bench --bench core
 	$(CARGO) bench --bench abi
 	$(CARGO) bench --bench logging
+
+## Operability campaigns: cases per minute on 1 and 2 workers, overhead against bare cablesim.
+bench-ops: venv
+	$(CARGO) build --release --bin cablesim
+	$(PY) scripts/bench_ops.py
 
 # instructions per core step (callgrind): repeatable where wall times are not
 bench-instructions:
