@@ -62,7 +62,13 @@ def test_the_scatter_table_sums_to_100000_and_tz_converts_to_tp_as_the_spectrum_
     table = scatter.load()
     assert table.total == pytest.approx(100_000, abs=0.05)
     assert table.counts.shape == (17, 18)
-    assert any("NOT the IACS" in c for c in table.comments)
+    assert any("IACS Recommendation No. 34" in c for c in table.comments)
+    # the published row totals of the North Atlantic table (Hs 0-1 m ... 16-17 m)
+    published = [3050, 22575, 23810, 19128, 13289, 8328, 4806, 2586, 1309, 626, 285, 124, 51,
+                 21, 8, 3, 1]
+    assert sum(published) == 100_000
+    for row, total in zip(table.counts, published):
+        assert row.sum() == pytest.approx(total, abs=0.6)
     # DNV-RP-C205's fit against Tz = 2 pi sqrt(m0/m2) of the JONSWAP spectrum itself
     for gamma in (1.0, 3.3, 5.0):
         tp = 10.0

@@ -18,7 +18,7 @@ The format is documented in docs/operability.md. In short:
     [vary]                   # robot parameters to vary: name = [values]; every combination
     [criteria]               # effector_error_max (m), slack_time_max (s), least_margin_min (N)
     [sea]                    # components (default 200), gamma (default 3.3)
-    [operability]            # scatter = "FILE.csv" (default: the illustrative table)
+    [operability]            # scatter = "FILE.csv" (default: the IACS Rec. 34 North Atlantic table)
 """
 
 from __future__ import annotations

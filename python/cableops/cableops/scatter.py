@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-ILLUSTRATIVE = "scatter-illustrative.csv"
+IACS_REC34 = "iacs-rec34-north-atlantic.csv"
 
 
 def tz_over_tp(gamma: float) -> float:
@@ -41,10 +41,10 @@ class Scatter:
 
 def load(path: str | Path | None = None) -> Scatter:
     """Reads a scatter diagram: '#' comment lines, then hs_lo,hs_hi,<Tz centres...> and one
-    row per Hs class. Default: the illustrative table shipped with the package."""
+    row per Hs class. Default: the IACS Rec. 34 North Atlantic table shipped with the package."""
     if path is None:
-        text = resources.files("cableops").joinpath("data", ILLUSTRATIVE).read_text()
-        source = f"cableops/data/{ILLUSTRATIVE}"
+        text = resources.files("cableops").joinpath("data", IACS_REC34).read_text()
+        source = f"cableops/data/{IACS_REC34}"
     else:
         text = Path(path).read_text()
         source = str(path)
