@@ -9,7 +9,7 @@ SHIP_FMU := target/fmu/ShipMotion.fmu
 # pytest options for the host tests, e.g. `make test-host PYTEST_ARGS="-k osp -x"`
 PYTEST_ARGS ?=
 
-.PHONY: all test test-rust test-node test-valgrind test-host fmu bench bench-instructions demo venv clean fmt lint
+.PHONY: all test test-rust test-node test-valgrind test-host fmu bench bench-ops bench-instructions demo venv clean fmt lint
 
 all: fmu
 
@@ -34,16 +34,17 @@ test-valgrind:
 HOST_PKG := python/cablerobot_host
 venv: $(VENV)/.installed
 
-$(VENV)/.installed: requirements.txt $(HOST_PKG)/pyproject.toml $(wildcard $(HOST_PKG)/src/cablerobot_host/*.py)
+$(VENV)/.installed: requirements.txt $(HOST_PKG)/pyproject.toml $(wildcard $(HOST_PKG)/src/cablerobot_host/*.py) python/cableops/pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet -r requirements.txt
 	$(PY) -m pip install --quiet --no-deps --force-reinstall ./$(HOST_PKG)
+	$(PY) -m pip install --quiet -e python/cableops
 	touch $@
 
 ## Host tests: the real FMUs in fmpy and libcosim (tests/host). pytest's exit code 5 (no test
 ## collected) is a failure here, like any other non-zero code.
 test-host: fmu venv
-	$(PY) -m pytest tests/host -ra $(PYTEST_ARGS); rc=$$?; \
+	$(PY) -m pytest tests/host tests/ops -ra $(PYTEST_ARGS); rc=$$?; \
 	if [ $$rc -eq 5 ]; then echo "test-host: pytest collected no tests"; fi; exit $$rc
 
 ## The FMU package.
@@ -56,6 +57,11 @@ bench:
 	$(CARGO) bench --bench core
 	$(CARGO) bench --bench abi
 	$(CARGO) bench --bench logging
+
+## Operability campaigns: cases per minute on 1 and 2 workers, overhead against bare cablesim.
+bench-ops: venv
+	$(CARGO) build --release --bin cablesim
+	$(PY) scripts/bench_ops.py
 
 # instructions per core step (callgrind): repeatable where wall times are not
 bench-instructions:
