@@ -25,6 +25,7 @@ pub mod rotator;
 pub mod scenario;
 pub mod sea;
 pub mod sim;
+pub mod vessel;
 
 pub use params::Params;
 pub use sim::{Outputs, Simulation, StepError, StepReport, Targets};
