@@ -110,7 +110,7 @@ pub struct Vessel {
 
 impl Vessel {
     /// Largest RK4 step inside [`Self::step`] (s): steps are cut into equal substeps no longer
-    /// than this, a fiftieth of the shortest wave period of sea state 4's band (1.8 s).
+    /// than this, under an eightieth of the shortest wave period in sea state 4's band (1.8 s).
     pub const MAX_SUBSTEP: f64 = 0.02;
     /// Largest accepted step (s).
     pub const MAX_STEP: f64 = 3600.0;

@@ -55,8 +55,8 @@
 //! The model is linear in eta except for one term (below), so its motion is the sum of the
 //! steady-state response to the waves, eta_w(t), which is a closed-form sum over the wave
 //! components (as in [`crate::sea::ShipMotion`]), and a deviation x(t) driven by the load,
-//! integrated with a fixed-step classical Runge-Kutta scheme (RK4, at most
-//! [`Vessel::MAX_SUBSTEP`] per stage set). The deviation starts at rest, so the wave motion is
+//! integrated with the classical fixed-step Runge-Kutta scheme (RK4) in substeps of at
+//! most [`Vessel::MAX_SUBSTEP`]. The deviation starts at rest, so the wave motion is
 //! at its steady state from the first instant: there is no start-up transient, and the
 //! integration error only touches the load's response. The state to save is x, x' and the
 //! last load ([`Vessel::state`]).
