@@ -26,6 +26,7 @@ pub mod scenario;
 pub mod sea;
 pub mod sim;
 pub mod summary;
+pub mod vessel;
 
 pub use params::Params;
 pub use sim::{Outputs, Simulation, StepError, StepReport, Targets};
