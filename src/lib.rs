@@ -13,6 +13,7 @@
 //! Frames: N is the inertial NED frame (z down, gravity +z); A is the rotator, fixed to the
 //! ship; B the upper spreader; C the end-effector. States of B and C are relative to A, in A.
 
+pub mod allocation;
 pub mod control;
 pub mod fmi;
 pub mod kinematics;
