@@ -443,19 +443,24 @@ impl Weighted {
         }
         let mut z = *x;
         let mut rank = k;
+        // squared norms of the free columns below the current row, downdated after each step
+        // and recomputed where the downdate cancels (as LAPACK's xGEQP3 does)
+        let mut norm_sq = [0.0; N];
+        for (n, col) in norm_sq.iter_mut().zip(q.iter()).take(k) {
+            *n = col.iter().map(|v| v * v).sum();
+        }
+        let mut full_sq = norm_sq;
         let mut norm0 = 0.0;
         for p in 0..k {
-            // pivot: the remaining column of largest norm below row p (first on ties)
+            // pivot: the remaining column of largest norm (first on ties)
             let mut best = p;
-            let mut best_sq = -1.0;
-            for (i, col) in q.iter().enumerate().take(k).skip(p) {
-                let sq: f64 = col[p..].iter().map(|v| v * v).sum();
-                if sq > best_sq {
-                    best_sq = sq;
+            for i in p + 1..k {
+                if norm_sq[i] > norm_sq[best] {
                     best = i;
                 }
             }
-            let sigma = best_sq.sqrt();
+            let sigma_sq: f64 = q[best][p..].iter().map(|v| v * v).sum();
+            let sigma = sigma_sq.sqrt();
             if p == 0 {
                 norm0 = sigma;
             }
@@ -465,6 +470,8 @@ impl Weighted {
             }
             q.swap(p, best);
             perm.swap(p, best);
+            norm_sq.swap(p, best);
+            full_sq.swap(p, best);
             // Householder reflector H = I - v v^T / (sigma (sigma + |x_p|)), v = x - alpha e_p
             let xp = q[p][p];
             let alpha = if xp >= 0.0 { -sigma } else { sigma };
@@ -472,11 +479,18 @@ impl Weighted {
             v[p..].copy_from_slice(&q[p][p..]);
             v[p] -= alpha;
             let inv = 1.0 / (sigma * (sigma + xp.abs()));
-            for col in q.iter_mut().take(k).skip(p + 1) {
+            for i in p + 1..k {
+                let col = &mut q[i];
                 let d: f64 = v[p..].iter().zip(col[p..].iter()).map(|(a, b)| a * b).sum();
                 let f = d * inv;
                 for (cr, vr) in col[p..].iter_mut().zip(v[p..].iter()) {
                     *cr -= f * vr;
+                }
+                let r = col[p];
+                norm_sq[i] -= r * r;
+                if norm_sq[i] <= 1e-6 * full_sq[i] {
+                    norm_sq[i] = col[p + 1..].iter().map(|v| v * v).sum();
+                    full_sq[i] = norm_sq[i];
                 }
             }
             let d: f64 = v[p..].iter().zip(c[p..].iter()).map(|(a, b)| a * b).sum();
