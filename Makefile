@@ -57,6 +57,7 @@ bench:
 	$(CARGO) bench --bench core
 	$(CARGO) bench --bench abi
 	$(CARGO) bench --bench logging
+	$(CARGO) bench --bench allocation
 
 ## Operability campaigns: cases per minute on 1 and 2 workers, overhead against bare cablesim.
 bench-ops: venv
