@@ -9,12 +9,12 @@ SHIP_FMU := target/fmu/ShipMotion.fmu
 # pytest options for the host tests, e.g. `make test-host PYTEST_ARGS="-k osp -x"`
 PYTEST_ARGS ?=
 
-.PHONY: all test test-rust test-node test-valgrind test-host fmu bench bench-instructions demo venv clean fmt lint
+.PHONY: all test test-rust test-node test-valgrind test-host test-platforms fmu venv-build bench bench-instructions demo venv clean fmt lint
 
 all: fmu
 
 ## Every test: Rust unit and integration tests, then the host tests (fmpy, libcosim).
-test: test-rust test-node test-valgrind test-host
+test: test-rust test-node test-valgrind test-host test-platforms
 
 test-rust:
 	$(CARGO) test --release
@@ -43,10 +43,37 @@ test-host: fmu venv
 	$(PY) -m pytest tests/host -ra $(PYTEST_ARGS); rc=$$?; \
 	if [ $$rc -eq 5 ]; then echo "test-host: pytest collected no tests"; fi; exit $$rc
 
-## The FMU package.
-fmu:
-	$(CARGO) build --release --lib --bin fmu-package
-	./target/release/fmu-package --lib target/release/libcablerobot.so --out target/fmu
+## Build tools of the packaged binaries (cargo-zigbuild, zig) and pyelftools, pinned in
+## requirements-build.txt, in the same .venv.
+venv-build: $(VENV)/.build-installed
+
+$(VENV)/.build-installed: requirements-build.txt
+	test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet -r requirements-build.txt
+	touch $@
+
+## The FMU packages, with the binaries for both platforms (docs/platforms.md): the Linux .so
+## linked by zig against glibc 2.17, the Windows DLL linked by mingw-w64's gcc. The host build
+## (target/release) that `cargo test` uses is not touched.
+LINUX_TARGET := x86_64-unknown-linux-gnu
+GLIBC_BASELINE := 2.17
+WIN_TARGET := x86_64-pc-windows-gnu
+fmu: venv-build
+	scripts/cross-tools.sh
+	PATH="$(abspath $(VENV))/bin:$$PATH" $(VENV)/bin/cargo-zigbuild zigbuild --release --lib \
+		--target $(LINUX_TARGET).$(GLIBC_BASELINE)
+	CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER=x86_64-w64-mingw32-gcc \
+		$(CARGO) build --release --lib --target $(WIN_TARGET)
+	$(CARGO) build --release --bin fmu-package
+	./target/release/fmu-package --lib target/$(LINUX_TARGET)/release/libcablerobot.so \
+		--win-lib target/$(WIN_TARGET)/release/cablerobot.dll --out target/fmu
+
+## The packaged binaries: the glibc symbol versions of the .so (at most GLIBC_$(GLIBC_BASELINE)),
+## and the Windows DLL run under Wine against the Linux .so (installs mingw-w64 and wine64).
+test-platforms: fmu venv venv-build
+	scripts/cross-tools.sh --wine
+	GLIBC_BASELINE=$(GLIBC_BASELINE) $(PY) -m pytest tests/platforms -ra $(PYTEST_ARGS); rc=$$?; \
+	if [ $$rc -eq 5 ]; then echo "test-platforms: pytest collected no tests"; fi; exit $$rc
 
 ## Benchmarks, printing their figures.
 bench:

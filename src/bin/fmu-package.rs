@@ -1,8 +1,9 @@
 //! Packages every model of the library as an FMI 2.0 Co-Simulation .fmu under target/fmu/.
 //!
-//! `fmu-package [--lib PATH] [--out DIR]` writes `<out>/<modelIdentifier>.fmu` with
-//! modelDescription.xml, binaries/linux64/<modelIdentifier>.so (a copy of the one shared
-//! library) and documentation/index.html.
+//! `fmu-package [--lib PATH] [--win-lib PATH] [--out DIR]` writes `<out>/<modelIdentifier>.fmu`
+//! with modelDescription.xml, binaries/linux64/<modelIdentifier>.so (a copy of the one shared
+//! library), binaries/win64/<modelIdentifier>.dll (a copy of the Windows DLL, when `--win-lib`
+//! names one) and documentation/index.html. `make fmu` builds both (docs/platforms.md).
 //! `fmu-package --write-model-description` rewrites the committed
 //! modelDescription/modelDescription.xml, docs/variables.md, docs/ship-variables.md and the
 //! variable tables in README.md instead.
@@ -21,6 +22,7 @@ fn main() {
     let mut args = std::env::args().skip(1);
     let mut lib = PathBuf::from("target/release/libcablerobot.so");
     let mut out = PathBuf::from("target/fmu");
+    let mut win_lib: Option<PathBuf> = None;
     let mut write_md = false;
     while let Some(a) = args.next() {
         match a.as_str() {
@@ -30,6 +32,13 @@ fn main() {
                     .map(PathBuf::from)
                     .unwrap_or_else(|| fail("--lib needs a path".into()))
             }
+            "--win-lib" => {
+                win_lib = Some(
+                    args.next()
+                        .map(PathBuf::from)
+                        .unwrap_or_else(|| fail("--win-lib needs a path".into())),
+                )
+            }
             "--out" => {
                 out = args
                     .next()
@@ -38,7 +47,7 @@ fn main() {
             }
             "--write-model-description" => write_md = true,
             other => fail(format!(
-                "unknown argument {other:?} (use --lib PATH, --out DIR, --write-model-description)"
+                "unknown argument {other:?} (use --lib PATH, --win-lib PATH, --out DIR, --write-model-description)"
             )),
         }
     }
@@ -81,6 +90,14 @@ fn main() {
             lib.display()
         ))
     });
+    let dll = win_lib.map(|p| {
+        std::fs::read(&p).unwrap_or_else(|e| {
+            fail(format!(
+                "{}: {e} (build it first: make fmu builds the Windows DLL)",
+                p.display()
+            ))
+        })
+    });
     std::fs::create_dir_all(&out).unwrap_or_else(|e| fail(format!("{}: {e}", out.display())));
     for entry in model::registry() {
         let info = (entry.info)();
@@ -91,7 +108,7 @@ fn main() {
         let mut z = zip::ZipWriter::new(file);
         let opts =
             SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
-        let files: [(String, Vec<u8>); 3] = [
+        let mut files: Vec<(String, Vec<u8>)> = vec![
             (
                 "modelDescription.xml".into(),
                 xml::model_description(info).into_bytes(),
@@ -102,6 +119,9 @@ fn main() {
                 docs::index_html(info).into_bytes(),
             ),
         ];
+        if let Some(dll) = &dll {
+            files.push((format!("binaries/win64/{id}.dll"), dll.clone()));
+        }
         for (name, bytes) in files {
             z.start_file(name.as_str(), opts)
                 .unwrap_or_else(|e| fail(format!("{name}: {e}")));
