@@ -53,7 +53,8 @@ $(VENV)/.build-installed: requirements-build.txt
 	touch $@
 
 ## The FMU packages, with the binaries for both platforms (docs/platforms.md): the Linux .so
-## linked by zig against glibc 2.17, the Windows DLL linked by mingw-w64's gcc. The host build
+## linked by zig against glibc 2.17, the Windows DLL linked by mingw-w64's gcc (its COFF symbol
+## table stripped: the release profile strips only debug info). The host build
 ## (target/release) that `cargo test` uses is not touched.
 LINUX_TARGET := x86_64-unknown-linux-gnu
 GLIBC_BASELINE := 2.17
@@ -63,6 +64,7 @@ fmu: venv-build
 	PATH="$(abspath $(VENV))/bin:$$PATH" $(VENV)/bin/cargo-zigbuild zigbuild --release --lib \
 		--target $(LINUX_TARGET).$(GLIBC_BASELINE)
 	CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER=x86_64-w64-mingw32-gcc \
+	CARGO_TARGET_X86_64_PC_WINDOWS_GNU_RUSTFLAGS="-C strip=symbols" \
 		$(CARGO) build --release --lib --target $(WIN_TARGET)
 	$(CARGO) build --release --bin fmu-package
 	./target/release/fmu-package --lib target/$(LINUX_TARGET)/release/libcablerobot.so \

@@ -14,11 +14,14 @@ import re
 import shutil
 import subprocess
 import xml.etree.ElementTree as ET
+import zipfile
 from pathlib import Path
 
 import numpy as np
 import pytest
 from mcap.reader import make_reader
+
+import cablehost
 
 HERE = Path(__file__).resolve().parent
 MINGW = "x86_64-w64-mingw32-gcc"
@@ -118,21 +121,18 @@ def simulate(ident, root, hosts, tmp_path):
 
 
 @pytest.fixture(scope="session")
-def robot_runs(packaged_robot, hosts, tmp_path_factory):
-    ident, root = packaged_robot
-    return simulate(ident, root, hosts, tmp_path_factory.mktemp("robot-runs"))
-
-
-@pytest.fixture(scope="session")
 def packaged_robot(tmp_path_factory):
-    import zipfile
-
-    import cablehost
-
+    """The robot's .fmu, unpacked (for the step-log test, which needs no ShipMotion run)."""
     root = tmp_path_factory.mktemp("robot-fmu")
     with zipfile.ZipFile(cablehost.require(cablehost.robot_fmu())) as z:
         z.extractall(root)
     return "TwoStageCableRobot", root
+
+
+@pytest.fixture(scope="session")
+def robot_runs(packaged_robot, hosts, tmp_path_factory):
+    ident, root = packaged_robot
+    return simulate(ident, root, hosts, tmp_path_factory.mktemp("robot-runs"))
 
 
 def pe_exports(dll):
