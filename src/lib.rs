@@ -13,18 +13,22 @@
 //! Frames: N is the inertial NED frame (z down, gravity +z); A is the rotator, fixed to the
 //! ship; B the upper spreader; C the end-effector. States of B and C are relative to A, in A.
 
+#![deny(unsafe_code)]
+#![deny(unsafe_op_in_unsafe_fn)]
+#![warn(missing_docs)]
+
 pub mod control;
+pub mod euler;
 pub mod fmi;
-pub mod kinematics;
 pub mod log;
-pub mod model;
 pub mod names;
 pub mod params;
 pub mod plant;
 pub mod rotator;
-pub mod scenario;
+pub mod runner;
 pub mod sea;
 pub mod sim;
+pub mod table;
 
 pub use params::Params;
 pub use sim::{Outputs, Simulation, StepError, StepReport, Targets};

@@ -1,6 +1,6 @@
 //! The native runner end to end: scenario files in, trajectory.csv and a summary out.
 
-use cablerobot::scenario::{output_columns, Scenario, ScenarioError};
+use cablerobot::runner::scenario::{output_columns, Scenario, ScenarioError};
 use std::path::Path;
 use std::process::Command;
 

@@ -7,7 +7,7 @@
 //! --test fixtures` rewrites them.
 
 use cablerobot::rotator::RotatorTrajectory;
-use cablerobot::scenario::{InputHold, Scenario};
+use cablerobot::runner::scenario::{InputHold, Scenario};
 use std::path::Path;
 
 const STEP: f64 = 0.01;
@@ -34,7 +34,7 @@ fn generate() -> (String, String, String) {
     let mut s = Scenario::load("paper").unwrap();
     s.input_hold = InputHold::Taylor;
     s.output_interval = STEP;
-    let names = cablerobot::scenario::output_columns();
+    let names = cablerobot::runner::scenario::output_columns();
     let cols: Vec<usize> = REF_COLUMNS
         .iter()
         .map(|c| names.iter().position(|n| n == c).expect(c))
@@ -62,7 +62,7 @@ fn generate() -> (String, String, String) {
             input += buf.format(v);
         }
         input += "\n";
-        cablerobot::scenario::output_values(o, &mut values);
+        cablerobot::runner::scenario::output_values(o, &mut values);
         reference += buf.format(o.time);
         for &c in &cols {
             reference += ",";

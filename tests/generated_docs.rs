@@ -1,7 +1,7 @@
 //! The committed documentation generated from the variable tables is current: docs/variables.md,
 //! docs/ship-variables.md and the variable tables in README.md.
 
-use cablerobot::fmi::{docs, model, robot};
+use cablerobot::fmi::{docs, registry, robot};
 use std::path::Path;
 
 const REGENERATE: &str = "cargo run --release --bin fmu-package -- --write-model-description";
@@ -13,10 +13,10 @@ fn read(path: &str) -> String {
 
 #[test]
 fn generated_variable_docs_are_current() {
-    let robot = (model::find_by_identifier(robot::MODEL_IDENTIFIER)
+    let robot = (registry::find_by_identifier(robot::MODEL_IDENTIFIER)
         .unwrap()
         .info)();
-    let ship = (model::find_by_identifier("ShipMotion").unwrap().info)();
+    let ship = (registry::find_by_identifier("ShipMotion").unwrap().info)();
     for (path, fresh) in [
         ("docs/variables.md", docs::markdown_table(robot)),
         ("docs/ship-variables.md", docs::markdown_table(ship)),

@@ -10,9 +10,9 @@
 //!   when it tumbles about its unstable intermediate axis.
 //! - The time grid does not matter: 20 s in one call equals 20000 calls of 1 ms.
 
-use cablerobot::kinematics::Vector12;
 use cablerobot::params::{paper_set_point, Params};
-use cablerobot::plant::{Plant, PlantState};
+use cablerobot::plant::kinematics::Vector12;
+use cablerobot::plant::PlantState;
 use cablerobot::rotator::{
     RotatorFrame, RotatorMotion, RotatorTrajectory, Sinusoid, SinusoidalMotion,
 };
@@ -37,7 +37,7 @@ fn open_loop<R: RotatorTrajectory>(
     t_end: f64,
     dt: f64,
 ) -> Vector12 {
-    let plant = Plant::new(params);
+    let plant = params.plant();
     let mut s = PlantState::at_rest_relative(&params.initial, &RotatorFrame::new(&rotator.at(0.0)));
     let n = (t_end / dt).round() as usize;
     for k in 0..n {
@@ -146,7 +146,7 @@ fn torque_free_tumbling_body_keeps_its_angular_momentum() {
         gravity: 0.0,
         ..Params::default()
     };
-    let plant = Plant::new(&params);
+    let plant = params.plant();
     let rot = RotatorFrame::new(&RotatorMotion::at_rest());
     let mut s = PlantState::at_rest_relative(&params.initial, &rot);
     // spin the end-effector mostly about its intermediate axis (y, I = 180 is the smallest here,

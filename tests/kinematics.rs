@@ -2,11 +2,13 @@
 //! elimination against nalgebra's LU, the Euler-angle trigonometry read off a rotation matrix
 //! against sin/cos of the angles, and the in-place structure matrix against a fresh one.
 
-use cablerobot::kinematics::{
-    euler_rate_matrix, euler_rate_matrix_dot, euler_rate_matrix_inverse, rotation_zyx, solve6,
-    structure_matrix, Configuration, EulerTrig, StructureMatrix, Vector12, Vector6,
+use cablerobot::euler::{
+    euler_rate_matrix, euler_rate_matrix_dot, euler_rate_matrix_inverse, rotation_zyx, EulerTrig,
 };
 use cablerobot::params::{paper_set_point, Params};
+use cablerobot::plant::kinematics::{
+    solve6, structure_matrix, Configuration, StructureMatrix, Vector12, Vector6,
+};
 use nalgebra::{Matrix3, Matrix6, Vector3};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;

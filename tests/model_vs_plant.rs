@@ -9,12 +9,11 @@
 //! and compared with the plant's dv/dt and R_B dw/dt. Agreement to 1e-9 relative tests both the
 //! plant and the paper's derivation (with the errata of paper-notes.md applied).
 
-use cablerobot::kinematics::{
-    euler_rate_matrix, euler_rate_matrix_dot, rotation_zyx, Configuration, Vector12,
-};
-use cablerobot::model::{disturbance, RotatorFrameModel};
+use cablerobot::control::model::{disturbance, RotatorFrameModel};
+use cablerobot::euler::{euler_rate_matrix, euler_rate_matrix_dot, rotation_zyx};
 use cablerobot::params::{paper_set_point, Params};
-use cablerobot::plant::{Plant, PlantState, RelativeState};
+use cablerobot::plant::kinematics::{Configuration, Vector12};
+use cablerobot::plant::{PlantState, RelativeState};
 use cablerobot::rotator::{RotatorFrame, RotatorMotion};
 use nalgebra::Vector3;
 use rand::{Rng, SeedableRng};
@@ -54,7 +53,7 @@ fn random_case(rng: &mut ChaCha8Rng) -> (RelativeState, RotatorMotion, Vector12)
 #[test]
 fn rotator_frame_model_and_inertial_plant_give_the_same_accelerations() {
     let params = Params::default();
-    let plant = Plant::new(&params);
+    let plant = params.plant();
     let mut rng = ChaCha8Rng::seed_from_u64(2024);
     let mut worst = 0.0f64;
     for case in 0..500 {

@@ -1,7 +1,7 @@
 //! Static equilibrium at the paper's set point (paper-notes.md).
 
-use cablerobot::kinematics::{condition_number, structure_matrix, Configuration, Vector12};
 use cablerobot::params::{paper_set_point, Params};
+use cablerobot::plant::kinematics::{condition_number, structure_matrix, Configuration, Vector12};
 
 #[test]
 fn static_tensions_at_the_set_point_match_paper_notes() {

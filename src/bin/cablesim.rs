@@ -8,7 +8,7 @@
 //! Writes `DIR/trajectory.csv` (a `time` column and the FMU's output names) and prints a
 //! summary: tension range, slack events and the steady tracking error.
 
-use cablerobot::scenario::{output_columns, output_values, Scenario};
+use cablerobot::runner::scenario::{output_columns, output_values, Scenario};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::fs::File;
 use std::io::{BufWriter, Write};

@@ -7,7 +7,7 @@
 //! modelDescription/modelDescription.xml, docs/variables.md, docs/ship-variables.md and the
 //! variable tables in README.md instead.
 
-use cablerobot::fmi::{docs, model, robot, xml};
+use cablerobot::fmi::{docs, registry, robot, xml};
 use std::io::Write;
 use std::path::PathBuf;
 use zip::write::SimpleFileOptions;
@@ -43,7 +43,8 @@ fn main() {
         }
     }
     if write_md {
-        let entry = model::find_by_identifier(robot::MODEL_IDENTIFIER).expect("robot registered");
+        let entry =
+            registry::find_by_identifier(robot::MODEL_IDENTIFIER).expect("robot registered");
         let info = (entry.info)();
         for (path, text) in [
             (
@@ -60,7 +61,7 @@ fn main() {
             std::fs::write(&p, text).unwrap_or_else(|e| fail(format!("{path}: {e}")));
             println!("wrote {path}");
         }
-        let ship = model::find_by_identifier("ShipMotion").map(|e| (e.info)());
+        let ship = registry::find_by_identifier("ShipMotion").map(|e| (e.info)());
         if let Some(ship) = ship {
             std::fs::write("docs/ship-variables.md", docs::markdown_table(ship))
                 .unwrap_or_else(|e| fail(format!("docs/ship-variables.md: {e}")));
@@ -82,7 +83,7 @@ fn main() {
         ))
     });
     std::fs::create_dir_all(&out).unwrap_or_else(|e| fail(format!("{}: {e}", out.display())));
-    for entry in model::registry() {
+    for entry in registry::registry() {
         let info = (entry.info)();
         let id = info.model_identifier;
         let path = out.join(format!("{id}.fmu"));

@@ -6,9 +6,8 @@
 //! returns the [`Status`] that goes back to the host and sends a logger message for every
 //! refusal.
 
-use super::model::{
-    Category, Experiment, InstanceContext, Model, ModelEntry, ModelError, ModelInfo,
-};
+use super::model::{Category, Experiment, InstanceContext, Model, ModelError, ModelInfo};
+use super::registry::ModelEntry;
 use super::state::{self, Reader, Writer};
 use super::variables::{SetPhase, VarType, Variable};
 use std::ffi::CString;
@@ -238,8 +237,8 @@ impl Instance {
         if name.is_empty() {
             return fail("fmi2Instantiate: instanceName is empty".into(), logger);
         }
-        let Some(entry) = super::model::find_by_guid(guid) else {
-            let known: Vec<String> = super::model::registry()
+        let Some(entry) = super::registry::find_by_guid(guid) else {
+            let known: Vec<String> = super::registry::registry()
                 .iter()
                 .map(|e| format!("{} {}", (e.info)().model_identifier, (e.info)().guid))
                 .collect();

@@ -7,9 +7,11 @@
 //! - `ffi`: every `extern "C"` function and all `unsafe` code.
 
 pub mod docs;
+#[allow(unsafe_code)] // the C ABI: the one module with `unsafe`
 mod ffi;
 pub mod instance;
 pub mod model;
+pub mod registry;
 pub mod robot;
 pub mod ship;
 pub mod state;

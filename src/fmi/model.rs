@@ -6,11 +6,10 @@
 //! communication-point bookkeeping, the FMU-state envelope (version, GUID, checksum) and the
 //! FMI logger. The model only sees typed, already-checked calls.
 //!
-//! One shared library serves every model in [`registry`]: `fmi2Instantiate` picks the model
-//! whose GUID it is given. Adding a model is one line in [`registry`].
+//! One shared library serves every model in [`super::registry`]: `fmi2Instantiate` picks the
+//! model whose GUID it is given.
 
 use super::variables::VariableTable;
-use crate::log::LogLevel;
 
 /// Why a model refused a call. The glue turns it into `fmi2Error` (or `fmi2Discard`) and a
 /// logger message carrying the text.
@@ -81,17 +80,6 @@ impl Category {
             Category::Error => "Refused calls and failed steps, with the offending value",
             Category::Fatal => "Fatal errors: the instance is unusable",
             Category::Debug => "Verbose diagnostics",
-        }
-    }
-
-    /// Severity for the MCAP `/log` topic.
-    pub fn level(self) -> LogLevel {
-        match self {
-            Category::Events => LogLevel::Info,
-            Category::Warning => LogLevel::Warning,
-            Category::Error => LogLevel::Error,
-            Category::Fatal => LogLevel::Fatal,
-            Category::Debug => LogLevel::Debug,
         }
     }
 }
@@ -259,52 +247,4 @@ impl ModelInfo {
             can_interpolate_inputs,
         }
     }
-}
-
-/// One entry of the registry: a model's description and its constructor.
-#[derive(Clone, Copy)]
-pub struct ModelEntry {
-    /// The model's description.
-    pub info: fn() -> &'static ModelInfo,
-    /// Creates an instance.
-    pub create: fn(&InstanceContext) -> Result<Box<dyn Model>, ModelError>,
-}
-
-impl ModelEntry {
-    /// The entry of model type `M`.
-    pub fn of<M: Model + 'static>() -> Self {
-        Self {
-            info: M::info,
-            create: |ctx| Ok(Box::new(M::instantiate(ctx)?)),
-        }
-    }
-}
-
-impl std::fmt::Debug for ModelEntry {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("ModelEntry")
-            .field("model_identifier", &(self.info)().model_identifier)
-            .finish()
-    }
-}
-
-/// Every model this library serves. `fmi2Instantiate` searches it by GUID; `fmu-package`
-/// writes one .fmu per entry.
-pub fn registry() -> Vec<ModelEntry> {
-    vec![
-        ModelEntry::of::<super::robot::CableRobot>(),
-        ModelEntry::of::<super::ship::ShipMotion>(),
-    ]
-}
-
-/// The registered model with this GUID.
-pub fn find_by_guid(guid: &str) -> Option<ModelEntry> {
-    registry().into_iter().find(|e| (e.info)().guid == guid)
-}
-
-/// The registered model with this identifier.
-pub fn find_by_identifier(id: &str) -> Option<ModelEntry> {
-    registry()
-        .into_iter()
-        .find(|e| (e.info)().model_identifier == id)
 }

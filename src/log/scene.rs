@@ -13,8 +13,9 @@
 //! convex hull of the upper cables' anchors A_1..A_6 (the triangle of Table I; the lower
 //! cables' anchors A_7, A_8 lie outside it).
 
-use crate::kinematics::{rotation_zyx, CABLES};
-use crate::params::Geometry;
+use crate::euler::rotation_zyx;
+use crate::plant::kinematics::CABLES;
+use crate::plant::Geometry;
 use crate::sim::Outputs;
 use foxglove::messages::{
     line_primitive, Color, CubePrimitive, FrameTransform, FrameTransforms, LinePrimitive, Point3,

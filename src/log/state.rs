@@ -11,6 +11,8 @@
 //! Proto3 leaves zero-valued singular fields out of the bytes (readers fill in 0.0), which keeps
 //! resting rates and zero targets free; arrays are always complete.
 
+#![allow(missing_docs)] // the prost message fields are named after the FMU variables they carry
+
 use crate::sim::Outputs;
 use prost::Message;
 use prost_types::field_descriptor_proto::{Label, Type};

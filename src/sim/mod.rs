@@ -12,14 +12,20 @@
 //! alone), its first stage reuses them: the command with continuous control, the relative
 //! coordinates with sampled control: what a fresh evaluation of the same state and inputs gives.
 
+use crate::control::model::RotatorFrameModel;
 use crate::control::{Command, SlidingModeController, TargetSample};
-use crate::kinematics::{Configuration, KinematicsError, Vector12, CABLES};
-use crate::model::RotatorFrameModel;
 use crate::params::{ParamError, Params};
+use crate::plant::kinematics::{Configuration, KinematicsError, Vector12, CABLES};
 use crate::plant::{CableLoads, Plant, PlantState, RelativeState, StateVector};
 use crate::rotator::{RotatorFrame, RotatorMotion, RotatorTrajectory};
 use nalgebra::Vector3;
 use thiserror::Error;
+
+mod outputs;
+pub mod table;
+pub use crate::control::Targets;
+use outputs::blank_outputs;
+pub use outputs::Outputs;
 
 /// Why a step failed. The simulation's state is left as it was before the step.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -69,45 +75,6 @@ pub enum StepError {
 /// The most solver steps one call to [`Simulation::step`] takes (about a day of simulated time
 /// at 1 ms, a few minutes of computing).
 pub const MAX_SUBSTEPS: f64 = 1e8;
-
-/// The targets in A over a step: x_d, x_dot_d and x_ddot_d at the step's start, extrapolated
-/// with constant acceleration inside the step.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Targets {
-    /// Time the sample refers to (s).
-    pub t0: f64,
-    /// The sample at `t0`.
-    pub sample: TargetSample,
-}
-
-impl Targets {
-    /// A fixed set point.
-    pub fn set_point(x: Vector12) -> Self {
-        Self {
-            t0: 0.0,
-            sample: TargetSample {
-                x,
-                v: Vector12::zeros(),
-                a: Vector12::zeros(),
-            },
-        }
-    }
-
-    /// The desired trajectory at time `t`.
-    #[inline]
-    pub fn at(&self, t: f64) -> TargetSample {
-        let tau = t - self.t0;
-        let s = &self.sample;
-        if tau == 0.0 || (s.v.iter().all(|&v| v == 0.0) && s.a.iter().all(|&a| a == 0.0)) {
-            return *s;
-        }
-        TargetSample {
-            x: s.x + s.v * tau + s.a * (0.5 * tau * tau),
-            v: s.v + s.a * tau,
-            a: s.a,
-        }
-    }
-}
 
 /// What happened to the cable tensions during one `step`.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -170,65 +137,6 @@ fn clip(cmd: &Vector12, min: f64, max: f64) -> Clip {
     c
 }
 
-/// Everything the simulation reports at one instant: the FMU's outputs.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Outputs {
-    /// Simulation time (s).
-    pub time: f64,
-    /// Tension applied by the plant (N), in [tension_min, tension_max].
-    pub tension: [f64; CABLES],
-    /// Tension the controller asked for (N).
-    pub tension_cmd: [f64; CABLES],
-    /// Cable lengths (m).
-    pub length: [f64; CABLES],
-    /// Cable length rates (m/s).
-    pub length_rate: [f64; CABLES],
-    /// Commanded tension below tension_min.
-    pub slack: [bool; CABLES],
-    /// Commanded tension above tension_max.
-    pub saturated: [bool; CABLES],
-    /// x = [x_b, Psi_b, x_c, Psi_c] in A.
-    pub x: Vector12,
-    /// dx/dt (Euler angle rates for the angles).
-    pub x_dot: Vector12,
-    /// O_C in N (north, east, down).
-    pub effector_ned: Vector3<f64>,
-    /// The cables' force on the rotator, in N (N).
-    pub rotator_force: Vector3<f64>,
-    /// The cables' moment on the rotator about O_A, in N (N m).
-    pub rotator_moment: Vector3<f64>,
-    /// Tracking error x - x_d.
-    pub error: Vector12,
-    /// Sliding surface s.
-    pub surface: Vector12,
-    /// The rotator's motion at this instant.
-    pub rotator: RotatorMotion,
-    /// The desired trajectory at this instant.
-    pub target: TargetSample,
-}
-
-/// Euclidean norm computed without overflow: scaled by the largest component, so that huge
-/// but finite errors (a target 1e300 m away) give a finite norm.
-fn scaled_norm(v: &Vector12) -> f64 {
-    let m = v.amax();
-    if m == 0.0 || !m.is_finite() {
-        m
-    } else {
-        m * (v / m).norm()
-    }
-}
-
-impl Outputs {
-    /// Norm of the position and attitude tracking error.
-    pub fn error_norm(&self) -> f64 {
-        scaled_norm(&self.error)
-    }
-    /// Norm of the sliding surface.
-    pub fn surface_norm(&self) -> f64 {
-        scaled_norm(&self.surface)
-    }
-}
-
 /// The closed-loop simulation.
 #[derive(Debug, Clone)]
 pub struct Simulation {
@@ -282,7 +190,7 @@ impl Simulation {
         // replaced by the outputs' below
         let configuration = Configuration::from_coordinates(&params.initial);
         let mut sim = Self {
-            plant: Plant::new(&params),
+            plant: params.plant(),
             params,
             controller,
             state,
@@ -621,6 +529,8 @@ impl Simulation {
         o.length_rate = loads.length_rate;
         o.slack = c.slack;
         o.saturated = c.saturated;
+        (o.slack_count, o.saturated_count) =
+            report.map_or((0, 0), |r| (r.slack_count, r.saturated_count));
         if let Some(r) = report {
             for i in 0..CABLES {
                 o.slack[i] |= r.slack[i];
@@ -665,29 +575,4 @@ fn check_rotator(r: &RotatorMotion, time: f64) -> Result<(), StepError> {
         }
     }
     Ok(())
-}
-
-fn blank_outputs(t: f64) -> Outputs {
-    Outputs {
-        time: t,
-        tension: [0.0; CABLES],
-        tension_cmd: [0.0; CABLES],
-        length: [0.0; CABLES],
-        length_rate: [0.0; CABLES],
-        slack: [false; CABLES],
-        saturated: [false; CABLES],
-        x: Vector12::zeros(),
-        x_dot: Vector12::zeros(),
-        effector_ned: Vector3::zeros(),
-        rotator_force: Vector3::zeros(),
-        rotator_moment: Vector3::zeros(),
-        error: Vector12::zeros(),
-        surface: Vector12::zeros(),
-        rotator: RotatorMotion::at_rest(),
-        target: TargetSample {
-            x: Vector12::zeros(),
-            v: Vector12::zeros(),
-            a: Vector12::zeros(),
-        },
-    }
 }

@@ -20,8 +20,10 @@
 //! independently, in the inertial frame with quaternions; the tests show both give the same
 //! accelerations.
 
-use crate::kinematics::{Configuration, EulerTrig, KinematicsError, StructureMatrix, Vector12};
-use crate::params::{Body, Params};
+use crate::euler::EulerTrig;
+use crate::params::Params;
+use crate::plant::kinematics::{Configuration, KinematicsError, StructureMatrix, Vector12};
+use crate::plant::Body;
 use crate::rotator::RotatorFrame;
 use nalgebra::{Matrix3, Vector3};
 
@@ -174,8 +176,8 @@ impl RotatorFrameModel {
     }
 
     /// The full inertia matrix M(x).
-    pub fn m(&self) -> crate::kinematics::Matrix12 {
-        let mut m = crate::kinematics::Matrix12::zeros();
+    pub fn m(&self) -> crate::plant::kinematics::Matrix12 {
+        let mut m = crate::plant::kinematics::Matrix12::zeros();
         for k in 0..2 {
             let o = 6 * k;
             m.fixed_view_mut::<3, 3>(o, o)

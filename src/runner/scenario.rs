@@ -29,71 +29,18 @@
 //! between rows every column is interpolated linearly. A `sea` rotator takes a wave spectrum
 //! (see [`crate::sea`]).
 
-use crate::params::{paper_set_point, ParamError, Params, UnknownParameter};
+use crate::params::{paper_set_point, Params};
 use crate::rotator::{RotatorMotion, RotatorTrajectory, Sinusoid, SinusoidalMotion, TaylorHold};
 use crate::sea::{SeaState, ShipMotion, ShipResponse};
-use crate::sim::{Outputs, Simulation, StepError, Targets};
+use crate::sim::{Outputs, Simulation, Targets};
 use nalgebra::Vector3;
 use serde::Deserialize;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
-use thiserror::Error;
 
-/// Why a scenario could not be loaded or run.
-#[derive(Debug, Error)]
-pub enum ScenarioError {
-    /// The file could not be read.
-    #[error("{path}: {source}")]
-    Io {
-        /// The file.
-        path: PathBuf,
-        /// The OS error.
-        source: std::io::Error,
-    },
-    /// The TOML is malformed or has unknown keys.
-    #[error("{path}: {source}")]
-    Toml {
-        /// The file.
-        path: PathBuf,
-        /// The parser's message.
-        source: toml::de::Error,
-    },
-    /// A value in the scenario is out of range.
-    #[error("{path}: {message}")]
-    Invalid {
-        /// The file.
-        path: PathBuf,
-        /// What is wrong.
-        message: String,
-    },
-    /// A parameter override names no parameter.
-    #[error("{path}: [params] {source}")]
-    UnknownParameter {
-        /// The file.
-        path: PathBuf,
-        /// The name.
-        source: UnknownParameter,
-    },
-    /// The parameters do not validate.
-    #[error("{path}: {source}")]
-    Params {
-        /// The file.
-        path: PathBuf,
-        /// The validation error.
-        source: ParamError,
-    },
-    /// The motion table could not be read.
-    #[error("{path}: {message}")]
-    Csv {
-        /// The table.
-        path: PathBuf,
-        /// What is wrong.
-        message: String,
-    },
-    /// The simulation failed.
-    #[error("{0}")]
-    Step(#[from] StepError),
-}
+pub use super::error::ScenarioError;
+pub use super::motion_table::MotionTable;
+pub use super::trajectory::{output_columns, output_values};
 
 /// How the runner feeds the rotator motion to the simulation.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
@@ -243,9 +190,15 @@ pub struct Scenario {
 
 /// The built-in scenarios, by name: the files in `fixtures/`.
 pub const BUILT_IN: [(&str, &str); 3] = [
-    ("paper", include_str!("../fixtures/paper.toml")),
-    ("sea-state-4", include_str!("../fixtures/sea-state-4.toml")),
-    ("sea-state-5", include_str!("../fixtures/sea-state-5.toml")),
+    ("paper", include_str!("../../fixtures/paper.toml")),
+    (
+        "sea-state-4",
+        include_str!("../../fixtures/sea-state-4.toml"),
+    ),
+    (
+        "sea-state-5",
+        include_str!("../../fixtures/sea-state-5.toml"),
+    ),
 ];
 
 impl Scenario {
@@ -440,173 +393,4 @@ impl RunSummary {
             self.steady_error_rms = (self.sum_sq / self.count as f64).sqrt();
         }
     }
-}
-
-use crate::names::{
-    BODIES, NED, POSE, POSE_RATES, ROTATOR_ACCS as ACC_NAMES, ROTATOR_AXES as AXIS_NAMES,
-    ROTATOR_RATES as RATE_NAMES,
-};
-
-/// A rotator motion time series, interpolated linearly.
-#[derive(Debug, Clone, PartialEq)]
-pub struct MotionTable {
-    time: Vec<f64>,
-    /// Per row: pose, rates, accelerations (18 values).
-    rows: Vec<[f64; 18]>,
-}
-
-impl MotionTable {
-    /// Reads a table with a `time` column and rotator input names (module doc).
-    pub fn read(path: &Path) -> Result<Self, ScenarioError> {
-        let fail = |message: String| ScenarioError::Csv {
-            path: path.to_path_buf(),
-            message,
-        };
-        let mut reader = csv::ReaderBuilder::new()
-            .trim(csv::Trim::All)
-            .comment(Some(b'#'))
-            .from_path(path)
-            .map_err(|e| fail(e.to_string()))?;
-        let headers = reader.headers().map_err(|e| fail(e.to_string()))?.clone();
-        let find = |name: &str| headers.iter().position(|h| h == name);
-        let time_col = find("time").ok_or_else(|| fail("no `time` column".into()))?;
-        let mut cols = [None; 18];
-        for i in 0..6 {
-            cols[i] = find(&format!("rotator.{}", AXIS_NAMES[i]));
-            cols[6 + i] = find(&format!("rotator.{}", RATE_NAMES[i]));
-            cols[12 + i] = find(&format!("rotator.{}", ACC_NAMES[i]));
-        }
-        let mut time = Vec::new();
-        let mut rows = Vec::new();
-        for (line, record) in reader.records().enumerate() {
-            let record = record.map_err(|e| fail(e.to_string()))?;
-            let value = |col: usize| -> Result<f64, ScenarioError> {
-                let text = record.get(col).unwrap_or("");
-                let v: f64 = text.parse().map_err(|_| {
-                    fail(format!(
-                        "row {}: column {:?} = {text:?} is not a number",
-                        line + 2,
-                        &headers[col]
-                    ))
-                })?;
-                if v.is_finite() {
-                    Ok(v)
-                } else {
-                    Err(fail(format!(
-                        "row {}: column {:?} is not finite",
-                        line + 2,
-                        &headers[col]
-                    )))
-                }
-            };
-            let t = value(time_col)?;
-            if let Some(&last) = time.last() {
-                if t <= last {
-                    return Err(fail(format!(
-                        "row {}: time {t} does not increase (previous {last})",
-                        line + 2
-                    )));
-                }
-            }
-            let mut row = [0.0; 18];
-            for (i, c) in cols.iter().enumerate() {
-                if let Some(c) = *c {
-                    row[i] = value(c)?;
-                }
-            }
-            time.push(t);
-            rows.push(row);
-        }
-        if time.len() < 2 {
-            return Err(fail("needs at least two rows".into()));
-        }
-        // missing derivatives: central differences of the level below
-        for order in 1..3 {
-            for i in 0..6 {
-                let col = 6 * order + i;
-                if cols[col].is_none() {
-                    let src = col - 6;
-                    let n = time.len();
-                    let diffs: Vec<f64> = (0..n)
-                        .map(|k| {
-                            let (a, b) = (k.saturating_sub(1), (k + 1).min(n - 1));
-                            (rows[b][src] - rows[a][src]) / (time[b] - time[a])
-                        })
-                        .collect();
-                    for (row, d) in rows.iter_mut().zip(diffs) {
-                        row[col] = d;
-                    }
-                }
-            }
-        }
-        Ok(Self { time, rows })
-    }
-
-    fn at(&self, t: f64) -> RotatorMotion {
-        let k = self.time.partition_point(|&x| x <= t);
-        let row = if k == 0 {
-            self.rows[0]
-        } else if k >= self.time.len() {
-            self.rows[self.time.len() - 1]
-        } else {
-            let (t0, t1) = (self.time[k - 1], self.time[k]);
-            let w = (t - t0) / (t1 - t0);
-            let (a, b) = (&self.rows[k - 1], &self.rows[k]);
-            std::array::from_fn(|i| a[i] + w * (b[i] - a[i]))
-        };
-        let v = |o: usize| Vector3::new(row[o], row[o + 1], row[o + 2]);
-        RotatorMotion {
-            position: v(0),
-            attitude: v(3),
-            velocity: v(6),
-            attitude_rate: v(9),
-            acceleration: v(12),
-            attitude_acc: v(15),
-        }
-    }
-}
-
-/// The names of the trajectory CSV's columns after `time`: the FMU's output names.
-pub fn output_columns() -> Vec<String> {
-    let mut c = Vec::new();
-    for field in ["tension", "tension_cmd", "length", "length_rate", "slack"] {
-        for i in 1..=12 {
-            c.push(format!("cable[{i}].{field}"));
-        }
-    }
-    for body in BODIES {
-        for q in POSE.iter().chain(&POSE_RATES) {
-            c.push(format!("{body}.{q}"));
-        }
-    }
-    for q in NED {
-        c.push(format!("effector.{q}"));
-    }
-    for q in ["force", "moment"] {
-        for a in NED {
-            c.push(format!("rotator.{q}.{a}"));
-        }
-    }
-    c.push("control.error_norm".into());
-    c.push("control.surface_norm".into());
-    c
-}
-
-/// The values of [`output_columns`] at one instant.
-pub fn output_values(o: &Outputs, out: &mut Vec<f64>) {
-    out.clear();
-    out.extend_from_slice(&o.tension);
-    out.extend_from_slice(&o.tension_cmd);
-    out.extend_from_slice(&o.length);
-    out.extend_from_slice(&o.length_rate);
-    out.extend(o.slack.iter().map(|&s| f64::from(u8::from(s))));
-    for k in 0..2 {
-        out.extend(o.x.iter().skip(6 * k).take(6));
-        out.extend(o.x_dot.iter().skip(6 * k).take(6));
-    }
-    out.extend(o.effector_ned.iter());
-    out.extend(o.rotator_force.iter());
-    out.extend(o.rotator_moment.iter());
-    out.push(o.error_norm());
-    out.push(o.surface_norm());
 }

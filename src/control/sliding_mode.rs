@@ -16,32 +16,11 @@
 //! With sat() the tracking error is bounded, not zero (erratum 9). Nothing in the law keeps the
 //! tensions positive: the plant clips them and the step reports it.
 
-use crate::kinematics::{KinematicsError, Matrix12, Vector12};
-use crate::model::RotatorFrameModel;
+use super::model::RotatorFrameModel;
+use super::{Command, TargetSample};
 use crate::params::{Params, Switching};
+use crate::plant::kinematics::{KinematicsError, Matrix12, Vector12};
 use crate::plant::RelativeState;
-
-/// The desired trajectory at one instant, in A: x_d, x_dot_d, x_ddot_d.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct TargetSample {
-    /// Desired coordinates x_d.
-    pub x: Vector12,
-    /// Desired rates.
-    pub v: Vector12,
-    /// Desired accelerations.
-    pub a: Vector12,
-}
-
-/// One evaluation of the control law.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Command {
-    /// Commanded tensions (N), before any clipping.
-    pub tension: Vector12,
-    /// Sliding surface s.
-    pub surface: Vector12,
-    /// Tracking error x - x_d.
-    pub error: Vector12,
-}
 
 /// The sliding-mode controller.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -6,7 +6,9 @@
 //! [`RotatorTrajectory`] gives it at any time, which is what the integrator asks for at each
 //! Runge-Kutta stage.
 
-use crate::kinematics::{rotation_zyx, rotation_zyx_with_trig};
+pub mod estimator;
+
+use crate::euler::{rotation_zyx, rotation_zyx_with_trig};
 use nalgebra::{Matrix3, Vector3};
 
 /// One sample of the rotator's motion, all in the inertial NED frame N.

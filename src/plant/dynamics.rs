@@ -16,10 +16,9 @@
 //! Invariants the tests check: with zero tension a body falls freely (relative acceleration to
 //! the rotator = g minus the rotator's); a torque-free body keeps its angular momentum in N.
 
-use crate::kinematics::{
-    euler_rate_matrix, euler_rates, euler_zyx, Configuration, Vector12, CABLES, MIN_CABLE_LENGTH,
-};
-use crate::params::{Body, Geometry, Params};
+use crate::euler::{euler_rate_matrix, euler_rates, euler_zyx};
+use crate::plant::kinematics::{Configuration, Vector12, CABLES, MIN_CABLE_LENGTH};
+use crate::plant::{Body, Geometry};
 use crate::rotator::RotatorFrame;
 use nalgebra::{Matrix3, Quaternion, SVector, UnitQuaternion, Vector3};
 
@@ -176,7 +175,7 @@ impl PlantState {
             let psi = rel.x.fixed_rows::<3>(6 * k + 3).into_owned();
             let vel = rel.x_dot.fixed_rows::<3>(6 * k).into_owned();
             let psi_dot = rel.x_dot.fixed_rows::<3>(6 * k + 3).into_owned();
-            let r_rel = crate::kinematics::rotation_zyx(&psi);
+            let r_rel = crate::euler::rotation_zyx(&psi);
             let r_n = r_a * r_rel;
             let arm = r_a * pos;
             let body = BodyState {
@@ -389,17 +388,18 @@ impl PointForces {
 pub struct Plant {
     bodies: [Body; 2],
     gravity: f64,
-    /// The anchor points of `params.geometry`, laid out for the loops over the cables.
+    /// The anchor points of the geometry, laid out for the loops over the cables.
     anchors: Anchors,
 }
 
 impl Plant {
-    /// A plant with these parameters.
-    pub fn new(params: &Params) -> Self {
+    /// A plant of the spreader and the end-effector under `gravity` (m/s2, +down in N), hung
+    /// at the attachment points of `geometry` ([`crate::params::Params::plant`] makes one).
+    pub fn new(spreader: Body, effector: Body, gravity: f64, geometry: &Geometry) -> Self {
         Self {
-            bodies: [params.spreader, params.effector],
-            gravity: params.gravity,
-            anchors: Anchors::new(&params.geometry),
+            bodies: [spreader, effector],
+            gravity,
+            anchors: Anchors::new(geometry),
         }
     }
 

@@ -5,9 +5,12 @@
 //! points of an octahedral upper stage. Every value can be overridden; [`Params::validate`]
 //! rejects values the model cannot run with, naming the parameter and its value.
 
-use crate::kinematics::{
+use crate::plant::kinematics::{
     cable_lengths, structure_matrix, Configuration, KinematicsError, Vector12, MIN_CABLE_LENGTH,
 };
+pub mod table;
+
+use crate::plant::{Body, Geometry, Plant};
 use nalgebra::Vector3;
 use thiserror::Error;
 
@@ -56,71 +59,6 @@ pub enum ParamError {
         /// The configured limit.
         limit: f64,
     },
-}
-
-/// Mass properties of one platform.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Body {
-    /// Mass (kg).
-    pub mass: f64,
-    /// Principal moments of inertia about the body axes through O (kg m^2).
-    pub inertia: Vector3<f64>,
-}
-
-/// Cable attachment points, each in its own body's frame (m): Table I.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Geometry {
-    /// Rotator points A_1..A_12 in A.
-    pub rotator: [Vector3<f64>; 12],
-    /// Spreader points B_1..B_12 in B.
-    pub spreader: [Vector3<f64>; 12],
-    /// End-effector pulley points C_1..C_6 in C (cable 6 + k runs over C_k).
-    pub effector: [Vector3<f64>; 6],
-}
-
-impl Geometry {
-    /// Table I of the paper, as printed.
-    pub fn table_one() -> Self {
-        let v = |x, y| Vector3::new(x, y, 0.0);
-        Self {
-            rotator: [
-                v(0.0, 3.6),
-                v(0.0, 3.6),
-                v(-3.1, -1.8),
-                v(-3.1, -1.8),
-                v(3.1, -1.8),
-                v(3.1, -1.8),
-                v(1.0, 3.0),
-                v(-1.0, 3.0),
-                v(-1.0, -1.0),
-                v(-1.0, -1.0),
-                v(1.0, -1.0),
-                v(1.0, -1.0),
-            ],
-            spreader: [
-                v(1.0, 2.0),
-                v(-1.0, 2.0),
-                v(-1.0, 2.0),
-                v(0.0, -2.0),
-                v(0.0, -2.0),
-                v(1.0, 2.0),
-                v(-1.0, 2.0),
-                v(1.0, 2.0),
-                v(-1.0, 2.0),
-                v(1.0, -2.0),
-                v(1.0, 2.0),
-                v(-1.0, -2.0),
-            ],
-            effector: [
-                v(1.03, 3.04),
-                v(-1.03, 3.04),
-                v(-1.03, -1.01),
-                v(-1.03, -1.01),
-                v(1.03, -1.01),
-                v(1.03, -1.01),
-            ],
-        }
-    }
 }
 
 /// The switching function of the sliding-mode law.
@@ -292,9 +230,14 @@ fn non_negative(name: impl Into<String>, value: f64) -> Result<(), ParamError> {
     }
 }
 
-use crate::names::{POSE, ROTATOR_AXES as AXES, XYZ};
+use crate::names::{ROTATOR_AXES as AXES, XYZ};
 
 impl Params {
+    /// The inertial plant of these parameters: the bodies, gravity and the geometry.
+    pub fn plant(&self) -> Plant {
+        Plant::new(self.spreader, self.effector, self.gravity, &self.geometry)
+    }
+
     /// Checks every value; the error names the first bad parameter (FMU variable names).
     pub fn validate(&self) -> Result<(), ParamError> {
         for (body, b) in [("spreader", &self.spreader), ("effector", &self.effector)] {
@@ -371,86 +314,15 @@ impl Params {
 #[error("unknown parameter {0:?}")]
 pub struct UnknownParameter(pub String);
 
-/// Splits "anchor.rotator[3].x" into ("anchor.rotator", 3, "x"); the index is 1-based.
-fn indexed(name: &str) -> Option<(&str, usize, &str)> {
-    let open = name.find('[')?;
-    let close = name[open..].find(']')? + open;
-    let index: usize = name[open + 1..close].parse().ok()?;
-    let rest = name[close + 1..]
-        .strip_prefix('.')
-        .unwrap_or(&name[close + 1..]);
-    Some((&name[..open], index, rest))
-}
-
 impl Params {
     /// Sets a parameter by its FMU variable name (`spreader.mass`, `anchor.rotator[3].x`,
-    /// `control.lambda[7]`, `initial.effector.z`, ...). Booleans and enumerations take 0 or 1.
-    /// The value is not validated here: call [`Params::validate`] when done.
+    /// `control.lambda[7]`, `initial.effector.z`, ...): a row of [`table::param_rows`].
+    /// Booleans and enumerations take 0 or 1. The value is not validated here: call
+    /// [`Params::validate`] when done.
     pub fn set(&mut self, name: &str, value: f64) -> Result<(), UnknownParameter> {
-        let unknown = || UnknownParameter(name.to_string());
-        let slot: &mut f64 = match name {
-            "spreader.mass" => &mut self.spreader.mass,
-            "effector.mass" => &mut self.effector.mass,
-            "control.phi" => &mut self.control.phi,
-            "control.period" => &mut self.control.period,
-            "cable.tension_min" => &mut self.cable.tension_min,
-            "cable.tension_max" => &mut self.cable.tension_max,
-            "solver.step" => &mut self.solver.step,
-            "solver.max_condition" => &mut self.solver.max_condition,
-            "gravity" => &mut self.gravity,
-            "control.auto_gains" => {
-                self.control.auto_gains = value != 0.0;
-                return Ok(());
-            }
-            "control.switching" => {
-                self.control.switching = if value == 0.0 {
-                    Switching::Saturation
-                } else {
-                    Switching::Sign
-                };
-                return Ok(());
-            }
-            _ => {
-                if let Some(rest) = name.strip_prefix("sea.amplitude.") {
-                    let i = AXES.iter().position(|a| *a == rest).ok_or_else(unknown)?;
-                    &mut self.control.sea.amplitude[i]
-                } else if let Some(rest) = name.strip_prefix("sea.frequency.") {
-                    let i = AXES.iter().position(|a| *a == rest).ok_or_else(unknown)?;
-                    &mut self.control.sea.frequency[i]
-                } else if let Some(rest) = name.strip_prefix("initial.") {
-                    let (body, coord) = rest.split_once('.').ok_or_else(unknown)?;
-                    let o = match body {
-                        "spreader" => 0,
-                        "effector" => 6,
-                        _ => return Err(unknown()),
-                    };
-                    let i = POSE.iter().position(|a| *a == coord).ok_or_else(unknown)?;
-                    &mut self.initial[o + i]
-                } else {
-                    let (base, index, rest) = indexed(name).ok_or_else(unknown)?;
-                    let i = index.checked_sub(1).ok_or_else(unknown)?;
-                    let xyz = || XYZ.iter().position(|a| *a == rest);
-                    match (base, rest) {
-                        ("spreader.inertia", "") if i < 3 => &mut self.spreader.inertia[i],
-                        ("effector.inertia", "") if i < 3 => &mut self.effector.inertia[i],
-                        ("control.lambda", "") if i < 12 => &mut self.control.lambda[i],
-                        ("control.eta", "") if i < 12 => &mut self.control.eta[i],
-                        ("control.k", "") if i < 12 => &mut self.control.k[i],
-                        ("anchor.rotator", _) if i < 12 => {
-                            &mut self.geometry.rotator[i][xyz().ok_or_else(unknown)?]
-                        }
-                        ("anchor.spreader", _) if i < 12 => {
-                            &mut self.geometry.spreader[i][xyz().ok_or_else(unknown)?]
-                        }
-                        ("anchor.effector", _) if i < 6 => {
-                            &mut self.geometry.effector[i][xyz().ok_or_else(unknown)?]
-                        }
-                        _ => return Err(unknown()),
-                    }
-                }
-            }
-        };
-        *slot = value;
+        let row = table::param_row(name).ok_or_else(|| UnknownParameter(name.to_string()))?;
+        row.set(self, row.scalar_from_f64(value))
+            .expect("a row's own kind");
         Ok(())
     }
 }

@@ -1,0 +1,389 @@
+//! The parameter table: every field of [`Params`] as one named row, in the FMU's order. It is
+//! the one list behind the FMU's parameters (value references, start values, get, set, FMU
+//! state), [`Params::set`] and the scenario files' `[params]` names, and the docs.
+
+#![allow(clippy::needless_range_loop)] // one index names a row and picks its element
+
+use super::{Params, Switching};
+use crate::names::{BODIES, POSE, ROTATOR_AXES as AXES, XYZ};
+use crate::table::{Meta, Scalar};
+use std::sync::OnceLock;
+
+/// How a row reaches its field: getter and setter, given the row's index.
+#[derive(Debug, Clone, Copy)]
+pub enum ParamAccess {
+    /// A real field.
+    Real {
+        /// Reads it.
+        get: fn(&Params, usize) -> f64,
+        /// Writes it.
+        set: fn(&mut Params, usize, f64),
+    },
+    /// An integer (enumeration) field.
+    Integer {
+        /// Reads it.
+        get: fn(&Params, usize) -> i32,
+        /// Writes it (the value is within the row's range).
+        set: fn(&mut Params, usize, i32),
+    },
+    /// A flag.
+    Boolean {
+        /// Reads it.
+        get: fn(&Params, usize) -> bool,
+        /// Writes it.
+        set: fn(&mut Params, usize, bool),
+    },
+}
+
+/// One parameter.
+#[derive(Debug, Clone)]
+pub struct ParamRow {
+    /// Name, unit, description, range.
+    pub meta: Meta,
+    /// The element of an array field the accessors pick.
+    pub index: usize,
+    /// The accessors.
+    pub access: ParamAccess,
+}
+
+impl ParamRow {
+    /// The value in `p`.
+    pub fn get(&self, p: &Params) -> Scalar {
+        match self.access {
+            ParamAccess::Real { get, .. } => Scalar::Real(get(p, self.index)),
+            ParamAccess::Integer { get, .. } => Scalar::Integer(get(p, self.index)),
+            ParamAccess::Boolean { get, .. } => Scalar::Boolean(get(p, self.index)),
+        }
+    }
+
+    /// Writes `value` into `p`; `Err` with the value when its kind is not the row's.
+    pub fn set(&self, p: &mut Params, value: Scalar) -> Result<(), Scalar> {
+        match (self.access, value) {
+            (ParamAccess::Real { set, .. }, Scalar::Real(x)) => set(p, self.index, x),
+            (ParamAccess::Integer { set, .. }, Scalar::Integer(i)) => set(p, self.index, i),
+            (ParamAccess::Boolean { set, .. }, Scalar::Boolean(b)) => set(p, self.index, b),
+            (_, other) => return Err(other),
+        }
+        Ok(())
+    }
+
+    /// The value `x` read as this row's kind (flags and enumerations from 0 or 1, as in a
+    /// scenario file).
+    pub fn scalar_from_f64(&self, x: f64) -> Scalar {
+        match self.access {
+            ParamAccess::Real { .. } => Scalar::Real(x),
+            ParamAccess::Integer { .. } => Scalar::Integer(i32::from(x != 0.0)),
+            ParamAccess::Boolean { .. } => Scalar::Boolean(x != 0.0),
+        }
+    }
+}
+
+fn real(
+    rows: &mut Vec<ParamRow>,
+    meta: Meta,
+    index: usize,
+    get: fn(&Params, usize) -> f64,
+    set: fn(&mut Params, usize, f64),
+) {
+    rows.push(ParamRow {
+        meta,
+        index,
+        access: ParamAccess::Real { get, set },
+    });
+}
+
+fn build() -> Vec<ParamRow> {
+    let mut r = Vec::new();
+    let rows = &mut r;
+    real(
+        rows,
+        Meta::new(
+            "spreader.mass",
+            "kg",
+            "Mass of the upper spreader B (Table I)",
+        ),
+        0,
+        |p, _| p.spreader.mass,
+        |p, _, v| p.spreader.mass = v,
+    );
+    real(
+        rows,
+        Meta::new(
+            "effector.mass",
+            "kg",
+            "Mass of the end-effector C with its load (Table I)",
+        ),
+        0,
+        |p, _| p.effector.mass,
+        |p, _, v| p.effector.mass = v,
+    );
+    for i in 0..3 {
+        real(
+            rows,
+            Meta::new(
+                format!("spreader.inertia[{}]", i + 1),
+                "kg.m2",
+                format!(
+                    "Principal moment of inertia {} of B about its body axes",
+                    i + 1
+                ),
+            ),
+            i,
+            |p, i| p.spreader.inertia[i],
+            |p, i, v| p.spreader.inertia[i] = v,
+        );
+    }
+    for i in 0..3 {
+        real(
+            rows,
+            Meta::new(
+                format!("effector.inertia[{}]", i + 1),
+                "kg.m2",
+                format!(
+                    "Principal moment of inertia {} of C about its body axes",
+                    i + 1
+                ),
+            ),
+            i,
+            |p, i| p.effector.inertia[i],
+            |p, i, v| p.effector.inertia[i] = v,
+        );
+    }
+    for i in 0..12 {
+        for k in 0..3 {
+            real(
+                rows,
+                Meta::new(
+                    format!("anchor.rotator[{}].{}", i + 1, XYZ[k]),
+                    "m",
+                    format!(
+                        "Rotator attachment point A_{} of cable {}, {} in A (Table I)",
+                        i + 1,
+                        i + 1,
+                        XYZ[k]
+                    ),
+                ),
+                3 * i + k,
+                |p, j| p.geometry.rotator[j / 3][j % 3],
+                |p, j, v| p.geometry.rotator[j / 3][j % 3] = v,
+            );
+        }
+    }
+    for i in 0..12 {
+        for k in 0..3 {
+            real(
+                rows,
+                Meta::new(
+                    format!("anchor.spreader[{}].{}", i + 1, XYZ[k]),
+                    "m",
+                    format!(
+                        "Spreader attachment point B_{} of cable {}, {} in B (Table I)",
+                        i + 1,
+                        i + 1,
+                        XYZ[k]
+                    ),
+                ),
+                3 * i + k,
+                |p, j| p.geometry.spreader[j / 3][j % 3],
+                |p, j, v| p.geometry.spreader[j / 3][j % 3] = v,
+            );
+        }
+    }
+    for i in 0..6 {
+        for k in 0..3 {
+            real(
+                rows,
+                Meta::new(
+                    format!("anchor.effector[{}].{}", i + 1, XYZ[k]),
+                    "m",
+                    format!(
+                        "End-effector pulley point C_{} (cable {} runs over it), {} in C (Table I)",
+                        i + 1,
+                        i + 7,
+                        XYZ[k]
+                    ),
+                ),
+                3 * i + k,
+                |p, j| p.geometry.effector[j / 3][j % 3],
+                |p, j, v| p.geometry.effector[j / 3][j % 3] = v,
+            );
+        }
+    }
+    for i in 0..12 {
+        real(
+            rows,
+            Meta::new(
+                format!("control.lambda[{}]", i + 1),
+                "1/s",
+                format!("Sliding surface slope Lambda_{} (Eq. 27)", i + 1),
+            ),
+            i,
+            |p, i| p.control.lambda[i],
+            |p, i, v| p.control.lambda[i] = v,
+        );
+    }
+    for i in 0..12 {
+        real(
+            rows,
+            Meta::new(
+                format!("control.eta[{}]", i + 1),
+                "",
+                format!(
+                    "Reaching margin eta_{} (Eq. 31; m/s2 for positions, rad/s2 for angles)",
+                    i + 1
+                ),
+            ),
+            i,
+            |p, i| p.control.eta[i],
+            |p, i, v| p.control.eta[i] = v,
+        );
+    }
+    for i in 0..12 {
+        real(
+            rows,
+            Meta::new(
+                format!("control.k[{}]", i + 1),
+                "",
+                format!(
+                    "Switching gain k_{} used when control.auto_gains is false (m/s2 or rad/s2)",
+                    i + 1
+                ),
+            ),
+            i,
+            |p, i| p.control.k[i],
+            |p, i, v| p.control.k[i] = v,
+        );
+    }
+    rows.push(ParamRow {
+        meta: Meta::new("control.auto_gains", "", "Derive the gains k_i from the sea bound (Eq. 31, 35) when true; use control.k otherwise"),
+        index: 0,
+        access: ParamAccess::Boolean { get: |p, _| p.control.auto_gains, set: |p, _, v| p.control.auto_gains = v },
+    });
+    real(
+        rows,
+        Meta::new(
+            "control.phi",
+            "",
+            "Boundary layer thickness Phi of sat(s/Phi) (Eq. 32; the paper gives none)",
+        ),
+        0,
+        |p, _| p.control.phi,
+        |p, _, v| p.control.phi = v,
+    );
+    rows.push(ParamRow {
+        meta: Meta::new("control.switching", "", "Switching function: 0 = sat(s/Phi) boundary layer (Eq. 32), 1 = sgn(s) (Eq. 30, chatters)").range(Some(0.0), Some(1.0)),
+        index: 0,
+        access: ParamAccess::Integer {
+            get: |p, _| match p.control.switching {
+                Switching::Saturation => 0,
+                Switching::Sign => 1,
+            },
+            set: |p, _, v| {
+                p.control.switching = if v == 0 { Switching::Saturation } else { Switching::Sign }
+            },
+        },
+    });
+    real(
+        rows,
+        Meta::new(
+            "control.period",
+            "s",
+            "Controller sample period; 0 = continuous (evaluated at every integrator stage)",
+        ),
+        0,
+        |p, _| p.control.period,
+        |p, _, v| p.control.period = v,
+    );
+    for i in 0..6 {
+        let unit = if i < 3 { "m" } else { "rad" };
+        real(rows, Meta::new(format!("sea.amplitude.{}", AXES[i]), unit, format!("Design sea motion: amplitude of the rotator's {} motion behind the disturbance bound (Eq. 35)", AXES[i])), i, |p, i| p.control.sea.amplitude[i], |p, i, v| p.control.sea.amplitude[i] = v);
+    }
+    for i in 0..6 {
+        real(
+            rows,
+            Meta::new(
+                format!("sea.frequency.{}", AXES[i]),
+                "rad/s",
+                format!(
+                    "Design sea motion: angular frequency of the rotator's {} motion (Eq. 35)",
+                    AXES[i]
+                ),
+            ),
+            i,
+            |p, i| p.control.sea.frequency[i],
+            |p, i, v| p.control.sea.frequency[i] = v,
+        );
+    }
+    real(
+        rows,
+        Meta::new(
+            "cable.tension_min",
+            "N",
+            "Lowest tension a cable holds; commands below it are clipped and flagged slack",
+        ),
+        0,
+        |p, _| p.cable.tension_min,
+        |p, _, v| p.cable.tension_min = v,
+    );
+    real(
+        rows,
+        Meta::new(
+            "cable.tension_max",
+            "N",
+            "Highest tension a winch applies; commands above it are clipped and flagged saturated",
+        ),
+        0,
+        |p, _| p.cable.tension_max,
+        |p, _, v| p.cable.tension_max = v,
+    );
+    real(rows, Meta::new("solver.step", "s", "Largest internal RK4 step; each communication step is split into equal sub-steps no longer than this"), 0, |p, _| p.solver.step, |p, _, v| p.solver.step = v);
+    real(
+        rows,
+        Meta::new(
+            "solver.max_condition",
+            "",
+            "Largest accepted condition number of the structure matrix J at the initial state",
+        ),
+        0,
+        |p, _| p.solver.max_condition,
+        |p, _, v| p.solver.max_condition = v,
+    );
+    real(
+        rows,
+        Meta::new("gravity", "m/s2", "Gravitational acceleration, +down in N"),
+        0,
+        |p, _| p.gravity,
+        |p, _, v| p.gravity = v,
+    );
+    for (b, body) in BODIES.iter().enumerate() {
+        for i in 0..6 {
+            let unit = if i < 3 { "m" } else { "rad" };
+            real(
+                rows,
+                Meta::new(
+                    format!("initial.{body}.{}", POSE[i]),
+                    unit,
+                    format!(
+                        "Initial {body} {} relative to the rotator, in A (at rest relative to A)",
+                        POSE[i]
+                    ),
+                ),
+                6 * b + i,
+                |p, j| p.initial[j],
+                |p, j, v| p.initial[j] = v,
+            );
+        }
+    }
+    r
+}
+
+/// Every parameter of [`Params`], in the FMU's order.
+pub fn param_rows() -> &'static [ParamRow] {
+    static ROWS: OnceLock<Vec<ParamRow>> = OnceLock::new();
+    ROWS.get_or_init(build)
+}
+
+/// The row named `name`.
+pub fn param_row(name: &str) -> Option<&'static ParamRow> {
+    param_rows().iter().find(|r| r.meta.name == name)
+}

@@ -1,0 +1,98 @@
+//! What the closed loop reports at one instant: the FMU's outputs.
+
+use crate::control::TargetSample;
+use crate::plant::kinematics::{Vector12, CABLES};
+use crate::rotator::RotatorMotion;
+use nalgebra::Vector3;
+
+/// Everything the simulation reports at one instant: the FMU's outputs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Outputs {
+    /// Simulation time (s).
+    pub time: f64,
+    /// Tension applied by the plant (N), in [tension_min, tension_max].
+    pub tension: [f64; CABLES],
+    /// Tension the controller asked for (N).
+    pub tension_cmd: [f64; CABLES],
+    /// Cable lengths (m).
+    pub length: [f64; CABLES],
+    /// Cable length rates (m/s).
+    pub length_rate: [f64; CABLES],
+    /// Commanded tension below tension_min.
+    pub slack: [bool; CABLES],
+    /// Commanded tension above tension_max.
+    pub saturated: [bool; CABLES],
+    /// x = [x_b, Psi_b, x_c, Psi_c] in A.
+    pub x: Vector12,
+    /// dx/dt (Euler angle rates for the angles).
+    pub x_dot: Vector12,
+    /// O_C in N (north, east, down).
+    pub effector_ned: Vector3<f64>,
+    /// The cables' force on the rotator, in N (N).
+    pub rotator_force: Vector3<f64>,
+    /// The cables' moment on the rotator about O_A, in N (N m).
+    pub rotator_moment: Vector3<f64>,
+    /// Tracking error x - x_d.
+    pub error: Vector12,
+    /// Sliding surface s.
+    pub surface: Vector12,
+    /// The rotator's motion at this instant.
+    pub rotator: RotatorMotion,
+    /// The desired trajectory at this instant.
+    pub target: TargetSample,
+    /// Control evaluations in the last step whose command was below tension_min, summed over
+    /// cables (0 before the first step).
+    pub slack_count: u32,
+    /// The same above tension_max.
+    pub saturated_count: u32,
+}
+
+/// Euclidean norm computed without overflow: scaled by the largest component, so that huge
+/// but finite errors (a target 1e300 m away) give a finite norm.
+fn scaled_norm(v: &Vector12) -> f64 {
+    let m = v.amax();
+    if m == 0.0 || !m.is_finite() {
+        m
+    } else {
+        m * (v / m).norm()
+    }
+}
+
+impl Outputs {
+    /// Norm of the position and attitude tracking error.
+    pub fn error_norm(&self) -> f64 {
+        scaled_norm(&self.error)
+    }
+    /// Norm of the sliding surface.
+    pub fn surface_norm(&self) -> f64 {
+        scaled_norm(&self.surface)
+    }
+}
+
+/// Outputs of nothing yet, at time `t` (replaced by the first evaluation).
+pub(crate) fn blank_outputs(t: f64) -> Outputs {
+    Outputs {
+        time: t,
+        tension: [0.0; CABLES],
+        tension_cmd: [0.0; CABLES],
+        length: [0.0; CABLES],
+        length_rate: [0.0; CABLES],
+        slack: [false; CABLES],
+        saturated: [false; CABLES],
+        x: Vector12::zeros(),
+        x_dot: Vector12::zeros(),
+        effector_ned: Vector3::zeros(),
+        rotator_force: Vector3::zeros(),
+        rotator_moment: Vector3::zeros(),
+        error: Vector12::zeros(),
+        surface: Vector12::zeros(),
+        rotator: RotatorMotion::at_rest(),
+        target: TargetSample {
+            x: Vector12::zeros(),
+            v: Vector12::zeros(),
+            a: Vector12::zeros(),
+        },
+        slack_count: 0,
+        saturated_count: 0,
+    }
+}

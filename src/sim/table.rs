@@ -1,0 +1,192 @@
+//! The output table: every output of the closed loop as one named row, in the FMU's order. It
+//! is the one list behind the FMU's outputs and the trajectory CSV's columns.
+
+#![allow(clippy::needless_range_loop)] // one index names a row and picks its element
+
+use super::Outputs;
+use crate::names::{BODIES, NED, POSE, POSE_RATES};
+use crate::plant::kinematics::CABLES;
+use crate::table::{Meta, Scalar};
+use std::sync::OnceLock;
+
+/// Whether a row is a real, an integer or a flag.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    /// Real.
+    Real,
+    /// Integer.
+    Integer,
+    /// Flag.
+    Boolean,
+}
+
+/// One output.
+#[derive(Debug, Clone)]
+pub struct OutputRow {
+    /// Name, unit, description.
+    pub meta: Meta,
+    /// Its kind (what `get` returns).
+    pub kind: Kind,
+    /// The element of an array field `get` picks.
+    pub index: usize,
+    /// Reads it.
+    pub get: fn(&Outputs, usize) -> Scalar,
+}
+
+impl OutputRow {
+    /// The value in `o`.
+    #[inline]
+    pub fn value(&self, o: &Outputs) -> Scalar {
+        (self.get)(o, self.index)
+    }
+}
+
+fn build() -> Vec<OutputRow> {
+    let mut rows = Vec::new();
+    let mut add = |name: String,
+                   kind: Kind,
+                   unit: &'static str,
+                   desc: String,
+                   index: usize,
+                   get: fn(&Outputs, usize) -> Scalar| {
+        rows.push(OutputRow {
+            meta: Meta::new(name, unit, desc),
+            kind,
+            index,
+            get,
+        });
+    };
+    use Kind::{Boolean, Integer, Real};
+    for i in 0..CABLES {
+        let c = i + 1;
+        add(format!("cable[{c}].tension"), Real, "N", format!("Tension of cable {c} applied by the plant, clipped to [cable.tension_min, cable.tension_max]"), i, |o, i| Scalar::Real(o.tension[i]));
+        add(
+            format!("cable[{c}].tension_cmd"),
+            Real,
+            "N",
+            format!("Tension of cable {c} commanded by the sliding-mode controller"),
+            i,
+            |o, i| Scalar::Real(o.tension_cmd[i]),
+        );
+        add(
+            format!("cable[{c}].length"),
+            Real,
+            "m",
+            format!("Length of cable {c} (over the pulley for cables 7-12)"),
+            i,
+            |o, i| Scalar::Real(o.length[i]),
+        );
+        add(
+            format!("cable[{c}].length_rate"),
+            Real,
+            "m/s",
+            format!("Pay-out rate of cable {c}"),
+            i,
+            |o, i| Scalar::Real(o.length_rate[i]),
+        );
+        add(
+            format!("cable[{c}].slack"),
+            Boolean,
+            "",
+            format!("Cable {c}: commanded tension below cable.tension_min during the last step"),
+            i,
+            |o, i| Scalar::Boolean(o.slack[i]),
+        );
+        add(
+            format!("cable[{c}].saturated"),
+            Boolean,
+            "",
+            format!("Cable {c}: commanded tension above cable.tension_max during the last step"),
+            i,
+            |o, i| Scalar::Boolean(o.saturated[i]),
+        );
+    }
+    for (b, body) in BODIES.iter().enumerate() {
+        for i in 0..6 {
+            let unit = if i < 3 { "m" } else { "rad" };
+            add(
+                format!("{body}.{}", POSE[i]),
+                Real,
+                unit,
+                format!("{body} {} relative to the rotator, in A", POSE[i]),
+                6 * b + i,
+                |o, i| Scalar::Real(o.x[i]),
+            );
+        }
+        for i in 0..6 {
+            let unit = if i < 3 { "m/s" } else { "rad/s" };
+            add(
+                format!("{body}.{}", POSE_RATES[i]),
+                Real,
+                unit,
+                format!("Rate of {body}.{} relative to the rotator, in A", POSE[i]),
+                6 * b + i,
+                |o, i| Scalar::Real(o.x_dot[i]),
+            );
+        }
+    }
+    for i in 0..3 {
+        add(
+            format!("effector.{}", NED[i]),
+            Real,
+            "m",
+            format!(
+                "End-effector origin O_C, {} coordinate in the inertial frame N",
+                NED[i]
+            ),
+            i,
+            |o, i| Scalar::Real(o.effector_ned[i]),
+        );
+    }
+    for i in 0..3 {
+        add(
+            format!("rotator.force.{}", NED[i]),
+            Real,
+            "N",
+            format!(
+                "Cables' force on the rotator (ship), {} component in N",
+                NED[i]
+            ),
+            i,
+            |o, i| Scalar::Real(o.rotator_force[i]),
+        );
+    }
+    for i in 0..3 {
+        add(
+            format!("rotator.moment.{}", NED[i]),
+            Real,
+            "N.m",
+            format!(
+                "Cables' moment on the rotator about O_A, {} component in N",
+                NED[i]
+            ),
+            i,
+            |o, i| Scalar::Real(o.rotator_moment[i]),
+        );
+    }
+    add(
+        "control.error_norm".into(),
+        Real,
+        "",
+        "Norm of the tracking error x - x_d (m and rad mixed)".into(),
+        0,
+        |o, _| Scalar::Real(o.error_norm()),
+    );
+    add(
+        "control.surface_norm".into(),
+        Real,
+        "",
+        "Norm of the sliding surface s (Eq. 27)".into(),
+        0,
+        |o, _| Scalar::Real(o.surface_norm()),
+    );
+    add("control.slack_count".into(), Integer, "", "Controller evaluations in the last step whose command was below cable.tension_min, summed over cables".into(), 0, |o, _| Scalar::Integer(o.slack_count.min(i32::MAX as u32) as i32));
+    add("control.saturated_count".into(), Integer, "", "Controller evaluations in the last step whose command was above cable.tension_max, summed over cables".into(), 0, |o, _| Scalar::Integer(o.saturated_count.min(i32::MAX as u32) as i32));
+    rows
+}
+
+/// Every output, in the FMU's order.
+pub fn output_rows() -> &'static [OutputRow] {
+    static ROWS: OnceLock<Vec<OutputRow>> = OnceLock::new();
+    ROWS.get_or_init(build)
+}
