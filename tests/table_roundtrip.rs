@@ -1,0 +1,120 @@
+//! Every name of the core tables round-trips through what they drive: the FMU's variables
+//! (get and set by value reference), `Params::set` (the scenario files' `[params]` names), the
+//! trajectory CSV header and the generated modelDescription.xml.
+
+use cablerobot::fmi::model::{InstanceContext, Model};
+use cablerobot::fmi::robot::CableRobot;
+use cablerobot::fmi::variables::Causality;
+use cablerobot::fmi::xml::model_description;
+use cablerobot::params::table::param_rows;
+use cablerobot::params::Params;
+use cablerobot::runner::scenario::output_columns;
+use cablerobot::sim::table::output_rows;
+use cablerobot::table::Scalar;
+
+fn robot() -> CableRobot {
+    CableRobot::instantiate(&InstanceContext {
+        instance_name: "roundtrip".into(),
+        resource_dir: None,
+        instantiated_at_ns: 0,
+    })
+    .unwrap()
+}
+
+/// A value of the row's kind that differs from its default.
+fn other(s: Scalar) -> Scalar {
+    match s {
+        Scalar::Real(x) => Scalar::Real(x + 0.25),
+        Scalar::Integer(i) => Scalar::Integer(1 - i),
+        Scalar::Boolean(b) => Scalar::Boolean(!b),
+    }
+}
+
+#[test]
+fn every_parameter_round_trips_through_params_set_and_the_fmu() {
+    let table = &CableRobot::info().table;
+    let d = Params::default();
+    for row in param_rows() {
+        let name = &row.meta.name;
+        let v = other(row.get(&d));
+        // Params::set by name, as a scenario file gives it
+        let mut p = Params::default();
+        p.set(name, v.as_f64())
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert_eq!(row.get(&p), v, "Params::set {name}");
+        // the FMU variable of the same name, by value reference
+        let var = table
+            .by_name(name)
+            .unwrap_or_else(|| panic!("no FMU variable {name}"));
+        assert_eq!(var.causality, Causality::Parameter, "{name}");
+        let mut m = robot();
+        match v {
+            Scalar::Real(x) => {
+                m.set_real(var.vr, x).unwrap();
+                assert_eq!(m.get_real(var.vr).unwrap().to_bits(), x.to_bits(), "{name}");
+            }
+            Scalar::Integer(i) => {
+                m.set_integer(var.vr, i).unwrap();
+                assert_eq!(m.get_integer(var.vr).unwrap(), i, "{name}");
+            }
+            Scalar::Boolean(b) => {
+                m.set_boolean(var.vr, b).unwrap();
+                assert_eq!(m.get_boolean(var.vr).unwrap(), b, "{name}");
+            }
+        }
+        // and through the FMU state
+        let blob = m.save_state();
+        let mut fresh = robot();
+        fresh.restore_state(&blob).unwrap();
+        let back = match v {
+            Scalar::Real(_) => Scalar::Real(fresh.get_real(var.vr).unwrap()),
+            Scalar::Integer(_) => Scalar::Integer(fresh.get_integer(var.vr).unwrap()),
+            Scalar::Boolean(_) => Scalar::Boolean(fresh.get_boolean(var.vr).unwrap()),
+        };
+        assert_eq!(back, v, "FMU state {name}");
+    }
+    assert!(Params::default().set("no.such.parameter", 1.0).is_err());
+}
+
+#[test]
+fn every_output_is_an_fmu_variable_a_csv_column_and_in_the_xml() {
+    let info = CableRobot::info();
+    let xml = model_description(info);
+    let columns = output_columns();
+    let fmu_outputs: Vec<&str> = info
+        .table
+        .variables()
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .map(|v| v.name.as_str())
+        .collect();
+    let rows: Vec<&str> = output_rows().iter().map(|r| r.meta.name.as_str()).collect();
+    assert_eq!(
+        fmu_outputs, rows,
+        "the FMU's outputs are the output table, in order"
+    );
+    assert_eq!(
+        columns, rows,
+        "the CSV columns are the output table, in order"
+    );
+    let mut m = robot();
+    for row in output_rows() {
+        let name = &row.meta.name;
+        let vr = info.table.vr(name);
+        // the value read through the FMU is the row's value of the provisional outputs
+        let got = match row.kind {
+            cablerobot::sim::table::Kind::Real => Scalar::Real(m.get_real(vr).unwrap()),
+            cablerobot::sim::table::Kind::Integer => Scalar::Integer(m.get_integer(vr).unwrap()),
+            cablerobot::sim::table::Kind::Boolean => Scalar::Boolean(m.get_boolean(vr).unwrap()),
+        };
+        assert!(got.as_f64().is_finite(), "{name}");
+        assert!(m.set_real(vr, 1.0).is_err(), "{name} is an output");
+    }
+    for v in info.table.variables() {
+        assert!(
+            xml.contains(&format!("name=\"{}\"", v.name)),
+            "{} missing from modelDescription.xml",
+            v.name
+        );
+    }
+}
