@@ -1,4 +1,4 @@
-//! The step logger's cost (issue 4): the paper's scenario (20 s at 1 ms steps) with logging
+//! The step logger's cost: the paper's scenario (20 s at 1 ms steps) with logging
 //! every step against logging off, and the ratio of the two (target <= 1.25x); the logger's own
 //! cost per step (the same steps replayed into the logger alone) and its heap allocations per
 //! step; bytes per step; the /state encoding measured both ways (protobuf, as written, against

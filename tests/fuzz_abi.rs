@@ -1,5 +1,4 @@
-//! Call-sequence and value fuzzing of the real libcablerobot.so through libloading (issue 5,
-//! item 1), for both models (TwoStageCableRobot and ShipMotion).
+//! Call-sequence and value fuzzing of the real libcablerobot.so through libloading, for both models (TwoStageCableRobot and ShipMotion).
 //!
 //! A seeded ChaCha8 generator draws sequences of FMI calls: the lifecycle calls in any order,
 //! getters and setters with random value references (valid, unknown, of the other type),

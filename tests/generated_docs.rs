@@ -1,5 +1,5 @@
 //! The committed documentation generated from the variable tables is current: docs/variables.md,
-//! docs/ship-variables.md and the variable tables in README.md.
+//! and docs/ship-variables.md.
 
 use cablerobot::fmi::{docs, registry, robot};
 use std::path::Path;
@@ -26,11 +26,25 @@ fn generated_variable_docs_are_current() {
             "{path} is stale: regenerate it with `{REGENERATE}`"
         );
     }
-    let readme = read("README.md");
-    let fresh = docs::splice_readme(&readme, &docs::readme_section(&[robot, ship]))
-        .expect("README.md has the generated-variables markers");
-    assert!(
-        readme == fresh,
-        "the variable tables in README.md are stale: regenerate them with `{REGENERATE}`"
-    );
+}
+
+#[test]
+fn each_fmus_documentation_describes_its_own_model() {
+    let robot = (registry::find_by_identifier(robot::MODEL_IDENTIFIER)
+        .unwrap()
+        .info)();
+    let ship = (registry::find_by_identifier("ShipMotion").unwrap().info)();
+    let ship_html = docs::index_html(ship);
+    for word in ["cables", "sliding", "log.", "tension", "Lambda"] {
+        assert!(
+            !ship_html.contains(word),
+            "ShipMotion's documentation/index.html mentions {word:?}"
+        );
+    }
+    assert!(ship_html.contains("ship.mode"));
+    let robot_html = docs::index_html(robot);
+    // the gain formula of control/sliding_mode.rs (erratum 4)
+    assert!(robot_html.contains("k_i = sum_j |M^-1_ij| D_bar_j + eta_i"));
+    assert!(!robot_html.contains("k_i = D_bar_i + eta_i"));
+    assert!(robot_html.contains("log.enabled"));
 }

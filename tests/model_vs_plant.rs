@@ -7,7 +7,7 @@
 //!   a_B = x_ddot_A + R_A (x_ddot_b + alpha_A x x_b + w_A x (w_A x x_b) + 2 w_A x x_dot_b),
 //!   alpha_BN = R_A (alpha_A + R_AB (dP dPsi + P ddPsi) + w_A x R_AB P dPsi),
 //! and compared with the plant's dv/dt and R_B dw/dt. Agreement to 1e-9 relative tests both the
-//! plant and the paper's derivation (with the errata of paper-notes.md applied).
+//! plant and the paper's derivation (with the errata of docs/errata.md applied).
 
 use cablerobot::control::model::{disturbance, RotatorFrameModel};
 use cablerobot::euler::{euler_rate_matrix, euler_rate_matrix_dot, rotation_zyx};

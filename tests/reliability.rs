@@ -1,5 +1,5 @@
-//! Workspace limits, concurrency and memory over the real libcablerobot.so (issue 5, items 4
-//! and 5).
+//! Workspace limits, concurrency and memory over the real libcablerobot.so
+//!
 
 mod rel_support;
 

@@ -1,4 +1,4 @@
-//! fmi2DeSerializeFMUstate under damaged and foreign blobs (issue 5, item 2), for both models,
+//! fmi2DeSerializeFMUstate under damaged and foreign blobs, for both models,
 //! through the real libcablerobot.so.
 //!
 //! Each blob is offered to an instance that has a twin, driven identically and never shown a bad

@@ -1,4 +1,4 @@
-//! Static equilibrium at the paper's set point (paper-notes.md).
+//! Static equilibrium at the paper's set point.
 
 use cablerobot::params::{paper_set_point, Params};
 use cablerobot::plant::kinematics::{condition_number, structure_matrix, Configuration, Vector12};

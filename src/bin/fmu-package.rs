@@ -67,13 +67,6 @@ fn main() {
                 .unwrap_or_else(|e| fail(format!("docs/ship-variables.md: {e}")));
             println!("wrote docs/ship-variables.md");
         }
-        let readme = std::fs::read_to_string("README.md")
-            .unwrap_or_else(|e| fail(format!("README.md: {e}")));
-        let infos: Vec<_> = std::iter::once(info).chain(ship).collect();
-        let updated = docs::splice_readme(&readme, &docs::readme_section(&infos))
-            .unwrap_or_else(|| fail("README.md has no generated-variables markers".into()));
-        std::fs::write("README.md", updated).unwrap_or_else(|e| fail(format!("README.md: {e}")));
-        println!("wrote the variable tables in README.md");
         return;
     }
     let so = std::fs::read(&lib).unwrap_or_else(|e| {

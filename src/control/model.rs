@@ -13,10 +13,10 @@
 //!   D_O = I_A alpha_A + I_A (w_A x R omega) + (w_A + R omega) x I_A w_A + w_A x R I omega,
 //!   I_A = R I R^T.
 //!
-//! D collects every term that depends on the rotator's motion, gravity included (erratum 6:
+//! D collects every term that depends on the rotator's motion, gravity included (erratum 6 (docs/errata.md):
 //! printed Eq. 34 has the sign of the acceleration term wrong). The controller knows only its
 //! gravity part, so [`RotatorFrameModel`] holds M, F, that part and J, and [`disturbance`]
-//! evaluates the whole of D where it is wanted (the tests). The plant (`plant.rs`) is written
+//! evaluates the whole of D where it is wanted (the tests). The plant ([`crate::plant`]) is written
 //! independently, in the inertial frame with quaternions; the tests show both give the same
 //! accelerations.
 

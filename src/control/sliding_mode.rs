@@ -1,19 +1,19 @@
-//! The sliding-mode controller of Sec. 3 (Eqs. 27-36), with the errata of paper-notes.md fixed.
+//! The sliding-mode controller of Sec. 3 (Eqs. 27-36), with errata 1-5 and 9 (docs/errata.md) fixed.
 //!
-//! - Sliding surface (Eq. 27, erratum 1: 12-dimensional): s = (x_dot - x_dot_d) + Lambda (x - x_d).
-//! - Control law (Eq. 33, erratum 3: with the desired acceleration, the Lambda x_dot_d term and
+//! - Sliding surface (Eq. 27, erratum 1 (docs/errata.md): 12-dimensional): s = (x_dot - x_dot_d) + Lambda (x - x_d).
+//! - Control law (Eq. 33, erratum 3 (docs/errata.md): with the desired acceleration, the Lambda x_dot_d term and
 //!   the known gravity term):
 //!   T = J^-1 [ F + D_gravity + M ( x_ddot_d - Lambda (x_dot - x_dot_d) - K sat(s / Phi) ) ].
 //!   Then s_dot = -K sat(s / Phi) - M^-1 D_unknown, so s reaches the boundary layer when
-//!   k_i >= sum_j |M^-1_ij| D_bar_j + eta_i (Eq. 31, erratum 4: the sum runs over all 12 j).
-//! - Disturbance bound (Eq. 35, erratum 5: omega^2 = (0.5 pi)^2 for the paper's heave):
+//!   k_i >= sum_j |M^-1_ij| D_bar_j + eta_i (Eq. 31, erratum 4 (docs/errata.md): the sum runs over all 12 j).
+//! - Disturbance bound (Eq. 35, erratum 5 (docs/errata.md): omega^2 = (0.5 pi)^2 for the paper's heave):
 //!   D_bar = m omega_i^2 A_i on the force rows. For rotator roll, pitch and yaw (beyond the
 //!   paper) the bound adds m (alpha_max + omega_max^2) |x_0| on every force row and
 //!   I_max (alpha_max + omega_max^2) on every moment row, a conservative reading of the
 //!   alpha x x + w x (w x x) and I alpha terms of D, with alpha_max = sum of omega_k^2 A_k,
 //!   omega_max = sum of omega_k A_k over the rotation axes and x_0 the initial position.
 //!
-//! With sat() the tracking error is bounded, not zero (erratum 9). Nothing in the law keeps the
+//! With sat() the tracking error is bounded, not zero (erratum 9 (docs/errata.md)). Nothing in the law keeps the
 //! tensions positive: the plant clips them and the step reports it.
 
 use super::model::RotatorFrameModel;

@@ -1,7 +1,8 @@
-//! The FMI 2.0 Co-Simulation interface (issue 3).
+//! The FMI 2.0 Co-Simulation interface: only the glue between the C ABI and the core.
 //!
-//! - [`model`]: the safe [`model::Model`] trait every FMU model implements, and the registry of
-//!   models served by this one shared library (picked by GUID at `fmi2Instantiate`).
+//! - [`model`]: the safe [`model::Model`] trait every FMU model implements.
+//! - [`registry`]: the models served by this one shared library (picked by GUID at
+//!   `fmi2Instantiate`), above the models [`robot`] and [`ship`].
 //! - [`variables`]: the variable table type that drives value references, get/set checks, the
 //!   generated XML, the GUID and the documentation.
 //! - `ffi`: every `extern "C"` function and all `unsafe` code.

@@ -226,6 +226,9 @@ pub struct ModelInfo {
     pub default_experiment: (f64, f64, f64),
     /// `canInterpolateInputs` (and input derivatives of order 1 and 2).
     pub can_interpolate_inputs: bool,
+    /// The model's own sections of `documentation/index.html` (HTML, between the heading and
+    /// the variable tables).
+    pub documentation: &'static str,
 }
 
 impl ModelInfo {
@@ -245,6 +248,13 @@ impl ModelInfo {
             guid,
             default_experiment,
             can_interpolate_inputs,
+            documentation: "",
         }
+    }
+
+    /// With these sections of `documentation/index.html` (HTML).
+    pub fn with_documentation(mut self, html: &'static str) -> Self {
+        self.documentation = html;
+        self
     }
 }

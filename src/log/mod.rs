@@ -1,4 +1,4 @@
-//! The MCAP step logger (issue 4): every run of the FMU leaves a log that opens in Foxglove.
+//! The MCAP step logger: every run of the FMU leaves a log that opens in Foxglove.
 //!
 //! # Topics
 //! | topic | schema (encoding) | when |
@@ -33,8 +33,9 @@
 //! The file opens at `fmi2ExitInitializationMode` (parameters are fixed by then).
 //!
 //! # Writing
-//! - Chunks are written uncompressed by the FMU ([`LogCompression::None`]); LZ4 is available
-//!   to library users ([`LogCompression::Lz4`]). Either way nothing runs off the calling
+//! - Chunks are written uncompressed by default ([`LogCompression::None`]); the FMU's
+//!   `log.compression` parameter (1) and library users ([`LogCompression::Lz4`]) select LZ4
+//!   chunks. Either way nothing runs off the calling
 //!   thread: the logger never starts a thread and zstd (whose encoder starts worker threads)
 //!   is not compiled in. Measured on the paper scenario (`cargo bench --bench logging`): the
 //!   logger costs about 8 k instructions a step uncompressed (a ratio of about 1.1 to the run
@@ -155,14 +156,14 @@ pub struct LogConfig {
     pub scene_rate: f64,
     /// `log.epoch`: Unix time (ns) that simulation time 0 maps to.
     pub epoch_ns: u64,
-    /// Chunk compression (the FMU uses [`LogCompression::None`], see the module docs).
+    /// Chunk compression (the FMU's `log.compression`; none by default, see the module docs).
     pub compression: LogCompression,
 }
 
 /// How the log's chunks are compressed (always on the calling thread).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum LogCompression {
-    /// Uncompressed chunks: the cheapest to write (the FMU's choice).
+    /// Uncompressed chunks: the cheapest to write (the FMU's default).
     #[default]
     None,
     /// LZ4 frames (liblz4's default level): about a third fewer bytes for about three times

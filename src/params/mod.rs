@@ -1,7 +1,7 @@
 //! Parameters of the robot, its controller and the solver, with the paper's defaults (Table I
 //! and Sec. 4), and their validation.
 //!
-//! Table I is usable as printed (paper-notes.md): the repeated points are paired attachment
+//! Table I is usable as printed: the repeated points are paired attachment
 //! points of an octahedral upper stage. Every value can be overridden; [`Params::validate`]
 //! rejects values the model cannot run with, naming the parameter and its value.
 
@@ -67,7 +67,7 @@ pub enum Switching {
     /// Boundary layer sat(s / Phi) of Eq. (32) (default).
     #[default]
     Saturation,
-    /// The ideal sgn(s) of Eq. (30): chatters (paper-notes erratum 9).
+    /// The ideal sgn(s) of Eq. (30): chatters (erratum 9 (docs/errata.md)).
     Sign,
 }
 
@@ -81,14 +81,14 @@ pub struct SeaBound {
     pub frequency: [f64; 6],
 }
 
-/// Sliding-mode controller settings (Sec. 3, errata fixed).
+/// Sliding-mode controller settings (Sec. 3, errata 1-5 (docs/errata.md) fixed).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Control {
     /// Lambda, the sliding surface slopes (1/s), Eq. (27).
     pub lambda: [f64; 12],
     /// eta, the reaching margins (m/s^2 or rad/s^2), Eq. (31).
     pub eta: [f64; 12],
-    /// Boundary layer thickness Phi_o (paper-notes erratum 8: not given; 0.1 by default).
+    /// Boundary layer thickness Phi_o (erratum 8 (docs/errata.md): not given; 0.1 by default).
     pub phi: f64,
     /// sat() or sgn().
     pub switching: Switching,

@@ -9,9 +9,10 @@
 //! spreader point B_i. Cables 7-12 run from A_i down over a pulley at end-effector point C_k
 //! (k = i - 6) and back up to B_i; their length is |A_i - C_k| + |B_i - C_k| (Eq. 14).
 //!
-//! Erratum (paper-notes.md, and Eq. 18 vs Eqs. 16/19): a pulley cable pulls the end-effector
-//! along v_hat + w_hat and the spreader along -w_hat. Printed Eq. (24) gives J_c the column
-//! pattern of J_b, which is a typo: cables 1-6 never touch C, so J is block upper-triangular.
+//! Erratum 7 (docs/errata.md), Eq. 18 vs Eqs. 16/19: a pulley cable pulls the end-effector
+//! along v_hat + w_hat and the spreader along -w_hat. Erratum 12 (docs/errata.md): printed
+//! Eq. (24) gives J_c the column pattern of J_b, which is a typo: cables 1-6 never touch C, so
+//! J is block upper-triangular.
 
 use crate::euler::rotation_zyx;
 use crate::plant::Geometry;

@@ -267,9 +267,43 @@ fn build() -> Tables {
         t,
         (0.0, 20.0, 0.001),
         true,
-    );
+    )
+    .with_documentation(DOCUMENTATION);
     Tables { info, slots }
 }
+
+/// The robot's sections of documentation/index.html.
+const DOCUMENTATION: &str = r#"<h2>Frames</h2>
+<ul>
+<li>N: inertial NED frame (north, east, down; gravity +9.81 m/s2 along down).</li>
+<li>A: the rotator, fixed to the ship; its pose in N is the input <code>rotator.*</code> (zyx Euler angles roll, pitch, yaw: R = Rz(yaw) Ry(pitch) Rx(roll), Eq. 1).</li>
+<li>B: the upper spreader; C: the end-effector. Their states x = [x_b, Psi_b, x_c, Psi_c] are relative to A, in A.</li>
+</ul>
+<h2>Model</h2>
+<p>Cables 1-6 run from rotator point A_i to spreader point B_i; cables 7-12 run from A_i over a pulley at end-effector point C_(i-6) up to B_i (one tension on both segments). The plant integrates the inertial Newton-Euler equations of B and C (quaternions) with a fixed-step RK4 of at most <code>solver.step</code>; a cable cannot push: commanded tensions are clipped to [<code>cable.tension_min</code>, <code>cable.tension_max</code>] and flagged (<code>cable[i].slack</code>, <code>cable[i].saturated</code>).</p>
+<p>Controller (sliding mode, errata fixed): s = (x_dot - x_dot_d) + Lambda (x - x_d) (Eq. 27, 12 rows);
+T = J^-1 [ F + D_known + M ( x_ddot_d - Lambda (x_dot - x_dot_d) - K sat(s / Phi) ) ], with k_i = sum_j |M^-1_ij| D_bar_j + eta_i (j = 1..12) from the design sea motion <code>sea.*</code> (Eq. 31, 35) when <code>control.auto_gains</code> is true.</p>
+<p>Paper scenario (Sec. 4, the default parameters): m_b = 100 kg, m_c = 500 kg, inertias diag(33.67, 8.66, 41.66) and diag(1550, 180, 1727) kg m2, Table I geometry, lambda = eta = 5, Phi = 0.1, rotator heave z_A = 1 m sin(0.5 pi t), set point z_b = 6 m, z_c = 10 m, start z_b = 5 m, z_c = 8 m at rest. At the set point the static tensions are T1 = T2 = 568.5 N, T3 = T6 = 333.6 N, T4 = T5 = 907.2 N, T7 = T8 = 327.3 N, T9 = T11 = 354.1 N, T10 = T12 = 643.5 N; the condition number of J is about 31.</p>
+<h2>Errata of the printed paper (implemented correctly here)</h2>
+<ol>
+<li>Eq. 27: the sliding surface s is 12x1, not 6x1 (Lambda, K, sgn are 12-dimensional).</li>
+<li>Eq. 29: s_dot = x_ddot + Lambda x_dot (for a set point), not x_dot + Lambda x_dot.</li>
+<li>Eqs. 30/33: the law needs the desired acceleration, the Lambda x_dot_d term and the known gravity term.</li>
+<li>Eq. 31: the gain sum k_i runs over j = 1..12, not 1..6.</li>
+<li>Sec. 4 / Eq. 35: D_bar uses omega^2 = (0.5 pi)^2 for the heave sin(0.5 pi t), not (2 pi)^2.</li>
+<li>Eq. 17 vs Eq. 34: the disturbance is D = m x_ddot_A - m g (in A); Eq. 34's sign is flipped (the bound is the same).</li>
+<li>Eq. 18: cables 7-12 carry -r x w_hat (as Eqs. 16 and 19), not +r x w_hat.</li>
+<li>Phi (boundary layer) is never given; Phi = 0.1 is the default.</li>
+<li>With sat() the error is bounded, not zero: asymptotic stability holds only for sgn() and only while every cable is taut.</li>
+<li>Fig. 2's caption names z_c; the perturbation is the rotator heave z_A = sin(0.5 pi t).</li>
+<li>The controller regulates B and C relative to the rotator; holding a target off the ship needs a moving x_d(t) with its rates: the targets are inputs.</li>
+<li>Eq. 24 gives J_c the column pattern of J_b; the pulley cables 7-12 act on C as T_i (v_hat + w_hat) and on B as -T_i w_hat (block upper-triangular J).</li>
+</ol>
+<h2>Stepping</h2>
+<p>fmi2DoStep(t, h) holds the rotator motion given at t with its rates and accelerations (second-order hold) and the targets with their feed-forward terms, and takes ceil(h / solver.step) equal RK4 sub-steps. Rates and accelerations come from <code>rotator.derivatives</code>: 0 = the rate/acceleration inputs, 1 = fmi2SetRealInputDerivatives (orders 1 and 2) on the pose inputs, 2 = finite differences of the pose at the last three communication points, 3 (default) = per axis, inputs if the host set any, else input derivatives if set, else the history. Outputs are the values at the end of the step (no direct feedthrough). A step that breaks the geometry returns fmi2Discard; a non-finite state returns fmi2Error; fmi2GetRealStatus(fmi2LastSuccessfulTime) gives the last good time.</p>
+<h2>Logging</h2>
+<p>Messages go to the FMI logger under logEvents, logStatusWarning, logStatusError, logStatusFatal and logDebug (fmi2SetDebugLogging filters them; warnings and errors are always sent when debug logging is off). With <code>log.enabled</code> the instance writes an MCAP step log to <code>log.path</code> (empty: &lt;instanceName&gt;.mcap in the working directory), every <code>log.decimation</code>-th step, with the 3D scene at <code>log.scene_rate</code> Hz; <code>log.epoch</code> is the Unix time of t = 0 (0: the wall-clock time at instantiation).</p>
+"#;
 
 fn tables() -> &'static Tables {
     static T: OnceLock<Tables> = OnceLock::new();

@@ -451,9 +451,30 @@ fn build() -> Tables {
         t,
         (0.0, 20.0, 0.001),
         false,
-    );
+    )
+    .with_documentation(DOCUMENTATION);
     Tables { info, slots }
 }
+
+/// ShipMotion's sections of documentation/index.html.
+const DOCUMENTATION: &str = r#"<h2>Frames</h2>
+<ul>
+<li>N: inertial NED frame (north, east, down), fixed to the mean ship position.</li>
+<li>The tracked point (the cable robot's rotator) sits at <code>ship.point.x|y|z</code> in ship axes relative to the ship's reference point; its attitude is given as zyx Euler angles roll, pitch, yaw (R = Rz(yaw) Ry(pitch) Rx(roll)).</li>
+</ul>
+<h2>Model</h2>
+<p>The FMU has no inputs: the motion is a function of time and the parameters, evaluated exactly at each communication point (pose, Euler rates and accelerations are analytic derivatives of the same sum). <code>ship.mode</code> picks the source:</p>
+<ul>
+<li>0: irregular waves from the sea state <code>sea.*</code> (JONSWAP or Pierson-Moskowitz spectrum, split into components whose frequencies and phases come from <code>sea.seed</code>) through the heave, roll and pitch response amplitude operators <code>rao.*</code>;</li>
+<li>1: the paper's heave, down = 1 m sin(0.5 pi t), nothing else;</li>
+<li>2: one sinusoid per axis, <code>sine.&lt;axis&gt;.offset + sine.&lt;axis&gt;.amplitude sin(sine.&lt;axis&gt;.omega t + sine.&lt;axis&gt;.phase)</code>.</li>
+</ul>
+<p>Roll and pitch move the tracked point in all three axes. The <code>stats.*</code> calculated parameters give the theoretical standard deviations of the motion.</p>
+<h2>Connections</h2>
+<p>The outputs carry the names of the cable robot's rotator inputs (<code>rotator.north</code>, ..., <code>rotator.yaw_acc</code>), so every connection in a system structure is name to same name; connect the rates and accelerations too, so the robot needs no estimate of them.</p>
+<h2>Logging</h2>
+<p>Messages go to the FMI logger under logEvents, logStatusWarning, logStatusError, logStatusFatal and logDebug (fmi2SetDebugLogging filters them). The model writes no step log of its own.</p>
+"#;
 
 fn tables() -> &'static Tables {
     static T: OnceLock<Tables> = OnceLock::new();
