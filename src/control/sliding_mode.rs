@@ -17,7 +17,7 @@
 //! tensions positive: the plant clips them and the step reports it.
 
 use super::model::RotatorFrameModel;
-use super::{Command, TargetSample};
+use super::{ControlLaw, Demand, TargetSample};
 use crate::params::{Params, Switching};
 use crate::plant::kinematics::{KinematicsError, Matrix12, Vector12};
 use crate::plant::RelativeState;
@@ -91,15 +91,18 @@ impl SlidingModeController {
             switching: c.switching,
         })
     }
+}
 
-    /// Evaluates the control law at the measured relative state.
+impl ControlLaw for SlidingModeController {
+    /// Eq. 33 with errata 1-5 (docs/errata.md): the wrench
+    /// F + D_gravity + M (x_ddot_d - Lambda (x_dot - x_dot_d) - K sat(s / Phi)).
     #[inline]
-    pub fn command(
+    fn demand(
         &self,
         model: &RotatorFrameModel,
         state: &RelativeState,
         target: &TargetSample,
-    ) -> Result<Command, KinematicsError> {
+    ) -> Demand {
         let error = state.x - target.x;
         let error_rate = state.x_dot - target.v;
         let surface = error_rate + self.lambda.component_mul(&error);
@@ -117,12 +120,15 @@ impl SlidingModeController {
         });
         let accel =
             target.a - self.lambda.component_mul(&error_rate) - self.k.component_mul(&switch);
-        let wrench = model.f + model.d_gravity + model.m_mul(&accel);
-        let tension = model.j.solve(&wrench)?;
-        Ok(Command {
-            tension,
-            surface,
-            error,
-        })
+        Demand {
+            wrench: model.f + model.d_gravity + model.m_mul(&accel),
+            signal: surface,
+        }
+    }
+
+    /// The sliding surface s = (x_dot - x_dot_d) + Lambda (x - x_d) (Eq. 27).
+    #[inline]
+    fn signal(&self, error: &Vector12, error_rate: &Vector12) -> Vector12 {
+        error_rate + self.lambda.component_mul(error)
     }
 }

@@ -13,7 +13,7 @@
 //! coordinates with sampled control: what a fresh evaluation of the same state and inputs gives.
 
 use crate::control::model::RotatorFrameModel;
-use crate::control::{Command, SlidingModeController, TargetSample};
+use crate::control::{Command, ControlLaw, Controller, TargetSample};
 use crate::params::{ParamError, Params};
 use crate::plant::kinematics::{Configuration, KinematicsError, Vector12, CABLES};
 use crate::plant::{CableLoads, Plant, PlantState, RelativeState, StateVector};
@@ -142,7 +142,7 @@ fn clip(cmd: &Vector12, min: f64, max: f64) -> Clip {
 pub struct Simulation {
     params: Params,
     plant: Plant,
-    controller: SlidingModeController,
+    controller: Controller,
     state: PlantState,
     time: f64,
     /// Rounding error of `time` (compensated summation), so that many short steps and one long
@@ -183,8 +183,7 @@ impl Simulation {
         targets: &Targets,
     ) -> Result<Self, ParamError> {
         params.validate()?;
-        let controller =
-            SlidingModeController::new(&params).map_err(ParamError::ZeroLengthCable)?;
+        let controller = Controller::new(&params).map_err(ParamError::ZeroLengthCable)?;
         let frame = RotatorFrame::new(rotator);
         let state = PlantState::at_rest_relative(&params.initial, &frame);
         // replaced by the outputs' below
@@ -219,7 +218,7 @@ impl Simulation {
     }
 
     /// The controller, with its gains.
-    pub fn controller(&self) -> &SlidingModeController {
+    pub fn controller(&self) -> &Controller {
         &self.controller
     }
 
@@ -520,7 +519,6 @@ impl Simulation {
         let c = self.clip(&cmd.tension);
         let loads: CableLoads = self.plant.cable_loads(&self.state, rotator, &c.applied);
         let effector_ned = self.state.position(1);
-        let lambda = self.controller.lambda;
         let o = &mut self.outputs;
         o.time = self.time;
         o.tension = c.applied.into();
@@ -543,7 +541,10 @@ impl Simulation {
         o.rotator_force = loads.rotator_force;
         o.rotator_moment = loads.rotator_moment;
         o.error = rel.x - target.x;
-        o.surface = (rel.x_dot - target.v) + lambda.component_mul(&o.error);
+        o.surface = self
+            .controller
+            .law
+            .signal(&o.error, &(rel.x_dot - target.v));
         o.rotator = rotator.motion;
         o.target = *target;
     }
