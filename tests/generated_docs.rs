@@ -1,7 +1,7 @@
-//! The committed documentation generated from the variable tables is current: docs/variables.md,
-//! and docs/ship-variables.md.
+//! The committed files generated from the variable tables are current: docs/variables.md,
+//! docs/ship-variables.md and the OSP model descriptions of examples/osp.
 
-use cablerobot::fmi::{docs, registry, robot};
+use cablerobot::fmi::{docs, osp, registry, robot};
 use std::path::Path;
 
 const REGENERATE: &str = "cargo run --release --bin fmu-package -- --write-model-description";
@@ -47,4 +47,24 @@ fn each_fmus_documentation_describes_its_own_model() {
     assert!(robot_html.contains("k_i = sum_j |M^-1_ij| D_bar_j + eta_i"));
     assert!(!robot_html.contains("k_i = D_bar_i + eta_i"));
     assert!(robot_html.contains("log.enabled"));
+}
+
+#[test]
+fn osp_model_descriptions_are_generated_from_the_tables() {
+    let mut n = 0;
+    for entry in registry::registry() {
+        let info = (entry.info)();
+        let Some(fresh) = osp::osp_model_description(info) else {
+            continue;
+        };
+        for dir in ["examples/osp", "examples/osp/feedback"] {
+            let path = format!("{dir}/{}", osp::file_name(info));
+            assert!(
+                read(&path) == fresh,
+                "{path} is stale: regenerate it with `{REGENERATE}`"
+            );
+            n += 1;
+        }
+    }
+    assert_eq!(n, 4, "both models, both example systems");
 }

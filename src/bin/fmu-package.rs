@@ -7,7 +7,7 @@
 //! modelDescription/modelDescription.xml, docs/variables.md, docs/ship-variables.md and the
 //! variable tables in README.md instead.
 
-use cablerobot::fmi::{docs, registry, robot, xml};
+use cablerobot::fmi::{docs, osp, registry, robot, xml};
 use std::io::Write;
 use std::path::PathBuf;
 use zip::write::SimpleFileOptions;
@@ -16,6 +16,9 @@ fn fail(msg: String) -> ! {
     eprintln!("fmu-package: {msg}");
     std::process::exit(1)
 }
+
+/// Where the OSP model descriptions of the examples live (the plain and the feedback system).
+const OSP_DIRS: [&str; 2] = ["examples/osp", "examples/osp/feedback"];
 
 fn main() {
     let mut args = std::env::args().skip(1);
@@ -66,6 +69,17 @@ fn main() {
             std::fs::write("docs/ship-variables.md", docs::markdown_table(ship))
                 .unwrap_or_else(|e| fail(format!("docs/ship-variables.md: {e}")));
             println!("wrote docs/ship-variables.md");
+        }
+        for entry in registry::registry() {
+            let info = (entry.info)();
+            let Some(text) = osp::osp_model_description(info) else {
+                continue;
+            };
+            for dir in OSP_DIRS {
+                let path = format!("{dir}/{}", osp::file_name(info));
+                std::fs::write(&path, &text).unwrap_or_else(|e| fail(format!("{path}: {e}")));
+                println!("wrote {path}");
+            }
         }
         return;
     }

@@ -12,6 +12,7 @@ pub mod docs;
 mod ffi;
 pub mod instance;
 pub mod model;
+pub mod osp;
 pub mod registry;
 pub mod robot;
 pub mod ship;

@@ -229,6 +229,8 @@ pub struct ModelInfo {
     /// The model's own sections of `documentation/index.html` (HTML, between the heading and
     /// the variable tables).
     pub documentation: &'static str,
+    /// The OSP variable groups, when the model has any.
+    pub osp: Option<super::osp::Osp>,
 }
 
 impl ModelInfo {
@@ -249,7 +251,14 @@ impl ModelInfo {
             default_experiment,
             can_interpolate_inputs,
             documentation: "",
+            osp: None,
         }
+    }
+
+    /// With these OSP variable groups.
+    pub fn with_osp(mut self, osp: super::osp::Osp) -> Self {
+        self.osp = Some(osp);
+        self
     }
 
     /// With these sections of `documentation/index.html` (HTML).

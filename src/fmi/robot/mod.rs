@@ -6,6 +6,7 @@
 use super::model::{
     Category, Experiment, InstanceContext, MessageSink, Model, ModelError, ModelInfo,
 };
+use super::osp::{Osp, OspGroup};
 use super::state::{Reader, StateError, Writer};
 use super::variables::{Causality, Value, VarType, Variable, VariableTable};
 use crate::control::TargetSample;
@@ -268,7 +269,8 @@ fn build() -> Tables {
         (0.0, 20.0, 0.001),
         true,
     )
-    .with_documentation(DOCUMENTATION);
+    .with_documentation(DOCUMENTATION)
+    .with_osp(OSP);
     Tables { info, slots }
 }
 
@@ -304,6 +306,76 @@ T = J^-1 [ F + D_known + M ( x_ddot_d - Lambda (x_dot - x_dot_d) - K sat(s / Phi
 <h2>Logging</h2>
 <p>Messages go to the FMI logger under logEvents, logStatusWarning, logStatusError, logStatusFatal and logDebug (fmi2SetDebugLogging filters them; warnings and errors are always sent when debug logging is off). With <code>log.enabled</code> the instance writes an MCAP step log to <code>log.path</code> (empty: &lt;instanceName&gt;.mcap in the working directory), every <code>log.decimation</code>-th step, with the 3D scene at <code>log.scene_rate</code> Hz; <code>log.epoch</code> is the Unix time of t = 0 (0: the wall-clock time at instantiation).</p>
 "#;
+
+/// The OSP variable groups (examples/osp/TwoStageCableRobot_OspModelDescription.xml).
+const OSP: Osp = Osp {
+    comment: " OSP extended model description of TwoStageCableRobot.fmu.
+     Inputs: the rotator's (ship's) motion in N, grouped like ShipMotion's outputs so that one
+     VariableGroupConnection per group couples them.
+     Outputs: the cables' load on the ship at the rotator (force in N, moment about the rotator
+     origin O_A in N), for two-way coupling to a vessel model, and the end-effector position in
+     N for coupling to a target ship. libcosim finds this file next to the FMU or next to
+     OspSystemStructure.xml. ",
+    groups: &[
+        OspGroup {
+            element: "LinearDisplacement",
+            name: "rotator linear displacement",
+            refs: ["rotator.north", "rotator.east", "rotator.down"],
+        },
+        OspGroup {
+            element: "AngularDisplacement",
+            name: "rotator angular displacement",
+            refs: ["rotator.roll", "rotator.pitch", "rotator.yaw"],
+        },
+        OspGroup {
+            element: "LinearVelocity",
+            name: "rotator linear velocity",
+            refs: ["rotator.v_north", "rotator.v_east", "rotator.v_down"],
+        },
+        OspGroup {
+            element: "AngularVelocity",
+            name: "rotator angular velocity",
+            refs: [
+                "rotator.roll_rate",
+                "rotator.pitch_rate",
+                "rotator.yaw_rate",
+            ],
+        },
+        OspGroup {
+            element: "LinearAcceleration",
+            name: "rotator linear acceleration",
+            refs: ["rotator.a_north", "rotator.a_east", "rotator.a_down"],
+        },
+        OspGroup {
+            element: "AngularAcceleration",
+            name: "rotator angular acceleration",
+            refs: ["rotator.roll_acc", "rotator.pitch_acc", "rotator.yaw_acc"],
+        },
+        OspGroup {
+            element: "Force",
+            name: "rotator force",
+            refs: [
+                "rotator.force.north",
+                "rotator.force.east",
+                "rotator.force.down",
+            ],
+        },
+        OspGroup {
+            element: "Torque",
+            name: "rotator moment",
+            refs: [
+                "rotator.moment.north",
+                "rotator.moment.east",
+                "rotator.moment.down",
+            ],
+        },
+        OspGroup {
+            element: "LinearDisplacement",
+            name: "effector position",
+            refs: ["effector.north", "effector.east", "effector.down"],
+        },
+    ],
+};
 
 fn tables() -> &'static Tables {
     static T: OnceLock<Tables> = OnceLock::new();

@@ -18,6 +18,7 @@
 //! reference point; roll and pitch then move it in all three axes.
 
 use super::model::{Experiment, InstanceContext, MessageSink, Model, ModelError, ModelInfo};
+use super::osp::{Osp, OspGroup};
 use super::state::{Reader, StateError, Writer};
 use super::variables::{Causality, Initial, Value, Variable, VariableTable};
 use crate::rotator::{RotatorMotion, Sinusoid, SinusoidalMotion};
@@ -452,7 +453,8 @@ fn build() -> Tables {
         (0.0, 20.0, 0.001),
         false,
     )
-    .with_documentation(DOCUMENTATION);
+    .with_documentation(DOCUMENTATION)
+    .with_osp(OSP);
     Tables { info, slots }
 }
 
@@ -475,6 +477,50 @@ const DOCUMENTATION: &str = r#"<h2>Frames</h2>
 <h2>Logging</h2>
 <p>Messages go to the FMI logger under logEvents, logStatusWarning, logStatusError, logStatusFatal and logDebug (fmi2SetDebugLogging filters them). The model writes no step log of its own.</p>
 "#;
+
+/// The OSP variable groups (examples/osp/ShipMotion_OspModelDescription.xml).
+const OSP: Osp = Osp {
+    comment: " OSP extended model description of ShipMotion.fmu: the 6-DOF motion of a point on the
+     ship (the robot's rotator), in the inertial NED frame N. Angles are zyx Euler angles
+     (roll, pitch, yaw); the angular rates and accelerations are Euler-angle derivatives, not
+     body rates. libcosim finds this file next to the FMU or next to OspSystemStructure.xml. ",
+    groups: &[
+        OspGroup {
+            element: "LinearDisplacement",
+            name: "linear displacement",
+            refs: ["rotator.north", "rotator.east", "rotator.down"],
+        },
+        OspGroup {
+            element: "AngularDisplacement",
+            name: "angular displacement",
+            refs: ["rotator.roll", "rotator.pitch", "rotator.yaw"],
+        },
+        OspGroup {
+            element: "LinearVelocity",
+            name: "linear velocity",
+            refs: ["rotator.v_north", "rotator.v_east", "rotator.v_down"],
+        },
+        OspGroup {
+            element: "AngularVelocity",
+            name: "angular velocity",
+            refs: [
+                "rotator.roll_rate",
+                "rotator.pitch_rate",
+                "rotator.yaw_rate",
+            ],
+        },
+        OspGroup {
+            element: "LinearAcceleration",
+            name: "linear acceleration",
+            refs: ["rotator.a_north", "rotator.a_east", "rotator.a_down"],
+        },
+        OspGroup {
+            element: "AngularAcceleration",
+            name: "angular acceleration",
+            refs: ["rotator.roll_acc", "rotator.pitch_acc", "rotator.yaw_acc"],
+        },
+    ],
+};
 
 fn tables() -> &'static Tables {
     static T: OnceLock<Tables> = OnceLock::new();
