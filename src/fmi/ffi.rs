@@ -14,6 +14,7 @@
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
 use super::instance::{HostLogger, Instance, SavedState, Status};
+use super::model::Category;
 use std::any::Any;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -202,7 +203,12 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let resources = unsafe { text(resource_location) };
         match Instance::new(name, fmu_type, guid, resources, logger, logging_on != 0) {
             Ok(inst) => Box::into_raw(Box::new(inst)) as Component,
-            Err(_) => std::ptr::null_mut(),
+            Err((e, logger)) => {
+                if let Some(l) = &logger {
+                    l.log(name, Status::Error, Category::Error.name(), &e.to_string());
+                }
+                std::ptr::null_mut()
+            }
         }
     }));
     r.unwrap_or(std::ptr::null_mut())

@@ -205,9 +205,28 @@ impl std::fmt::Debug for Instance {
     }
 }
 
-/// Why fmi2Instantiate refused.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct InstantiateError(pub String);
+/// Why fmi2Instantiate refused, with the values. The C boundary logs it (logStatusError) and
+/// returns NULL.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum InstantiateError {
+    /// Model Exchange or an unknown type was asked for.
+    #[error("fmi2Instantiate: fmuType = {0} ({name}) is not supported; this FMU is Co-Simulation only (fmi2CoSimulation = 1)", name = if *.0 == 0 { "fmi2ModelExchange" } else { "unknown" })]
+    FmuType(i32),
+    /// The instance name is empty.
+    #[error("fmi2Instantiate: instanceName is empty")]
+    EmptyName,
+    /// No registered model has this GUID.
+    #[error("fmi2Instantiate: GUID {guid:?} matches no model of this FMU (known: {known})")]
+    UnknownGuid {
+        /// The GUID given.
+        guid: String,
+        /// The models served, as "identifier GUID", comma-separated.
+        known: String,
+    },
+    /// The model refused to instantiate.
+    #[error("fmi2Instantiate: {0}")]
+    Model(ModelError),
+}
 
 impl Instance {
     /// fmi2Instantiate after the pointer checks: picks the model by GUID.
@@ -219,36 +238,21 @@ impl Instance {
         logger: Option<Box<dyn HostLogger>>,
         logging_on: bool,
     ) -> Result<Self, (InstantiateError, Option<Box<dyn HostLogger>>)> {
-        let fail = |msg: String, logger: Option<Box<dyn HostLogger>>| {
-            if let Some(l) = &logger {
-                l.log(name, Status::Error, Category::Error.name(), &msg);
-            }
-            Err((InstantiateError(msg), logger))
-        };
+        let fail = |e: InstantiateError, logger| Err((e, logger));
         if fmu_type != 1 {
-            return fail(
-                format!(
-                    "fmi2Instantiate: fmuType = {fmu_type} ({}) is not supported; this FMU is Co-Simulation only (fmi2CoSimulation = 1)",
-                    if fmu_type == 0 { "fmi2ModelExchange" } else { "unknown" }
-                ),
-                logger,
-            );
+            return fail(InstantiateError::FmuType(fmu_type), logger);
         }
         if name.is_empty() {
-            return fail("fmi2Instantiate: instanceName is empty".into(), logger);
+            return fail(InstantiateError::EmptyName, logger);
         }
         let Some(entry) = super::registry::find_by_guid(guid) else {
             let known: Vec<String> = super::registry::registry()
                 .iter()
                 .map(|e| format!("{} {}", (e.info)().model_identifier, (e.info)().guid))
                 .collect();
-            return fail(
-                format!(
-                    "fmi2Instantiate: GUID {guid:?} matches no model of this FMU (known: {})",
-                    known.join(", ")
-                ),
-                logger,
-            );
+            let known = known.join(", ");
+            let guid = guid.to_owned();
+            return fail(InstantiateError::UnknownGuid { guid, known }, logger);
         };
         let mut warnings = Vec::new();
         let resource_dir = match resource_location {
@@ -271,7 +275,7 @@ impl Instance {
         };
         let model = match (entry.create)(&ctx) {
             Ok(m) => m,
-            Err(e) => return fail(format!("fmi2Instantiate: {e}"), logger),
+            Err(e) => return fail(InstantiateError::Model(e), logger),
         };
         let info = (entry.info)();
         let mut inst = Self {
@@ -390,11 +394,11 @@ impl Instance {
     fn model_result(&mut self, func: &str, r: Result<(), ModelError>) -> Status {
         match r {
             Ok(()) => Status::Ok,
-            Err(ModelError::Error(m)) => self.refuse(func, &m),
-            Err(ModelError::Discard(m)) => {
-                self.emit(Category::Warning, &format!("{func}: {m}"));
+            Err(e) if e.is_discard() => {
+                self.emit(Category::Warning, &format!("{func}: {e}"));
                 Status::Discard
             }
+            Err(e) => self.refuse(func, &e.to_string()),
         }
     }
 
@@ -883,7 +887,7 @@ impl Instance {
                 self.last_successful_time = self.time;
                 Status::Ok
             }
-            Err(ModelError::Discard(m)) => {
+            Err(m) if m.is_discard() => {
                 self.phase = StepFailed;
                 self.emit(
                     Category::Warning,

@@ -9,25 +9,81 @@
 //! One shared library serves every model in [`super::registry`]: `fmi2Instantiate` picks the
 //! model whose GUID it is given.
 
-use super::variables::VariableTable;
+use super::variables::{VarType, VariableTable};
 
-/// Why a model refused a call. The glue turns it into `fmi2Error` (or `fmi2Discard`) and a
-/// logger message carrying the text.
+/// Why a model refused a call, with the values involved. The glue turns it into a status and
+/// a logger message only at the C boundary: `fmi2Discard` when [`ModelError::is_discard`],
+/// `fmi2Error` otherwise.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ModelError {
-    /// The call is refused; the model's state is unchanged. Becomes `fmi2Error`.
+    /// No variable has this value reference.
+    #[error("unknown value reference {0}")]
+    UnknownReference(u32),
+    /// The variable is of another type than the call's.
+    #[error("{name} is a {}, not a {}", .actual.name(), .wanted.name())]
+    WrongType {
+        /// The variable.
+        name: String,
+        /// The call's type.
+        wanted: VarType,
+        /// The variable's type.
+        actual: VarType,
+    },
+    /// The variable is not writable (an output or a calculated parameter).
+    #[error("{0} cannot be set")]
+    NotSettable(String),
+    /// `fmi2SetRealInputDerivatives` on a variable that takes none.
+    #[error("input derivatives are not accepted for {0}")]
+    NoInputDerivatives(String),
+    /// `fmi2SetRealInputDerivatives` of an order other than 1 or 2.
+    #[error("derivative order {order} of {name} is not supported (orders 1 and 2 are)")]
+    DerivativeOrder {
+        /// The variable.
+        name: String,
+        /// The order given.
+        order: u32,
+    },
+    /// The robot's parameters do not validate.
+    #[error("parameters refused: {0}")]
+    Params(#[from] crate::params::ParamError),
+    /// The ship's sea state or response does not validate.
+    #[error("parameters refused: {0}")]
+    Sea(#[from] crate::sea::SeaError),
+    /// An integer parameter picks no known option.
+    #[error("parameters refused: invalid {name} = {value}: {options}")]
+    Option {
+        /// The parameter.
+        name: &'static str,
+        /// Its value.
+        value: i32,
+        /// The valid values.
+        options: &'static str,
+    },
+    /// `fmi2DoStep` before initialization ended.
+    #[error("fmi2DoStep before initialization")]
+    NotInitialized,
+    /// The step failed (a geometry breakdown is a discard, see [`ModelError::is_discard`]).
     #[error("{0}")]
-    Error(String),
-    /// The step could not be completed but the model is intact (`fmi2Discard`): the host may
-    /// read outputs, restore a saved state, reset or terminate.
+    Step(#[from] crate::sim::StepError),
+    /// A prescribed motion is not finite at this time (s).
+    #[error("the ship motion at t = {0} s is not finite")]
+    NonFiniteMotion(f64),
+    /// A serialized FMU state could not be read.
     #[error("{0}")]
-    Discard(String),
+    State(#[from] super::state::StateError),
+    /// A serialized FMU state was read but its simulation refused it.
+    #[error("serialized FMU state refused: {0}")]
+    Restore(crate::sim::StepError),
 }
 
 impl ModelError {
-    /// An `Error` with this message.
-    pub fn error(msg: impl Into<String>) -> Self {
-        Self::Error(msg.into())
+    /// Whether the model is intact and the host may go on (`fmi2Discard`): read outputs,
+    /// restore a saved state, reset or terminate. Otherwise the call is an `fmi2Error`.
+    pub fn is_discard(&self) -> bool {
+        matches!(
+            self,
+            ModelError::Step(crate::sim::StepError::Geometry { .. })
+        )
     }
 }
 
@@ -170,10 +226,9 @@ pub trait Model: Send {
     /// at the current communication point. The default refuses.
     fn set_input_derivative(&mut self, vr: u32, order: u32, value: f64) -> Result<(), ModelError> {
         let _ = (order, value);
-        Err(ModelError::error(format!(
-            "input derivatives are not supported for {}",
-            self.model_info().table.name(vr)
-        )))
+        Err(ModelError::NoInputDerivatives(
+            self.model_info().table.name(vr),
+        ))
     }
 
     /// `fmi2EnterInitializationMode`, after `fmi2SetupExperiment`.

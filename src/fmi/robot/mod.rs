@@ -437,7 +437,7 @@ impl CableRobot {
             .slots
             .get(vr as usize)
             .copied()
-            .ok_or_else(|| ModelError::error(format!("unknown value reference {vr}")))
+            .ok_or(ModelError::UnknownReference(vr))
     }
 
     fn name(vr: u32) -> String {
@@ -504,7 +504,7 @@ impl CableRobot {
         let p = self.params;
         let (rot, _) = self.rotator_at(self.start_time);
         Simulation::new(p, self.start_time, &rot, &self.targets_at(self.start_time))
-            .map_err(|e| ModelError::error(format!("parameters refused: {e}")))
+            .map_err(ModelError::Params)
     }
 
     /// The outputs, building a provisional simulation in initialization mode.
@@ -653,14 +653,11 @@ fn level(category: Category) -> LogLevel {
 const CLIP_WARNINGS: u32 = 50;
 
 fn step_error(e: StepError) -> ModelError {
-    match e {
-        StepError::Geometry { .. } => ModelError::Discard(e.to_string()),
-        other => ModelError::Error(other.to_string()),
-    }
+    ModelError::Step(e)
 }
 
 fn state_error(e: StateError) -> ModelError {
-    ModelError::Error(e.to_string())
+    ModelError::State(e)
 }
 
 impl Model for CableRobot {
@@ -679,28 +676,28 @@ impl Model for CableRobot {
     fn get_real(&mut self, vr: u32) -> Result<f64, ModelError> {
         match self.get_value(vr)? {
             Value::Real(x) => Ok(x),
-            other => Err(Self::kind_error(vr, "a Real", &other)),
+            other => Err(Self::kind_error(vr, VarType::Real, &other)),
         }
     }
 
     fn get_integer(&mut self, vr: u32) -> Result<i32, ModelError> {
         match self.get_value(vr)? {
             Value::Integer(i) => Ok(i),
-            other => Err(Self::kind_error(vr, "an Integer", &other)),
+            other => Err(Self::kind_error(vr, VarType::Integer, &other)),
         }
     }
 
     fn get_boolean(&mut self, vr: u32) -> Result<bool, ModelError> {
         match self.get_value(vr)? {
             Value::Boolean(b) => Ok(b),
-            other => Err(Self::kind_error(vr, "a Boolean", &other)),
+            other => Err(Self::kind_error(vr, VarType::Boolean, &other)),
         }
     }
 
     fn get_string(&mut self, vr: u32) -> Result<String, ModelError> {
         match self.get_value(vr)? {
             Value::String(s) => Ok(s),
-            other => Err(Self::kind_error(vr, "a String", &other)),
+            other => Err(Self::kind_error(vr, VarType::String, &other)),
         }
     }
 
@@ -728,14 +725,12 @@ impl Model for CableRobot {
                 self.invalidate();
                 Ok(())
             }
-            (Slot::Rotator(i), _) if i < 6 => Err(ModelError::error(format!(
-                "derivative order {order} of {} is not supported (orders 1 and 2 are)",
-                Self::name(vr)
-            ))),
-            _ => Err(ModelError::error(format!(
-                "input derivatives are accepted only for the rotator pose inputs, not {}",
-                Self::name(vr)
-            ))),
+            (Slot::Rotator(i), _) if i < 6 => Err(ModelError::DerivativeOrder {
+                name: Self::name(vr),
+                order,
+            }),
+            (Slot::Rotator(_) | Slot::Target(_) | Slot::Param(_) | Slot::Setting(_), _)
+            | (Slot::Out(_), _) => Err(ModelError::NoInputDerivatives(Self::name(vr))),
         }
     }
 
@@ -791,10 +786,7 @@ impl Model for CableRobot {
         let (rot, history) = self.rotator_at(t);
         let targets = self.targets_at(t);
         let hold = TaylorHold { t0: t, sample: rot };
-        let sim = self
-            .sim
-            .as_mut()
-            .ok_or_else(|| ModelError::error("fmi2DoStep before initialization"))?;
+        let sim = self.sim.as_mut().ok_or(ModelError::NotInitialized)?;
         let report = sim.step(h, &hold, &targets).map_err(step_error)?;
         let outputs = *sim.outputs();
         self.warn_clipping(&report, &outputs, log);
@@ -940,7 +932,7 @@ impl Model for CableRobot {
                     sample: out.target,
                 },
             )
-            .map_err(|e| ModelError::error(format!("serialized FMU state refused: {e}")))?;
+            .map_err(ModelError::Restore)?;
             next.sim = Some(sim);
             next.outputs = Some(out);
         }
@@ -978,7 +970,16 @@ impl CableRobot {
 
     /// Writes variable `vr` (already checked by the glue: settable now, in range, finite).
     fn set_value(&mut self, vr: u32, v: Value) -> Result<(), ModelError> {
-        let wrong = |v: Value| Self::kind_error(vr, "of another type", &v);
+        let actual = tables()
+            .info
+            .table
+            .get(vr)
+            .map_or(VarType::Real, |v| v.var_type);
+        let wrong = |v: Value| ModelError::WrongType {
+            name: Self::name(vr),
+            wanted: v.var_type(),
+            actual,
+        };
         match Self::slot(vr)? {
             Slot::Param(row) => {
                 let s = match v {
@@ -1003,23 +1004,19 @@ impl CableRobot {
                 };
                 self.targets_in[i] = x;
             }
-            Slot::Out(_) => {
-                return Err(ModelError::error(format!(
-                    "{} is an output and cannot be set",
-                    Self::name(vr)
-                )))
-            }
+            Slot::Out(_) => return Err(ModelError::NotSettable(Self::name(vr))),
         }
         self.invalidate();
         Ok(())
     }
 
-    fn kind_error(vr: u32, wanted: &str, got: &Value) -> ModelError {
-        ModelError::error(format!(
-            "{} is a {}, not {wanted}",
-            Self::name(vr),
-            got.var_type().name()
-        ))
+    /// A call of type `wanted` on variable `vr`, whose value `got` is of another type.
+    fn kind_error(vr: u32, wanted: VarType, got: &Value) -> ModelError {
+        ModelError::WrongType {
+            name: Self::name(vr),
+            wanted,
+            actual: got.var_type(),
+        }
     }
 
     /// Writes the parameter values in table order.

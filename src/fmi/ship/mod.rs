@@ -20,7 +20,7 @@
 use super::model::{Experiment, InstanceContext, MessageSink, Model, ModelError, ModelInfo};
 use super::osp::{Osp, OspGroup};
 use super::state::{Reader, StateError, Writer};
-use super::variables::{Causality, Initial, Value, Variable, VariableTable};
+use super::variables::{Causality, Initial, Value, VarType, Variable, VariableTable};
 use crate::rotator::{RotatorMotion, Sinusoid, SinusoidalMotion};
 use crate::sea::{self, Dof, SeaState, ShipResponse, Spectrum};
 use nalgebra::Vector3;
@@ -122,13 +122,15 @@ impl ShipParams {
 
     /// The motion these parameters describe, or the error naming the refused value.
     fn motion(&self) -> Result<sea::ShipMotion, ModelError> {
-        let refused = |e: sea::SeaError| ModelError::error(format!("parameters refused: {e}"));
+        let refused = ModelError::Sea;
         let motion = match self.mode {
             0 => sea::ShipMotion::new(&self.sea_state(), &self.response).map_err(refused)?,
             1 => sea::ShipMotion::paper_heave(),
             2 => {
                 let mut m = SinusoidalMotion::default();
-                for (axis, [amplitude, omega, phase, offset]) in self.sine.iter().copied().enumerate() {
+                for (axis, [amplitude, omega, phase, offset]) in
+                    self.sine.iter().copied().enumerate()
+                {
                     m.offset[axis] = offset;
                     if amplitude != 0.0 {
                         m.axes[axis].push(Sinusoid {
@@ -141,9 +143,11 @@ impl ShipParams {
                 sea::ShipMotion::sinusoidal(m).map_err(refused)?
             }
             other => {
-                return Err(ModelError::error(format!(
-                    "parameters refused: invalid ship.mode = {other}: must be 0 (waves), 1 (paper heave) or 2 (sinusoids)"
-                )))
+                return Err(ModelError::Option {
+                    name: "ship.mode",
+                    value: other,
+                    options: "must be 0 (waves), 1 (paper heave) or 2 (sinusoids)",
+                })
             }
         };
         let [x, y, z] = self.point;
@@ -566,11 +570,20 @@ impl ShipMotion {
             .slots
             .get(vr as usize)
             .copied()
-            .ok_or_else(|| ModelError::error(format!("unknown value reference {vr}")))
+            .ok_or(ModelError::UnknownReference(vr))
     }
 
     fn name(vr: u32) -> String {
         tables().info.table.name(vr)
+    }
+
+    /// A call of type `wanted` on variable `vr` of another type.
+    fn wrong_type(vr: u32, wanted: VarType) -> ModelError {
+        ModelError::WrongType {
+            name: Self::name(vr),
+            wanted,
+            actual: tables().info.table.get(vr).map_or(wanted, |v| v.var_type),
+        }
     }
 
     /// The motion, built from the parameters when needed.
@@ -624,9 +637,7 @@ impl ShipMotion {
             self.last_sample = Some((t, m));
             Ok(m)
         } else {
-            Err(ModelError::error(format!(
-                "the ship motion at t = {t} s is not finite: {m:?}"
-            )))
+            Err(ModelError::NonFiniteMotion(t))
         }
     }
 
@@ -656,7 +667,7 @@ impl ShipMotion {
 }
 
 fn state_error(e: StateError) -> ModelError {
-    ModelError::error(e.to_string())
+    ModelError::State(e)
 }
 
 impl Model for ShipMotion {
@@ -693,49 +704,30 @@ impl Model for ShipMotion {
                 self.motion()?.wave_elevation(t)
             }
             Slot::Std(dof) => self.std(dof)?,
-            Slot::Int(_) => {
-                return Err(ModelError::error(format!(
-                    "{} is not a Real",
-                    Self::name(vr)
-                )))
-            }
+            Slot::Int(_) => return Err(Self::wrong_type(vr, VarType::Real)),
         })
     }
 
     fn get_integer(&mut self, vr: u32) -> Result<i32, ModelError> {
         match Self::slot(vr)? {
             Slot::Int(f) => Ok(*f(&mut self.params.clone())),
-            _ => Err(ModelError::error(format!(
-                "{} is not an Integer",
-                Self::name(vr)
-            ))),
+            _ => Err(Self::wrong_type(vr, VarType::Integer)),
         }
     }
 
     fn get_boolean(&mut self, vr: u32) -> Result<bool, ModelError> {
-        Err(ModelError::error(format!(
-            "{} is not a Boolean",
-            Self::name(vr)
-        )))
+        Err(Self::wrong_type(vr, VarType::Boolean))
     }
 
     fn get_string(&mut self, vr: u32) -> Result<String, ModelError> {
-        Err(ModelError::error(format!(
-            "{} is not a String",
-            Self::name(vr)
-        )))
+        Err(Self::wrong_type(vr, VarType::String))
     }
 
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), ModelError> {
         match Self::slot(vr)? {
             Slot::Real(f) => *f(&mut self.params) = value,
             Slot::RealAt(f, i) => *f(&mut self.params, i) = value,
-            _ => {
-                return Err(ModelError::error(format!(
-                    "{} cannot be set",
-                    Self::name(vr)
-                )))
-            }
+            _ => return Err(ModelError::NotSettable(Self::name(vr))),
         }
         self.invalidate();
         Ok(())
@@ -744,29 +736,18 @@ impl Model for ShipMotion {
     fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), ModelError> {
         match Self::slot(vr)? {
             Slot::Int(f) => *f(&mut self.params) = value,
-            _ => {
-                return Err(ModelError::error(format!(
-                    "{} cannot be set",
-                    Self::name(vr)
-                )))
-            }
+            _ => return Err(ModelError::NotSettable(Self::name(vr))),
         }
         self.invalidate();
         Ok(())
     }
 
     fn set_boolean(&mut self, vr: u32, _value: bool) -> Result<(), ModelError> {
-        Err(ModelError::error(format!(
-            "{} cannot be set",
-            Self::name(vr)
-        )))
+        Err(ModelError::NotSettable(Self::name(vr)))
     }
 
     fn set_string(&mut self, vr: u32, _value: &str) -> Result<(), ModelError> {
-        Err(ModelError::error(format!(
-            "{} cannot be set",
-            Self::name(vr)
-        )))
+        Err(ModelError::NotSettable(Self::name(vr)))
     }
 
     fn enter_initialization(
@@ -783,10 +764,7 @@ impl Model for ShipMotion {
         let motion = self.params.motion()?;
         let first = motion.at(self.start_time);
         if !first.is_finite() {
-            return Err(ModelError::error(format!(
-                "the ship motion at the start time {} s is not finite",
-                self.start_time
-            )));
+            return Err(ModelError::NonFiniteMotion(self.start_time));
         }
         self.set_motion(motion);
         self.time = self.start_time;
@@ -796,14 +774,12 @@ impl Model for ShipMotion {
 
     fn do_step(&mut self, t: f64, h: f64, _log: &mut dyn MessageSink) -> Result<(), ModelError> {
         if !self.initialized {
-            return Err(ModelError::error("fmi2DoStep before initialization"));
+            return Err(ModelError::NotInitialized);
         }
         let end = t + h;
         let m = self.motion()?.at(end);
         if !m.is_finite() {
-            return Err(ModelError::error(format!(
-                "the ship motion at t = {end} s is not finite"
-            )));
+            return Err(ModelError::NonFiniteMotion(end));
         }
         self.time = end;
         Ok(())
