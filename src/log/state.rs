@@ -316,17 +316,49 @@ impl State {
     }
 }
 
-/// Appends the `/state` message of step `o` to `buf`: the protobuf bytes of
-/// [`State::from_outputs`]`(o)`, written directly (no intermediate message, no allocation once
-/// `buf` has grown to a message's size, about 1.4 KiB at most).
-///
-/// The same wire format as prost's (proto3, fields in tag order, packed arrays), with one
-/// difference that keeps every double bit for bit: a singular double is left out only when its
-/// bits are those of +0.0, so -0.0 is written (prost leaves it out and readers then see +0.0).
-pub fn encode(o: &Outputs, buf: &mut Vec<u8>) {
+/// One field of `cablerobot.State`: its name, number and how it is read from the outputs. The
+/// list [`FIELDS`] is the one description of `/state`: [`encode`] writes it and
+/// [`state_descriptor_set`] declares it.
+#[derive(Clone, Copy)]
+pub enum Field {
+    /// A singular double.
+    Double(&'static str, u32, fn(&Outputs) -> f64),
+    /// A packed repeated double.
+    Doubles(&'static str, u32, fn(&Outputs) -> &[f64]),
+    /// A packed repeated bool.
+    Bools(&'static str, u32, fn(&Outputs) -> &[bool]),
+    /// A message of doubles numbered 1, 2, ...: field name, number, message type, the
+    /// message's field names, and the values (the first `names.len()` are used).
+    Message(
+        &'static str,
+        u32,
+        &'static str,
+        &'static [&'static str],
+        fn(&Outputs) -> [f64; 18],
+    ),
+}
+
+impl Field {
+    /// The field's name in the schema.
+    pub fn name(&self) -> &'static str {
+        match *self {
+            Field::Double(n, ..)
+            | Field::Doubles(n, ..)
+            | Field::Bools(n, ..)
+            | Field::Message(n, ..) => n,
+        }
+    }
+}
+
+fn v3(v: &nalgebra::Vector3<f64>) -> [f64; 18] {
+    let mut a = [0.0; 18];
+    a[..3].copy_from_slice(v.as_slice());
+    a
+}
+
+fn rotator(o: &Outputs) -> [f64; 18] {
     let r = &o.rotator;
-    let v3 = |v: &nalgebra::Vector3<f64>| [v.x, v.y, v.z];
-    let mut rotator = [0.0; 18];
+    let mut a = [0.0; 18];
     for (k, v) in [
         &r.position,
         &r.attitude,
@@ -338,47 +370,82 @@ pub fn encode(o: &Outputs, buf: &mut Vec<u8>) {
     .into_iter()
     .enumerate()
     {
-        rotator[3 * k..3 * k + 3].copy_from_slice(&v3(v));
+        a[3 * k..3 * k + 3].copy_from_slice(v.as_slice());
     }
-    let (x, xd) = (o.x.as_slice(), o.x_dot.as_slice());
-    let (tx, tv, ta) = (
-        o.target.x.as_slice(),
-        o.target.v.as_slice(),
-        o.target.a.as_slice(),
-    );
-    let target = |i: usize| {
-        let mut t = [0.0; 18];
-        t[0..6].copy_from_slice(&tx[i..i + 6]);
-        t[6..12].copy_from_slice(&tv[i..i + 6]);
-        t[12..18].copy_from_slice(&ta[i..i + 6]);
-        t
-    };
-    let platform = |i: usize| {
-        let mut p = [0.0; 12];
-        p[0..6].copy_from_slice(&x[i..i + 6]);
-        p[6..12].copy_from_slice(&xd[i..i + 6]);
-        p
-    };
+    a
+}
+
+fn target_of(o: &Outputs, i: usize) -> [f64; 18] {
+    let mut t = [0.0; 18];
+    t[0..6].copy_from_slice(&o.target.x.as_slice()[i..i + 6]);
+    t[6..12].copy_from_slice(&o.target.v.as_slice()[i..i + 6]);
+    t[12..18].copy_from_slice(&o.target.a.as_slice()[i..i + 6]);
+    t
+}
+
+fn platform_of(o: &Outputs, i: usize) -> [f64; 18] {
+    let mut p = [0.0; 18];
+    p[0..6].copy_from_slice(&o.x.as_slice()[i..i + 6]);
+    p[6..12].copy_from_slice(&o.x_dot.as_slice()[i..i + 6]);
+    p
+}
+
+const NED_FIELDS: [&str; 3] = ["north", "east", "down"];
+
+/// Every field of `cablerobot.State`, in number order.
+pub static FIELDS: [Field; 19] = [
+    Field::Double("time", 1, |o| o.time),
+    Field::Message("rotator", 2, "Rotator", &ROTATOR_FIELDS, rotator),
+    Field::Message("target_spreader", 3, "Target", &TARGET_FIELDS, |o| {
+        target_of(o, 0)
+    }),
+    Field::Message("target_effector", 4, "Target", &TARGET_FIELDS, |o| {
+        target_of(o, 6)
+    }),
+    Field::Doubles("tension", 5, |o| &o.tension),
+    Field::Doubles("tension_cmd", 6, |o| &o.tension_cmd),
+    Field::Doubles("length", 7, |o| &o.length),
+    Field::Doubles("length_rate", 8, |o| &o.length_rate),
+    Field::Bools("slack", 9, |o| &o.slack),
+    Field::Bools("saturated", 10, |o| &o.saturated),
+    Field::Message("spreader", 11, "Platform", &PLATFORM_FIELDS, |o| {
+        platform_of(o, 0)
+    }),
+    Field::Message("effector", 12, "Platform", &PLATFORM_FIELDS, |o| {
+        platform_of(o, 6)
+    }),
+    Field::Doubles("error", 13, |o| o.error.as_slice()),
+    Field::Doubles("surface", 14, |o| o.surface.as_slice()),
+    Field::Double("error_norm", 15, |o| o.error_norm()),
+    Field::Double("surface_norm", 16, |o| o.surface_norm()),
+    Field::Message("effector_ned", 17, "Ned", &NED_FIELDS, |o| {
+        v3(&o.effector_ned)
+    }),
+    Field::Message("rotator_force", 18, "Ned", &NED_FIELDS, |o| {
+        v3(&o.rotator_force)
+    }),
+    Field::Message("rotator_moment", 19, "Ned", &NED_FIELDS, |o| {
+        v3(&o.rotator_moment)
+    }),
+];
+
+/// Appends the `/state` message of step `o` to `buf`: every field of [`FIELDS`], written
+/// directly (no intermediate message, no allocation once `buf` has grown to a message's size,
+/// about 1.4 KiB at most). [`State::from_outputs`] is the same message as a prost struct.
+///
+/// The same wire format as prost's (proto3, fields in tag order, packed arrays), with one
+/// difference that keeps every double bit for bit: a singular double is left out only when its
+/// bits are those of +0.0, so -0.0 is written (prost leaves it out and readers then see +0.0).
+pub fn encode(o: &Outputs, buf: &mut Vec<u8>) {
     let mut w = wire::Out::new();
-    w.double(1, o.time);
-    w.doubles_message18(2, &rotator);
-    w.doubles_message18(3, &target(0));
-    w.doubles_message18(4, &target(6));
-    w.packed_doubles(5, &o.tension);
-    w.packed_doubles(6, &o.tension_cmd);
-    w.packed_doubles(7, &o.length);
-    w.packed_doubles(8, &o.length_rate);
-    w.packed_bools(9, &o.slack);
-    w.packed_bools(10, &o.saturated);
-    w.doubles_message(11, &platform(0));
-    w.doubles_message(12, &platform(6));
-    w.packed_doubles(13, o.error.as_slice());
-    w.packed_doubles(14, o.surface.as_slice());
-    w.double(15, o.error_norm());
-    w.double(16, o.surface_norm());
-    w.doubles_message(17, &v3(&o.effector_ned));
-    w.doubles_message(18, &v3(&o.rotator_force));
-    w.doubles_message(19, &v3(&o.rotator_moment));
+    for f in &FIELDS {
+        match *f {
+            Field::Double(_, n, get) => w.double(n, get(o)),
+            Field::Doubles(_, n, get) => w.packed_doubles(n, get(o)),
+            Field::Bools(_, n, get) => w.packed_bools(n, get(o)),
+            Field::Message(_, n, _, names, get) => w.doubles_message(n, &get(o)[..names.len()]),
+        }
+    }
     buf.extend_from_slice(w.bytes());
 }
 
@@ -432,20 +499,9 @@ mod wire {
             }
         }
 
-        /// A message of doubles numbered 1, 2, ... in the order of `values` (at most 15, so
-        /// every key takes one byte).
-        pub fn doubles_message<const N: usize>(&mut self, field: u32, values: &[f64; N]) {
-            const { assert!(N <= 15) };
-            let present = values.iter().filter(|v| v.to_bits() != 0).count();
-            self.key(field, LEN);
-            self.varint(9 * present);
-            for (n, &v) in (1..).zip(values) {
-                self.double(n, v);
-            }
-        }
-
-        /// A message of 18 doubles (fields 16..=18 take two-byte keys).
-        pub fn doubles_message18(&mut self, field: u32, values: &[f64; 18]) {
+        /// A message of doubles numbered 1, 2, ... in the order of `values` (fields from 16 on
+        /// take two-byte keys).
+        pub fn doubles_message(&mut self, field: u32, values: &[f64]) {
             let len: usize = (1..)
                 .zip(values)
                 .filter(|(_, v)| v.to_bits() != 0)
@@ -522,7 +578,27 @@ const PLATFORM_FIELDS: [&str; 12] = [
     "pitch_rate",
     "yaw_rate",
 ];
-const TARGET_ACC_FIELDS: [&str; 6] = ["a_x", "a_y", "a_z", "roll_acc", "pitch_acc", "yaw_acc"];
+/// A target's fields: a platform's, then the accelerations.
+const TARGET_FIELDS: [&str; 18] = [
+    "x",
+    "y",
+    "z",
+    "roll",
+    "pitch",
+    "yaw",
+    "v_x",
+    "v_y",
+    "v_z",
+    "roll_rate",
+    "pitch_rate",
+    "yaw_rate",
+    "a_x",
+    "a_y",
+    "a_z",
+    "roll_acc",
+    "pitch_acc",
+    "yaw_acc",
+];
 const ROTATOR_FIELDS: [&str; 18] = [
     "north",
     "east",
@@ -545,52 +621,38 @@ const ROTATOR_FIELDS: [&str; 18] = [
 ];
 
 /// The `FileDescriptorSet` of `cablerobot.State` (the MCAP schema data, encoding `protobuf`).
-/// Written by hand to match the prost structs above; `tests/mcap_roundtrip.rs` decodes the
-/// logged messages with it through a reflection decoder to keep the two in step.
+/// Declared from [`FIELDS`], as [`encode`] writes them; `tests/mcap_roundtrip.rs` decodes the
+/// logged messages with it through a reflection decoder, and with the prost structs above.
 pub fn state_descriptor_set() -> Vec<u8> {
     use Label::{Optional, Repeated};
     use Type::{Bool, Double, Message as Msg};
-    let target_fields: Vec<&str> = PLATFORM_FIELDS
-        .iter()
-        .chain(TARGET_ACC_FIELDS.iter())
-        .copied()
-        .collect();
+    let mut fields = Vec::new();
+    let mut messages = Vec::new();
+    let mut declared: Vec<&str> = Vec::new();
+    for f in &FIELDS {
+        fields.push(match *f {
+            Field::Double(name, n, _) => field(name, n as i32, Double, Optional, None),
+            Field::Doubles(name, n, _) => field(name, n as i32, Double, Repeated, None),
+            Field::Bools(name, n, _) => field(name, n as i32, Bool, Repeated, None),
+            Field::Message(name, n, ty, names, _) => {
+                if !declared.contains(&ty) {
+                    declared.push(ty);
+                    messages.push(doubles_message(ty, names));
+                }
+                field(name, n as i32, Msg, Optional, Some(ty))
+            }
+        });
+    }
     let state = DescriptorProto {
         name: Some("State".into()),
-        field: vec![
-            field("time", 1, Double, Optional, None),
-            field("rotator", 2, Msg, Optional, Some("Rotator")),
-            field("target_spreader", 3, Msg, Optional, Some("Target")),
-            field("target_effector", 4, Msg, Optional, Some("Target")),
-            field("tension", 5, Double, Repeated, None),
-            field("tension_cmd", 6, Double, Repeated, None),
-            field("length", 7, Double, Repeated, None),
-            field("length_rate", 8, Double, Repeated, None),
-            field("slack", 9, Bool, Repeated, None),
-            field("saturated", 10, Bool, Repeated, None),
-            field("spreader", 11, Msg, Optional, Some("Platform")),
-            field("effector", 12, Msg, Optional, Some("Platform")),
-            field("error", 13, Double, Repeated, None),
-            field("surface", 14, Double, Repeated, None),
-            field("error_norm", 15, Double, Optional, None),
-            field("surface_norm", 16, Double, Optional, None),
-            field("effector_ned", 17, Msg, Optional, Some("Ned")),
-            field("rotator_force", 18, Msg, Optional, Some("Ned")),
-            field("rotator_moment", 19, Msg, Optional, Some("Ned")),
-        ],
+        field: fields,
         ..Default::default()
     };
     let file = FileDescriptorProto {
         name: Some("cablerobot/state.proto".into()),
         package: Some("cablerobot".into()),
         syntax: Some("proto3".into()),
-        message_type: vec![
-            state,
-            doubles_message("Platform", &PLATFORM_FIELDS),
-            doubles_message("Target", &target_fields),
-            doubles_message("Rotator", &ROTATOR_FIELDS),
-            doubles_message("Ned", &["north", "east", "down"]),
-        ],
+        message_type: std::iter::once(state).chain(messages).collect(),
         ..Default::default()
     };
     FileDescriptorSet { file: vec![file] }.encode_to_vec()
