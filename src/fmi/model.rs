@@ -9,7 +9,7 @@
 //! One shared library serves every model in [`super::registry`]: `fmi2Instantiate` picks the
 //! model whose GUID it is given.
 
-use super::variables::{VarType, VariableTable};
+use super::variables::{Value, VarType, VariableTable};
 
 /// Why a model refused a call, with the values involved. The glue turns it into a status and
 /// a logger message only at the C boundary: `fmi2Discard` when [`ModelError::is_discard`],
@@ -204,23 +204,66 @@ pub trait Model: Send {
     /// The same description as [`Model::info`], through the trait object.
     fn model_info(&self) -> &'static ModelInfo;
 
+    /// Reads variable `vr`: the one dispatch of a model's getters.
+    fn get_value(&mut self, vr: u32) -> Result<Value, ModelError>;
+
+    /// Writes variable `vr`: the one dispatch of a model's setters.
+    fn set_value(&mut self, vr: u32, value: Value) -> Result<(), ModelError>;
+
     /// Reads a Real variable.
-    fn get_real(&mut self, vr: u32) -> Result<f64, ModelError>;
+    fn get_real(&mut self, vr: u32) -> Result<f64, ModelError> {
+        match self.get_value(vr)? {
+            Value::Real(x) => Ok(x),
+            other => Err(self.wrong_type(vr, VarType::Real, &other)),
+        }
+    }
     /// Reads an Integer variable.
-    fn get_integer(&mut self, vr: u32) -> Result<i32, ModelError>;
+    fn get_integer(&mut self, vr: u32) -> Result<i32, ModelError> {
+        match self.get_value(vr)? {
+            Value::Integer(i) => Ok(i),
+            other => Err(self.wrong_type(vr, VarType::Integer, &other)),
+        }
+    }
     /// Reads a Boolean variable.
-    fn get_boolean(&mut self, vr: u32) -> Result<bool, ModelError>;
+    fn get_boolean(&mut self, vr: u32) -> Result<bool, ModelError> {
+        match self.get_value(vr)? {
+            Value::Boolean(b) => Ok(b),
+            other => Err(self.wrong_type(vr, VarType::Boolean, &other)),
+        }
+    }
     /// Reads a String variable.
-    fn get_string(&mut self, vr: u32) -> Result<String, ModelError>;
+    fn get_string(&mut self, vr: u32) -> Result<String, ModelError> {
+        match self.get_value(vr)? {
+            Value::String(s) => Ok(s),
+            other => Err(self.wrong_type(vr, VarType::String, &other)),
+        }
+    }
 
     /// Writes a Real variable.
-    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), ModelError>;
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), ModelError> {
+        self.set_value(vr, Value::Real(value))
+    }
     /// Writes an Integer variable.
-    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), ModelError>;
+    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), ModelError> {
+        self.set_value(vr, Value::Integer(value))
+    }
     /// Writes a Boolean variable.
-    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), ModelError>;
+    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), ModelError> {
+        self.set_value(vr, Value::Boolean(value))
+    }
     /// Writes a String variable.
-    fn set_string(&mut self, vr: u32, value: &str) -> Result<(), ModelError>;
+    fn set_string(&mut self, vr: u32, value: &str) -> Result<(), ModelError> {
+        self.set_value(vr, Value::String(value.to_owned()))
+    }
+
+    /// The error of a `wanted`-typed call on variable `vr`, whose value `got` is of another type.
+    fn wrong_type(&self, vr: u32, wanted: VarType, got: &Value) -> ModelError {
+        ModelError::WrongType {
+            name: self.model_info().table.name(vr),
+            wanted,
+            actual: got.var_type(),
+        }
+    }
 
     /// `fmi2SetRealInputDerivatives`: the `order`-th (1 or 2) time derivative of a Real input
     /// at the current communication point. The default refuses.

@@ -471,7 +471,7 @@ impl CableRobot {
             (rate[j], acc[j]) = match src {
                 DerivativeSource::Inputs => (self.rotator_in[6 + j], self.rotator_in[12 + j]),
                 DerivativeSource::InputDerivatives => (self.input_der[j], self.input_der[6 + j]),
-                _ => (est_v[j], est_a[j]),
+                DerivativeSource::History | DerivativeSource::Auto => (est_v[j], est_a[j]),
             };
         }
         let v3 = |a: &[f64; 6], o: usize| Vector3::new(a[o], a[o + 1], a[o + 2]);
@@ -673,48 +673,12 @@ impl Model for CableRobot {
         &tables().info
     }
 
-    fn get_real(&mut self, vr: u32) -> Result<f64, ModelError> {
-        match self.get_value(vr)? {
-            Value::Real(x) => Ok(x),
-            other => Err(Self::kind_error(vr, VarType::Real, &other)),
-        }
+    fn get_value(&mut self, vr: u32) -> Result<Value, ModelError> {
+        self.value_of(vr)
     }
 
-    fn get_integer(&mut self, vr: u32) -> Result<i32, ModelError> {
-        match self.get_value(vr)? {
-            Value::Integer(i) => Ok(i),
-            other => Err(Self::kind_error(vr, VarType::Integer, &other)),
-        }
-    }
-
-    fn get_boolean(&mut self, vr: u32) -> Result<bool, ModelError> {
-        match self.get_value(vr)? {
-            Value::Boolean(b) => Ok(b),
-            other => Err(Self::kind_error(vr, VarType::Boolean, &other)),
-        }
-    }
-
-    fn get_string(&mut self, vr: u32) -> Result<String, ModelError> {
-        match self.get_value(vr)? {
-            Value::String(s) => Ok(s),
-            other => Err(Self::kind_error(vr, VarType::String, &other)),
-        }
-    }
-
-    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), ModelError> {
-        self.set_value(vr, Value::Real(value))
-    }
-
-    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), ModelError> {
-        self.set_value(vr, Value::Integer(value))
-    }
-
-    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), ModelError> {
-        self.set_value(vr, Value::Boolean(value))
-    }
-
-    fn set_string(&mut self, vr: u32, value: &str) -> Result<(), ModelError> {
-        self.set_value(vr, Value::String(value.to_owned()))
+    fn set_value(&mut self, vr: u32, value: Value) -> Result<(), ModelError> {
+        self.write_value(vr, value)
     }
 
     fn set_input_derivative(&mut self, vr: u32, order: u32, value: f64) -> Result<(), ModelError> {
@@ -958,7 +922,7 @@ impl Model for CableRobot {
 
 impl CableRobot {
     /// The value of variable `vr`: the one dispatch over where variables live.
-    fn get_value(&mut self, vr: u32) -> Result<Value, ModelError> {
+    fn value_of(&mut self, vr: u32) -> Result<Value, ModelError> {
         Ok(match Self::slot(vr)? {
             Slot::Param(row) => value(row.get(&self.params)),
             Slot::Setting(row) => (row.get)(&self.settings),
@@ -969,7 +933,7 @@ impl CableRobot {
     }
 
     /// Writes variable `vr` (already checked by the glue: settable now, in range, finite).
-    fn set_value(&mut self, vr: u32, v: Value) -> Result<(), ModelError> {
+    fn write_value(&mut self, vr: u32, v: Value) -> Result<(), ModelError> {
         let actual = tables()
             .info
             .table
@@ -1010,15 +974,6 @@ impl CableRobot {
         Ok(())
     }
 
-    /// A call of type `wanted` on variable `vr`, whose value `got` is of another type.
-    fn kind_error(vr: u32, wanted: VarType, got: &Value) -> ModelError {
-        ModelError::WrongType {
-            name: Self::name(vr),
-            wanted,
-            actual: got.var_type(),
-        }
-    }
-
     /// Writes the parameter values in table order.
     fn write_params(&self, w: &mut Writer) {
         for slot in &tables().slots {
@@ -1049,7 +1004,7 @@ impl CableRobot {
                 VarType::Boolean => Value::Boolean(r.bool().map_err(e)?),
                 VarType::String => Value::String(r.str().map_err(e)?.to_owned()),
             };
-            self.set_value(v.vr, value)?;
+            self.write_value(v.vr, value)?;
         }
         Ok(())
     }

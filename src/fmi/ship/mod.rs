@@ -578,7 +578,7 @@ impl ShipMotion {
     }
 
     /// A call of type `wanted` on variable `vr` of another type.
-    fn wrong_type(vr: u32, wanted: VarType) -> ModelError {
+    fn type_error(vr: u32, wanted: VarType) -> ModelError {
         ModelError::WrongType {
             name: Self::name(vr),
             wanted,
@@ -648,7 +648,7 @@ impl ShipMotion {
                 Slot::Real(f) => w.f64(*f(&mut p)),
                 Slot::RealAt(f, i) => w.f64(*f(&mut p, i)),
                 Slot::Int(f) => w.i32(*f(&mut p)),
-                _ => {}
+                Slot::Motion(_) | Slot::Elevation | Slot::Std(_) => {}
             }
         }
     }
@@ -659,7 +659,7 @@ impl ShipMotion {
                 Slot::Real(f) => *f(&mut self.params) = r.f64()?,
                 Slot::RealAt(f, i) => *f(&mut self.params, i) = r.f64()?,
                 Slot::Int(f) => *f(&mut self.params) = r.i32()?,
-                _ => {}
+                Slot::Motion(_) | Slot::Elevation | Slot::Std(_) => {}
             }
         }
         Ok(())
@@ -683,10 +683,11 @@ impl Model for ShipMotion {
         &tables().info
     }
 
-    fn get_real(&mut self, vr: u32) -> Result<f64, ModelError> {
+    fn get_value(&mut self, vr: u32) -> Result<Value, ModelError> {
         Ok(match Self::slot(vr)? {
-            Slot::Real(f) => *f(&mut self.params.clone()),
-            Slot::RealAt(f, i) => *f(&mut self.params.clone(), i),
+            Slot::Real(f) => Value::Real(*f(&mut self.params.clone())),
+            Slot::RealAt(f, i) => Value::Real(*f(&mut self.params.clone(), i)),
+            Slot::Int(f) => Value::Integer(*f(&mut self.params.clone())),
             Slot::Motion(k) => {
                 let m = self.sample()?;
                 let v = [
@@ -697,57 +698,31 @@ impl Model for ShipMotion {
                     m.acceleration,
                     m.attitude_acc,
                 ][k / 3];
-                v[k % 3]
+                Value::Real(v[k % 3])
             }
             Slot::Elevation => {
                 let t = self.time;
-                self.motion()?.wave_elevation(t)
+                Value::Real(self.motion()?.wave_elevation(t))
             }
-            Slot::Std(dof) => self.std(dof)?,
-            Slot::Int(_) => return Err(Self::wrong_type(vr, VarType::Real)),
+            Slot::Std(dof) => Value::Real(self.std(dof)?),
         })
     }
 
-    fn get_integer(&mut self, vr: u32) -> Result<i32, ModelError> {
-        match Self::slot(vr)? {
-            Slot::Int(f) => Ok(*f(&mut self.params.clone())),
-            _ => Err(Self::wrong_type(vr, VarType::Integer)),
-        }
-    }
-
-    fn get_boolean(&mut self, vr: u32) -> Result<bool, ModelError> {
-        Err(Self::wrong_type(vr, VarType::Boolean))
-    }
-
-    fn get_string(&mut self, vr: u32) -> Result<String, ModelError> {
-        Err(Self::wrong_type(vr, VarType::String))
-    }
-
-    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), ModelError> {
-        match Self::slot(vr)? {
-            Slot::Real(f) => *f(&mut self.params) = value,
-            Slot::RealAt(f, i) => *f(&mut self.params, i) = value,
-            _ => return Err(ModelError::NotSettable(Self::name(vr))),
+    fn set_value(&mut self, vr: u32, value: Value) -> Result<(), ModelError> {
+        match (Self::slot(vr)?, value) {
+            (Slot::Real(f), Value::Real(x)) => *f(&mut self.params) = x,
+            (Slot::RealAt(f, i), Value::Real(x)) => *f(&mut self.params, i) = x,
+            (Slot::Int(f), Value::Integer(i)) => *f(&mut self.params) = i,
+            (Slot::Real(_) | Slot::RealAt(..), other) => {
+                return Err(Self::type_error(vr, other.var_type()))
+            }
+            (Slot::Int(_), other) => return Err(Self::type_error(vr, other.var_type())),
+            (Slot::Motion(_) | Slot::Elevation | Slot::Std(_), _) => {
+                return Err(ModelError::NotSettable(Self::name(vr)))
+            }
         }
         self.invalidate();
         Ok(())
-    }
-
-    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), ModelError> {
-        match Self::slot(vr)? {
-            Slot::Int(f) => *f(&mut self.params) = value,
-            _ => return Err(ModelError::NotSettable(Self::name(vr))),
-        }
-        self.invalidate();
-        Ok(())
-    }
-
-    fn set_boolean(&mut self, vr: u32, _value: bool) -> Result<(), ModelError> {
-        Err(ModelError::NotSettable(Self::name(vr)))
-    }
-
-    fn set_string(&mut self, vr: u32, _value: &str) -> Result<(), ModelError> {
-        Err(ModelError::NotSettable(Self::name(vr)))
     }
 
     fn enter_initialization(
