@@ -1,0 +1,86 @@
+//! The robot's outputs in its FMU state: every field of [`Outputs`], in a fixed order.
+
+use crate::control::TargetSample;
+use crate::fmi::state::{Reader, StateError, Writer};
+use crate::plant::kinematics::Vector12;
+use crate::rotator::RotatorMotion;
+use crate::sim::Outputs;
+use nalgebra::Vector3;
+
+pub(super) fn write_outputs(w: &mut Writer, o: &Outputs) {
+    w.f64(o.time);
+    w.f64s(&o.tension);
+    w.f64s(&o.tension_cmd);
+    w.f64s(&o.length);
+    w.f64s(&o.length_rate);
+    w.bools(&o.slack);
+    w.bools(&o.saturated);
+    for v in [&o.x, &o.x_dot, &o.error, &o.surface] {
+        w.f64s(v.as_slice());
+    }
+    for v in [&o.effector_ned, &o.rotator_force, &o.rotator_moment] {
+        w.f64s(v.as_slice());
+    }
+    let r = &o.rotator;
+    for v in [
+        &r.position,
+        &r.attitude,
+        &r.velocity,
+        &r.attitude_rate,
+        &r.acceleration,
+        &r.attitude_acc,
+    ] {
+        w.f64s(v.as_slice());
+    }
+    for v in [&o.target.x, &o.target.v, &o.target.a] {
+        w.f64s(v.as_slice());
+    }
+}
+
+pub(super) fn read_outputs(r: &mut Reader<'_>) -> Result<Outputs, StateError> {
+    let time = r.f64()?;
+    let tension = r.f64s()?;
+    let tension_cmd = r.f64s()?;
+    let length = r.f64s()?;
+    let length_rate = r.f64s()?;
+    let slack = r.bools()?;
+    let saturated = r.bools()?;
+    let mut v12 = || -> Result<Vector12, StateError> { Ok(r.f64s::<12>()?.into()) };
+    let (x, x_dot, error, surface) = (v12()?, v12()?, v12()?, v12()?);
+    let mut v3 = || -> Result<Vector3<f64>, StateError> { Ok(r.f64s::<3>()?.into()) };
+    let (effector_ned, rotator_force, rotator_moment) = (v3()?, v3()?, v3()?);
+    let rotator = RotatorMotion {
+        position: v3()?,
+        attitude: v3()?,
+        velocity: v3()?,
+        attitude_rate: v3()?,
+        acceleration: v3()?,
+        attitude_acc: v3()?,
+    };
+    let mut v12 = || -> Result<Vector12, StateError> { Ok(r.f64s::<12>()?.into()) };
+    let target = TargetSample {
+        x: v12()?,
+        v: v12()?,
+        a: v12()?,
+    };
+    Ok(Outputs {
+        time,
+        tension,
+        tension_cmd,
+        length,
+        length_rate,
+        slack,
+        saturated,
+        x,
+        x_dot,
+        effector_ned,
+        rotator_force,
+        rotator_moment,
+        error,
+        surface,
+        rotator,
+        target,
+        slack_count: 0,
+        saturated_count: 0,
+    })
+}

@@ -1,0 +1,372 @@
+//! The robot's variable table: the core's inputs, outputs ([`output_rows`]) and parameters
+//! ([`param_rows`]) as FMU variables, the FMU's own settings ([`SETTINGS`]), and where each
+//! variable lives ([`Slot`]).
+
+#![allow(clippy::needless_range_loop)] // one index runs over several parallel arrays
+
+use super::MODEL_IDENTIFIER;
+use crate::fmi::model::ModelInfo;
+use crate::fmi::osp::{Osp, OspGroup};
+use crate::fmi::variables::{Causality, Value, Variable, VariableTable};
+use crate::params::table::{param_rows, ParamAccess, ParamRow};
+use crate::params::{paper_set_point, Params};
+use crate::rotator::estimator::DerivativeSource;
+use crate::sim::table::{output_rows, Kind, OutputRow};
+use crate::table::Scalar;
+use std::sync::OnceLock;
+
+use crate::names::{
+    BODIES, POSE, POSE_ACCS as POSE_ACC, POSE_RATES as POSE_RATE, ROTATOR_ACCS as ACCS,
+    ROTATOR_AXES as AXES, ROTATOR_RATES as RATES,
+};
+
+/// Where a variable lives: a row of the core's parameter or output table, a setting of this
+/// model (rotator derivatives, step log), or an input.
+#[derive(Debug, Clone, Copy)]
+pub(super) enum Slot {
+    /// A parameter of the core ([`param_rows`]).
+    Param(&'static ParamRow),
+    /// A setting of the FMU itself ([`SETTINGS`]).
+    Setting(&'static SettingRow),
+    /// rotator input: 0..6 pose, 6..12 rates, 12..18 accelerations.
+    Rotator(usize),
+    /// target input: 0..12 x, 12..24 v, 24..36 a.
+    Target(usize),
+    /// An output of the core ([`output_rows`]).
+    Out(&'static OutputRow),
+}
+
+pub(super) struct Tables {
+    pub(super) info: ModelInfo,
+    pub(super) slots: Vec<Slot>,
+}
+
+/// The FMU's own settings: how the rotator's derivatives are obtained and the step log.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub(super) struct Settings {
+    /// `rotator.derivatives` (a [`DerivativeSource`] code).
+    pub(super) derivatives: i32,
+    pub(super) enabled: bool,
+    pub(super) path: String,
+    pub(super) decimation: i32,
+    pub(super) compression: i32,
+    pub(super) scene_rate: f64,
+    pub(super) epoch: f64,
+}
+
+impl Settings {
+    /// Every setting at its row's start value.
+    pub(super) fn at_start() -> Self {
+        let mut s = Self::default();
+        for row in &SETTINGS {
+            (row.set)(&mut s, row.start()).expect("a start of the row's kind");
+        }
+        s
+    }
+}
+
+/// One setting of the FMU: its variable and accessors.
+pub(super) struct SettingRow {
+    name: &'static str,
+    unit: &'static str,
+    start: fn() -> Value,
+    range: (Option<f64>, Option<f64>),
+    description: &'static str,
+    pub(super) get: fn(&Settings) -> Value,
+    pub(super) set: fn(&mut Settings, Value) -> Result<(), Value>,
+}
+
+impl std::fmt::Debug for SettingRow {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("SettingRow")
+            .field("name", &self.name)
+            .finish()
+    }
+}
+
+impl SettingRow {
+    fn start(&self) -> Value {
+        (self.start)()
+    }
+
+    fn variable(&self) -> Variable {
+        let v = match self.start() {
+            Value::Real(_) => Variable::real(self.name, Causality::Parameter),
+            Value::Integer(_) => Variable::integer(self.name, Causality::Parameter),
+            Value::Boolean(_) => Variable::boolean(self.name, Causality::Parameter),
+            Value::String(_) => Variable::string(self.name, Causality::Parameter),
+        }
+        .start(self.start())
+        .range(self.range.0, self.range.1)
+        .describe(self.description);
+        if self.unit.is_empty() {
+            v
+        } else {
+            v.unit(self.unit)
+        }
+    }
+}
+
+macro_rules! setting {
+    ($name:literal, $kind:ident, $start:expr, $unit:literal, $range:expr, $field:ident, $desc:expr) => {
+        SettingRow {
+            name: $name,
+            unit: $unit,
+            start: || Value::$kind($start),
+            range: $range,
+            description: $desc,
+            get: |s| Value::$kind(s.$field.clone()),
+            set: |s, v| match v {
+                Value::$kind(x) => {
+                    s.$field = x;
+                    Ok(())
+                }
+                other => Err(other),
+            },
+        }
+    };
+}
+
+/// The FMU's settings, in table order after the core's parameters.
+pub(super) static SETTINGS: [SettingRow; 7] = [
+    setting!("rotator.derivatives", Integer, DerivativeSource::Auto as i32, "", (Some(0.0), Some(3.0)), derivatives, "Source of the rotator's rates and accelerations: 0 = the rate/acceleration inputs as given; 1 = fmi2SetRealInputDerivatives on the pose inputs; 2 = finite differences of the pose history; 3 = auto, per axis: inputs if the host set any rate/acceleration input of that axis, else input derivatives if set, else the pose history"),
+    setting!("log.enabled", Boolean, true, "", (None, None), enabled, "Write the MCAP step log"),
+    setting!("log.path", String, String::new(), "", (None, None), path, "Step log file; empty = <instanceName>.mcap in the working directory"),
+    setting!("log.decimation", Integer, 1, "", (Some(1.0), None), decimation, "Log every Nth communication step"),
+    setting!("log.compression", Integer, 0, "", (Some(0.0), Some(1.0)), compression, "Chunk compression of the step log: 0 = none (cheapest to write, about 1.1 kB per logged step), 1 = LZ4 (about a third smaller, about three times the logger's cost)"),
+    setting!("log.scene_rate", Real, 30.0, "Hz", (Some(0.0), None), scene_rate, "Rate of the /scene topic (3D view) in the step log"),
+    setting!("log.epoch", Real, 0.0, "s", (Some(0.0), None), epoch, "Unix time (s) that simulation time 0 maps to in the log; 0 = the wall-clock time at instantiation"),
+];
+
+pub(super) fn value(s: Scalar) -> Value {
+    match s {
+        Scalar::Real(x) => Value::Real(x),
+        Scalar::Integer(i) => Value::Integer(i),
+        Scalar::Boolean(b) => Value::Boolean(b),
+    }
+}
+
+fn add(t: &mut VariableTable, slots: &mut Vec<Slot>, v: Variable, s: Slot) {
+    t.add(v);
+    slots.push(s);
+}
+
+fn build() -> Tables {
+    let d = Params::default();
+    let mut t = VariableTable::new();
+    let mut slots = Vec::new();
+    // Inputs: rotator motion in N.
+    for (k, groups) in [(0, AXES), (6, RATES), (12, ACCS)] {
+        for (i, n) in groups.iter().enumerate() {
+            let unit = match (k, i < 3) {
+                (0, true) => "m",
+                (0, false) => "rad",
+                (6, true) => "m/s",
+                (6, false) => "rad/s",
+                (_, true) => "m/s2",
+                (_, false) => "rad/s2",
+            };
+            let what = match k {
+                0 if i < 3 => format!("Rotator origin O_A, {} coordinate in N (NED)", AXES[i]),
+                0 => format!("Rotator {} angle (zyx Euler, Eq. 1)", AXES[i]),
+                6 => format!("Rate of rotator.{} (see rotator.derivatives)", AXES[i]),
+                _ => format!(
+                    "Acceleration of rotator.{} (see rotator.derivatives)",
+                    AXES[i]
+                ),
+            };
+            add(
+                &mut t,
+                &mut slots,
+                Variable::real(format!("rotator.{n}"), Causality::Input)
+                    .start(Value::Real(0.0))
+                    .unit(unit)
+                    .describe(what),
+                Slot::Rotator(k + i),
+            );
+        }
+    }
+    // Inputs: targets in A.
+    let sp = paper_set_point();
+    for (k, names) in [(0, POSE), (12, POSE_RATE), (24, POSE_ACC)] {
+        for (b, body) in BODIES.iter().enumerate() {
+            for (i, n) in names.iter().enumerate() {
+                let unit = match (k, i < 3) {
+                    (0, true) => "m",
+                    (0, false) => "rad",
+                    (12, true) => "m/s",
+                    (12, false) => "rad/s",
+                    (_, true) => "m/s2",
+                    (_, false) => "rad/s2",
+                };
+                let idx = 6 * b + i;
+                let start = if k == 0 { sp[idx] } else { 0.0 };
+                let kind = [
+                    "Desired",
+                    "Feed-forward rate of the desired",
+                    "Feed-forward acceleration of the desired",
+                ][k / 12];
+                // generous physical bounds: the cables are about 10 m long; a target beyond
+                // them is refused with its name instead of overflowing the error norms
+                let bound = [1e3, 1e2, 1e3][k / 12] * if i < 3 { 1.0 } else { 0.1 };
+                add(
+                    &mut t,
+                    &mut slots,
+                    Variable::real(format!("target.{body}.{n}"), Causality::Input)
+                        .start(Value::Real(start))
+                        .unit(unit)
+                        .range(Some(-bound), Some(bound))
+                        .describe(format!("{kind} {body} {} in A", POSE[i])),
+                    Slot::Target(k + idx),
+                );
+            }
+        }
+    }
+    // Outputs: the core's output table.
+    for row in output_rows() {
+        let m = &row.meta;
+        let v = match row.kind {
+            Kind::Real => Variable::real(m.name.clone(), Causality::Output),
+            Kind::Integer => Variable::integer(m.name.clone(), Causality::Output),
+            Kind::Boolean => Variable::boolean(m.name.clone(), Causality::Output),
+        }
+        .describe(m.description.clone());
+        let v = if m.unit.is_empty() { v } else { v.unit(m.unit) };
+        add(&mut t, &mut slots, v, Slot::Out(row));
+    }
+    // Parameters: the core's parameter table, then the FMU's settings.
+    for row in param_rows() {
+        let m = &row.meta;
+        let v = match row.access {
+            ParamAccess::Real { .. } => Variable::real(m.name.clone(), Causality::Parameter),
+            ParamAccess::Integer { .. } => Variable::integer(m.name.clone(), Causality::Parameter),
+            ParamAccess::Boolean { .. } => Variable::boolean(m.name.clone(), Causality::Parameter),
+        }
+        .start(value(row.get(&d)))
+        .range(m.min, m.max)
+        .describe(m.description.clone());
+        let v = if m.unit.is_empty() { v } else { v.unit(m.unit) };
+        add(&mut t, &mut slots, v, Slot::Param(row));
+    }
+    for row in &SETTINGS {
+        add(&mut t, &mut slots, row.variable(), Slot::Setting(row));
+    }
+    let info = ModelInfo::new(
+        MODEL_IDENTIFIER,
+        "NIST two-stage cable robot (spreader B and end-effector C hung by 12 cables from a rotator on a moving ship) with the paper's sliding-mode controller",
+        t,
+        (0.0, 20.0, 0.001),
+        true,
+    )
+    .with_documentation(DOCUMENTATION)
+    .with_osp(OSP);
+    Tables { info, slots }
+}
+
+/// The robot's sections of documentation/index.html.
+const DOCUMENTATION: &str = r#"<h2>Frames</h2>
+<ul>
+<li>N: inertial NED frame (north, east, down; gravity +9.81 m/s2 along down).</li>
+<li>A: the rotator, fixed to the ship; its pose in N is the input <code>rotator.*</code> (zyx Euler angles roll, pitch, yaw: R = Rz(yaw) Ry(pitch) Rx(roll), Eq. 1).</li>
+<li>B: the upper spreader; C: the end-effector. Their states x = [x_b, Psi_b, x_c, Psi_c] are relative to A, in A.</li>
+</ul>
+<h2>Model</h2>
+<p>Cables 1-6 run from rotator point A_i to spreader point B_i; cables 7-12 run from A_i over a pulley at end-effector point C_(i-6) up to B_i (one tension on both segments). The plant integrates the inertial Newton-Euler equations of B and C (quaternions) with a fixed-step RK4 of at most <code>solver.step</code>; a cable cannot push: commanded tensions are clipped to [<code>cable.tension_min</code>, <code>cable.tension_max</code>] and flagged (<code>cable[i].slack</code>, <code>cable[i].saturated</code>).</p>
+<p>Controller (sliding mode, errata fixed): s = (x_dot - x_dot_d) + Lambda (x - x_d) (Eq. 27, 12 rows);
+T = J^-1 [ F + D_known + M ( x_ddot_d - Lambda (x_dot - x_dot_d) - K sat(s / Phi) ) ], with k_i = sum_j |M^-1_ij| D_bar_j + eta_i (j = 1..12) from the design sea motion <code>sea.*</code> (Eq. 31, 35) when <code>control.auto_gains</code> is true.</p>
+<p>Paper scenario (Sec. 4, the default parameters): m_b = 100 kg, m_c = 500 kg, inertias diag(33.67, 8.66, 41.66) and diag(1550, 180, 1727) kg m2, Table I geometry, lambda = eta = 5, Phi = 0.1, rotator heave z_A = 1 m sin(0.5 pi t), set point z_b = 6 m, z_c = 10 m, start z_b = 5 m, z_c = 8 m at rest. At the set point the static tensions are T1 = T2 = 568.5 N, T3 = T6 = 333.6 N, T4 = T5 = 907.2 N, T7 = T8 = 327.3 N, T9 = T11 = 354.1 N, T10 = T12 = 643.5 N; the condition number of J is about 31.</p>
+<h2>Errata of the printed paper (implemented correctly here)</h2>
+<ol>
+<li>Eq. 27: the sliding surface s is 12x1, not 6x1 (Lambda, K, sgn are 12-dimensional).</li>
+<li>Eq. 29: s_dot = x_ddot + Lambda x_dot (for a set point), not x_dot + Lambda x_dot.</li>
+<li>Eqs. 30/33: the law needs the desired acceleration, the Lambda x_dot_d term and the known gravity term.</li>
+<li>Eq. 31: the gain sum k_i runs over j = 1..12, not 1..6.</li>
+<li>Sec. 4 / Eq. 35: D_bar uses omega^2 = (0.5 pi)^2 for the heave sin(0.5 pi t), not (2 pi)^2.</li>
+<li>Eq. 17 vs Eq. 34: the disturbance is D = m x_ddot_A - m g (in A); Eq. 34's sign is flipped (the bound is the same).</li>
+<li>Eq. 18: cables 7-12 carry -r x w_hat (as Eqs. 16 and 19), not +r x w_hat.</li>
+<li>Phi (boundary layer) is never given; Phi = 0.1 is the default.</li>
+<li>With sat() the error is bounded, not zero: asymptotic stability holds only for sgn() and only while every cable is taut.</li>
+<li>Fig. 2's caption names z_c; the perturbation is the rotator heave z_A = sin(0.5 pi t).</li>
+<li>The controller regulates B and C relative to the rotator; holding a target off the ship needs a moving x_d(t) with its rates: the targets are inputs.</li>
+<li>Eq. 24 gives J_c the column pattern of J_b; the pulley cables 7-12 act on C as T_i (v_hat + w_hat) and on B as -T_i w_hat (block upper-triangular J).</li>
+</ol>
+<h2>Stepping</h2>
+<p>fmi2DoStep(t, h) holds the rotator motion given at t with its rates and accelerations (second-order hold) and the targets with their feed-forward terms, and takes ceil(h / solver.step) equal RK4 sub-steps. Rates and accelerations come from <code>rotator.derivatives</code>: 0 = the rate/acceleration inputs, 1 = fmi2SetRealInputDerivatives (orders 1 and 2) on the pose inputs, 2 = finite differences of the pose at the last three communication points, 3 (default) = per axis, inputs if the host set any, else input derivatives if set, else the history. Outputs are the values at the end of the step (no direct feedthrough). A step that breaks the geometry returns fmi2Discard; a non-finite state returns fmi2Error; fmi2GetRealStatus(fmi2LastSuccessfulTime) gives the last good time.</p>
+<h2>Logging</h2>
+<p>Messages go to the FMI logger under logEvents, logStatusWarning, logStatusError, logStatusFatal and logDebug (fmi2SetDebugLogging filters them; warnings and errors are always sent when debug logging is off). With <code>log.enabled</code> the instance writes an MCAP step log to <code>log.path</code> (empty: &lt;instanceName&gt;.mcap in the working directory), every <code>log.decimation</code>-th step, with the 3D scene at <code>log.scene_rate</code> Hz; <code>log.epoch</code> is the Unix time of t = 0 (0: the wall-clock time at instantiation).</p>
+"#;
+
+/// The OSP variable groups (examples/osp/TwoStageCableRobot_OspModelDescription.xml).
+const OSP: Osp = Osp {
+    comment: " OSP extended model description of TwoStageCableRobot.fmu.
+     Inputs: the rotator's (ship's) motion in N, grouped like ShipMotion's outputs so that one
+     VariableGroupConnection per group couples them.
+     Outputs: the cables' load on the ship at the rotator (force in N, moment about the rotator
+     origin O_A in N), for two-way coupling to a vessel model, and the end-effector position in
+     N for coupling to a target ship. libcosim finds this file next to the FMU or next to
+     OspSystemStructure.xml. ",
+    groups: &[
+        OspGroup {
+            element: "LinearDisplacement",
+            name: "rotator linear displacement",
+            refs: ["rotator.north", "rotator.east", "rotator.down"],
+        },
+        OspGroup {
+            element: "AngularDisplacement",
+            name: "rotator angular displacement",
+            refs: ["rotator.roll", "rotator.pitch", "rotator.yaw"],
+        },
+        OspGroup {
+            element: "LinearVelocity",
+            name: "rotator linear velocity",
+            refs: ["rotator.v_north", "rotator.v_east", "rotator.v_down"],
+        },
+        OspGroup {
+            element: "AngularVelocity",
+            name: "rotator angular velocity",
+            refs: [
+                "rotator.roll_rate",
+                "rotator.pitch_rate",
+                "rotator.yaw_rate",
+            ],
+        },
+        OspGroup {
+            element: "LinearAcceleration",
+            name: "rotator linear acceleration",
+            refs: ["rotator.a_north", "rotator.a_east", "rotator.a_down"],
+        },
+        OspGroup {
+            element: "AngularAcceleration",
+            name: "rotator angular acceleration",
+            refs: ["rotator.roll_acc", "rotator.pitch_acc", "rotator.yaw_acc"],
+        },
+        OspGroup {
+            element: "Force",
+            name: "rotator force",
+            refs: [
+                "rotator.force.north",
+                "rotator.force.east",
+                "rotator.force.down",
+            ],
+        },
+        OspGroup {
+            element: "Torque",
+            name: "rotator moment",
+            refs: [
+                "rotator.moment.north",
+                "rotator.moment.east",
+                "rotator.moment.down",
+            ],
+        },
+        OspGroup {
+            element: "LinearDisplacement",
+            name: "effector position",
+            refs: ["effector.north", "effector.east", "effector.down"],
+        },
+    ],
+};
+
+pub(super) fn tables() -> &'static Tables {
+    static T: OnceLock<Tables> = OnceLock::new();
+    T.get_or_init(build)
+}
