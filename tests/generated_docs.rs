@@ -54,11 +54,11 @@ fn osp_model_descriptions_are_generated_from_the_tables() {
     let mut n = 0;
     for entry in registry::registry() {
         let info = (entry.info)();
-        let Some(fresh) = osp::osp_model_description(info) else {
+        let Some(fresh) = info.osp_description() else {
             continue;
         };
         for dir in ["examples/osp", "examples/osp/feedback"] {
-            let path = format!("{dir}/{}", osp::file_name(info));
+            let path = format!("{dir}/{}", osp::file_name(info.model_identifier));
             assert!(
                 read(&path) == fresh,
                 "{path} is stale: regenerate it with `{REGENERATE}`"

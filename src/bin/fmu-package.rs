@@ -72,11 +72,11 @@ fn main() {
         }
         for entry in registry::registry() {
             let info = (entry.info)();
-            let Some(text) = osp::osp_model_description(info) else {
+            let Some(text) = info.osp_description() else {
                 continue;
             };
             for dir in OSP_DIRS {
-                let path = format!("{dir}/{}", osp::file_name(info));
+                let path = format!("{dir}/{}", osp::file_name(info.model_identifier));
                 std::fs::write(&path, &text).unwrap_or_else(|e| fail(format!("{path}: {e}")));
                 println!("wrote {path}");
             }

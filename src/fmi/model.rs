@@ -353,6 +353,14 @@ impl ModelInfo {
         }
     }
 
+    /// The OSP model description (`<modelName>_OspModelDescription.xml`), when the model has
+    /// OSP variable groups.
+    pub fn osp_description(&self) -> Option<String> {
+        self.osp
+            .as_ref()
+            .map(|o| super::osp::osp_model_description(&self.table, o))
+    }
+
     /// With these OSP variable groups.
     pub fn with_osp(mut self, osp: super::osp::Osp) -> Self {
         self.osp = Some(osp);

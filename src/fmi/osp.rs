@@ -1,9 +1,8 @@
 //! The OSP extended model description (`<modelName>_OspModelDescription.xml`) of a model:
 //! its variable groups, which libcosim couples one group connection at a time. Generated from
-//! the model's table ([`ModelInfo::osp`]), so the units and names cannot drift from the FMU.
+//! the model's table (`ModelInfo::osp`), so the units and names cannot drift from the FMU.
 
-use super::model::ModelInfo;
-use super::variables::base_units;
+use super::variables::{base_units, VariableTable};
 use std::fmt::Write as _;
 
 /// One OSP variable group: its element (`LinearDisplacement`, `Force`, ...), its name and its
@@ -28,16 +27,15 @@ pub struct Osp {
 }
 
 /// The file name next to the FMU: `<modelName>_OspModelDescription.xml`.
-pub fn file_name(info: &ModelInfo) -> String {
-    format!("{}_OspModelDescription.xml", info.model_identifier)
+pub fn file_name(model_identifier: &str) -> String {
+    format!("{model_identifier}_OspModelDescription.xml")
 }
 
-/// The OSP model description of `info`, or None when the model declares no groups. Panics on
-/// a group variable missing from the table (a programming error every test catches).
-pub fn osp_model_description(info: &ModelInfo) -> Option<String> {
-    let osp = info.osp?;
+/// The OSP model description of the groups `osp` of a model with this table. Panics on a group
+/// variable missing from the table (a programming error every test catches).
+pub fn osp_model_description(table: &VariableTable, osp: &Osp) -> String {
     let unit = |name: &str| {
-        info.table
+        table
             .by_name(name)
             .unwrap_or_else(|| panic!("OSP group variable {name} is not in the table"))
             .unit
@@ -75,5 +73,5 @@ pub fn osp_model_description(info: &ModelInfo) -> Option<String> {
         let _ = writeln!(s, "        </{}>", g.element);
     }
     s.push_str("    </VariableGroups>\n</OspModelDescription>\n");
-    Some(s)
+    s
 }

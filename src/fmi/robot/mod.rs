@@ -26,8 +26,7 @@ mod table;
 use codec::{read_outputs, write_outputs};
 use table::{tables, value, Settings, Slot};
 
-/// The model identifier: the .fmu and .so base name.
-pub const MODEL_IDENTIFIER: &str = "TwoStageCableRobot";
+pub use table::MODEL_IDENTIFIER;
 
 /// One instance of the cable robot model.
 #[derive(Debug)]

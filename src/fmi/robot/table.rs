@@ -4,7 +4,6 @@
 
 #![allow(clippy::needless_range_loop)] // one index runs over several parallel arrays
 
-use super::MODEL_IDENTIFIER;
 use crate::fmi::model::ModelInfo;
 use crate::fmi::osp::{Osp, OspGroup};
 use crate::fmi::variables::{Causality, Value, Variable, VariableTable};
@@ -14,6 +13,9 @@ use crate::rotator::estimator::DerivativeSource;
 use crate::sim::table::{output_rows, Kind, OutputRow};
 use crate::table::Scalar;
 use std::sync::OnceLock;
+
+/// The model identifier: the .fmu and .so base name.
+pub const MODEL_IDENTIFIER: &str = "TwoStageCableRobot";
 
 use crate::names::{
     BODIES, POSE, POSE_ACCS as POSE_ACC, POSE_RATES as POSE_RATE, ROTATOR_ACCS as ACCS,
