@@ -3,8 +3,8 @@
 //! a bound, cold (no warm start) and warm (the same held set as the last call). Run with
 //! `cargo bench --bench allocation`.
 
-use cablerobot::allocation::{AllocationSettings, Allocator};
-use cablerobot::kinematics::{structure_matrix, Configuration, StructureMatrix, Vector12};
+use cablerobot::control::allocation::{AllocationSettings, Allocator};
+use cablerobot::plant::kinematics::{structure_matrix, Configuration, StructureMatrix, Vector12};
 use cablerobot::params::{paper_set_point, Params};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;

@@ -3,10 +3,10 @@
 //! solver, the end-effector's priority, warm start equal to cold start, no heap allocation per
 //! call, and parameters refused by name.
 
-use cablerobot::allocation::{
+use cablerobot::control::allocation::{
     AllocationError, AllocationSettings, AllocationSettingsError, Allocator,
 };
-use cablerobot::kinematics::{
+use cablerobot::plant::kinematics::{
     structure_matrix, Configuration, Matrix12, StructureMatrix, Vector12,
 };
 use cablerobot::params::{paper_set_point, Params};
@@ -122,7 +122,7 @@ fn normal_equations(
 /// Whether the end-effector rows can be met exactly within the bounds: the pulley tensions are
 /// fixed by them (lower block square), so they must lie in [lo, hi].
 fn effector_reachable(j: &StructureMatrix, w: &Vector12, lo: f64, hi: f64) -> bool {
-    let wc: cablerobot::kinematics::Vector6 = w.fixed_rows::<6>(6).into_owned();
+    let wc: cablerobot::plant::kinematics::Vector6 = w.fixed_rows::<6>(6).into_owned();
     let tp = j.lower.lu().solve(&wc).unwrap();
     tp.iter().all(|t| *t >= lo && *t <= hi)
 }
@@ -292,7 +292,7 @@ fn assert_kkt(
     j: &StructureMatrix,
     w: &Vector12,
     s: &AllocationSettings,
-    a: &cablerobot::allocation::Allocation,
+    a: &cablerobot::control::allocation::Allocation,
 ) {
     let (lo, hi) = s.bounds();
     let (h, f) = normal_equations(j, w, s);

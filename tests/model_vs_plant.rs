@@ -7,14 +7,13 @@
 //!   a_B = x_ddot_A + R_A (x_ddot_b + alpha_A x x_b + w_A x (w_A x x_b) + 2 w_A x x_dot_b),
 //!   alpha_BN = R_A (alpha_A + R_AB (dP dPsi + P ddPsi) + w_A x R_AB P dPsi),
 //! and compared with the plant's dv/dt and R_B dw/dt. Agreement to 1e-9 relative tests both the
-//! plant and the paper's derivation (with the errata of paper-notes.md applied).
+//! plant and the paper's derivation (with the errata of docs/errata.md applied).
 
-use cablerobot::kinematics::{
-    euler_rate_matrix, euler_rate_matrix_dot, rotation_zyx, Configuration, Vector12,
-};
-use cablerobot::model::{disturbance, RotatorFrameModel};
+use cablerobot::control::model::{disturbance, RotatorFrameModel};
+use cablerobot::euler::{euler_rate_matrix, euler_rate_matrix_dot, rotation_zyx};
 use cablerobot::params::{paper_set_point, Params};
-use cablerobot::plant::{Plant, PlantState, RelativeState};
+use cablerobot::plant::kinematics::{Configuration, Vector12};
+use cablerobot::plant::{PlantState, RelativeState};
 use cablerobot::rotator::{RotatorFrame, RotatorMotion};
 use nalgebra::Vector3;
 use rand::{Rng, SeedableRng};
@@ -54,7 +53,7 @@ fn random_case(rng: &mut ChaCha8Rng) -> (RelativeState, RotatorMotion, Vector12)
 #[test]
 fn rotator_frame_model_and_inertial_plant_give_the_same_accelerations() {
     let params = Params::default();
-    let plant = Plant::new(&params);
+    let plant = params.plant();
     let mut rng = ChaCha8Rng::seed_from_u64(2024);
     let mut worst = 0.0f64;
     for case in 0..500 {

@@ -6,7 +6,7 @@
 //! ```
 //!
 //! Writes `DIR/trajectory.csv` (a `time` column and the FMU's output names) and
-//! `DIR/summary.json` (see `cablerobot::summary`), and prints a summary: tension range, slack
+//! `DIR/summary.json` (see `cablerobot::runner::summary`), and prints a summary: tension range, slack
 //! events and the steady tracking error. A run longer than a second shows a progress bar on
 //! stderr when stderr is a terminal.
 //!
@@ -14,8 +14,8 @@
 //! summary and the trajectory up to that instant are written, and the summary says why);
 //! 2 bad input (usage, scenario file, parameters); 1 any other failure (e.g. writing files).
 
-use cablerobot::scenario::{output_columns, output_values, Motion, Scenario, ScenarioError};
-use cablerobot::summary::SummaryBuilder;
+use cablerobot::runner::scenario::{output_columns, output_values, Motion, Scenario, ScenarioError};
+use cablerobot::runner::summary::SummaryBuilder;
 use cablerobot::StepError;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::fs::File;

@@ -8,7 +8,7 @@
 //! modelDescription/modelDescription.xml, docs/variables.md, docs/ship-variables.md and the
 //! variable tables in README.md instead.
 
-use cablerobot::fmi::{docs, model, robot, xml};
+use cablerobot::fmi::{docs, osp, registry, robot, xml};
 use std::io::Write;
 use std::path::PathBuf;
 use zip::write::SimpleFileOptions;
@@ -17,6 +17,9 @@ fn fail(msg: String) -> ! {
     eprintln!("fmu-package: {msg}");
     std::process::exit(1)
 }
+
+/// Where the OSP model descriptions of the examples live (the plain and the feedback system).
+const OSP_DIRS: [&str; 2] = ["examples/osp", "examples/osp/feedback"];
 
 fn main() {
     let mut args = std::env::args().skip(1);
@@ -52,7 +55,8 @@ fn main() {
         }
     }
     if write_md {
-        let entry = model::find_by_identifier(robot::MODEL_IDENTIFIER).expect("robot registered");
+        let entry =
+            registry::find_by_identifier(robot::MODEL_IDENTIFIER).expect("robot registered");
         let info = (entry.info)();
         for (path, text) in [
             (
@@ -69,19 +73,23 @@ fn main() {
             std::fs::write(&p, text).unwrap_or_else(|e| fail(format!("{path}: {e}")));
             println!("wrote {path}");
         }
-        let ship = model::find_by_identifier("ShipMotion").map(|e| (e.info)());
+        let ship = registry::find_by_identifier("ShipMotion").map(|e| (e.info)());
         if let Some(ship) = ship {
             std::fs::write("docs/ship-variables.md", docs::markdown_table(ship))
                 .unwrap_or_else(|e| fail(format!("docs/ship-variables.md: {e}")));
             println!("wrote docs/ship-variables.md");
         }
-        let readme = std::fs::read_to_string("README.md")
-            .unwrap_or_else(|e| fail(format!("README.md: {e}")));
-        let infos: Vec<_> = std::iter::once(info).chain(ship).collect();
-        let updated = docs::splice_readme(&readme, &docs::readme_section(&infos))
-            .unwrap_or_else(|| fail("README.md has no generated-variables markers".into()));
-        std::fs::write("README.md", updated).unwrap_or_else(|e| fail(format!("README.md: {e}")));
-        println!("wrote the variable tables in README.md");
+        for entry in registry::registry() {
+            let info = (entry.info)();
+            let Some(text) = info.osp_description() else {
+                continue;
+            };
+            for dir in OSP_DIRS {
+                let path = format!("{dir}/{}", osp::file_name(info.model_identifier));
+                std::fs::write(&path, &text).unwrap_or_else(|e| fail(format!("{path}: {e}")));
+                println!("wrote {path}");
+            }
+        }
         return;
     }
     let so = std::fs::read(&lib).unwrap_or_else(|e| {
@@ -99,7 +107,7 @@ fn main() {
         })
     });
     std::fs::create_dir_all(&out).unwrap_or_else(|e| fail(format!("{}: {e}", out.display())));
-    for entry in model::registry() {
+    for entry in registry::registry() {
         let info = (entry.info)();
         let id = info.model_identifier;
         let path = out.join(format!("{id}.fmu"));

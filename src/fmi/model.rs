@@ -6,29 +6,84 @@
 //! communication-point bookkeeping, the FMU-state envelope (version, GUID, checksum) and the
 //! FMI logger. The model only sees typed, already-checked calls.
 //!
-//! One shared library serves every model in [`registry`]: `fmi2Instantiate` picks the model
-//! whose GUID it is given. Adding a model is one line in [`registry`].
+//! One shared library serves every model in [`super::registry`]: `fmi2Instantiate` picks the
+//! model whose GUID it is given.
 
-use super::variables::VariableTable;
-use crate::log::LogLevel;
+use super::variables::{Value, VarType, VariableTable};
 
-/// Why a model refused a call. The glue turns it into `fmi2Error` (or `fmi2Discard`) and a
-/// logger message carrying the text.
+/// Why a model refused a call, with the values involved. The glue turns it into a status and
+/// a logger message only at the C boundary: `fmi2Discard` when [`ModelError::is_discard`],
+/// `fmi2Error` otherwise.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ModelError {
-    /// The call is refused; the model's state is unchanged. Becomes `fmi2Error`.
+    /// No variable has this value reference.
+    #[error("unknown value reference {0}")]
+    UnknownReference(u32),
+    /// The variable is of another type than the call's.
+    #[error("{name} is a {}, not a {}", .actual.name(), .wanted.name())]
+    WrongType {
+        /// The variable.
+        name: String,
+        /// The call's type.
+        wanted: VarType,
+        /// The variable's type.
+        actual: VarType,
+    },
+    /// The variable is not writable (an output or a calculated parameter).
+    #[error("{0} cannot be set")]
+    NotSettable(String),
+    /// `fmi2SetRealInputDerivatives` on a variable that takes none.
+    #[error("input derivatives are not accepted for {0}")]
+    NoInputDerivatives(String),
+    /// `fmi2SetRealInputDerivatives` of an order other than 1 or 2.
+    #[error("derivative order {order} of {name} is not supported (orders 1 and 2 are)")]
+    DerivativeOrder {
+        /// The variable.
+        name: String,
+        /// The order given.
+        order: u32,
+    },
+    /// The robot's parameters do not validate.
+    #[error("parameters refused: {0}")]
+    Params(#[from] crate::params::ParamError),
+    /// The ship's sea state or response does not validate.
+    #[error("parameters refused: {0}")]
+    Sea(#[from] crate::sea::SeaError),
+    /// An integer parameter picks no known option.
+    #[error("parameters refused: invalid {name} = {value}: {options}")]
+    Option {
+        /// The parameter.
+        name: &'static str,
+        /// Its value.
+        value: i32,
+        /// The valid values.
+        options: &'static str,
+    },
+    /// `fmi2DoStep` before initialization ended.
+    #[error("fmi2DoStep before initialization")]
+    NotInitialized,
+    /// The step failed (a geometry breakdown is a discard, see [`ModelError::is_discard`]).
     #[error("{0}")]
-    Error(String),
-    /// The step could not be completed but the model is intact (`fmi2Discard`): the host may
-    /// read outputs, restore a saved state, reset or terminate.
+    Step(#[from] crate::sim::StepError),
+    /// A prescribed motion is not finite at this time (s).
+    #[error("the ship motion at t = {0} s is not finite")]
+    NonFiniteMotion(f64),
+    /// A serialized FMU state could not be read.
     #[error("{0}")]
-    Discard(String),
+    State(#[from] super::state::StateError),
+    /// A serialized FMU state was read but its simulation refused it.
+    #[error("serialized FMU state refused: {0}")]
+    Restore(crate::sim::StepError),
 }
 
 impl ModelError {
-    /// An `Error` with this message.
-    pub fn error(msg: impl Into<String>) -> Self {
-        Self::Error(msg.into())
+    /// Whether the model is intact and the host may go on (`fmi2Discard`): read outputs,
+    /// restore a saved state, reset or terminate. Otherwise the call is an `fmi2Error`.
+    pub fn is_discard(&self) -> bool {
+        matches!(
+            self,
+            ModelError::Step(crate::sim::StepError::Geometry { .. })
+        )
     }
 }
 
@@ -81,17 +136,6 @@ impl Category {
             Category::Error => "Refused calls and failed steps, with the offending value",
             Category::Fatal => "Fatal errors: the instance is unusable",
             Category::Debug => "Verbose diagnostics",
-        }
-    }
-
-    /// Severity for the MCAP `/log` topic.
-    pub fn level(self) -> LogLevel {
-        match self {
-            Category::Events => LogLevel::Info,
-            Category::Warning => LogLevel::Warning,
-            Category::Error => LogLevel::Error,
-            Category::Fatal => LogLevel::Fatal,
-            Category::Debug => LogLevel::Debug,
         }
     }
 }
@@ -160,32 +204,74 @@ pub trait Model: Send {
     /// The same description as [`Model::info`], through the trait object.
     fn model_info(&self) -> &'static ModelInfo;
 
+    /// Reads variable `vr`: the one dispatch of a model's getters.
+    fn get_value(&mut self, vr: u32) -> Result<Value, ModelError>;
+
+    /// Writes variable `vr`: the one dispatch of a model's setters.
+    fn set_value(&mut self, vr: u32, value: Value) -> Result<(), ModelError>;
+
     /// Reads a Real variable.
-    fn get_real(&mut self, vr: u32) -> Result<f64, ModelError>;
+    fn get_real(&mut self, vr: u32) -> Result<f64, ModelError> {
+        match self.get_value(vr)? {
+            Value::Real(x) => Ok(x),
+            other => Err(self.wrong_type(vr, VarType::Real, &other)),
+        }
+    }
     /// Reads an Integer variable.
-    fn get_integer(&mut self, vr: u32) -> Result<i32, ModelError>;
+    fn get_integer(&mut self, vr: u32) -> Result<i32, ModelError> {
+        match self.get_value(vr)? {
+            Value::Integer(i) => Ok(i),
+            other => Err(self.wrong_type(vr, VarType::Integer, &other)),
+        }
+    }
     /// Reads a Boolean variable.
-    fn get_boolean(&mut self, vr: u32) -> Result<bool, ModelError>;
+    fn get_boolean(&mut self, vr: u32) -> Result<bool, ModelError> {
+        match self.get_value(vr)? {
+            Value::Boolean(b) => Ok(b),
+            other => Err(self.wrong_type(vr, VarType::Boolean, &other)),
+        }
+    }
     /// Reads a String variable.
-    fn get_string(&mut self, vr: u32) -> Result<String, ModelError>;
+    fn get_string(&mut self, vr: u32) -> Result<String, ModelError> {
+        match self.get_value(vr)? {
+            Value::String(s) => Ok(s),
+            other => Err(self.wrong_type(vr, VarType::String, &other)),
+        }
+    }
 
     /// Writes a Real variable.
-    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), ModelError>;
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), ModelError> {
+        self.set_value(vr, Value::Real(value))
+    }
     /// Writes an Integer variable.
-    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), ModelError>;
+    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), ModelError> {
+        self.set_value(vr, Value::Integer(value))
+    }
     /// Writes a Boolean variable.
-    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), ModelError>;
+    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), ModelError> {
+        self.set_value(vr, Value::Boolean(value))
+    }
     /// Writes a String variable.
-    fn set_string(&mut self, vr: u32, value: &str) -> Result<(), ModelError>;
+    fn set_string(&mut self, vr: u32, value: &str) -> Result<(), ModelError> {
+        self.set_value(vr, Value::String(value.to_owned()))
+    }
+
+    /// The error of a `wanted`-typed call on variable `vr`, whose value `got` is of another type.
+    fn wrong_type(&self, vr: u32, wanted: VarType, got: &Value) -> ModelError {
+        ModelError::WrongType {
+            name: self.model_info().table.name(vr),
+            wanted,
+            actual: got.var_type(),
+        }
+    }
 
     /// `fmi2SetRealInputDerivatives`: the `order`-th (1 or 2) time derivative of a Real input
     /// at the current communication point. The default refuses.
     fn set_input_derivative(&mut self, vr: u32, order: u32, value: f64) -> Result<(), ModelError> {
         let _ = (order, value);
-        Err(ModelError::error(format!(
-            "input derivatives are not supported for {}",
-            self.model_info().table.name(vr)
-        )))
+        Err(ModelError::NoInputDerivatives(
+            self.model_info().table.name(vr),
+        ))
     }
 
     /// `fmi2EnterInitializationMode`, after `fmi2SetupExperiment`.
@@ -238,6 +324,11 @@ pub struct ModelInfo {
     pub default_experiment: (f64, f64, f64),
     /// `canInterpolateInputs` (and input derivatives of order 1 and 2).
     pub can_interpolate_inputs: bool,
+    /// The model's own sections of `documentation/index.html` (HTML, between the heading and
+    /// the variable tables).
+    pub documentation: &'static str,
+    /// The OSP variable groups, when the model has any.
+    pub osp: Option<super::osp::Osp>,
 }
 
 impl ModelInfo {
@@ -257,54 +348,28 @@ impl ModelInfo {
             guid,
             default_experiment,
             can_interpolate_inputs,
+            documentation: "",
+            osp: None,
         }
     }
-}
 
-/// One entry of the registry: a model's description and its constructor.
-#[derive(Clone, Copy)]
-pub struct ModelEntry {
-    /// The model's description.
-    pub info: fn() -> &'static ModelInfo,
-    /// Creates an instance.
-    pub create: fn(&InstanceContext) -> Result<Box<dyn Model>, ModelError>,
-}
-
-impl ModelEntry {
-    /// The entry of model type `M`.
-    pub fn of<M: Model + 'static>() -> Self {
-        Self {
-            info: M::info,
-            create: |ctx| Ok(Box::new(M::instantiate(ctx)?)),
-        }
+    /// The OSP model description (`<modelName>_OspModelDescription.xml`), when the model has
+    /// OSP variable groups.
+    pub fn osp_description(&self) -> Option<String> {
+        self.osp
+            .as_ref()
+            .map(|o| super::osp::osp_model_description(&self.table, o))
     }
-}
 
-impl std::fmt::Debug for ModelEntry {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("ModelEntry")
-            .field("model_identifier", &(self.info)().model_identifier)
-            .finish()
+    /// With these OSP variable groups.
+    pub fn with_osp(mut self, osp: super::osp::Osp) -> Self {
+        self.osp = Some(osp);
+        self
     }
-}
 
-/// Every model this library serves. `fmi2Instantiate` searches it by GUID; `fmu-package`
-/// writes one .fmu per entry.
-pub fn registry() -> Vec<ModelEntry> {
-    vec![
-        ModelEntry::of::<super::robot::CableRobot>(),
-        ModelEntry::of::<super::ship::ShipMotion>(),
-    ]
-}
-
-/// The registered model with this GUID.
-pub fn find_by_guid(guid: &str) -> Option<ModelEntry> {
-    registry().into_iter().find(|e| (e.info)().guid == guid)
-}
-
-/// The registered model with this identifier.
-pub fn find_by_identifier(id: &str) -> Option<ModelEntry> {
-    registry()
-        .into_iter()
-        .find(|e| (e.info)().model_identifier == id)
+    /// With these sections of `documentation/index.html` (HTML).
+    pub fn with_documentation(mut self, html: &'static str) -> Self {
+        self.documentation = html;
+        self
+    }
 }

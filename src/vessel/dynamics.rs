@@ -1,7 +1,7 @@
 //! The vessel as a dynamic system: wave response, load response, crane-point motion.
 
 use super::{Coefficients, VesselError, VesselParams};
-use crate::kinematics::rotation_zyx;
+use crate::euler::rotation_zyx;
 use crate::rotator::{RotatorFrame, RotatorMotion};
 use crate::sea::{Dof, SeaState, ShipMotion, ShipResponse};
 use nalgebra::{Complex, Vector3};

@@ -80,7 +80,7 @@
 //! Everything is fixed-size (no heap allocation per call), single-threaded and free of
 //! data-dependent randomness, so the result is bit-for-bit reproducible.
 
-use crate::kinematics::{KinematicsError, StructureMatrix, Vector12, CABLES};
+use crate::plant::kinematics::{KinematicsError, StructureMatrix, Vector12, CABLES};
 use thiserror::Error;
 
 /// Default weight of the end-effector rows (6-11) on the squared residual.

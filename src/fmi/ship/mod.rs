@@ -18,8 +18,9 @@
 //! reference point; roll and pitch then move it in all three axes.
 
 use super::model::{Experiment, InstanceContext, MessageSink, Model, ModelError, ModelInfo};
+use super::osp::{Osp, OspGroup};
 use super::state::{Reader, StateError, Writer};
-use super::variables::{Causality, Initial, Value, Variable, VariableTable};
+use super::variables::{Causality, Initial, Value, VarType, Variable, VariableTable};
 use crate::rotator::{RotatorMotion, Sinusoid, SinusoidalMotion};
 use crate::sea::{self, Dof, SeaState, ShipResponse, Spectrum};
 use nalgebra::Vector3;
@@ -121,13 +122,15 @@ impl ShipParams {
 
     /// The motion these parameters describe, or the error naming the refused value.
     fn motion(&self) -> Result<sea::ShipMotion, ModelError> {
-        let refused = |e: sea::SeaError| ModelError::error(format!("parameters refused: {e}"));
+        let refused = ModelError::Sea;
         let motion = match self.mode {
             0 => sea::ShipMotion::new(&self.sea_state(), &self.response).map_err(refused)?,
             1 => sea::ShipMotion::paper_heave(),
             2 => {
                 let mut m = SinusoidalMotion::default();
-                for (axis, [amplitude, omega, phase, offset]) in self.sine.iter().copied().enumerate() {
+                for (axis, [amplitude, omega, phase, offset]) in
+                    self.sine.iter().copied().enumerate()
+                {
                     m.offset[axis] = offset;
                     if amplitude != 0.0 {
                         m.axes[axis].push(Sinusoid {
@@ -140,9 +143,11 @@ impl ShipParams {
                 sea::ShipMotion::sinusoidal(m).map_err(refused)?
             }
             other => {
-                return Err(ModelError::error(format!(
-                    "parameters refused: invalid ship.mode = {other}: must be 0 (waves), 1 (paper heave) or 2 (sinusoids)"
-                )))
+                return Err(ModelError::Option {
+                    name: "ship.mode",
+                    value: other,
+                    options: "must be 0 (waves), 1 (paper heave) or 2 (sinusoids)",
+                })
             }
         };
         let [x, y, z] = self.point;
@@ -451,9 +456,75 @@ fn build() -> Tables {
         t,
         (0.0, 20.0, 0.001),
         false,
-    );
+    )
+    .with_documentation(DOCUMENTATION)
+    .with_osp(OSP);
     Tables { info, slots }
 }
+
+/// ShipMotion's sections of documentation/index.html.
+const DOCUMENTATION: &str = r#"<h2>Frames</h2>
+<ul>
+<li>N: inertial NED frame (north, east, down), fixed to the mean ship position.</li>
+<li>The tracked point (the cable robot's rotator) sits at <code>ship.point.x|y|z</code> in ship axes relative to the ship's reference point; its attitude is given as zyx Euler angles roll, pitch, yaw (R = Rz(yaw) Ry(pitch) Rx(roll)).</li>
+</ul>
+<h2>Model</h2>
+<p>The FMU has no inputs: the motion is a function of time and the parameters, evaluated exactly at each communication point (pose, Euler rates and accelerations are analytic derivatives of the same sum). <code>ship.mode</code> picks the source:</p>
+<ul>
+<li>0: irregular waves from the sea state <code>sea.*</code> (JONSWAP or Pierson-Moskowitz spectrum, split into components whose frequencies and phases come from <code>sea.seed</code>) through the heave, roll and pitch response amplitude operators <code>rao.*</code>;</li>
+<li>1: the paper's heave, down = 1 m sin(0.5 pi t), nothing else;</li>
+<li>2: one sinusoid per axis, <code>sine.&lt;axis&gt;.offset + sine.&lt;axis&gt;.amplitude sin(sine.&lt;axis&gt;.omega t + sine.&lt;axis&gt;.phase)</code>.</li>
+</ul>
+<p>Roll and pitch move the tracked point in all three axes. The <code>stats.*</code> calculated parameters give the theoretical standard deviations of the motion.</p>
+<h2>Connections</h2>
+<p>The outputs carry the names of the cable robot's rotator inputs (<code>rotator.north</code>, ..., <code>rotator.yaw_acc</code>), so every connection in a system structure is name to same name; connect the rates and accelerations too, so the robot needs no estimate of them.</p>
+<h2>Logging</h2>
+<p>Messages go to the FMI logger under logEvents, logStatusWarning, logStatusError, logStatusFatal and logDebug (fmi2SetDebugLogging filters them). The model writes no step log of its own.</p>
+"#;
+
+/// The OSP variable groups (examples/osp/ShipMotion_OspModelDescription.xml).
+const OSP: Osp = Osp {
+    comment: " OSP extended model description of ShipMotion.fmu: the 6-DOF motion of a point on the
+     ship (the robot's rotator), in the inertial NED frame N. Angles are zyx Euler angles
+     (roll, pitch, yaw); the angular rates and accelerations are Euler-angle derivatives, not
+     body rates. libcosim finds this file next to the FMU or next to OspSystemStructure.xml. ",
+    groups: &[
+        OspGroup {
+            element: "LinearDisplacement",
+            name: "linear displacement",
+            refs: ["rotator.north", "rotator.east", "rotator.down"],
+        },
+        OspGroup {
+            element: "AngularDisplacement",
+            name: "angular displacement",
+            refs: ["rotator.roll", "rotator.pitch", "rotator.yaw"],
+        },
+        OspGroup {
+            element: "LinearVelocity",
+            name: "linear velocity",
+            refs: ["rotator.v_north", "rotator.v_east", "rotator.v_down"],
+        },
+        OspGroup {
+            element: "AngularVelocity",
+            name: "angular velocity",
+            refs: [
+                "rotator.roll_rate",
+                "rotator.pitch_rate",
+                "rotator.yaw_rate",
+            ],
+        },
+        OspGroup {
+            element: "LinearAcceleration",
+            name: "linear acceleration",
+            refs: ["rotator.a_north", "rotator.a_east", "rotator.a_down"],
+        },
+        OspGroup {
+            element: "AngularAcceleration",
+            name: "angular acceleration",
+            refs: ["rotator.roll_acc", "rotator.pitch_acc", "rotator.yaw_acc"],
+        },
+    ],
+};
 
 fn tables() -> &'static Tables {
     static T: OnceLock<Tables> = OnceLock::new();
@@ -499,11 +570,20 @@ impl ShipMotion {
             .slots
             .get(vr as usize)
             .copied()
-            .ok_or_else(|| ModelError::error(format!("unknown value reference {vr}")))
+            .ok_or(ModelError::UnknownReference(vr))
     }
 
     fn name(vr: u32) -> String {
         tables().info.table.name(vr)
+    }
+
+    /// A call of type `wanted` on variable `vr` of another type.
+    fn type_error(vr: u32, wanted: VarType) -> ModelError {
+        ModelError::WrongType {
+            name: Self::name(vr),
+            wanted,
+            actual: tables().info.table.get(vr).map_or(wanted, |v| v.var_type),
+        }
     }
 
     /// The motion, built from the parameters when needed.
@@ -557,9 +637,7 @@ impl ShipMotion {
             self.last_sample = Some((t, m));
             Ok(m)
         } else {
-            Err(ModelError::error(format!(
-                "the ship motion at t = {t} s is not finite: {m:?}"
-            )))
+            Err(ModelError::NonFiniteMotion(t))
         }
     }
 
@@ -570,7 +648,7 @@ impl ShipMotion {
                 Slot::Real(f) => w.f64(*f(&mut p)),
                 Slot::RealAt(f, i) => w.f64(*f(&mut p, i)),
                 Slot::Int(f) => w.i32(*f(&mut p)),
-                _ => {}
+                Slot::Motion(_) | Slot::Elevation | Slot::Std(_) => {}
             }
         }
     }
@@ -581,7 +659,7 @@ impl ShipMotion {
                 Slot::Real(f) => *f(&mut self.params) = r.f64()?,
                 Slot::RealAt(f, i) => *f(&mut self.params, i) = r.f64()?,
                 Slot::Int(f) => *f(&mut self.params) = r.i32()?,
-                _ => {}
+                Slot::Motion(_) | Slot::Elevation | Slot::Std(_) => {}
             }
         }
         Ok(())
@@ -589,7 +667,7 @@ impl ShipMotion {
 }
 
 fn state_error(e: StateError) -> ModelError {
-    ModelError::error(e.to_string())
+    ModelError::State(e)
 }
 
 impl Model for ShipMotion {
@@ -605,10 +683,11 @@ impl Model for ShipMotion {
         &tables().info
     }
 
-    fn get_real(&mut self, vr: u32) -> Result<f64, ModelError> {
+    fn get_value(&mut self, vr: u32) -> Result<Value, ModelError> {
         Ok(match Self::slot(vr)? {
-            Slot::Real(f) => *f(&mut self.params.clone()),
-            Slot::RealAt(f, i) => *f(&mut self.params.clone(), i),
+            Slot::Real(f) => Value::Real(*f(&mut self.params.clone())),
+            Slot::RealAt(f, i) => Value::Real(*f(&mut self.params.clone(), i)),
+            Slot::Int(f) => Value::Integer(*f(&mut self.params.clone())),
             Slot::Motion(k) => {
                 let m = self.sample()?;
                 let v = [
@@ -619,87 +698,31 @@ impl Model for ShipMotion {
                     m.acceleration,
                     m.attitude_acc,
                 ][k / 3];
-                v[k % 3]
+                Value::Real(v[k % 3])
             }
             Slot::Elevation => {
                 let t = self.time;
-                self.motion()?.wave_elevation(t)
+                Value::Real(self.motion()?.wave_elevation(t))
             }
-            Slot::Std(dof) => self.std(dof)?,
-            Slot::Int(_) => {
-                return Err(ModelError::error(format!(
-                    "{} is not a Real",
-                    Self::name(vr)
-                )))
-            }
+            Slot::Std(dof) => Value::Real(self.std(dof)?),
         })
     }
 
-    fn get_integer(&mut self, vr: u32) -> Result<i32, ModelError> {
-        match Self::slot(vr)? {
-            Slot::Int(f) => Ok(*f(&mut self.params.clone())),
-            _ => Err(ModelError::error(format!(
-                "{} is not an Integer",
-                Self::name(vr)
-            ))),
-        }
-    }
-
-    fn get_boolean(&mut self, vr: u32) -> Result<bool, ModelError> {
-        Err(ModelError::error(format!(
-            "{} is not a Boolean",
-            Self::name(vr)
-        )))
-    }
-
-    fn get_string(&mut self, vr: u32) -> Result<String, ModelError> {
-        Err(ModelError::error(format!(
-            "{} is not a String",
-            Self::name(vr)
-        )))
-    }
-
-    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), ModelError> {
-        match Self::slot(vr)? {
-            Slot::Real(f) => *f(&mut self.params) = value,
-            Slot::RealAt(f, i) => *f(&mut self.params, i) = value,
-            _ => {
-                return Err(ModelError::error(format!(
-                    "{} cannot be set",
-                    Self::name(vr)
-                )))
+    fn set_value(&mut self, vr: u32, value: Value) -> Result<(), ModelError> {
+        match (Self::slot(vr)?, value) {
+            (Slot::Real(f), Value::Real(x)) => *f(&mut self.params) = x,
+            (Slot::RealAt(f, i), Value::Real(x)) => *f(&mut self.params, i) = x,
+            (Slot::Int(f), Value::Integer(i)) => *f(&mut self.params) = i,
+            (Slot::Real(_) | Slot::RealAt(..), other) => {
+                return Err(Self::type_error(vr, other.var_type()))
+            }
+            (Slot::Int(_), other) => return Err(Self::type_error(vr, other.var_type())),
+            (Slot::Motion(_) | Slot::Elevation | Slot::Std(_), _) => {
+                return Err(ModelError::NotSettable(Self::name(vr)))
             }
         }
         self.invalidate();
         Ok(())
-    }
-
-    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), ModelError> {
-        match Self::slot(vr)? {
-            Slot::Int(f) => *f(&mut self.params) = value,
-            _ => {
-                return Err(ModelError::error(format!(
-                    "{} cannot be set",
-                    Self::name(vr)
-                )))
-            }
-        }
-        self.invalidate();
-        Ok(())
-    }
-
-    fn set_boolean(&mut self, vr: u32, _value: bool) -> Result<(), ModelError> {
-        Err(ModelError::error(format!(
-            "{} cannot be set",
-            Self::name(vr)
-        )))
-    }
-
-    fn set_string(&mut self, vr: u32, _value: &str) -> Result<(), ModelError> {
-        Err(ModelError::error(format!(
-            "{} cannot be set",
-            Self::name(vr)
-        )))
     }
 
     fn enter_initialization(
@@ -716,10 +739,7 @@ impl Model for ShipMotion {
         let motion = self.params.motion()?;
         let first = motion.at(self.start_time);
         if !first.is_finite() {
-            return Err(ModelError::error(format!(
-                "the ship motion at the start time {} s is not finite",
-                self.start_time
-            )));
+            return Err(ModelError::NonFiniteMotion(self.start_time));
         }
         self.set_motion(motion);
         self.time = self.start_time;
@@ -729,14 +749,12 @@ impl Model for ShipMotion {
 
     fn do_step(&mut self, t: f64, h: f64, _log: &mut dyn MessageSink) -> Result<(), ModelError> {
         if !self.initialized {
-            return Err(ModelError::error("fmi2DoStep before initialization"));
+            return Err(ModelError::NotInitialized);
         }
         let end = t + h;
         let m = self.motion()?.at(end);
         if !m.is_finite() {
-            return Err(ModelError::error(format!(
-                "the ship motion at t = {end} s is not finite"
-            )));
+            return Err(ModelError::NonFiniteMotion(end));
         }
         self.time = end;
         Ok(())

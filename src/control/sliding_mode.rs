@@ -1,47 +1,26 @@
-//! The sliding-mode controller of Sec. 3 (Eqs. 27-36), with the errata of paper-notes.md fixed.
+//! The sliding-mode controller of Sec. 3 (Eqs. 27-36), with errata 1-5 and 9 (docs/errata.md) fixed.
 //!
-//! - Sliding surface (Eq. 27, erratum 1: 12-dimensional): s = (x_dot - x_dot_d) + Lambda (x - x_d).
-//! - Control law (Eq. 33, erratum 3: with the desired acceleration, the Lambda x_dot_d term and
+//! - Sliding surface (Eq. 27, erratum 1 (docs/errata.md): 12-dimensional): s = (x_dot - x_dot_d) + Lambda (x - x_d).
+//! - Control law (Eq. 33, erratum 3 (docs/errata.md): with the desired acceleration, the Lambda x_dot_d term and
 //!   the known gravity term):
 //!   T = J^-1 [ F + D_gravity + M ( x_ddot_d - Lambda (x_dot - x_dot_d) - K sat(s / Phi) ) ].
 //!   Then s_dot = -K sat(s / Phi) - M^-1 D_unknown, so s reaches the boundary layer when
-//!   k_i >= sum_j |M^-1_ij| D_bar_j + eta_i (Eq. 31, erratum 4: the sum runs over all 12 j).
-//! - Disturbance bound (Eq. 35, erratum 5: omega^2 = (0.5 pi)^2 for the paper's heave):
+//!   k_i >= sum_j |M^-1_ij| D_bar_j + eta_i (Eq. 31, erratum 4 (docs/errata.md): the sum runs over all 12 j).
+//! - Disturbance bound (Eq. 35, erratum 5 (docs/errata.md): omega^2 = (0.5 pi)^2 for the paper's heave):
 //!   D_bar = m omega_i^2 A_i on the force rows. For rotator roll, pitch and yaw (beyond the
 //!   paper) the bound adds m (alpha_max + omega_max^2) |x_0| on every force row and
 //!   I_max (alpha_max + omega_max^2) on every moment row, a conservative reading of the
 //!   alpha x x + w x (w x x) and I alpha terms of D, with alpha_max = sum of omega_k^2 A_k,
 //!   omega_max = sum of omega_k A_k over the rotation axes and x_0 the initial position.
 //!
-//! With sat() the tracking error is bounded, not zero (erratum 9). Nothing in the law keeps the
+//! With sat() the tracking error is bounded, not zero (erratum 9 (docs/errata.md)). Nothing in the law keeps the
 //! tensions positive: the plant clips them and the step reports it.
 
-use crate::kinematics::{KinematicsError, Matrix12, Vector12};
-use crate::model::RotatorFrameModel;
+use super::model::RotatorFrameModel;
+use super::{ControlLaw, Demand, TargetSample};
 use crate::params::{Params, Switching};
+use crate::plant::kinematics::{KinematicsError, Matrix12, Vector12};
 use crate::plant::RelativeState;
-
-/// The desired trajectory at one instant, in A: x_d, x_dot_d, x_ddot_d.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct TargetSample {
-    /// Desired coordinates x_d.
-    pub x: Vector12,
-    /// Desired rates.
-    pub v: Vector12,
-    /// Desired accelerations.
-    pub a: Vector12,
-}
-
-/// One evaluation of the control law.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Command {
-    /// Commanded tensions (N), before any clipping.
-    pub tension: Vector12,
-    /// Sliding surface s.
-    pub surface: Vector12,
-    /// Tracking error x - x_d.
-    pub error: Vector12,
-}
 
 /// The sliding-mode controller.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -112,15 +91,18 @@ impl SlidingModeController {
             switching: c.switching,
         })
     }
+}
 
-    /// Evaluates the control law at the measured relative state.
+impl ControlLaw for SlidingModeController {
+    /// Eq. 33 with errata 1-5 (docs/errata.md): the wrench
+    /// F + D_gravity + M (x_ddot_d - Lambda (x_dot - x_dot_d) - K sat(s / Phi)).
     #[inline]
-    pub fn command(
+    fn demand(
         &self,
         model: &RotatorFrameModel,
         state: &RelativeState,
         target: &TargetSample,
-    ) -> Result<Command, KinematicsError> {
+    ) -> Demand {
         let error = state.x - target.x;
         let error_rate = state.x_dot - target.v;
         let surface = error_rate + self.lambda.component_mul(&error);
@@ -138,12 +120,15 @@ impl SlidingModeController {
         });
         let accel =
             target.a - self.lambda.component_mul(&error_rate) - self.k.component_mul(&switch);
-        let wrench = model.f + model.d_gravity + model.m_mul(&accel);
-        let tension = model.j.solve(&wrench)?;
-        Ok(Command {
-            tension,
-            surface,
-            error,
-        })
+        Demand {
+            wrench: model.f + model.d_gravity + model.m_mul(&accel),
+            signal: surface,
+        }
+    }
+
+    /// The sliding surface s = (x_dot - x_dot_d) + Lambda (x - x_d) (Eq. 27).
+    #[inline]
+    fn signal(&self, error: &Vector12, error_rate: &Vector12) -> Vector12 {
+        error_rate + self.lambda.component_mul(error)
     }
 }

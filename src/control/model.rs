@@ -13,15 +13,17 @@
 //!   D_O = I_A alpha_A + I_A (w_A x R omega) + (w_A + R omega) x I_A w_A + w_A x R I omega,
 //!   I_A = R I R^T.
 //!
-//! D collects every term that depends on the rotator's motion, gravity included (erratum 6:
+//! D collects every term that depends on the rotator's motion, gravity included (erratum 6 (docs/errata.md):
 //! printed Eq. 34 has the sign of the acceleration term wrong). The controller knows only its
 //! gravity part, so [`RotatorFrameModel`] holds M, F, that part and J, and [`disturbance`]
-//! evaluates the whole of D where it is wanted (the tests). The plant (`plant.rs`) is written
+//! evaluates the whole of D where it is wanted (the tests). The plant ([`crate::plant`]) is written
 //! independently, in the inertial frame with quaternions; the tests show both give the same
 //! accelerations.
 
-use crate::kinematics::{Configuration, EulerTrig, KinematicsError, StructureMatrix, Vector12};
-use crate::params::{Body, Params};
+use crate::euler::EulerTrig;
+use crate::params::Params;
+use crate::plant::kinematics::{Configuration, KinematicsError, StructureMatrix, Vector12};
+use crate::plant::Body;
 use crate::rotator::RotatorFrame;
 use nalgebra::{Matrix3, Vector3};
 
@@ -174,8 +176,8 @@ impl RotatorFrameModel {
     }
 
     /// The full inertia matrix M(x).
-    pub fn m(&self) -> crate::kinematics::Matrix12 {
-        let mut m = crate::kinematics::Matrix12::zeros();
+    pub fn m(&self) -> crate::plant::kinematics::Matrix12 {
+        let mut m = crate::plant::kinematics::Matrix12::zeros();
         for k in 0..2 {
             let o = 6 * k;
             m.fixed_view_mut::<3, 3>(o, o)
