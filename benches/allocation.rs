@@ -4,8 +4,8 @@
 //! `cargo bench --bench allocation`.
 
 use cablerobot::control::allocation::{AllocationSettings, Allocator};
-use cablerobot::plant::kinematics::{structure_matrix, Configuration, StructureMatrix, Vector12};
 use cablerobot::params::{paper_set_point, Params};
+use cablerobot::plant::kinematics::{structure_matrix, Configuration, StructureMatrix, Vector12};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::hint::black_box;

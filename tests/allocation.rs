@@ -6,10 +6,10 @@
 use cablerobot::control::allocation::{
     AllocationError, AllocationSettings, AllocationSettingsError, Allocator,
 };
+use cablerobot::params::{paper_set_point, Params};
 use cablerobot::plant::kinematics::{
     structure_matrix, Configuration, Matrix12, StructureMatrix, Vector12,
 };
-use cablerobot::params::{paper_set_point, Params};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::alloc::{GlobalAlloc, Layout, System};

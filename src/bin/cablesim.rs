@@ -14,7 +14,9 @@
 //! summary and the trajectory up to that instant are written, and the summary says why);
 //! 2 bad input (usage, scenario file, parameters); 1 any other failure (e.g. writing files).
 
-use cablerobot::runner::scenario::{output_columns, output_values, Motion, Scenario, ScenarioError};
+use cablerobot::runner::scenario::{
+    output_columns, output_values, Motion, Scenario, ScenarioError,
+};
 use cablerobot::runner::summary::SummaryBuilder;
 use cablerobot::StepError;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
