@@ -3,16 +3,13 @@
 ROBOT_FMU and SHIP_FMU override the FMU paths (default target/fmu/*.fmu), as in tests/host.
 """
 
-import sys
 import zipfile
 from pathlib import Path
 
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "scripts"))
-
-import cablehost  # noqa: E402
+from cablerobot_host import runs as cablehost
 
 #: (model identifier, FMU path) of every packaged model
 MODELS = {

@@ -8,7 +8,7 @@ import zipfile
 
 from elftools.elf.elffile import ELFFile
 
-import cablehost
+from cablerobot_host import runs as cablehost
 
 BASELINE = tuple(int(p) for p in os.environ.get("GLIBC_BASELINE", "2.17").split("."))
 

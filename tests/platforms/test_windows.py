@@ -21,7 +21,7 @@ import numpy as np
 import pytest
 from mcap.reader import make_reader
 
-import cablehost
+from cablerobot_host import runs as cablehost
 
 HERE = Path(__file__).resolve().parent
 MINGW = "x86_64-w64-mingw32-gcc"
