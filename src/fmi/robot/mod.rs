@@ -50,6 +50,11 @@ pub struct CableRobot {
     pending_warnings: Vec<String>,
     /// Slack and saturation warnings sent so far.
     clip_warnings: u32,
+    /// No rotator input was set before initialization ended: the first step whose rotator
+    /// inputs leave their start values (zero) rebinds the initial state to the rotator motion
+    /// it is given (one-way coupling in hosts that pass outputs to inputs only from the first
+    /// step on).
+    bind_at_first_step: bool,
 }
 
 impl CableRobot {
@@ -75,6 +80,7 @@ impl CableRobot {
             logger: None,
             pending_warnings: Vec::new(),
             clip_warnings: 0,
+            bind_at_first_step: false,
         }
     }
 
@@ -132,6 +138,31 @@ impl CableRobot {
             },
             history,
         )
+    }
+
+    /// Starts the simulation again at `t`, B and C at rest relative to the rotator motion
+    /// given for this first step (their `initial.*` poses in A), and says so.
+    fn bind_to_first_step(&mut self, t: f64, log: &mut dyn MessageSink) -> Result<(), ModelError> {
+        self.history = History::default();
+        self.start_time = t;
+        let sim = self.build_sim()?;
+        let (rot, history) = self.rotator_at(t);
+        self.history = history;
+        self.outputs = Some(*sim.outputs());
+        self.sim = Some(sim);
+        let p = &rot.position;
+        let a = &rot.attitude;
+        log.message(
+            Category::Events,
+            &format!(
+                "no rotator input was set in initialization mode: the initial state binds to the \
+                 rotator motion of the first step at t = {t} s (rotator.north|east|down = \
+                 {:.6}|{:.6}|{:.6} m, roll|pitch|yaw = {:.6}|{:.6}|{:.6} rad), B and C at rest \
+                 relative to A at their initial.* poses",
+                p.x, p.y, p.z, a.x, a.y, a.z
+            ),
+        );
+        Ok(())
     }
 
     fn targets_at(&self, t: f64) -> Targets {
@@ -358,6 +389,7 @@ impl Model for CableRobot {
         let sim = self.build_sim()?;
         let (_, history) = self.rotator_at(self.start_time);
         self.history = history;
+        self.bind_at_first_step = !self.rotator_set.iter().any(|s| *s);
         self.outputs = Some(*sim.outputs());
         self.report = StepReport::default();
         self.sim = Some(sim);
@@ -393,6 +425,12 @@ impl Model for CableRobot {
 
     fn do_step(&mut self, t: f64, h: f64, log: &mut dyn MessageSink) -> Result<(), ModelError> {
         self.flush_warnings(log);
+        // Bind at the first step whose rotator inputs leave their start values (all zero): a
+        // host may pass zeros before its first outputs arrive (fmpy's SSP simulator does).
+        if self.bind_at_first_step && self.rotator_in.iter().any(|x| *x != 0.0) {
+            self.bind_at_first_step = false;
+            self.bind_to_first_step(t, log)?;
+        }
         let (rot, history) = self.rotator_at(t);
         let targets = self.targets_at(t);
         let hold = TaylorHold { t0: t, sample: rot };
@@ -467,6 +505,7 @@ impl Model for CableRobot {
         w.u32(self.report.saturated_count);
         w.bools(&self.report.slack);
         w.bools(&self.report.saturated);
+        w.bool(self.bind_at_first_step);
         w.into_bytes()
     }
 
@@ -526,6 +565,7 @@ impl Model for CableRobot {
         next.report.saturated_count = r.u32().map_err(state_error)?;
         next.report.slack = r.bools().map_err(state_error)?;
         next.report.saturated = r.bools().map_err(state_error)?;
+        next.bind_at_first_step = r.bool().map_err(state_error)?;
         r.finish().map_err(state_error)?;
         if let Some(snap) = snap {
             let mut out = outputs.ok_or_else(|| {

@@ -1,0 +1,128 @@
+"""One-way coupling ShipMotion -> robot in the hosts people use: a plain fmpy loop that passes
+the ship's outputs in initialization mode or only from the first step, and the shipped SSP
+system in fmpy's SSP simulator."""
+
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from conftest import ROOT
+from ctypes import byref
+
+from fmpy import calloc, extract, free, read_model_description
+from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
+                       fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
+from fmpy.logging import addLoggerProxy
+
+STEP = 0.01
+STOP = 30.0
+
+
+class Slave:
+    """An FMU in fmpy's FMU2Slave, variables by name, logger messages kept."""
+
+    def __init__(self, path, name):
+        self.md = read_model_description(str(path))
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.messages = []
+
+        def logger(_env, _name, _status, _category, message):
+            self.messages.append(message.decode(errors="replace"))
+
+        # fmpy's native proxy formats the variadic message before the Python logger sees it
+        self.callbacks = fmi2CallbackFunctions()
+        self.callbacks.logger = fmi2CallbackLoggerTYPE(logger)
+        self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        addLoggerProxy(byref(self.callbacks))
+        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=extract(str(path)),
+                             modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
+        self.fmu.instantiate(callbacks=self.callbacks, loggingOn=True)
+        self.fmu.setupExperiment(startTime=0.0)
+
+    def get(self, names):
+        return self.fmu.getReal([self.vr[n] for n in names])
+
+    def set(self, names, values):
+        self.fmu.setReal([self.vr[n] for n in names], list(values))
+
+    def close(self):
+        self.fmu.terminate()
+        self.fmu.freeInstance()
+
+
+def couple(robot_fmu, ship_fmu, names, seed, in_initialization, stop=STOP):
+    """The ship (sea state 4, `seed`) drives the robot at 10 ms steps; the rows (time, tensions)
+    and the robot's logger messages. Raises on a discard or error status."""
+    ship, robot = Slave(ship_fmu, "ship"), Slave(robot_fmu, "robot")
+    try:
+        ship.fmu.setInteger([ship.vr["sea.seed"]], [seed])
+        robot.fmu.setBoolean([robot.vr["log.enabled"]], [False])
+        rot = list(names.rotator_inputs)
+        for s in (ship, robot):
+            s.fmu.enterInitializationMode()
+        if in_initialization:
+            robot.set(rot, ship.get(rot))
+        for s in (ship, robot):
+            s.fmu.exitInitializationMode()
+        rows, t = [], 0.0
+        for k in range(int(round(stop / STEP))):
+            t = k * STEP
+            robot.set(rot, ship.get(rot))
+            ship.fmu.doStep(t, STEP)
+            robot.fmu.doStep(t, STEP)
+            rows.append([t + STEP, *robot.get(names.tensions)])
+        return np.array(rows), robot.messages
+    finally:
+        ship.close()
+        robot.close()
+
+
+def assert_holds(rows, what):
+    """Finite tensions all through, positive after the controller's start transient (a cable or
+    two may go slack for the first 30 ms when the ship moves at the start, either way)."""
+    tens = rows[:, 1:]
+    assert np.all(np.isfinite(tens)), f"{what}: non-finite tension"
+    late = rows[:, 0] >= 0.1
+    assert tens[late].min() > 0.0, f"{what}: min tension {tens[late].min():.1f} N after 0.1 s"
+
+
+@pytest.mark.parametrize("seed", [0, 2, 4])
+def test_the_robot_holds_when_the_ship_outputs_arrive_only_from_the_first_step(robot_fmu, ship_fmu, names, seed):
+    rows, messages = couple(robot_fmu, ship_fmu, names, seed, in_initialization=False)
+    assert len(rows) == int(round(STOP / STEP)), "a step failed"
+    assert_holds(rows, f"seed {seed}")
+    assert any("binds to the rotator motion of the first step" in m for m in messages), messages[:5]
+
+
+def test_the_robot_holds_when_the_ship_outputs_are_passed_in_initialization(robot_fmu, ship_fmu, names):
+    rows, messages = couple(robot_fmu, ship_fmu, names, 0, in_initialization=True)
+    assert_holds(rows, "seed 0")
+    assert not any("binds to the rotator motion" in m for m in messages), "bound although set in initialization"
+
+
+def test_both_ways_agree_once_bound(robot_fmu, ship_fmu, names):
+    """The bound start is the start the host would have given in initialization mode."""
+    a, _ = couple(robot_fmu, ship_fmu, names, 1, in_initialization=False, stop=5.0)
+    b, _ = couple(robot_fmu, ship_fmu, names, 1, in_initialization=True, stop=5.0)
+    assert np.array_equal(a, b), f"the bound run differs by up to {np.abs(a - b).max()} N"
+
+
+def test_the_shipped_ssp_runs_in_fmpy(robot_fmu, ship_fmu, tmp_path):
+    r = subprocess.run([sys.executable, str(ROOT / "examples/ssp/run_ssp.py"), "--host", "fmpy", "--stop", "10",
+                        "--out", tmp_path, "--robot", robot_fmu, "--ship", ship_fmu],
+                       capture_output=True, text=True, cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    header = (tmp_path / "ssp.csv").read_text().splitlines()[0].split(",")
+    rows = np.loadtxt(tmp_path / "ssp.csv", delimiter=",", skiprows=1)
+    data = {n: rows[:, i] for i, n in enumerate(header)}
+    tens = np.stack([data[n] for n in header if n.startswith("cable[") and n.endswith("].tension")], -1)
+    assert tens.shape[1] == 12 and data["time"][-1] >= 9.99
+    assert np.all(np.isfinite(tens)), "non-finite tension in fmpy's SSP run"
+    settled = data["time"] >= 0.1
+    assert tens[settled].min() > 0.0, f"min tension {tens[settled].min():.1f} N in fmpy's SSP run"
+    # the .ssd's parameters reached the ship: sea state 4 (Hs 1.9 m) heaves the crane point
+    late = data["time"] >= 5.0
+    assert np.ptp(data["rotator.down"][late]) > 0.3
+    assert not list(tmp_path.glob("*.mcap")), "log.enabled = false did not reach the robot"
