@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TwoStageCableRobot" guid="{4a2a1b1d-8829-8a46-6cdd-5a9518a330d7}" description="NIST two-stage cable robot (spreader B and end-effector C hung by 12 cables from a rotator on a moving ship) with the paper&apos;s sliding-mode controller" generationTool="two-stage-cable-robot 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TwoStageCableRobot" guid="{8ab3ddef-514f-6402-3cdf-53d5abb6f842}" description="NIST two-stage cable robot (spreader B and end-effector C hung by 12 cables from a rotator on a moving ship) with the paper&apos;s sliding-mode controller" generationTool="two-stage-cable-robot 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TwoStageCableRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -1044,22 +1044,25 @@
     <ScalarVariable name="rotator.derivatives" valueReference="330" description="Source of the rotator&apos;s rates and accelerations: 0 = the rate/acceleration inputs as given; 1 = fmi2SetRealInputDerivatives on the pose inputs; 2 = finite differences of the pose history; 3 = auto, per axis: inputs if the host set any rate/acceleration input of that axis, else input derivatives if set, else the pose history" causality="parameter" variability="fixed" initial="exact">
       <Integer start="3" min="0" max="3"/>
     </ScalarVariable>
-    <ScalarVariable name="log.enabled" valueReference="331" description="Write the MCAP step log" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotator.window" valueReference="331" description="Window of the pose history&apos;s derivatives (rotator.derivatives = 2, or 3 without rate inputs): 0 = the quadratic through the last three communication points (exact for quadratic motion, no lag; spikes at the kinks of a linearly interpolated pose record); &gt; 0 = the least-squares quadratic over the poses of the last window seconds (at most 128 points), differentiated at the newest: smooths the kinks of a pose record sampled coarser than the step (use 2 to 5 of its sample intervals) at the cost of smoothing motion that changes within the window" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" unit="s" min="0" max="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="log.enabled" valueReference="332" description="Write the MCAP step log" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="log.path" valueReference="332" description="Step log file; empty = &lt;instanceName&gt;.mcap in the working directory" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="log.path" valueReference="333" description="Step log file; empty = &lt;instanceName&gt;.mcap in the working directory" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
-    <ScalarVariable name="log.decimation" valueReference="333" description="Log every Nth communication step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="log.decimation" valueReference="334" description="Log every Nth communication step" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="1"/>
     </ScalarVariable>
-    <ScalarVariable name="log.compression" valueReference="334" description="Chunk compression of the step log: 0 = none (cheapest to write, about 1.1 kB per logged step), 1 = LZ4 (about a third smaller, about three times the logger&apos;s cost)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="log.compression" valueReference="335" description="Chunk compression of the step log: 0 = none (cheapest to write, about 1.1 kB per logged step), 1 = LZ4 (about a third smaller, about three times the logger&apos;s cost)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0" min="0" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="log.scene_rate" valueReference="335" description="Rate of the /scene topic (3D view) in the step log" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="log.scene_rate" valueReference="336" description="Rate of the /scene topic (3D view) in the step log" causality="parameter" variability="fixed" initial="exact">
       <Real start="30" unit="Hz" min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="log.epoch" valueReference="336" description="Unix time (s) that simulation time 0 maps to in the log; 0 = the wall-clock time at instantiation" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="log.epoch" valueReference="337" description="Unix time (s) that simulation time 0 maps to in the log; 0 = the wall-clock time at instantiation" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="s" min="0"/>
     </ScalarVariable>
   </ModelVariables>

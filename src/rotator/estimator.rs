@@ -1,6 +1,17 @@
 //! The rotator's rates and accelerations when a host gives only its pose: where they come from
 //! ([`DerivativeSource`]) and the estimate from the pose at the last communication points
-//! ([`History`], [`estimate`]).
+//! ([`History`], [`estimate`], [`estimate_window`]).
+//!
+//! [`estimate`] differentiates the quadratic through the last three points: exact for a
+//! quadratic, no lag, but a pose record interpolated linearly between coarser samples (fmpy
+//! does so between the rows of an input table) has a kink at every sample, and three points
+//! around a kink give an acceleration spike of (change of slope) / step. [`estimate_window`]
+//! fits a quadratic by least squares over the poses of the last `window` seconds instead and
+//! differentiates it at the newest point: still exact for a quadratic (no lag for motion that
+//! is locally quadratic over the window), the kinks averaged over several samples. The price:
+//! motion that changes within the window (its third derivative) is smoothed, an error of about
+//! jerk * window / 2 in the acceleration, and noise on the newest pose still passes (an
+//! endpoint fit). A window of two to five sample intervals of the record suits.
 
 #![allow(clippy::needless_range_loop)] // one index runs over the six axes of several arrays
 
@@ -31,11 +42,24 @@ impl DerivativeSource {
     }
 }
 
-/// The pose inputs at the last (up to) three communication points, times increasing.
-#[derive(Debug, Clone, Copy, Default)]
+/// How many poses a [`History`] holds at most.
+pub const HISTORY_CAPACITY: usize = 128;
+
+/// The pose inputs at the last (up to [`HISTORY_CAPACITY`]) communication points, times
+/// increasing.
+#[derive(Debug, Clone, Copy)]
 pub struct History {
-    pts: [(f64, [f64; 6]); 3],
+    pts: [(f64, [f64; 6]); HISTORY_CAPACITY],
     len: usize,
+}
+
+impl Default for History {
+    fn default() -> Self {
+        Self {
+            pts: [(0.0, [0.0; 6]); HISTORY_CAPACITY],
+            len: 0,
+        }
+    }
 }
 
 impl History {
@@ -53,13 +77,62 @@ impl History {
             }
             self.len -= 1;
         }
-        if self.len == 3 {
+        if self.len == HISTORY_CAPACITY {
             self.pts.rotate_left(1);
-            self.len = 2;
+            self.len -= 1;
         }
         self.pts[self.len] = (t, pose);
         self.len += 1;
     }
+
+    /// Drops the points older than `t_min`, keeping at least the newest three.
+    pub fn keep_since(&mut self, t_min: f64) {
+        let old = self.points().iter().take_while(|(t, _)| *t < t_min).count();
+        let drop = old.min(self.len.saturating_sub(3));
+        if drop > 0 {
+            self.pts.copy_within(drop..self.len, 0);
+            self.len -= drop;
+        }
+    }
+}
+
+/// Rates and accelerations at the newest point of `h` (times increasing): with `window` > 0
+/// from the least-squares quadratic through the points of the last `window` seconds (at least
+/// three), else (or with fewer than four points in the window) from [`estimate`] of the last
+/// three.
+pub fn estimate_window(h: &[(f64, [f64; 6])], window: f64) -> ([f64; 6], [f64; 6]) {
+    let n = h.len();
+    let Some(&(tn, pn)) = h.last() else {
+        return ([0.0; 6], [0.0; 6]);
+    };
+    let first = h.iter().position(|(t, _)| tn - *t <= window * (1.0 + 1e-9));
+    let first = first.unwrap_or(n).min(n.saturating_sub(3));
+    let pts = &h[first..];
+    if window <= 0.0 || pts.len() < 4 {
+        return estimate(&h[n.saturating_sub(3)..]);
+    }
+    // p(t) = c0 + c1 s + c2 s^2 with s = (t - tn) / scale, normal equations per axis
+    let scale = (tn - pts[0].0).max(f64::MIN_POSITIVE);
+    let mut m = nalgebra::Matrix3::<f64>::zeros();
+    let mut rhs = nalgebra::Matrix3x6::<f64>::zeros();
+    for (t, p) in pts {
+        let s = (t - tn) / scale;
+        let basis = nalgebra::Vector3::new(1.0, s, s * s);
+        m += basis * basis.transpose();
+        for j in 0..6 {
+            rhs.column_mut(j).axpy(p[j] - pn[j], &basis, 1.0);
+        }
+    }
+    let Some(c) = m.cholesky().map(|ch| ch.solve(&rhs)) else {
+        return estimate(&h[n.saturating_sub(3)..]);
+    };
+    let mut v = [0.0; 6];
+    let mut a = [0.0; 6];
+    for j in 0..6 {
+        v[j] = c[(1, j)] / scale;
+        a[j] = 2.0 * c[(2, j)] / (scale * scale);
+    }
+    (v, a)
 }
 
 /// Rates and accelerations at the newest point of `h` (up to 3 points, times increasing) from
@@ -95,6 +168,42 @@ pub fn estimate(h: &[(f64, [f64; 6])]) -> ([f64; 6], [f64; 6]) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn window_fit_is_exact_for_a_quadratic_and_smooths_kinks() {
+        let q = |t: f64| [0.0, 0.0, 1.0 + 2.0 * t + 1.5 * t * t, 0.0, 0.0, 0.0];
+        let mut h = History::default();
+        for k in 0..60 {
+            h.push(k as f64 * 1e-3, q(k as f64 * 1e-3));
+        }
+        h.keep_since(0.059 - 0.03);
+        assert_eq!(h.points().len(), 31);
+        let (v, a) = estimate_window(h.points(), 0.03);
+        assert!((v[2] - (2.0 + 3.0 * 0.059)).abs() < 1e-9, "{}", v[2]);
+        assert!((a[2] - 3.0).abs() < 1e-6, "{}", a[2]);
+        // sin(t) sampled every 10 ms, interpolated linearly, seen every 1 ms
+        let lin = |t: f64| {
+            let k = (t / 0.01).floor();
+            let (t0, t1) = (k * 0.01, (k + 1.0) * 0.01);
+            t0.sin() + (t1.sin() - t0.sin()) * (t - t0) / 0.01
+        };
+        let mut worst3 = 0.0_f64;
+        let mut worst = 0.0_f64;
+        let mut h = History::default();
+        for k in 0..2000 {
+            let t = 1.0 + k as f64 * 1e-3;
+            h.push(t, [lin(t), 0.0, 0.0, 0.0, 0.0, 0.0]);
+            h.keep_since(t - 0.04);
+            if k > 100 {
+                let (_, a3) = estimate(&h.points()[h.points().len() - 3..]);
+                let (_, a) = estimate_window(h.points(), 0.04);
+                worst3 = worst3.max((a3[0] + t.sin()).abs());
+                worst = worst.max((a[0] + t.sin()).abs());
+            }
+        }
+        assert!(worst3 > 1.0, "three points: acceleration error {worst3}");
+        assert!(worst < 0.1, "40 ms window: acceleration error {worst}");
+    }
 
     #[test]
     fn history_estimate_is_exact_for_a_quadratic() {

@@ -126,3 +126,24 @@ def test_the_shipped_ssp_runs_in_fmpy(robot_fmu, ship_fmu, tmp_path):
     late = data["time"] >= 5.0
     assert np.ptp(data["rotator.down"][late]) > 0.3
     assert not list(tmp_path.glob("*.mcap")), "log.enabled = false did not reach the robot"
+
+
+def test_a_pose_record_coarser_than_the_step_gives_the_exact_rate_tensions(robot_fmu, names, paper_run):
+    """The paper's heave as a 10 ms table of rotator.down alone, 1 ms communication steps (fmpy
+    interpolates the table linearly: a kink every 10 ms), derivatives from a 40 ms pose window."""
+    from conftest import PAPER_STOP
+
+    import cablerobot_host as host
+
+    table = host.heave_input(names, PAPER_STOP, dt=0.01, pose_only=True)
+    run = host.simulate(robot_fmu, PAPER_STOP, table, start_values={"rotator.window": 0.04},
+                        outputs=names.tensions)
+    late = paper_run["time"] >= 3.0
+    assert np.allclose(run["time"], paper_run["time"])
+    for n in names.tensions:
+        exact, coarse = paper_run[n][late], run[n][late]
+        rel = np.abs(coarse - exact) / np.abs(exact)
+        assert rel.max() <= 0.02, (
+            f"{n}: differs from the exact-rate run by {100 * rel.max():.2f} % at "
+            f"t = {paper_run['time'][late][rel.argmax()]:.3f} s"
+        )

@@ -13,7 +13,7 @@ use crate::control::TargetSample;
 use crate::log::{LogConfig, LogContext, LogLevel, StepLogger};
 use crate::params::{paper_set_point, Params};
 use crate::plant::kinematics::Vector12;
-use crate::rotator::estimator::{estimate, DerivativeSource, History};
+use crate::rotator::estimator::{estimate_window, DerivativeSource, History, HISTORY_CAPACITY};
 use crate::rotator::{RotatorMotion, TaylorHold};
 use crate::sim::{Outputs, Simulation, SimulationSnapshot, StepError, StepReport, Targets};
 use crate::table::Scalar;
@@ -103,7 +103,9 @@ impl CableRobot {
         pose.copy_from_slice(&self.rotator_in[..6]);
         let mut history = self.history;
         history.push(t, pose);
-        let (est_v, est_a) = estimate(history.points());
+        let window = self.settings.window;
+        history.keep_since(t - window * (1.0 + 1e-9));
+        let (est_v, est_a) = estimate_window(history.points(), window);
         let mode = DerivativeSource::from_i32(self.settings.derivatives);
         let mut rate = [0.0; 6];
         let mut acc = [0.0; 6];
@@ -520,9 +522,9 @@ impl Model for CableRobot {
         next.input_der = r.f64s().map_err(state_error)?;
         next.input_der_set = r.bools().map_err(state_error)?;
         let n = r.u32().map_err(state_error)?;
-        if n > 3 {
+        if n as usize > HISTORY_CAPACITY {
             return Err(state_error(StateError::Invalid(format!(
-                "pose history of {n} points (at most 3)"
+                "pose history of {n} points (at most {HISTORY_CAPACITY})"
             ))));
         }
         for _ in 0..n {

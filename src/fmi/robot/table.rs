@@ -48,6 +48,8 @@ pub(super) struct Tables {
 pub(super) struct Settings {
     /// `rotator.derivatives` (a [`DerivativeSource`] code).
     pub(super) derivatives: i32,
+    /// `rotator.window` (s): the pose history's fit window.
+    pub(super) window: f64,
     pub(super) enabled: bool,
     pub(super) path: String,
     pub(super) decimation: i32,
@@ -130,8 +132,9 @@ macro_rules! setting {
 }
 
 /// The FMU's settings, in table order after the core's parameters.
-pub(super) static SETTINGS: [SettingRow; 7] = [
+pub(super) static SETTINGS: [SettingRow; 8] = [
     setting!("rotator.derivatives", Integer, DerivativeSource::Auto as i32, "", (Some(0.0), Some(3.0)), derivatives, "Source of the rotator's rates and accelerations: 0 = the rate/acceleration inputs as given; 1 = fmi2SetRealInputDerivatives on the pose inputs; 2 = finite differences of the pose history; 3 = auto, per axis: inputs if the host set any rate/acceleration input of that axis, else input derivatives if set, else the pose history"),
+    setting!("rotator.window", Real, 0.0, "s", (Some(0.0), Some(0.1)), window, "Window of the pose history's derivatives (rotator.derivatives = 2, or 3 without rate inputs): 0 = the quadratic through the last three communication points (exact for quadratic motion, no lag; spikes at the kinks of a linearly interpolated pose record); > 0 = the least-squares quadratic over the poses of the last window seconds (at most 128 points), differentiated at the newest: smooths the kinks of a pose record sampled coarser than the step (use 2 to 5 of its sample intervals) at the cost of smoothing motion that changes within the window"),
     setting!("log.enabled", Boolean, true, "", (None, None), enabled, "Write the MCAP step log"),
     setting!("log.path", String, String::new(), "", (None, None), path, "Step log file; empty = <instanceName>.mcap in the working directory"),
     setting!("log.decimation", Integer, 1, "", (Some(1.0), None), decimation, "Log every Nth communication step"),
