@@ -17,9 +17,11 @@ fn generated_variable_docs_are_current() {
         .unwrap()
         .info)();
     let ship = (registry::find_by_identifier("ShipMotion").unwrap().info)();
+    let vessel = (registry::find_by_identifier("Vessel").unwrap().info)();
     for (path, fresh) in [
         ("docs/variables.md", docs::markdown_table(robot)),
         ("docs/ship-variables.md", docs::markdown_table(ship)),
+        ("docs/vessel-variables.md", docs::markdown_table(vessel)),
     ] {
         assert!(
             read(path) == fresh,

@@ -5,7 +5,7 @@
 //! library), binaries/win64/<modelIdentifier>.dll (a copy of the Windows DLL, when `--win-lib`
 //! names one) and documentation/index.html. `make fmu` builds both (docs/platforms.md).
 //! `fmu-package --write-model-description` rewrites the committed
-//! modelDescription/modelDescription.xml, docs/variables.md, docs/ship-variables.md and the
+//! modelDescription/modelDescription.xml, docs/variables.md, docs/ship-variables.md, docs/vessel-variables.md and the
 //! variable tables in README.md instead.
 
 use cablerobot::fmi::{docs, osp, registry, robot, xml};
@@ -73,11 +73,15 @@ fn main() {
             std::fs::write(&p, text).unwrap_or_else(|e| fail(format!("{path}: {e}")));
             println!("wrote {path}");
         }
-        let ship = registry::find_by_identifier("ShipMotion").map(|e| (e.info)());
-        if let Some(ship) = ship {
-            std::fs::write("docs/ship-variables.md", docs::markdown_table(ship))
-                .unwrap_or_else(|e| fail(format!("docs/ship-variables.md: {e}")));
-            println!("wrote docs/ship-variables.md");
+        for (id, path) in [
+            ("ShipMotion", "docs/ship-variables.md"),
+            ("Vessel", "docs/vessel-variables.md"),
+        ] {
+            if let Some(info) = registry::find_by_identifier(id).map(|e| (e.info)()) {
+                std::fs::write(path, docs::markdown_table(info))
+                    .unwrap_or_else(|e| fail(format!("{path}: {e}")));
+                println!("wrote {path}");
+            }
         }
         for entry in registry::registry() {
             let info = (entry.info)();

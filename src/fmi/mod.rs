@@ -18,4 +18,5 @@ pub mod robot;
 pub mod ship;
 pub mod state;
 pub mod variables;
+pub mod vessel;
 pub mod xml;

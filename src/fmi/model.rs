@@ -49,6 +49,10 @@ pub enum ModelError {
     /// The ship's sea state or response does not validate.
     #[error("parameters refused: {0}")]
     Sea(#[from] crate::sea::SeaError),
+    /// The vessel's parameters, load or step were refused (a capsize or a non-finite state is
+    /// a discard, see [`ModelError::is_discard`]).
+    #[error("{0}")]
+    Vessel(#[from] crate::vessel::VesselError),
     /// An integer parameter picks no known option.
     #[error("parameters refused: invalid {name} = {value}: {options}")]
     Option {
@@ -80,9 +84,11 @@ impl ModelError {
     /// Whether the model is intact and the host may go on (`fmi2Discard`): read outputs,
     /// restore a saved state, reset or terminate. Otherwise the call is an `fmi2Error`.
     pub fn is_discard(&self) -> bool {
+        use crate::vessel::VesselError;
         matches!(
             self,
             ModelError::Step(crate::sim::StepError::Geometry { .. })
+                | ModelError::Vessel(VesselError::Capsize { .. } | VesselError::NonFinite { .. })
         )
     }
 }

@@ -36,6 +36,7 @@ pub fn registry() -> Vec<ModelEntry> {
     vec![
         ModelEntry::of::<super::robot::CableRobot>(),
         ModelEntry::of::<super::ship::ShipMotion>(),
+        ModelEntry::of::<super::vessel::Vessel>(),
     ]
 }
 

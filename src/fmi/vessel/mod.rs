@@ -1,0 +1,664 @@
+//! The `Vessel` FMU: the supply vessel of [`crate::vessel`] as a dynamic system that feels the
+//! cable robot's load. Inputs: the load at the crane point (the robot's `rotator.force.*` and
+//! `rotator.moment.*`, NED). Outputs: the crane point's motion with the robot's `rotator.*`
+//! input names, and the reference point's heave, roll and pitch. Parameters: `vessel.*` (the
+//! vessel, [`VesselParams`]) and `sea.*` (the waves, `sea.hs` = 0 for calm water).
+//!
+//! One table ([`ROWS`] and the motion outputs) drives the variables, the getters and setters
+//! and the FMU state.
+
+use super::model::{
+    Category, Experiment, InstanceContext, MessageSink, Model, ModelError, ModelInfo,
+};
+use super::osp::{Osp, OspGroup};
+use super::state::{Reader, StateError, Writer};
+use super::variables::{Causality, Initial, Value, VarType, Variable, VariableTable};
+use crate::names::{ROTATOR_ACCS as ACCS, ROTATOR_AXES as AXES, ROTATOR_RATES as RATES};
+use crate::sea::{SeaState, ShipResponse};
+use crate::vessel::{CraneLoad, Vessel as Dynamics, VesselParams, STATE_LEN};
+use nalgebra::Vector3;
+use std::sync::OnceLock;
+
+/// The model identifier: the .fmu and .so base name.
+pub const MODEL_IDENTIFIER: &str = "Vessel";
+
+/// Every parameter of the model, as set through FMI.
+#[derive(Debug, Clone, PartialEq)]
+struct Config {
+    vessel: VesselParams,
+    hs: f64,
+    tp: f64,
+    heading: f64,
+    seed: i32,
+    components: i32,
+    /// Start at the static equilibrium under the load inputs given in initialization mode.
+    settle: bool,
+}
+
+impl Default for Config {
+    fn default() -> Self {
+        let sea = SeaState::sea_state_4();
+        Self {
+            vessel: VesselParams::supply_vessel(),
+            hs: sea.hs,
+            tp: sea.tp,
+            heading: sea.heading,
+            seed: 0,
+            components: sea.components as i32,
+            settle: true,
+        }
+    }
+}
+
+impl Config {
+    /// The vessel these parameters describe at `t0`: in calm water when `sea.hs` = 0, else in
+    /// the waves of `sea.*` through [`ShipResponse::supply_vessel`]'s quasi-static excitation.
+    fn dynamics(&self, t0: f64) -> Result<Dynamics, ModelError> {
+        if self.hs == 0.0 {
+            return Dynamics::new(self.vessel.clone(), t0).map_err(ModelError::Vessel);
+        }
+        let mut sea = SeaState::new(self.hs, self.tp, self.heading);
+        sea.seed = u64::from(self.seed.max(0) as u32);
+        sea.components = usize::try_from(self.components).unwrap_or(0);
+        Dynamics::in_waves(
+            self.vessel.clone(),
+            &sea,
+            &ShipResponse::supply_vessel(),
+            t0,
+        )
+        .map_err(ModelError::Vessel)
+    }
+}
+
+/// A parameter row: its variable and accessors.
+struct Row {
+    name: &'static str,
+    unit: &'static str,
+    description: &'static str,
+    get: fn(&Config) -> Value,
+    set: fn(&mut Config, Value) -> Result<(), Value>,
+}
+
+macro_rules! real {
+    ($name:literal, $unit:literal, $desc:literal, |$c:ident| $place:expr) => {
+        Row {
+            name: $name,
+            unit: $unit,
+            description: $desc,
+            get: |$c| Value::Real($place),
+            set: |$c, v| match v {
+                Value::Real(x) => {
+                    $place = x;
+                    Ok(())
+                }
+                other => Err(other),
+            },
+        }
+    };
+}
+
+macro_rules! int {
+    ($name:literal, $desc:literal, |$c:ident| $place:expr) => {
+        Row {
+            name: $name,
+            unit: "",
+            description: $desc,
+            get: |$c| Value::Integer($place),
+            set: |$c, v| match v {
+                Value::Integer(x) => {
+                    $place = x;
+                    Ok(())
+                }
+                other => Err(other),
+            },
+        }
+    };
+}
+
+/// The parameters, in table order after the inputs and outputs. Sources and derivations of
+/// the defaults: [`crate::vessel`]'s parameter table (docs/coupling.md).
+static ROWS: [Row; 36] = [
+    real!("vessel.water_density", "kg/m3", "Water density rho (sea water, ITTC standard value)", |c| c.vessel.water_density),
+    real!("vessel.mass", "kg", "Displacement mass m without the crane's load (8,000 t: an 85 m platform supply vessel, L 85 m, B 19 m, d 6.5 m, C_B 0.74)", |c| c.vessel.mass),
+    real!("vessel.waterplane_area", "m2", "Waterplane area A_wp = C_wp L B, C_wp = 0.85; heave stiffness rho g A_wp", |c| c.vessel.waterplane_area),
+    real!("vessel.gm_transverse", "m", "Transverse metacentric height GM_T (> 0; roll period 11 s by the IMO weather criterion's formula); roll stiffness rho g V GM_T", |c| c.vessel.gm_transverse),
+    real!("vessel.gm_longitudinal", "m", "Longitudinal metacentric height GM_L (KB + BM_L - KG by the usual design estimates); pitch stiffness rho g V GM_L", |c| c.vessel.gm_longitudinal),
+    real!("vessel.gyradius.roll", "m", "Dry radius of gyration about the roll axis (0.37 B)", |c| c.vessel.gyradius[0]),
+    real!("vessel.gyradius.pitch", "m", "Dry radius of gyration about the pitch axis (0.25 L)", |c| c.vessel.gyradius[1]),
+    real!("vessel.gyradius.yaw", "m", "Dry radius of gyration about the yaw axis (0.25 L)", |c| c.vessel.gyradius[2]),
+    real!("vessel.added_mass.surge", "kg", "Constant added mass in surge (5 % of m)", |c| c.vessel.added_mass[0]),
+    real!("vessel.added_mass.sway", "kg", "Constant added mass in sway (strip theory, rho pi d^2 / 2 per metre)", |c| c.vessel.added_mass[1]),
+    real!("vessel.added_mass.heave", "kg", "Constant added mass in heave (heave period 7 s of the RAO)", |c| c.vessel.added_mass[2]),
+    real!("vessel.added_mass.roll", "kg.m2", "Constant added inertia in roll (roll period 11 s)", |c| c.vessel.added_mass[3]),
+    real!("vessel.added_mass.pitch", "kg.m2", "Constant added inertia in pitch (pitch period 6.5 s)", |c| c.vessel.added_mass[4]),
+    real!("vessel.added_mass.yaw", "kg.m2", "Constant added inertia in yaw (a22 L^2 / 12)", |c| c.vessel.added_mass[5]),
+    real!("vessel.damping_ratio.surge", "", "Linear damping of surge as a ratio of critical (a DP loop near critical)", |c| c.vessel.damping_ratio[0]),
+    real!("vessel.damping_ratio.sway", "", "Linear damping of sway as a ratio of critical", |c| c.vessel.damping_ratio[1]),
+    real!("vessel.damping_ratio.heave", "", "Linear damping of heave as a ratio of critical (the RAO's zeta3)", |c| c.vessel.damping_ratio[2]),
+    real!("vessel.damping_ratio.roll", "", "Linear damping of roll as a ratio of critical (the RAO's zeta4)", |c| c.vessel.damping_ratio[3]),
+    real!("vessel.damping_ratio.pitch", "", "Linear damping of pitch as a ratio of critical (the RAO's zeta5)", |c| c.vessel.damping_ratio[4]),
+    real!("vessel.damping_ratio.yaw", "", "Linear damping of yaw as a ratio of critical", |c| c.vessel.damping_ratio[5]),
+    real!("vessel.station_period.surge", "s", "Natural period of the station-keeping spring in surge (DP or soft mooring, 100-150 s)", |c| c.vessel.station_period[0]),
+    real!("vessel.station_period.sway", "s", "Natural period of the station-keeping spring in sway", |c| c.vessel.station_period[1]),
+    real!("vessel.station_period.yaw", "s", "Natural period of the station-keeping spring in yaw", |c| c.vessel.station_period[2]),
+    real!("vessel.crane_point.x", "m", "Crane point (the robot's rotator origin) from the reference point (centre of flotation at the waterline), x forward in ship axes", |c| c.vessel.crane_point[0]),
+    real!("vessel.crane_point.y", "m", "Crane point from the reference point, y starboard in ship axes", |c| c.vessel.crane_point[1]),
+    real!("vessel.crane_point.z", "m", "Crane point from the reference point, z down in ship axes (negative: above the waterline)", |c| c.vessel.crane_point[2]),
+    real!("vessel.heel_limit", "rad", "Largest heel or trim a step accepts (deck-edge immersion); beyond it the step ends with fmi2Discard", |c| c.vessel.heel_limit),
+    real!("sea.hs", "m", "Significant wave height Hs; 0 = calm water (default: sea state 4, as ShipMotion)", |c| c.hs),
+    real!("sea.tp", "s", "Peak period Tp of the JONSWAP spectrum", |c| c.tp),
+    real!("sea.heading", "rad", "Direction the waves come from relative to the bow, positive to starboard", |c| c.heading),
+    int!("sea.seed", "Seed of the wave components (the same seed and sea state as ShipMotion give the same waves)", |c| c.seed),
+    int!("sea.components", "Number of regular wave components", |c| c.components),
+    Row {
+        name: "vessel.settle",
+        unit: "",
+        description: "Start at the static equilibrium under the load inputs given in initialization mode (else at the calm-water equilibrium, the load taking effect from the first step)",
+        get: |c| Value::Boolean(c.settle),
+        set: |c, v| match v {
+            Value::Boolean(b) => {
+                c.settle = b;
+                Ok(())
+            }
+            other => Err(other),
+        },
+    },
+    // calculated: get only (set is refused by the glue: causality calculatedParameter)
+    Row {
+        name: "vessel.period.heave",
+        unit: "s",
+        description: "Undamped natural heave period 2 pi sqrt((m + A33) / (rho g A_wp))",
+        get: |c| Value::Real(c.vessel.coefficients().natural_periods()[2]),
+        set: |_, v| Err(v),
+    },
+    Row {
+        name: "vessel.period.roll",
+        unit: "s",
+        description: "Undamped natural roll period 2 pi sqrt((I44 + A44) / (rho g V GM_T))",
+        get: |c| Value::Real(c.vessel.coefficients().natural_periods()[3]),
+        set: |_, v| Err(v),
+    },
+    Row {
+        name: "vessel.period.pitch",
+        unit: "s",
+        description: "Undamped natural pitch period 2 pi sqrt((I55 + A55) / (rho g V GM_L))",
+        get: |c| Value::Real(c.vessel.coefficients().natural_periods()[4]),
+        set: |_, v| Err(v),
+    },
+];
+
+/// How many of [`ROWS`] (the last) are calculated parameters.
+const CALCULATED: usize = 3;
+
+/// The load inputs, in the order force north, east, down, moment north, east, down.
+const LOAD: [&str; 6] = [
+    "rotator.force.north",
+    "rotator.force.east",
+    "rotator.force.down",
+    "rotator.moment.north",
+    "rotator.moment.east",
+    "rotator.moment.down",
+];
+
+/// Where a variable lives.
+#[derive(Debug, Clone, Copy)]
+enum Slot {
+    /// Input: the load, index into [`LOAD`].
+    Load(usize),
+    /// Output: crane point motion, 0..6 pose, 6..12 rates, 12..18 accelerations.
+    Motion(usize),
+    /// Output: the reference point's heave (down), roll, pitch.
+    Reference(usize),
+    /// A row of [`ROWS`].
+    Param(usize),
+}
+
+struct Tables {
+    info: ModelInfo,
+    slots: Vec<Slot>,
+}
+
+fn build() -> Tables {
+    let mut t = VariableTable::new();
+    let mut slots = Vec::new();
+    for (i, n) in LOAD.iter().enumerate() {
+        let (unit, what) = if i < 3 {
+            (
+                "N",
+                "External force on the vessel at the crane point, in N (NED): the robot's",
+            )
+        } else {
+            (
+                "N.m",
+                "External moment on the vessel about the crane point, in N (NED): the robot's",
+            )
+        };
+        t.add(
+            Variable::real(*n, Causality::Input)
+                .start(Value::Real(0.0))
+                .unit(unit)
+                .describe(format!("{what} {n}")),
+        );
+        slots.push(Slot::Load(i));
+    }
+    for (k, names) in [(0, AXES), (6, RATES), (12, ACCS)] {
+        for (i, n) in names.iter().enumerate() {
+            let lin = i < 3;
+            let unit = match (k, lin) {
+                (0, true) => "m",
+                (0, false) => "rad",
+                (6, true) => "m/s",
+                (6, false) => "rad/s",
+                (_, true) => "m/s2",
+                (_, false) => "rad/s2",
+            };
+            let what = match k {
+                0 if lin => format!(
+                    "Crane point (rotator O_A), {} coordinate in N (NED)",
+                    AXES[i]
+                ),
+                0 => format!("Vessel {} angle (zyx Euler)", AXES[i]),
+                6 => format!("Time derivative of rotator.{}", AXES[i]),
+                _ => format!("Second time derivative of rotator.{}", AXES[i]),
+            };
+            t.add(
+                Variable::real(format!("rotator.{n}"), Causality::Output)
+                    .unit(unit)
+                    .describe(what),
+            );
+            slots.push(Slot::Motion(k + i));
+        }
+    }
+    for (i, (n, unit, what)) in [
+        (
+            "vessel.down",
+            "m",
+            "Heave (down) of the reference point from its calm-water equilibrium",
+        ),
+        (
+            "vessel.roll",
+            "rad",
+            "Roll (heel) of the vessel, starboard down",
+        ),
+        ("vessel.pitch", "rad", "Pitch (trim) of the vessel, bow up"),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        t.add(
+            Variable::real(n, Causality::Output)
+                .unit(unit)
+                .describe(what),
+        );
+        slots.push(Slot::Reference(i));
+    }
+    let d = Config::default();
+    for (i, row) in ROWS.iter().enumerate() {
+        let calculated = i >= ROWS.len() - CALCULATED;
+        let start = (row.get)(&d);
+        let mut v = match start {
+            Value::Real(_) => Variable::real(row.name, Causality::Parameter),
+            Value::Integer(_) => Variable::integer(row.name, Causality::Parameter),
+            _ => Variable::boolean(row.name, Causality::Parameter),
+        };
+        if calculated {
+            v = Variable::real(row.name, Causality::CalculatedParameter)
+                .initial(Initial::Calculated);
+        } else {
+            v = v.start(start);
+        }
+        v = v.describe(row.description);
+        if !row.unit.is_empty() {
+            v = v.unit(row.unit);
+        }
+        t.add(v);
+        slots.push(Slot::Param(i));
+    }
+    let info = ModelInfo::new(
+        MODEL_IDENTIFIER,
+        "A platform supply vessel that feels the load: linear 6-DOF seakeeping (mass and added mass, hydrostatic restoring, linear damping, station-keeping springs, wave excitation consistent with ShipMotion's RAOs) driven by the cable robot's load at the crane point, giving the crane point's motion as the robot's rotator inputs",
+        t,
+        (0.0, 20.0, 0.01),
+        false,
+    )
+    .with_documentation(DOCUMENTATION)
+    .with_osp(OSP);
+    Tables { info, slots }
+}
+
+fn tables() -> &'static Tables {
+    static T: OnceLock<Tables> = OnceLock::new();
+    T.get_or_init(build)
+}
+
+/// Vessel's sections of documentation/index.html.
+const DOCUMENTATION: &str = r#"<h2>Model</h2>
+<p>Linear seakeeping of a rigid vessel in six degrees of freedom about its calm-water equilibrium, one equation per degree of freedom j: (M_jj + A_jj) eta_j'' + B_jj eta_j' + C_jj eta_j = F_wave,j(t) + F_load,j, with hydrostatic restoring C33 = rho g A_wp, C44 = rho g V GM_T, C55 = rho g V GM_L, station-keeping springs in surge, sway and yaw (natural periods <code>vessel.station_period.*</code>), damping as ratios of critical. The waves (<code>sea.*</code>, <code>sea.hs</code> = 0 for calm water) excite heave, roll and pitch with the quasi-static part of ShipMotion's RAOs times the stiffness, so that without load the default vessel moves as ShipMotion with the same sea state and seed.</p>
+<p>The load (<code>rotator.force.*</code> in N, <code>rotator.moment.*</code> in N m about the crane point, both in the inertial NED frame: connect the cable robot's outputs of the same names) acts at the crane point <code>vessel.crane_point.*</code> and is held over each step. A load hanging from a crane point at height h above the reference point lowers the roll stiffness by W h: the static heel under a moment M is M / (rho g V GM_T - W h).</p>
+<h2>Initialization</h2>
+<p>With <code>vessel.settle</code> (default) the vessel starts at its static equilibrium under the load inputs given in initialization mode (a host that passes the robot's outputs then starts without a transient); otherwise at the calm-water equilibrium.</p>
+<h2>Errors</h2>
+<p>A vessel that cannot float upright (GM_T or GM_L &lt;= 0, non-positive mass or waterplane area, negative damping, ...) is refused at fmi2ExitInitializationMode with fmi2Error naming the parameter. A heel or trim beyond <code>vessel.heel_limit</code> (a load that would capsize the vessel, or leave the linear model) or a non-finite state ends the step with fmi2Discard and a message; the vessel keeps its state from before the step.</p>
+<h2>Connections</h2>
+<p>The outputs carry the names of the cable robot's rotator inputs; the inputs carry the names of its load outputs: every connection is name to same name (examples/osp/feedback/OspSystemStructure.xml).</p>
+"#;
+
+/// The OSP variable groups (examples/osp/feedback/Vessel_OspModelDescription.xml).
+const OSP: Osp = Osp {
+    comment: " OSP extended model description of Vessel.fmu: the crane point's motion in the
+     inertial NED frame N (zyx Euler angles and their derivatives) and the external load at
+     the crane point (force in N, moment in N m, NED). ",
+    groups: &[
+        OspGroup {
+            element: "LinearDisplacement",
+            name: "linear displacement",
+            refs: ["rotator.north", "rotator.east", "rotator.down"],
+        },
+        OspGroup {
+            element: "AngularDisplacement",
+            name: "angular displacement",
+            refs: ["rotator.roll", "rotator.pitch", "rotator.yaw"],
+        },
+        OspGroup {
+            element: "LinearVelocity",
+            name: "linear velocity",
+            refs: ["rotator.v_north", "rotator.v_east", "rotator.v_down"],
+        },
+        OspGroup {
+            element: "AngularVelocity",
+            name: "angular velocity",
+            refs: [
+                "rotator.roll_rate",
+                "rotator.pitch_rate",
+                "rotator.yaw_rate",
+            ],
+        },
+        OspGroup {
+            element: "LinearAcceleration",
+            name: "linear acceleration",
+            refs: ["rotator.a_north", "rotator.a_east", "rotator.a_down"],
+        },
+        OspGroup {
+            element: "AngularAcceleration",
+            name: "angular acceleration",
+            refs: ["rotator.roll_acc", "rotator.pitch_acc", "rotator.yaw_acc"],
+        },
+        OspGroup {
+            element: "Force",
+            name: "external force",
+            refs: [
+                "rotator.force.north",
+                "rotator.force.east",
+                "rotator.force.down",
+            ],
+        },
+        OspGroup {
+            element: "Torque",
+            name: "external moment",
+            refs: [
+                "rotator.moment.north",
+                "rotator.moment.east",
+                "rotator.moment.down",
+            ],
+        },
+    ],
+};
+
+/// One instance of the vessel model.
+#[derive(Debug, Clone)]
+pub struct Vessel {
+    config: Config,
+    load: [f64; 6],
+    start_time: f64,
+    /// Built at fmi2ExitInitializationMode (or provisionally for getters before).
+    dynamics: Option<Dynamics>,
+    initialized: bool,
+}
+
+fn state_error(e: StateError) -> ModelError {
+    ModelError::State(e)
+}
+
+impl Vessel {
+    fn fresh() -> Self {
+        Self {
+            config: Config::default(),
+            load: [0.0; 6],
+            start_time: 0.0,
+            dynamics: None,
+            initialized: false,
+        }
+    }
+
+    fn slot(vr: u32) -> Result<Slot, ModelError> {
+        tables()
+            .slots
+            .get(vr as usize)
+            .copied()
+            .ok_or(ModelError::UnknownReference(vr))
+    }
+
+    fn name(vr: u32) -> String {
+        tables().info.table.name(vr)
+    }
+
+    fn crane_load(&self) -> CraneLoad {
+        let l = &self.load;
+        CraneLoad::new(
+            Vector3::new(l[0], l[1], l[2]),
+            Vector3::new(l[3], l[4], l[5]),
+        )
+    }
+
+    /// The dynamics, built provisionally (calm start, settled) before initialization ended.
+    fn dynamics(&mut self) -> Result<&Dynamics, ModelError> {
+        if self.dynamics.is_none() {
+            let d = self.start()?;
+            self.dynamics = Some(d);
+        }
+        Ok(self.dynamics.as_ref().expect("set above"))
+    }
+
+    /// The vessel at the start time, settled under the load inputs when `vessel.settle`.
+    fn start(&self) -> Result<Dynamics, ModelError> {
+        let mut d = self.config.dynamics(self.start_time)?;
+        if self.config.settle {
+            d.settle(&self.crane_load()).map_err(ModelError::Vessel)?;
+        }
+        Ok(d)
+    }
+}
+
+impl Model for Vessel {
+    fn info() -> &'static ModelInfo {
+        &tables().info
+    }
+
+    fn instantiate(_ctx: &InstanceContext) -> Result<Self, ModelError> {
+        Ok(Self::fresh())
+    }
+
+    fn model_info(&self) -> &'static ModelInfo {
+        &tables().info
+    }
+
+    fn get_value(&mut self, vr: u32) -> Result<Value, ModelError> {
+        Ok(match Self::slot(vr)? {
+            Slot::Load(i) => Value::Real(self.load[i]),
+            Slot::Param(i) => (ROWS[i].get)(&self.config),
+            Slot::Motion(k) => {
+                let m = self.dynamics()?.crane_motion();
+                let v = [
+                    m.position,
+                    m.attitude,
+                    m.velocity,
+                    m.attitude_rate,
+                    m.acceleration,
+                    m.attitude_acc,
+                ][k / 3];
+                Value::Real(v[k % 3])
+            }
+            Slot::Reference(i) => {
+                let m = self.dynamics()?.reference_motion();
+                Value::Real([m.position.z, m.attitude.x, m.attitude.y][i])
+            }
+        })
+    }
+
+    fn set_value(&mut self, vr: u32, value: Value) -> Result<(), ModelError> {
+        let wrong = |v: Value| ModelError::WrongType {
+            name: Self::name(vr),
+            wanted: v.var_type(),
+            actual: tables()
+                .info
+                .table
+                .get(vr)
+                .map_or(VarType::Real, |x| x.var_type),
+        };
+        match Self::slot(vr)? {
+            Slot::Load(i) => match value {
+                Value::Real(x) => self.load[i] = x,
+                other => return Err(wrong(other)),
+            },
+            Slot::Param(i) if i < ROWS.len() - CALCULATED => {
+                (ROWS[i].set)(&mut self.config, value).map_err(wrong)?
+            }
+            Slot::Param(_) | Slot::Motion(_) | Slot::Reference(_) => {
+                return Err(ModelError::NotSettable(Self::name(vr)))
+            }
+        }
+        if !self.initialized {
+            self.dynamics = None;
+        }
+        Ok(())
+    }
+
+    fn enter_initialization(
+        &mut self,
+        experiment: &Experiment,
+        _log: &mut dyn MessageSink,
+    ) -> Result<(), ModelError> {
+        self.start_time = experiment.start_time;
+        self.dynamics = None;
+        Ok(())
+    }
+
+    fn exit_initialization(&mut self, log: &mut dyn MessageSink) -> Result<(), ModelError> {
+        let d = self.start()?;
+        if self.config.settle && self.load.iter().any(|x| *x != 0.0) {
+            let m = d.reference_motion();
+            log.message(
+                Category::Events,
+                &format!(
+                    "settled under the initial load: heave {:.4} m, roll {:.5} rad, pitch {:.5} rad",
+                    m.position.z, m.attitude.x, m.attitude.y
+                ),
+            );
+        }
+        self.dynamics = Some(d);
+        self.initialized = true;
+        Ok(())
+    }
+
+    fn do_step(&mut self, t: f64, h: f64, _log: &mut dyn MessageSink) -> Result<(), ModelError> {
+        if !self.initialized {
+            return Err(ModelError::NotInitialized);
+        }
+        let load = self.crane_load();
+        let d = self.dynamics.as_mut().ok_or(ModelError::NotInitialized)?;
+        d.step(t, h, &load).map_err(ModelError::Vessel)
+    }
+
+    fn terminate(&mut self, _log: &mut dyn MessageSink) {}
+
+    fn reset(&mut self, _log: &mut dyn MessageSink) {
+        *self = Self::fresh();
+    }
+
+    fn save_state(&self) -> Vec<u8> {
+        let mut w = Writer::new();
+        for row in &ROWS[..ROWS.len() - CALCULATED] {
+            match (row.get)(&self.config) {
+                Value::Real(x) => w.f64(x),
+                Value::Integer(i) => w.i32(i),
+                Value::Boolean(b) => w.bool(b),
+                Value::String(s) => w.str(&s),
+            }
+        }
+        w.f64s(&self.load);
+        w.f64(self.start_time);
+        w.bool(self.initialized);
+        match (&self.dynamics, self.initialized) {
+            (Some(d), true) => {
+                w.bool(true);
+                w.f64s(&d.state());
+            }
+            _ => w.bool(false),
+        }
+        w.into_bytes()
+    }
+
+    fn restore_state(&mut self, payload: &[u8]) -> Result<(), ModelError> {
+        let mut r = Reader::finite_only(payload);
+        let mut next = Self::fresh();
+        for row in &ROWS[..ROWS.len() - CALCULATED] {
+            let v = match (row.get)(&next.config) {
+                Value::Real(_) => Value::Real(r.f64().map_err(state_error)?),
+                Value::Integer(_) => Value::Integer(r.i32().map_err(state_error)?),
+                Value::Boolean(_) => Value::Boolean(r.bool().map_err(state_error)?),
+                Value::String(_) => Value::String(r.str().map_err(state_error)?.to_owned()),
+            };
+            (row.set)(&mut next.config, v).map_err(|_| {
+                state_error(StateError::Invalid(format!("{} of another type", row.name)))
+            })?;
+        }
+        next.load = r.f64s().map_err(state_error)?;
+        next.start_time = r.f64().map_err(state_error)?;
+        next.initialized = r.bool().map_err(state_error)?;
+        let state: Option<[f64; STATE_LEN]> = if r.bool().map_err(state_error)? {
+            Some(r.f64s().map_err(state_error)?)
+        } else {
+            None
+        };
+        r.finish().map_err(state_error)?;
+        if let Some(s) = state {
+            let mut d = next.config.dynamics(next.start_time)?;
+            d.set_state(&s).map_err(ModelError::Vessel)?;
+            next.dynamics = Some(d);
+        }
+        *self = next;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_variable_has_a_slot_and_known_units_and_the_names_match_the_robot() {
+        let t = tables();
+        assert_eq!(t.slots.len(), t.info.table.len());
+        for v in t.info.table.variables() {
+            if let Some(u) = v.unit {
+                assert!(super::super::variables::base_units(u).is_some(), "{u}");
+            }
+        }
+        let robot = super::super::robot::CableRobot::info();
+        for v in robot.table.variables() {
+            if !v.name.starts_with("rotator.") {
+                continue;
+            }
+            let mine = t
+                .info
+                .table
+                .by_name(&v.name)
+                .unwrap_or_else(|| panic!("{}", v.name));
+            let want = match v.causality {
+                Causality::Input => Causality::Output,
+                _ => Causality::Input,
+            };
+            assert_eq!(mine.causality, want, "{}", v.name);
+        }
+    }
+}
