@@ -168,3 +168,17 @@ def test_a_capsizing_load_discards_the_step_and_says_why(vessel_fmu):
         assert np.isfinite(roll) and abs(roll) < np.radians(15.0) and roll != before
     finally:
         s.close()
+
+
+def test_the_fmpy_coupling_example_runs_as_a_script(robot_fmu, vessel_fmu, tmp_path):
+    import subprocess
+    import sys
+
+    out = tmp_path / "vessel.csv"
+    r = subprocess.run([sys.executable, str(ROOT / "examples/fmpy/vessel_coupling.py"), "--stop", "3", "--robot",
+                        robot_fmu, "--vessel", vessel_fmu, "--out", out], capture_output=True, text=True, cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert "two-way" in r.stdout and "vessel heave" in r.stdout, r.stdout
+    header = out.read_text().splitlines()[0].split(",")
+    rows = np.loadtxt(out, delimiter=",", skiprows=1)
+    assert rows.shape == (300, len(header)) and "rotator.force.down" in header
