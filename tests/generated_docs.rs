@@ -68,5 +68,5 @@ fn osp_model_descriptions_are_generated_from_the_tables() {
             n += 1;
         }
     }
-    assert_eq!(n, 4, "both models, both example systems");
+    assert_eq!(n, 6, "the three models, both example systems");
 }

@@ -645,20 +645,21 @@ mod tests {
             }
         }
         let robot = super::super::robot::CableRobot::info();
+        let mut motion = 0;
         for v in robot.table.variables() {
-            if !v.name.starts_with("rotator.") {
-                continue;
-            }
+            let want = match v.causality {
+                Causality::Input if v.name.starts_with("rotator.") => Causality::Output,
+                Causality::Output if LOAD.contains(&v.name.as_str()) => Causality::Input,
+                _ => continue,
+            };
             let mine = t
                 .info
                 .table
                 .by_name(&v.name)
                 .unwrap_or_else(|| panic!("{}", v.name));
-            let want = match v.causality {
-                Causality::Input => Causality::Output,
-                _ => Causality::Input,
-            };
             assert_eq!(mine.causality, want, "{}", v.name);
+            motion += 1;
         }
+        assert_eq!(motion, 18 + LOAD.len());
     }
 }
