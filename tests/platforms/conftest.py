@@ -15,6 +15,7 @@ from cablerobot_host import runs as cablehost
 MODELS = {
     "TwoStageCableRobot": cablehost.robot_fmu,
     "ShipMotion": cablehost.ship_fmu,
+    "Vessel": cablehost.vessel_fmu,
 }
 
 

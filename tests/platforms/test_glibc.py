@@ -74,7 +74,7 @@ def test_packaged_so_links_only_libraries_every_glibc_system_has(packaged):
 def test_both_models_carry_the_same_linux_and_windows_binaries():
     """One library serves both models: the two .fmu files hold the same bytes per platform."""
     blobs = {}
-    for fmu in (cablehost.robot_fmu(), cablehost.ship_fmu()):
+    for fmu in (cablehost.robot_fmu(), cablehost.ship_fmu(), cablehost.vessel_fmu()):
         with zipfile.ZipFile(cablehost.require(fmu)) as z:
             for name in z.namelist():
                 if name.startswith("binaries/"):

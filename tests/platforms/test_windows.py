@@ -25,7 +25,7 @@ from cablerobot_host import runs as cablehost
 
 HERE = Path(__file__).resolve().parent
 MINGW = "x86_64-w64-mingw32-gcc"
-STOP = {"TwoStageCableRobot": 3.0, "ShipMotion": 3.0}
+STOP = {"TwoStageCableRobot": 3.0, "ShipMotion": 3.0, "Vessel": 3.0}
 DT = 1e-3
 RTOL = 1e-9
 

@@ -37,6 +37,7 @@ from .runs import (
     require,
     robot_fmu,
     ship_fmu,
+    vessel_fmu,
     simulate,
     table,
 )

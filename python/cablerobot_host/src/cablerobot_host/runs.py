@@ -34,6 +34,11 @@ def ship_fmu() -> Path:
     return Path(os.environ.get("SHIP_FMU", "target/fmu/ShipMotion.fmu")).resolve()
 
 
+def vessel_fmu() -> Path:
+    """The vessel FMU: $VESSEL_FMU, or target/fmu/Vessel.fmu below the current folder."""
+    return Path(os.environ.get("VESSEL_FMU", "target/fmu/Vessel.fmu")).resolve()
+
+
 def require(path: Path) -> Path:
     """`path` if it is a file; otherwise FileNotFoundError naming it and the command that builds it."""
     if not Path(path).is_file():
