@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TwoStageCableRobot" guid="{4a2a1b1d-8829-8a46-6cdd-5a9518a330d7}" description="NIST two-stage cable robot (spreader B and end-effector C hung by 12 cables from a rotator on a moving ship) with the paper&apos;s sliding-mode controller" generationTool="two-stage-cable-robot 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TwoStageCableRobot" guid="{11574047-d8d8-47be-ffab-d3d5831d54cb}" description="NIST two-stage cable robot (spreader B and end-effector C hung by 12 cables from a rotator on a moving ship) with the paper&apos;s sliding-mode controller" version="0.1.0" generationTool="two-stage-cable-robot 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TwoStageCableRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -45,11 +45,12 @@
   <LogCategories>
     <Category name="logEvents" description="Lifecycle events: instantiation, initialization, reset, termination"/>
     <Category name="logStatusWarning" description="Warnings: the call succeeded with a problem (e.g. the step log failed)"/>
+    <Category name="logStatusDiscard" description="Discarded steps: the step did not reach its end, the host may retry"/>
     <Category name="logStatusError" description="Refused calls and failed steps, with the offending value"/>
     <Category name="logStatusFatal" description="Fatal errors: the instance is unusable"/>
     <Category name="logDebug" description="Verbose diagnostics"/>
   </LogCategories>
-  <DefaultExperiment startTime="0" stopTime="20" stepSize="0.001"/>
+  <DefaultExperiment startTime="0" stopTime="20" tolerance="1e-6" stepSize="0.001"/>
   <ModelVariables>
     <ScalarVariable name="rotator.north" valueReference="0" description="Rotator origin O_A, north coordinate in N (NED)" causality="input" variability="continuous">
       <Real start="0" unit="m"/>
@@ -870,77 +871,77 @@
     <ScalarVariable name="control.lambda[12]" valueReference="272" description="Sliding surface slope Lambda_12 (Eq. 27)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5" unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="control.eta[1]" valueReference="273" description="Reaching margin eta_1 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.eta[1]" valueReference="273" description="Reaching margin eta_1 (Eq. 31; an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.eta[2]" valueReference="274" description="Reaching margin eta_2 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.eta[2]" valueReference="274" description="Reaching margin eta_2 (Eq. 31; an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.eta[3]" valueReference="275" description="Reaching margin eta_3 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.eta[3]" valueReference="275" description="Reaching margin eta_3 (Eq. 31; an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.eta[4]" valueReference="276" description="Reaching margin eta_4 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.eta[4]" valueReference="276" description="Reaching margin eta_4 (Eq. 31; an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.eta[5]" valueReference="277" description="Reaching margin eta_5 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.eta[5]" valueReference="277" description="Reaching margin eta_5 (Eq. 31; an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.eta[6]" valueReference="278" description="Reaching margin eta_6 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.eta[6]" valueReference="278" description="Reaching margin eta_6 (Eq. 31; an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.eta[7]" valueReference="279" description="Reaching margin eta_7 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.eta[7]" valueReference="279" description="Reaching margin eta_7 (Eq. 31; an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.eta[8]" valueReference="280" description="Reaching margin eta_8 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.eta[8]" valueReference="280" description="Reaching margin eta_8 (Eq. 31; an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.eta[9]" valueReference="281" description="Reaching margin eta_9 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.eta[9]" valueReference="281" description="Reaching margin eta_9 (Eq. 31; an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.eta[10]" valueReference="282" description="Reaching margin eta_10 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.eta[10]" valueReference="282" description="Reaching margin eta_10 (Eq. 31; an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.eta[11]" valueReference="283" description="Reaching margin eta_11 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.eta[11]" valueReference="283" description="Reaching margin eta_11 (Eq. 31; an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.eta[12]" valueReference="284" description="Reaching margin eta_12 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.eta[12]" valueReference="284" description="Reaching margin eta_12 (Eq. 31; an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.k[1]" valueReference="285" description="Switching gain k_1 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.k[1]" valueReference="285" description="Switching gain k_1 used when control.auto_gains is false (K sat(s/Phi) is an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.k[2]" valueReference="286" description="Switching gain k_2 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.k[2]" valueReference="286" description="Switching gain k_2 used when control.auto_gains is false (K sat(s/Phi) is an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.k[3]" valueReference="287" description="Switching gain k_3 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.k[3]" valueReference="287" description="Switching gain k_3 used when control.auto_gains is false (K sat(s/Phi) is an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.k[4]" valueReference="288" description="Switching gain k_4 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.k[4]" valueReference="288" description="Switching gain k_4 used when control.auto_gains is false (K sat(s/Phi) is an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.k[5]" valueReference="289" description="Switching gain k_5 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.k[5]" valueReference="289" description="Switching gain k_5 used when control.auto_gains is false (K sat(s/Phi) is an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.k[6]" valueReference="290" description="Switching gain k_6 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.k[6]" valueReference="290" description="Switching gain k_6 used when control.auto_gains is false (K sat(s/Phi) is an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.k[7]" valueReference="291" description="Switching gain k_7 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.k[7]" valueReference="291" description="Switching gain k_7 used when control.auto_gains is false (K sat(s/Phi) is an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.k[8]" valueReference="292" description="Switching gain k_8 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.k[8]" valueReference="292" description="Switching gain k_8 used when control.auto_gains is false (K sat(s/Phi) is an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.k[9]" valueReference="293" description="Switching gain k_9 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.k[9]" valueReference="293" description="Switching gain k_9 used when control.auto_gains is false (K sat(s/Phi) is an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.k[10]" valueReference="294" description="Switching gain k_10 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.k[10]" valueReference="294" description="Switching gain k_10 used when control.auto_gains is false (K sat(s/Phi) is an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.k[11]" valueReference="295" description="Switching gain k_11 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.k[11]" valueReference="295" description="Switching gain k_11 used when control.auto_gains is false (K sat(s/Phi) is an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.k[12]" valueReference="296" description="Switching gain k_12 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.k[12]" valueReference="296" description="Switching gain k_12 used when control.auto_gains is false (K sat(s/Phi) is an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="rad/s2"/>
     </ScalarVariable>
     <ScalarVariable name="control.auto_gains" valueReference="297" description="Derive the gains k_i from the sea bound (Eq. 31, 35) when true; use control.k otherwise" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>

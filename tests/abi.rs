@@ -9,135 +9,30 @@ use cablerobot::fmi::robot::CableRobot;
 use cablerobot::params::paper_set_point;
 use cablerobot::rotator::{RotatorTrajectory, SinusoidalMotion, TaylorHold};
 use cablerobot::{Params, Simulation, Targets};
-use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::ffi::{c_char, c_void, CStr, CString};
 use std::path::PathBuf;
 
-mod ffi_api;
-use ffi_api::*;
+mod common;
+use common::*;
 
-/// One instance with its own log.
-struct Fmu {
-    c: Comp,
-    log: Box<Log>,
-    _cb: Box<Callbacks>,
-}
+/// The stop time of every run here (fmi2DoStep past it is refused).
+const STOP: f64 = 20.0;
 
-unsafe impl Send for Fmu {}
-
-impl Fmu {
-    fn new(name: &str) -> Self {
-        Self::try_new(name, 1, &guid()).expect("instantiate")
-    }
-
-    fn try_new(name: &str, kind: c_int, guid: &CStr) -> Result<Self, Vec<(c_int, String, String)>> {
-        let (c, log, cb) = instantiate(name, kind, guid, 0)?;
-        Ok(Self { c, log, _cb: cb })
-    }
-
-    fn messages(&self) -> Vec<(c_int, String, String)> {
-        self.log.lock().unwrap().clone()
-    }
-
-    fn last_message(&self) -> String {
-        self.messages()
-            .last()
-            .map(|m| m.2.clone())
-            .unwrap_or_default()
-    }
-
-    fn set_real(&self, names: &[&str], values: &[f64]) -> c_int {
-        let vrs: Vec<u32> = names.iter().map(|n| vr(n)).collect();
-        unsafe { (api().fmi2SetReal)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) }
-    }
-
-    fn get_real(&self, name: &str) -> f64 {
-        let mut x = f64::NAN;
-        let v = vr(name);
-        let s = unsafe { (api().fmi2GetReal)(self.c, &v, 1, &mut x) };
-        assert_eq!(s, OK, "get {name}: {}", self.last_message());
-        x
-    }
-
-    fn get_reals(&self, vrs: &[u32]) -> Vec<f64> {
-        let mut x = vec![f64::NAN; vrs.len()];
-        let s = unsafe { (api().fmi2GetReal)(self.c, vrs.as_ptr(), vrs.len(), x.as_mut_ptr()) };
-        assert_eq!(s, OK, "{}", self.last_message());
-        x
-    }
-
-    fn set_bool(&self, name: &str, b: bool) -> c_int {
-        let v = vr(name);
-        let x = b as c_int;
-        unsafe { (api().fmi2SetBoolean)(self.c, &v, 1, &x) }
-    }
-
-    /// Setup, log off, initialization at t = 0 with stop time 20 s, the heave at t = 0 given as
-    /// pose, rate and acceleration inputs (the platforms start at rest relative to the rotator).
-    fn init(&self) {
-        self.init_with(|f| {
-            let m = SinusoidalMotion::paper_heave().at(0.0);
-            let s = f.set_real(
-                &["rotator.down", "rotator.v_down", "rotator.a_down"],
-                &[m.position[2], m.velocity[2], m.acceleration[2]],
-            );
-            assert_eq!(s, OK);
-        })
-    }
-
-    /// As `init`, with `inputs` called in initialization mode.
-    fn init_with(&self, inputs: impl Fn(&Fmu)) {
-        unsafe {
-            assert_eq!(
-                (api().fmi2SetupExperiment)(self.c, 0, 0.0, 0.0, 1, 20.0),
-                OK
-            );
-            assert_eq!(self.set_bool("log.enabled", false), OK);
-            assert_eq!((api().fmi2EnterInitializationMode)(self.c), OK);
-            inputs(self);
-            assert_eq!(
-                (api().fmi2ExitInitializationMode)(self.c),
-                OK,
-                "{}",
-                self.last_message()
-            );
-        }
-    }
-
-    fn set_derivatives(&self, t: f64) {
-        let m = SinusoidalMotion::paper_heave().at(t);
-        assert_eq!(self.set_real(&["rotator.down"], &[m.position[2]]), OK);
-        let down = vr("rotator.down");
-        let v = [down, down];
-        let o = [1, 2];
-        let x = [m.velocity[2], m.acceleration[2]];
-        unsafe {
-            assert_eq!(
-                (api().fmi2SetRealInputDerivatives)(self.c, v.as_ptr(), 2, o.as_ptr(), x.as_ptr()),
-                OK
-            )
-        };
-    }
-
-    /// Sets the paper heave at `t` (pose, rate and acceleration of down) and steps by h.
-    fn heave_step(&self, t: f64, h: f64) -> c_int {
-        let m = SinusoidalMotion::paper_heave().at(t);
-        let s = self.set_real(
-            &["rotator.down", "rotator.v_down", "rotator.a_down"],
-            &[m.position[2], m.velocity[2], m.acceleration[2]],
-        );
-        assert_eq!(s, OK, "{}", self.last_message());
-        unsafe { (api().fmi2DoStep)(self.c, t, h, 1) }
-    }
-
-    fn do_step(&self, t: f64, h: f64) -> c_int {
-        unsafe { (api().fmi2DoStep)(self.c, t, h, 1) }
-    }
-}
-
-impl Drop for Fmu {
-    fn drop(&mut self) {
-        unsafe { (api().fmi2FreeInstance)(self.c) };
-    }
+/// Pose only: rotator.down at t, and its rate and acceleration through
+/// fmi2SetRealInputDerivatives (orders 1, 2).
+fn set_derivatives(f: &Fmu, t: f64) {
+    let [down, rate, acc] = heave(t);
+    assert_eq!(f.set_real(&["rotator.down"], &[down]), OK);
+    let d = vr("rotator.down");
+    let v = [d, d];
+    let o = [1, 2];
+    let x = [rate, acc];
+    unsafe {
+        assert_eq!(
+            (api().fmi2SetRealInputDerivatives)(f.c, v.as_ptr(), 2, o.as_ptr(), x.as_ptr()),
+            OK
+        )
+    };
 }
 
 fn output_vrs() -> Vec<u32> {
@@ -192,8 +87,8 @@ fn version_and_platform() {
 
 #[test]
 fn full_lifecycle_matches_the_core_bit_for_bit() {
-    let f = Fmu::new("life");
-    f.init();
+    let f = Fmu::robot("life");
+    f.init_heave(Some(STOP));
     let h = 1e-3;
     let n = 1000;
     let rows = run(&f, 0.0, n, h);
@@ -269,7 +164,7 @@ fn full_lifecycle_matches_the_core_bit_for_bit() {
 #[test]
 fn instantiate_refuses_wrong_guid_model_exchange_and_null_callbacks() {
     let bad = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
-    let log = Fmu::try_new("g", 1, &bad)
+    let log = Fmu::instantiate(Kind::Robot, "g", 1, &bad, true, false)
         .err()
         .expect("wrong GUID refused");
     assert!(
@@ -277,7 +172,7 @@ fn instantiate_refuses_wrong_guid_model_exchange_and_null_callbacks() {
             .any(|(s, c, m)| *s == ERROR && c == "logStatusError" && m.contains("GUID")),
         "{log:?}"
     );
-    let log = Fmu::try_new("me", 0, &guid())
+    let log = Fmu::instantiate(Kind::Robot, "me", 0, &guid(), true, false)
         .err()
         .expect("ModelExchange refused");
     assert!(
@@ -330,7 +225,7 @@ fn instantiate_refuses_wrong_guid_model_exchange_and_null_callbacks() {
 
 #[test]
 fn calls_in_the_wrong_state_are_refused_with_a_message() {
-    let f = Fmu::new("seq");
+    let f = Fmu::robot("seq");
     assert_eq!(f.do_step(0.0, 0.01), ERROR);
     let m = f.last_message();
     assert!(
@@ -350,7 +245,7 @@ fn calls_in_the_wrong_state_are_refused_with_a_message() {
         assert!(f.last_message().contains("fmi2ExitInitializationMode"));
         assert_eq!((api().fmi2Reset)(f.c), OK);
     }
-    f.init();
+    f.init_heave(Some(STOP));
     unsafe {
         assert_eq!((api().fmi2SetupExperiment)(f.c, 0, 0.0, 0.0, 0, 0.0), ERROR);
     }
@@ -358,13 +253,13 @@ fn calls_in_the_wrong_state_are_refused_with_a_message() {
 
 #[test]
 fn bad_values_are_refused_naming_the_variable_and_change_nothing() {
-    let f = Fmu::new("bad");
-    f.init();
+    let f = Fmu::robot("bad");
+    f.init_heave(Some(STOP));
     assert_eq!(run(&f, 0.0, 10, 1e-3).len(), 10);
     let before = f.get_real("target.effector.z");
     let reset_and_init = |f: &Fmu| unsafe {
         assert_eq!((api().fmi2Reset)(f.c), OK);
-        f.init();
+        f.init_heave(Some(STOP));
     };
     // NaN in a batch: nothing of the batch is applied.
     assert_eq!(
@@ -425,18 +320,18 @@ fn bad_values_are_refused_naming_the_variable_and_change_nothing() {
         );
         assert!(f.last_message().contains("NULL"));
         assert_eq!((api().fmi2Reset)(f.c), OK);
-        f.init();
+        f.init_heave(Some(STOP));
         let v = vr("cable[1].tension");
         assert_eq!((api().fmi2GetReal)(f.c, &v, 1, std::ptr::null_mut()), ERROR);
         assert_eq!((api().fmi2Reset)(f.c), OK);
-        f.init();
+        f.init_heave(Some(STOP));
         let mut size = 0usize;
         assert_eq!(
             (api().fmi2SerializedFMUstateSize)(f.c, std::ptr::null_mut(), &mut size),
             ERROR
         );
         assert_eq!((api().fmi2Reset)(f.c), OK);
-        f.init();
+        f.init_heave(Some(STOP));
     }
     // Communication points and step sizes.
     assert_eq!(f.do_step(0.5, 0.01), ERROR);
@@ -476,14 +371,14 @@ fn bad_values_are_refused_naming_the_variable_and_change_nothing() {
         );
         assert_eq!((api().fmi2Reset)(f.c), OK);
         assert_eq!(
-            f.get_real_after_init("spreader.mass"),
+            get_real_after_init(&f, "spreader.mass"),
             100.0,
             "reset restores start values"
         );
     }
     // Unsupported functions say so.
     unsafe {
-        f.init();
+        f.init_heave(Some(STOP));
         assert_eq!(
             (api().fmi2GetDirectionalDerivative)(
                 f.c,
@@ -502,7 +397,7 @@ fn bad_values_are_refused_naming_the_variable_and_change_nothing() {
             f.last_message()
         );
         assert_eq!((api().fmi2Reset)(f.c), OK);
-        f.init();
+        f.init_heave(Some(STOP));
         let v = vr("cable[1].tension");
         let o = 1;
         let mut x = 0.0;
@@ -512,16 +407,42 @@ fn bad_values_are_refused_naming_the_variable_and_change_nothing() {
         );
         assert!(f.last_message().contains("not supported"));
         assert_eq!((api().fmi2Reset)(f.c), OK);
-        f.init();
+        f.init_heave(Some(STOP));
         assert_eq!((api().fmi2CancelStep)(f.c), ERROR);
         assert_eq!((api().fmi2Reset)(f.c), OK);
-        f.init();
+        f.init_heave(Some(STOP));
         let mut st = 0;
-        assert_eq!((api().fmi2GetStatus)(f.c, 0, &mut st), ERROR);
+        // No step is ever pending: fmi2DoStepStatus is not available, fmi2Discard (FMI 2.0,
+        // fmi2GetStatus), logged under logStatusDiscard; the instance goes on.
+        assert_eq!((api().fmi2GetStatus)(f.c, 0, &mut st), DISCARD);
+        let (status, cat, text) = f.messages().last().cloned().unwrap();
+        assert_eq!(
+            (status, cat.as_str()),
+            (DISCARD, "logStatusDiscard"),
+            "{text}"
+        );
+        assert!(text.contains("no step is pending"), "{text}");
+        assert_eq!(f.do_step(0.0, 1e-3), OK, "{}", f.last_message());
+        // not an fmi2StatusKind at all: an error
+        assert_eq!((api().fmi2GetStatus)(f.c, 9, &mut st), ERROR);
         assert_eq!((api().fmi2Reset)(f.c), OK);
-        let cats = [c"logNoSuch".as_ptr()];
-        assert_eq!((api().fmi2SetDebugLogging)(f.c, 1, 1, cats.as_ptr()), ERROR);
-        assert!(f.last_message().contains("logNoSuch"));
+        // An unknown category is ignored with a warning; the known ones apply.
+        let cats = [c"logNoSuch".as_ptr(), c"logEvents".as_ptr()];
+        assert_eq!(
+            (api().fmi2SetDebugLogging)(f.c, 1, 2, cats.as_ptr()),
+            WARNING
+        );
+        let (status, _, text) = f.messages().last().cloned().unwrap();
+        assert_eq!(status, WARNING);
+        assert!(text.contains("logNoSuch"), "{text}");
+        f.init_heave(Some(STOP));
+        assert!(
+            f.messages().last().unwrap().1 == "logEvents",
+            "logEvents was switched on: {:?}",
+            f.messages().last()
+        );
+        assert_eq!((api().fmi2Terminate)(f.c), OK);
+        assert_eq!(f.do_step(20.0, 0.1), ERROR);
     }
     // Every refusal came with an error message under logStatusError.
     let msgs = f.messages();
@@ -531,25 +452,23 @@ fn bad_values_are_refused_naming_the_variable_and_change_nothing() {
         .all(|m| m.1 == "logStatusError" && !m.2.is_empty()));
 }
 
-impl Fmu {
-    /// Enters initialization mode to read a parameter, then resets.
-    fn get_real_after_init(&self, name: &str) -> f64 {
-        unsafe {
-            assert_eq!((api().fmi2EnterInitializationMode)(self.c), OK);
-            let x = self.get_real(name);
-            assert_eq!((api().fmi2Reset)(self.c), OK);
-            x
-        }
+/// Enters initialization mode to read a parameter, then resets.
+fn get_real_after_init(f: &Fmu, name: &str) -> f64 {
+    unsafe {
+        assert_eq!((api().fmi2EnterInitializationMode)(f.c), OK);
+        let x = f.get_real(name);
+        assert_eq!((api().fmi2Reset)(f.c), OK);
+        x
     }
 }
 
 #[test]
 fn debug_logging_filters_categories() {
-    let f = Fmu::new("dbg");
+    let f = Fmu::robot("dbg");
     unsafe {
         let cats = [c"logEvents".as_ptr()];
         assert_eq!((api().fmi2SetDebugLogging)(f.c, 1, 1, cats.as_ptr()), OK);
-        f.init();
+        f.init_heave(Some(STOP));
         assert!(f.messages().iter().any(|m| m.1 == "logEvents"));
         let n = f.messages().len();
         assert_eq!((api().fmi2SetDebugLogging)(f.c, 0, 0, std::ptr::null()), OK);
@@ -562,11 +481,11 @@ fn debug_logging_filters_categories() {
 
 #[test]
 fn reset_and_reinitialization_repeat_the_run() {
-    let f = Fmu::new("reset");
-    f.init();
+    let f = Fmu::robot("reset");
+    f.init_heave(Some(STOP));
     let a = run(&f, 0.0, 200, 1e-3);
     unsafe { assert_eq!((api().fmi2Reset)(f.c), OK) };
-    f.init();
+    f.init_heave(Some(STOP));
     let b = run(&f, 0.0, 200, 1e-3);
     assert_eq!(bits(&a), bits(&b));
 }
@@ -574,15 +493,15 @@ fn reset_and_reinitialization_repeat_the_run() {
 #[test]
 fn two_instances_on_two_threads_match_a_serial_run() {
     let serial = {
-        let f = Fmu::new("serial");
-        f.init();
+        let f = Fmu::robot("serial");
+        f.init_heave(Some(STOP));
         run(&f, 0.0, 500, 1e-3)
     };
     let handles: Vec<_> = (0..2)
         .map(|k| {
             std::thread::spawn(move || {
-                let f = Fmu::new(&format!("thread{k}"));
-                f.init();
+                let f = Fmu::robot(&format!("thread{k}"));
+                f.init_heave(Some(STOP));
                 run(&f, 0.0, 500, 1e-3)
             })
         })
@@ -594,8 +513,8 @@ fn two_instances_on_two_threads_match_a_serial_run() {
 
 #[test]
 fn state_round_trip_in_process_and_through_bytes() {
-    let f = Fmu::new("state");
-    f.init();
+    let f = Fmu::robot("state");
+    f.init_heave(Some(STOP));
     let h = 1e-3;
     run(&f, 0.0, 200, h);
     let mut s: *mut c_void = std::ptr::null_mut();
@@ -625,8 +544,8 @@ fn state_round_trip_in_process_and_through_bytes() {
         assert_eq!((api().fmi2Reset)(f.c), OK);
         buf
     };
-    let g = Fmu::new("other");
-    g.init();
+    let g = Fmu::robot("other");
+    g.init_heave(Some(STOP));
     let mut s2: *mut c_void = std::ptr::null_mut();
     unsafe {
         assert_eq!(
@@ -708,49 +627,144 @@ fn state_round_trip_in_process_and_through_bytes() {
 #[test]
 fn input_derivatives_drive_the_step_like_rate_inputs() {
     // Heave given as pose + fmi2SetRealInputDerivatives equals pose + rate/acceleration inputs.
-    let a = Fmu::new("rates");
-    a.init();
+    let a = Fmu::robot("rates");
+    a.init_heave(Some(STOP));
     let expect = run(&a, 0.0, 300, 1e-3);
-    let b = Fmu::new("derivs");
-    b.init_with(|f| f.set_derivatives(0.0));
+    let b = Fmu::robot("derivs");
+    b.init_with(Some(STOP), |f| set_derivatives(f, 0.0));
     let vrs = output_vrs();
     let down = vr("rotator.down");
     let mut got = Vec::new();
     for k in 0..300 {
         let t = k as f64 * 1e-3;
-        b.set_derivatives(t);
+        set_derivatives(&b, t);
         assert_eq!(b.do_step(t, 1e-3), OK);
         got.push(b.get_reals(&vrs));
     }
     assert_eq!(bits(&got), bits(&expect));
-    // Order 3 is refused.
+    // Order 3 is not used: ignored with one warning, the instance goes on unchanged.
     let v = down;
     let o = 3;
     let x = 0.0;
-    unsafe {
+    let n = b.messages().len();
+    for call in 0..3 {
         assert_eq!(
-            (api().fmi2SetRealInputDerivatives)(b.c, &v, 1, &o, &x),
-            ERROR
-        )
-    };
-    assert!(b.last_message().contains("order 3"));
+            unsafe { (api().fmi2SetRealInputDerivatives)(b.c, &v, 1, &o, &x) },
+            if call == 0 { WARNING } else { OK },
+            "the call that sent the warning returns fmi2Warning"
+        );
+    }
+    let new: Vec<_> = b.messages()[n..].to_vec();
+    assert_eq!(new.len(), 1, "one warning, not one per call: {new:?}");
+    assert!(new[0].2.contains("order 3"), "{new:?}");
+    // Order 0 and negative orders are not derivatives: refused.
+    let o = 0;
+    assert_eq!(
+        unsafe { (api().fmi2SetRealInputDerivatives)(b.c, &v, 1, &o, &x) },
+        ERROR
+    );
+}
+
+#[test]
+fn input_derivatives_of_every_continuous_input_are_accepted() {
+    // A master that extrapolates every connected input: derivatives of orders 1..3 of every
+    // continuous Real input. The rotator pose inputs use orders 1 and 2, everything else is
+    // ignored with one warning per variable (and one per variable for orders above 2),
+    // however many calls, and the run equals the one without the unused derivatives.
+    use cablerobot::fmi::variables::{Causality, VarType, Variability};
+    let inputs: Vec<(u32, String)> = CableRobot::info()
+        .table
+        .variables()
+        .iter()
+        .filter(|v| {
+            v.var_type == VarType::Real
+                && v.causality == Causality::Input
+                && v.variability == Variability::Continuous
+        })
+        .map(|v| (v.vr, v.name.clone()))
+        .collect();
+    assert!(
+        inputs.len() >= 54,
+        "{} continuous Real inputs",
+        inputs.len()
+    );
+    let a = Fmu::robot("plain");
+    a.init_heave(Some(STOP));
+    let expect = run(&a, 0.0, 100, 1e-3);
+    let b = Fmu::robot("extrapolating");
+    b.init_heave(Some(STOP));
+    let vrs = output_vrs();
+    let mut got = Vec::new();
+    for k in 0..100 {
+        let t = k as f64 * 1e-3;
+        assert_eq!(b.set_heave(t), OK);
+        let [_, rate, acc] = heave(t);
+        let mut v = Vec::new();
+        let mut o = Vec::new();
+        let mut x = Vec::new();
+        for (vr, name) in &inputs {
+            for order in 1..=3 {
+                v.push(*vr);
+                o.push(order);
+                // the heave's own derivatives for rotator.down, zeros elsewhere
+                x.push(match (name.as_str(), order) {
+                    ("rotator.down", 1) => rate,
+                    ("rotator.down", 2) => acc,
+                    _ => 0.0,
+                });
+            }
+        }
+        let s = unsafe {
+            (api().fmi2SetRealInputDerivatives)(b.c, v.as_ptr(), v.len(), o.as_ptr(), x.as_ptr())
+        };
+        assert!(s == OK || s == WARNING, "{s}: {}", b.last_message());
+        assert_eq!(s == WARNING, k == 0, "warnings only on the first call");
+        assert_eq!(b.do_step(t, 1e-3), OK, "{}", b.last_message());
+        got.push(b.get_reals(&vrs));
+    }
+    // rotator.v_down / a_down set as inputs take precedence (rotator.derivatives = auto)
+    assert_eq!(bits(&got), bits(&expect));
+    let warnings: Vec<_> = b
+        .messages()
+        .into_iter()
+        .filter(|m| m.0 == WARNING && m.2.contains("fmi2SetRealInputDerivatives"))
+        .collect();
+    let pose = 6; // rotator.north .. rotator.yaw: orders 1, 2 used, order 3 warned once
+    assert_eq!(
+        warnings.len(),
+        (inputs.len() - pose) + pose,
+        "one per unused input, one per pose input for order 3"
+    );
+    for (_, name) in &inputs {
+        assert!(
+            warnings.iter().any(|w| w.2.contains(&format!(" {name}"))),
+            "{name} named"
+        );
+    }
 }
 
 #[test]
 fn pose_only_host_gets_the_dynamics_from_the_history() {
     // Only rotator.down connected: rates and accelerations come from the pose history.
-    let a = Fmu::new("full");
-    a.init();
+    let a = Fmu::robot("full");
+    a.init_heave(Some(STOP));
     let expect = run(&a, 0.0, 3000, 1e-3);
-    let b = Fmu::new("pose-only");
-    b.init_with(|_| ());
+    let b = Fmu::robot("pose-only");
+    b.init_with(Some(STOP), |_| ());
     let vrs = output_vrs();
     let mut last = Vec::new();
     for k in 0..3000 {
         let t = k as f64 * 1e-3;
         let m = SinusoidalMotion::paper_heave().at(t);
         assert_eq!(b.set_real(&["rotator.down"], &[m.position[2]]), OK);
-        assert_eq!(b.do_step(t, 1e-3), OK);
+        // The first steps estimate the rates from one or two poses: cables may go slack,
+        // which the step reports as fmi2Warning with its message.
+        let s = b.do_step(t, 1e-3);
+        let m = b.last_message();
+        assert!(
+            s == OK || (s == WARNING && m.contains("went slack") || m.contains("saturated")),
+            "t = {t}: {s} {m}"
+        );
         last = b.get_reals(&vrs);
     }
     for i in 0..12 {
@@ -767,8 +781,8 @@ fn pose_only_host_gets_the_dynamics_from_the_history() {
 fn geometry_breakdown_is_a_discard_or_error_with_a_message() {
     // Drive the target far outside the workspace: tensions stay within limits and are flagged,
     // and a failing step says why instead of returning NaN.
-    let f = Fmu::new("edge");
-    f.init();
+    let f = Fmu::robot("edge");
+    f.init_heave(Some(STOP));
     assert_eq!(
         f.set_real(&["target.effector.x", "target.spreader.x"], &[40.0, 40.0]),
         OK
@@ -776,7 +790,12 @@ fn geometry_breakdown_is_a_discard_or_error_with_a_message() {
     let mut t = 0.0;
     for _ in 0..3000 {
         let s = f.do_step(t, 1e-3);
-        if s != OK {
+        if s == WARNING {
+            // a slack or saturation warning: the step is done
+            let m = f.messages().last().cloned().unwrap();
+            assert_eq!(m.0, WARNING);
+            assert!(m.2.contains("slack") || m.2.contains("saturated"), "{m:?}");
+        } else if s != OK {
             assert!(s == DISCARD || s == ERROR);
             assert!(!f.last_message().is_empty());
             return;

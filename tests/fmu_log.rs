@@ -9,12 +9,11 @@
 use cablerobot::fmi::model::Model;
 use cablerobot::fmi::robot::CableRobot;
 use cablerobot::log::{State, FLUSH_INTERVAL, METADATA_NAME};
-use cablerobot::rotator::{RotatorTrajectory, SinusoidalMotion};
-use std::ffi::{c_int, CString};
+use std::ffi::c_int;
 use std::path::{Path, PathBuf};
 
-mod ffi_api;
-use ffi_api::*;
+mod common;
+use common::*;
 
 const H: f64 = 1e-3;
 /// 2025-01-01T00:00:00Z in Unix seconds (the `log.epoch` the tests set).
@@ -29,139 +28,43 @@ fn dir() -> PathBuf {
     d
 }
 
-fn tension_vrs() -> Vec<u32> {
-    (1..=12)
-        .map(|c| vr(&format!("cable[{c}].tension")))
-        .collect()
+/// The robot, instantiated with `loggingOn` true.
+fn open(name: &str) -> Fmu {
+    Fmu::instantiate(Kind::Robot, name, 1, &guid(), true, true)
+        .unwrap_or_else(|m| panic!("instantiate: {m:?}"))
 }
 
-/// One instance of the robot FMU with its own message list.
-struct Fmu {
-    c: Comp,
-    log: Box<Log>,
-    _cb: Box<Callbacks>,
-    freed: bool,
-}
-
-impl Fmu {
-    fn new(name: &str) -> Self {
-        let (c, log, cb) =
-            instantiate(name, 1, &guid(), 1).unwrap_or_else(|m| panic!("instantiate: {m:?}"));
-        Self {
-            c,
-            log,
-            _cb: cb,
-            freed: false,
-        }
-    }
-
-    fn messages(&self) -> Vec<(c_int, String, String)> {
-        self.log.lock().unwrap().clone()
-    }
-
-    fn set_real(&self, name: &str, x: f64) {
-        let v = vr(name);
-        assert_eq!(
-            unsafe { (api().fmi2SetReal)(self.c, &v, 1, &x) },
-            OK,
-            "set {name}"
-        );
-    }
-
-    fn set_int(&self, name: &str, x: c_int) {
-        let v = vr(name);
-        assert_eq!(
-            unsafe { (api().fmi2SetInteger)(self.c, &v, 1, &x) },
-            OK,
-            "set {name}"
-        );
-    }
-
-    fn set_bool(&self, name: &str, b: bool) {
-        let v = vr(name);
-        let x = b as c_int;
-        assert_eq!(
-            unsafe { (api().fmi2SetBoolean)(self.c, &v, 1, &x) },
-            OK,
-            "set {name}"
-        );
-    }
-
-    fn set_string(&self, name: &str, s: &str) {
-        let v = vr(name);
-        let s = CString::new(s).unwrap();
-        let p = s.as_ptr();
-        assert_eq!(
-            unsafe { (api().fmi2SetString)(self.c, &v, 1, &p) },
-            OK,
-            "set {name}"
-        );
-    }
-
-    fn tensions(&self) -> Vec<f64> {
-        let vrs = tension_vrs();
-        let mut x = vec![f64::NAN; 12];
-        let s = unsafe { (api().fmi2GetReal)(self.c, vrs.as_ptr(), 12, x.as_mut_ptr()) };
-        assert_eq!(s, OK);
-        x
-    }
-
-    /// The heave at time t as the rotator pose input.
-    fn set_heave(&self, t: f64) {
-        self.set_real(
-            "rotator.down",
-            SinusoidalMotion::paper_heave().at(t).position[2],
-        );
-    }
-
-    /// Setup and initialization at t = 0 with the log settings made by `log`; returns the
-    /// status of fmi2ExitInitializationMode.
-    fn init(&self, log: impl Fn(&Fmu)) -> c_int {
-        unsafe {
-            assert_eq!((api().fmi2SetupExperiment)(self.c, 0, 0.0, 0.0, 0, 0.0), OK);
-            log(self);
-            assert_eq!((api().fmi2EnterInitializationMode)(self.c), OK);
-            self.set_heave(0.0);
-            (api().fmi2ExitInitializationMode)(self.c)
-        }
-    }
-
-    /// Steps k0+1..=k0+n of 1 ms; returns the tensions after each and the statuses.
-    fn steps(&self, k0: usize, n: usize) -> (Vec<Vec<f64>>, Vec<c_int>) {
-        let (mut tensions, mut statuses) = (Vec::new(), Vec::new());
-        for k in k0..k0 + n {
-            let t = k as f64 * H;
-            self.set_heave(t);
-            statuses.push(unsafe { (api().fmi2DoStep)(self.c, t, H, 1) });
-            tensions.push(self.tensions());
-        }
-        (tensions, statuses)
-    }
-
-    fn terminate(&self) -> c_int {
-        unsafe { (api().fmi2Terminate)(self.c) }
-    }
-
-    fn free(&mut self) {
-        if !self.freed {
-            self.freed = true;
-            unsafe { (api().fmi2FreeInstance)(self.c) };
-        }
+/// Setup and initialization at t = 0 with the log settings made by `log`; returns the status
+/// of fmi2ExitInitializationMode.
+fn init(f: &Fmu, log: impl Fn(&Fmu)) -> c_int {
+    unsafe {
+        assert_eq!((api().fmi2SetupExperiment)(f.c, 0, 0.0, 0.0, 0, 0.0), OK);
+        log(f);
+        assert_eq!((api().fmi2EnterInitializationMode)(f.c), OK);
+        assert_eq!(f.set_heave(0.0), OK);
+        (api().fmi2ExitInitializationMode)(f.c)
     }
 }
 
-impl Drop for Fmu {
-    fn drop(&mut self) {
-        self.free();
+/// Steps k0+1..=k0+n of 1 ms with the heave as the rotator inputs; returns the tensions after
+/// each and the statuses.
+fn steps(f: &Fmu, k0: usize, n: usize) -> (Vec<Vec<f64>>, Vec<c_int>) {
+    let (mut tensions, mut statuses) = (Vec::new(), Vec::new());
+    for k in k0..k0 + n {
+        let t = k as f64 * H;
+        assert_eq!(f.set_heave(t), OK);
+        statuses.push(f.do_step(t, H));
+        tensions.push(f.tensions());
     }
+    (tensions, statuses)
 }
 
 fn set_log(f: &Fmu, path: &Path, decimation: c_int) {
-    f.set_bool("log.enabled", true);
-    f.set_string("log.path", path.to_str().unwrap());
-    f.set_int("log.decimation", decimation);
-    f.set_real("log.scene_rate", 30.0);
-    f.set_real("log.epoch", EPOCH_S);
+    assert_eq!(f.set_bool("log.enabled", true), OK);
+    assert_eq!(f.set_string("log.path", path.to_str().unwrap()), OK);
+    assert_eq!(f.set_int("log.decimation", decimation), OK);
+    assert_eq!(f.set_real(&["log.scene_rate"], &[30.0]), OK);
+    assert_eq!(f.set_real(&["log.epoch"], &[EPOCH_S]), OK);
 }
 
 struct Read {
@@ -217,11 +120,11 @@ fn metadata(bytes: &[u8]) -> std::collections::BTreeMap<String, String> {
 fn the_fmu_log_reads_back() {
     let path = dir().join("robot.mcap");
     let _ = std::fs::remove_file(&path);
-    let mut f = Fmu::new("robot");
-    assert_eq!(f.init(|f| set_log(f, &path, 2)), OK, "{:?}", f.messages());
+    let mut f = open("robot");
+    assert_eq!(init(&f, |f| set_log(f, &path, 2)), OK, "{:?}", f.messages());
     let mut tensions = vec![f.tensions()];
-    let steps = 2999;
-    let (after, statuses) = f.steps(0, steps);
+    let n = 2999;
+    let (after, statuses) = steps(&f, 0, n);
     tensions.extend(after);
     assert!(statuses.iter().all(|&s| s == OK));
     assert_eq!(f.terminate(), OK);
@@ -241,7 +144,7 @@ fn the_fmu_log_reads_back() {
     let r = read(&bytes);
     // Calls 0 (initialization) .. 2999 (steps), every 2nd logged.
     let states = r.states();
-    assert_eq!(states.len(), (steps + 1).div_ceil(2));
+    assert_eq!(states.len(), (n + 1).div_ceil(2));
     for (topic, schema) in [
         ("/state", "cablerobot.State"),
         ("/tf", "foxglove.FrameTransforms"),
@@ -309,9 +212,9 @@ fn the_fmu_log_reads_back() {
 #[test]
 fn an_unwritable_log_path_warns_and_the_simulation_goes_on() {
     for path in ["/nonexistent-dir/robot.mcap", "/proc/robot.mcap"] {
-        let f = Fmu::new("unwritable");
-        let status = f.init(|f| set_log(f, Path::new(path), 1));
-        assert!(status == OK || status == WARNING, "{status}");
+        let f = open("unwritable");
+        let status = init(&f, |f| set_log(f, Path::new(path), 1));
+        assert_eq!(status, WARNING, "the call that sent the warning says so");
         let warnings: Vec<_> = f
             .messages()
             .into_iter()
@@ -323,7 +226,7 @@ fn an_unwritable_log_path_warns_and_the_simulation_goes_on() {
             "the warning names {path}: {}",
             warnings[0].2
         );
-        let (tensions, statuses) = f.steps(0, 200);
+        let (tensions, statuses) = steps(&f, 0, 200);
         assert!(statuses.iter().all(|&s| s == OK), "{statuses:?}");
         assert!(tensions
             .iter()
@@ -335,25 +238,50 @@ fn an_unwritable_log_path_warns_and_the_simulation_goes_on() {
 }
 
 #[test]
-fn reset_and_a_new_initialization_overwrite_the_log() {
+fn reset_and_a_new_initialization_write_a_new_log_beside_the_first() {
     let path = dir().join("reset.mcap");
+    let second_path = dir().join("reset-1.mcap");
     let _ = std::fs::remove_file(&path);
-    let f = Fmu::new("reset");
-    assert_eq!(f.init(|f| set_log(f, &path, 1)), OK);
-    f.steps(0, 1500);
+    let _ = std::fs::remove_file(&second_path);
+    let f = open("reset");
+    assert_eq!(init(&f, |f| set_log(f, &path, 1)), OK);
+    assert_eq!(
+        f.get_string("log.path"),
+        path.to_str().unwrap(),
+        "the file used"
+    );
+    steps(&f, 0, 1500);
     assert_eq!(unsafe { (api().fmi2Reset)(f.c) }, OK);
     // fmi2Reset finished the first file.
     let first = std::fs::read(&path).unwrap();
     assert!(mcap::Summary::read(&first).unwrap().is_some());
     assert_eq!(read(&first).count("/state"), 1501);
-    // Reset restores the defaults: set the log again, run a shorter second run.
-    assert_eq!(f.init(|f| set_log(f, &path, 1)), OK);
-    let (tensions, _) = f.steps(0, 300);
+    // Reset restores the defaults: set the log again, run a shorter second run. The first
+    // file exists, so the second goes to reset-1.mcap, with a warning naming both.
+    assert_eq!(init(&f, |f| set_log(f, &path, 1)), WARNING);
+    let warnings: Vec<_> = f
+        .messages()
+        .into_iter()
+        .filter(|m| m.0 == WARNING)
+        .collect();
+    assert!(
+        warnings.len() == 1
+            && warnings[0].2.contains("reset-1.mcap")
+            && warnings[0].2.contains("reset.mcap exists"),
+        "{warnings:?}"
+    );
+    assert_eq!(f.get_string("log.path"), second_path.to_str().unwrap());
+    let (tensions, _) = steps(&f, 0, 300);
     assert_eq!(f.terminate(), OK);
-    let second = std::fs::read(&path).unwrap();
+    assert_eq!(
+        std::fs::read(&path).unwrap(),
+        first,
+        "the first log is left alone"
+    );
+    let second = std::fs::read(&second_path).unwrap();
     let r = read(&second);
     let states = r.states();
-    assert_eq!(states.len(), 301, "the second run overwrote the first");
+    assert_eq!(states.len(), 301);
     assert_eq!(states[0].1.time, 0.0);
     assert_eq!(
         states[300].1.tension[0].to_bits(),
@@ -370,10 +298,10 @@ fn child() {
     if std::env::var_os(CHILD_ENV).is_none() {
         return;
     }
-    let f = Fmu::new("killed");
+    let f = open("killed");
     assert_eq!(
-        f.init(|f| {
-            f.set_real("log.epoch", EPOCH_S);
+        init(&f, |f| {
+            assert_eq!(f.set_real(&["log.epoch"], &[EPOCH_S]), OK);
         }),
         OK
     );
@@ -381,7 +309,7 @@ fn child() {
     let mut out = std::io::stdout().lock();
     let mut k = 0;
     loop {
-        f.steps(k, 10);
+        steps(&f, k, 10);
         k += 10;
         writeln!(out, "t {}", k as f64 * H).unwrap();
         out.flush().unwrap();
@@ -460,15 +388,15 @@ fn a_killed_host_leaves_a_log_readable_up_to_the_last_flush() {
 fn log_compression_one_writes_lz4_chunks_that_read_back() {
     let path = dir().join("lz4.mcap");
     let _ = std::fs::remove_file(&path);
-    let f = Fmu::new("lz4");
+    let f = open("lz4");
     assert_eq!(
-        f.init(|f| {
+        init(&f, |f| {
             set_log(f, &path, 1);
-            f.set_int("log.compression", 1);
+            assert_eq!(f.set_int("log.compression", 1), OK);
         }),
         OK
     );
-    let (tensions, _) = f.steps(0, 500);
+    let (tensions, _) = steps(&f, 0, 500);
     assert_eq!(f.terminate(), OK);
     let bytes = std::fs::read(&path).unwrap();
     let summary = mcap::Summary::read(&bytes).unwrap().expect("a summary");
@@ -481,7 +409,7 @@ fn log_compression_one_writes_lz4_chunks_that_read_back() {
         tensions[499][3].to_bits()
     );
     // out of range: refused by name
-    let g = Fmu::new("lz4-bad");
+    let g = open("lz4-bad");
     unsafe { assert_eq!((api().fmi2SetupExperiment)(g.c, 0, 0.0, 0.0, 0, 0.0), OK) };
     let vr = vr("log.compression");
     let v: c_int = 7;

@@ -17,11 +17,11 @@
 //! default 400). `FUZZ_SECONDS=3600` runs for that long instead; `FUZZ_SEED=n` runs one seed
 //! (to reproduce a finding). The summary line gives sequences, calls and statuses.
 
-mod rel_support;
+mod common;
 
+use common::*;
 use rand::{Rng, RngCore, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use rel_support::*;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Mutex;
@@ -200,6 +200,7 @@ impl Seq<'_> {
         let cat = match s {
             ERROR => "logStatusError",
             FATAL => "logStatusFatal",
+            DISCARD => "logStatusDiscard",
             _ => "logStatusWarning",
         };
         if s != OK && after == before && self.mirror.shows(cat) {
@@ -687,7 +688,8 @@ impl Seq<'_> {
                     &format!("fmi2SetDebugLogging({on}, {cats:?})"),
                     |c| unsafe { (api().fmi2SetDebugLogging)(c, on as c_int, ps.len(), pp) },
                 );
-                if s == OK {
+                // an unknown category is ignored with a warning, the known ones apply
+                if s == OK || s == WARNING {
                     self.mirror = LogMirror {
                         on,
                         cats: cats.iter().map(|s| s.to_string()).collect(),

@@ -30,6 +30,12 @@ fn uniformly_accelerated(v0: Vector3<f64>, a: Vector3<f64>) -> impl Fn(f64) -> R
 }
 
 /// Integrates the plant alone with fixed tensions (RK4, step dt) and returns the relative state.
+///
+/// This RK4 is written here on purpose, not taken from the library: `Simulation::step` has its
+/// classical RK4 fused with the closed loop (each stage re-evaluates the controller and the
+/// held inputs), so it cannot integrate the open-loop plant with fixed tensions; and an
+/// independent formulation over `Plant::derivative` checks the dynamics without trusting the
+/// library's integrator (`chopping_time_into_many_calls_gives_the_same_state` checks that one).
 fn open_loop<R: RotatorTrajectory>(
     params: &Params,
     rotator: &R,

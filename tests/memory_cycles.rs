@@ -1,25 +1,11 @@
 //! 100 instantiate/free cycles of both models leave the process's memory flat. In a test
 //! binary of its own, so that no other test allocates while RSS is measured.
 
-mod rel_support;
+mod common;
 
-use rel_support::*;
+use common::*;
 
 const H: f64 = 1e-3;
-
-fn heave(t: f64) -> [f64; 3] {
-    let w = 0.5 * std::f64::consts::PI;
-    [(w * t).sin(), w * (w * t).cos(), -w * w * (w * t).sin()]
-}
-
-fn heave_step(f: &Fmu, t: f64, h: f64) -> i32 {
-    let s = f.set_real(
-        &["rotator.down", "rotator.v_down", "rotator.a_down"],
-        &heave(t),
-    );
-    assert_eq!(s, OK, "{}", f.last_message());
-    f.do_step(t, h)
-}
 
 #[test]
 fn instantiate_free_cycles_leave_memory_flat() {
@@ -29,7 +15,7 @@ fn instantiate_free_cycles_leave_memory_flat() {
             f.init();
             for j in 0..20 {
                 if kind == Kind::Robot {
-                    assert_eq!(heave_step(&f, j as f64 * H, H), OK);
+                    assert_eq!(f.heave_step(j as f64 * H, H), OK);
                 } else {
                     assert_eq!(f.do_step(j as f64 * H, H), OK);
                 }

@@ -1,37 +1,16 @@
 //! Workspace limits, concurrency and memory over the real libcablerobot.so
 //!
 
-mod rel_support;
+mod common;
 
-use rel_support::*;
-use std::sync::Arc;
+use common::*;
 
 const H: f64 = 1e-3;
-
-fn heave(t: f64) -> [f64; 3] {
-    let w = 0.5 * std::f64::consts::PI;
-    [(w * t).sin(), w * (w * t).cos(), -w * w * (w * t).sin()]
-}
-
-fn heave_step(f: &Fmu, t: f64, h: f64) -> i32 {
-    let s = f.set_real(
-        &["rotator.down", "rotator.v_down", "rotator.a_down"],
-        &heave(t),
-    );
-    assert_eq!(s, OK, "{}", f.last_message());
-    f.do_step(t, h)
-}
 
 fn robot(name: &str) -> Fmu {
     let f = Fmu::new(Kind::Robot, name);
     f.init_with(None, |f| {
-        assert_eq!(
-            f.set_real(
-                &["rotator.down", "rotator.v_down", "rotator.a_down"],
-                &heave(0.0)
-            ),
-            OK
-        );
+        assert_eq!(f.set_real(&HEAVE_INPUTS, &heave(0.0)), OK);
     });
     f
 }
@@ -73,7 +52,7 @@ fn drive_to(name: &str, targets: &[(&str, f64)], steps: usize) -> Edge {
             let (n, v): (Vec<&str>, Vec<f64>) = targets.iter().cloned().unzip();
             assert_eq!(f.set_real(&n, &v), OK, "{}", f.last_message());
         }
-        let s = heave_step(&f, t, H);
+        let s = f.heave_step(t, H);
         if s != OK {
             let m = f.last_message();
             assert!(s == DISCARD || s == ERROR, "status {s}: {m}");
@@ -199,7 +178,7 @@ fn history(i: usize) -> Vec<u64> {
         .collect();
     let mut out = Vec::with_capacity(120_000);
     for k in 0..10_000 {
-        assert_eq!(heave_step(&f, k as f64 * H, H), OK, "{}", f.last_message());
+        assert_eq!(f.heave_step(k as f64 * H, H), OK, "{}", f.last_message());
         out.extend(f.get_reals(&tension).iter().map(|x| x.to_bits()));
     }
     out.extend(f.snapshot_bits());
@@ -231,7 +210,7 @@ fn eight_instances_on_two_threads_match_serial_runs() {
                 let mut out: Vec<Vec<u64>> = vec![Vec::with_capacity(120_000); fs.len()];
                 for k in 0..10_000 {
                     for (f, o) in fs.iter().zip(out.iter_mut()) {
-                        assert_eq!(heave_step(f, k as f64 * H, H), OK);
+                        assert_eq!(f.heave_step(k as f64 * H, H), OK);
                         o.extend(f.get_reals(&tension).iter().map(|x| x.to_bits()));
                     }
                 }
@@ -267,8 +246,7 @@ fn a_denormal_step_is_refused_or_stays_finite() {
 
 #[test]
 fn step_status_names_the_cause_for_nan_free_outputs() {
-    // Whatever the targets, no OK step ever leaves NaN in the outputs (a NaN target is refused
-    // at fmi2SetReal with its name).
+    // A NaN target is refused at fmi2SetReal with its name.
     let f = robot("nan");
     assert_eq!(f.set_real(&["target.effector.z"], &[f64::NAN]), ERROR);
     assert!(
@@ -276,5 +254,52 @@ fn step_status_names_the_cause_for_nan_free_outputs() {
         "{}",
         f.last_message()
     );
-    let _ = Arc::new(());
+    drop(f);
+    // Whatever the finite targets (far outside the workspace, huge, tiny), no OK step leaves a
+    // NaN or an infinity in any Real output, and a step that is not OK says why.
+    use cablerobot::fmi::variables::{Causality, VarType};
+    let outputs: Vec<(u32, String)> = Kind::Robot
+        .info()
+        .table
+        .variables()
+        .iter()
+        .filter(|v| v.var_type == VarType::Real && v.causality == Causality::Output)
+        .map(|v| (v.vr, v.name.clone()))
+        .collect();
+    let vrs: Vec<u32> = outputs.iter().map(|o| o.0).collect();
+    let cases: [&[(&str, f64)]; 4] = [
+        &[("target.effector.z", 1e6)],
+        &[("target.effector.x", -1e3), ("target.spreader.x", 1e3)],
+        &[("target.spreader.z", -50.0), ("target.effector.z", -50.0)],
+        &[("target.effector.z", 1e-300), ("target.spreader.z", 1e-300)],
+    ];
+    let (mut ok, mut refused) = (0, 0);
+    for (i, targets) in cases.iter().enumerate() {
+        let f = robot(&format!("nan{i}"));
+        let (names, values): (Vec<&str>, Vec<f64>) = targets.iter().copied().unzip();
+        assert_eq!(f.set_real(&names, &values), OK, "{}", f.last_message());
+        for k in 0..400 {
+            let s = f.heave_step(k as f64 * H, H);
+            if s != OK {
+                let m = f.last_message();
+                assert!(
+                    s == DISCARD || s == ERROR || s == WARNING,
+                    "{targets:?}: status {s}"
+                );
+                assert!(!m.is_empty(), "{targets:?}: status {s} without a message");
+                if s == WARNING {
+                    // a warned step still produced outputs: they must be finite too
+                } else {
+                    refused += 1;
+                    break;
+                }
+            }
+            ok += 1;
+            for (x, (_, name)) in f.get_reals(&vrs).iter().zip(&outputs) {
+                assert!(x.is_finite(), "{targets:?}, step {k}: {name} = {x}");
+            }
+        }
+    }
+    eprintln!("{ok} steps with finite outputs, {refused} runs refused with a message");
+    assert!(ok > 0);
 }

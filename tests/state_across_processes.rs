@@ -6,9 +6,9 @@
 //! copy of the library, deserializes the file into a fresh instance, takes the same steps and
 //! must see the same bits.
 
-mod rel_support;
+mod common;
 
-use rel_support::*;
+use common::*;
 use std::ffi::{c_char, c_void};
 use std::path::PathBuf;
 use std::process::Command;
@@ -18,17 +18,9 @@ const BEFORE: usize = 700;
 const AFTER: usize = 300;
 const CHILD_ENV: &str = "CABLEROBOT_STATE_CHILD_DIR";
 
-fn heave(t: f64) -> [f64; 3] {
-    let w = 0.5 * std::f64::consts::PI;
-    [(w * t).sin(), w * (w * t).cos(), -w * w * (w * t).sin()]
-}
-
 fn step(f: &Fmu, k: usize) {
     let t = k as f64 * H;
-    let s = f.set_real(
-        &["rotator.down", "rotator.v_down", "rotator.a_down"],
-        &heave(t),
-    );
+    let s = f.set_real(&HEAVE_INPUTS, &heave(t));
     assert_eq!(s, OK, "{}", f.last_message());
     assert_eq!(f.do_step(t, H), OK, "{}", f.last_message());
 }
@@ -36,10 +28,7 @@ fn step(f: &Fmu, k: usize) {
 fn started(name: &str) -> Fmu {
     let f = Fmu::new(Kind::Robot, name);
     f.init_with(Some(100.0), |f| {
-        let s = f.set_real(
-            &["rotator.down", "rotator.v_down", "rotator.a_down"],
-            &heave(0.0),
-        );
+        let s = f.set_real(&HEAVE_INPUTS, &heave(0.0));
         assert_eq!(s, OK);
     });
     f

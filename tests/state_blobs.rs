@@ -15,29 +15,21 @@
 //! written over its floats: those may be accepted only if the restored instance then steps
 //! without a crash and with finite outputs, or refuses the step with a message.
 
-mod rel_support;
+mod common;
 
 use cablerobot::fmi::state;
+use common::*;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use rel_support::*;
 use sha2::{Digest, Sha256};
 use std::ffi::{c_char, c_void};
 
 const H: f64 = 1e-3;
 
-fn heave(t: f64) -> [f64; 3] {
-    let w = 0.5 * std::f64::consts::PI;
-    [(w * t).sin(), w * (w * t).cos(), -w * w * (w * t).sin()]
-}
-
 /// One ordinary step of either model at time t.
 fn step(f: &Fmu, t: f64) -> i32 {
     if f.kind == Kind::Robot {
-        let s = f.set_real(
-            &["rotator.down", "rotator.v_down", "rotator.a_down"],
-            &heave(t),
-        );
+        let s = f.set_real(&HEAVE_INPUTS, &heave(t));
         assert_eq!(s, OK, "{}", f.last_message());
     }
     f.do_step(t, H)
@@ -47,13 +39,7 @@ fn started(kind: Kind, name: &str, n: usize) -> Fmu {
     let f = Fmu::new(kind, name);
     f.init_with(Some(100.0), |f| {
         if f.kind == Kind::Robot {
-            assert_eq!(
-                f.set_real(
-                    &["rotator.down", "rotator.v_down", "rotator.a_down"],
-                    &heave(0.0)
-                ),
-                OK
-            );
+            assert_eq!(f.set_real(&HEAVE_INPUTS, &heave(0.0)), OK);
         }
     });
     for k in 0..n {

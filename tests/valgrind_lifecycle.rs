@@ -2,9 +2,9 @@
 //! (scripts/valgrind.sh). Ignored in the ordinary run (it duplicates tests/abi.rs there); the
 //! script runs it with `--ignored` against the prebuilt .so (CABLEROBOT_SO).
 
-mod rel_support;
+mod common;
 
-use rel_support::*;
+use common::*;
 use std::ffi::{c_char, c_void, CStr};
 
 #[test]

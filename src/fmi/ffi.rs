@@ -89,7 +89,9 @@ fn with_instance(c: Component, func: &str, f: impl FnOnce(&mut Instance) -> Stat
         // SAFETY: `c` came from fmi2Instantiate (Box<Instance>) and is not freed; FMI forbids
         // concurrent calls on one instance.
         let inst = unsafe { &mut *(c as *mut Instance) };
-        f(inst)
+        inst.begin_call();
+        let s = f(inst);
+        inst.end_call(s)
     }));
     match r {
         Ok(s) => s as c_int,

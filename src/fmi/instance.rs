@@ -193,6 +193,11 @@ pub struct Instance {
     last_successful_time: f64,
     /// Strings handed out by the last fmi2GetString, valid until the next call.
     strings: Vec<CString>,
+    /// A warning was sent during the current call (see [`Instance::begin_call`]).
+    warned: bool,
+    /// Inputs whose derivatives were ignored with a warning: (value reference, order too
+    /// high); each is reported once.
+    ignored_derivatives: std::collections::BTreeSet<(u32, bool)>,
 }
 
 impl std::fmt::Debug for Instance {
@@ -292,6 +297,8 @@ impl Instance {
             time: 0.0,
             last_successful_time: 0.0,
             strings: Vec::new(),
+            warned: false,
+            ignored_derivatives: Default::default(),
         };
         for w in warnings {
             inst.emit(Category::Warning, &w);
@@ -320,20 +327,41 @@ impl Instance {
         let i = Category::ALL.iter().position(|&k| k == c).unwrap_or(0);
         match c {
             // Problems are always reported unless the host switched their category off.
-            Category::Warning | Category::Error | Category::Fatal => {
+            Category::Warning | Category::Discard | Category::Error | Category::Fatal => {
                 !self.logging_on || self.enabled[i]
             }
             _ => self.logging_on && self.enabled[i],
         }
     }
 
+    /// Starts one C call: no warning sent yet.
+    pub fn begin_call(&mut self) {
+        self.warned = false;
+    }
+
+    /// The status a C call returns: fmi2OK becomes fmi2Warning when the call sent a warning
+    /// (whoever sent it: the glue, the model, the step log); other statuses stand.
+    pub fn end_call(&mut self, s: Status) -> Status {
+        if s == Status::Ok && self.warned {
+            Status::Warning
+        } else {
+            s
+        }
+    }
+
     /// Sends a message to the host logger (when its category is enabled) and to the model.
+    /// A warning marks the current call (its fmi2OK becomes fmi2Warning) even when the host
+    /// filtered the category out.
     pub fn emit(&mut self, c: Category, text: &str) {
+        if c == Category::Warning {
+            self.warned = true;
+        }
         if !self.enabled(c) {
             return;
         }
         let status = match c {
             Category::Warning => Status::Warning,
+            Category::Discard => Status::Discard,
             Category::Error => Status::Error,
             Category::Fatal => Status::Fatal,
             _ => Status::Ok,
@@ -395,7 +423,7 @@ impl Instance {
         match r {
             Ok(()) => Status::Ok,
             Err(e) if e.is_discard() => {
-                self.emit(Category::Warning, &format!("{func}: {e}"));
+                self.emit(Category::Discard, &format!("{func}: {e}"));
                 Status::Discard
             }
             Err(e) => self.refuse(func, &e.to_string()),
@@ -409,21 +437,26 @@ impl Instance {
             return s;
         }
         let mut enabled = [categories.is_empty(); Category::ALL.len()];
+        let mut unknown = Vec::new();
         for c in categories {
             match Category::ALL.iter().position(|k| k.name() == *c) {
                 Some(i) => enabled[i] = true,
                 None if *c == "logAll" => enabled = [true; Category::ALL.len()],
-                None => {
-                    let names: Vec<&str> = Category::ALL.iter().map(|k| k.name()).collect();
-                    return self.refuse(
-                        F,
-                        &format!(
-                            "unknown log category {c:?} (known: {}, logAll)",
-                            names.join(", ")
-                        ),
-                    );
-                }
+                None => unknown.push(format!("{c:?}")),
             }
+        }
+        if !unknown.is_empty() {
+            // Harmless: the known categories are applied, the unknown ones ignored. Sent
+            // under the filter in force when the call came.
+            let names: Vec<&str> = Category::ALL.iter().map(|k| k.name()).collect();
+            self.emit(
+                Category::Warning,
+                &format!(
+                    "{F}: unknown log category {} ignored (known: {}, logAll)",
+                    unknown.join(", "),
+                    names.join(", ")
+                ),
+            );
         }
         self.logging_on = on;
         self.enabled = enabled;
@@ -528,6 +561,7 @@ impl Instance {
         let mut msgs = Vec::new();
         self.model.reset(&mut msgs);
         self.emit_all(msgs);
+        self.ignored_derivatives.clear();
         self.phase = Instantiated;
         self.experiment = Experiment::default();
         self.time = 0.0;
@@ -765,7 +799,10 @@ impl Instance {
         Ok(&self.strings)
     }
 
-    /// fmi2SetRealInputDerivatives.
+    /// fmi2SetRealInputDerivatives. Derivatives of any order >= 1 of any continuous Real input
+    /// are accepted: the model uses those it can (see [`Model::set_input_derivative`]) and the
+    /// rest are ignored with one warning per variable (and one per variable for orders above
+    /// the ones the model uses), not one per call.
     pub fn set_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Status {
         const F: &str = "fmi2SetRealInputDerivatives";
         if let Err(s) = self.check_phase(F, &[Instantiated, InitializationMode, StepComplete]) {
@@ -776,16 +813,23 @@ impl Instance {
                 Ok(v) => v,
                 Err(s) => return s,
             };
-            if v.causality != super::variables::Causality::Input {
-                return self.refuse(F, &format!("{} is not an input", v.name));
-            }
-            if !(order == 1 || order == 2) {
+            if v.causality != super::variables::Causality::Input
+                || v.variability != super::variables::Variability::Continuous
+            {
                 return self.refuse(
                     F,
                     &format!(
-                        "derivative order {order} of {} is not supported (1 and 2 are)",
-                        v.name
+                        "{} (causality {}, variability {}) is not a continuous Real input",
+                        v.name,
+                        v.causality.name(),
+                        v.variability.name()
                     ),
+                );
+            }
+            if order < 1 {
+                return self.refuse(
+                    F,
+                    &format!("derivative order {order} of {} must be at least 1", v.name),
                 );
             }
             if !x.is_finite() {
@@ -804,13 +848,31 @@ impl Instance {
             Err(s) => return s,
         };
         for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
-            if let Err(e) = probe.set_input_derivative(vr, order as u32, x) {
-                return self.model_result(F, Err(e));
+            match probe.set_input_derivative(vr, order as u32, x) {
+                Ok(())
+                | Err(ModelError::NoInputDerivatives(_) | ModelError::DerivativeOrder { .. }) => {}
+                Err(e) => return self.model_result(F, Err(e)),
             }
         }
         for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
-            if let Err(e) = self.model.set_input_derivative(vr, order as u32, x) {
-                return self.model_result(F, Err(e));
+            match self.model.set_input_derivative(vr, order as u32, x) {
+                Ok(()) => {}
+                Err(
+                    e @ (ModelError::NoInputDerivatives(_) | ModelError::DerivativeOrder { .. }),
+                ) => {
+                    let high = matches!(e, ModelError::DerivativeOrder { .. });
+                    if self.ignored_derivatives.insert((vr, high)) {
+                        self.emit(
+                            Category::Warning,
+                            &format!(
+                                "{F}: {e}: ignored; further derivatives {}of {} are ignored without a message",
+                                if high { "of such orders " } else { "" },
+                                self.info.table.name(vr)
+                            ),
+                        );
+                    }
+                }
+                Err(e) => return self.model_result(F, Err(e)),
             }
         }
         Status::Ok
@@ -890,7 +952,7 @@ impl Instance {
             Err(m) if m.is_discard() => {
                 self.phase = StepFailed;
                 self.emit(
-                    Category::Warning,
+                    Category::Discard,
                     &format!("{F}: step from t = {t} with h = {h} discarded: {m}"),
                 );
                 Status::Discard
@@ -917,10 +979,11 @@ impl Instance {
         self.check_phase(F, STATUS_FNS)?;
         match StatusKind::from_i32(kind) {
             Some(StatusKind::LastSuccessfulTime) => Ok(self.last_successful_time),
-            _ => Err(self.refuse(
+            Some(_) => Err(self.not_available(
                 F,
                 &format!("status kind {kind} has no Real value (fmi2LastSuccessfulTime = 2 has)"),
             )),
+            None => Err(self.refuse(F, &format!("{kind} is not an fmi2StatusKind (0..3)"))),
         }
     }
 
@@ -930,19 +993,31 @@ impl Instance {
         self.check_phase(F, STATUS_FNS)?;
         match StatusKind::from_i32(kind) {
             Some(StatusKind::Terminated) => Ok(false),
-            _ => Err(self.refuse(
+            Some(_) => Err(self.not_available(
                 F,
                 &format!("status kind {kind} has no Boolean value (fmi2Terminated = 3 has)"),
             )),
+            None => Err(self.refuse(F, &format!("{kind} is not an fmi2StatusKind (0..3)"))),
         }
     }
 
-    /// fmi2GetStatus, fmi2GetIntegerStatus and fmi2GetStringStatus: nothing is asynchronous.
+    /// fmi2GetStatus, fmi2GetIntegerStatus and fmi2GetStringStatus: nothing is asynchronous,
+    /// so no step is ever pending. FMI 2.0 (4.2.3): "If a status is required which cannot be
+    /// retrieved by the slave it returns fmi2Discard".
     pub fn other_status(&mut self, func: &str, kind: i32) -> Status {
         if let Err(s) = self.check_phase(func, STATUS_FNS) {
             return s;
         }
-        self.refuse(func, &format!("status kind {kind} is not available: fmi2DoStep is synchronous, no step is pending"))
+        if StatusKind::from_i32(kind).is_none() {
+            return self.refuse(func, &format!("{kind} is not an fmi2StatusKind (0..3)"));
+        }
+        self.not_available(func, &format!("status kind {kind} is not available: fmi2DoStep is synchronous, no step is pending"))
+    }
+
+    /// A status the slave cannot give: fmi2Discard with a message, the instance unchanged.
+    fn not_available(&mut self, func: &str, msg: &str) -> Status {
+        self.emit(Category::Discard, &format!("{func}: {msg}"));
+        Status::Discard
     }
 
     fn glue_bytes(&self) -> Vec<u8> {

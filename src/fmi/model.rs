@@ -33,10 +33,12 @@ pub enum ModelError {
     #[error("{0} cannot be set")]
     NotSettable(String),
     /// `fmi2SetRealInputDerivatives` on a variable that takes none.
-    #[error("input derivatives are not accepted for {0}")]
+    #[error("the model does not use input derivatives of {0}")]
     NoInputDerivatives(String),
     /// `fmi2SetRealInputDerivatives` of an order other than 1 or 2.
-    #[error("derivative order {order} of {name} is not supported (orders 1 and 2 are)")]
+    #[error(
+        "the model does not use derivatives of order {order} of {name} (it uses orders 1 and 2)"
+    )]
     DerivativeOrder {
         /// The variable.
         name: String,
@@ -95,6 +97,8 @@ pub enum Category {
     Events,
     /// Warnings (`logStatusWarning`).
     Warning,
+    /// Discarded steps (`logStatusDiscard`).
+    Discard,
     /// Refused calls (`logStatusError`).
     Error,
     /// Fatal errors (`logStatusFatal`).
@@ -105,9 +109,10 @@ pub enum Category {
 
 impl Category {
     /// Every category, in XML order.
-    pub const ALL: [Category; 5] = [
+    pub const ALL: [Category; 6] = [
         Category::Events,
         Category::Warning,
+        Category::Discard,
         Category::Error,
         Category::Fatal,
         Category::Debug,
@@ -118,6 +123,7 @@ impl Category {
         match self {
             Category::Events => "logEvents",
             Category::Warning => "logStatusWarning",
+            Category::Discard => "logStatusDiscard",
             Category::Error => "logStatusError",
             Category::Fatal => "logStatusFatal",
             Category::Debug => "logDebug",
@@ -132,6 +138,9 @@ impl Category {
             }
             Category::Warning => {
                 "Warnings: the call succeeded with a problem (e.g. the step log failed)"
+            }
+            Category::Discard => {
+                "Discarded steps: the step did not reach its end, the host may retry"
             }
             Category::Error => "Refused calls and failed steps, with the offending value",
             Category::Fatal => "Fatal errors: the instance is unusable",
@@ -322,6 +331,9 @@ pub struct ModelInfo {
     pub guid: String,
     /// DefaultExperiment: start, stop, step (s).
     pub default_experiment: (f64, f64, f64),
+    /// DefaultExperiment `tolerance` (relative), [`DEFAULT_TOLERANCE`] unless a model sets
+    /// its own.
+    pub default_tolerance: f64,
     /// `canInterpolateInputs` (and input derivatives of order 1 and 2).
     pub can_interpolate_inputs: bool,
     /// The model's own sections of `documentation/index.html` (HTML, between the heading and
@@ -330,6 +342,10 @@ pub struct ModelInfo {
     /// The OSP variable groups, when the model has any.
     pub osp: Option<super::osp::Osp>,
 }
+
+/// The relative tolerance a host is offered in DefaultExperiment (fixed-step models ignore
+/// the tolerance of fmi2SetupExperiment).
+pub const DEFAULT_TOLERANCE: f64 = 1e-6;
 
 impl ModelInfo {
     /// A description whose GUID is computed from its table.
@@ -347,6 +363,7 @@ impl ModelInfo {
             table,
             guid,
             default_experiment,
+            default_tolerance: DEFAULT_TOLERANCE,
             can_interpolate_inputs,
             documentation: "",
             osp: None,

@@ -59,6 +59,7 @@ fn write<W: io::Write>(w: &mut Writer<W>, info: &ModelInfo) -> io::Result<()> {
         ("modelName", info.model_identifier.into()),
         ("guid", info.guid.clone()),
         ("description", info.description.into()),
+        ("version", env!("CARGO_PKG_VERSION").into()),
         (
             "generationTool",
             format!("{} {}", env!("CARGO_PKG_NAME"), env!("CARGO_PKG_VERSION")),
@@ -124,6 +125,7 @@ fn write<W: io::Write>(w: &mut Writer<W>, info: &ModelInfo) -> io::Result<()> {
             &vec![
                 ("startTime", format_real(start)),
                 ("stopTime", format_real(stop)),
+                ("tolerance", format_real(info.default_tolerance)),
                 ("stepSize", format_real(step)),
             ],
         )?;

@@ -288,30 +288,142 @@ fn foxglove_schema<T: Encode>(w: &mut Writer<BufWriter<File>>) -> Result<u16, mc
     }
 }
 
+/// Refuses a decimation of 0 and a bad scene rate before any file is made.
+fn check_settings(config: &LogConfig) -> Result<(), LogError> {
+    let setting = |name, value: String, expected| LogError::Setting {
+        path: config.path.clone(),
+        name,
+        value,
+        expected,
+    };
+    if config.decimation == 0 {
+        return Err(setting("log.decimation", "0".into(), "must be at least 1"));
+    }
+    if !(config.scene_rate.is_finite() && config.scene_rate >= 0.0) {
+        return Err(setting(
+            "log.scene_rate",
+            config.scene_rate.to_string(),
+            "must be a finite number of Hz >= 0 (0 = no /tf and /scene)",
+        ));
+    }
+    Ok(())
+}
+
+/// How many numbered alternatives [`StepLogger::open_new`] tries after the path itself.
+const UNIQUE_TRIES: u32 = 10_000;
+
+/// Creates `path` new, or the first free `<stem>-<n>.<ext>` beside it.
+fn create_unique(path: &Path) -> Result<(File, PathBuf), LogError> {
+    let stem = path
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let ext = path.extension().map(|e| e.to_string_lossy().into_owned());
+    let mut candidate = path.to_path_buf();
+    for n in 1..=UNIQUE_TRIES + 1 {
+        match File::options()
+            .write(true)
+            .create_new(true)
+            .open(&candidate)
+        {
+            Ok(f) => return Ok((f, candidate)),
+            Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists && n <= UNIQUE_TRIES => {
+                let name = match &ext {
+                    Some(ext) => format!("{stem}-{n}.{ext}"),
+                    None => format!("{stem}-{n}"),
+                };
+                candidate = path.with_file_name(name);
+            }
+            Err(source) => {
+                return Err(LogError::Io {
+                    path: candidate,
+                    source,
+                })
+            }
+        }
+    }
+    unreachable!("the loop returns on its last try")
+}
+
+/// One safe file-name component from an FMI instance name, for `<name>.mcap`: the last path
+/// component (a host may pass a path, even the `.fmu`'s own, whose `.fmu` is dropped), with
+/// every character that is not portable in a file name (`<>:"/\|?*`, control characters)
+/// replaced by `_`, no leading dot or trailing dot or space, not a reserved Windows device
+/// name, at most 100 bytes; "instance" when nothing is left.
+pub fn safe_file_stem(instance_name: &str) -> String {
+    let last = instance_name
+        .split(['/', '\\'])
+        .rfind(|c| !c.is_empty())
+        .unwrap_or("");
+    let last = match last.len().checked_sub(4) {
+        Some(i) if last.is_char_boundary(i) && last[i..].eq_ignore_ascii_case(".fmu") => &last[..i],
+        _ => last,
+    };
+    let mut out: String = last
+        .chars()
+        .map(|c| {
+            if c.is_control() || matches!(c, '<' | '>' | ':' | '"' | '/' | '\\' | '|' | '?' | '*') {
+                '_'
+            } else {
+                c
+            }
+        })
+        .collect();
+    while out.len() > 100 {
+        out.pop();
+    }
+    let out = out.trim_end_matches(['.', ' ']).trim_start_matches('.');
+    let mut out = out.to_owned();
+    let device = out.split('.').next().unwrap_or("").to_ascii_uppercase();
+    let reserved = matches!(device.as_str(), "CON" | "PRN" | "AUX" | "NUL")
+        || (device.len() == 4
+            && (device.starts_with("COM") || device.starts_with("LPT"))
+            && device.as_bytes()[3].is_ascii_digit());
+    if reserved {
+        out.insert(0, '_');
+    }
+    if out.is_empty() {
+        out = "instance".into();
+    }
+    out
+}
+
 impl StepLogger {
     /// Opens the log file and writes the header, metadata and attachment.
     pub fn open(config: &LogConfig, ctx: &LogContext<'_>) -> Result<Self, LogError> {
         let path = config.path.clone();
-        let setting = |name, value: String, expected| LogError::Setting {
-            path: path.clone(),
-            name,
-            value,
-            expected,
-        };
-        if config.decimation == 0 {
-            return Err(setting("log.decimation", "0".into(), "must be at least 1"));
-        }
-        if !(config.scene_rate.is_finite() && config.scene_rate >= 0.0) {
-            return Err(setting(
-                "log.scene_rate",
-                config.scene_rate.to_string(),
-                "must be a finite number of Hz >= 0 (0 = no /tf and /scene)",
-            ));
-        }
+        check_settings(config)?;
         let file = File::create(&path).map_err(|source| LogError::Io {
             path: path.clone(),
             source,
         })?;
+        Self::start(file, path, config, ctx)
+    }
+
+    /// As [`StepLogger::open`], but never over an existing file: the file is created new
+    /// (`create_new`, O_EXCL); when `config.path` exists, the first free name of
+    /// `<stem>-1.<ext>`, `<stem>-2.<ext>`, ... is taken. Two processes opening the same path at
+    /// once get two files. [`StepLogger::path`] is the file used.
+    pub fn open_new(config: &LogConfig, ctx: &LogContext<'_>) -> Result<Self, LogError> {
+        let (file, path) = create_unique(&config.path)?;
+        let mut config = config.clone();
+        config.path = path.clone();
+        match Self::start(file, path.clone(), &config, ctx) {
+            Ok(l) => Ok(l),
+            Err(e) => {
+                // not a log: do not leave an empty file behind
+                let _ = std::fs::remove_file(&path);
+                Err(e)
+            }
+        }
+    }
+
+    fn start(
+        file: File,
+        path: PathBuf,
+        config: &LogConfig,
+        ctx: &LogContext<'_>,
+    ) -> Result<Self, LogError> {
         let mcap_err = |e| LogError::from_mcap(&path, e);
         let mut w = write_options(config.compression)
             .create(BufWriter::with_capacity(64 * 1024, file))

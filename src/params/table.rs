@@ -227,9 +227,9 @@ fn build() -> Vec<ParamRow> {
             rows,
             Meta::new(
                 format!("control.eta[{}]", i + 1),
-                "",
+                accel_unit(i),
                 format!(
-                    "Reaching margin eta_{} (Eq. 31; m/s2 for positions, rad/s2 for angles)",
+                    "Reaching margin eta_{} (Eq. 31; an acceleration of its coordinate)",
                     i + 1
                 ),
             ),
@@ -243,9 +243,9 @@ fn build() -> Vec<ParamRow> {
             rows,
             Meta::new(
                 format!("control.k[{}]", i + 1),
-                "",
+                accel_unit(i),
                 format!(
-                    "Switching gain k_{} used when control.auto_gains is false (m/s2 or rad/s2)",
+                    "Switching gain k_{} used when control.auto_gains is false (K sat(s/Phi) is an acceleration of its coordinate)",
                     i + 1
                 ),
             ),
@@ -375,6 +375,17 @@ fn build() -> Vec<ParamRow> {
         }
     }
     r
+}
+
+/// The unit of an acceleration of coordinate `i` of the 12 (x, y, z, roll, pitch, yaw of B,
+/// then of C): the sliding surface s has the units of the coordinate's rate, so the gains k_i
+/// and margins eta_i of K sat(s/Phi) are m/s2 for the positions and rad/s2 for the angles.
+fn accel_unit(i: usize) -> &'static str {
+    if i % 6 < 3 {
+        "m/s2"
+    } else {
+        "rad/s2"
+    }
 }
 
 /// Every parameter of [`Params`], in the FMU's order.

@@ -1,15 +1,16 @@
 //! The FMI 2.0 C functions of the built shared library (target/release/libcablerobot.so, or
 //! the file CABLEROBOT_SO names), loaded with libloading: the low-level part that every ABI test
 //! shares. Building the library is left to `api()`, which runs `cargo build --release --lib`
-//! first (a no-op when it is fresh).
+//! first (a no-op when it is fresh). The instance wrapper and the logger over it are in
+//! tests/common.
 
 #![allow(dead_code, clippy::missing_safety_doc)]
 
 use cablerobot::fmi::model::Model;
 use cablerobot::fmi::robot::CableRobot;
-use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::ffi::{c_char, c_int, c_void, CString};
 use std::path::PathBuf;
-use std::sync::{Mutex, OnceLock};
+use std::sync::OnceLock;
 
 pub type Comp = *mut c_void;
 pub type LoggerFn = unsafe extern "C" fn(
@@ -112,73 +113,6 @@ pub fn api() -> &'static Api {
         });
         unsafe { Api::load(lib) }
     })
-}
-
-/// The messages one instance sent: (status, category, text).
-pub type Log = Mutex<Vec<(c_int, String, String)>>;
-
-/// The test's logger. fmi2CallbackLogger is variadic; the FMU always calls it with the format
-/// "%s" and one string argument, which this six-argument function receives (x86-64 SysV passes
-/// variadic and fixed pointer arguments the same way).
-pub unsafe extern "C" fn logger(
-    env: *mut c_void,
-    _name: *const c_char,
-    status: c_int,
-    cat: *const c_char,
-    fmt: *const c_char,
-    msg: *const c_char,
-) {
-    let log = unsafe { &*(env as *const Log) };
-    assert!(!cat.is_null(), "NULL category");
-    let fmt = unsafe { CStr::from_ptr(fmt) }
-        .to_string_lossy()
-        .into_owned();
-    assert_eq!(fmt, "%s");
-    let cat = unsafe { CStr::from_ptr(cat) }
-        .to_string_lossy()
-        .into_owned();
-    let msg = unsafe { CStr::from_ptr(msg) }
-        .to_string_lossy()
-        .into_owned();
-    log.lock().unwrap().push((status, cat, msg));
-}
-
-/// An instance, its message list and the callbacks it points into.
-pub type Instantiated = (Comp, Box<Log>, Box<Callbacks>);
-
-/// fmi2Instantiate for co-simulation (`kind` 1) or another kind, with the recording logger:
-/// the instance, its message list and the callbacks it points into (keep both alive as long as
-/// the instance), or the messages of a refusal.
-pub fn instantiate(
-    name: &str,
-    kind: c_int,
-    guid: &CStr,
-    logging_on: c_int,
-) -> Result<Instantiated, Vec<(c_int, String, String)>> {
-    let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
-    let cb = Box::new(Callbacks {
-        logger: Some(logger),
-        allocate: None,
-        free: None,
-        step_finished: None,
-        env: &*log as *const Log as *mut c_void,
-    });
-    let name = CString::new(name).unwrap();
-    let c = unsafe {
-        (api().fmi2Instantiate)(
-            name.as_ptr(),
-            kind,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &*cb,
-            0,
-            logging_on,
-        )
-    };
-    if c.is_null() {
-        return Err(log.lock().unwrap().clone());
-    }
-    Ok((c, log, cb))
 }
 
 pub fn guid() -> CString {

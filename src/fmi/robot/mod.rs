@@ -10,7 +10,7 @@ use super::model::{
 use super::state::{Reader, StateError, Writer};
 use super::variables::{Causality, Value, VarType};
 use crate::control::TargetSample;
-use crate::log::{LogConfig, LogContext, LogLevel, StepLogger};
+use crate::log::{safe_file_stem, LogConfig, LogContext, LogLevel, StepLogger};
 use crate::params::{paper_set_point, Params};
 use crate::plant::kinematics::Vector12;
 use crate::rotator::estimator::{estimate, DerivativeSource, History};
@@ -169,11 +169,18 @@ impl CableRobot {
         }
     }
 
+    /// The log settings; the file: `log.path` as given, or `<instanceName>.mcap` (the name made
+    /// one safe file-name component, [`crate::log::safe_file_stem`]) in the working directory,
+    /// or in `log.path` when that is a directory (an existing one, or a path ending in `/`).
     fn log_config(&self) -> LogConfig {
-        let path = if self.settings.path.is_empty() {
-            PathBuf::from(format!("{}.mcap", self.ctx.instance_name))
+        let file = || PathBuf::from(format!("{}.mcap", safe_file_stem(&self.ctx.instance_name)));
+        let p = &self.settings.path;
+        let path = if p.is_empty() {
+            file()
+        } else if p.ends_with('/') || p.ends_with('\\') || std::path::Path::new(p).is_dir() {
+            PathBuf::from(p).join(file())
         } else {
-            PathBuf::from(&self.settings.path)
+            PathBuf::from(p)
         };
         let epoch_ns = if self.settings.epoch == 0.0 {
             self.ctx.instantiated_at_ns
@@ -288,7 +295,7 @@ impl Drop for CableRobot {
 fn level(category: Category) -> LogLevel {
     match category {
         Category::Events => LogLevel::Info,
-        Category::Warning => LogLevel::Warning,
+        Category::Warning | Category::Discard => LogLevel::Warning,
         Category::Error => LogLevel::Error,
         Category::Fatal => LogLevel::Fatal,
         Category::Debug => LogLevel::Debug,
@@ -373,13 +380,28 @@ impl Model for CableRobot {
                 parameters,
                 params: &params,
             };
-            match StepLogger::open(&cfg, &ctx) {
+            match StepLogger::open_new(&cfg, &ctx) {
                 Ok(l) => {
+                    let used = l.path().to_path_buf();
                     self.logger = Some(l);
-                    log.message(
-                        Category::Events,
-                        &format!("step log opened: {}", cfg.path.display()),
-                    );
+                    // `log.path` reads back the file actually used, as an absolute path.
+                    let shown = std::path::absolute(&used).unwrap_or_else(|_| used.clone());
+                    self.settings.path = shown.to_string_lossy().into_owned();
+                    if used == cfg.path {
+                        log.message(
+                            Category::Events,
+                            &format!("step log opened: {}", used.display()),
+                        );
+                    } else {
+                        log.message(
+                            Category::Warning,
+                            &format!(
+                                "step log opened: {} ({} exists and is left alone)",
+                                used.display(),
+                                cfg.path.display()
+                            ),
+                        );
+                    }
                 }
                 Err(e) => log.message(
                     Category::Warning,

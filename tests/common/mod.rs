@@ -1,6 +1,7 @@
-//! Shared host side of the reliability tests (fuzz_abi, state_blobs, reliability,
-//! valgrind_lifecycle): loads the built target/release/libcablerobot.so with libloading and
-//! wraps the FMI 2.0 C functions, with a logger that records every message per instance.
+//! The one test harness of the ABI tests (abi, fmu_log, fuzz_abi, state_blobs, reliability,
+//! memory_cycles, state_across_processes, valgrind_lifecycle): the FMI 2.0 C functions of the
+//! built library (tests/ffi_api), one `Fmu` wrapper per instance, one logger recording every
+//! message per instance, and the library's own paper heave as the rotator input.
 //!
 //! The logger never panics (it is called from inside the FMU, across the C ABI): anything odd
 //! about a call (a NULL category or text, a format other than "%s") is recorded as a fault and
@@ -11,11 +12,13 @@
 use cablerobot::fmi::model::{Model, ModelInfo};
 use cablerobot::fmi::robot::CableRobot;
 use cablerobot::fmi::ship::ShipMotion;
+use cablerobot::rotator::{RotatorTrajectory, SinusoidalMotion};
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::sync::Mutex;
 
 #[path = "../ffi_api/mod.rs"]
 mod ffi_api;
+
 pub use ffi_api::*;
 
 /// One logged message: (status, category, text).
@@ -104,6 +107,7 @@ pub struct Fmu {
     pub kind: Kind,
     pub log: Box<Log>,
     _cb: Box<Callbacks>,
+    freed: bool,
 }
 
 unsafe impl Send for Fmu {}
@@ -113,6 +117,11 @@ impl Fmu {
         Self::try_new(kind, name, &kind.guid(), true).expect("instantiate")
     }
 
+    /// The robot, instantiated with `loggingOn` false.
+    pub fn robot(name: &str) -> Self {
+        Self::new(Kind::Robot, name)
+    }
+
     /// Instantiates a co-simulation instance; with `with_logger` false the callbacks carry no
     /// logger.
     pub fn try_new(
@@ -120,6 +129,19 @@ impl Fmu {
         name: &str,
         guid: &CStr,
         with_logger: bool,
+    ) -> Result<Self, Vec<Msg>> {
+        Self::instantiate(kind, name, 1, guid, with_logger, false)
+    }
+
+    /// fmi2Instantiate with every choice: `fmu_type` (1 co-simulation, 0 model exchange), the
+    /// GUID, a logger or none, `loggingOn`. Err holds the messages of a refusal.
+    pub fn instantiate(
+        kind: Kind,
+        name: &str,
+        fmu_type: c_int,
+        guid: &CStr,
+        with_logger: bool,
+        logging_on: bool,
     ) -> Result<Self, Vec<Msg>> {
         let log: Box<Log> = Box::new(Mutex::new(LogBook::default()));
         let cb = Box::new(Callbacks {
@@ -133,12 +155,12 @@ impl Fmu {
         let c = unsafe {
             (api().fmi2Instantiate)(
                 name.as_ptr(),
-                1,
+                fmu_type,
                 guid.as_ptr(),
                 std::ptr::null(),
                 &*cb,
                 0,
-                0,
+                logging_on as c_int,
             )
         };
         if c.is_null() {
@@ -149,7 +171,16 @@ impl Fmu {
             kind,
             log,
             _cb: cb,
+            freed: false,
         })
+    }
+
+    /// fmi2FreeInstance now (Drop does it otherwise); once.
+    pub fn free(&mut self) {
+        if !self.freed {
+            self.freed = true;
+            unsafe { (api().fmi2FreeInstance)(self.c) };
+        }
     }
 
     pub fn count(&self) -> usize {
@@ -244,6 +275,53 @@ impl Fmu {
         self.init_with(None, |_| ())
     }
 
+    pub fn set_string(&self, name: &str, s: &str) -> c_int {
+        let v = self.vr(name);
+        let s = CString::new(s).unwrap();
+        let p = s.as_ptr();
+        unsafe { (api().fmi2SetString)(self.c, &v, 1, &p) }
+    }
+
+    pub fn get_string(&self, name: &str) -> String {
+        let v = self.vr(name);
+        let mut p: *const c_char = std::ptr::null();
+        let s = unsafe { (api().fmi2GetString)(self.c, &v, 1, &mut p) };
+        assert_eq!(s, OK, "{}", self.last_message());
+        unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+    }
+
+    /// The twelve cable tensions (robot).
+    pub fn tensions(&self) -> Vec<f64> {
+        let vrs: Vec<u32> = (1..=12)
+            .map(|i| self.vr(&format!("cable[{i}].tension")))
+            .collect();
+        self.get_reals(&vrs)
+    }
+
+    /// Sets the paper heave at t as the rotator pose, rate and acceleration inputs.
+    pub fn set_heave(&self, t: f64) -> c_int {
+        self.set_real(&HEAVE_INPUTS, &heave(t))
+    }
+
+    /// Sets the paper heave at `t` and steps by h.
+    pub fn heave_step(&self, t: f64, h: f64) -> c_int {
+        let s = self.set_heave(t);
+        assert_eq!(s, OK, "{}", self.last_message());
+        self.do_step(t, h)
+    }
+
+    /// `init_with(stop, ..)` with the heave at t = 0 as the rotator inputs (the platforms start
+    /// at rest relative to the rotator).
+    pub fn init_heave(&self, stop: Option<f64>) {
+        self.init_with(stop, |f| {
+            assert_eq!(f.set_heave(0.0), OK, "{}", f.last_message())
+        });
+    }
+
+    pub fn terminate(&self) -> c_int {
+        unsafe { (api().fmi2Terminate)(self.c) }
+    }
+
     pub fn do_step(&self, t: f64, h: f64) -> c_int {
         unsafe { (api().fmi2DoStep)(self.c, t, h, 1) }
     }
@@ -299,9 +377,19 @@ impl Fmu {
 
 impl Drop for Fmu {
     fn drop(&mut self) {
-        unsafe { (api().fmi2FreeInstance)(self.c) };
+        self.free();
     }
 }
+
+/// The paper's heave of the rotator (`SinusoidalMotion::paper_heave`) at t: down, its rate and
+/// its acceleration, the values of `rotator.down`, `rotator.v_down`, `rotator.a_down`.
+pub fn heave(t: f64) -> [f64; 3] {
+    let m = SinusoidalMotion::paper_heave().at(t);
+    [m.position[2], m.velocity[2], m.acceleration[2]]
+}
+
+/// The rotator inputs the heave drives.
+pub const HEAVE_INPUTS: [&str; 3] = ["rotator.down", "rotator.v_down", "rotator.a_down"];
 
 /// Resident set size of this process in bytes, from /proc/self/statm.
 pub fn rss_bytes() -> u64 {
