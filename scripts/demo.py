@@ -25,6 +25,7 @@ SHIP_FMU = Path(os.environ.get("SHIP_FMU", ROOT / "target/fmu/ShipMotion.fmu"))
 
 
 def paper(out: Path, stop: float, names: host.RobotNames) -> dict:
+    (out / "paper.mcap").unlink(missing_ok=True)  # the FMU never writes over a file
     t0 = time.perf_counter()
     data = host.simulate(ROBOT_FMU, stop, host.heave_input(names, stop), log_path=out / "paper.mcap")
     wall = time.perf_counter() - t0
@@ -39,6 +40,7 @@ def sea_state_4(out: Path, stop: float, names: host.RobotNames) -> dict:
     config = host.osp_config(OSP, out / "osp", {"TwoStageCableRobot.fmu": ROBOT_FMU, "ShipMotion.fmu": SHIP_FMU})
     run = host.OspRun(config)
     run.set_initial("robot", "log.enabled", True)
+    (out / "sea-state-4.mcap").unlink(missing_ok=True)  # the FMU never writes over a file
     run.set_initial("robot", "log.path", str((out / "sea-state-4.mcap").resolve()))
     data = run.run(stop, 0.01, names.recorded)
     del run  # frees the instances, which finishes the MCAP file

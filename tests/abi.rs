@@ -153,7 +153,7 @@ fn full_lifecycle_matches_the_core_bit_for_bit() {
             (api().fmi2GetInteger)(f.c, v.as_ptr(), 2, i.as_mut_ptr()),
             OK
         );
-        assert_eq!(i, [3, 1]);
+        assert_eq!(i, [3, 20]);
         let v = vr("log.path");
         let mut s: *const c_char = std::ptr::null();
         assert_eq!((api().fmi2GetString)(f.c, &v, 1, &mut s), OK);

@@ -415,3 +415,154 @@ fn log_compression_one_writes_lz4_chunks_that_read_back() {
     let v: c_int = 7;
     assert_eq!(unsafe { (api().fmi2SetInteger)(g.c, &vr, 1, &v) }, ERROR);
 }
+
+/// The file of a log written with `log.path` = `dir/` (a directory) by an instance named
+/// `name`: the path reported by `log.path` after initialization, and the warnings sent.
+fn log_in_dir(dir: &Path, name: &str, n: usize) -> (PathBuf, Vec<Msg>) {
+    let f = open(name);
+    let status = init(&f, |f| {
+        assert_eq!(f.set_bool("log.enabled", true), OK);
+        assert_eq!(f.set_string("log.path", &format!("{}/", dir.display())), OK);
+        assert_eq!(f.set_real(&["log.epoch"], &[EPOCH_S]), OK);
+    });
+    assert!(status == OK || status == WARNING, "{status}");
+    let used = PathBuf::from(f.get_string("log.path"));
+    let (_, statuses) = steps(&f, 0, n);
+    assert!(statuses.iter().all(|&s| s == OK), "{statuses:?}");
+    assert_eq!(f.terminate(), OK);
+    let warnings = f.messages().into_iter().filter(|m| m.0 == WARNING).collect();
+    (used, warnings)
+}
+
+/// A finished log: its /state messages, read back.
+fn states_of(path: &Path) -> usize {
+    let bytes = std::fs::read(path).unwrap();
+    assert!(mcap::Summary::read(&bytes).unwrap().is_some(), "{path:?} is indexed");
+    read(&bytes).states().len()
+}
+
+#[test]
+fn instance_names_become_one_safe_file_name_in_the_log_directory() {
+    let d = dir().join("names");
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    let fmu_path = format!("{}/lib/TwoStageCableRobot.fmu", d.display());
+    for (name, file) in [
+        ("../escaped", "escaped.mcap"),
+        ("/tmp/absolute", "absolute.mcap"),
+        ("Robot 1: \"a*b?\"", "Robot 1_ _a_b__.mcap"),
+        (fmu_path.as_str(), "TwoStageCableRobot.mcap"),
+        ("C:\\models\\con", "_con.mcap"),
+        ("..", "instance.mcap"),
+    ] {
+        let (used, warnings) = log_in_dir(&d, name, 20);
+        assert_eq!(used, d.join(file), "{name:?}");
+        assert!(warnings.is_empty(), "{name:?}: {warnings:?}");
+        assert_eq!(states_of(&used), 2, "{name:?}: points 0 and 20 (decimation 20)");
+    }
+    let mut files: Vec<String> = std::fs::read_dir(&d)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    files.sort();
+    assert_eq!(files.len(), 6, "nothing written elsewhere: {files:?}");
+    assert!(!d.join("../escaped.mcap").exists());
+    assert!(!Path::new("/tmp/absolute.mcap").exists());
+}
+
+#[test]
+fn an_existing_log_is_never_opened_over() {
+    let d = dir().join("collide");
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    let mine = d.join("run.mcap");
+    std::fs::write(&mine, b"somebody else's file").unwrap();
+    let (first, w1) = log_in_dir(&d, "run", 100);
+    let (second, w2) = log_in_dir(&d, "run", 100);
+    assert_eq!(std::fs::read(&mine).unwrap(), b"somebody else's file");
+    assert_eq!(first, d.join("run-1.mcap"));
+    assert_eq!(second, d.join("run-2.mcap"));
+    for (w, used) in [(&w1, &first), (&w2, &second)] {
+        assert_eq!(w.len(), 1, "{w:?}");
+        assert!(
+            w[0].2.contains(used.to_str().unwrap()) && w[0].2.contains("run.mcap exists"),
+            "the warning names the file used and the one left alone: {w:?}"
+        );
+        assert_eq!(states_of(used), 6);
+    }
+}
+
+/// The child of the two-process test: writes a log of `n` steps into the directory
+/// $FMU_LOG_SAME_NAME with the instance name "sweep", prints the file it used.
+#[test]
+#[ignore = "run by two_processes_with_one_instance_name_write_two_valid_logs as a child"]
+fn same_name_child() {
+    let Some(d) = std::env::var_os("FMU_LOG_SAME_NAME") else {
+        return;
+    };
+    let (used, _) = log_in_dir(Path::new(&d), "sweep", 2000);
+    println!("used {}", used.display());
+}
+
+#[test]
+fn two_processes_with_one_instance_name_write_two_valid_logs() {
+    api(); // build the library before the children load it
+    let d = dir().join("sweep");
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    let spawn = || {
+        std::process::Command::new(std::env::current_exe().unwrap())
+            .args(["same_name_child", "--exact", "--ignored", "--nocapture", "--quiet"])
+            .env("FMU_LOG_SAME_NAME", &d)
+            .stdout(std::process::Stdio::piped())
+            .spawn()
+            .unwrap()
+    };
+    let (a, b) = (spawn(), spawn());
+    let mut used = Vec::new();
+    for c in [a, b] {
+        let out = c.wait_with_output().unwrap();
+        assert!(out.status.success());
+        let text = String::from_utf8_lossy(&out.stdout).into_owned();
+        let line = text.lines().find_map(|l| l.strip_prefix("used ")).expect("a path");
+        used.push(PathBuf::from(line));
+    }
+    assert_ne!(used[0], used[1], "two distinct files");
+    let mut names: Vec<_> = used
+        .iter()
+        .map(|p| p.file_name().unwrap().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert_eq!(names, ["sweep-1.mcap", "sweep.mcap"]);
+    for p in &used {
+        // both complete and valid: every chunk's CRC checked by the reader, 2000 steps at the
+        // default decimation of 20
+        assert_eq!(states_of(p), 101, "{p:?}");
+    }
+}
+
+#[test]
+fn the_default_log_of_a_1_ms_run_stays_under_500_mb_per_simulated_hour() {
+    let d = dir().join("default-size");
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    // Every default but the directory; the growth between a 2 s and a 6 s run of 1 ms steps
+    // (the fixed part, metadata and the attached modelDescription.xml, drops out).
+    let (short, _) = log_in_dir(&d, "short", 2000);
+    let (long, _) = log_in_dir(&d, "long", 6000);
+    let size = |p: &Path| std::fs::metadata(p).unwrap().len() as f64;
+    let per_hour = (size(&long) - size(&short)) * 3600.0 / 4.0;
+    println!(
+        "default log: {} + {:.0} MB per simulated hour",
+        size(&short) - (size(&long) - size(&short)) / 2.0,
+        per_hour / 1e6
+    );
+    assert!(per_hour < 500e6, "{:.0} MB/h", per_hour / 1e6);
+    // the full rate is one parameter away: log.decimation = 1
+    let f = open("full");
+    let path = d.join("full.mcap");
+    assert_eq!(init(&f, |f| set_log(f, &path, 1)), OK);
+    steps(&f, 0, 100);
+    assert_eq!(f.terminate(), OK);
+    assert_eq!(states_of(&path), 101);
+}

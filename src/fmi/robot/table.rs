@@ -134,7 +134,7 @@ pub(super) static SETTINGS: [SettingRow; 7] = [
     setting!("rotator.derivatives", Integer, DerivativeSource::Auto as i32, "", (Some(0.0), Some(3.0)), derivatives, "Source of the rotator's rates and accelerations: 0 = the rate/acceleration inputs as given; 1 = fmi2SetRealInputDerivatives on the pose inputs; 2 = finite differences of the pose history; 3 = auto, per axis: inputs if the host set any rate/acceleration input of that axis, else input derivatives if set, else the pose history"),
     setting!("log.enabled", Boolean, true, "", (None, None), enabled, "Write the MCAP step log"),
     setting!("log.path", String, String::new(), "", (None, None), path, "Step log file; empty = <instanceName>.mcap in the working directory"),
-    setting!("log.decimation", Integer, 1, "", (Some(1.0), None), decimation, "Log every Nth communication step"),
+    setting!("log.decimation", Integer, 20, "", (Some(1.0), None), decimation, "Log every Nth communication step"),
     setting!("log.compression", Integer, 0, "", (Some(0.0), Some(1.0)), compression, "Chunk compression of the step log: 0 = none (cheapest to write, about 1.1 kB per logged step), 1 = LZ4 (about a third smaller, about three times the logger's cost)"),
     setting!("log.scene_rate", Real, 30.0, "Hz", (Some(0.0), None), scene_rate, "Rate of the /scene topic (3D view) in the step log"),
     setting!("log.epoch", Real, 0.0, "s", (Some(0.0), None), epoch, "Unix time (s) that simulation time 0 maps to in the log; 0 = the wall-clock time at instantiation"),
