@@ -430,14 +430,21 @@ fn log_in_dir(dir: &Path, name: &str, n: usize) -> (PathBuf, Vec<Msg>) {
     let (_, statuses) = steps(&f, 0, n);
     assert!(statuses.iter().all(|&s| s == OK), "{statuses:?}");
     assert_eq!(f.terminate(), OK);
-    let warnings = f.messages().into_iter().filter(|m| m.0 == WARNING).collect();
+    let warnings = f
+        .messages()
+        .into_iter()
+        .filter(|m| m.0 == WARNING)
+        .collect();
     (used, warnings)
 }
 
 /// A finished log: its /state messages, read back.
 fn states_of(path: &Path) -> usize {
     let bytes = std::fs::read(path).unwrap();
-    assert!(mcap::Summary::read(&bytes).unwrap().is_some(), "{path:?} is indexed");
+    assert!(
+        mcap::Summary::read(&bytes).unwrap().is_some(),
+        "{path:?} is indexed"
+    );
     read(&bytes).states().len()
 }
 
@@ -458,7 +465,11 @@ fn instance_names_become_one_safe_file_name_in_the_log_directory() {
         let (used, warnings) = log_in_dir(&d, name, 20);
         assert_eq!(used, d.join(file), "{name:?}");
         assert!(warnings.is_empty(), "{name:?}: {warnings:?}");
-        assert_eq!(states_of(&used), 2, "{name:?}: points 0 and 20 (decimation 20)");
+        assert_eq!(
+            states_of(&used),
+            2,
+            "{name:?}: points 0 and 20 (decimation 20)"
+        );
     }
     let mut files: Vec<String> = std::fs::read_dir(&d)
         .unwrap()
@@ -512,7 +523,13 @@ fn two_processes_with_one_instance_name_write_two_valid_logs() {
     std::fs::create_dir_all(&d).unwrap();
     let spawn = || {
         std::process::Command::new(std::env::current_exe().unwrap())
-            .args(["same_name_child", "--exact", "--ignored", "--nocapture", "--quiet"])
+            .args([
+                "same_name_child",
+                "--exact",
+                "--ignored",
+                "--nocapture",
+                "--quiet",
+            ])
             .env("FMU_LOG_SAME_NAME", &d)
             .stdout(std::process::Stdio::piped())
             .spawn()
@@ -524,7 +541,10 @@ fn two_processes_with_one_instance_name_write_two_valid_logs() {
         let out = c.wait_with_output().unwrap();
         assert!(out.status.success());
         let text = String::from_utf8_lossy(&out.stdout).into_owned();
-        let line = text.lines().find_map(|l| l.strip_prefix("used ")).expect("a path");
+        let line = text
+            .lines()
+            .find_map(|l| l.strip_prefix("used "))
+            .expect("a path");
         used.push(PathBuf::from(line));
     }
     assert_ne!(used[0], used[1], "two distinct files");
