@@ -12,7 +12,11 @@ fn instantiate_free_cycles_leave_memory_flat() {
     let cycle = |k: usize| {
         for kind in [Kind::Robot, Kind::Ship] {
             let f = Fmu::new(kind, &format!("m{k}"));
-            f.init();
+            if kind == Kind::Robot {
+                f.init_heave(None); // at rest relative to the heaving rotator: no slack
+            } else {
+                f.init();
+            }
             for j in 0..20 {
                 if kind == Kind::Robot {
                     assert_eq!(f.heave_step(j as f64 * H, H), OK);
