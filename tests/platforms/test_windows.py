@@ -243,7 +243,8 @@ def test_windows_step_log_reads_back_with_the_run_tensions(robot_runs):
     counts, states = read_log(windows_dir / "step.mcap")
     linux_counts, _ = read_log(linux_dir / "step.mcap")
     assert counts == linux_counts, f"Windows log {counts}, Linux log {linux_counts}"
-    assert counts["/state"] >= round(STOP["TwoStageCableRobot"] / DT), counts
+    # the default log.decimation logs every 20th step (docs/logging.md)
+    assert counts["/state"] >= round(STOP["TwoStageCableRobot"] / DT) // 20, counts
     cols = [names.index(f"cable[{i}].tension") + 1 for i in range(1, 13)]
     by_time = {round(row[0] / DT): row for row in win}
     checked = 0
@@ -252,4 +253,4 @@ def test_windows_step_log_reads_back_with_the_run_tensions(robot_runs):
         if k in by_time and abs(s.time - k * DT) < 1e-9:
             assert list(s.tension) == list(by_time[k][cols]), f"/state at t = {s.time}"
             checked += 1
-    assert checked >= len(states) - 1 > 1000, f"{checked} of {len(states)} /state messages checked"
+    assert checked >= len(states) - 1 > 100, f"{checked} of {len(states)} /state messages checked"
