@@ -75,3 +75,42 @@ pub fn osp_model_description(table: &VariableTable, osp: &Osp) -> String {
     s.push_str("    </VariableGroups>\n</OspModelDescription>\n");
     s
 }
+
+/// The six groups of a rotator (crane point) motion in N: displacement, velocity and
+/// acceleration, linear and angular, as ShipMotion and Vessel output them.
+pub const ROTATOR_MOTION_GROUPS: [OspGroup; 6] = [
+    OspGroup {
+        element: "LinearDisplacement",
+        name: "linear displacement",
+        refs: ["rotator.north", "rotator.east", "rotator.down"],
+    },
+    OspGroup {
+        element: "AngularDisplacement",
+        name: "angular displacement",
+        refs: ["rotator.roll", "rotator.pitch", "rotator.yaw"],
+    },
+    OspGroup {
+        element: "LinearVelocity",
+        name: "linear velocity",
+        refs: ["rotator.v_north", "rotator.v_east", "rotator.v_down"],
+    },
+    OspGroup {
+        element: "AngularVelocity",
+        name: "angular velocity",
+        refs: [
+            "rotator.roll_rate",
+            "rotator.pitch_rate",
+            "rotator.yaw_rate",
+        ],
+    },
+    OspGroup {
+        element: "LinearAcceleration",
+        name: "linear acceleration",
+        refs: ["rotator.a_north", "rotator.a_east", "rotator.a_down"],
+    },
+    OspGroup {
+        element: "AngularAcceleration",
+        name: "angular acceleration",
+        refs: ["rotator.roll_acc", "rotator.pitch_acc", "rotator.yaw_acc"],
+    },
+];

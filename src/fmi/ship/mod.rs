@@ -18,7 +18,7 @@
 //! reference point; roll and pitch then move it in all three axes.
 
 use super::model::{Experiment, InstanceContext, MessageSink, Model, ModelError, ModelInfo};
-use super::osp::{Osp, OspGroup};
+use super::osp::{Osp, ROTATOR_MOTION_GROUPS};
 use super::state::{Reader, StateError, Writer};
 use super::variables::{Causality, Initial, Value, VarType, Variable, VariableTable};
 use crate::rotator::{RotatorMotion, Sinusoid, SinusoidalMotion};
@@ -488,42 +488,7 @@ const OSP: Osp = Osp {
      ship (the robot's rotator), in the inertial NED frame N. Angles are zyx Euler angles
      (roll, pitch, yaw); the angular rates and accelerations are Euler-angle derivatives, not
      body rates. libcosim finds this file next to the FMU or next to OspSystemStructure.xml. ",
-    groups: &[
-        OspGroup {
-            element: "LinearDisplacement",
-            name: "linear displacement",
-            refs: ["rotator.north", "rotator.east", "rotator.down"],
-        },
-        OspGroup {
-            element: "AngularDisplacement",
-            name: "angular displacement",
-            refs: ["rotator.roll", "rotator.pitch", "rotator.yaw"],
-        },
-        OspGroup {
-            element: "LinearVelocity",
-            name: "linear velocity",
-            refs: ["rotator.v_north", "rotator.v_east", "rotator.v_down"],
-        },
-        OspGroup {
-            element: "AngularVelocity",
-            name: "angular velocity",
-            refs: [
-                "rotator.roll_rate",
-                "rotator.pitch_rate",
-                "rotator.yaw_rate",
-            ],
-        },
-        OspGroup {
-            element: "LinearAcceleration",
-            name: "linear acceleration",
-            refs: ["rotator.a_north", "rotator.a_east", "rotator.a_down"],
-        },
-        OspGroup {
-            element: "AngularAcceleration",
-            name: "angular acceleration",
-            refs: ["rotator.roll_acc", "rotator.pitch_acc", "rotator.yaw_acc"],
-        },
-    ],
+    groups: &ROTATOR_MOTION_GROUPS,
 };
 
 fn tables() -> &'static Tables {

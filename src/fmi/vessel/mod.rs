@@ -10,7 +10,7 @@
 use super::model::{
     Category, Experiment, InstanceContext, MessageSink, Model, ModelError, ModelInfo,
 };
-use super::osp::{Osp, OspGroup};
+use super::osp::{Osp, OspGroup, ROTATOR_MOTION_GROUPS};
 use super::state::{Reader, StateError, Writer};
 use super::variables::{Causality, Initial, Value, VarType, Variable, VariableTable};
 use crate::names::{ROTATOR_ACCS as ACCS, ROTATOR_AXES as AXES, ROTATOR_RATES as RATES};
@@ -349,40 +349,12 @@ const OSP: Osp = Osp {
      inertial NED frame N (zyx Euler angles and their derivatives) and the external load at
      the crane point (force in N, moment in N m, NED). ",
     groups: &[
-        OspGroup {
-            element: "LinearDisplacement",
-            name: "linear displacement",
-            refs: ["rotator.north", "rotator.east", "rotator.down"],
-        },
-        OspGroup {
-            element: "AngularDisplacement",
-            name: "angular displacement",
-            refs: ["rotator.roll", "rotator.pitch", "rotator.yaw"],
-        },
-        OspGroup {
-            element: "LinearVelocity",
-            name: "linear velocity",
-            refs: ["rotator.v_north", "rotator.v_east", "rotator.v_down"],
-        },
-        OspGroup {
-            element: "AngularVelocity",
-            name: "angular velocity",
-            refs: [
-                "rotator.roll_rate",
-                "rotator.pitch_rate",
-                "rotator.yaw_rate",
-            ],
-        },
-        OspGroup {
-            element: "LinearAcceleration",
-            name: "linear acceleration",
-            refs: ["rotator.a_north", "rotator.a_east", "rotator.a_down"],
-        },
-        OspGroup {
-            element: "AngularAcceleration",
-            name: "angular acceleration",
-            refs: ["rotator.roll_acc", "rotator.pitch_acc", "rotator.yaw_acc"],
-        },
+        ROTATOR_MOTION_GROUPS[0],
+        ROTATOR_MOTION_GROUPS[1],
+        ROTATOR_MOTION_GROUPS[2],
+        ROTATOR_MOTION_GROUPS[3],
+        ROTATOR_MOTION_GROUPS[4],
+        ROTATOR_MOTION_GROUPS[5],
         OspGroup {
             element: "Force",
             name: "external force",
