@@ -44,13 +44,8 @@ $(VENV)/.installed: requirements.txt $(HOST_PKG)/pyproject.toml $(wildcard $(HOS
 ## Host tests: the real FMUs in fmpy and libcosim (tests/host). pytest's exit code 5 (no test
 ## collected) is a failure here, like any other non-zero code.
 test-host: fmu venv
-	@# one pytest process per file: a process that loads many FMU copies in a row crashed in
-	@# fmi2DoStep (under investigation, see docs/reliability.md); each file alone passes
-	rc=0; for f in tests/host/test_*.py tests/ops/test_*.py; do \
-	  $(PY) -m pytest $$f -ra $(PYTEST_ARGS); r=$$?; \
-	  if [ $$r -eq 5 ]; then echo "test-host: $$f collected no tests"; fi; \
-	  if [ $$r -ne 0 ]; then rc=$$r; fi; \
-	done; exit $$rc
+	$(PY) -m pytest tests/host tests/ops -ra $(PYTEST_ARGS); rc=$$?; \
+	if [ $$rc -eq 5 ]; then echo "test-host: pytest collected no tests"; fi; exit $$rc
 
 ## Build tools of the packaged binaries (cargo-zigbuild, zig) and pyelftools, pinned in
 ## requirements-build.txt, in the same .venv.

@@ -8,54 +8,21 @@ import sys
 import numpy as np
 import pytest
 from conftest import ROOT
-from ctypes import byref
-
-from fmpy import calloc, extract, free, read_model_description
-from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
-                       fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
-from fmpy.logging import addLoggerProxy
+from cablerobot_host.slave import Slave
 
 STEP = 0.01
 STOP = 30.0
 
 
-class Slave:
-    """An FMU in fmpy's FMU2Slave, variables by name, logger messages kept."""
-
-    def __init__(self, path, name):
-        self.md = read_model_description(str(path))
-        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
-        self.messages = []
-
-        def logger(_env, _name, _status, _category, message):
-            self.messages.append(message.decode(errors="replace"))
-
-        # fmpy's native proxy formats the variadic message before the Python logger sees it
-        self.callbacks = fmi2CallbackFunctions()
-        self.callbacks.logger = fmi2CallbackLoggerTYPE(logger)
-        self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        addLoggerProxy(byref(self.callbacks))
-        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=extract(str(path)),
-                             modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
-        self.fmu.instantiate(callbacks=self.callbacks, loggingOn=True)
-        self.fmu.setupExperiment(startTime=0.0)
-
-    def get(self, names):
-        return self.fmu.getReal([self.vr[n] for n in names])
-
-    def set(self, names, values):
-        self.fmu.setReal([self.vr[n] for n in names], list(values))
-
-    def close(self):
-        self.fmu.terminate()
-        self.fmu.freeInstance()
-
-
 def couple(robot_fmu, ship_fmu, names, seed, in_initialization, stop=STOP):
     """The ship (sea state 4, `seed`) drives the robot at 10 ms steps; the rows (time, tensions)
     and the robot's logger messages. Raises on a discard or error status."""
-    ship, robot = Slave(ship_fmu, "ship"), Slave(robot_fmu, "robot")
+    ship = Slave(ship_fmu, "ship")
+    try:
+        robot = Slave(robot_fmu, "robot")
+    except BaseException:
+        ship.close()
+        raise
     try:
         ship.fmu.setInteger([ship.vr["sea.seed"]], [seed])
         robot.fmu.setBoolean([robot.vr["log.enabled"]], [False])
@@ -147,3 +114,34 @@ def test_a_pose_record_coarser_than_the_step_gives_the_exact_rate_tensions(robot
             f"{n}: differs from the exact-rate run by {100 * rel.max():.2f} % at "
             f"t = {paper_run['time'][late][rel.argmax()]:.3f} s"
         )
+
+
+SLAVE_THEN_DEFAULT = """
+import gc, sys
+from cablerobot_host.slave import Slave
+from fmpy import simulate_fmu
+fmu = sys.argv[1]
+for k in range(5):
+    s = Slave(fmu, f"slave{k}")
+    s.fmu.enterInitializationMode()
+    s.fmu.exitInitializationMode()
+    s.fmu.doStep(0.0, 0.01)
+    s.close()
+    assert any("initialized" in m for m in s.messages), s.messages
+    del s
+    gc.collect()
+    junk = [bytes(64) for _ in range(10000)]  # reuse what was freed
+simulate_fmu(fmu, stop_time=0.05, step_size=0.01, start_values={"log.enabled": False},
+             debug_logging=True, validate=False)
+"""
+
+
+def test_fmpy_logging_outlives_a_closed_slave(robot_fmu):
+    """fmpy's native logger proxy keeps one Python logger per process: a Slave's messages are
+    routed to it while open, and an FMU run later with fmpy's default callbacks still logs
+    (through fmpy's printer) instead of calling a freed logger."""
+    r = subprocess.run([sys.executable, "-c", SLAVE_THEN_DEFAULT, str(robot_fmu)],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert "initialized at t = 0 s" in r.stdout, r.stdout[-2000:]
+    assert "slave" not in r.stdout, "a closed Slave's name still routed to fmpy's printer"

@@ -9,7 +9,7 @@ import pytest
 from conftest import ROOT, fmu_path
 from fmpy import simulate_fmu
 from fmpy.fmi1 import FMICallException
-from test_coupling import Slave
+from cablerobot_host.slave import Slave
 
 import cablerobot_host as host
 
@@ -148,7 +148,7 @@ def test_a_vessel_that_cannot_float_upright_is_refused_by_name(vessel_fmu, name,
         assert e.value.status == 3, "fmi2Error expected"
         assert any(name in m for m in s.messages), s.messages
     finally:
-        s.fmu.freeInstance()
+        s.free()
 
 
 def test_a_capsizing_load_discards_the_step_and_says_why(vessel_fmu):
