@@ -36,8 +36,10 @@ def campaign_file(tmp: Path, n: int, duration: float) -> Path:
 
 def main() -> int:
     ap = argparse.ArgumentParser()
-    ap.add_argument("--cases", type=int, default=16)
-    ap.add_argument("--duration", type=float, default=20.0)
+    ap.add_argument("--cases", type=int, default=8)
+    # 200 s cases: a third of a campaign's usual 600 s, long enough that the fixed cost per case
+    # (process start, temporary directory, Dask task) shows in proportion
+    ap.add_argument("--duration", type=float, default=200.0)
     args = ap.parse_args()
     with tempfile.TemporaryDirectory(prefix="bench-ops-") as tmp:
         tmp = Path(tmp)
@@ -68,7 +70,8 @@ def main() -> int:
                   f"({len(cases)} cases in {wall:.2f} s; cluster start {startup:.1f} s)")
             if workers == 1:
                 overhead = (wall / len(cases) - bare) / bare
-                print(f"per-case overhead against bare cablesim: {100 * overhead:+.1f} %")
+                print(f"per-case overhead against bare cablesim: {100 * overhead:+.1f} % "
+                      f"({wall / len(cases) - bare:+.3f} s per case)")
         print(f"speed-up on 2 workers: {rate[2] / rate[1]:.2f}x")
     return 0
 
