@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
-# Memory safety of the ABI (issue 5, item 3): the lifecycle with bad calls
-# (tests/valgrind_lifecycle.rs, both models) under valgrind memcheck. Invalid reads or writes,
-# uses of uninitialised values and definite or indirect leaks fail the run (exit code 1).
-# Installs valgrind through apt-get when it is missing. Usage: scripts/valgrind.sh
+# Memory safety of the ABI under valgrind memcheck (installs valgrind through apt-get when it is
+# missing). Usage: scripts/valgrind.sh
+# 1. The lifecycle with bad calls (issue 5, item 3: tests/valgrind_lifecycle.rs, both models).
+#    Invalid reads or writes, uses of uninitialised values and definite or indirect leaks fail
+#    the run (exit code 1).
+# 2. Load and unload (issue 11, item 6: tests/unload_cycles.rs): dlopen, a short lifecycle of
+#    each model, dlclose, 1 and then 10 times. The same checks, and the definitely, indirectly
+#    and possibly lost and the still reachable bytes must not grow with the number of cycles.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 CARGO=${CARGO:-cargo}
@@ -11,15 +15,60 @@ if ! command -v valgrind >/dev/null; then
     (apt-get update && apt-get install -y valgrind) >/dev/null || sudo sh -c 'apt-get update && apt-get install -y valgrind' >/dev/null
 fi
 $CARGO build --release --lib
-# the test binary, built without running it
-bin=$($CARGO test --release --test valgrind_lifecycle --no-run --message-format=json 2>/dev/null \
-    | sed -n 's/.*"executable":"\([^"]*valgrind_lifecycle[^"]*\)".*/\1/p' | tail -1)
-test -x "$bin" || { echo "valgrind.sh: no test binary"; exit 2; }
+# CABLEROBOT_SO: another build of the library (default: the one just built)
+so=${CABLEROBOT_SO:-$PWD/target/release/libcablerobot.so}
+# a test binary, built without running it
+test_bin() {
+    local bin
+    bin=$($CARGO test --release --test "$1" --no-run --message-format=json 2>/dev/null \
+        | sed -n "s/.*\"executable\":\"\([^\"]*$1[^\"]*\)\".*/\1/p" | tail -1)
+    test -x "$bin" || { echo "valgrind.sh: no test binary $1" >&2; exit 2; }
+    echo "$bin"
+}
+lifecycle=$(test_bin valgrind_lifecycle)
+unload=$(test_bin unload_cycles)
 # One test thread: no harness threads racing. Rust's std keeps a few thread-locals and the
 # libloading handle alive until exit ("still reachable"); only definite/indirect leaks count.
-CABLEROBOT_SO="$PWD/target/release/libcablerobot.so" RUST_TEST_THREADS=1 \
-valgrind --tool=memcheck --error-exitcode=1 --leak-check=full \
-    --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect \
-    --track-origins=yes -q \
-    "$bin" --ignored --test-threads=1
-echo "valgrind.sh: memcheck clean"
+memcheck=(valgrind --tool=memcheck --error-exitcode=1 --leak-check=full
+    --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect
+    --track-origins=yes)
+CABLEROBOT_SO="$so" RUST_TEST_THREADS=1 "${memcheck[@]}" -q "$lifecycle" --ignored --test-threads=1
+echo "valgrind.sh: lifecycle memcheck clean"
+
+# The leak summary of a run as "definite indirect possible reachable" (bytes).
+leaks() {
+    if grep -q "All heap blocks were freed" "$1"; then
+        echo "0 0 0 0"
+        return
+    fi
+    local kind out=""
+    for kind in "definitely lost" "indirectly lost" "possibly lost" "still reachable"; do
+        out+="$(sed -n "s/.*$kind: \([0-9,]*\) bytes.*/\1/p" "$1" | tr -d , | tail -1) "
+    done
+    echo "$out"
+}
+log_dir=target/tmp/valgrind
+mkdir -p "$log_dir"
+declare -A summary
+for n in 1 10; do
+    log="$log_dir/unload-$n.txt"
+    if ! CABLEROBOT_SO="$so" RUST_TEST_THREADS=1 UNLOAD_CYCLES=$n "${memcheck[@]}" \
+        --log-file="$log" "$unload" --ignored --test-threads=1 >"$log_dir/unload-$n.out" 2>&1; then
+        cat "$log_dir/unload-$n.out" "$log"
+        echo "valgrind.sh: $n load/unload cycles failed under memcheck (log: $log)"
+        exit 1
+    fi
+    summary[$n]=$(leaks "$log")
+    read -r d i p r <<<"${summary[$n]}"
+    for x in "$d" "$i" "$p" "$r"; do
+        [[ $x =~ ^[0-9]+$ ]] || { cat "$log"; echo "valgrind.sh: no leak summary in $log"; exit 2; }
+    done
+    echo "valgrind.sh: $n load/unload cycles: definitely lost $d, indirectly lost $i, possibly lost $p, still reachable $r bytes"
+done
+read -r d1 i1 p1 r1 <<<"${summary[1]}"
+read -r d10 i10 p10 r10 <<<"${summary[10]}"
+if ((d10 > d1 || i10 > i1 || p10 > p1 || r10 > r1)); then
+    echo "valgrind.sh: memory grows with the number of load/unload cycles (1: ${summary[1]}; 10: ${summary[10]})"
+    exit 1
+fi
+echo "valgrind.sh: memcheck clean, nothing grows with load/unload cycles"

@@ -203,8 +203,22 @@ pub unsafe extern "C" fn fmi2Instantiate(
         };
         // SAFETY: as above.
         let resources = unsafe { text(resource_location) };
+        let Some(live) = LiveGuard::enter() else {
+            if let Some(l) = &logger {
+                l.log(
+                    name,
+                    Status::Error,
+                    "logStatusError",
+                    "fmi2Instantiate: the library is being unloaded",
+                );
+            }
+            return std::ptr::null_mut();
+        };
         match Instance::new(name, fmu_type, guid, resources, logger, logging_on != 0) {
-            Ok(inst) => Box::into_raw(Box::new(inst)) as Component,
+            Ok(inst) => {
+                live.keep();
+                Box::into_raw(Box::new(inst)) as Component
+            }
             Err((e, logger)) => {
                 if let Some(l) = &logger {
                     l.log(name, Status::Error, Category::Error.name(), &e.to_string());
@@ -226,6 +240,7 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: Component) {
         let inst = unsafe { Box::from_raw(c as *mut Instance) };
         inst.free();
     }));
+    instance_freed();
 }
 
 #[no_mangle]
@@ -730,3 +745,172 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
         }
     })
 }
+
+// ---------------------------------------------------------------------------------------------
+// Unloading (issue 11, item 6).
+//
+// The variable tables (parameter and output rows, each model's `ModelInfo`) are built on first
+// use: their names and descriptions are formatted Strings, a few hundred per model, and the
+// GUID is a hash of the whole table, so they cannot be `const` data without generating source.
+// A `OnceLock` in the library's statics would keep them for the life of the process; when a
+// host `dlclose`s the library its statics are unmapped with it and the heap they point to is
+// lost: 120 to 150 KB at every load/unload cycle of a sweep. So they live in [`UnloadCell`]s
+// instead, which the library's ELF destructor (`.fini_array`, run by `dlclose` when the object
+// is unmapped, and at `exit`) drops again.
+//
+// The destructor must never free a table that is still in use. Every table reference the
+// library hands out is used by an instance or by a call into the library (the FMI functions
+// only reach the tables through `fmi2Instantiate` and an instance), so:
+// - `LIVE` counts the instances alive and the `fmi2Instantiate` calls under way; the
+//   destructor frees only when it can swap a 0 for `CLOSED`, and an `fmi2Instantiate` that
+//   finds `CLOSED` refuses (a host calling into a library it is unloading). With an instance
+//   left alive (at `exit`, or a host that unloads without `fmi2FreeInstance`) the tables are
+//   kept: nothing is freed under a running instance.
+// - The same code linked into an executable (the `rlib`: cablesim, fmu-package, the tests)
+//   is only ever unloaded by `exit`, where the kernel takes the memory back and threads that
+//   outlive `main` may still read the tables: there the destructor frees nothing.
+// ---------------------------------------------------------------------------------------------
+
+use std::sync::atomic::{AtomicPtr, AtomicUsize, Ordering};
+use std::sync::{Mutex, PoisonError};
+
+/// Instances alive plus `fmi2Instantiate` calls under way; [`CLOSED`] once the tables are
+/// freed.
+static LIVE: AtomicUsize = AtomicUsize::new(0);
+/// `LIVE` after the destructor freed the tables (far above any count of instances).
+const CLOSED: usize = usize::MAX / 2;
+
+/// An instantiation in progress (and, once [`Self::keep`] is called, the instance it made):
+/// holds one count in `LIVE`. `None` when the library is being unloaded.
+struct LiveGuard;
+
+impl LiveGuard {
+    fn enter() -> Option<Self> {
+        if LIVE.fetch_add(1, Ordering::AcqRel) >= CLOSED {
+            LIVE.fetch_sub(1, Ordering::AcqRel);
+            return None;
+        }
+        Some(LiveGuard)
+    }
+
+    /// The instantiation succeeded: the count now belongs to the instance, given back by
+    /// `fmi2FreeInstance` ([`instance_freed`]).
+    fn keep(self) {
+        std::mem::forget(self);
+    }
+}
+
+impl Drop for LiveGuard {
+    fn drop(&mut self) {
+        LIVE.fetch_sub(1, Ordering::AcqRel);
+    }
+}
+
+/// An instance was freed.
+fn instance_freed() {
+    LIVE.fetch_sub(1, Ordering::AcqRel);
+}
+
+/// A cell dropped at unload; see [`UnloadCell`].
+trait Release: Sync {
+    /// Drops the value, if built. Only called by the destructor, with no instance alive.
+    fn release(&self);
+}
+
+/// Every [`UnloadCell`] that holds a value, in the order they were filled.
+static FILLED: Mutex<Vec<&'static dyn Release>> = Mutex::new(Vec::new());
+
+/// A value built on first use, like a `OnceLock`, that the library's destructor drops when the
+/// library is unloaded (see the comment above). Only for statics: `get_or_init` takes
+/// `&'static self`.
+pub struct UnloadCell<T: Send + Sync + 'static> {
+    value: AtomicPtr<T>,
+    /// Serializes the first builds (a second caller waits for the first).
+    init: Mutex<()>,
+}
+
+impl<T: Send + Sync + 'static> UnloadCell<T> {
+    /// An empty cell.
+    pub const fn new() -> Self {
+        Self {
+            value: AtomicPtr::new(std::ptr::null_mut()),
+            init: Mutex::new(()),
+        }
+    }
+
+    /// The value, built by `build` on the first call.
+    pub fn get_or_init(&'static self, build: fn() -> T) -> &'static T {
+        let p = self.value.load(Ordering::Acquire);
+        if !p.is_null() {
+            // SAFETY: a non-NULL pointer is a leaked Box, freed only by `release` at unload,
+            // when no instance and no call of the library can hold a reference.
+            return unsafe { &*p };
+        }
+        let _g = self.init.lock().unwrap_or_else(PoisonError::into_inner);
+        let p = self.value.load(Ordering::Acquire);
+        if !p.is_null() {
+            // SAFETY: as above.
+            return unsafe { &*p };
+        }
+        let p = Box::into_raw(Box::new(build()));
+        FILLED
+            .lock()
+            .unwrap_or_else(PoisonError::into_inner)
+            .push(self);
+        self.value.store(p, Ordering::Release);
+        // SAFETY: as above.
+        unsafe { &*p }
+    }
+}
+
+impl<T: Send + Sync + 'static> Release for UnloadCell<T> {
+    fn release(&self) {
+        let p = self.value.swap(std::ptr::null_mut(), Ordering::AcqRel);
+        if !p.is_null() {
+            // SAFETY: `p` came from `Box::into_raw` in `get_or_init` and is taken out of the
+            // cell once (the swap); no reference to it is in use (see `unload`).
+            drop(unsafe { Box::from_raw(p) });
+        }
+    }
+}
+
+/// Whether this code runs from a shared object (the FMU's library) rather than from the
+/// executable it was linked into: the executable's program headers (`AT_PHDR`) lie in
+/// another object than this function.
+#[cfg(target_os = "linux")]
+fn in_shared_object() -> bool {
+    // SAFETY: dladdr only reads the loader's tables and writes the Dl_info given.
+    unsafe {
+        let mut own: libc::Dl_info = std::mem::zeroed();
+        let mut exe: libc::Dl_info = std::mem::zeroed();
+        let phdr = libc::getauxval(libc::AT_PHDR) as *const c_void;
+        libc::dladdr(in_shared_object as *const c_void, &mut own) != 0
+            && libc::dladdr(phdr, &mut exe) != 0
+            && own.dli_fbase != exe.dli_fbase
+    }
+}
+
+/// The library's destructor: frees every [`UnloadCell`] when no instance is alive.
+#[cfg(target_os = "linux")]
+extern "C" fn unload() {
+    let _ = catch_unwind(|| {
+        if !in_shared_object()
+            || LIVE
+                .compare_exchange(0, CLOSED, Ordering::AcqRel, Ordering::Acquire)
+                .is_err()
+        {
+            return;
+        }
+        let cells = std::mem::take(&mut *FILLED.lock().unwrap_or_else(PoisonError::into_inner));
+        // Later cells may have been built from earlier ones: drop them first.
+        for cell in cells.iter().rev() {
+            cell.release();
+        }
+    });
+}
+
+/// Registers [`unload`] as an ELF destructor of this object.
+#[cfg(target_os = "linux")]
+#[used]
+#[link_section = ".fini_array"]
+static UNLOAD: extern "C" fn() = unload;

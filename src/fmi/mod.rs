@@ -10,6 +10,8 @@
 pub mod docs;
 #[allow(unsafe_code)] // the C ABI: the one module with `unsafe`
 mod ffi;
+/// Lazily built statics that are dropped when the library is unloaded (issue 11, item 6).
+pub(crate) use ffi::UnloadCell;
 pub mod instance;
 pub mod model;
 pub mod osp;

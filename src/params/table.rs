@@ -5,9 +5,9 @@
 #![allow(clippy::needless_range_loop)] // one index names a row and picks its element
 
 use super::{Params, Switching};
+use crate::fmi::UnloadCell;
 use crate::names::{BODIES, POSE, ROTATOR_AXES as AXES, XYZ};
 use crate::table::{Meta, Scalar};
-use std::sync::OnceLock;
 
 /// How a row reaches its field: getter and setter, given the row's index.
 #[derive(Debug, Clone, Copy)]
@@ -390,7 +390,7 @@ fn accel_unit(i: usize) -> &'static str {
 
 /// Every parameter of [`Params`], in the FMU's order.
 pub fn param_rows() -> &'static [ParamRow] {
-    static ROWS: OnceLock<Vec<ParamRow>> = OnceLock::new();
+    static ROWS: UnloadCell<Vec<ParamRow>> = UnloadCell::new();
     ROWS.get_or_init(build)
 }
 

@@ -4,10 +4,10 @@
 #![allow(clippy::needless_range_loop)] // one index names a row and picks its element
 
 use super::Outputs;
+use crate::fmi::UnloadCell;
 use crate::names::{BODIES, NED, POSE, POSE_RATES};
 use crate::plant::kinematics::CABLES;
 use crate::table::{Meta, Scalar};
-use std::sync::OnceLock;
 
 /// Whether a row is a real, an integer or a flag.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -187,6 +187,6 @@ fn build() -> Vec<OutputRow> {
 
 /// Every output, in the FMU's order.
 pub fn output_rows() -> &'static [OutputRow] {
-    static ROWS: OnceLock<Vec<OutputRow>> = OnceLock::new();
+    static ROWS: UnloadCell<Vec<OutputRow>> = UnloadCell::new();
     ROWS.get_or_init(build)
 }

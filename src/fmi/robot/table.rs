@@ -7,12 +7,12 @@
 use crate::fmi::model::ModelInfo;
 use crate::fmi::osp::{Osp, OspGroup};
 use crate::fmi::variables::{Causality, Value, Variable, VariableTable};
+use crate::fmi::UnloadCell;
 use crate::params::table::{param_rows, ParamAccess, ParamRow};
 use crate::params::{paper_set_point, Params};
 use crate::rotator::estimator::DerivativeSource;
 use crate::sim::table::{output_rows, Kind, OutputRow};
 use crate::table::Scalar;
-use std::sync::OnceLock;
 
 /// The model identifier: the .fmu and .so base name.
 pub const MODEL_IDENTIFIER: &str = "TwoStageCableRobot";
@@ -372,6 +372,6 @@ const OSP: Osp = Osp {
 };
 
 pub(super) fn tables() -> &'static Tables {
-    static T: OnceLock<Tables> = OnceLock::new();
+    static T: UnloadCell<Tables> = UnloadCell::new();
     T.get_or_init(build)
 }

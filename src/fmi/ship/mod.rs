@@ -21,10 +21,10 @@ use super::model::{Experiment, InstanceContext, MessageSink, Model, ModelError, 
 use super::osp::{Osp, ROTATOR_MOTION_GROUPS};
 use super::state::{Reader, StateError, Writer};
 use super::variables::{Causality, Initial, Value, VarType, Variable, VariableTable};
+use crate::fmi::UnloadCell;
 use crate::rotator::{RotatorMotion, Sinusoid, SinusoidalMotion};
 use crate::sea::{self, Dof, SeaState, ShipResponse, Spectrum};
 use nalgebra::Vector3;
-use std::sync::OnceLock;
 
 /// The model identifier: the .fmu and .so base name.
 pub const MODEL_IDENTIFIER: &str = "ShipMotion";
@@ -492,7 +492,7 @@ const OSP: Osp = Osp {
 };
 
 fn tables() -> &'static Tables {
-    static T: OnceLock<Tables> = OnceLock::new();
+    static T: UnloadCell<Tables> = UnloadCell::new();
     T.get_or_init(build)
 }
 

@@ -13,11 +13,11 @@ use super::model::{
 use super::osp::{Osp, OspGroup, ROTATOR_MOTION_GROUPS};
 use super::state::{Reader, StateError, Writer};
 use super::variables::{Causality, Initial, Value, VarType, Variable, VariableTable};
+use crate::fmi::UnloadCell;
 use crate::names::{ROTATOR_ACCS as ACCS, ROTATOR_AXES as AXES, ROTATOR_RATES as RATES};
 use crate::sea::{SeaState, ShipResponse};
 use crate::vessel::{CraneLoad, Vessel as Dynamics, VesselParams, STATE_LEN};
 use nalgebra::Vector3;
-use std::sync::OnceLock;
 
 /// The model identifier: the .fmu and .so base name.
 pub const MODEL_IDENTIFIER: &str = "Vessel";
@@ -327,7 +327,7 @@ fn build() -> Tables {
 }
 
 fn tables() -> &'static Tables {
-    static T: OnceLock<Tables> = OnceLock::new();
+    static T: UnloadCell<Tables> = UnloadCell::new();
     T.get_or_init(build)
 }
 
