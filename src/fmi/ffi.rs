@@ -811,7 +811,9 @@ fn instance_freed() {
     LIVE.fetch_sub(1, Ordering::AcqRel);
 }
 
-/// A cell dropped at unload; see [`UnloadCell`].
+/// A cell dropped at unload; see [`UnloadCell`]. Only the ELF destructor (Linux) calls
+/// `release`: the Windows DLL keeps its tables until the process ends.
+#[cfg_attr(not(target_os = "linux"), allow(dead_code))]
 trait Release: Sync {
     /// Drops the value, if built. Only called by the destructor, with no instance alive.
     fn release(&self);
