@@ -877,19 +877,33 @@ impl<T: Send + Sync + 'static> Release for UnloadCell<T> {
 }
 
 /// Whether this code runs from a shared object (the FMU's library) rather than from the
-/// executable it was linked into: the executable's program headers (`AT_PHDR`) lie in
-/// another object than this function.
+/// executable it was linked into: whether this function lies outside every loadable segment
+/// of the executable, read from its program headers (`AT_PHDR`, `AT_PHNUM`; `getauxval` is in
+/// libc itself since glibc 2.16, so the packaged library needs nothing newer and no libdl).
 #[cfg(target_os = "linux")]
 fn in_shared_object() -> bool {
-    // SAFETY: dladdr only reads the loader's tables and writes the Dl_info given.
-    unsafe {
-        let mut own: libc::Dl_info = std::mem::zeroed();
-        let mut exe: libc::Dl_info = std::mem::zeroed();
-        let phdr = libc::getauxval(libc::AT_PHDR) as *const c_void;
-        libc::dladdr(in_shared_object as *const c_void, &mut own) != 0
-            && libc::dladdr(phdr, &mut exe) != 0
-            && own.dli_fbase != exe.dli_fbase
+    let own = in_shared_object as *const () as usize;
+    // SAFETY: getauxval only reads the auxiliary vector.
+    let (phdr, phnum) = unsafe {
+        (
+            libc::getauxval(libc::AT_PHDR) as usize,
+            libc::getauxval(libc::AT_PHNUM) as usize,
+        )
+    };
+    if phdr == 0 || phnum == 0 || !(phdr as *const libc::Elf64_Phdr).is_aligned() {
+        return false; // unknown: keep the tables
     }
+    // SAFETY: the loader maps the executable's `phnum` program headers at `phdr`.
+    let headers = unsafe { std::slice::from_raw_parts(phdr as *const libc::Elf64_Phdr, phnum) };
+    // The load bias: where the headers are minus where the file says they are.
+    let bias = headers
+        .iter()
+        .find(|h| h.p_type == libc::PT_PHDR)
+        .map_or(0, |h| phdr.wrapping_sub(h.p_vaddr as usize));
+    !headers.iter().any(|h| {
+        let start = bias.wrapping_add(h.p_vaddr as usize);
+        h.p_type == libc::PT_LOAD && (start..start.wrapping_add(h.p_memsz as usize)).contains(&own)
+    })
 }
 
 /// The library's destructor: frees every [`UnloadCell`] when no instance is alive.
