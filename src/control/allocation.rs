@@ -311,6 +311,10 @@ pub struct Allocation {
     pub at_upper: u16,
     /// Least-squares solves of the bounded solver (0 when not active).
     pub iterations: u32,
+    /// The largest |T_i| of the exact solution J^-1 w and its cable index (0-based): how far
+    /// the wrench lies from what the bounds allow (a caller checks the conditioning of J when it
+    /// is beyond the winches' range).
+    pub exact_peak: (usize, f64),
 }
 
 impl Allocation {
@@ -323,11 +327,31 @@ impl Allocation {
     }
 }
 
-/// Cable i's state in the active-set method, as two bitmasks.
+/// Cable i's state in the active-set method, as two bitmasks: the warm start an
+/// [`Allocator`] carries from one call to the next (see [`Allocator::allocate_with`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-struct Held {
+pub struct WarmStart {
     lower: u16,
     upper: u16,
+}
+
+type Held = WarmStart;
+
+impl WarmStart {
+    /// The cables held at the lower and at the upper bound (bit i - 1 for cable i).
+    pub fn masks(&self) -> (u16, u16) {
+        (self.lower, self.upper)
+    }
+
+    /// A warm start from its masks (as [`WarmStart::masks`] gives them); `None` when a bit
+    /// beyond cable 12 is set or a cable is in both.
+    pub fn from_masks(lower: u16, upper: u16) -> Option<Self> {
+        let all = (1u16 << N) - 1;
+        if (lower | upper) & !all != 0 || lower & upper != 0 {
+            return None;
+        }
+        Some(Self { lower, upper })
+    }
 }
 
 impl Held {
@@ -567,7 +591,7 @@ impl Allocator {
 
     /// The warm start: the cables (lower, upper bitmasks) held at a bound in the last step.
     pub fn warm_start(&self) -> (u16, u16) {
-        (self.warm.lower, self.warm.upper)
+        self.warm.masks()
     }
 
     /// Forgets the warm start: the next bounded solve starts cold (as after a reset of the FMU).
@@ -580,6 +604,21 @@ impl Allocator {
     /// otherwise. Updates the warm start.
     pub fn allocate(
         &mut self,
+        j: &StructureMatrix,
+        wrench: &Vector12,
+    ) -> Result<Allocation, AllocationError> {
+        let mut warm = self.warm;
+        let r = self.allocate_with(&mut warm, j, wrench);
+        self.warm = warm;
+        r
+    }
+
+    /// [`Allocator::allocate`] with the warm start kept by the caller (a simulation that
+    /// threads it through its integrator stages and saves it with its state): starts from
+    /// `warm` and leaves there the held set of this call (cleared when exact; unchanged on error).
+    pub fn allocate_with(
+        &self,
+        warm: &mut WarmStart,
         j: &StructureMatrix,
         wrench: &Vector12,
     ) -> Result<Allocation, AllocationError> {
@@ -596,9 +635,11 @@ impl Allocator {
                 condition: f64::INFINITY,
             },
         })?;
+        let peak = exact.iamax();
+        let exact_peak = (peak, exact[peak]);
         let (lo, hi) = (self.lo, self.hi);
         if exact.iter().all(|t| *t >= lo && *t <= hi) {
-            self.warm = Held::default();
+            *warm = Held::default();
             return Ok(Allocation {
                 tensions: exact,
                 active: false,
@@ -606,10 +647,11 @@ impl Allocator {
                 at_lower: 0,
                 at_upper: 0,
                 iterations: 0,
+                exact_peak,
             });
         }
-        let (t, held, iterations) = self.bounded(j, wrench, &exact)?;
-        self.warm = held;
+        let (t, held, iterations) = self.bounded(*warm, j, wrench, &exact)?;
+        *warm = held;
         Ok(Allocation {
             tensions: t,
             active: true,
@@ -617,6 +659,7 @@ impl Allocator {
             at_lower: held.lower,
             at_upper: held.upper,
             iterations,
+            exact_peak,
         })
     }
 
@@ -624,6 +667,7 @@ impl Allocator {
     /// solution clipped to the box).
     fn bounded(
         &self,
+        warm: Held,
         j: &StructureMatrix,
         wrench: &Vector12,
         exact: &Vector12,
@@ -641,8 +685,8 @@ impl Allocator {
                 held.upper |= 1 << i;
             }
         }
-        if self.warm.any() {
-            held = self.warm;
+        if warm.any() {
+            held = warm;
         }
         for (i, xi) in x.iter_mut().enumerate() {
             if held.lower & (1 << i) != 0 {

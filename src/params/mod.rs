@@ -47,6 +47,9 @@ pub enum ParamError {
     /// A cable has zero length at the initial state.
     #[error("at the initial state, {0}")]
     ZeroLengthCable(KinematicsError),
+    /// The allocation's parameters are refused (the message names the parameter).
+    #[error("{0}")]
+    Allocation(String),
     /// The controller or the outputs cannot be evaluated at the initial state with the initial
     /// inputs (a geometry failure, or a non-finite rotator input).
     #[error("at the initial state: {0}")]
@@ -69,6 +72,17 @@ pub enum Switching {
     Saturation,
     /// The ideal sgn(s) of Eq. (30): chatters (erratum 9 (docs/errata.md)).
     Sign,
+}
+
+/// How the controller's wrench becomes tensions (`control.allocation`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum AllocationMethod {
+    /// 0: the paper's T = J^-1 w; the plant clips what leaves the limits.
+    Exact,
+    /// 1: tensions within [tension_min + margin, tension_max - margin] closest to the wrench,
+    /// end-effector rows first; exactly J^-1 w where that lies within the bounds (default).
+    #[default]
+    Feasible,
 }
 
 /// Amplitudes and angular frequencies of the sea motion the controller is designed for
@@ -100,6 +114,13 @@ pub struct Control {
     pub k: [f64; 12],
     /// The sea motion behind the disturbance bound D_bar.
     pub sea: SeaBound,
+    /// How the wrench becomes tensions.
+    pub allocation: AllocationMethod,
+    /// Margin (N) the feasible allocation keeps from each tension limit.
+    pub allocation_margin: f64,
+    /// Weights of the feasible allocation on the squared wrench residual: end-effector rows,
+    /// spreader force rows (position), spreader moment rows (attitude).
+    pub allocation_weights: [f64; 3],
 }
 
 /// Tension limits of the winches.
@@ -182,6 +203,9 @@ impl Default for Params {
                     amplitude: [0.0, 0.0, 1.0, 0.0, 0.0, 0.0],
                     frequency: [0.0, 0.0, half_pi, 0.0, 0.0, 0.0],
                 },
+                allocation: AllocationMethod::default(),
+                allocation_margin: 10.0,
+                allocation_weights: [1e6, 1e2, 1.0],
             },
             cable: CableLimits {
                 tension_min: 0.0,

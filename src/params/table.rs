@@ -4,7 +4,7 @@
 
 #![allow(clippy::needless_range_loop)] // one index names a row and picks its element
 
-use super::{Params, Switching};
+use super::{AllocationMethod, Params, Switching};
 use crate::names::{BODIES, POSE, ROTATOR_AXES as AXES, XYZ};
 use crate::table::{Meta, Scalar};
 use std::sync::OnceLock;
@@ -283,6 +283,50 @@ fn build() -> Vec<ParamRow> {
             },
         },
     });
+    rows.push(ParamRow {
+        meta: Meta::new("control.allocation", "", "How the wrench becomes tensions: 0 = exact, the paper's T = J^-1 w (the plant clips what leaves the limits); 1 = feasible, tensions within [cable.tension_min + control.allocation_margin, cable.tension_max - control.allocation_margin] closest to the wrench, end-effector rows first (exactly J^-1 w where that lies within)").range(Some(0.0), Some(1.0)),
+        index: 0,
+        access: ParamAccess::Integer {
+            get: |p, _| match p.control.allocation {
+                AllocationMethod::Exact => 0,
+                AllocationMethod::Feasible => 1,
+            },
+            set: |p, _, v| {
+                p.control.allocation = if v == 0 { AllocationMethod::Exact } else { AllocationMethod::Feasible }
+            },
+        },
+    });
+    real(
+        rows,
+        Meta::new(
+            "control.allocation_margin",
+            "N",
+            "Margin the feasible allocation keeps from each tension limit",
+        ),
+        0,
+        |p, _| p.control.allocation_margin,
+        |p, _, v| p.control.allocation_margin = v,
+    );
+    for (i, (name, what)) in [
+        ("effector", "the end-effector's six rows (first priority)"),
+        ("spreader_position", "the spreader's force rows (its position; second priority)"),
+        ("spreader_attitude", "the spreader's moment rows (its attitude; third priority)"),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        real(
+            rows,
+            Meta::new(
+                format!("control.allocation_weight_{name}"),
+                "",
+                format!("Weight of the feasible allocation on the squared wrench residual of {what}"),
+            ),
+            i,
+            |p, i| p.control.allocation_weights[i],
+            |p, i, v| p.control.allocation_weights[i] = v,
+        );
+    }
     real(
         rows,
         Meta::new(

@@ -13,7 +13,10 @@
 //! coordinates with sampled control: what a fresh evaluation of the same state and inputs gives.
 
 use crate::control::model::RotatorFrameModel;
-use crate::control::{Command, ControlLaw, Controller, TargetSample};
+use crate::control::{
+    AllocationReport, Command, ControlLaw, Controller, ControllerError, ControllerState,
+    TargetSample,
+};
 use crate::params::{ParamError, Params};
 use crate::plant::kinematics::{Configuration, KinematicsError, Vector12, CABLES};
 use crate::plant::{CableLoads, Plant, PlantState, RelativeState, StateVector};
@@ -89,9 +92,31 @@ pub struct StepReport {
     pub slack: [bool; CABLES],
     /// Cables that saturated at any evaluation in the step.
     pub saturated: [bool; CABLES],
+    /// Control evaluations in the step where the feasible allocation's bounds bound.
+    pub allocation_count: u32,
+    /// The largest end-effector residual (force and moment norms, N and N m) over the step's
+    /// evaluations.
+    pub effector_residual: (f64, f64),
+    /// Cables held at the lower bound at any evaluation in the step (bit i - 1 for cable i).
+    pub at_lower: u16,
+    /// Cables held at the upper bound at any evaluation in the step.
+    pub at_upper: u16,
 }
 
 impl StepReport {
+    fn record_allocation(&mut self, a: &AllocationReport) {
+        if a.active {
+            self.allocation_count += 1;
+            self.at_lower |= a.at_lower;
+            self.at_upper |= a.at_upper;
+        }
+        let (f, m) = self.effector_residual;
+        self.effector_residual = (
+            f.max(a.residual.effector_force),
+            m.max(a.residual.effector_moment),
+        );
+    }
+
     fn record(&mut self, flags: &Clip) {
         for i in 0..CABLES {
             if flags.slack[i] {
@@ -152,6 +177,13 @@ pub struct Simulation {
     next_sample: u64,
     /// The held command when sampled.
     held: Option<Command>,
+    /// The controller's state after the outputs' evaluation (the warm start of the next).
+    ctl: ControllerState,
+    /// The controller's state the outputs' evaluation started from (what a snapshot keeps, so
+    /// that a restore repeats that evaluation bit for bit).
+    ctl_out: ControllerState,
+    /// The command behind the outputs.
+    last: Command,
     outputs: Outputs,
     /// The relative rotations behind `outputs.x` (at `state` and the rotator motion
     /// `outputs.rotator`), so that the next call can start from them.
@@ -169,8 +201,11 @@ pub struct SimulationSnapshot {
     pub state: StateVector,
     /// Next controller sample index.
     pub next_sample: u64,
-    /// Held command (tension, surface, error) when sampled.
-    pub held: Option<[Vector12; 3]>,
+    /// Held command when sampled.
+    pub held: Option<Command>,
+    /// The controller's state (the feasible allocation's warm start) the outputs' evaluation
+    /// started from.
+    pub controller: ControllerState,
 }
 
 impl Simulation {
@@ -183,7 +218,10 @@ impl Simulation {
         targets: &Targets,
     ) -> Result<Self, ParamError> {
         params.validate()?;
-        let controller = Controller::new(&params).map_err(ParamError::ZeroLengthCable)?;
+        let controller = Controller::new(&params).map_err(|e| match e {
+            ControllerError::Kinematics(k) => ParamError::ZeroLengthCable(k),
+            ControllerError::Allocation(a) => ParamError::Allocation(a.to_string()),
+        })?;
         let frame = RotatorFrame::new(rotator);
         let state = PlantState::at_rest_relative(&params.initial, &frame);
         // replaced by the outputs' below
@@ -197,6 +235,9 @@ impl Simulation {
             time_lo: 0.0,
             next_sample: 0,
             held: None,
+            ctl: ControllerState::default(),
+            ctl_out: ControllerState::default(),
+            last: blank_command(),
             outputs: blank_outputs(t0),
             configuration,
         };
@@ -204,11 +245,14 @@ impl Simulation {
             sim.next_sample = (t0 / sim.params.control.period - 1e-9).ceil().max(0.0) as u64;
         }
         let target = targets.at(t0);
+        let mut ctl = sim.ctl;
         let (cmd, relative) = sim
-            .output_basis(&sim.state, t0, &None, &frame, &target)
+            .output_basis(&sim.state, t0, &None, &frame, &target, &mut ctl)
             .map_err(|e| ParamError::InitialState(e.to_string()))?;
         sim.write_outputs(&cmd, &relative.0, &frame, &target, None);
         sim.configuration = relative.1;
+        sim.ctl = ctl;
+        sim.last = cmd;
         Ok(sim)
     }
 
@@ -244,7 +288,8 @@ impl Simulation {
             time_lo: self.time_lo,
             state: self.state.x,
             next_sample: self.next_sample,
-            held: self.held.map(|c| [c.tension, c.surface, c.error]),
+            held: self.held,
+            controller: self.ctl_out,
         }
     }
 
@@ -261,17 +306,17 @@ impl Simulation {
         next.time_lo = snap.time_lo;
         next.state = PlantState { x: snap.state };
         next.next_sample = snap.next_sample;
-        next.held = snap.held.map(|[tension, surface, error]| Command {
-            tension,
-            surface,
-            error,
-        });
+        next.held = snap.held;
         let frame = RotatorFrame::new(&rotator.at(snap.time));
         let target = targets.at(snap.time);
+        let mut ctl = snap.controller;
         let (cmd, relative) =
-            next.output_basis(&next.state, next.time, &next.held, &frame, &target)?;
+            next.output_basis(&next.state, next.time, &next.held, &frame, &target, &mut ctl)?;
         next.write_outputs(&cmd, &relative.0, &frame, &target, None);
         next.configuration = relative.1;
+        next.ctl_out = snap.controller;
+        next.ctl = ctl;
+        next.last = cmd;
         *self = next;
         Ok(())
     }
@@ -284,14 +329,14 @@ impl Simulation {
         config: &Configuration,
         rotator: &RotatorFrame,
         target: &TargetSample,
+        ctl: &mut ControllerState,
     ) -> Result<Command, KinematicsError> {
         let mut model = RotatorFrameModel::zeros();
         model.update(&self.params, config, &rel.x, &rel.x_dot, rotator)?;
-        let cmd = self.controller.command(&model, rel, target)?;
-        // commands beyond the winches' range: check that J is not near singular, where they
-        // would be meaningless (the SVD runs only in this rare case)
-        let cable = cmd.tension.iamax();
-        let tension = cmd.tension[cable];
+        let cmd = self.controller.command(&model, rel, target, ctl)?;
+        // exact tensions beyond the winches' range: check that J is not near singular, where
+        // they would be meaningless (the SVD runs only in this rare case)
+        let (cable, tension) = cmd.allocation.exact_peak;
         if tension.abs() > self.params.cable.tension_max {
             let condition = model.j.condition_number();
             let limit = self.params.solver.max_condition;
@@ -312,22 +357,22 @@ impl Simulation {
     #[inline]
     fn stage_tension(
         &self,
-        held: Option<&Vector12>,
+        held: Option<&Command>,
         state: &PlantState,
         rotator: &RotatorFrame,
         target: &TargetSample,
         t: f64,
-    ) -> Result<Clip, StepError> {
+        ctl: &mut ControllerState,
+    ) -> Result<(Clip, AllocationReport), StepError> {
         let cmd = match held {
             Some(c) => *c,
             None => {
                 let (rel, config) = state.relative_with_configuration(rotator);
-                self.command(&rel, &config, rotator, target)
+                self.command(&rel, &config, rotator, target, ctl)
                     .map_err(|source| StepError::Geometry { time: t, source })?
-                    .tension
             }
         };
-        Ok(self.clip(&cmd))
+        Ok((self.clip(&cmd.tension), cmd.allocation))
     }
 
     /// The commanded tensions clipped to the winches' range.
@@ -366,6 +411,7 @@ impl Simulation {
         let mut state = self.state;
         let mut held = self.held;
         let mut next_sample = self.next_sample;
+        let mut ctl = self.ctl;
         let mut report = StepReport::default();
         let time_at = |k: u32| t_start + (self.time_lo + dt * k as f64);
         let frame_at = |t: f64| -> Result<(RotatorFrame, TargetSample), StepError> {
@@ -394,14 +440,14 @@ impl Simulation {
                     state.relative_with_configuration(&start.0)
                 };
                 let cmd = self
-                    .command(&rel, &config, &start.0, &start.1)
+                    .command(&rel, &config, &start.0, &start.1, &mut ctl)
                     .map_err(|source| StepError::Geometry { time: t, source })?;
                 held = Some(cmd);
                 next_sample = (t / period + 1e-9).floor() as u64 + 1;
             }
             // the held command is clipped once for the four stages
             let sampled = if period > 0.0 {
-                held.map(|c| self.clip(&c.tension))
+                held.map(|c| (self.clip(&c.tension), c.allocation))
             } else {
                 None
             };
@@ -409,14 +455,16 @@ impl Simulation {
             let stage = |s: &PlantState,
                          (frame, target): &(RotatorFrame, TargetSample),
                          ts: f64,
-                         known: Option<&Vector12>,
-                         report: &mut StepReport|
+                         known: Option<&Command>,
+                         report: &mut StepReport,
+                         ctl: &mut ControllerState|
              -> Result<StateVector, StepError> {
-                let c = match sampled {
+                let (c, a) = match sampled {
                     Some(c) => c,
-                    None => self.stage_tension(known, s, frame, target, ts)?,
+                    None => self.stage_tension(known, s, frame, target, ts, ctl)?,
                 };
                 report.record(&c);
+                report.record_allocation(&a);
                 Ok(plant.derivative(s, frame, &c.applied))
             };
             // continuous control: the first stage of a call is the state, time and inputs the
@@ -425,20 +473,20 @@ impl Simulation {
                 && period == 0.0
                 && self.outputs.rotator == start.0.motion
                 && self.outputs.target == start.1)
-                .then(|| Vector12::from(self.outputs.tension_cmd));
-            let k1 = stage(&state, &start, t, known.as_ref(), &mut report)?;
+                .then_some(&self.last);
+            let k1 = stage(&state, &start, t, known, &mut report, &mut ctl)?;
             let s2 = PlantState {
                 x: state.x + k1 * (0.5 * dt),
             };
-            let k2 = stage(&s2, &mid, t + 0.5 * dt, None, &mut report)?;
+            let k2 = stage(&s2, &mid, t + 0.5 * dt, None, &mut report, &mut ctl)?;
             let s3 = PlantState {
                 x: state.x + k2 * (0.5 * dt),
             };
-            let k3 = stage(&s3, &mid, t + 0.5 * dt, None, &mut report)?;
+            let k3 = stage(&s3, &mid, t + 0.5 * dt, None, &mut report, &mut ctl)?;
             let s4 = PlantState {
                 x: state.x + k3 * dt,
             };
-            let k4 = stage(&s4, &end, t_next, None, &mut report)?;
+            let k4 = stage(&s4, &end, t_next, None, &mut report, &mut ctl)?;
             state.x += (k1 + (k2 + k3) * 2.0 + k4) * (dt / 6.0);
             state.normalize();
             if !state.is_finite() {
@@ -459,13 +507,18 @@ impl Simulation {
             exact_end = frame_at(t_end)?;
             (&exact_end.0, &exact_end.1)
         };
-        let (cmd, relative) = self.output_basis(&state, t_end, &held, rot_end, target_end)?;
+        let ctl_out = ctl;
+        let (cmd, relative) =
+            self.output_basis(&state, t_end, &held, rot_end, target_end, &mut ctl)?;
         // nothing fails from here on: commit the step
         self.state = state;
         self.time = t_end;
         self.time_lo = t_end_lo;
         self.next_sample = next_sample;
         self.held = held;
+        self.ctl = ctl;
+        self.ctl_out = ctl_out;
+        self.last = cmd;
         self.write_outputs(&cmd, &relative.0, rot_end, target_end, Some(&report));
         self.configuration = relative.1;
         Ok(report)
@@ -481,6 +534,7 @@ impl Simulation {
         held: &Option<Command>,
         rotator: &RotatorFrame,
         target: &TargetSample,
+        ctl: &mut ControllerState,
     ) -> Result<(Command, (RelativeState, Configuration)), StepError> {
         let sampled = if self.params.control.period > 0.0 {
             *held
@@ -491,7 +545,7 @@ impl Simulation {
         let cmd = match sampled {
             Some(c) => c,
             None => self
-                .command(&relative.0, &relative.1, rotator, target)
+                .command(&relative.0, &relative.1, rotator, target, ctl)
                 .map_err(|source| StepError::Geometry { time: t, source })?,
         };
         let rel = &relative.0;
@@ -547,6 +601,22 @@ impl Simulation {
             .signal(&o.error, &(rel.x_dot - target.v));
         o.rotator = rotator.motion;
         o.target = *target;
+        let a = &cmd.allocation;
+        o.tension_margin_low = a.margin_low;
+        o.tension_margin_high = a.margin_high;
+        o.residual = a.residual;
+        o.allocation_count = report.map_or(0, |r| r.allocation_count);
+        o.allocation_active = a.active || o.allocation_count > 0;
+    }
+}
+
+/// A command of nothing yet (replaced by the first evaluation).
+fn blank_command() -> Command {
+    Command {
+        tension: Vector12::zeros(),
+        surface: Vector12::zeros(),
+        error: Vector12::zeros(),
+        allocation: AllocationReport::default(),
     }
 }
 

@@ -1,5 +1,6 @@
 //! What the closed loop reports at one instant: the FMU's outputs.
 
+use crate::control::allocation::Residuals;
 use crate::control::TargetSample;
 use crate::plant::kinematics::{Vector12, CABLES};
 use crate::rotator::RotatorMotion;
@@ -45,6 +46,17 @@ pub struct Outputs {
     pub slack_count: u32,
     /// The same above tension_max.
     pub saturated_count: u32,
+    /// Least T - tension_min over the cables' commanded tensions (N; negative: slack).
+    pub tension_margin_low: f64,
+    /// Least tension_max - T over the cables' commanded tensions (N; negative: saturated).
+    pub tension_margin_high: f64,
+    /// The wrench residual per priority level of the applied tensions (N, N m).
+    pub residual: Residuals,
+    /// The feasible allocation's bounds bound at an evaluation of the last step (or at this
+    /// instant).
+    pub allocation_active: bool,
+    /// Control evaluations in the last step where the allocation's bounds bound.
+    pub allocation_count: u32,
 }
 
 /// Euclidean norm computed without overflow: scaled by the largest component, so that huge
@@ -94,5 +106,10 @@ pub(crate) fn blank_outputs(t: f64) -> Outputs {
         },
         slack_count: 0,
         saturated_count: 0,
+        tension_margin_low: 0.0,
+        tension_margin_high: 0.0,
+        residual: Residuals::default(),
+        allocation_active: false,
+        allocation_count: 0,
     }
 }

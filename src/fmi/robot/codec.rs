@@ -1,5 +1,6 @@
 //! The robot's outputs in its FMU state: every field of [`Outputs`], in a fixed order.
 
+use crate::control::allocation::Residuals;
 use crate::control::TargetSample;
 use crate::fmi::state::{Reader, StateError, Writer};
 use crate::plant::kinematics::Vector12;
@@ -35,6 +36,17 @@ pub(super) fn write_outputs(w: &mut Writer, o: &Outputs) {
     for v in [&o.target.x, &o.target.v, &o.target.a] {
         w.f64s(v.as_slice());
     }
+    let res = &o.residual;
+    w.f64s(&[
+        o.tension_margin_low,
+        o.tension_margin_high,
+        res.effector_force,
+        res.effector_moment,
+        res.spreader_position,
+        res.spreader_attitude,
+    ]);
+    w.bool(o.allocation_active);
+    w.u32(o.allocation_count);
 }
 
 pub(super) fn read_outputs(r: &mut Reader<'_>) -> Result<Outputs, StateError> {
@@ -63,7 +75,20 @@ pub(super) fn read_outputs(r: &mut Reader<'_>) -> Result<Outputs, StateError> {
         v: v12()?,
         a: v12()?,
     };
+    let [tension_margin_low, tension_margin_high, ef, em, sp, sa] = r.f64s::<6>()?;
+    let allocation_active = r.bool()?;
+    let allocation_count = r.u32()?;
     Ok(Outputs {
+        tension_margin_low,
+        tension_margin_high,
+        residual: Residuals {
+            effector_force: ef,
+            effector_moment: em,
+            spreader_position: sp,
+            spreader_attitude: sa,
+        },
+        allocation_active,
+        allocation_count,
         time,
         tension,
         tension_cmd,

@@ -9,7 +9,7 @@ use super::model::{
 };
 use super::state::{Reader, StateError, Writer};
 use super::variables::{Causality, Value, VarType};
-use crate::control::TargetSample;
+use crate::control::{Command, ControllerState, TargetSample};
 use crate::log::{LogConfig, LogContext, LogLevel, StepLogger};
 use crate::params::{paper_set_point, Params};
 use crate::plant::kinematics::Vector12;
@@ -443,12 +443,11 @@ impl Model for CableRobot {
                 w.f64(s.time_lo);
                 w.f64s(s.state.as_slice());
                 w.u64(s.next_sample);
+                w.f64s(&s.controller.encode());
                 match s.held {
                     Some(h) => {
                         w.bool(true);
-                        for v in h {
-                            w.f64s(v.as_slice());
-                        }
+                        w.f64s(&h.encode());
                     }
                     None => w.bool(false),
                 }
@@ -498,11 +497,11 @@ impl Model for CableRobot {
             let time_lo = r.f64().map_err(state_error)?;
             let state: [f64; crate::plant::STATE_LEN] = r.f64s().map_err(state_error)?;
             let next_sample = r.u64().map_err(state_error)?;
+            let invalid = |e: String| state_error(StateError::Invalid(e));
+            let controller =
+                ControllerState::decode(&r.f64s().map_err(state_error)?).map_err(invalid)?;
             let held = if r.bool().map_err(state_error)? {
-                let a: [f64; 12] = r.f64s().map_err(state_error)?;
-                let b: [f64; 12] = r.f64s().map_err(state_error)?;
-                let c: [f64; 12] = r.f64s().map_err(state_error)?;
-                Some([a.into(), b.into(), c.into()])
+                Some(Command::decode(&r.f64s().map_err(state_error)?).map_err(invalid)?)
             } else {
                 None
             };
@@ -512,6 +511,7 @@ impl Model for CableRobot {
                 state: state.into(),
                 next_sample,
                 held,
+                controller,
             })
         } else {
             None
