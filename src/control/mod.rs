@@ -90,6 +90,12 @@ pub enum Allocation {
     Feasible(Allocator),
 }
 
+/// The end-effector force residual (N) above which its rows count as not met: a logger
+/// warning and `fmi2Warning` at the step where that begins. About 0.1 % of the end-effector's
+/// weight; the feasible allocation's own trade leaves at most about 0.1 N where the rows can be
+/// met (module [`allocation`]).
+pub const EFFECTOR_RESIDUAL_WARNING: f64 = 5.0;
+
 /// `control.allocation`: 0 = exact, 1 = feasible.
 pub const ALLOCATION_EXACT: i32 = 0;
 /// `control.allocation`: 0 = exact, 1 = feasible.

@@ -18,19 +18,49 @@
 //!   tension drops below tension_min after an instant where it did not), summed over cables;
 //!   `time` is the time during which at least one cable is slack (s), counting each interval
 //!   whose end is slack.
-//! - **allocation_active_time**: time with the tension allocation active (s); `null` while
-//!   the outputs carry no such flag (see [`SummaryBuilder::record`]).
+//! - **allocation_active_time**: time during which the feasible allocation's bounds bound (s),
+//!   counting each interval whose end has `control.allocation_active` set (0 with the exact
+//!   allocation, which never binds).
+//! - **allocation**: the least `control.tension_margin_low` and `control.tension_margin_high`
+//!   (N), the largest residual per priority level (`control.residual_*`, N and N m, after
+//!   `settle_time`), the controller evaluations with the bounds binding, and the episodes in
+//!   which the end-effector rows could not be met (effector force residual above
+//!   [`EFFECTOR_RESIDUAL_WARNING`]).
 //! - **ship_load**: the extremes of the cables' force (N) and moment (N m) on the rotator, per
 //!   NED axis (`rotator.force.*`, `rotator.moment.*`), and of their norms.
 
 use crate::names::{BODIES, NED, ROTATOR_AXES};
-use crate::params::{Params, Switching};
+use crate::params::{AllocationMethod, Params, Switching};
 use crate::sim::Outputs;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
 /// Version of the summary's layout; bumped when a field changes meaning.
-pub const SUMMARY_VERSION: u32 = 1;
+pub const SUMMARY_VERSION: u32 = 2;
+
+/// The end-effector force residual (N) above which its rows count as not met.
+pub use crate::control::EFFECTOR_RESIDUAL_WARNING;
+
+/// What the tension allocation did over a run.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct AllocationStats {
+    /// Least `control.tension_margin_low` (N).
+    pub margin_low_min: f64,
+    /// Least `control.tension_margin_high` (N).
+    pub margin_high_min: f64,
+    /// Largest `control.residual_effector_force` after settle_time (N).
+    pub residual_effector_force_max: f64,
+    /// Largest `control.residual_effector_moment` after settle_time (N m).
+    pub residual_effector_moment_max: f64,
+    /// Largest `control.residual_spreader_position` after settle_time (N).
+    pub residual_spreader_position_max: f64,
+    /// Largest `control.residual_spreader_attitude` after settle_time (N m).
+    pub residual_spreader_attitude_max: f64,
+    /// Controller evaluations with the bounds binding (sum of `control.allocation_count`).
+    pub evaluations: u64,
+    /// Episodes (after settle_time) in which the end-effector rows were not met.
+    pub effector_unmet_episodes: u64,
+}
 
 /// How a run ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -152,8 +182,10 @@ pub struct Summary {
     pub tension: TensionStats,
     /// Slack cables.
     pub slack: SlackStats,
-    /// Time with the tension allocation active (s); `None` (null) when not measured.
+    /// Time with the tension allocation active (s).
     pub allocation_active_time: Option<f64>,
+    /// What the tension allocation did.
+    pub allocation: AllocationStats,
     /// The load on the ship.
     pub ship_load: ShipLoad,
     /// The main parameters, by FMU variable name.
@@ -190,6 +222,8 @@ pub struct SummaryBuilder {
     slack_events: u64,
     slack_time: f64,
     allocation_active_time: Option<f64>,
+    allocation: AllocationStats,
+    effector_unmet: bool,
     force: [Range; 3],
     moment: [Range; 3],
     force_norm_max: f64,
@@ -216,7 +250,18 @@ impl SummaryBuilder {
             was_slack: [false; 12],
             slack_events: 0,
             slack_time: 0.0,
-            allocation_active_time: None,
+            allocation_active_time: Some(0.0),
+            allocation: AllocationStats {
+                margin_low_min: f64::INFINITY,
+                margin_high_min: f64::INFINITY,
+                residual_effector_force_max: 0.0,
+                residual_effector_moment_max: 0.0,
+                residual_spreader_position_max: 0.0,
+                residual_spreader_attitude_max: 0.0,
+                evaluations: 0,
+                effector_unmet_episodes: 0,
+            },
+            effector_unmet: false,
             force: [Range::empty(); 3],
             moment: [Range::empty(); 3],
             force_norm_max: 0.0,
@@ -237,9 +282,6 @@ impl SummaryBuilder {
     }
 
     /// Records the outputs at `o.time` (at t = 0 and after every output interval).
-    ///
-    /// When the outputs gain a flag for the tension allocation, add its time here the way
-    /// `slack_time` is counted, into `allocation_active_time` (now always `None`).
     pub fn record(&mut self, o: &Outputs) {
         let dt = self.last_time.map_or(0.0, |t| o.time - t);
         self.last_time = Some(o.time);
@@ -267,6 +309,30 @@ impl SummaryBuilder {
         }
         if any_slack {
             self.slack_time += dt;
+        }
+        let a = &mut self.allocation;
+        if o.allocation_active {
+            if let Some(t) = self.allocation_active_time.as_mut() {
+                *t += dt;
+            }
+        }
+        a.evaluations += u64::from(o.allocation_count);
+        a.margin_low_min = a.margin_low_min.min(o.tension_margin_low);
+        a.margin_high_min = a.margin_high_min.min(o.tension_margin_high);
+        if o.time >= self.settle_time {
+            let r = &o.residual;
+            a.residual_effector_force_max = a.residual_effector_force_max.max(r.effector_force);
+            a.residual_effector_moment_max =
+                a.residual_effector_moment_max.max(r.effector_moment);
+            a.residual_spreader_position_max =
+                a.residual_spreader_position_max.max(r.spreader_position);
+            a.residual_spreader_attitude_max =
+                a.residual_spreader_attitude_max.max(r.spreader_attitude);
+            let unmet = r.effector_force > EFFECTOR_RESIDUAL_WARNING;
+            if unmet && !self.effector_unmet {
+                a.effector_unmet_episodes += 1;
+            }
+            self.effector_unmet = unmet;
         }
         for i in 0..3 {
             self.force[i].add(o.rotator_force[i]);
@@ -320,6 +386,20 @@ impl SummaryBuilder {
                 "control.switching",
                 f64::from(u8::from(c.switching == Switching::Sign)),
             ),
+            (
+                "control.allocation",
+                f64::from(u8::from(c.allocation == AllocationMethod::Feasible)),
+            ),
+            ("control.allocation_margin", c.allocation_margin),
+            ("control.allocation_weight_effector", c.allocation_weights[0]),
+            (
+                "control.allocation_weight_spreader_position",
+                c.allocation_weights[1],
+            ),
+            (
+                "control.allocation_weight_spreader_attitude",
+                c.allocation_weights[2],
+            ),
             ("cable.tension_min", p.cable.tension_min),
             ("cable.tension_max", p.cable.tension_max),
             ("solver.step", p.solver.step),
@@ -357,6 +437,11 @@ impl SummaryBuilder {
                 time: self.slack_time,
             },
             allocation_active_time: self.allocation_active_time,
+            allocation: AllocationStats {
+                margin_low_min: none_if_inf(self.allocation.margin_low_min),
+                margin_high_min: none_if_inf(self.allocation.margin_high_min),
+                ..self.allocation
+            },
             ship_load: ShipLoad {
                 force: axes(&self.force),
                 moment: axes(&self.moment),
@@ -423,7 +508,9 @@ mod tests {
         let f = &s.ship_load.force;
         assert_eq!((f["north"].min, f["north"].max), (-2.0, -1.0));
         assert_eq!((f["down"].min, f["down"].max), (0.0, 5.0));
-        assert_eq!(s.allocation_active_time, None);
+        assert_eq!(s.allocation_active_time, Some(0.0));
+        assert_eq!(s.allocation.evaluations, 0);
+        assert!(s.allocation.margin_low_min > 300.0);
         assert_eq!(s.params["effector.mass"], 500.0);
     }
 
@@ -492,7 +579,8 @@ mod tests {
         assert_eq!(v["outcome"], "control_lost");
         assert_eq!(v["seed"], 7);
         assert_eq!(v["time_completed"], 12.5);
-        assert!(v["allocation_active_time"].is_null());
+        assert_eq!(v["allocation_active_time"], 0.0);
+        assert!(v["allocation"]["margin_low_min"].is_number());
         // the paper's initial state is 2 m below the set point
         assert_eq!(v["tracking"]["effector"]["position"]["max"], 2.0);
         assert!(v["ship_load"]["moment"]["east"]["max"].is_number());
