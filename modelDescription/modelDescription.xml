@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TwoStageCableRobot" guid="{4a2a1b1d-8829-8a46-6cdd-5a9518a330d7}" description="NIST two-stage cable robot (spreader B and end-effector C hung by 12 cables from a rotator on a moving ship) with the paper&apos;s sliding-mode controller" generationTool="two-stage-cable-robot 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TwoStageCableRobot" guid="{f0fc77e9-e0e3-b99d-35fc-da351a7a207e}" description="NIST two-stage cable robot (spreader B and end-effector C hung by 12 cables from a rotator on a moving ship) with the paper&apos;s sliding-mode controller" generationTool="two-stage-cable-robot 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TwoStageCableRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -540,526 +540,565 @@
     <ScalarVariable name="control.saturated_count" valueReference="162" description="Controller evaluations in the last step whose command was above cable.tension_max, summed over cables" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="spreader.mass" valueReference="163" description="Mass of the upper spreader B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.tension_margin_low" valueReference="163" description="Least commanded tension minus cable.tension_min over the cables (negative: a cable was asked to push)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="control.tension_margin_high" valueReference="164" description="Least cable.tension_max minus commanded tension over the cables (negative: a winch was asked for more than it has)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="control.allocation_active" valueReference="165" description="The feasible allocation&apos;s tension bounds bound at a controller evaluation of the last step: the wrench is met in the weighted least-squares sense, not exactly" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="control.allocation_count" valueReference="166" description="Controller evaluations in the last step where the feasible allocation&apos;s bounds bound" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="control.residual_effector_force" valueReference="167" description="Norm of the end-effector force rows of the wrench residual J T - w of the applied tensions (first priority)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="control.residual_effector_moment" valueReference="168" description="Norm of the end-effector moment rows of the wrench residual J T - w of the applied tensions (first priority)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="control.residual_spreader_position" valueReference="169" description="Norm of the spreader force rows of the wrench residual J T - w of the applied tensions (second priority)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="control.residual_spreader_attitude" valueReference="170" description="Norm of the spreader moment rows of the wrench residual J T - w of the applied tensions (third priority)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="spreader.mass" valueReference="171" description="Mass of the upper spreader B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="100" unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="effector.mass" valueReference="164" description="Mass of the end-effector C with its load (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effector.mass" valueReference="172" description="Mass of the end-effector C with its load (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="500" unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="spreader.inertia[1]" valueReference="165" description="Principal moment of inertia 1 of B about its body axes" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="spreader.inertia[1]" valueReference="173" description="Principal moment of inertia 1 of B about its body axes" causality="parameter" variability="fixed" initial="exact">
       <Real start="33.67" unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="spreader.inertia[2]" valueReference="166" description="Principal moment of inertia 2 of B about its body axes" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="spreader.inertia[2]" valueReference="174" description="Principal moment of inertia 2 of B about its body axes" causality="parameter" variability="fixed" initial="exact">
       <Real start="8.66" unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="spreader.inertia[3]" valueReference="167" description="Principal moment of inertia 3 of B about its body axes" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="spreader.inertia[3]" valueReference="175" description="Principal moment of inertia 3 of B about its body axes" causality="parameter" variability="fixed" initial="exact">
       <Real start="41.66" unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="effector.inertia[1]" valueReference="168" description="Principal moment of inertia 1 of C about its body axes" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effector.inertia[1]" valueReference="176" description="Principal moment of inertia 1 of C about its body axes" causality="parameter" variability="fixed" initial="exact">
       <Real start="1550" unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="effector.inertia[2]" valueReference="169" description="Principal moment of inertia 2 of C about its body axes" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effector.inertia[2]" valueReference="177" description="Principal moment of inertia 2 of C about its body axes" causality="parameter" variability="fixed" initial="exact">
       <Real start="180" unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="effector.inertia[3]" valueReference="170" description="Principal moment of inertia 3 of C about its body axes" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effector.inertia[3]" valueReference="178" description="Principal moment of inertia 3 of C about its body axes" causality="parameter" variability="fixed" initial="exact">
       <Real start="1727" unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.rotator[1].x" valueReference="171" description="Rotator attachment point A_1 of cable 1, x in A (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.rotator[1].x" valueReference="179" description="Rotator attachment point A_1 of cable 1, x in A (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.rotator[1].y" valueReference="172" description="Rotator attachment point A_1 of cable 1, y in A (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.rotator[1].y" valueReference="180" description="Rotator attachment point A_1 of cable 1, y in A (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="3.6" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.rotator[1].z" valueReference="173" description="Rotator attachment point A_1 of cable 1, z in A (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.rotator[1].z" valueReference="181" description="Rotator attachment point A_1 of cable 1, z in A (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.rotator[2].x" valueReference="174" description="Rotator attachment point A_2 of cable 2, x in A (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.rotator[2].x" valueReference="182" description="Rotator attachment point A_2 of cable 2, x in A (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.rotator[2].y" valueReference="175" description="Rotator attachment point A_2 of cable 2, y in A (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.rotator[2].y" valueReference="183" description="Rotator attachment point A_2 of cable 2, y in A (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="3.6" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.rotator[2].z" valueReference="176" description="Rotator attachment point A_2 of cable 2, z in A (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.rotator[2].z" valueReference="184" description="Rotator attachment point A_2 of cable 2, z in A (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.rotator[3].x" valueReference="177" description="Rotator attachment point A_3 of cable 3, x in A (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.rotator[3].x" valueReference="185" description="Rotator attachment point A_3 of cable 3, x in A (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="-3.1" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.rotator[3].y" valueReference="178" description="Rotator attachment point A_3 of cable 3, y in A (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.rotator[3].y" valueReference="186" description="Rotator attachment point A_3 of cable 3, y in A (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="-1.8" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.rotator[3].z" valueReference="179" description="Rotator attachment point A_3 of cable 3, z in A (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.rotator[3].z" valueReference="187" description="Rotator attachment point A_3 of cable 3, z in A (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.rotator[4].x" valueReference="180" description="Rotator attachment point A_4 of cable 4, x in A (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.rotator[4].x" valueReference="188" description="Rotator attachment point A_4 of cable 4, x in A (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="-3.1" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.rotator[4].y" valueReference="181" description="Rotator attachment point A_4 of cable 4, y in A (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.rotator[4].y" valueReference="189" description="Rotator attachment point A_4 of cable 4, y in A (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="-1.8" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.rotator[4].z" valueReference="182" description="Rotator attachment point A_4 of cable 4, z in A (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.rotator[4].z" valueReference="190" description="Rotator attachment point A_4 of cable 4, z in A (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.rotator[5].x" valueReference="183" description="Rotator attachment point A_5 of cable 5, x in A (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.rotator[5].x" valueReference="191" description="Rotator attachment point A_5 of cable 5, x in A (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="3.1" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.rotator[5].y" valueReference="184" description="Rotator attachment point A_5 of cable 5, y in A (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.rotator[5].y" valueReference="192" description="Rotator attachment point A_5 of cable 5, y in A (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="-1.8" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.rotator[5].z" valueReference="185" description="Rotator attachment point A_5 of cable 5, z in A (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.rotator[5].z" valueReference="193" description="Rotator attachment point A_5 of cable 5, z in A (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.rotator[6].x" valueReference="186" description="Rotator attachment point A_6 of cable 6, x in A (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.rotator[6].x" valueReference="194" description="Rotator attachment point A_6 of cable 6, x in A (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="3.1" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.rotator[6].y" valueReference="187" description="Rotator attachment point A_6 of cable 6, y in A (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.rotator[6].y" valueReference="195" description="Rotator attachment point A_6 of cable 6, y in A (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="-1.8" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.rotator[6].z" valueReference="188" description="Rotator attachment point A_6 of cable 6, z in A (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.rotator[6].z" valueReference="196" description="Rotator attachment point A_6 of cable 6, z in A (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.rotator[7].x" valueReference="189" description="Rotator attachment point A_7 of cable 7, x in A (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.rotator[7].x" valueReference="197" description="Rotator attachment point A_7 of cable 7, x in A (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.rotator[7].y" valueReference="190" description="Rotator attachment point A_7 of cable 7, y in A (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.rotator[7].y" valueReference="198" description="Rotator attachment point A_7 of cable 7, y in A (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="3" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.rotator[7].z" valueReference="191" description="Rotator attachment point A_7 of cable 7, z in A (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.rotator[7].z" valueReference="199" description="Rotator attachment point A_7 of cable 7, z in A (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.rotator[8].x" valueReference="192" description="Rotator attachment point A_8 of cable 8, x in A (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.rotator[8].x" valueReference="200" description="Rotator attachment point A_8 of cable 8, x in A (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="-1" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.rotator[8].y" valueReference="193" description="Rotator attachment point A_8 of cable 8, y in A (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.rotator[8].y" valueReference="201" description="Rotator attachment point A_8 of cable 8, y in A (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="3" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.rotator[8].z" valueReference="194" description="Rotator attachment point A_8 of cable 8, z in A (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.rotator[8].z" valueReference="202" description="Rotator attachment point A_8 of cable 8, z in A (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.rotator[9].x" valueReference="195" description="Rotator attachment point A_9 of cable 9, x in A (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.rotator[9].x" valueReference="203" description="Rotator attachment point A_9 of cable 9, x in A (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="-1" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.rotator[9].y" valueReference="196" description="Rotator attachment point A_9 of cable 9, y in A (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.rotator[9].y" valueReference="204" description="Rotator attachment point A_9 of cable 9, y in A (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="-1" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.rotator[9].z" valueReference="197" description="Rotator attachment point A_9 of cable 9, z in A (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.rotator[9].z" valueReference="205" description="Rotator attachment point A_9 of cable 9, z in A (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.rotator[10].x" valueReference="198" description="Rotator attachment point A_10 of cable 10, x in A (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.rotator[10].x" valueReference="206" description="Rotator attachment point A_10 of cable 10, x in A (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="-1" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.rotator[10].y" valueReference="199" description="Rotator attachment point A_10 of cable 10, y in A (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.rotator[10].y" valueReference="207" description="Rotator attachment point A_10 of cable 10, y in A (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="-1" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.rotator[10].z" valueReference="200" description="Rotator attachment point A_10 of cable 10, z in A (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.rotator[10].z" valueReference="208" description="Rotator attachment point A_10 of cable 10, z in A (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.rotator[11].x" valueReference="201" description="Rotator attachment point A_11 of cable 11, x in A (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.rotator[11].x" valueReference="209" description="Rotator attachment point A_11 of cable 11, x in A (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.rotator[11].y" valueReference="202" description="Rotator attachment point A_11 of cable 11, y in A (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.rotator[11].y" valueReference="210" description="Rotator attachment point A_11 of cable 11, y in A (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="-1" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.rotator[11].z" valueReference="203" description="Rotator attachment point A_11 of cable 11, z in A (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.rotator[11].z" valueReference="211" description="Rotator attachment point A_11 of cable 11, z in A (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.rotator[12].x" valueReference="204" description="Rotator attachment point A_12 of cable 12, x in A (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.rotator[12].x" valueReference="212" description="Rotator attachment point A_12 of cable 12, x in A (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.rotator[12].y" valueReference="205" description="Rotator attachment point A_12 of cable 12, y in A (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.rotator[12].y" valueReference="213" description="Rotator attachment point A_12 of cable 12, y in A (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="-1" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.rotator[12].z" valueReference="206" description="Rotator attachment point A_12 of cable 12, z in A (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.rotator[12].z" valueReference="214" description="Rotator attachment point A_12 of cable 12, z in A (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.spreader[1].x" valueReference="207" description="Spreader attachment point B_1 of cable 1, x in B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.spreader[1].x" valueReference="215" description="Spreader attachment point B_1 of cable 1, x in B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.spreader[1].y" valueReference="208" description="Spreader attachment point B_1 of cable 1, y in B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.spreader[1].y" valueReference="216" description="Spreader attachment point B_1 of cable 1, y in B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="2" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.spreader[1].z" valueReference="209" description="Spreader attachment point B_1 of cable 1, z in B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.spreader[1].z" valueReference="217" description="Spreader attachment point B_1 of cable 1, z in B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.spreader[2].x" valueReference="210" description="Spreader attachment point B_2 of cable 2, x in B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.spreader[2].x" valueReference="218" description="Spreader attachment point B_2 of cable 2, x in B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="-1" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.spreader[2].y" valueReference="211" description="Spreader attachment point B_2 of cable 2, y in B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.spreader[2].y" valueReference="219" description="Spreader attachment point B_2 of cable 2, y in B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="2" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.spreader[2].z" valueReference="212" description="Spreader attachment point B_2 of cable 2, z in B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.spreader[2].z" valueReference="220" description="Spreader attachment point B_2 of cable 2, z in B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.spreader[3].x" valueReference="213" description="Spreader attachment point B_3 of cable 3, x in B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.spreader[3].x" valueReference="221" description="Spreader attachment point B_3 of cable 3, x in B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="-1" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.spreader[3].y" valueReference="214" description="Spreader attachment point B_3 of cable 3, y in B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.spreader[3].y" valueReference="222" description="Spreader attachment point B_3 of cable 3, y in B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="2" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.spreader[3].z" valueReference="215" description="Spreader attachment point B_3 of cable 3, z in B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.spreader[3].z" valueReference="223" description="Spreader attachment point B_3 of cable 3, z in B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.spreader[4].x" valueReference="216" description="Spreader attachment point B_4 of cable 4, x in B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.spreader[4].x" valueReference="224" description="Spreader attachment point B_4 of cable 4, x in B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.spreader[4].y" valueReference="217" description="Spreader attachment point B_4 of cable 4, y in B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.spreader[4].y" valueReference="225" description="Spreader attachment point B_4 of cable 4, y in B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="-2" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.spreader[4].z" valueReference="218" description="Spreader attachment point B_4 of cable 4, z in B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.spreader[4].z" valueReference="226" description="Spreader attachment point B_4 of cable 4, z in B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.spreader[5].x" valueReference="219" description="Spreader attachment point B_5 of cable 5, x in B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.spreader[5].x" valueReference="227" description="Spreader attachment point B_5 of cable 5, x in B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.spreader[5].y" valueReference="220" description="Spreader attachment point B_5 of cable 5, y in B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.spreader[5].y" valueReference="228" description="Spreader attachment point B_5 of cable 5, y in B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="-2" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.spreader[5].z" valueReference="221" description="Spreader attachment point B_5 of cable 5, z in B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.spreader[5].z" valueReference="229" description="Spreader attachment point B_5 of cable 5, z in B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.spreader[6].x" valueReference="222" description="Spreader attachment point B_6 of cable 6, x in B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.spreader[6].x" valueReference="230" description="Spreader attachment point B_6 of cable 6, x in B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.spreader[6].y" valueReference="223" description="Spreader attachment point B_6 of cable 6, y in B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.spreader[6].y" valueReference="231" description="Spreader attachment point B_6 of cable 6, y in B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="2" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.spreader[6].z" valueReference="224" description="Spreader attachment point B_6 of cable 6, z in B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.spreader[6].z" valueReference="232" description="Spreader attachment point B_6 of cable 6, z in B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.spreader[7].x" valueReference="225" description="Spreader attachment point B_7 of cable 7, x in B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.spreader[7].x" valueReference="233" description="Spreader attachment point B_7 of cable 7, x in B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="-1" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.spreader[7].y" valueReference="226" description="Spreader attachment point B_7 of cable 7, y in B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.spreader[7].y" valueReference="234" description="Spreader attachment point B_7 of cable 7, y in B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="2" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.spreader[7].z" valueReference="227" description="Spreader attachment point B_7 of cable 7, z in B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.spreader[7].z" valueReference="235" description="Spreader attachment point B_7 of cable 7, z in B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.spreader[8].x" valueReference="228" description="Spreader attachment point B_8 of cable 8, x in B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.spreader[8].x" valueReference="236" description="Spreader attachment point B_8 of cable 8, x in B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.spreader[8].y" valueReference="229" description="Spreader attachment point B_8 of cable 8, y in B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.spreader[8].y" valueReference="237" description="Spreader attachment point B_8 of cable 8, y in B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="2" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.spreader[8].z" valueReference="230" description="Spreader attachment point B_8 of cable 8, z in B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.spreader[8].z" valueReference="238" description="Spreader attachment point B_8 of cable 8, z in B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.spreader[9].x" valueReference="231" description="Spreader attachment point B_9 of cable 9, x in B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.spreader[9].x" valueReference="239" description="Spreader attachment point B_9 of cable 9, x in B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="-1" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.spreader[9].y" valueReference="232" description="Spreader attachment point B_9 of cable 9, y in B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.spreader[9].y" valueReference="240" description="Spreader attachment point B_9 of cable 9, y in B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="2" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.spreader[9].z" valueReference="233" description="Spreader attachment point B_9 of cable 9, z in B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.spreader[9].z" valueReference="241" description="Spreader attachment point B_9 of cable 9, z in B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.spreader[10].x" valueReference="234" description="Spreader attachment point B_10 of cable 10, x in B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.spreader[10].x" valueReference="242" description="Spreader attachment point B_10 of cable 10, x in B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.spreader[10].y" valueReference="235" description="Spreader attachment point B_10 of cable 10, y in B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.spreader[10].y" valueReference="243" description="Spreader attachment point B_10 of cable 10, y in B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="-2" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.spreader[10].z" valueReference="236" description="Spreader attachment point B_10 of cable 10, z in B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.spreader[10].z" valueReference="244" description="Spreader attachment point B_10 of cable 10, z in B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.spreader[11].x" valueReference="237" description="Spreader attachment point B_11 of cable 11, x in B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.spreader[11].x" valueReference="245" description="Spreader attachment point B_11 of cable 11, x in B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.spreader[11].y" valueReference="238" description="Spreader attachment point B_11 of cable 11, y in B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.spreader[11].y" valueReference="246" description="Spreader attachment point B_11 of cable 11, y in B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="2" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.spreader[11].z" valueReference="239" description="Spreader attachment point B_11 of cable 11, z in B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.spreader[11].z" valueReference="247" description="Spreader attachment point B_11 of cable 11, z in B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.spreader[12].x" valueReference="240" description="Spreader attachment point B_12 of cable 12, x in B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.spreader[12].x" valueReference="248" description="Spreader attachment point B_12 of cable 12, x in B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="-1" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.spreader[12].y" valueReference="241" description="Spreader attachment point B_12 of cable 12, y in B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.spreader[12].y" valueReference="249" description="Spreader attachment point B_12 of cable 12, y in B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="-2" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.spreader[12].z" valueReference="242" description="Spreader attachment point B_12 of cable 12, z in B (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.spreader[12].z" valueReference="250" description="Spreader attachment point B_12 of cable 12, z in B (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.effector[1].x" valueReference="243" description="End-effector pulley point C_1 (cable 7 runs over it), x in C (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.effector[1].x" valueReference="251" description="End-effector pulley point C_1 (cable 7 runs over it), x in C (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.03" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.effector[1].y" valueReference="244" description="End-effector pulley point C_1 (cable 7 runs over it), y in C (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.effector[1].y" valueReference="252" description="End-effector pulley point C_1 (cable 7 runs over it), y in C (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="3.04" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.effector[1].z" valueReference="245" description="End-effector pulley point C_1 (cable 7 runs over it), z in C (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.effector[1].z" valueReference="253" description="End-effector pulley point C_1 (cable 7 runs over it), z in C (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.effector[2].x" valueReference="246" description="End-effector pulley point C_2 (cable 8 runs over it), x in C (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.effector[2].x" valueReference="254" description="End-effector pulley point C_2 (cable 8 runs over it), x in C (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="-1.03" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.effector[2].y" valueReference="247" description="End-effector pulley point C_2 (cable 8 runs over it), y in C (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.effector[2].y" valueReference="255" description="End-effector pulley point C_2 (cable 8 runs over it), y in C (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="3.04" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.effector[2].z" valueReference="248" description="End-effector pulley point C_2 (cable 8 runs over it), z in C (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.effector[2].z" valueReference="256" description="End-effector pulley point C_2 (cable 8 runs over it), z in C (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.effector[3].x" valueReference="249" description="End-effector pulley point C_3 (cable 9 runs over it), x in C (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.effector[3].x" valueReference="257" description="End-effector pulley point C_3 (cable 9 runs over it), x in C (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="-1.03" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.effector[3].y" valueReference="250" description="End-effector pulley point C_3 (cable 9 runs over it), y in C (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.effector[3].y" valueReference="258" description="End-effector pulley point C_3 (cable 9 runs over it), y in C (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="-1.01" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.effector[3].z" valueReference="251" description="End-effector pulley point C_3 (cable 9 runs over it), z in C (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.effector[3].z" valueReference="259" description="End-effector pulley point C_3 (cable 9 runs over it), z in C (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.effector[4].x" valueReference="252" description="End-effector pulley point C_4 (cable 10 runs over it), x in C (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.effector[4].x" valueReference="260" description="End-effector pulley point C_4 (cable 10 runs over it), x in C (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="-1.03" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.effector[4].y" valueReference="253" description="End-effector pulley point C_4 (cable 10 runs over it), y in C (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.effector[4].y" valueReference="261" description="End-effector pulley point C_4 (cable 10 runs over it), y in C (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="-1.01" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.effector[4].z" valueReference="254" description="End-effector pulley point C_4 (cable 10 runs over it), z in C (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.effector[4].z" valueReference="262" description="End-effector pulley point C_4 (cable 10 runs over it), z in C (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.effector[5].x" valueReference="255" description="End-effector pulley point C_5 (cable 11 runs over it), x in C (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.effector[5].x" valueReference="263" description="End-effector pulley point C_5 (cable 11 runs over it), x in C (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.03" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.effector[5].y" valueReference="256" description="End-effector pulley point C_5 (cable 11 runs over it), y in C (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.effector[5].y" valueReference="264" description="End-effector pulley point C_5 (cable 11 runs over it), y in C (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="-1.01" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.effector[5].z" valueReference="257" description="End-effector pulley point C_5 (cable 11 runs over it), z in C (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.effector[5].z" valueReference="265" description="End-effector pulley point C_5 (cable 11 runs over it), z in C (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.effector[6].x" valueReference="258" description="End-effector pulley point C_6 (cable 12 runs over it), x in C (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.effector[6].x" valueReference="266" description="End-effector pulley point C_6 (cable 12 runs over it), x in C (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.03" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.effector[6].y" valueReference="259" description="End-effector pulley point C_6 (cable 12 runs over it), y in C (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.effector[6].y" valueReference="267" description="End-effector pulley point C_6 (cable 12 runs over it), y in C (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="-1.01" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor.effector[6].z" valueReference="260" description="End-effector pulley point C_6 (cable 12 runs over it), z in C (Table I)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anchor.effector[6].z" valueReference="268" description="End-effector pulley point C_6 (cable 12 runs over it), z in C (Table I)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="control.lambda[1]" valueReference="261" description="Sliding surface slope Lambda_1 (Eq. 27)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.lambda[1]" valueReference="269" description="Sliding surface slope Lambda_1 (Eq. 27)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5" unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="control.lambda[2]" valueReference="262" description="Sliding surface slope Lambda_2 (Eq. 27)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.lambda[2]" valueReference="270" description="Sliding surface slope Lambda_2 (Eq. 27)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5" unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="control.lambda[3]" valueReference="263" description="Sliding surface slope Lambda_3 (Eq. 27)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.lambda[3]" valueReference="271" description="Sliding surface slope Lambda_3 (Eq. 27)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5" unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="control.lambda[4]" valueReference="264" description="Sliding surface slope Lambda_4 (Eq. 27)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.lambda[4]" valueReference="272" description="Sliding surface slope Lambda_4 (Eq. 27)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5" unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="control.lambda[5]" valueReference="265" description="Sliding surface slope Lambda_5 (Eq. 27)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.lambda[5]" valueReference="273" description="Sliding surface slope Lambda_5 (Eq. 27)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5" unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="control.lambda[6]" valueReference="266" description="Sliding surface slope Lambda_6 (Eq. 27)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.lambda[6]" valueReference="274" description="Sliding surface slope Lambda_6 (Eq. 27)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5" unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="control.lambda[7]" valueReference="267" description="Sliding surface slope Lambda_7 (Eq. 27)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.lambda[7]" valueReference="275" description="Sliding surface slope Lambda_7 (Eq. 27)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5" unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="control.lambda[8]" valueReference="268" description="Sliding surface slope Lambda_8 (Eq. 27)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.lambda[8]" valueReference="276" description="Sliding surface slope Lambda_8 (Eq. 27)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5" unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="control.lambda[9]" valueReference="269" description="Sliding surface slope Lambda_9 (Eq. 27)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.lambda[9]" valueReference="277" description="Sliding surface slope Lambda_9 (Eq. 27)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5" unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="control.lambda[10]" valueReference="270" description="Sliding surface slope Lambda_10 (Eq. 27)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.lambda[10]" valueReference="278" description="Sliding surface slope Lambda_10 (Eq. 27)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5" unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="control.lambda[11]" valueReference="271" description="Sliding surface slope Lambda_11 (Eq. 27)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.lambda[11]" valueReference="279" description="Sliding surface slope Lambda_11 (Eq. 27)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5" unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="control.lambda[12]" valueReference="272" description="Sliding surface slope Lambda_12 (Eq. 27)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.lambda[12]" valueReference="280" description="Sliding surface slope Lambda_12 (Eq. 27)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5" unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="control.eta[1]" valueReference="273" description="Reaching margin eta_1 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.eta[1]" valueReference="281" description="Reaching margin eta_1 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="control.eta[2]" valueReference="274" description="Reaching margin eta_2 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.eta[2]" valueReference="282" description="Reaching margin eta_2 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="control.eta[3]" valueReference="275" description="Reaching margin eta_3 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.eta[3]" valueReference="283" description="Reaching margin eta_3 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="control.eta[4]" valueReference="276" description="Reaching margin eta_4 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.eta[4]" valueReference="284" description="Reaching margin eta_4 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="control.eta[5]" valueReference="277" description="Reaching margin eta_5 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.eta[5]" valueReference="285" description="Reaching margin eta_5 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="control.eta[6]" valueReference="278" description="Reaching margin eta_6 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.eta[6]" valueReference="286" description="Reaching margin eta_6 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="control.eta[7]" valueReference="279" description="Reaching margin eta_7 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.eta[7]" valueReference="287" description="Reaching margin eta_7 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="control.eta[8]" valueReference="280" description="Reaching margin eta_8 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.eta[8]" valueReference="288" description="Reaching margin eta_8 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="control.eta[9]" valueReference="281" description="Reaching margin eta_9 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.eta[9]" valueReference="289" description="Reaching margin eta_9 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="control.eta[10]" valueReference="282" description="Reaching margin eta_10 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.eta[10]" valueReference="290" description="Reaching margin eta_10 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="control.eta[11]" valueReference="283" description="Reaching margin eta_11 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.eta[11]" valueReference="291" description="Reaching margin eta_11 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="control.eta[12]" valueReference="284" description="Reaching margin eta_12 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.eta[12]" valueReference="292" description="Reaching margin eta_12 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="control.k[1]" valueReference="285" description="Switching gain k_1 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.k[1]" valueReference="293" description="Switching gain k_1 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="control.k[2]" valueReference="286" description="Switching gain k_2 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.k[2]" valueReference="294" description="Switching gain k_2 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="control.k[3]" valueReference="287" description="Switching gain k_3 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.k[3]" valueReference="295" description="Switching gain k_3 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="control.k[4]" valueReference="288" description="Switching gain k_4 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.k[4]" valueReference="296" description="Switching gain k_4 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="control.k[5]" valueReference="289" description="Switching gain k_5 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.k[5]" valueReference="297" description="Switching gain k_5 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="control.k[6]" valueReference="290" description="Switching gain k_6 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.k[6]" valueReference="298" description="Switching gain k_6 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="control.k[7]" valueReference="291" description="Switching gain k_7 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.k[7]" valueReference="299" description="Switching gain k_7 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="control.k[8]" valueReference="292" description="Switching gain k_8 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.k[8]" valueReference="300" description="Switching gain k_8 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="control.k[9]" valueReference="293" description="Switching gain k_9 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.k[9]" valueReference="301" description="Switching gain k_9 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="control.k[10]" valueReference="294" description="Switching gain k_10 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.k[10]" valueReference="302" description="Switching gain k_10 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="control.k[11]" valueReference="295" description="Switching gain k_11 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.k[11]" valueReference="303" description="Switching gain k_11 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="control.k[12]" valueReference="296" description="Switching gain k_12 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.k[12]" valueReference="304" description="Switching gain k_12 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="control.auto_gains" valueReference="297" description="Derive the gains k_i from the sea bound (Eq. 31, 35) when true; use control.k otherwise" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.auto_gains" valueReference="305" description="Derive the gains k_i from the sea bound (Eq. 31, 35) when true; use control.k otherwise" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="control.phi" valueReference="298" description="Boundary layer thickness Phi of sat(s/Phi) (Eq. 32; the paper gives none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.phi" valueReference="306" description="Boundary layer thickness Phi of sat(s/Phi) (Eq. 32; the paper gives none)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="control.switching" valueReference="299" description="Switching function: 0 = sat(s/Phi) boundary layer (Eq. 32), 1 = sgn(s) (Eq. 30, chatters)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.switching" valueReference="307" description="Switching function: 0 = sat(s/Phi) boundary layer (Eq. 32), 1 = sgn(s) (Eq. 30, chatters)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0" min="0" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="control.period" valueReference="300" description="Controller sample period; 0 = continuous (evaluated at every integrator stage)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.allocation" valueReference="308" description="How the wrench becomes tensions: 0 = exact, the paper&apos;s T = J^-1 w (the plant clips what leaves the limits); 1 = feasible, tensions within [cable.tension_min + control.allocation_margin, cable.tension_max - control.allocation_margin] closest to the wrench, end-effector rows first (exactly J^-1 w where that lies within)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="0" max="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="control.allocation_margin" valueReference="309" description="Margin the feasible allocation keeps from each tension limit" causality="parameter" variability="fixed" initial="exact">
+      <Real start="10" unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="control.allocation_weight_effector" valueReference="310" description="Weight of the feasible allocation on the squared wrench residual of the end-effector&apos;s six rows (first priority)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="control.allocation_weight_spreader_position" valueReference="311" description="Weight of the feasible allocation on the squared wrench residual of the spreader&apos;s force rows (its position; second priority)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="control.allocation_weight_spreader_attitude" valueReference="312" description="Weight of the feasible allocation on the squared wrench residual of the spreader&apos;s moment rows (its attitude; third priority)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="control.period" valueReference="313" description="Controller sample period; 0 = continuous (evaluated at every integrator stage)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="sea.amplitude.north" valueReference="301" description="Design sea motion: amplitude of the rotator&apos;s north motion behind the disturbance bound (Eq. 35)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sea.amplitude.north" valueReference="314" description="Design sea motion: amplitude of the rotator&apos;s north motion behind the disturbance bound (Eq. 35)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="sea.amplitude.east" valueReference="302" description="Design sea motion: amplitude of the rotator&apos;s east motion behind the disturbance bound (Eq. 35)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sea.amplitude.east" valueReference="315" description="Design sea motion: amplitude of the rotator&apos;s east motion behind the disturbance bound (Eq. 35)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="sea.amplitude.down" valueReference="303" description="Design sea motion: amplitude of the rotator&apos;s down motion behind the disturbance bound (Eq. 35)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sea.amplitude.down" valueReference="316" description="Design sea motion: amplitude of the rotator&apos;s down motion behind the disturbance bound (Eq. 35)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="sea.amplitude.roll" valueReference="304" description="Design sea motion: amplitude of the rotator&apos;s roll motion behind the disturbance bound (Eq. 35)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sea.amplitude.roll" valueReference="317" description="Design sea motion: amplitude of the rotator&apos;s roll motion behind the disturbance bound (Eq. 35)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="sea.amplitude.pitch" valueReference="305" description="Design sea motion: amplitude of the rotator&apos;s pitch motion behind the disturbance bound (Eq. 35)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sea.amplitude.pitch" valueReference="318" description="Design sea motion: amplitude of the rotator&apos;s pitch motion behind the disturbance bound (Eq. 35)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="sea.amplitude.yaw" valueReference="306" description="Design sea motion: amplitude of the rotator&apos;s yaw motion behind the disturbance bound (Eq. 35)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sea.amplitude.yaw" valueReference="319" description="Design sea motion: amplitude of the rotator&apos;s yaw motion behind the disturbance bound (Eq. 35)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="sea.frequency.north" valueReference="307" description="Design sea motion: angular frequency of the rotator&apos;s north motion (Eq. 35)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sea.frequency.north" valueReference="320" description="Design sea motion: angular frequency of the rotator&apos;s north motion (Eq. 35)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="sea.frequency.east" valueReference="308" description="Design sea motion: angular frequency of the rotator&apos;s east motion (Eq. 35)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sea.frequency.east" valueReference="321" description="Design sea motion: angular frequency of the rotator&apos;s east motion (Eq. 35)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="sea.frequency.down" valueReference="309" description="Design sea motion: angular frequency of the rotator&apos;s down motion (Eq. 35)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sea.frequency.down" valueReference="322" description="Design sea motion: angular frequency of the rotator&apos;s down motion (Eq. 35)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.5707963267948966" unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="sea.frequency.roll" valueReference="310" description="Design sea motion: angular frequency of the rotator&apos;s roll motion (Eq. 35)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sea.frequency.roll" valueReference="323" description="Design sea motion: angular frequency of the rotator&apos;s roll motion (Eq. 35)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="sea.frequency.pitch" valueReference="311" description="Design sea motion: angular frequency of the rotator&apos;s pitch motion (Eq. 35)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sea.frequency.pitch" valueReference="324" description="Design sea motion: angular frequency of the rotator&apos;s pitch motion (Eq. 35)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="sea.frequency.yaw" valueReference="312" description="Design sea motion: angular frequency of the rotator&apos;s yaw motion (Eq. 35)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sea.frequency.yaw" valueReference="325" description="Design sea motion: angular frequency of the rotator&apos;s yaw motion (Eq. 35)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="cable.tension_min" valueReference="313" description="Lowest tension a cable holds; commands below it are clipped and flagged slack" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="cable.tension_min" valueReference="326" description="Lowest tension a cable holds; commands below it are clipped and flagged slack" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="cable.tension_max" valueReference="314" description="Highest tension a winch applies; commands above it are clipped and flagged saturated" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="cable.tension_max" valueReference="327" description="Highest tension a winch applies; commands above it are clipped and flagged saturated" causality="parameter" variability="fixed" initial="exact">
       <Real start="10000" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.step" valueReference="315" description="Largest internal RK4 step; each communication step is split into equal sub-steps no longer than this" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.step" valueReference="328" description="Largest internal RK4 step; each communication step is split into equal sub-steps no longer than this" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.001" unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.max_condition" valueReference="316" description="Largest accepted condition number of the structure matrix J at the initial state" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.max_condition" valueReference="329" description="Largest accepted condition number of the structure matrix J at the initial state" causality="parameter" variability="fixed" initial="exact">
       <Real start="10000"/>
     </ScalarVariable>
-    <ScalarVariable name="gravity" valueReference="317" description="Gravitational acceleration, +down in N" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gravity" valueReference="330" description="Gravitational acceleration, +down in N" causality="parameter" variability="fixed" initial="exact">
       <Real start="9.81" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.spreader.x" valueReference="318" description="Initial spreader x relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.spreader.x" valueReference="331" description="Initial spreader x relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.spreader.y" valueReference="319" description="Initial spreader y relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.spreader.y" valueReference="332" description="Initial spreader y relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.spreader.z" valueReference="320" description="Initial spreader z relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.spreader.z" valueReference="333" description="Initial spreader z relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.spreader.roll" valueReference="321" description="Initial spreader roll relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.spreader.roll" valueReference="334" description="Initial spreader roll relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.spreader.pitch" valueReference="322" description="Initial spreader pitch relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.spreader.pitch" valueReference="335" description="Initial spreader pitch relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.spreader.yaw" valueReference="323" description="Initial spreader yaw relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.spreader.yaw" valueReference="336" description="Initial spreader yaw relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.effector.x" valueReference="324" description="Initial effector x relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.effector.x" valueReference="337" description="Initial effector x relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.effector.y" valueReference="325" description="Initial effector y relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.effector.y" valueReference="338" description="Initial effector y relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.effector.z" valueReference="326" description="Initial effector z relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.effector.z" valueReference="339" description="Initial effector z relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
       <Real start="8" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.effector.roll" valueReference="327" description="Initial effector roll relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.effector.roll" valueReference="340" description="Initial effector roll relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.effector.pitch" valueReference="328" description="Initial effector pitch relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.effector.pitch" valueReference="341" description="Initial effector pitch relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.effector.yaw" valueReference="329" description="Initial effector yaw relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.effector.yaw" valueReference="342" description="Initial effector yaw relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="rotator.derivatives" valueReference="330" description="Source of the rotator&apos;s rates and accelerations: 0 = the rate/acceleration inputs as given; 1 = fmi2SetRealInputDerivatives on the pose inputs; 2 = finite differences of the pose history; 3 = auto, per axis: inputs if the host set any rate/acceleration input of that axis, else input derivatives if set, else the pose history" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotator.derivatives" valueReference="343" description="Source of the rotator&apos;s rates and accelerations: 0 = the rate/acceleration inputs as given; 1 = fmi2SetRealInputDerivatives on the pose inputs; 2 = finite differences of the pose history; 3 = auto, per axis: inputs if the host set any rate/acceleration input of that axis, else input derivatives if set, else the pose history" causality="parameter" variability="fixed" initial="exact">
       <Integer start="3" min="0" max="3"/>
     </ScalarVariable>
-    <ScalarVariable name="log.enabled" valueReference="331" description="Write the MCAP step log" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="log.enabled" valueReference="344" description="Write the MCAP step log" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="log.path" valueReference="332" description="Step log file; empty = &lt;instanceName&gt;.mcap in the working directory" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="log.path" valueReference="345" description="Step log file; empty = &lt;instanceName&gt;.mcap in the working directory" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
-    <ScalarVariable name="log.decimation" valueReference="333" description="Log every Nth communication step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="log.decimation" valueReference="346" description="Log every Nth communication step" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="1"/>
     </ScalarVariable>
-    <ScalarVariable name="log.compression" valueReference="334" description="Chunk compression of the step log: 0 = none (cheapest to write, about 1.1 kB per logged step), 1 = LZ4 (about a third smaller, about three times the logger&apos;s cost)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="log.compression" valueReference="347" description="Chunk compression of the step log: 0 = none (cheapest to write, about 1.1 kB per logged step), 1 = LZ4 (about a third smaller, about three times the logger&apos;s cost)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0" min="0" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="log.scene_rate" valueReference="335" description="Rate of the /scene topic (3D view) in the step log" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="log.scene_rate" valueReference="348" description="Rate of the /scene topic (3D view) in the step log" causality="parameter" variability="fixed" initial="exact">
       <Real start="30" unit="Hz" min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="log.epoch" valueReference="336" description="Unix time (s) that simulation time 0 maps to in the log; 0 = the wall-clock time at instantiation" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="log.epoch" valueReference="349" description="Unix time (s) that simulation time 0 maps to in the log; 0 = the wall-clock time at instantiation" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="s" min="0"/>
     </ScalarVariable>
   </ModelVariables>
@@ -1174,6 +1213,14 @@
       <Unknown index="161" dependencies=""/>
       <Unknown index="162" dependencies=""/>
       <Unknown index="163" dependencies=""/>
+      <Unknown index="164" dependencies=""/>
+      <Unknown index="165" dependencies=""/>
+      <Unknown index="166" dependencies=""/>
+      <Unknown index="167" dependencies=""/>
+      <Unknown index="168" dependencies=""/>
+      <Unknown index="169" dependencies=""/>
+      <Unknown index="170" dependencies=""/>
+      <Unknown index="171" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="55"/>
@@ -1285,6 +1332,14 @@
       <Unknown index="161"/>
       <Unknown index="162"/>
       <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

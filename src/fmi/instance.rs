@@ -880,12 +880,19 @@ impl Instance {
         }
         let mut msgs = Vec::new();
         let r = self.model.do_step(t, h, &mut msgs);
+        // a step that completed with a warning to the logger (a slack or saturated cable, the
+        // end-effector's wrench not met) says so in its status
+        let warned = msgs.iter().any(|(c, _)| *c == Category::Warning);
         self.emit_all(msgs);
         match r {
             Ok(()) => {
                 self.time = t + h;
                 self.last_successful_time = self.time;
-                Status::Ok
+                if warned {
+                    Status::Warning
+                } else {
+                    Status::Ok
+                }
             }
             Err(m) if m.is_discard() => {
                 self.phase = StepFailed;

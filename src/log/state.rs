@@ -204,6 +204,30 @@ pub struct State {
     /// The cables' moment on the rotator about O_A, in N (N m).
     #[prost(message, optional, tag = "19")]
     pub rotator_moment: Option<Ned>,
+    /// control.tension_margin_low (N).
+    #[prost(double, tag = "20")]
+    pub tension_margin_low: f64,
+    /// control.tension_margin_high (N).
+    #[prost(double, tag = "21")]
+    pub tension_margin_high: f64,
+    /// control.allocation_active.
+    #[prost(bool, tag = "22")]
+    pub allocation_active: bool,
+    /// control.allocation_count.
+    #[prost(uint32, tag = "23")]
+    pub allocation_count: u32,
+    /// control.residual_effector_force (N).
+    #[prost(double, tag = "24")]
+    pub residual_effector_force: f64,
+    /// control.residual_effector_moment (N m).
+    #[prost(double, tag = "25")]
+    pub residual_effector_moment: f64,
+    /// control.residual_spreader_position (N).
+    #[prost(double, tag = "26")]
+    pub residual_spreader_position: f64,
+    /// control.residual_spreader_attitude (N m).
+    #[prost(double, tag = "27")]
+    pub residual_spreader_attitude: f64,
 }
 
 fn platform(x: &[f64], v: &[f64]) -> Platform {
@@ -313,6 +337,14 @@ impl State {
         self.effector_ned = Some(ned(&o.effector_ned));
         self.rotator_force = Some(ned(&o.rotator_force));
         self.rotator_moment = Some(ned(&o.rotator_moment));
+        self.tension_margin_low = o.tension_margin_low;
+        self.tension_margin_high = o.tension_margin_high;
+        self.allocation_active = o.allocation_active;
+        self.allocation_count = o.allocation_count;
+        self.residual_effector_force = o.residual.effector_force;
+        self.residual_effector_moment = o.residual.effector_moment;
+        self.residual_spreader_position = o.residual.spreader_position;
+        self.residual_spreader_attitude = o.residual.spreader_attitude;
     }
 }
 
@@ -327,6 +359,10 @@ pub enum Field {
     Doubles(&'static str, u32, fn(&Outputs) -> &[f64]),
     /// A packed repeated bool.
     Bools(&'static str, u32, fn(&Outputs) -> &[bool]),
+    /// A singular bool.
+    Bool(&'static str, u32, fn(&Outputs) -> bool),
+    /// A singular uint32.
+    UInt32(&'static str, u32, fn(&Outputs) -> u32),
     /// A message of doubles numbered 1, 2, ...: field name, number, message type, the
     /// message's field names, and the values (the first `names.len()` are used).
     Message(
@@ -345,6 +381,8 @@ impl Field {
             Field::Double(n, ..)
             | Field::Doubles(n, ..)
             | Field::Bools(n, ..)
+            | Field::Bool(n, ..)
+            | Field::UInt32(n, ..)
             | Field::Message(n, ..) => n,
         }
     }
@@ -393,7 +431,7 @@ fn platform_of(o: &Outputs, i: usize) -> [f64; 18] {
 const NED_FIELDS: [&str; 3] = ["north", "east", "down"];
 
 /// Every field of `cablerobot.State`, in number order.
-pub static FIELDS: [Field; 19] = [
+pub static FIELDS: [Field; 27] = [
     Field::Double("time", 1, |o| o.time),
     Field::Message("rotator", 2, "Rotator", &ROTATOR_FIELDS, rotator),
     Field::Message("target_spreader", 3, "Target", &TARGET_FIELDS, |o| {
@@ -427,6 +465,18 @@ pub static FIELDS: [Field; 19] = [
     Field::Message("rotator_moment", 19, "Ned", &NED_FIELDS, |o| {
         v3(&o.rotator_moment)
     }),
+    Field::Double("tension_margin_low", 20, |o| o.tension_margin_low),
+    Field::Double("tension_margin_high", 21, |o| o.tension_margin_high),
+    Field::Bool("allocation_active", 22, |o| o.allocation_active),
+    Field::UInt32("allocation_count", 23, |o| o.allocation_count),
+    Field::Double("residual_effector_force", 24, |o| o.residual.effector_force),
+    Field::Double("residual_effector_moment", 25, |o| o.residual.effector_moment),
+    Field::Double("residual_spreader_position", 26, |o| {
+        o.residual.spreader_position
+    }),
+    Field::Double("residual_spreader_attitude", 27, |o| {
+        o.residual.spreader_attitude
+    }),
 ];
 
 /// Appends the `/state` message of step `o` to `buf`: every field of [`FIELDS`], written
@@ -443,6 +493,8 @@ pub fn encode(o: &Outputs, buf: &mut Vec<u8>) {
             Field::Double(_, n, get) => w.double(n, get(o)),
             Field::Doubles(_, n, get) => w.packed_doubles(n, get(o)),
             Field::Bools(_, n, get) => w.packed_bools(n, get(o)),
+            Field::Bool(_, n, get) => w.varint_field(n, u64::from(get(o))),
+            Field::UInt32(_, n, get) => w.varint_field(n, u64::from(get(o))),
             Field::Message(_, n, _, names, get) => w.doubles_message(n, &get(o)[..names.len()]),
         }
     }
@@ -452,10 +504,12 @@ pub fn encode(o: &Outputs, buf: &mut Vec<u8>) {
 /// The few protobuf wire-format pieces [`encode`] needs, written into a stack buffer that holds
 /// the largest `/state` message.
 mod wire {
+    const VARINT: u32 = 0;
     const FIXED64: u32 = 1;
     const LEN: u32 = 2;
-    /// More than the largest `/state` message (every field present: 1442 bytes).
-    const CAPACITY: usize = 1536;
+    /// More than the largest `/state` message (every field present: 1442 + 2 bytes of keys
+    /// and up to 66 of the allocation's fields).
+    const CAPACITY: usize = 1664;
 
     pub struct Out {
         bytes: [u8; CAPACITY],
@@ -489,6 +543,14 @@ mod wire {
 
         fn key(&mut self, field: u32, wire_type: u32) {
             self.varint(((field << 3) | wire_type) as usize);
+        }
+
+        /// A singular varint (bool, uint32), left out when 0 (as proto3 does).
+        pub fn varint_field(&mut self, field: u32, v: u64) {
+            if v != 0 {
+                self.key(field, VARINT);
+                self.varint(v as usize);
+            }
         }
 
         /// A singular double, left out when it is +0.0 (bit for bit).
@@ -625,7 +687,7 @@ const ROTATOR_FIELDS: [&str; 18] = [
 /// logged messages with it through a reflection decoder, and with the prost structs above.
 pub fn state_descriptor_set() -> Vec<u8> {
     use Label::{Optional, Repeated};
-    use Type::{Bool, Double, Message as Msg};
+    use Type::{Bool, Double, Message as Msg, Uint32};
     let mut fields = Vec::new();
     let mut messages = Vec::new();
     let mut declared: Vec<&str> = Vec::new();
@@ -634,6 +696,8 @@ pub fn state_descriptor_set() -> Vec<u8> {
             Field::Double(name, n, _) => field(name, n as i32, Double, Optional, None),
             Field::Doubles(name, n, _) => field(name, n as i32, Double, Repeated, None),
             Field::Bools(name, n, _) => field(name, n as i32, Bool, Repeated, None),
+            Field::Bool(name, n, _) => field(name, n as i32, Bool, Optional, None),
+            Field::UInt32(name, n, _) => field(name, n as i32, Uint32, Optional, None),
             Field::Message(name, n, ty, names, _) => {
                 if !declared.contains(&ty) {
                     declared.push(ty);

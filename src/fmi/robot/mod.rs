@@ -9,7 +9,7 @@ use super::model::{
 };
 use super::state::{Reader, StateError, Writer};
 use super::variables::{Causality, Value, VarType};
-use crate::control::{Command, ControllerState, TargetSample};
+use crate::control::{Command, ControllerState, TargetSample, EFFECTOR_RESIDUAL_WARNING};
 use crate::log::{LogConfig, LogContext, LogLevel, StepLogger};
 use crate::params::{paper_set_point, Params};
 use crate::plant::kinematics::Vector12;
@@ -254,6 +254,45 @@ impl CableRobot {
         log.message(Category::Warning, &text);
     }
 
+    /// A logStatusWarning at each step where an episode begins in which the end-effector's
+    /// rows of the wrench cannot be met (its force residual above
+    /// [`EFFECTOR_RESIDUAL_WARNING`] at an evaluation of the step): the time, the cables held
+    /// at their bounds and the residual. Always sent (one per episode, not per step).
+    fn warn_allocation(&self, report: &StepReport, o: &Outputs, log: &mut dyn MessageSink) {
+        let unmet = |r: &StepReport| r.effector_residual.0 > EFFECTOR_RESIDUAL_WARNING;
+        if !unmet(report) || unmet(&self.report) {
+            return;
+        }
+        let cables = |mask: u16| -> String {
+            let v: Vec<String> = (0..12)
+                .filter(|i| mask & (1 << i) != 0)
+                .map(|i| (i + 1).to_string())
+                .collect();
+            if v.is_empty() {
+                "none".into()
+            } else {
+                v.join(", ")
+            }
+        };
+        let (p, c) = (&self.params.cable, &self.params.control);
+        log.message(
+            Category::Warning,
+            &format!(
+                "t = {:.6} s: the end-effector's wrench cannot be met within the tension bounds: \
+                 residual {:.1} N, {:.1} N m (control.residual_effector_force, _moment); cables \
+                 at cable.tension_min + control.allocation_margin = {} N: {}; at \
+                 cable.tension_max - control.allocation_margin = {} N: {}",
+                o.time,
+                report.effector_residual.0,
+                report.effector_residual.1,
+                p.tension_min + c.allocation_margin,
+                cables(report.at_lower),
+                p.tension_max - c.allocation_margin,
+                cables(report.at_upper),
+            ),
+        );
+    }
+
     fn flush_warnings(&mut self, log: &mut dyn MessageSink) {
         for w in self.pending_warnings.drain(..) {
             log.message(Category::Warning, &w);
@@ -400,6 +439,7 @@ impl Model for CableRobot {
         let report = sim.step(h, &hold, &targets).map_err(step_error)?;
         let outputs = *sim.outputs();
         self.warn_clipping(&report, &outputs, log);
+        self.warn_allocation(&report, &outputs, log);
         self.outputs = Some(outputs);
         self.report = report;
         self.history = history;
@@ -466,6 +506,7 @@ impl Model for CableRobot {
         w.u32(self.report.saturated_count);
         w.bools(&self.report.slack);
         w.bools(&self.report.saturated);
+        w.f64s(&[self.report.effector_residual.0, self.report.effector_residual.1]);
         w.into_bytes()
     }
 
@@ -526,6 +567,8 @@ impl Model for CableRobot {
         next.report.saturated_count = r.u32().map_err(state_error)?;
         next.report.slack = r.bools().map_err(state_error)?;
         next.report.saturated = r.bools().map_err(state_error)?;
+        let [ef, em] = r.f64s().map_err(state_error)?;
+        next.report.effector_residual = (ef, em);
         r.finish().map_err(state_error)?;
         if let Some(snap) = snap {
             let mut out = outputs.ok_or_else(|| {
