@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TwoStageCableRobot" guid="{f0fc77e9-e0e3-b99d-35fc-da351a7a207e}" description="NIST two-stage cable robot (spreader B and end-effector C hung by 12 cables from a rotator on a moving ship) with the paper&apos;s sliding-mode controller" generationTool="two-stage-cable-robot 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TwoStageCableRobot" guid="{e770f9a5-2952-1c2c-1131-6006d0dc1e67}" description="NIST two-stage cable robot (spreader B and end-effector C hung by 12 cables from a rotator on a moving ship) with the paper&apos;s sliding-mode controller" generationTool="two-stage-cable-robot 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TwoStageCableRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -976,7 +976,7 @@
       <Integer start="0" min="0" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="control.allocation" valueReference="308" description="How the wrench becomes tensions: 0 = exact, the paper&apos;s T = J^-1 w (the plant clips what leaves the limits); 1 = feasible, tensions within [cable.tension_min + control.allocation_margin, cable.tension_max - control.allocation_margin] closest to the wrench, end-effector rows first (exactly J^-1 w where that lies within)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1" min="0" max="1"/>
+      <Integer start="0" min="0" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="control.allocation_margin" valueReference="309" description="Margin the feasible allocation keeps from each tension limit" causality="parameter" variability="fixed" initial="exact">
       <Real start="10" unit="N"/>

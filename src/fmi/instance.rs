@@ -880,9 +880,8 @@ impl Instance {
         }
         let mut msgs = Vec::new();
         let r = self.model.do_step(t, h, &mut msgs);
-        // a step that completed with a warning to the logger (a slack or saturated cable, the
-        // end-effector's wrench not met) says so in its status
-        let warned = msgs.iter().any(|(c, _)| *c == Category::Warning);
+        // a step the model flags (the end-effector's wrench not met) returns fmi2Warning
+        let warned = r.is_ok() && self.model.step_warned();
         self.emit_all(msgs);
         match r {
             Ok(()) => {

@@ -288,6 +288,12 @@ pub trait Model: Send {
     /// `h > 0`, within the stop time). On `Err` the model must be unchanged.
     fn do_step(&mut self, t: f64, h: f64, log: &mut dyn MessageSink) -> Result<(), ModelError>;
 
+    /// True when the last successful `do_step` completed with a problem the host must see in
+    /// its status (`fmi2Warning`), not only in the log.
+    fn step_warned(&self) -> bool {
+        false
+    }
+
     /// `fmi2Terminate`: finish files and logs. Getters still work afterwards.
     fn terminate(&mut self, log: &mut dyn MessageSink);
 

@@ -77,11 +77,12 @@ pub enum Switching {
 /// How the controller's wrench becomes tensions (`control.allocation`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum AllocationMethod {
-    /// 0: the paper's T = J^-1 w; the plant clips what leaves the limits.
+    /// 0: the paper's T = J^-1 w; the plant clips what leaves the limits (default: see
+    /// docs/control.md for why).
+    #[default]
     Exact,
     /// 1: tensions within [tension_min + margin, tension_max - margin] closest to the wrench,
-    /// end-effector rows first; exactly J^-1 w where that lies within the bounds (default).
-    #[default]
+    /// end-effector rows first; exactly J^-1 w where that lies within the bounds.
     Feasible,
 }
 

@@ -510,7 +510,7 @@ mod tests {
         assert_eq!((f["down"].min, f["down"].max), (0.0, 5.0));
         assert_eq!(s.allocation_active_time, Some(0.0));
         assert_eq!(s.allocation.evaluations, 0);
-        assert!(s.allocation.margin_low_min > 300.0);
+        assert_eq!(s.allocation.margin_low_min, o.tension_margin_low);
         assert_eq!(s.params["effector.mass"], 500.0);
     }
 

@@ -11,7 +11,7 @@ use super::state::{Reader, StateError, Writer};
 use super::variables::{Causality, Value, VarType};
 use crate::control::{Command, ControllerState, TargetSample, EFFECTOR_RESIDUAL_WARNING};
 use crate::log::{LogConfig, LogContext, LogLevel, StepLogger};
-use crate::params::{paper_set_point, Params};
+use crate::params::{paper_set_point, AllocationMethod, Params};
 use crate::plant::kinematics::Vector12;
 use crate::rotator::estimator::{estimate, DerivativeSource, History};
 use crate::rotator::{RotatorMotion, TaylorHold};
@@ -50,6 +50,8 @@ pub struct CableRobot {
     pending_warnings: Vec<String>,
     /// Slack and saturation warnings sent so far.
     clip_warnings: u32,
+    /// The last step began an episode where the end-effector's wrench was not met.
+    allocation_warned: bool,
 }
 
 impl CableRobot {
@@ -75,6 +77,7 @@ impl CableRobot {
             logger: None,
             pending_warnings: Vec::new(),
             clip_warnings: 0,
+            allocation_warned: false,
         }
     }
 
@@ -256,11 +259,15 @@ impl CableRobot {
 
     /// A logStatusWarning at each step where an episode begins in which the end-effector's
     /// rows of the wrench cannot be met (its force residual above
-    /// [`EFFECTOR_RESIDUAL_WARNING`] at an evaluation of the step): the time, the cables held
-    /// at their bounds and the residual. Always sent (one per episode, not per step).
-    fn warn_allocation(&self, report: &StepReport, o: &Outputs, log: &mut dyn MessageSink) {
+    /// [`EFFECTOR_RESIDUAL_WARNING`] at an evaluation of the step) with the feasible
+    /// allocation: the time, the cables held at their bounds and the residual; that step
+    /// returns fmi2Warning. One per episode, not per step.
+    fn warn_allocation(&mut self, report: &StepReport, o: &Outputs, log: &mut dyn MessageSink) {
         let unmet = |r: &StepReport| r.effector_residual.0 > EFFECTOR_RESIDUAL_WARNING;
-        if !unmet(report) || unmet(&self.report) {
+        // with the exact allocation the slack and saturation warnings say it
+        let feasible = self.params.control.allocation == AllocationMethod::Feasible;
+        self.allocation_warned = feasible && unmet(report) && !unmet(&self.report);
+        if !self.allocation_warned {
             return;
         }
         let cables = |mask: u16| -> String {
@@ -445,6 +452,10 @@ impl Model for CableRobot {
         self.history = history;
         self.log_outputs(log);
         Ok(())
+    }
+
+    fn step_warned(&self) -> bool {
+        self.allocation_warned
     }
 
     fn terminate(&mut self, log: &mut dyn MessageSink) {
