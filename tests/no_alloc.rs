@@ -1,7 +1,7 @@
 //! A step allocates nothing on the heap: every vector and matrix is fixed-size. This test
 //! counts allocations with a wrapping global allocator while the closed loop runs.
 
-use cablerobot::params::{paper_set_point, Params};
+use cablerobot::params::{paper_set_point, AllocationMethod, Params};
 use cablerobot::rotator::{RotatorTrajectory, SinusoidalMotion, TaylorHold};
 use cablerobot::{Simulation, Targets};
 use std::alloc::{GlobalAlloc, Layout, System};
@@ -43,9 +43,21 @@ static GLOBAL: Counting = Counting;
 
 #[test]
 fn stepping_allocates_nothing() {
-    for period in [0.0, 1e-3] {
+    // the exact allocation, the feasible one where no bound binds, and the feasible one with a
+    // margin that puts its lower bound above the least static tension (binding at every step)
+    let allocations = [
+        (AllocationMethod::Exact, 10.0),
+        (AllocationMethod::Feasible, 10.0),
+        (AllocationMethod::Feasible, 340.0),
+    ];
+    for (period, (allocation, margin)) in [0.0, 1e-3]
+        .into_iter()
+        .flat_map(|p| allocations.into_iter().map(move |a| (p, a)))
+    {
         let mut params = Params::default();
         params.control.period = period;
+        params.control.allocation = allocation;
+        params.control.allocation_margin = margin;
         let motion = SinusoidalMotion::paper_heave();
         let targets = Targets::set_point(paper_set_point());
         let mut sim = Simulation::new(params, 0.0, &motion.at(0.0), &targets).unwrap();
@@ -53,6 +65,7 @@ fn stepping_allocates_nothing() {
         let before = ALLOCATIONS.load(Ordering::Relaxed);
         COUNTING.with(|c| c.set(true));
         let mut sum = 0.0;
+        let mut bound = 0;
         for _ in 0..2000 {
             // as the FMU does: a second-order hold of the sampled motion
             let hold = TaylorHold {
@@ -61,14 +74,16 @@ fn stepping_allocates_nothing() {
             };
             sim.step(1e-3, &hold, &targets).unwrap();
             sum += sim.outputs().tension[3];
+            bound += sim.outputs().allocation_count;
         }
         COUNTING.with(|c| c.set(false));
         let after = ALLOCATIONS.load(Ordering::Relaxed);
         assert!(sum > 0.0);
+        assert_eq!(bound > 0, margin > 100.0, "the bounds bind in the binding case only");
         assert_eq!(
             after - before,
             0,
-            "allocations in 2000 steps with control.period = {period}"
+            "allocations in 2000 steps with control.period = {period}, {allocation:?}, margin {margin}"
         );
     }
 }
