@@ -41,7 +41,10 @@ fn the_paper_scenario_is_unchanged_with_the_feasible_allocation() {
     for _ in 0..10_000 {
         exact.step(1e-3, &motion, &targets).unwrap();
         let r = feas.step(1e-3, &motion, &targets).unwrap();
-        assert_eq!(r.allocation_count, 0, "the bounds never bind in the paper's scenario");
+        assert_eq!(
+            r.allocation_count, 0,
+            "the bounds never bind in the paper's scenario"
+        );
         let (a, b) = (exact.outputs(), feas.outputs());
         for i in 0..12 {
             worst = worst.max((a.tension[i] - b.tension[i]).abs() / a.tension[i].abs().max(1.0));
@@ -92,7 +95,10 @@ fn in_a_sea_state_5_wave_group_the_exact_allocation_slackens_and_the_feasible_on
     assert!(slack_exact > 0, "the exact allocation asks a cable to push");
     let att = |o: &cablerobot::sim::Outputs| o.error.fixed_rows::<3>(3).norm();
     let exact_att = exact.iter().map(att).fold(0.0, f64::max);
-    assert!(exact_att > 0.1, "the spreader tips with the exact allocation: {exact_att}");
+    assert!(
+        exact_att > 0.1,
+        "the spreader tips with the exact allocation: {exact_att}"
+    );
     assert!(exact.iter().all(|o| !o.allocation_active));
 
     let (feas, ok) = wave_group(1, "\"control.allocation_weight_spreader_attitude\" = 1e4");
@@ -100,14 +106,30 @@ fn in_a_sea_state_5_wave_group_the_exact_allocation_slackens_and_the_feasible_on
     let active = feas.iter().filter(|o| o.allocation_active).count();
     assert!(active > 0, "its bounds bind in the wave group");
     for o in feas.iter().filter(|o| o.time > 10.0) {
-        assert!(o.tension_margin_low >= 10.0 - 1e-6, "{}: {}", o.time, o.tension_margin_low);
+        assert!(
+            o.tension_margin_low >= 10.0 - 1e-6,
+            "{}: {}",
+            o.time,
+            o.tension_margin_low
+        );
         assert!(o.tension_margin_high > 0.0);
         assert!(o.residual.effector_force < EFFECTOR_RESIDUAL_WARNING);
-        assert!(att(o) < 0.02, "spreader attitude error {} rad at {}", att(o), o.time);
+        assert!(
+            att(o) < 0.02,
+            "spreader attitude error {} rad at {}",
+            att(o),
+            o.time
+        );
         assert!(o.error.fixed_rows::<3>(6).norm() < 0.01);
     }
-    let spreader_res = feas.iter().map(|o| o.residual.spreader_position).fold(0.0, f64::max);
-    assert!(spreader_res > 1.0, "the spreader's rows give way: {spreader_res}");
+    let spreader_res = feas
+        .iter()
+        .map(|o| o.residual.spreader_position)
+        .fold(0.0, f64::max);
+    assert!(
+        spreader_res > 1.0,
+        "the spreader's rows give way: {spreader_res}"
+    );
     // after the group the allocation lets go and the exact solution is back
     let last = feas.last().unwrap();
     assert!(!last.allocation_active && last.residual.spreader_attitude < 1e-6);
@@ -117,12 +139,33 @@ fn in_a_sea_state_5_wave_group_the_exact_allocation_slackens_and_the_feasible_on
 fn bad_allocation_parameters_are_refused_by_name() {
     let motion = SinusoidalMotion::paper_heave();
     let targets = Targets::set_point(paper_set_point());
-    let cases: [(&str, fn(&mut Params), &str); 5] = [
-        ("negative weight", |p| p.control.allocation_weights[1] = -1.0, "control.allocation_weight_spreader_position"),
-        ("all zero", |p| p.control.allocation_weights = [0.0; 3], "all zero"),
-        ("no room", |p| p.control.allocation_margin = 6000.0, "control.allocation_margin"),
-        ("NaN margin", |p| p.control.allocation_margin = f64::NAN, "control.allocation_margin"),
-        ("NaN weight", |p| p.control.allocation_weights[0] = f64::NAN, "control.allocation_weight_effector"),
+    type Case = (&'static str, fn(&mut Params), &'static str);
+    let cases: [Case; 5] = [
+        (
+            "negative weight",
+            |p| p.control.allocation_weights[1] = -1.0,
+            "control.allocation_weight_spreader_position",
+        ),
+        (
+            "all zero",
+            |p| p.control.allocation_weights = [0.0; 3],
+            "all zero",
+        ),
+        (
+            "no room",
+            |p| p.control.allocation_margin = 6000.0,
+            "control.allocation_margin",
+        ),
+        (
+            "NaN margin",
+            |p| p.control.allocation_margin = f64::NAN,
+            "control.allocation_margin",
+        ),
+        (
+            "NaN weight",
+            |p| p.control.allocation_weights[0] = f64::NAN,
+            "control.allocation_weight_effector",
+        ),
     ];
     for (what, set, name) in cases {
         for method in [AllocationMethod::Exact, AllocationMethod::Feasible] {
@@ -193,21 +236,42 @@ fn an_unmet_end_effector_wrench_is_a_warning_and_fmi2warning_through_the_c_abi()
         .map(|k| unsafe { (api().fmi2DoStep)(c, k as f64 * 1e-3, 1e-3, 1) })
         .collect();
     let mut r0 = [0.0; 3];
-    let vr0 = [vr("control.residual_effector_force"), vr("control.tension_margin_high"), vr("cable[7].tension")];
+    let vr0 = [
+        vr("control.residual_effector_force"),
+        vr("control.tension_margin_high"),
+        vr("cable[7].tension"),
+    ];
     unsafe { (api().fmi2GetReal)(c, vr0.as_ptr(), 3, r0.as_mut_ptr()) };
     assert_eq!(statuses[0], WARNING, "{statuses:?} {r0:?}");
-    assert!(statuses[1..].iter().all(|&s| s == OK), "one warning per episode: {statuses:?}");
+    assert!(
+        statuses[1..].iter().all(|&s| s == OK),
+        "one warning per episode: {statuses:?}"
+    );
     let msgs = log.lock().unwrap().clone();
-    let w: Vec<_> = msgs.iter().filter(|m| m.2.contains("cannot be met")).collect();
+    let w: Vec<_> = msgs
+        .iter()
+        .filter(|m| m.2.contains("cannot be met"))
+        .collect();
     assert_eq!(w.len(), 1, "{msgs:?}");
     assert_eq!(w[0].0, WARNING);
-    assert!(w[0].2.contains("t = 0.001000 s") && w[0].2.contains("cable.tension_max"), "{}", w[0].2);
+    assert!(
+        w[0].2.contains("t = 0.001000 s") && w[0].2.contains("cable.tension_max"),
+        "{}",
+        w[0].2
+    );
     let mut r = [0.0; 2];
-    let vrs = [vr("control.residual_effector_force"), vr("control.tension_margin_high")];
+    let vrs = [
+        vr("control.residual_effector_force"),
+        vr("control.tension_margin_high"),
+    ];
     unsafe {
         assert_eq!((api().fmi2GetReal)(c, vrs.as_ptr(), 2, r.as_mut_ptr()), OK);
         (api().fmi2FreeInstance)(c);
     }
     assert!(r[0] > EFFECTOR_RESIDUAL_WARNING, "residual {}", r[0]);
-    assert!(r[1].abs() < 10.0 + 1e-6, "held at tension_max - margin: {}", r[1]);
+    assert!(
+        r[1].abs() < 10.0 + 1e-6,
+        "held at tension_max - margin: {}",
+        r[1]
+    );
 }

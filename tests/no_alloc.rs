@@ -79,7 +79,11 @@ fn stepping_allocates_nothing() {
         COUNTING.with(|c| c.set(false));
         let after = ALLOCATIONS.load(Ordering::Relaxed);
         assert!(sum > 0.0);
-        assert_eq!(bound > 0, margin > 100.0, "the bounds bind in the binding case only");
+        assert_eq!(
+            bound > 0,
+            margin > 100.0,
+            "the bounds bind in the binding case only"
+        );
         assert_eq!(
             after - before,
             0,

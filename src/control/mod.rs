@@ -17,13 +17,13 @@ pub use sliding_mode::{disturbance_bound, SlidingModeController};
 pub use target::{TargetSample, Targets};
 
 use crate::params::{AllocationMethod, Params};
+use crate::plant::kinematics::{KinematicsError, Vector12};
+use crate::plant::RelativeState;
 use allocation::{
     AllocationError, AllocationSettings, AllocationSettingsError, Allocator, Residuals, WarmStart,
 };
-use thiserror::Error;
-use crate::plant::kinematics::{KinematicsError, Vector12};
-use crate::plant::RelativeState;
 use model::RotatorFrameModel;
+use thiserror::Error;
 
 /// What a control law asks for at one instant.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -470,7 +470,9 @@ pub static FIELDS: [Field; 27] = [
     Field::Bool("allocation_active", 22, |o| o.allocation_active),
     Field::UInt32("allocation_count", 23, |o| o.allocation_count),
     Field::Double("residual_effector_force", 24, |o| o.residual.effector_force),
-    Field::Double("residual_effector_moment", 25, |o| o.residual.effector_moment),
+    Field::Double("residual_effector_moment", 25, |o| {
+        o.residual.effector_moment
+    }),
     Field::Double("residual_spreader_position", 26, |o| {
         o.residual.spreader_position
     }),

@@ -309,8 +309,14 @@ fn build() -> Vec<ParamRow> {
     );
     for (i, (name, what)) in [
         ("effector", "the end-effector's six rows (first priority)"),
-        ("spreader_position", "the spreader's force rows (its position; second priority)"),
-        ("spreader_attitude", "the spreader's moment rows (its attitude; third priority)"),
+        (
+            "spreader_position",
+            "the spreader's force rows (its position; second priority)",
+        ),
+        (
+            "spreader_attitude",
+            "the spreader's moment rows (its attitude; third priority)",
+        ),
     ]
     .into_iter()
     .enumerate()
@@ -320,7 +326,9 @@ fn build() -> Vec<ParamRow> {
             Meta::new(
                 format!("control.allocation_weight_{name}"),
                 "",
-                format!("Weight of the feasible allocation on the squared wrench residual of {what}"),
+                format!(
+                    "Weight of the feasible allocation on the squared wrench residual of {what}"
+                ),
             ),
             i,
             |p, i| p.control.allocation_weights[i],

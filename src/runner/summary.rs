@@ -322,8 +322,7 @@ impl SummaryBuilder {
         if o.time >= self.settle_time {
             let r = &o.residual;
             a.residual_effector_force_max = a.residual_effector_force_max.max(r.effector_force);
-            a.residual_effector_moment_max =
-                a.residual_effector_moment_max.max(r.effector_moment);
+            a.residual_effector_moment_max = a.residual_effector_moment_max.max(r.effector_moment);
             a.residual_spreader_position_max =
                 a.residual_spreader_position_max.max(r.spreader_position);
             a.residual_spreader_attitude_max =
@@ -391,7 +390,10 @@ impl SummaryBuilder {
                 f64::from(u8::from(c.allocation == AllocationMethod::Feasible)),
             ),
             ("control.allocation_margin", c.allocation_margin),
-            ("control.allocation_weight_effector", c.allocation_weights[0]),
+            (
+                "control.allocation_weight_effector",
+                c.allocation_weights[0],
+            ),
             (
                 "control.allocation_weight_spreader_position",
                 c.allocation_weights[1],

@@ -310,8 +310,14 @@ impl Simulation {
         let frame = RotatorFrame::new(&rotator.at(snap.time));
         let target = targets.at(snap.time);
         let mut ctl = snap.controller;
-        let (cmd, relative) =
-            next.output_basis(&next.state, next.time, &next.held, &frame, &target, &mut ctl)?;
+        let (cmd, relative) = next.output_basis(
+            &next.state,
+            next.time,
+            &next.held,
+            &frame,
+            &target,
+            &mut ctl,
+        )?;
         next.write_outputs(&cmd, &relative.0, &frame, &target, None);
         next.configuration = relative.1;
         next.ctl_out = snap.controller;

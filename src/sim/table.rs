@@ -185,7 +185,15 @@ fn build() -> Vec<OutputRow> {
     add("control.tension_margin_low".into(), Real, "N", "Least commanded tension minus cable.tension_min over the cables (negative: a cable was asked to push)".into(), 0, |o, _| Scalar::Real(o.tension_margin_low));
     add("control.tension_margin_high".into(), Real, "N", "Least cable.tension_max minus commanded tension over the cables (negative: a winch was asked for more than it has)".into(), 0, |o, _| Scalar::Real(o.tension_margin_high));
     add("control.allocation_active".into(), Boolean, "", "The feasible allocation's tension bounds bound at a controller evaluation of the last step: the wrench is met in the weighted least-squares sense, not exactly".into(), 0, |o, _| Scalar::Boolean(o.allocation_active));
-    add("control.allocation_count".into(), Integer, "", "Controller evaluations in the last step where the feasible allocation's bounds bound".into(), 0, |o, _| Scalar::Integer(o.allocation_count.min(i32::MAX as u32) as i32));
+    add(
+        "control.allocation_count".into(),
+        Integer,
+        "",
+        "Controller evaluations in the last step where the feasible allocation's bounds bound"
+            .into(),
+        0,
+        |o, _| Scalar::Integer(o.allocation_count.min(i32::MAX as u32) as i32),
+    );
     add("control.residual_effector_force".into(), Real, "N", "Norm of the end-effector force rows of the wrench residual J T - w of the applied tensions (first priority)".into(), 0, |o, _| Scalar::Real(o.residual.effector_force));
     add("control.residual_effector_moment".into(), Real, "N.m", "Norm of the end-effector moment rows of the wrench residual J T - w of the applied tensions (first priority)".into(), 0, |o, _| Scalar::Real(o.residual.effector_moment));
     add("control.residual_spreader_position".into(), Real, "N", "Norm of the spreader force rows of the wrench residual J T - w of the applied tensions (second priority)".into(), 0, |o, _| Scalar::Real(o.residual.spreader_position));

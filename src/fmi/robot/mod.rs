@@ -517,7 +517,10 @@ impl Model for CableRobot {
         w.u32(self.report.saturated_count);
         w.bools(&self.report.slack);
         w.bools(&self.report.saturated);
-        w.f64s(&[self.report.effector_residual.0, self.report.effector_residual.1]);
+        w.f64s(&[
+            self.report.effector_residual.0,
+            self.report.effector_residual.1,
+        ]);
         w.into_bytes()
     }
 
