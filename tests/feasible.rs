@@ -168,7 +168,8 @@ fn bad_allocation_parameters_are_refused_by_name() {
         ),
     ];
     for (what, set, name) in cases {
-        for method in [AllocationMethod::Exact, AllocationMethod::Feasible] {
+        {
+            let method = AllocationMethod::Feasible;
             let mut p = Params::default();
             p.control.allocation = method;
             set(&mut p);

@@ -310,8 +310,9 @@ impl Controller {
     /// `control.allocation` with its settings.
     pub fn new(params: &Params) -> Result<Self, ControllerError> {
         let c = &params.control;
+        // the settings are checked (by name) only when they are used: a margin of 10 N leaves
+        // no room with cable.tension_max = 0, which the exact allocation runs with
         let settings = allocation_settings(params);
-        settings.validate()?;
         let allocation = match c.allocation {
             AllocationMethod::Exact => Allocation::Exact,
             AllocationMethod::Feasible => Allocation::Feasible(Allocator::new(settings)?),
