@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TwoStageCableRobot" guid="{e770f9a5-2952-1c2c-1131-6006d0dc1e67}" description="NIST two-stage cable robot (spreader B and end-effector C hung by 12 cables from a rotator on a moving ship) with the paper&apos;s sliding-mode controller" generationTool="two-stage-cable-robot 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TwoStageCableRobot" guid="{0432596d-7d0d-a29c-9f46-47b54b82a038}" description="NIST two-stage cable robot (spreader B and end-effector C hung by 12 cables from a rotator on a moving ship) with the paper&apos;s sliding-mode controller" version="0.1.0" generationTool="two-stage-cable-robot 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TwoStageCableRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -45,11 +45,12 @@
   <LogCategories>
     <Category name="logEvents" description="Lifecycle events: instantiation, initialization, reset, termination"/>
     <Category name="logStatusWarning" description="Warnings: the call succeeded with a problem (e.g. the step log failed)"/>
+    <Category name="logStatusDiscard" description="Discarded steps: the step did not reach its end, the host may retry"/>
     <Category name="logStatusError" description="Refused calls and failed steps, with the offending value"/>
     <Category name="logStatusFatal" description="Fatal errors: the instance is unusable"/>
     <Category name="logDebug" description="Verbose diagnostics"/>
   </LogCategories>
-  <DefaultExperiment startTime="0" stopTime="20" stepSize="0.001"/>
+  <DefaultExperiment startTime="0" stopTime="20" tolerance="1e-6" stepSize="0.001"/>
   <ModelVariables>
     <ScalarVariable name="rotator.north" valueReference="0" description="Rotator origin O_A, north coordinate in N (NED)" causality="input" variability="continuous">
       <Real start="0" unit="m"/>
@@ -894,77 +895,77 @@
     <ScalarVariable name="control.lambda[12]" valueReference="280" description="Sliding surface slope Lambda_12 (Eq. 27)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5" unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="control.eta[1]" valueReference="281" description="Reaching margin eta_1 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.eta[1]" valueReference="281" description="Reaching margin eta_1 (Eq. 31; an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.eta[2]" valueReference="282" description="Reaching margin eta_2 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.eta[2]" valueReference="282" description="Reaching margin eta_2 (Eq. 31; an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.eta[3]" valueReference="283" description="Reaching margin eta_3 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.eta[3]" valueReference="283" description="Reaching margin eta_3 (Eq. 31; an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.eta[4]" valueReference="284" description="Reaching margin eta_4 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.eta[4]" valueReference="284" description="Reaching margin eta_4 (Eq. 31; an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.eta[5]" valueReference="285" description="Reaching margin eta_5 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.eta[5]" valueReference="285" description="Reaching margin eta_5 (Eq. 31; an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.eta[6]" valueReference="286" description="Reaching margin eta_6 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.eta[6]" valueReference="286" description="Reaching margin eta_6 (Eq. 31; an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.eta[7]" valueReference="287" description="Reaching margin eta_7 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.eta[7]" valueReference="287" description="Reaching margin eta_7 (Eq. 31; an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.eta[8]" valueReference="288" description="Reaching margin eta_8 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.eta[8]" valueReference="288" description="Reaching margin eta_8 (Eq. 31; an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.eta[9]" valueReference="289" description="Reaching margin eta_9 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.eta[9]" valueReference="289" description="Reaching margin eta_9 (Eq. 31; an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.eta[10]" valueReference="290" description="Reaching margin eta_10 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.eta[10]" valueReference="290" description="Reaching margin eta_10 (Eq. 31; an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.eta[11]" valueReference="291" description="Reaching margin eta_11 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.eta[11]" valueReference="291" description="Reaching margin eta_11 (Eq. 31; an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.eta[12]" valueReference="292" description="Reaching margin eta_12 (Eq. 31; m/s2 for positions, rad/s2 for angles)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.eta[12]" valueReference="292" description="Reaching margin eta_12 (Eq. 31; an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.k[1]" valueReference="293" description="Switching gain k_1 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.k[1]" valueReference="293" description="Switching gain k_1 used when control.auto_gains is false (K sat(s/Phi) is an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.k[2]" valueReference="294" description="Switching gain k_2 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.k[2]" valueReference="294" description="Switching gain k_2 used when control.auto_gains is false (K sat(s/Phi) is an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.k[3]" valueReference="295" description="Switching gain k_3 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.k[3]" valueReference="295" description="Switching gain k_3 used when control.auto_gains is false (K sat(s/Phi) is an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.k[4]" valueReference="296" description="Switching gain k_4 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.k[4]" valueReference="296" description="Switching gain k_4 used when control.auto_gains is false (K sat(s/Phi) is an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.k[5]" valueReference="297" description="Switching gain k_5 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.k[5]" valueReference="297" description="Switching gain k_5 used when control.auto_gains is false (K sat(s/Phi) is an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.k[6]" valueReference="298" description="Switching gain k_6 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.k[6]" valueReference="298" description="Switching gain k_6 used when control.auto_gains is false (K sat(s/Phi) is an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.k[7]" valueReference="299" description="Switching gain k_7 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.k[7]" valueReference="299" description="Switching gain k_7 used when control.auto_gains is false (K sat(s/Phi) is an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.k[8]" valueReference="300" description="Switching gain k_8 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.k[8]" valueReference="300" description="Switching gain k_8 used when control.auto_gains is false (K sat(s/Phi) is an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.k[9]" valueReference="301" description="Switching gain k_9 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.k[9]" valueReference="301" description="Switching gain k_9 used when control.auto_gains is false (K sat(s/Phi) is an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.k[10]" valueReference="302" description="Switching gain k_10 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.k[10]" valueReference="302" description="Switching gain k_10 used when control.auto_gains is false (K sat(s/Phi) is an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.k[11]" valueReference="303" description="Switching gain k_11 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.k[11]" valueReference="303" description="Switching gain k_11 used when control.auto_gains is false (K sat(s/Phi) is an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="control.k[12]" valueReference="304" description="Switching gain k_12 used when control.auto_gains is false (m/s2 or rad/s2)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5"/>
+    <ScalarVariable name="control.k[12]" valueReference="304" description="Switching gain k_12 used when control.auto_gains is false (K sat(s/Phi) is an acceleration of its coordinate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5" unit="rad/s2"/>
     </ScalarVariable>
     <ScalarVariable name="control.auto_gains" valueReference="305" description="Derive the gains k_i from the sea bound (Eq. 31, 35) when true; use control.k otherwise" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
@@ -1083,22 +1084,25 @@
     <ScalarVariable name="rotator.derivatives" valueReference="343" description="Source of the rotator&apos;s rates and accelerations: 0 = the rate/acceleration inputs as given; 1 = fmi2SetRealInputDerivatives on the pose inputs; 2 = finite differences of the pose history; 3 = auto, per axis: inputs if the host set any rate/acceleration input of that axis, else input derivatives if set, else the pose history" causality="parameter" variability="fixed" initial="exact">
       <Integer start="3" min="0" max="3"/>
     </ScalarVariable>
-    <ScalarVariable name="log.enabled" valueReference="344" description="Write the MCAP step log" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotator.window" valueReference="344" description="Window of the pose history&apos;s derivatives (rotator.derivatives = 2, or 3 without rate inputs): 0 = the quadratic through the last three communication points (exact for quadratic motion, no lag; spikes at the kinks of a linearly interpolated pose record); &gt; 0 = the least-squares quadratic over the poses of the last window seconds (at most 128 points), differentiated at the newest: smooths the kinks of a pose record sampled coarser than the step (use 2 to 5 of its sample intervals) at the cost of smoothing motion that changes within the window" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" unit="s" min="0" max="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="log.enabled" valueReference="345" description="Write the MCAP step log" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="log.path" valueReference="345" description="Step log file; empty = &lt;instanceName&gt;.mcap in the working directory" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="log.path" valueReference="346" description="Step log file; empty = &lt;instanceName&gt;.mcap in the working directory" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
-    <ScalarVariable name="log.decimation" valueReference="346" description="Log every Nth communication step" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1" min="1"/>
+    <ScalarVariable name="log.decimation" valueReference="347" description="Log every Nth communication step" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="20" min="1"/>
     </ScalarVariable>
-    <ScalarVariable name="log.compression" valueReference="347" description="Chunk compression of the step log: 0 = none (cheapest to write, about 1.1 kB per logged step), 1 = LZ4 (about a third smaller, about three times the logger&apos;s cost)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="log.compression" valueReference="348" description="Chunk compression of the step log: 0 = none (cheapest to write, about 1.1 kB per logged step), 1 = LZ4 (about a third smaller, about three times the logger&apos;s cost)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0" min="0" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="log.scene_rate" valueReference="348" description="Rate of the /scene topic (3D view) in the step log" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="log.scene_rate" valueReference="349" description="Rate of the /scene topic (3D view) in the step log" causality="parameter" variability="fixed" initial="exact">
       <Real start="30" unit="Hz" min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="log.epoch" valueReference="349" description="Unix time (s) that simulation time 0 maps to in the log; 0 = the wall-clock time at instantiation" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="log.epoch" valueReference="350" description="Unix time (s) that simulation time 0 maps to in the log; 0 = the wall-clock time at instantiation" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="s" min="0"/>
     </ScalarVariable>
   </ModelVariables>

@@ -33,10 +33,12 @@ pub enum ModelError {
     #[error("{0} cannot be set")]
     NotSettable(String),
     /// `fmi2SetRealInputDerivatives` on a variable that takes none.
-    #[error("input derivatives are not accepted for {0}")]
+    #[error("the model does not use input derivatives of {0}")]
     NoInputDerivatives(String),
     /// `fmi2SetRealInputDerivatives` of an order other than 1 or 2.
-    #[error("derivative order {order} of {name} is not supported (orders 1 and 2 are)")]
+    #[error(
+        "the model does not use derivatives of order {order} of {name} (it uses orders 1 and 2)"
+    )]
     DerivativeOrder {
         /// The variable.
         name: String,
@@ -49,6 +51,10 @@ pub enum ModelError {
     /// The ship's sea state or response does not validate.
     #[error("parameters refused: {0}")]
     Sea(#[from] crate::sea::SeaError),
+    /// The vessel's parameters, load or step were refused (a capsize or a non-finite state is
+    /// a discard, see [`ModelError::is_discard`]).
+    #[error("{0}")]
+    Vessel(#[from] crate::vessel::VesselError),
     /// An integer parameter picks no known option.
     #[error("parameters refused: invalid {name} = {value}: {options}")]
     Option {
@@ -80,9 +86,11 @@ impl ModelError {
     /// Whether the model is intact and the host may go on (`fmi2Discard`): read outputs,
     /// restore a saved state, reset or terminate. Otherwise the call is an `fmi2Error`.
     pub fn is_discard(&self) -> bool {
+        use crate::vessel::VesselError;
         matches!(
             self,
             ModelError::Step(crate::sim::StepError::Geometry { .. })
+                | ModelError::Vessel(VesselError::Capsize { .. } | VesselError::NonFinite { .. })
         )
     }
 }
@@ -95,6 +103,8 @@ pub enum Category {
     Events,
     /// Warnings (`logStatusWarning`).
     Warning,
+    /// Discarded steps (`logStatusDiscard`).
+    Discard,
     /// Refused calls (`logStatusError`).
     Error,
     /// Fatal errors (`logStatusFatal`).
@@ -105,9 +115,10 @@ pub enum Category {
 
 impl Category {
     /// Every category, in XML order.
-    pub const ALL: [Category; 5] = [
+    pub const ALL: [Category; 6] = [
         Category::Events,
         Category::Warning,
+        Category::Discard,
         Category::Error,
         Category::Fatal,
         Category::Debug,
@@ -118,6 +129,7 @@ impl Category {
         match self {
             Category::Events => "logEvents",
             Category::Warning => "logStatusWarning",
+            Category::Discard => "logStatusDiscard",
             Category::Error => "logStatusError",
             Category::Fatal => "logStatusFatal",
             Category::Debug => "logDebug",
@@ -132,6 +144,9 @@ impl Category {
             }
             Category::Warning => {
                 "Warnings: the call succeeded with a problem (e.g. the step log failed)"
+            }
+            Category::Discard => {
+                "Discarded steps: the step did not reach its end, the host may retry"
             }
             Category::Error => "Refused calls and failed steps, with the offending value",
             Category::Fatal => "Fatal errors: the instance is unusable",
@@ -328,6 +343,9 @@ pub struct ModelInfo {
     pub guid: String,
     /// DefaultExperiment: start, stop, step (s).
     pub default_experiment: (f64, f64, f64),
+    /// DefaultExperiment `tolerance` (relative), [`DEFAULT_TOLERANCE`] unless a model sets
+    /// its own.
+    pub default_tolerance: f64,
     /// `canInterpolateInputs` (and input derivatives of order 1 and 2).
     pub can_interpolate_inputs: bool,
     /// The model's own sections of `documentation/index.html` (HTML, between the heading and
@@ -336,6 +354,10 @@ pub struct ModelInfo {
     /// The OSP variable groups, when the model has any.
     pub osp: Option<super::osp::Osp>,
 }
+
+/// The relative tolerance a host is offered in DefaultExperiment (fixed-step models ignore
+/// the tolerance of fmi2SetupExperiment).
+pub const DEFAULT_TOLERANCE: f64 = 1e-6;
 
 impl ModelInfo {
     /// A description whose GUID is computed from its table.
@@ -353,6 +375,7 @@ impl ModelInfo {
             table,
             guid,
             default_experiment,
+            default_tolerance: DEFAULT_TOLERANCE,
             can_interpolate_inputs,
             documentation: "",
             osp: None,

@@ -10,10 +10,10 @@ use super::model::{
 use super::state::{Reader, StateError, Writer};
 use super::variables::{Causality, Value, VarType};
 use crate::control::{Command, ControllerState, TargetSample, EFFECTOR_RESIDUAL_WARNING};
-use crate::log::{LogConfig, LogContext, LogLevel, StepLogger};
+use crate::log::{safe_file_stem, LogConfig, LogContext, LogLevel, StepLogger};
 use crate::params::{paper_set_point, AllocationMethod, Params};
 use crate::plant::kinematics::Vector12;
-use crate::rotator::estimator::{estimate, DerivativeSource, History};
+use crate::rotator::estimator::{estimate_window, DerivativeSource, History, HISTORY_CAPACITY};
 use crate::rotator::{RotatorMotion, TaylorHold};
 use crate::sim::{Outputs, Simulation, SimulationSnapshot, StepError, StepReport, Targets};
 use crate::table::Scalar;
@@ -52,6 +52,11 @@ pub struct CableRobot {
     clip_warnings: u32,
     /// The last step began an episode where the end-effector's wrench was not met.
     allocation_warned: bool,
+    /// No rotator input was set before initialization ended: the first step whose rotator
+    /// inputs leave their start values (zero) rebinds the initial state to the rotator motion
+    /// it is given (one-way coupling in hosts that pass outputs to inputs only from the first
+    /// step on).
+    bind_at_first_step: bool,
 }
 
 impl CableRobot {
@@ -78,6 +83,7 @@ impl CableRobot {
             pending_warnings: Vec::new(),
             clip_warnings: 0,
             allocation_warned: false,
+            bind_at_first_step: false,
         }
     }
 
@@ -100,7 +106,9 @@ impl CableRobot {
         pose.copy_from_slice(&self.rotator_in[..6]);
         let mut history = self.history;
         history.push(t, pose);
-        let (est_v, est_a) = estimate(history.points());
+        let window = self.settings.window;
+        history.keep_since(t - window * (1.0 + 1e-9));
+        let (est_v, est_a) = estimate_window(history.points(), window);
         let mode = DerivativeSource::from_i32(self.settings.derivatives);
         let mut rate = [0.0; 6];
         let mut acc = [0.0; 6];
@@ -135,6 +143,31 @@ impl CableRobot {
             },
             history,
         )
+    }
+
+    /// Starts the simulation again at `t`, B and C at rest relative to the rotator motion
+    /// given for this first step (their `initial.*` poses in A), and says so.
+    fn bind_to_first_step(&mut self, t: f64, log: &mut dyn MessageSink) -> Result<(), ModelError> {
+        self.history = History::default();
+        self.start_time = t;
+        let sim = self.build_sim()?;
+        let (rot, history) = self.rotator_at(t);
+        self.history = history;
+        self.outputs = Some(*sim.outputs());
+        self.sim = Some(sim);
+        let p = &rot.position;
+        let a = &rot.attitude;
+        log.message(
+            Category::Events,
+            &format!(
+                "no rotator input was set in initialization mode: the initial state binds to the \
+                 rotator motion of the first step at t = {t} s (rotator.north|east|down = \
+                 {:.6}|{:.6}|{:.6} m, roll|pitch|yaw = {:.6}|{:.6}|{:.6} rad), B and C at rest \
+                 relative to A at their initial.* poses",
+                p.x, p.y, p.z, a.x, a.y, a.z
+            ),
+        );
+        Ok(())
     }
 
     fn targets_at(&self, t: f64) -> Targets {
@@ -172,11 +205,18 @@ impl CableRobot {
         }
     }
 
+    /// The log settings; the file: `log.path` as given, or `<instanceName>.mcap` (the name made
+    /// one safe file-name component, [`crate::log::safe_file_stem`]) in the working directory,
+    /// or in `log.path` when that is a directory (an existing one, or a path ending in `/`).
     fn log_config(&self) -> LogConfig {
-        let path = if self.settings.path.is_empty() {
-            PathBuf::from(format!("{}.mcap", self.ctx.instance_name))
+        let file = || PathBuf::from(format!("{}.mcap", safe_file_stem(&self.ctx.instance_name)));
+        let p = &self.settings.path;
+        let path = if p.is_empty() {
+            file()
+        } else if p.ends_with('/') || p.ends_with('\\') || std::path::Path::new(p).is_dir() {
+            PathBuf::from(p).join(file())
         } else {
-            PathBuf::from(&self.settings.path)
+            PathBuf::from(p)
         };
         let epoch_ns = if self.settings.epoch == 0.0 {
             self.ctx.instantiated_at_ns
@@ -334,7 +374,7 @@ impl Drop for CableRobot {
 fn level(category: Category) -> LogLevel {
     match category {
         Category::Events => LogLevel::Info,
-        Category::Warning => LogLevel::Warning,
+        Category::Warning | Category::Discard => LogLevel::Warning,
         Category::Error => LogLevel::Error,
         Category::Fatal => LogLevel::Fatal,
         Category::Debug => LogLevel::Debug,
@@ -404,6 +444,7 @@ impl Model for CableRobot {
         let sim = self.build_sim()?;
         let (_, history) = self.rotator_at(self.start_time);
         self.history = history;
+        self.bind_at_first_step = !self.rotator_set.iter().any(|s| *s);
         self.outputs = Some(*sim.outputs());
         self.report = StepReport::default();
         self.sim = Some(sim);
@@ -419,13 +460,28 @@ impl Model for CableRobot {
                 parameters,
                 params: &params,
             };
-            match StepLogger::open(&cfg, &ctx) {
+            match StepLogger::open_new(&cfg, &ctx) {
                 Ok(l) => {
+                    let used = l.path().to_path_buf();
                     self.logger = Some(l);
-                    log.message(
-                        Category::Events,
-                        &format!("step log opened: {}", cfg.path.display()),
-                    );
+                    // `log.path` reads back the file actually used, as an absolute path.
+                    let shown = std::path::absolute(&used).unwrap_or_else(|_| used.clone());
+                    self.settings.path = shown.to_string_lossy().into_owned();
+                    if used == cfg.path {
+                        log.message(
+                            Category::Events,
+                            &format!("step log opened: {}", used.display()),
+                        );
+                    } else {
+                        log.message(
+                            Category::Warning,
+                            &format!(
+                                "step log opened: {} ({} exists and is left alone)",
+                                used.display(),
+                                cfg.path.display()
+                            ),
+                        );
+                    }
                 }
                 Err(e) => log.message(
                     Category::Warning,
@@ -439,6 +495,12 @@ impl Model for CableRobot {
 
     fn do_step(&mut self, t: f64, h: f64, log: &mut dyn MessageSink) -> Result<(), ModelError> {
         self.flush_warnings(log);
+        // Bind at the first step whose rotator inputs leave their start values (all zero): a
+        // host may pass zeros before its first outputs arrive (fmpy's SSP simulator does).
+        if self.bind_at_first_step && self.rotator_in.iter().any(|x| *x != 0.0) {
+            self.bind_at_first_step = false;
+            self.bind_to_first_step(t, log)?;
+        }
         let (rot, history) = self.rotator_at(t);
         let targets = self.targets_at(t);
         let hold = TaylorHold { t0: t, sample: rot };
@@ -521,6 +583,7 @@ impl Model for CableRobot {
             self.report.effector_residual.0,
             self.report.effector_residual.1,
         ]);
+        w.bool(self.bind_at_first_step);
         w.into_bytes()
     }
 
@@ -535,9 +598,9 @@ impl Model for CableRobot {
         next.input_der = r.f64s().map_err(state_error)?;
         next.input_der_set = r.bools().map_err(state_error)?;
         let n = r.u32().map_err(state_error)?;
-        if n > 3 {
+        if n as usize > HISTORY_CAPACITY {
             return Err(state_error(StateError::Invalid(format!(
-                "pose history of {n} points (at most 3)"
+                "pose history of {n} points (at most {HISTORY_CAPACITY})"
             ))));
         }
         for _ in 0..n {
@@ -583,6 +646,7 @@ impl Model for CableRobot {
         next.report.saturated = r.bools().map_err(state_error)?;
         let [ef, em] = r.f64s().map_err(state_error)?;
         next.report.effector_residual = (ef, em);
+        next.bind_at_first_step = r.bool().map_err(state_error)?;
         r.finish().map_err(state_error)?;
         if let Some(snap) = snap {
             let mut out = outputs.ok_or_else(|| {

@@ -48,6 +48,8 @@ pub(super) struct Tables {
 pub(super) struct Settings {
     /// `rotator.derivatives` (a [`DerivativeSource`] code).
     pub(super) derivatives: i32,
+    /// `rotator.window` (s): the pose history's fit window.
+    pub(super) window: f64,
     pub(super) enabled: bool,
     pub(super) path: String,
     pub(super) decimation: i32,
@@ -130,11 +132,12 @@ macro_rules! setting {
 }
 
 /// The FMU's settings, in table order after the core's parameters.
-pub(super) static SETTINGS: [SettingRow; 7] = [
+pub(super) static SETTINGS: [SettingRow; 8] = [
     setting!("rotator.derivatives", Integer, DerivativeSource::Auto as i32, "", (Some(0.0), Some(3.0)), derivatives, "Source of the rotator's rates and accelerations: 0 = the rate/acceleration inputs as given; 1 = fmi2SetRealInputDerivatives on the pose inputs; 2 = finite differences of the pose history; 3 = auto, per axis: inputs if the host set any rate/acceleration input of that axis, else input derivatives if set, else the pose history"),
+    setting!("rotator.window", Real, 0.0, "s", (Some(0.0), Some(0.1)), window, "Window of the pose history's derivatives (rotator.derivatives = 2, or 3 without rate inputs): 0 = the quadratic through the last three communication points (exact for quadratic motion, no lag; spikes at the kinks of a linearly interpolated pose record); > 0 = the least-squares quadratic over the poses of the last window seconds (at most 128 points), differentiated at the newest: smooths the kinks of a pose record sampled coarser than the step (use 2 to 5 of its sample intervals) at the cost of smoothing motion that changes within the window"),
     setting!("log.enabled", Boolean, true, "", (None, None), enabled, "Write the MCAP step log"),
     setting!("log.path", String, String::new(), "", (None, None), path, "Step log file; empty = <instanceName>.mcap in the working directory"),
-    setting!("log.decimation", Integer, 1, "", (Some(1.0), None), decimation, "Log every Nth communication step"),
+    setting!("log.decimation", Integer, 20, "", (Some(1.0), None), decimation, "Log every Nth communication step"),
     setting!("log.compression", Integer, 0, "", (Some(0.0), Some(1.0)), compression, "Chunk compression of the step log: 0 = none (cheapest to write, about 1.1 kB per logged step), 1 = LZ4 (about a third smaller, about three times the logger's cost)"),
     setting!("log.scene_rate", Real, 30.0, "Hz", (Some(0.0), None), scene_rate, "Rate of the /scene topic (3D view) in the step log"),
     setting!("log.epoch", Real, 0.0, "s", (Some(0.0), None), epoch, "Unix time (s) that simulation time 0 maps to in the log; 0 = the wall-clock time at instantiation"),
@@ -293,7 +296,7 @@ T = J^-1 [ F + D_known + M ( x_ddot_d - Lambda (x_dot - x_dot_d) - K sat(s / Phi
 <li>Eq. 24 gives J_c the column pattern of J_b; the pulley cables 7-12 act on C as T_i (v_hat + w_hat) and on B as -T_i w_hat (block upper-triangular J).</li>
 </ol>
 <h2>Stepping</h2>
-<p>fmi2DoStep(t, h) holds the rotator motion given at t with its rates and accelerations (second-order hold) and the targets with their feed-forward terms, and takes ceil(h / solver.step) equal RK4 sub-steps. Rates and accelerations come from <code>rotator.derivatives</code>: 0 = the rate/acceleration inputs, 1 = fmi2SetRealInputDerivatives (orders 1 and 2) on the pose inputs, 2 = finite differences of the pose at the last three communication points, 3 (default) = per axis, inputs if the host set any, else input derivatives if set, else the history. Outputs are the values at the end of the step (no direct feedthrough). A step that breaks the geometry returns fmi2Discard; a non-finite state returns fmi2Error; fmi2GetRealStatus(fmi2LastSuccessfulTime) gives the last good time.</p>
+<p>fmi2DoStep(t, h) holds the rotator motion given at t with its rates and accelerations (second-order hold) and the targets with their feed-forward terms, and takes ceil(h / solver.step) equal RK4 sub-steps. Rates and accelerations come from <code>rotator.derivatives</code>: 0 = the rate/acceleration inputs, 1 = fmi2SetRealInputDerivatives (orders 1 and 2) on the pose inputs, 2 = finite differences of the pose at the last three communication points, 3 (default) = per axis, inputs if the host set any, else input derivatives if set, else the history. <code>rotator.window</code> &gt; 0 takes the history's derivatives from a least-squares quadratic over that many seconds of poses (for pose records sampled coarser than the step). When no rotator input was set in initialization mode, the first step whose rotator inputs are not all zero binds the initial state to that motion (B and C at rest relative to A at their initial.* poses) and says so under logEvents. Outputs are the values at the end of the step (no direct feedthrough). A step that breaks the geometry returns fmi2Discard; a non-finite state returns fmi2Error; fmi2GetRealStatus(fmi2LastSuccessfulTime) gives the last good time.</p>
 <h2>Logging</h2>
 <p>Messages go to the FMI logger under logEvents, logStatusWarning, logStatusError, logStatusFatal and logDebug (fmi2SetDebugLogging filters them; warnings and errors are always sent when debug logging is off). With <code>log.enabled</code> the instance writes an MCAP step log to <code>log.path</code> (empty: &lt;instanceName&gt;.mcap in the working directory), every <code>log.decimation</code>-th step, with the 3D scene at <code>log.scene_rate</code> Hz; <code>log.epoch</code> is the Unix time of t = 0 (0: the wall-clock time at instantiation).</p>
 "#;
