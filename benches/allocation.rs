@@ -1,9 +1,9 @@
-//! Allocation benchmark: median time per call of the tension allocation (src/allocation.rs)
+//! Allocation benchmark: median time per call of the tension allocation (src/control/allocation.rs)
 //! against today's exact solve J^-1 w, where no bound binds, and with 1, 2 and 4 cables held at
 //! a bound, cold (no warm start) and warm (the same held set as the last call). Run with
 //! `cargo bench --bench allocation`.
 
-use cablerobot::control::allocation::{AllocationSettings, Allocator};
+use cablerobot::control::allocation::{AllocationSettings, Allocator, WarmStart};
 use cablerobot::params::{paper_set_point, Params};
 use cablerobot::plant::kinematics::{structure_matrix, Configuration, StructureMatrix, Vector12};
 use rand::{Rng, SeedableRng};
@@ -74,8 +74,14 @@ fn main() {
     let feasible = time(runs, reps, &exact, |(j, w)| {
         alloc.allocate(j, w).unwrap().tensions[0]
     });
-    println!("  no bound binds: StructureMatrix::solve {:7.3} us, Allocator::allocate {:7.3} us (+{:.3} us)",
-        solve * 1e6, feasible * 1e6, (feasible - solve) * 1e6);
+    // what the controller calls: the tensions without the residuals (it computes its own, of
+    // the clipped tensions it applies, for either allocation)
+    let mut warm = WarmStart::default();
+    let lean = time(runs, reps, &exact, |(j, w)| {
+        alloc.tensions_with(&mut warm, j, w).unwrap().tensions[0]
+    });
+    println!("  no bound binds: StructureMatrix::solve {:7.3} us, Allocator::allocate {:7.3} us (+{:.3} us), Allocator::tensions_with {:7.3} us (+{:.3} us)",
+        solve * 1e6, feasible * 1e6, (feasible - solve) * 1e6, lean * 1e6, (lean - solve) * 1e6);
 
     // bounds bind: problems sorted by how many cables the optimum holds at a bound
     let mut by_held: [Vec<Problem>; 5] = Default::default();

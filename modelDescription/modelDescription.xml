@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TwoStageCableRobot" guid="{0432596d-7d0d-a29c-9f46-47b54b82a038}" description="NIST two-stage cable robot (spreader B and end-effector C hung by 12 cables from a rotator on a moving ship) with the paper&apos;s sliding-mode controller" version="0.1.0" generationTool="two-stage-cable-robot 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TwoStageCableRobot" guid="{f69bee05-cd71-2e23-fac2-0f0a3bf96537}" description="NIST two-stage cable robot (spreader B and end-effector C hung by 12 cables from a rotator on a moving ship) with the paper&apos;s sliding-mode controller" version="0.1.0" generationTool="two-stage-cable-robot 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TwoStageCableRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -976,8 +976,8 @@
     <ScalarVariable name="control.switching" valueReference="307" description="Switching function: 0 = sat(s/Phi) boundary layer (Eq. 32), 1 = sgn(s) (Eq. 30, chatters)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0" min="0" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="control.allocation" valueReference="308" description="How the wrench becomes tensions: 0 = exact, the paper&apos;s T = J^-1 w (the plant clips what leaves the limits); 1 = feasible, tensions within [cable.tension_min + control.allocation_margin, cable.tension_max - control.allocation_margin] closest to the wrench, end-effector rows first (exactly J^-1 w where that lies within)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0" min="0" max="1"/>
+    <ScalarVariable name="control.allocation" valueReference="308" description="How the wrench becomes tensions: 0 = exact, the paper&apos;s T = J^-1 w (the plant clips what leaves the limits); 1 = feasible (default), tensions within [cable.tension_min + control.allocation_margin, cable.tension_max - control.allocation_margin] closest to the wrench, end-effector rows first (exactly J^-1 w where that lies within)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="0" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="control.allocation_margin" valueReference="309" description="Margin the feasible allocation keeps from each tension limit" causality="parameter" variability="fixed" initial="exact">
       <Real start="10" unit="N"/>
@@ -988,8 +988,8 @@
     <ScalarVariable name="control.allocation_weight_spreader_position" valueReference="311" description="Weight of the feasible allocation on the squared wrench residual of the spreader&apos;s force rows (its position; second priority)" causality="parameter" variability="fixed" initial="exact">
       <Real start="100"/>
     </ScalarVariable>
-    <ScalarVariable name="control.allocation_weight_spreader_attitude" valueReference="312" description="Weight of the feasible allocation on the squared wrench residual of the spreader&apos;s moment rows (its attitude; third priority)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1"/>
+    <ScalarVariable name="control.allocation_weight_spreader_attitude" valueReference="312" description="Weight of the feasible allocation on the squared wrench residual of the spreader&apos;s moment rows (its attitude; second priority with its position, per unit of acceleration)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="10000"/>
     </ScalarVariable>
     <ScalarVariable name="control.period" valueReference="313" description="Controller sample period; 0 = continuous (evaluated at every integrator stage)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="s"/>

@@ -757,12 +757,17 @@ fn pose_only_host_gets_the_dynamics_from_the_history() {
         let t = k as f64 * 1e-3;
         let m = SinusoidalMotion::paper_heave().at(t);
         assert_eq!(b.set_real(&["rotator.down"], &[m.position[2]]), OK);
-        // The first steps estimate the rates from one or two poses: cables may go slack,
-        // which the step reports as fmi2Warning with its message.
+        // The first steps estimate the rates from one or two poses: the allocation may not
+        // meet the end-effector's wrench (or, with the exact one, cables go slack), which the
+        // step reports as fmi2Warning with its message.
         let s = b.do_step(t, 1e-3);
         let m = b.last_message();
         assert!(
-            s == OK || (s == WARNING && m.contains("went slack") || m.contains("saturated")),
+            s == OK
+                || (s == WARNING
+                    && (m.contains("went slack")
+                        || m.contains("saturated")
+                        || m.contains("cannot be met"))),
             "t = {t}: {s} {m}"
         );
         last = b.get_reals(&vrs);
@@ -782,6 +787,8 @@ fn geometry_breakdown_is_a_discard_or_error_with_a_message() {
     // Drive the target far outside the workspace: tensions stay within limits and are flagged,
     // and a failing step says why instead of returning NaN.
     let f = Fmu::robot("edge");
+    // the paper's exact law, which the plant clips
+    assert_eq!(f.set_int("control.allocation", 0), OK);
     f.init_heave(Some(STOP));
     assert_eq!(
         f.set_real(&["target.effector.x", "target.spreader.x"], &[40.0, 40.0]),

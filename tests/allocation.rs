@@ -417,11 +417,11 @@ fn the_effector_rows_are_met_first_when_they_can_be() {
         let effector_strict = b.residual.effector_force.hypot(b.residual.effector_moment);
         if case.reachable {
             reachable += 1;
-            // the spreader absorbs the error; the effector's share is of order
-            // weight_spreader_position / weight_effector = 1e-4 of it (at most 8e-5 here)
+            // the spreader absorbs the error; the effector's share is of order the spreader's
+            // weights over the effector's: 1e-4 (position), 1e-2 (attitude) (at most 9e-4 here)
             assert!(spreader > 1.0, "spreader residual {spreader}");
             assert!(
-                effector <= 2e-4 * spreader,
+                effector <= 2e-3 * spreader,
                 "effector residual {effector} vs spreader {spreader}"
             );
             // and shrinks with the effector's weight: 1e4 times the weight, <= 1e-3 the residual

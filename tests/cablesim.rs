@@ -141,6 +141,17 @@ fn sea_state_scenarios_are_built_in_and_track_after_the_reaching_phase() {
 }
 
 fn sea_scenario(dir: &Path, name: &str, hs: f64, stop_time: f64) -> std::path::PathBuf {
+    sea_scenario_with(dir, name, hs, stop_time, "")
+}
+
+/// A sea-state scenario with `extra` parameter lines (TOML, each ending in a newline).
+fn sea_scenario_with(
+    dir: &Path,
+    name: &str,
+    hs: f64,
+    stop_time: f64,
+    extra: &str,
+) -> std::path::PathBuf {
     let p = dir.join(format!("{name}.toml"));
     std::fs::write(
         &p,
@@ -148,7 +159,7 @@ fn sea_scenario(dir: &Path, name: &str, hs: f64, stop_time: f64) -> std::path::P
             "name = \"{name}\"\nstop_time = {stop_time:?}\noutput_interval = 0.1\n\
              [params]\n\"sea.amplitude.down\" = 1.7\n\"sea.frequency.down\" = 0.648\n\
              \"sea.amplitude.roll\" = 0.09\n\"sea.frequency.roll\" = 0.571\n\
-             \"sea.amplitude.pitch\" = 0.05\n\"sea.frequency.pitch\" = 0.648\n\
+             \"sea.amplitude.pitch\" = 0.05\n\"sea.frequency.pitch\" = 0.648\n{extra}\
              [rotator]\nkind = \"sea\"\n[rotator.sea]\nhs = {hs:?}\ntp = 9.7\n\
              heading = 0.698\nseed = 11\n"
         ),
@@ -204,7 +215,7 @@ fn a_completed_run_writes_its_summary_and_exits_0() {
     // the hanging robot (600 kg) pulls the rotator down by about its weight
     let (lo, hi) = (down["min"].as_f64().unwrap(), down["max"].as_f64().unwrap());
     assert!(lo < 600.0 * 9.81 && 600.0 * 9.81 < hi, "{lo} {hi}");
-    // the exact allocation (the default) never binds; its least margin is the tensions'
+    // the allocation (feasible, the default) never binds here; its least margin is the tensions'
     assert_eq!(v["allocation_active_time"], 0.0);
     assert_eq!(v["allocation"]["evaluations"], 0);
     assert_eq!(v["allocation"]["margin_low_min"].as_f64().unwrap(), margin);
@@ -215,7 +226,8 @@ fn a_completed_run_writes_its_summary_and_exits_0() {
 #[test]
 fn a_loss_of_control_is_a_result_with_exit_code_3_and_bad_input_is_2() {
     let dir = tmpdir("summary-rough");
-    let s = sea_scenario(&dir, "rough", 6.0, 60.0);
+    // the paper's exact law: the feasible allocation holds this sea for the 60 s
+    let s = sea_scenario_with(&dir, "rough", 6.0, 60.0, "\"control.allocation\" = 0\n");
     let out = dir.join("out");
     let (code, v, stderr) = run_cablesim(&s, &out);
     assert_eq!(code, Some(3), "{stderr}");

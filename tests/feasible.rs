@@ -101,7 +101,8 @@ fn in_a_sea_state_5_wave_group_the_exact_allocation_slackens_and_the_feasible_on
     );
     assert!(exact.iter().all(|o| !o.allocation_active));
 
-    let (feas, ok) = wave_group(1, "\"control.allocation_weight_spreader_attitude\" = 1e4");
+    // the defaults: feasible, spreader attitude weighted 1e4
+    let (feas, ok) = wave_group(1, "");
     assert!(ok, "the feasible allocation keeps control");
     let active = feas.iter().filter(|o| o.allocation_active).count();
     assert!(active > 0, "its bounds bind in the wave group");

@@ -10,7 +10,7 @@
 //!   when it tumbles about its unstable intermediate axis.
 //! - The time grid does not matter: 20 s in one call equals 20000 calls of 1 ms.
 
-use cablerobot::params::{paper_set_point, Params};
+use cablerobot::params::{paper_set_point, AllocationMethod, Params};
 use cablerobot::plant::kinematics::Vector12;
 use cablerobot::plant::PlantState;
 use cablerobot::rotator::{
@@ -74,6 +74,8 @@ fn open_loop<R: RotatorTrajectory>(
 #[test]
 fn slack_cables_give_free_fall_relative_to_an_accelerating_rotator() {
     let mut params = Params::default();
+    // the paper's exact law, clipped by the plant (the feasible allocation has no room here)
+    params.control.allocation = AllocationMethod::Exact;
     params.cable.tension_min = 0.0;
     params.cable.tension_max = 0.0;
     let a = Vector3::new(0.5, -0.3, 2.0);

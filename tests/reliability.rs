@@ -8,7 +8,15 @@ use common::*;
 const H: f64 = 1e-3;
 
 fn robot(name: &str) -> Fmu {
+    robot_with(name, None)
+}
+
+/// The robot with `control.allocation` set when `allocation` is given (0 exact, 1 feasible).
+fn robot_with(name: &str, allocation: Option<i32>) -> Fmu {
     let f = Fmu::new(Kind::Robot, name);
+    if let Some(a) = allocation {
+        assert_eq!(f.set_int("control.allocation", a), OK);
+    }
     f.init_with(None, |f| {
         assert_eq!(f.set_real(&HEAVE_INPUTS, &heave(0.0)), OK);
     });
@@ -27,8 +35,8 @@ struct Edge {
 /// tensions finite and within [tension_min, tension_max], with slack flags matching zero
 /// tension; a refused step is fmi2Discard or fmi2Error with a message naming the condition
 /// number or a cable.
-fn drive_to(name: &str, targets: &[(&str, f64)], steps: usize) -> Edge {
-    let f = robot(name);
+fn drive_to(name: &str, targets: &[(&str, f64)], steps: usize, allocation: Option<i32>) -> Edge {
+    let f = robot_with(name, allocation);
     let (tmin, tmax) = (
         f.get_real("cable.tension_min"),
         f.get_real("cable.tension_max"),
@@ -54,9 +62,13 @@ fn drive_to(name: &str, targets: &[(&str, f64)], steps: usize) -> Edge {
         }
         let s = f.heave_step(t, H);
         if s == WARNING {
-            // a completed step that warned: a cable went slack or saturated
+            // a completed step that warned: a cable went slack or saturated, or (feasible
+            // allocation) the end-effector's wrench could not be met
             let m = f.last_message();
-            assert!(m.contains("slack") || m.contains("saturated"), "{m}");
+            assert!(
+                m.contains("slack") || m.contains("saturated") || m.contains("cannot be met"),
+                "{m}"
+            );
         } else if s != OK {
             let m = f.last_message();
             assert!(s == DISCARD || s == ERROR, "status {s}: {m}");
@@ -116,7 +128,9 @@ fn targets_at_the_edge_of_the_workspace_clip_and_flag_tensions() {
             ],
         ),
     ] {
-        let e = drive_to(name, &targets, 3000);
+        // the paper's exact law, which the plant clips (the feasible allocation keeps the
+        // tensions within their bounds and warns that the end-effector's wrench is not met)
+        let e = drive_to(name, &targets, 3000, Some(0));
         eprintln!(
             "{name}: {} OK steps, refused {:?}, saturated {}, slack {}",
             e.ok_steps, e.refused, e.saturated, e.slack
@@ -136,6 +150,7 @@ fn near_singular_geometry_is_refused_with_a_clear_status() {
         "flat",
         &[("target.effector.z", 6.0), ("target.spreader.z", 6.0)],
         4000,
+        None,
     );
     eprintln!(
         "flat: {} OK steps, refused {:?}, saturated {}, slack {}",

@@ -16,13 +16,26 @@
 //! ```
 //!
 //! The weights are on the squared residual; the defaults ([`DEFAULT_WEIGHT_EFFECTOR`] = 1e6,
-//! [`DEFAULT_WEIGHT_SPREADER_POSITION`] = 1e2, [`DEFAULT_WEIGHT_SPREADER_ATTITUDE`] = 1) make one
-//! newton of end-effector residual cost as much as 100 N of spreader force residual and 1000 N m
-//! of spreader moment residual. At the optimum the end-effector's residual is then of order
-//! 1e-4 of the spreader's when the end-effector rows can be met (at the real geometry, at most
-//! about 0.1 N while the spreader misses by kilonewtons), against 1e-2 with an effector weight
-//! of 1e4. Since J has full rank and every default weight is positive, S J has full column rank,
-//! the problem is strictly convex and its optimum is unique.
+//! [`DEFAULT_WEIGHT_SPREADER_POSITION`] = 1e2, [`DEFAULT_WEIGHT_SPREADER_ATTITUDE`] = 1e4) make
+//! one newton of end-effector residual cost as much as 100 N of spreader force residual and
+//! 10 N m of spreader moment residual. At the optimum the end-effector's residual is then of
+//! order 1e-4 of the spreader's force residual when the end-effector rows can be met. Since J
+//! has full rank and every default weight is positive, S J has full column rank, the problem is
+//! strictly convex and its optimum is unique.
+//!
+//! **Why the attitude weight is above the position weight, and the order is still "end-effector
+//! first".** The weights act on newtons and newton-metres, but what a residual costs is the
+//! acceleration it leaves unmade: a force residual r on a body of mass m is r / m, a moment
+//! residual r on a principal inertia I is r / I. In acceleration terms a weight w on the
+//! squared residual is therefore w m^2 (per (m/s^2)^2) or w I^2 (per (rad/s^2)^2). With the
+//! defaults: end-effector (500 kg; inertia 180-1727 kg m^2) 2.5e11 on its translation and
+//! 3e10-3e12 on its rotation; spreader (100 kg; 8.66-41.66 kg m^2) 1e6 on its translation and
+//! 7.5e5-1.7e7 on its rotation. The end-effector stays first by more than three orders of
+//! magnitude, and the spreader's position and attitude share the second level. With the
+//! attitude weight at 1 (attitude last in newtons) the spreader's rotation would weigh 75-1.7e3
+//! against 1e6 for its translation, four orders below: the allocation gives up the spreader's
+//! moments first, and in sea state 5 the spreader then tips past 60 degrees into a singular
+//! pose and control is lost, where a lost position only moves it (docs/control.md).
 //!
 //! # Exactness where no bound binds
 //!
@@ -80,7 +93,7 @@
 //! Everything is fixed-size (no heap allocation per call), single-threaded and free of
 //! data-dependent randomness, so the result is bit-for-bit reproducible.
 
-use crate::plant::kinematics::{KinematicsError, StructureMatrix, Vector12, CABLES};
+use crate::plant::kinematics::{solve6, StructureMatrix, Vector12, Vector6, CABLES};
 use thiserror::Error;
 
 /// Default weight of the end-effector rows (6-11) on the squared residual.
@@ -88,7 +101,11 @@ pub const DEFAULT_WEIGHT_EFFECTOR: f64 = 1e6;
 /// Default weight of the spreader's force rows (0-2, its position) on the squared residual.
 pub const DEFAULT_WEIGHT_SPREADER_POSITION: f64 = 1e2;
 /// Default weight of the spreader's moment rows (3-5, its attitude) on the squared residual.
-pub const DEFAULT_WEIGHT_SPREADER_ATTITUDE: f64 = 1.0;
+/// Above the position's weight in newton terms, of the same order in acceleration terms (a
+/// newton-metre turns the spreader more than a newton moves it: 1 / 8.66 kg m^2 against
+/// 1 / 100 kg): the end-effector stays first, and the spreader's attitude is not given up
+/// before its position (module documentation).
+pub const DEFAULT_WEIGHT_SPREADER_ATTITUDE: f64 = 1e4;
 /// Default margin (N) kept from each tension limit: about 3 % of the least static tension of the
 /// paper's set point (327 N), so that a cable allocated at its lower bound stays taut.
 pub const DEFAULT_MARGIN: f64 = 10.0;
@@ -325,6 +342,23 @@ impl Allocation {
         let high = tension_max - self.tensions.max();
         (low, high)
     }
+}
+
+/// An [`Allocation`] without its residuals ([`Allocator::tensions_with`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Tensions {
+    /// The tensions (N), cable i at index i - 1.
+    pub tensions: Vector12,
+    /// True when the exact solution J^-1 w left the bounds and the bounded solver ran.
+    pub active: bool,
+    /// Cables held at the lower bound: bit i - 1 for cable i.
+    pub at_lower: u16,
+    /// Cables held at the upper bound: bit i - 1 for cable i.
+    pub at_upper: u16,
+    /// Least-squares solves of the bounded solver (0 when not active).
+    pub iterations: u32,
+    /// The largest |T_i| of J^-1 w and its cable index (0-based), as in [`Allocation`].
+    pub exact_peak: (usize, f64),
 }
 
 /// Cable i's state in the active-set method, as two bitmasks: the warm start an
@@ -622,28 +656,53 @@ impl Allocator {
         j: &StructureMatrix,
         wrench: &Vector12,
     ) -> Result<Allocation, AllocationError> {
-        if !all_finite(j, wrench) {
-            return Err(first_non_finite(j, wrench));
-        }
-        let exact = j.solve(wrench).map_err(|e| match e {
-            KinematicsError::SingularStructure { block, condition } => {
-                AllocationError::SingularBlock { block, condition }
-            }
-            // solve returns no other error
-            _ => AllocationError::SingularBlock {
-                block: "lower",
-                condition: f64::INFINITY,
-            },
-        })?;
+        let t = self.tensions_with(warm, j, wrench)?;
+        Ok(Allocation {
+            tensions: t.tensions,
+            active: t.active,
+            residual: Residuals::of(j, &t.tensions, wrench),
+            at_lower: t.at_lower,
+            at_upper: t.at_upper,
+            iterations: t.iterations,
+            exact_peak: t.exact_peak,
+        })
+    }
+
+    /// [`Allocator::allocate_with`] without the residuals (a caller that computes its own, of
+    /// the tensions it applies). Where J^-1 w lies within the bounds this costs the exact
+    /// solve, its peak and a bounds check, nothing more: the finiteness of the inputs is
+    /// checked only when the solve fails (it fails on any NaN or infinity, see
+    /// [`StructureMatrix::solve`]) and the bounded solver's set-up only when a bound binds.
+    #[inline]
+    pub fn tensions_with(
+        &self,
+        warm: &mut WarmStart,
+        j: &StructureMatrix,
+        wrench: &Vector12,
+    ) -> Result<Tensions, AllocationError> {
+        let Some(exact) = block_solve(j, wrench) else {
+            return Err(if all_finite(j, wrench) {
+                let block = if solve6(&j.lower, &wrench.fixed_rows::<6>(6).into_owned()).is_none() {
+                    "lower"
+                } else {
+                    "upper"
+                };
+                AllocationError::SingularBlock {
+                    block,
+                    condition: j.condition_number(),
+                }
+            } else {
+                first_non_finite(j, wrench)
+            });
+        };
         let peak = exact.iamax();
         let exact_peak = (peak, exact[peak]);
         let (lo, hi) = (self.lo, self.hi);
         if exact.iter().all(|t| *t >= lo && *t <= hi) {
             *warm = Held::default();
-            return Ok(Allocation {
+            return Ok(Tensions {
                 tensions: exact,
                 active: false,
-                residual: Residuals::of(j, &exact, wrench),
                 at_lower: 0,
                 at_upper: 0,
                 iterations: 0,
@@ -652,10 +711,9 @@ impl Allocator {
         }
         let (t, held, iterations) = self.bounded(*warm, j, wrench, &exact)?;
         *warm = held;
-        Ok(Allocation {
+        Ok(Tensions {
             tensions: t,
             active: true,
-            residual: Residuals::of(j, &t, wrench),
             at_lower: held.lower,
             at_upper: held.upper,
             iterations,
@@ -805,6 +863,21 @@ impl Allocator {
             // release went the wrong way from being released again at the same point
         }
     }
+}
+
+/// [`StructureMatrix::solve`] (the same operations, so the same bits) without its error
+/// report: `None` when a block is singular or the inputs are not finite (a NaN or an infinity
+/// anywhere in J or w spreads to the solution, which [`solve6`] checks).
+#[inline]
+fn block_solve(j: &StructureMatrix, w: &Vector12) -> Option<Vector12> {
+    let w_c: Vector6 = w.fixed_rows::<6>(6).into_owned();
+    let t_pulley = solve6(&j.lower, &w_c)?;
+    let w_b: Vector6 = w.fixed_rows::<6>(0).into_owned() - j.coupling * t_pulley;
+    let t_direct = solve6(&j.upper, &w_b)?;
+    let mut t = Vector12::zeros();
+    t.fixed_rows_mut::<6>(0).copy_from(&t_direct);
+    t.fixed_rows_mut::<6>(6).copy_from(&t_pulley);
+    Some(t)
 }
 
 /// True when every entry of J's blocks and of w is finite (NaN * 0 and inf * 0 are NaN).

@@ -86,7 +86,7 @@ pub enum Allocation {
     Exact,
     /// Tensions within [tension_min + margin, tension_max - margin] closest to the wrench,
     /// the end-effector's rows first ([`allocation::Allocator`]); exactly J^-1 w where that
-    /// lies within the bounds.
+    /// lies within the bounds. The default of [`Params`] (`control.allocation` = 1).
     Feasible(Allocator),
 }
 
@@ -140,7 +140,7 @@ impl Allocation {
                 let peak = t.iamax();
                 (t, false, 0, 0, (peak, t[peak]))
             }
-            Allocation::Feasible(a) => match a.allocate_with(warm, &model.j, wrench) {
+            Allocation::Feasible(a) => match a.tensions_with(warm, &model.j, wrench) {
                 Ok(r) => (r.tensions, r.active, r.at_lower, r.at_upper, r.exact_peak),
                 Err(AllocationError::SingularBlock { block, condition }) => {
                     return Err(KinematicsError::SingularStructure { block, condition })

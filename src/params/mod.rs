@@ -10,6 +10,7 @@ use crate::plant::kinematics::{
 };
 pub mod table;
 
+use crate::control::allocation;
 use crate::plant::{Body, Geometry, Plant};
 use nalgebra::Vector3;
 use thiserror::Error;
@@ -77,12 +78,11 @@ pub enum Switching {
 /// How the controller's wrench becomes tensions (`control.allocation`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum AllocationMethod {
-    /// 0: the paper's T = J^-1 w; the plant clips what leaves the limits (default: see
-    /// docs/control.md for why).
-    #[default]
+    /// 0: the paper's T = J^-1 w; the plant clips what leaves the limits.
     Exact,
-    /// 1: tensions within [tension_min + margin, tension_max - margin] closest to the wrench,
-    /// end-effector rows first; exactly J^-1 w where that lies within the bounds.
+    /// 1 (default): tensions within [tension_min + margin, tension_max - margin] closest to the
+    /// wrench, end-effector rows first; exactly J^-1 w where that lies within the bounds.
+    #[default]
     Feasible,
 }
 
@@ -205,8 +205,14 @@ impl Default for Params {
                     frequency: [0.0, 0.0, half_pi, 0.0, 0.0, 0.0],
                 },
                 allocation: AllocationMethod::default(),
-                allocation_margin: 10.0,
-                allocation_weights: [1e6, 1e2, 1.0],
+                allocation_margin: allocation::DEFAULT_MARGIN,
+                // end-effector first; the spreader's attitude above its position in newton
+                // terms, level with it in acceleration terms (control::allocation's module doc)
+                allocation_weights: [
+                    allocation::DEFAULT_WEIGHT_EFFECTOR,
+                    allocation::DEFAULT_WEIGHT_SPREADER_POSITION,
+                    allocation::DEFAULT_WEIGHT_SPREADER_ATTITUDE,
+                ],
             },
             cable: CableLimits {
                 tension_min: 0.0,

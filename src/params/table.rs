@@ -284,7 +284,7 @@ fn build() -> Vec<ParamRow> {
         },
     });
     rows.push(ParamRow {
-        meta: Meta::new("control.allocation", "", "How the wrench becomes tensions: 0 = exact, the paper's T = J^-1 w (the plant clips what leaves the limits); 1 = feasible, tensions within [cable.tension_min + control.allocation_margin, cable.tension_max - control.allocation_margin] closest to the wrench, end-effector rows first (exactly J^-1 w where that lies within)").range(Some(0.0), Some(1.0)),
+        meta: Meta::new("control.allocation", "", "How the wrench becomes tensions: 0 = exact, the paper's T = J^-1 w (the plant clips what leaves the limits); 1 = feasible (default), tensions within [cable.tension_min + control.allocation_margin, cable.tension_max - control.allocation_margin] closest to the wrench, end-effector rows first (exactly J^-1 w where that lies within)").range(Some(0.0), Some(1.0)),
         index: 0,
         access: ParamAccess::Integer {
             get: |p, _| match p.control.allocation {
@@ -315,7 +315,7 @@ fn build() -> Vec<ParamRow> {
         ),
         (
             "spreader_attitude",
-            "the spreader's moment rows (its attitude; third priority)",
+            "the spreader's moment rows (its attitude; second priority with its position, per unit of acceleration)",
         ),
     ]
     .into_iter()
