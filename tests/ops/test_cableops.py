@@ -23,8 +23,11 @@ ROOT = Path(__file__).resolve().parents[2]
 CABLESIM = ROOT / "target/release/cablesim"
 CABLEOPS = Path(sys.executable).parent / "cableops"
 
+# the paper's exact allocation, which loses control in the rough (Hs 6 m) cases within 8 s (the
+# feasible default holds them longer than these short campaigns run)
 CONTROLLER = """
 [params]
+"control.allocation" = 0
 "sea.amplitude.down" = 1.7
 "sea.frequency.down" = 0.648
 "sea.amplitude.roll" = 0.09
