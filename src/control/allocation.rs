@@ -39,8 +39,8 @@
 //!
 //! # Exactness where no bound binds
 //!
-//! The solver first calls [`StructureMatrix::solve`], the paper's block solve (cables 7-12 on the
-//! end-effector rows, then cables 1-6 on the spreader rows). When that T lies within [lo, hi] it
+//! The solver first runs the paper's block solve (the operations of [`StructureMatrix::solve`]:
+//! cables 7-12 on the end-effector rows, then cables 1-6 on the spreader rows). When that T lies within [lo, hi] it
 //! is the unique optimum (residual zero) and is returned as it is, bit for bit: the allocation is
 //! not active and the paper scenario is unchanged. Only when a tension leaves the box does the
 //! bounded solver run.
