@@ -9,9 +9,9 @@ use super::model::{
 };
 use super::state::{Reader, StateError, Writer};
 use super::variables::{Causality, Value, VarType};
-use crate::control::TargetSample;
+use crate::control::{Command, ControllerState, TargetSample, EFFECTOR_RESIDUAL_WARNING};
 use crate::log::{safe_file_stem, LogConfig, LogContext, LogLevel, StepLogger};
-use crate::params::{paper_set_point, Params};
+use crate::params::{paper_set_point, AllocationMethod, Params};
 use crate::plant::kinematics::Vector12;
 use crate::rotator::estimator::{estimate_window, DerivativeSource, History, HISTORY_CAPACITY};
 use crate::rotator::{RotatorMotion, TaylorHold};
@@ -50,6 +50,8 @@ pub struct CableRobot {
     pending_warnings: Vec<String>,
     /// Slack and saturation warnings sent so far.
     clip_warnings: u32,
+    /// The last step began an episode where the end-effector's wrench was not met.
+    allocation_warned: bool,
     /// No rotator input was set before initialization ended: the first step whose rotator
     /// inputs leave their start values (zero) rebinds the initial state to the rotator motion
     /// it is given (one-way coupling in hosts that pass outputs to inputs only from the first
@@ -80,6 +82,7 @@ impl CableRobot {
             logger: None,
             pending_warnings: Vec::new(),
             clip_warnings: 0,
+            allocation_warned: false,
             bind_at_first_step: false,
         }
     }
@@ -294,6 +297,49 @@ impl CableRobot {
         log.message(Category::Warning, &text);
     }
 
+    /// A logStatusWarning at each step where an episode begins in which the end-effector's
+    /// rows of the wrench cannot be met (its force residual above
+    /// [`EFFECTOR_RESIDUAL_WARNING`] at an evaluation of the step) with the feasible
+    /// allocation: the time, the cables held at their bounds and the residual; that step
+    /// returns fmi2Warning. One per episode, not per step.
+    fn warn_allocation(&mut self, report: &StepReport, o: &Outputs, log: &mut dyn MessageSink) {
+        let unmet = |r: &StepReport| r.effector_residual.0 > EFFECTOR_RESIDUAL_WARNING;
+        // with the exact allocation the slack and saturation warnings say it
+        let feasible = self.params.control.allocation == AllocationMethod::Feasible;
+        self.allocation_warned = feasible && unmet(report) && !unmet(&self.report);
+        if !self.allocation_warned {
+            return;
+        }
+        let cables = |mask: u16| -> String {
+            let v: Vec<String> = (0..12)
+                .filter(|i| mask & (1 << i) != 0)
+                .map(|i| (i + 1).to_string())
+                .collect();
+            if v.is_empty() {
+                "none".into()
+            } else {
+                v.join(", ")
+            }
+        };
+        let (p, c) = (&self.params.cable, &self.params.control);
+        log.message(
+            Category::Warning,
+            &format!(
+                "t = {:.6} s: the end-effector's wrench cannot be met within the tension bounds: \
+                 residual {:.1} N, {:.1} N m (control.residual_effector_force, _moment); cables \
+                 at cable.tension_min + control.allocation_margin = {} N: {}; at \
+                 cable.tension_max - control.allocation_margin = {} N: {}",
+                o.time,
+                report.effector_residual.0,
+                report.effector_residual.1,
+                p.tension_min + c.allocation_margin,
+                cables(report.at_lower),
+                p.tension_max - c.allocation_margin,
+                cables(report.at_upper),
+            ),
+        );
+    }
+
     fn flush_warnings(&mut self, log: &mut dyn MessageSink) {
         for w in self.pending_warnings.drain(..) {
             log.message(Category::Warning, &w);
@@ -462,11 +508,16 @@ impl Model for CableRobot {
         let report = sim.step(h, &hold, &targets).map_err(step_error)?;
         let outputs = *sim.outputs();
         self.warn_clipping(&report, &outputs, log);
+        self.warn_allocation(&report, &outputs, log);
         self.outputs = Some(outputs);
         self.report = report;
         self.history = history;
         self.log_outputs(log);
         Ok(())
+    }
+
+    fn step_warned(&self) -> bool {
+        self.allocation_warned
     }
 
     fn terminate(&mut self, log: &mut dyn MessageSink) {
@@ -505,12 +556,11 @@ impl Model for CableRobot {
                 w.f64(s.time_lo);
                 w.f64s(s.state.as_slice());
                 w.u64(s.next_sample);
+                w.f64s(&s.controller.encode());
                 match s.held {
                     Some(h) => {
                         w.bool(true);
-                        for v in h {
-                            w.f64s(v.as_slice());
-                        }
+                        w.f64s(&h.encode());
                     }
                     None => w.bool(false),
                 }
@@ -529,6 +579,10 @@ impl Model for CableRobot {
         w.u32(self.report.saturated_count);
         w.bools(&self.report.slack);
         w.bools(&self.report.saturated);
+        w.f64s(&[
+            self.report.effector_residual.0,
+            self.report.effector_residual.1,
+        ]);
         w.bool(self.bind_at_first_step);
         w.into_bytes()
     }
@@ -561,11 +615,11 @@ impl Model for CableRobot {
             let time_lo = r.f64().map_err(state_error)?;
             let state: [f64; crate::plant::STATE_LEN] = r.f64s().map_err(state_error)?;
             let next_sample = r.u64().map_err(state_error)?;
+            let invalid = |e: String| state_error(StateError::Invalid(e));
+            let controller =
+                ControllerState::decode(&r.f64s().map_err(state_error)?).map_err(invalid)?;
             let held = if r.bool().map_err(state_error)? {
-                let a: [f64; 12] = r.f64s().map_err(state_error)?;
-                let b: [f64; 12] = r.f64s().map_err(state_error)?;
-                let c: [f64; 12] = r.f64s().map_err(state_error)?;
-                Some([a.into(), b.into(), c.into()])
+                Some(Command::decode(&r.f64s().map_err(state_error)?).map_err(invalid)?)
             } else {
                 None
             };
@@ -575,6 +629,7 @@ impl Model for CableRobot {
                 state: state.into(),
                 next_sample,
                 held,
+                controller,
             })
         } else {
             None
@@ -589,6 +644,8 @@ impl Model for CableRobot {
         next.report.saturated_count = r.u32().map_err(state_error)?;
         next.report.slack = r.bools().map_err(state_error)?;
         next.report.saturated = r.bools().map_err(state_error)?;
+        let [ef, em] = r.f64s().map_err(state_error)?;
+        next.report.effector_residual = (ef, em);
         next.bind_at_first_step = r.bool().map_err(state_error)?;
         r.finish().map_err(state_error)?;
         if let Some(snap) = snap {
