@@ -14,7 +14,7 @@ PYTEST_ARGS ?=
 all: fmu
 
 ## Every test: Rust unit and integration tests, then the host tests (fmpy, libcosim).
-test: test-rust test-node test-valgrind test-host test-platforms
+test: lint test-rust test-node test-valgrind test-host test-platforms
 
 test-rust:
 	$(CARGO) test --release
@@ -101,9 +101,11 @@ bench-instructions:
 demo: fmu venv
 	$(PY) scripts/demo.py
 
+## Formatting, clippy and the API docs (broken intra-doc links fail), all warnings as errors.
 lint:
 	$(CARGO) fmt --all -- --check
 	$(CARGO) clippy --all-targets -- -D warnings
+	RUSTDOCFLAGS="-D warnings" $(CARGO) doc --no-deps --lib
 
 fmt:
 	$(CARGO) fmt --all

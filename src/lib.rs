@@ -4,8 +4,8 @@
 //! containers between ships at sea ("Dynamic Modeling and Robust Controller Design of a
 //! Two-Stage Parallel Cable Robot"), with the paper's sliding-mode controller, the errata fixed.
 //!
-//! The physics and the controller are plain safe Rust: [`kinematics`], [`plant`] (inertial
-//! Newton-Euler with quaternions), [`model`] (the paper's rotator-frame model), [`control`],
+//! The physics and the controller are plain safe Rust: [`kinematics`](plant::kinematics), [`plant`] (inertial
+//! Newton-Euler with quaternions), [`model`](control::model) (the paper's rotator-frame model), [`control`],
 //! and [`sim`] (the closed loop and its RK4 integrator). [`fmi`] wraps them as an FMI 2.0
 //! Co-Simulation FMU; [`log`] writes the MCAP step log that opens in Foxglove; [`sea`] makes
 //! ship motion from a wave spectrum.

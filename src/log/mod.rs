@@ -52,7 +52,7 @@
 //!   [`FLUSH_INTERVAL`] seconds of simulation time (and whenever it reaches [`CHUNK_SIZE`]). A
 //!   process killed at any moment (SIGKILL) leaves a file that a linear reader reads up to the
 //!   last flush: at most the last [`FLUSH_INTERVAL`] = 10 s of simulation time is lost.
-//!   [`recover`] turns such a file into a valid indexed one (tests/mcap_child.rs and
+//!   [`recover()`] turns such a file into a valid indexed one (tests/mcap_child.rs and
 //!   tests/fmu_log.rs kill a writer and check both).
 //! - Errors: an unwritable path makes [`StepLogger::open`] fail (the FMU sends a
 //!   `logStatusWarning` naming the path and goes on without a log; fmi2ExitInitializationMode

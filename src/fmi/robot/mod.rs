@@ -1,6 +1,6 @@
-//! The two-stage cable robot as an FMI model: the glue between its variables ([`table`]) and
+//! The two-stage cable robot as an FMI model: the glue between its variables (`table`) and
 //! the core's [`Params`], rotator and target inputs, [`Simulation`] and [`Outputs`]; its FMU
-//! state ([`codec`] for the outputs); and the step log's wiring.
+//! state (`codec` for the outputs); and the step log's wiring.
 
 #![allow(clippy::needless_range_loop)] // one index runs over several parallel arrays
 

@@ -4,7 +4,7 @@
 //! input names, and the reference point's heave, roll and pitch. Parameters: `vessel.*` (the
 //! vessel, [`VesselParams`]) and `sea.*` (the waves, `sea.hs` = 0 for calm water).
 //!
-//! One table ([`ROWS`] and the motion outputs) drives the variables, the getters and setters
+//! One table (`ROWS` and the motion outputs) drives the variables, the getters and setters
 //! and the FMU state.
 
 use super::model::{
