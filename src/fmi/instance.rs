@@ -880,12 +880,18 @@ impl Instance {
         }
         let mut msgs = Vec::new();
         let r = self.model.do_step(t, h, &mut msgs);
+        // a step the model flags (the end-effector's wrench not met) returns fmi2Warning
+        let warned = r.is_ok() && self.model.step_warned();
         self.emit_all(msgs);
         match r {
             Ok(()) => {
                 self.time = t + h;
                 self.last_successful_time = self.time;
-                Status::Ok
+                if warned {
+                    Status::Warning
+                } else {
+                    Status::Ok
+                }
             }
             Err(m) if m.is_discard() => {
                 self.phase = StepFailed;
