@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TwoStageCableRobot" guid="{4a2a1b1d-8829-8a46-6cdd-5a9518a330d7}" description="NIST two-stage cable robot (spreader B and end-effector C hung by 12 cables from a rotator on a moving ship) with the paper&apos;s sliding-mode controller" generationTool="two-stage-cable-robot 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TwoStageCableRobot" guid="{ee3d287f-7eb7-8658-7a1d-3e46f26e1800}" description="NIST two-stage cable robot (spreader B and end-effector C hung by 12 cables from a rotator on a moving ship) with the paper&apos;s sliding-mode controller" generationTool="two-stage-cable-robot 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TwoStageCableRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -996,70 +996,76 @@
     <ScalarVariable name="cable.tension_max" valueReference="314" description="Highest tension a winch applies; commands above it are clipped and flagged saturated" causality="parameter" variability="fixed" initial="exact">
       <Real start="10000" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.step" valueReference="315" description="Largest internal RK4 step; each communication step is split into equal sub-steps no longer than this" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.001" unit="s"/>
+    <ScalarVariable name="solver.method" valueReference="315" description="Integrator: 0 = fixed-step RK4 (steps of solver.step), 1 = Bogacki-Shampine 3(2) with error control (default), 2 = Dormand-Prince 5(4) with error control" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="0" max="2"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.max_condition" valueReference="316" description="Largest accepted condition number of the structure matrix J at the initial state" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.tolerance" valueReference="316" description="Local error allowed per step of the error-controlled methods, on each component of the inertial state (m, m/s, quaternion, rad/s); the host&apos;s fmi2SetupExperiment tolerance replaces the default" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.step" valueReference="317" description="RK4: the fixed internal step (0 = 1 ms); error-controlled methods: the largest step (0 = no bound but the communication points and control samples). Each communication step is split into steps that end on it" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.max_condition" valueReference="318" description="Largest accepted condition number of the structure matrix J at the initial state" causality="parameter" variability="fixed" initial="exact">
       <Real start="10000"/>
     </ScalarVariable>
-    <ScalarVariable name="gravity" valueReference="317" description="Gravitational acceleration, +down in N" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gravity" valueReference="319" description="Gravitational acceleration, +down in N" causality="parameter" variability="fixed" initial="exact">
       <Real start="9.81" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.spreader.x" valueReference="318" description="Initial spreader x relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.spreader.x" valueReference="320" description="Initial spreader x relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.spreader.y" valueReference="319" description="Initial spreader y relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.spreader.y" valueReference="321" description="Initial spreader y relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.spreader.z" valueReference="320" description="Initial spreader z relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.spreader.z" valueReference="322" description="Initial spreader z relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.spreader.roll" valueReference="321" description="Initial spreader roll relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.spreader.roll" valueReference="323" description="Initial spreader roll relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.spreader.pitch" valueReference="322" description="Initial spreader pitch relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.spreader.pitch" valueReference="324" description="Initial spreader pitch relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.spreader.yaw" valueReference="323" description="Initial spreader yaw relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.spreader.yaw" valueReference="325" description="Initial spreader yaw relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.effector.x" valueReference="324" description="Initial effector x relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.effector.x" valueReference="326" description="Initial effector x relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.effector.y" valueReference="325" description="Initial effector y relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.effector.y" valueReference="327" description="Initial effector y relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.effector.z" valueReference="326" description="Initial effector z relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.effector.z" valueReference="328" description="Initial effector z relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
       <Real start="8" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.effector.roll" valueReference="327" description="Initial effector roll relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.effector.roll" valueReference="329" description="Initial effector roll relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.effector.pitch" valueReference="328" description="Initial effector pitch relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.effector.pitch" valueReference="330" description="Initial effector pitch relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.effector.yaw" valueReference="329" description="Initial effector yaw relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.effector.yaw" valueReference="331" description="Initial effector yaw relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="rotator.derivatives" valueReference="330" description="Source of the rotator&apos;s rates and accelerations: 0 = the rate/acceleration inputs as given; 1 = fmi2SetRealInputDerivatives on the pose inputs; 2 = finite differences of the pose history; 3 = auto, per axis: inputs if the host set any rate/acceleration input of that axis, else input derivatives if set, else the pose history" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotator.derivatives" valueReference="332" description="Source of the rotator&apos;s rates and accelerations: 0 = the rate/acceleration inputs as given; 1 = fmi2SetRealInputDerivatives on the pose inputs; 2 = finite differences of the pose history; 3 = auto, per axis: inputs if the host set any rate/acceleration input of that axis, else input derivatives if set, else the pose history" causality="parameter" variability="fixed" initial="exact">
       <Integer start="3" min="0" max="3"/>
     </ScalarVariable>
-    <ScalarVariable name="log.enabled" valueReference="331" description="Write the MCAP step log" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="log.enabled" valueReference="333" description="Write the MCAP step log" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="log.path" valueReference="332" description="Step log file; empty = &lt;instanceName&gt;.mcap in the working directory" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="log.path" valueReference="334" description="Step log file; empty = &lt;instanceName&gt;.mcap in the working directory" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
-    <ScalarVariable name="log.decimation" valueReference="333" description="Log every Nth communication step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="log.decimation" valueReference="335" description="Log every Nth communication step" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="1"/>
     </ScalarVariable>
-    <ScalarVariable name="log.compression" valueReference="334" description="Chunk compression of the step log: 0 = none (cheapest to write, about 1.1 kB per logged step), 1 = LZ4 (about a third smaller, about three times the logger&apos;s cost)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="log.compression" valueReference="336" description="Chunk compression of the step log: 0 = none (cheapest to write, about 1.1 kB per logged step), 1 = LZ4 (about a third smaller, about three times the logger&apos;s cost)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0" min="0" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="log.scene_rate" valueReference="335" description="Rate of the /scene topic (3D view) in the step log" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="log.scene_rate" valueReference="337" description="Rate of the /scene topic (3D view) in the step log" causality="parameter" variability="fixed" initial="exact">
       <Real start="30" unit="Hz" min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="log.epoch" valueReference="336" description="Unix time (s) that simulation time 0 maps to in the log; 0 = the wall-clock time at instantiation" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="log.epoch" valueReference="338" description="Unix time (s) that simulation time 0 maps to in the log; 0 = the wall-clock time at instantiation" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="s" min="0"/>
     </ScalarVariable>
   </ModelVariables>

@@ -6,6 +6,7 @@
 //! The committed files must equal a fresh generation; `UPDATE_FIXTURES=1 cargo test --release
 //! --test fixtures` rewrites them.
 
+use cablerobot::params::Method;
 use cablerobot::rotator::RotatorTrajectory;
 use cablerobot::runner::scenario::{InputHold, Scenario};
 use std::path::Path;
@@ -32,6 +33,8 @@ const REF_COLUMNS: [&str; 16] = [
 
 fn generate() -> (String, String, String) {
     let mut s = Scenario::load("paper").unwrap();
+    // the committed references are the fixed 1 ms RK4's
+    s.params.solver.method = Method::Rk4;
     s.input_hold = InputHold::Taylor;
     s.output_interval = STEP;
     let names = cablerobot::runner::scenario::output_columns();

@@ -195,7 +195,9 @@ fn torque_free_tumbling_body_keeps_its_angular_momentum() {
 
 #[test]
 fn chopping_time_into_many_calls_gives_the_same_state() {
-    let params = Params::default();
+    // the fixed-step RK4 (tests/solver.rs: the error-controlled methods, within the tolerance)
+    let mut params = Params::default();
+    params.solver.method = cablerobot::params::Method::Rk4;
     let motion = SinusoidalMotion::paper_heave();
     let targets = Targets::set_point(paper_set_point());
     let mut one = Simulation::new(params, 0.0, &motion.at(0.0), &targets).unwrap();

@@ -1,7 +1,7 @@
 //! The paper's Sec. 4 scenario: 1 m heave at 0.25 Hz, set point z_b = 6, z_c = 10 from
 //! z_b = 5, z_c = 8 at rest.
 
-use cablerobot::params::{paper_set_point, Params};
+use cablerobot::params::{paper_set_point, Method, Params};
 use cablerobot::rotator::{RotatorTrajectory, SinusoidalMotion};
 use cablerobot::{Simulation, Targets};
 
@@ -9,7 +9,9 @@ use cablerobot::{Simulation, Targets};
 fn paper_scenario_tracks_the_set_point_with_tensions_in_the_papers_range() {
     let motion = SinusoidalMotion::paper_heave();
     let targets = Targets::set_point(paper_set_point());
-    let mut sim = Simulation::new(Params::default(), 0.0, &motion.at(0.0), &targets).unwrap();
+    let mut params = Params::default();
+    params.solver.method = Method::Rk4;
+    let mut sim = Simulation::new(params, 0.0, &motion.at(0.0), &targets).unwrap();
     let dt = 1e-3;
     let mut err_at_2 = f64::NAN;
     let (mut tmin, mut tmax) = (f64::INFINITY, f64::NEG_INFINITY);

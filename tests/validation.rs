@@ -76,16 +76,38 @@ fn condition_limit_is_configurable() {
 }
 
 #[test]
-fn non_positive_solver_step_is_rejected() {
+fn negative_solver_step_is_rejected() {
+    // 0 is automatic (1 ms for RK4, unbounded for the error-controlled methods)
     let mut p = Params::default();
     p.solver.step = 0.0;
+    assert!(p.validate().is_ok());
+    p.solver.step = -1e-3;
     assert_eq!(
         err(p),
-        ParamError::NotPositive {
+        ParamError::NotFinite {
             name: "solver.step".into(),
-            value: 0.0
+            value: -1e-3
         }
     );
+}
+
+#[test]
+fn bad_solver_tolerances_are_refused_by_name_with_advice() {
+    for bad in [0.0, -1e-6, f64::NAN, f64::INFINITY] {
+        let mut p = Params::default();
+        p.solver.tolerance = bad;
+        let e = err(p);
+        assert!(
+            e.to_string()
+                .starts_with(&format!("solver.tolerance = {bad}")),
+            "{e}"
+        );
+    }
+    let mut p = Params::default();
+    p.solver.tolerance = 1e-14;
+    let e = err(p).to_string();
+    assert!(e.contains("solver.tolerance = 1e-14"), "{e}");
+    assert!(e.contains("use solver.tolerance >= 1e-12"), "{e}");
 }
 
 #[test]

@@ -36,6 +36,12 @@ pub enum ParamError {
         /// The rejected value.
         value: f64,
     },
+    /// A tolerance the integrator cannot meet in double precision.
+    #[error("solver.tolerance = {value:e} is below {MIN_TOLERANCE:e}: a local error that small is at the rounding error of the state, and the steps would shrink to the floor (more than the solver-step limit of one call); use solver.tolerance >= {MIN_TOLERANCE:e}, or solver.method = 0 (fixed RK4)")]
+    ToleranceTooTight {
+        /// The rejected value.
+        value: f64,
+    },
     /// The tension limits are in the wrong order.
     #[error("cable.tension_min = {min} N is greater than cable.tension_max = {max} N")]
     TensionLimits {
@@ -111,10 +117,39 @@ pub struct CableLimits {
     pub tension_max: f64,
 }
 
+/// The integrator of the closed loop (`solver.method`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Method {
+    /// Classical fixed-step RK4, steps of `solver.step` (1 ms when it is 0).
+    Rk4,
+    /// Bogacki-Shampine 3(2), error-controlled, first stage same as last (default).
+    #[default]
+    Bs32,
+    /// Dormand-Prince 5(4), error-controlled, first stage same as last.
+    Dp54,
+}
+
+/// The default `solver.tolerance`, also the model description's `DefaultExperiment tolerance`.
+pub const DEFAULT_TOLERANCE: f64 = 1e-6;
+
+/// The tightest `solver.tolerance` accepted: tighter, the local error would sit at the rounding
+/// error of the state (about 1e-15 of 10 m) and the steps would shrink to the floor.
+pub const MIN_TOLERANCE: f64 = 1e-12;
+
+/// The fixed RK4 step (s) when `solver.step` is 0 (automatic).
+pub const RK4_DEFAULT_STEP: f64 = 1e-3;
+
 /// Integrator settings.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Solver {
-    /// Internal fixed RK4 step (s).
+    /// Which integrator.
+    pub method: Method,
+    /// Local error allowed per step of an error-controlled method (m, m/s, quaternion
+    /// components, rad/s: an absolute bound on each component of the inertial state).
+    pub tolerance: f64,
+    /// The fixed RK4 step, or the largest step of an error-controlled method (s); 0 picks
+    /// automatically: 1 ms for RK4, no bound but the communication points, the control samples
+    /// and the tolerance for the others.
     pub step: f64,
     /// Largest accepted condition number of J at the initial state.
     pub max_condition: f64,
@@ -188,7 +223,9 @@ impl Default for Params {
                 tension_max: DEFAULT_TENSION_MAX,
             },
             solver: Solver {
-                step: 1e-3,
+                method: Method::default(),
+                tolerance: DEFAULT_TOLERANCE,
+                step: 0.0,
                 max_condition: 1e4,
             },
             initial,
@@ -278,7 +315,13 @@ impl Params {
                 max: self.cable.tension_max,
             });
         }
-        positive("solver.step", self.solver.step)?;
+        non_negative("solver.step", self.solver.step)?;
+        positive("solver.tolerance", self.solver.tolerance)?;
+        if self.solver.tolerance < MIN_TOLERANCE {
+            return Err(ParamError::ToleranceTooTight {
+                value: self.solver.tolerance,
+            });
+        }
         positive("solver.max_condition", self.solver.max_condition)?;
         finite("gravity", self.gravity)?;
         for (i, &x) in self.initial.iter().enumerate() {

@@ -4,7 +4,7 @@
 
 #![allow(clippy::needless_range_loop)] // one index names a row and picks its element
 
-use super::{Params, Switching};
+use super::{Method, Params, Switching};
 use crate::names::{BODIES, POSE, ROTATOR_AXES as AXES, XYZ};
 use crate::table::{Meta, Scalar};
 use std::sync::OnceLock;
@@ -336,7 +336,26 @@ fn build() -> Vec<ParamRow> {
         |p, _| p.cable.tension_max,
         |p, _, v| p.cable.tension_max = v,
     );
-    real(rows, Meta::new("solver.step", "s", "Largest internal RK4 step; each communication step is split into equal sub-steps no longer than this"), 0, |p, _| p.solver.step, |p, _, v| p.solver.step = v);
+    rows.push(ParamRow {
+        meta: Meta::new("solver.method", "", "Integrator: 0 = fixed-step RK4 (steps of solver.step), 1 = Bogacki-Shampine 3(2) with error control (default), 2 = Dormand-Prince 5(4) with error control").range(Some(0.0), Some(2.0)),
+        index: 0,
+        access: ParamAccess::Integer {
+            get: |p, _| match p.solver.method {
+                Method::Rk4 => 0,
+                Method::Bs32 => 1,
+                Method::Dp54 => 2,
+            },
+            set: |p, _, v| {
+                p.solver.method = match v {
+                    0 => Method::Rk4,
+                    1 => Method::Bs32,
+                    _ => Method::Dp54,
+                }
+            },
+        },
+    });
+    real(rows, Meta::new("solver.tolerance", "", "Local error allowed per step of the error-controlled methods, on each component of the inertial state (m, m/s, quaternion, rad/s); the host's fmi2SetupExperiment tolerance replaces the default"), 0, |p, _| p.solver.tolerance, |p, _, v| p.solver.tolerance = v);
+    real(rows, Meta::new("solver.step", "s", "RK4: the fixed internal step (0 = 1 ms); error-controlled methods: the largest step (0 = no bound but the communication points and control samples). Each communication step is split into steps that end on it"), 0, |p, _| p.solver.step, |p, _, v| p.solver.step = v);
     real(
         rows,
         Meta::new(

@@ -1,9 +1,18 @@
-//! The closed loop: plant, controller and a fixed-step RK4 integrator that sub-steps any
-//! communication step.
+//! The closed loop: plant, controller and its integrator, which sub-steps any communication
+//! step.
 //!
-//! A call to [`Simulation::step`] of length h takes n = ceil(h / solver.step) equal RK4 steps.
-//! The result does not depend on how a caller chops time when the chops are multiples of the
-//! solver step. With `control.period` = 0 the control law is evaluated at every RK4 stage
+//! `solver.method` picks the integrator. The error-controlled pairs (Bogacki-Shampine 3(2), the
+//! default, and Dormand-Prince 5(4), [`solver`]) choose each step from an estimate of its local
+//! error, the largest absolute error on any component of the inertial state (m, m/s,
+//! quaternion, rad/s) against `solver.tolerance`; steps end exactly on the end of each call (a
+//! communication point) and on each control sample, and the step size carries over from one
+//! call to the next. A step that the tolerance would shrink below [`solver::MIN_STEP`] is taken
+//! at that floor and counted ([`StepReport::floor_steps`]). The result depends on how a caller
+//! chops time only within the tolerance.
+//!
+//! With `solver.method` = RK4, a call of length h takes n = ceil(h / solver.step) equal RK4
+//! steps. The result does not depend on how a caller chops time when the chops are multiples
+//! of the solver step. With `control.period` = 0 the control law is evaluated at every RK4 stage
 //! (continuous control, as in the paper's Simulink model); with a period it is sampled at the
 //! start of the first RK4 step at or after each multiple of the period and held (zero-order hold).
 //!
@@ -14,14 +23,16 @@
 
 use crate::control::model::RotatorFrameModel;
 use crate::control::{Command, ControlLaw, Controller, TargetSample};
-use crate::params::{ParamError, Params};
+use crate::params::{Method, ParamError, Params, RK4_DEFAULT_STEP};
 use crate::plant::kinematics::{Configuration, KinematicsError, Vector12, CABLES};
 use crate::plant::{CableLoads, Plant, PlantState, RelativeState, StateVector};
 use crate::rotator::{RotatorFrame, RotatorMotion, RotatorTrajectory};
 use nalgebra::Vector3;
+use solver::{step_factor, Tableau, BS32, DP54, INITIAL_STEP, MAX_STAGES, MIN_STEP};
 use thiserror::Error;
 
 mod outputs;
+pub mod solver;
 pub mod table;
 pub use crate::control::Targets;
 use outputs::blank_outputs;
@@ -35,13 +46,13 @@ pub enum StepError {
     BadStepSize(f64),
     /// The step would take more internal steps than [`MAX_SUBSTEPS`] (minutes of computing in
     /// one call: the host would look hung).
-    #[error("step size h = {h} s needs {substeps:.3e} solver steps of solver.step = {dt} s, more than {MAX_SUBSTEPS:.0e} in one call: take shorter communication steps")]
+    #[error("step size h = {h} s needs up to {substeps:.3e} solver steps of {dt} s (solver.step, or the floor of the error-controlled methods), more than {MAX_SUBSTEPS:.0e} in one call: take shorter communication steps")]
     TooLong {
         /// The step size (s).
         h: f64,
         /// The internal steps it needs.
         substeps: f64,
-        /// solver.step (s).
+        /// The solver step (s): solver.step for RK4, the floor for the error-controlled methods.
         dt: f64,
     },
     /// An input is not finite.
@@ -79,8 +90,13 @@ pub const MAX_SUBSTEPS: f64 = 1e8;
 /// What happened to the cable tensions during one `step`.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct StepReport {
-    /// RK4 steps taken.
+    /// Solver steps taken (accepted ones for the error-controlled methods).
     pub substeps: u32,
+    /// Steps an error-controlled method rejected and retried shorter.
+    pub rejected: u32,
+    /// Steps taken at the floor [`solver::MIN_STEP`] with an error estimate above the
+    /// tolerance: the tolerance was not met there.
+    pub floor_steps: u32,
     /// Control evaluations whose commanded tension was below tension_min, summed over cables.
     pub slack_count: u32,
     /// Control evaluations whose commanded tension was above tension_max, summed over cables.
@@ -103,6 +119,16 @@ impl StepReport {
                 self.saturated_count += 1;
             }
         }
+    }
+
+    /// Adds the evaluations of an accepted trial step.
+    fn merge(&mut self, other: &StepReport) {
+        for i in 0..CABLES {
+            self.slack[i] |= other.slack[i];
+            self.saturated[i] |= other.saturated[i];
+        }
+        self.slack_count += other.slack_count;
+        self.saturated_count += other.saturated_count;
     }
 
     /// True when a tension left [tension_min, tension_max] in this step.
@@ -156,6 +182,8 @@ pub struct Simulation {
     /// The relative rotations behind `outputs.x` (at `state` and the rotator motion
     /// `outputs.rotator`), so that the next call can start from them.
     configuration: Configuration,
+    /// The step an error-controlled method tries next (s); 0 before the first step.
+    step_hint: f64,
 }
 
 /// Snapshot of everything that evolves, for FMU state save and restore.
@@ -171,6 +199,8 @@ pub struct SimulationSnapshot {
     pub next_sample: u64,
     /// Held command (tension, surface, error) when sampled.
     pub held: Option<[Vector12; 3]>,
+    /// The step an error-controlled method tries next (s); 0 before the first step.
+    pub step_hint: f64,
 }
 
 impl Simulation {
@@ -199,6 +229,7 @@ impl Simulation {
             held: None,
             outputs: blank_outputs(t0),
             configuration,
+            step_hint: 0.0,
         };
         if sim.params.control.period > 0.0 {
             sim.next_sample = (t0 / sim.params.control.period - 1e-9).ceil().max(0.0) as u64;
@@ -245,6 +276,7 @@ impl Simulation {
             state: self.state.x,
             next_sample: self.next_sample,
             held: self.held.map(|c| [c.tension, c.surface, c.error]),
+            step_hint: self.step_hint,
         }
     }
 
@@ -261,6 +293,7 @@ impl Simulation {
         next.time_lo = snap.time_lo;
         next.state = PlantState { x: snap.state };
         next.next_sample = snap.next_sample;
+        next.step_hint = snap.step_hint;
         next.held = snap.held.map(|[tension, surface, error]| Command {
             tension,
             surface,
@@ -349,7 +382,25 @@ impl Simulation {
         if !(h.is_finite() && h > 0.0) {
             return Err(StepError::BadStepSize(h));
         }
-        let dt_max = self.params.solver.step;
+        match self.params.solver.method {
+            Method::Rk4 => self.step_rk4(h, rotator, targets),
+            Method::Bs32 => self.step_adaptive(h, rotator, targets, &BS32),
+            Method::Dp54 => self.step_adaptive(h, rotator, targets, &DP54),
+        }
+    }
+
+    /// [`Self::step`] with the fixed-step RK4.
+    fn step_rk4<R: RotatorTrajectory>(
+        &mut self,
+        h: f64,
+        rotator: &R,
+        targets: &Targets,
+    ) -> Result<StepReport, StepError> {
+        let dt_max = if self.params.solver.step > 0.0 {
+            self.params.solver.step
+        } else {
+            RK4_DEFAULT_STEP
+        };
         let n = ((h / dt_max) - 1e-9).ceil().max(1.0);
         if n > MAX_SUBSTEPS {
             return Err(StepError::TooLong {
@@ -467,6 +518,291 @@ impl Simulation {
         self.next_sample = next_sample;
         self.held = held;
         self.write_outputs(&cmd, &relative.0, rot_end, target_end, Some(&report));
+        self.configuration = relative.1;
+        Ok(report)
+    }
+
+    /// [`Self::step`] with an error-controlled embedded pair.
+    fn step_adaptive<R: RotatorTrajectory>(
+        &mut self,
+        h: f64,
+        rotator: &R,
+        targets: &Targets,
+        tab: &Tableau,
+    ) -> Result<StepReport, StepError> {
+        let tol = self.params.solver.tolerance;
+        let h_max = if self.params.solver.step > 0.0 {
+            self.params.solver.step
+        } else {
+            f64::INFINITY
+        };
+        let h_floor = MIN_STEP.min(h_max);
+        // the worst case: every step at the floor
+        let worst = ((h / h_floor) - 1e-9).ceil().max(1.0);
+        if worst > MAX_SUBSTEPS {
+            return Err(StepError::TooLong {
+                h,
+                substeps: worst,
+                dt: h_floor,
+            });
+        }
+        let t_start = self.time;
+        let t_lo = self.time_lo;
+        // elapsed time s within the call -> simulation time; s = h gives the call's end exactly
+        let time_at = |s: f64| t_start + (t_lo + s);
+        let frame_at = |t: f64| -> Result<(RotatorFrame, TargetSample), StepError> {
+            let r = rotator.at(t);
+            check_rotator(&r, t)?;
+            Ok((RotatorFrame::new(&r), targets.at(t)))
+        };
+        let plant = &self.plant;
+        let period = self.params.control.period;
+        let last = tab.stages - 1;
+        let mut state = self.state;
+        let mut held = self.held;
+        let mut next_sample = self.next_sample;
+        let mut report = StepReport::default();
+        let mut dt = if self.step_hint > 0.0 {
+            self.step_hint
+        } else {
+            INITIAL_STEP
+        };
+        let mut start = frame_at(time_at(0.0))?;
+        // the first stage at the start of the next step, when known
+        let mut first: Option<StateVector> = None;
+        if period == 0.0 && self.outputs.rotator == start.0.motion && self.outputs.target == start.1
+        {
+            // the outputs were computed at this state, time and inputs
+            let c = self.clip(&Vector12::from(self.outputs.tension_cmd));
+            first = Some(plant.derivative(&state, &start.0, &c.applied));
+        }
+        // the command and relative coordinates at the end of the last accepted step
+        // (continuous control): the outputs' basis
+        let mut end_basis: Option<(Command, (RelativeState, Configuration))> = None;
+        let mut s = 0.0;
+        let mut steps = 0.0;
+        let mut k = [StateVector::zeros(); MAX_STAGES];
+        while s < h {
+            let t = time_at(s);
+            if period > 0.0 && t >= next_sample as f64 * period - 1e-9 * period {
+                let (rel, config) = if s == 0.0 && self.outputs.rotator == start.0.motion {
+                    let o = &self.outputs;
+                    (
+                        RelativeState {
+                            x: o.x,
+                            x_dot: o.x_dot,
+                        },
+                        self.configuration,
+                    )
+                } else {
+                    state.relative_with_configuration(&start.0)
+                };
+                let cmd = self
+                    .command(&rel, &config, &start.0, &start.1)
+                    .map_err(|source| StepError::Geometry { time: t, source })?;
+                held = Some(cmd);
+                next_sample = (t / period + 1e-9).floor() as u64 + 1;
+                first = None;
+            }
+            let sampled = if period > 0.0 {
+                held.map(|c| self.clip(&c.tension))
+            } else {
+                None
+            };
+            // the step ends at the call's end or at the next control sample, whichever is first
+            let mut bound = h;
+            if period > 0.0 {
+                let e = next_sample as f64 * period - t_start - t_lo;
+                if e > s && e < h - 1e-9 * period {
+                    bound = e;
+                }
+            }
+            let remaining = bound - s;
+            let planned = dt.min(h_max);
+            let (try_dt, s_new) = if planned >= remaining * (1.0 - 1e-12) {
+                (remaining, bound)
+            } else if planned > 0.5 * remaining {
+                // two equal steps rather than a long one and a sliver
+                (0.5 * remaining, s + 0.5 * remaining)
+            } else {
+                (planned, s + planned)
+            };
+            let try_dt = try_dt.max(0.0);
+            let t_new = time_at(s_new);
+            let eval = |y: &PlantState,
+                        frame: &(RotatorFrame, TargetSample),
+                        ts: f64,
+                        trial: &mut StepReport,
+                        keep: bool|
+             -> Result<
+                (
+                    StateVector,
+                    Option<(Command, (RelativeState, Configuration))>,
+                ),
+                StepError,
+            > {
+                match sampled {
+                    Some(c) => {
+                        trial.record(&c);
+                        Ok((plant.derivative(y, &frame.0, &c.applied), None))
+                    }
+                    None => {
+                        let relative = y.relative_with_configuration(&frame.0);
+                        let cmd = self
+                            .command(&relative.0, &relative.1, &frame.0, &frame.1)
+                            .map_err(|source| StepError::Geometry { time: ts, source })?;
+                        let c = self.clip(&cmd.tension);
+                        trial.record(&c);
+                        let d = plant.derivative(y, &frame.0, &c.applied);
+                        Ok((d, keep.then_some((cmd, relative))))
+                    }
+                }
+            };
+            let mut trial = StepReport::default();
+            k[0] = match first {
+                Some(d) => d,
+                None => eval(&state, &start, t, &mut trial, false)?.0,
+            };
+            // the remaining stages; the frame at the step's end is evaluated once
+            let mut end: Option<(RotatorFrame, TargetSample)> = None;
+            let mut y_new = state;
+            let mut basis = None;
+            let mut failed: Option<StepError> = None;
+            for i in 1..tab.stages {
+                let mut acc = k[0] * tab.a[i][0];
+                for j in 1..i {
+                    if tab.a[i][j] != 0.0 {
+                        acc += k[j] * tab.a[i][j];
+                    }
+                }
+                let mut y = PlantState {
+                    x: state.x + acc * try_dt,
+                };
+                let frame;
+                let ts;
+                if tab.c[i] == 1.0 {
+                    if end.is_none() {
+                        end = Some(frame_at(t_new)?);
+                    }
+                    frame = end.as_ref().expect("set above");
+                    ts = t_new;
+                } else {
+                    ts = time_at(s + tab.c[i] * try_dt);
+                    // a middle stage's frame is used once
+                    let f = frame_at(ts)?;
+                    let (d, _) = match eval(&y, &f, ts, &mut trial, false) {
+                        Ok(v) => v,
+                        Err(e @ StepError::Geometry { .. }) => {
+                            failed = Some(e);
+                            break;
+                        }
+                        Err(e) => return Err(e),
+                    };
+                    k[i] = d;
+                    continue;
+                }
+                if i == last {
+                    // the new state, renormalized before its derivative (the next first stage)
+                    y.normalize();
+                    y_new = y;
+                }
+                match eval(&y, frame, ts, &mut trial, i == last) {
+                    Ok((d, b)) => {
+                        k[i] = d;
+                        if i == last {
+                            basis = b;
+                        }
+                    }
+                    Err(e @ StepError::Geometry { .. }) => {
+                        failed = Some(e);
+                        break;
+                    }
+                    Err(e) => return Err(e),
+                }
+            }
+            steps += 1.0;
+            if steps > MAX_SUBSTEPS {
+                return Err(StepError::TooLong {
+                    h,
+                    substeps: steps,
+                    dt: try_dt,
+                });
+            }
+            // the error estimate, in tolerances (infinite when a stage failed)
+            let norm = if failed.is_some() {
+                f64::INFINITY
+            } else {
+                let mut err = k[0] * tab.e[0];
+                for j in 1..tab.stages {
+                    if tab.e[j] != 0.0 {
+                        err += k[j] * tab.e[j];
+                    }
+                }
+                err.amax() * try_dt / tol
+            };
+            let at_floor = try_dt <= h_floor * (1.0 + 1e-12);
+            if norm <= 1.0 || (at_floor && norm.is_finite()) {
+                if !y_new.is_finite() {
+                    return Err(StepError::NonFiniteState {
+                        time: t_new,
+                        what: "platform state",
+                    });
+                }
+                if norm > 1.0 {
+                    report.floor_steps += 1;
+                }
+                report.merge(&trial);
+                report.substeps += 1;
+                let grown = try_dt * step_factor(tab, norm, true);
+                // a step cut short to end on a boundary does not shrink the next one
+                dt = if try_dt < planned && grown >= try_dt {
+                    grown.max(planned)
+                } else {
+                    grown
+                }
+                .max(h_floor);
+                state = y_new;
+                first = Some(k[last]);
+                end_basis = basis;
+                start = end.expect("the last stage is at the step's end");
+                s = s_new;
+            } else {
+                if at_floor {
+                    // a stage failed even at the floor
+                    return Err(failed.unwrap_or(StepError::NonFiniteState {
+                        time: t_new,
+                        what: "error estimate",
+                    }));
+                }
+                report.rejected += 1;
+                dt = (try_dt * step_factor(tab, norm, false)).max(h_floor);
+            }
+        }
+        let (t_end, t_end_lo) = two_sum(t_start, self.time_lo + h);
+        debug_assert_eq!(time_at(h), t_end);
+        let (cmd, relative) = match end_basis {
+            Some((cmd, relative)) if period == 0.0 => {
+                let rel = &relative.0;
+                if !(rel.x.iter().chain(rel.x_dot.iter()).all(|v| v.is_finite())
+                    && cmd.tension.iter().all(|v| v.is_finite()))
+                {
+                    return Err(StepError::NonFiniteState {
+                        time: t_end,
+                        what: "relative state or tension command",
+                    });
+                }
+                (cmd, relative)
+            }
+            _ => self.output_basis(&state, t_end, &held, &start.0, &start.1)?,
+        };
+        // nothing fails from here on: commit the step
+        self.state = state;
+        self.time = t_end;
+        self.time_lo = t_end_lo;
+        self.next_sample = next_sample;
+        self.held = held;
+        self.step_hint = dt;
+        self.write_outputs(&cmd, &relative.0, &start.0, &start.1, Some(&report));
         self.configuration = relative.1;
         Ok(report)
     }

@@ -452,6 +452,7 @@ impl Model for CableRobot {
                     }
                     None => w.bool(false),
                 }
+                w.f64(s.step_hint);
             }
             None => w.bool(false),
         }
@@ -506,12 +507,14 @@ impl Model for CableRobot {
             } else {
                 None
             };
+            let step_hint = r.f64().map_err(state_error)?;
             Some(SimulationSnapshot {
                 time,
                 time_lo,
                 state: state.into(),
                 next_sample,
                 held,
+                step_hint,
             })
         } else {
             None

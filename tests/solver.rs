@@ -1,0 +1,90 @@
+//! The error-controlled integrators against the fixed 1 ms RK4: the paper's scenario and 60 s
+//! of sea states 4 and 5 with outputs every 10 ms, at the default tolerance. (The 300 s
+//! figures of docs/performance.md come from `make solver-accuracy`.)
+
+use cablerobot::params::{Method, Params};
+use cablerobot::runner::scenario::Scenario;
+
+/// Largest differences over every output instant: (position m, angle rad, tension N).
+#[derive(Debug, Default, Clone, Copy)]
+struct Diff {
+    position: f64,
+    angle: f64,
+    tension: f64,
+}
+
+type Trace = Vec<([f64; 12], [f64; 3], [f64; 12])>;
+
+fn run(name: &str, stop: f64, interval: f64, method: Method) -> Trace {
+    let mut sc = Scenario::load(name).expect("scenario");
+    sc.stop_time = stop;
+    sc.output_interval = interval;
+    sc.params.solver.method = method;
+    let mut out = Vec::new();
+    sc.run(|o| {
+        let mut x = [0.0; 12];
+        x.copy_from_slice(o.x.as_slice());
+        out.push((x, o.effector_ned.into(), o.tension));
+    })
+    .expect("run");
+    out
+}
+
+fn diff(a: &Trace, b: &Trace) -> Diff {
+    assert_eq!(a.len(), b.len());
+    let mut d = Diff::default();
+    for (p, q) in a.iter().zip(b) {
+        for i in 0..12 {
+            let e = (p.0[i] - q.0[i]).abs();
+            if i % 6 < 3 {
+                d.position = d.position.max(e);
+            } else {
+                d.angle = d.angle.max(e);
+            }
+            d.tension = d.tension.max((p.2[i] - q.2[i]).abs());
+        }
+        for i in 0..3 {
+            d.position = d.position.max((p.1[i] - q.1[i]).abs());
+        }
+    }
+    d
+}
+
+fn check(name: &str, stop: f64) {
+    let reference = run(name, stop, 0.01, Method::Rk4);
+    let default = run(name, stop, 0.01, Params::default().solver.method);
+    let d = diff(&reference, &default);
+    println!(
+        "{name}, {stop} s: position {:.3e} mm, angle {:.3e} rad, tension {:.3e} N",
+        d.position * 1e3,
+        d.angle,
+        d.tension
+    );
+    assert!(
+        d.position < 0.05e-3,
+        "{name}: position differs by {} m",
+        d.position
+    );
+    assert!(d.angle < 1e-5, "{name}: angle differs by {} rad", d.angle);
+    assert!(
+        d.tension < 0.5,
+        "{name}: tension differs by {} N",
+        d.tension
+    );
+}
+
+#[test]
+fn the_default_method_matches_rk4_on_the_paper_scenario() {
+    assert_ne!(Params::default().solver.method, Method::Rk4);
+    check("paper", 20.0);
+}
+
+#[test]
+fn the_default_method_matches_rk4_at_sea_state_4() {
+    check("fixtures/sea-state-4.toml", 60.0);
+}
+
+#[test]
+fn the_default_method_matches_rk4_at_sea_state_5() {
+    check("fixtures/sea-state-5.toml", 60.0);
+}
