@@ -1,23 +1,41 @@
-//! Core benchmark: wall time per solver step (plant + controller, RK4, 1 ms) and the real-time
-//! factor of the paper's 20 s scenario, median of several runs, for continuous control and
-//! control sampled at 1 kHz. Run with `make bench` (or `cargo bench --bench core`).
+//! Core benchmark: the real-time factor of the native core (plant, controller, integrator and,
+//! at sea, the wave synthesis), one core, median of several runs, each integrator beside the
+//! fixed 1 ms RK4 in the same run. Cases:
+//!
+//! - the paper's 20 s scenario and 20 s of sea state 4, outputs every 10 ms (cablesim's loop),
+//!   with the default error-controlled method, Dormand-Prince 5(4) and the fixed 1 ms RK4;
+//! - the paper's scenario with control sampled at 1 kHz, one call per 1 ms sample.
+//!
+//! `make bench` (or `cargo bench --bench core`). `BENCH_MODE=KEY` runs one case (the keys are
+//! printed), `BENCH_QUICK=1` one short pass of 2 s (for instruction counting under valgrind,
+//! scripts/bench-instructions.sh).
 
-use cablerobot::params::{paper_set_point, Params};
-use cablerobot::rotator::{RotatorTrajectory, SinusoidalMotion};
-use cablerobot::{Simulation, Targets};
+use cablerobot::params::Method;
+use cablerobot::runner::scenario::Scenario;
+use std::hint::black_box;
 use std::time::Instant;
 
-fn run(period: f64, steps: usize) -> f64 {
-    let mut params = Params::default();
-    params.control.period = period;
-    let motion = SinusoidalMotion::paper_heave();
-    let targets = Targets::set_point(paper_set_point());
-    let mut sim = Simulation::new(params, 0.0, &motion.at(0.0), &targets).expect("valid");
+struct Case {
+    key: &'static str,
+    label: &'static str,
+    scenario: &'static str,
+    method: Method,
+    interval: f64,
+    period: f64,
+}
+
+fn run(case: &Case, stop: f64) -> f64 {
+    let mut s = Scenario::load(case.scenario).expect("built-in scenario");
+    s.stop_time = stop;
+    s.output_interval = case.interval;
+    s.params.solver.method = case.method;
+    s.params.control.period = case.period;
     let start = Instant::now();
-    for _ in 0..steps {
-        sim.step(1e-3, &motion, &targets).expect("step");
-    }
-    start.elapsed().as_secs_f64() / steps as f64
+    s.run(|o| {
+        black_box(o);
+    })
+    .expect("run");
+    start.elapsed().as_secs_f64()
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -26,27 +44,30 @@ fn median(mut v: Vec<f64>) -> f64 {
 }
 
 fn main() {
-    // BENCH_QUICK=1 runs one short pass (for instruction counting under valgrind)
     let quick = std::env::var_os("BENCH_QUICK").is_some();
-    let (runs, steps) = if quick { (1, 2_000) } else { (7, 20_000) };
-    println!(
-        "core: paper scenario, {} s simulated, RK4 at 1 ms, {runs} runs each (median)",
-        steps / 1000
-    );
-    // BENCH_MODE=continuous or sampled runs one of the two
+    let (runs, stop) = if quick { (1, 2.0) } else { (5, 20.0) };
     let mode = std::env::var("BENCH_MODE").unwrap_or_default();
-    for (label, period) in [
-        ("continuous control", 0.0),
-        ("control sampled at 1 kHz", 1e-3),
-    ] {
-        if (mode == "continuous" && period > 0.0) || (mode == "sampled" && period == 0.0) {
+    let cases = [
+        Case { key: "paper-rk4", label: "paper, fixed RK4 1 ms, outputs 10 ms", scenario: "paper", method: Method::Rk4, interval: 0.01, period: 0.0 },
+        Case { key: "paper-default", label: "paper, default (BS 3(2)), outputs 10 ms", scenario: "paper", method: Method::default(), interval: 0.01, period: 0.0 },
+        Case { key: "paper-dp54", label: "paper, DP 5(4), outputs 10 ms", scenario: "paper", method: Method::Dp54, interval: 0.01, period: 0.0 },
+        Case { key: "sea4-rk4", label: "sea state 4, fixed RK4 1 ms, outputs 10 ms", scenario: "sea-state-4", method: Method::Rk4, interval: 0.01, period: 0.0 },
+        Case { key: "sea4-default", label: "sea state 4, default (BS 3(2)), outputs 10 ms", scenario: "sea-state-4", method: Method::default(), interval: 0.01, period: 0.0 },
+        Case { key: "sampled-rk4", label: "paper, control at 1 kHz, RK4, calls of 1 ms", scenario: "paper", method: Method::Rk4, interval: 1e-3, period: 1e-3 },
+        Case { key: "sampled-default", label: "paper, control at 1 kHz, default, calls of 1 ms", scenario: "paper", method: Method::default(), interval: 1e-3, period: 1e-3 },
+    ];
+    println!("core: {stop} s simulated per run, {runs} runs each (median), one thread");
+    for case in &cases {
+        if !mode.is_empty() && mode != case.key {
             continue;
         }
-        let per_step = median((0..runs).map(|_| run(period, steps)).collect());
+        let wall = median((0..runs).map(|_| run(case, stop)).collect());
         println!(
-            "  {label:26}: {:7.3} us per step, real-time factor {:7.0}x",
-            per_step * 1e6,
-            1e-3 / per_step
+            "  {:16} {:50}: {:8.1} ms, real-time factor {:6.0}x",
+            case.key,
+            case.label,
+            wall * 1e3,
+            stop / wall
         );
     }
 }

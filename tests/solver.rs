@@ -52,10 +52,15 @@ fn diff(a: &Trace, b: &Trace) -> Diff {
 
 fn check(name: &str, stop: f64) {
     let reference = run(name, stop, 0.01, Method::Rk4);
-    let default = run(name, stop, 0.01, Params::default().solver.method);
-    let d = diff(&reference, &default);
+    for method in [Method::Bs32, Method::Dp54] {
+        let d = diff(&reference, &run(name, stop, 0.01, method));
+        report(name, stop, method, d);
+    }
+}
+
+fn report(name: &str, stop: f64, method: Method, d: Diff) {
     println!(
-        "{name}, {stop} s: position {:.3e} mm, angle {:.3e} rad, tension {:.3e} N",
+        "{name}, {stop} s, {method:?}: position {:.3e} mm, angle {:.3e} rad, tension {:.3e} N",
         d.position * 1e3,
         d.angle,
         d.tension
@@ -87,4 +92,36 @@ fn the_default_method_matches_rk4_at_sea_state_4() {
 #[test]
 fn the_default_method_matches_rk4_at_sea_state_5() {
     check("fixtures/sea-state-5.toml", 60.0);
+}
+
+/// Accepted and rejected steps per simulated second, printed; the default takes fewer
+/// evaluations of the closed loop than the 1 ms RK4 (4000 per second).
+#[test]
+fn the_default_method_takes_fewer_evaluations_than_rk4() {
+    for name in ["paper", "fixtures/sea-state-4.toml", "fixtures/sea-state-5.toml"] {
+        for method in [Method::Bs32, Method::Dp54] {
+            let mut sc = Scenario::load(name).expect("scenario");
+            sc.stop_time = 20.0;
+            sc.output_interval = 0.01;
+            sc.params.solver.method = method;
+            let mut sim = cablerobot::Simulation::new(
+                sc.params,
+                0.0,
+                &cablerobot::rotator::RotatorTrajectory::at(&sc.motion, 0.0),
+                &sc.targets,
+            )
+            .unwrap();
+            let (mut steps, mut rejected) = (0u64, 0u64);
+            for _ in 0..2000 {
+                let r = sim.step(0.01, &sc.motion, &sc.targets).unwrap();
+                steps += u64::from(r.substeps);
+                rejected += u64::from(r.rejected);
+                assert_eq!(r.floor_steps, 0);
+            }
+            let stages = if method == Method::Bs32 { 3 } else { 6 };
+            let evals = (steps + rejected) * stages / 20;
+            println!("{name} {method:?}: {} steps/s, {} rejected/s, about {evals} evaluations/s", steps / 20, rejected / 20);
+            assert!(evals < 4000, "{name} {method:?}: {evals} evaluations per second");
+        }
+    }
 }

@@ -350,6 +350,12 @@ impl Model for CableRobot {
         _log: &mut dyn MessageSink,
     ) -> Result<(), ModelError> {
         self.start_time = experiment.start_time;
+        // the host's tolerance replaces the default; a solver.tolerance set as a parameter wins
+        if let Some(tol) = experiment.tolerance {
+            if self.params.solver.tolerance == crate::params::DEFAULT_TOLERANCE {
+                self.params.solver.tolerance = tol;
+            }
+        }
         self.outputs = None;
         Ok(())
     }
@@ -399,6 +405,18 @@ impl Model for CableRobot {
         let sim = self.sim.as_mut().ok_or(ModelError::NotInitialized)?;
         let report = sim.step(h, &hold, &targets).map_err(step_error)?;
         let outputs = *sim.outputs();
+        if report.floor_steps > 0 && self.report.floor_steps == 0 {
+            log.message(
+                Category::Warning,
+                &format!(
+                    "t = {:.6} s: {} solver steps at the floor of {} s did not meet solver.tolerance = {} (sgn switching or a discontinuity?); the results are less accurate there: loosen solver.tolerance or use solver.method = 0 (fixed RK4)",
+                    outputs.time,
+                    report.floor_steps,
+                    crate::sim::solver::MIN_STEP,
+                    sim.params().solver.tolerance
+                ),
+            );
+        }
         self.warn_clipping(&report, &outputs, log);
         self.outputs = Some(outputs);
         self.report = report;
