@@ -9,7 +9,7 @@ SHIP_FMU := target/fmu/ShipMotion.fmu
 # pytest options for the host tests, e.g. `make test-host PYTEST_ARGS="-k osp -x"`
 PYTEST_ARGS ?=
 
-.PHONY: all test test-rust test-node test-valgrind test-host test-platforms fmu venv-build bench bench-ops bench-instructions demo venv clean fmt lint
+.PHONY: all test test-rust test-node test-valgrind test-host test-platforms fmu venv-build bench bench-ops bench-instructions solver-accuracy demo venv clean fmt lint
 
 all: fmu
 
@@ -92,6 +92,11 @@ bench:
 bench-ops: venv
 	$(CARGO) build --release --bin cablesim
 	$(PY) scripts/bench_ops.py
+
+## The error-controlled methods against the fixed 1 ms RK4 over 300 s of sea states 4 and 5
+## (the figures of docs/performance.md; `make test` runs 60 s windows).
+solver-accuracy:
+	SOLVER_ACCURACY_STOP=300 $(CARGO) test --release --test solver matches -- --nocapture --test-threads 1
 
 # instructions per core step (callgrind): repeatable where wall times are not
 bench-instructions:

@@ -48,13 +48,62 @@ fn main() {
     let (runs, stop) = if quick { (1, 2.0) } else { (5, 20.0) };
     let mode = std::env::var("BENCH_MODE").unwrap_or_default();
     let cases = [
-        Case { key: "paper-rk4", label: "paper, fixed RK4 1 ms, outputs 10 ms", scenario: "paper", method: Method::Rk4, interval: 0.01, period: 0.0 },
-        Case { key: "paper-default", label: "paper, default (BS 3(2)), outputs 10 ms", scenario: "paper", method: Method::default(), interval: 0.01, period: 0.0 },
-        Case { key: "paper-dp54", label: "paper, DP 5(4), outputs 10 ms", scenario: "paper", method: Method::Dp54, interval: 0.01, period: 0.0 },
-        Case { key: "sea4-rk4", label: "sea state 4, fixed RK4 1 ms, outputs 10 ms", scenario: "sea-state-4", method: Method::Rk4, interval: 0.01, period: 0.0 },
-        Case { key: "sea4-default", label: "sea state 4, default (BS 3(2)), outputs 10 ms", scenario: "sea-state-4", method: Method::default(), interval: 0.01, period: 0.0 },
-        Case { key: "sampled-rk4", label: "paper, control at 1 kHz, RK4, calls of 1 ms", scenario: "paper", method: Method::Rk4, interval: 1e-3, period: 1e-3 },
-        Case { key: "sampled-default", label: "paper, control at 1 kHz, default, calls of 1 ms", scenario: "paper", method: Method::default(), interval: 1e-3, period: 1e-3 },
+        Case {
+            key: "paper-rk4",
+            label: "paper, fixed RK4 1 ms, outputs 10 ms",
+            scenario: "paper",
+            method: Method::Rk4,
+            interval: 0.01,
+            period: 0.0,
+        },
+        Case {
+            key: "paper-default",
+            label: "paper, default (BS 3(2)), outputs 10 ms",
+            scenario: "paper",
+            method: Method::default(),
+            interval: 0.01,
+            period: 0.0,
+        },
+        Case {
+            key: "paper-dp54",
+            label: "paper, DP 5(4), outputs 10 ms",
+            scenario: "paper",
+            method: Method::Dp54,
+            interval: 0.01,
+            period: 0.0,
+        },
+        Case {
+            key: "sea4-rk4",
+            label: "sea state 4, fixed RK4 1 ms, outputs 10 ms",
+            scenario: "sea-state-4",
+            method: Method::Rk4,
+            interval: 0.01,
+            period: 0.0,
+        },
+        Case {
+            key: "sea4-default",
+            label: "sea state 4, default (BS 3(2)), outputs 10 ms",
+            scenario: "sea-state-4",
+            method: Method::default(),
+            interval: 0.01,
+            period: 0.0,
+        },
+        Case {
+            key: "sampled-rk4",
+            label: "paper, control at 1 kHz, RK4, calls of 1 ms",
+            scenario: "paper",
+            method: Method::Rk4,
+            interval: 1e-3,
+            period: 1e-3,
+        },
+        Case {
+            key: "sampled-default",
+            label: "paper, control at 1 kHz, default, calls of 1 ms",
+            scenario: "paper",
+            method: Method::default(),
+            interval: 1e-3,
+            period: 1e-3,
+        },
     ];
     println!("core: {stop} s simulated per run, {runs} runs each (median), one thread");
     for case in &cases {

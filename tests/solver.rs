@@ -1,6 +1,7 @@
 //! The error-controlled integrators against the fixed 1 ms RK4: the paper's scenario and 60 s
 //! of sea states 4 and 5 with outputs every 10 ms, at the default tolerance. (The 300 s
-//! figures of docs/performance.md come from `make solver-accuracy`.)
+//! figures of docs/performance.md come from `make solver-accuracy`, which sets
+//! SOLVER_ACCURACY_STOP=300 for the sea states.)
 
 use cablerobot::params::{Method, Params};
 use cablerobot::runner::scenario::Scenario;
@@ -51,6 +52,11 @@ fn diff(a: &Trace, b: &Trace) -> Diff {
 }
 
 fn check(name: &str, stop: f64) {
+    let stop = std::env::var("SOLVER_ACCURACY_STOP")
+        .ok()
+        .and_then(|v| v.parse::<f64>().ok())
+        .filter(|_| name != "paper")
+        .unwrap_or(stop);
     let reference = run(name, stop, 0.01, Method::Rk4);
     for method in [Method::Bs32, Method::Dp54] {
         let d = diff(&reference, &run(name, stop, 0.01, method));
@@ -98,7 +104,11 @@ fn the_default_method_matches_rk4_at_sea_state_5() {
 /// evaluations of the closed loop than the 1 ms RK4 (4000 per second).
 #[test]
 fn the_default_method_takes_fewer_evaluations_than_rk4() {
-    for name in ["paper", "fixtures/sea-state-4.toml", "fixtures/sea-state-5.toml"] {
+    for name in [
+        "paper",
+        "fixtures/sea-state-4.toml",
+        "fixtures/sea-state-5.toml",
+    ] {
         for method in [Method::Bs32, Method::Dp54] {
             let mut sc = Scenario::load(name).expect("scenario");
             sc.stop_time = 20.0;
@@ -120,8 +130,71 @@ fn the_default_method_takes_fewer_evaluations_than_rk4() {
             }
             let stages = if method == Method::Bs32 { 3 } else { 6 };
             let evals = (steps + rejected) * stages / 20;
-            println!("{name} {method:?}: {} steps/s, {} rejected/s, about {evals} evaluations/s", steps / 20, rejected / 20);
-            assert!(evals < 4000, "{name} {method:?}: {evals} evaluations per second");
+            println!(
+                "{name} {method:?}: {} steps/s, {} rejected/s, about {evals} evaluations/s",
+                steps / 20,
+                rejected / 20
+            );
+            assert!(
+                evals < 4000,
+                "{name} {method:?}: {evals} evaluations per second"
+            );
         }
     }
+}
+
+/// One call of 2 s, calls of 10 ms and calls of 1 ms end within the tolerance of each other
+/// (the steps differ: they end on every communication point).
+#[test]
+fn chopping_time_changes_the_result_only_within_the_tolerance() {
+    let sc = Scenario::load("paper").expect("scenario");
+    let start = |_| {
+        cablerobot::Simulation::new(
+            sc.params,
+            0.0,
+            &cablerobot::rotator::RotatorTrajectory::at(&sc.motion, 0.0),
+            &sc.targets,
+        )
+        .unwrap()
+    };
+    let mut one = start(());
+    one.step(2.0, &sc.motion, &sc.targets).unwrap();
+    for h in [0.01, 0.001] {
+        let mut many = start(());
+        let n = (2.0 / h) as usize;
+        for _ in 0..n {
+            many.step(h, &sc.motion, &sc.targets).unwrap();
+        }
+        assert_eq!(many.time(), one.time());
+        let d = (one.state().x - many.state().x).amax();
+        println!("calls of {h} s against one call: {d:.3e}");
+        assert!(d > 0.0 && d < 1e-5, "calls of {h} s: {d}");
+    }
+}
+
+/// sgn switching chatters at every step: the steps stop at the floor, are counted, and the
+/// run goes on.
+#[test]
+fn sgn_switching_stops_at_the_floor_instead_of_hanging() {
+    let mut sc = Scenario::load("paper").expect("scenario");
+    sc.params.control.switching = cablerobot::params::Switching::Sign;
+    let mut sim = cablerobot::Simulation::new(
+        sc.params,
+        0.0,
+        &cablerobot::rotator::RotatorTrajectory::at(&sc.motion, 0.0),
+        &sc.targets,
+    )
+    .unwrap();
+    let (mut steps, mut floor) = (0u64, 0u64);
+    // (later in the reaching phase sgn drives the tensions to 1e6 N, with either method)
+    for _ in 0..40 {
+        let r = sim.step(0.01, &sc.motion, &sc.targets).unwrap();
+        steps += u64::from(r.substeps);
+        floor += u64::from(r.floor_steps);
+    }
+    println!("0.4 s with sgn: {steps} steps, {floor} at the floor");
+    assert!(floor > 0);
+    // at most one step per floor interval, plus the steps that end on the calls
+    assert!(steps <= (0.4 / cablerobot::sim::solver::MIN_STEP) as u64 + 80);
+    assert!((sim.time() - 0.4).abs() < 1e-12);
 }
