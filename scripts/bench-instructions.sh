@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Instructions per core step, counted by callgrind: the repeatable figure on a noisy machine
-# (wall times here vary by up to 50 %). Runs the core benchmark's quick pass (2,000 steps of
-# the paper scenario, set-up included) once per control mode.
+# (wall times here vary by up to 50 %). Runs the core benchmark's quick pass (2 s simulated,
+# set-up included) once per case of benches/core.rs, and prints instructions per simulated ms
+# (one fixed RK4 step).
 #   scripts/bench-instructions.sh            # both modes
 #   KEEP=DIR scripts/bench-instructions.sh   # also keep the callgrind files in DIR, for
 #                                            # callgrind_annotate --auto=yes (line tables are on)
@@ -13,12 +14,12 @@ bin=$(cargo bench --bench core --no-run 2>&1 | grep -o 'target/release/deps/core
 out=${KEEP:-$(mktemp -d)}
 mkdir -p "$out"
 steps=2000
-for mode in continuous sampled; do
+for mode in ${BENCH_CASES:-paper-rk4 paper-default sea4-rk4 sea4-default sampled-rk4 sampled-default}; do
     file="$out/callgrind.$mode.out"
     BENCH_QUICK=1 BENCH_MODE=$mode valgrind --tool=callgrind --callgrind-out-file="$file" \
         "$bin" >/dev/null 2>"$out/valgrind.$mode.log"
     total=$(grep -o 'Collected : [0-9]*' "$out/valgrind.$mode.log" | awk '{print $3}')
     awk -v m="$mode" -v t="$total" -v n=$steps \
-        'BEGIN { printf "core, %-10s control: %5.1f k instructions per step\n", m, t / n / 1000 }'
+        'BEGIN { printf "core, %-16s: %6.1f k instructions per simulated ms\n", m, t / n / 1000 }'
 done
 [ -n "${KEEP:-}" ] || rm -rf "$out"

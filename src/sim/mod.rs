@@ -523,6 +523,7 @@ impl Simulation {
     }
 
     /// [`Self::step`] with an error-controlled embedded pair.
+    #[allow(clippy::needless_range_loop)] // stage indices pick tableau rows and columns
     fn step_adaptive<R: RotatorTrajectory>(
         &mut self,
         h: f64,
@@ -578,7 +579,7 @@ impl Simulation {
         }
         // the command and relative coordinates at the end of the last accepted step
         // (continuous control): the outputs' basis
-        let mut end_basis: Option<(Command, (RelativeState, Configuration))> = None;
+        let mut end_basis: Option<EndBasis> = None;
         let mut s = 0.0;
         let mut steps = 0.0;
         let mut k = [StateVector::zeros(); MAX_STAGES];
@@ -634,13 +635,7 @@ impl Simulation {
                         ts: f64,
                         trial: &mut StepReport,
                         keep: bool|
-             -> Result<
-                (
-                    StateVector,
-                    Option<(Command, (RelativeState, Configuration))>,
-                ),
-                StepError,
-            > {
+             -> Result<(StateVector, Option<EndBasis>), StepError> {
                 match sampled {
                     Some(c) => {
                         trial.record(&c);
@@ -885,6 +880,10 @@ impl Simulation {
         o.target = *target;
     }
 }
+
+/// The command and the relative coordinates (with their rotations) at a step's end: the
+/// outputs' basis.
+type EndBasis = (Command, (RelativeState, Configuration));
 
 /// Knuth's TwoSum: s + e == a + b exactly.
 fn two_sum(a: f64, b: f64) -> (f64, f64) {
