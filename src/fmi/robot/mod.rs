@@ -429,6 +429,12 @@ impl Model for CableRobot {
         _log: &mut dyn MessageSink,
     ) -> Result<(), ModelError> {
         self.start_time = experiment.start_time;
+        // the host's tolerance replaces the default; a solver.tolerance set as a parameter wins
+        if let Some(tol) = experiment.tolerance {
+            if self.params.solver.tolerance == crate::params::DEFAULT_TOLERANCE {
+                self.params.solver.tolerance = tol;
+            }
+        }
         self.outputs = None;
         Ok(())
     }
@@ -485,6 +491,18 @@ impl Model for CableRobot {
         let sim = self.sim.as_mut().ok_or(ModelError::NotInitialized)?;
         let report = sim.step(h, &hold, &targets).map_err(step_error)?;
         let outputs = *sim.outputs();
+        if report.floor_steps > 0 && self.report.floor_steps == 0 {
+            log.message(
+                Category::Warning,
+                &format!(
+                    "t = {:.6} s: {} solver steps at the floor of {} s did not meet solver.tolerance = {} (sgn switching or a discontinuity?); the results are less accurate there: loosen solver.tolerance or use solver.method = 0 (fixed RK4)",
+                    outputs.time,
+                    report.floor_steps,
+                    crate::sim::solver::MIN_STEP,
+                    sim.params().solver.tolerance
+                ),
+            );
+        }
         self.warn_clipping(&report, &outputs, log);
         self.warn_allocation(&report, &outputs, log);
         self.outputs = Some(outputs);
@@ -542,6 +560,7 @@ impl Model for CableRobot {
                     }
                     None => w.bool(false),
                 }
+                w.f64(s.step_hint);
             }
             None => w.bool(false),
         }
@@ -558,7 +577,10 @@ impl Model for CableRobot {
         w.bools(&self.report.slack);
         w.bools(&self.report.saturated);
         w.bool(self.bind_at_first_step);
-        w.f64s(&[self.report.effector_residual.0, self.report.effector_residual.1]);
+        w.f64s(&[
+            self.report.effector_residual.0,
+            self.report.effector_residual.1,
+        ]);
         w.into_bytes()
     }
 
@@ -598,6 +620,7 @@ impl Model for CableRobot {
             } else {
                 None
             };
+            let step_hint = r.f64().map_err(state_error)?;
             Some(SimulationSnapshot {
                 time,
                 time_lo,
@@ -605,6 +628,7 @@ impl Model for CableRobot {
                 next_sample,
                 held,
                 controller,
+                step_hint,
             })
         } else {
             None
