@@ -10,8 +10,10 @@
 //! printed), `BENCH_QUICK=1` one short pass of 2 s (for instruction counting under valgrind,
 //! scripts/bench-instructions.sh).
 
-use cablerobot::params::Method;
+use cablerobot::params::{paper_set_point, AllocationMethod, Method, Params};
+use cablerobot::rotator::{RotatorTrajectory, SinusoidalMotion};
 use cablerobot::runner::scenario::Scenario;
+use cablerobot::{Simulation, Targets};
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -36,6 +38,22 @@ fn run(case: &Case, stop: f64) -> f64 {
     })
     .expect("run");
     start.elapsed().as_secs_f64()
+}
+
+/// Wall time per fixed 1 ms RK4 step of the paper's scenario with the given allocation.
+fn per_step(steps: usize, allocation: AllocationMethod, margin: f64) -> f64 {
+    let mut params = Params::default();
+    params.solver.method = Method::Rk4;
+    params.control.allocation = allocation;
+    params.control.allocation_margin = margin;
+    let motion = SinusoidalMotion::paper_heave();
+    let targets = Targets::set_point(paper_set_point());
+    let mut sim = Simulation::new(params, 0.0, &motion.at(0.0), &targets).expect("valid");
+    let start = Instant::now();
+    for _ in 0..steps {
+        sim.step(1e-3, &motion, &targets).expect("step");
+    }
+    start.elapsed().as_secs_f64() / steps as f64
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -117,6 +135,37 @@ fn main() {
             case.label,
             wall * 1e3,
             stop / wall
+        );
+    }
+    if !mode.is_empty() && mode != "allocation" {
+        return;
+    }
+    // the allocation's cost per step (continuous control: four controller evaluations per
+    // RK4 step); binding: a margin of 340 N puts the lower bound above the least static tension
+    // (327 N), so the bounded solver runs at every evaluation
+    // 2 s: with the lower bound above the static tension the paper's heave loses control later
+    let steps = 2_000;
+    println!("  allocation, continuous control, fixed RK4, 2 s of the paper scenario:");
+    let exact = median(
+        (0..runs)
+            .map(|_| per_step(steps, AllocationMethod::Exact, 10.0))
+            .collect(),
+    );
+    for (label, allocation, margin) in [
+        ("exact (J^-1 w)", AllocationMethod::Exact, 10.0),
+        ("feasible, no bound binds", AllocationMethod::Feasible, 10.0),
+        ("feasible, bounds bind", AllocationMethod::Feasible, 340.0),
+    ] {
+        let t = median(
+            (0..runs)
+                .map(|_| per_step(steps, allocation, margin))
+                .collect(),
+        );
+        println!(
+            "    {label:26}: {:7.3} us per step ({:+.3} us against exact, {:+.3} us per evaluation)",
+            t * 1e6,
+            (t - exact) * 1e6,
+            (t - exact) * 1e6 / 4.0
         );
     }
 }
