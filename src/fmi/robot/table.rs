@@ -137,7 +137,7 @@ pub(super) static SETTINGS: [SettingRow; 8] = [
     setting!("rotator.window", Real, 0.0, "s", (Some(0.0), Some(0.1)), window, "Window of the pose history's derivatives (rotator.derivatives = 2, or 3 without rate inputs): 0 = the quadratic through the last three communication points (exact for quadratic motion, no lag; spikes at the kinks of a linearly interpolated pose record); > 0 = the least-squares quadratic over the poses of the last window seconds (at most 128 points), differentiated at the newest: smooths the kinks of a pose record sampled coarser than the step (use 2 to 5 of its sample intervals) at the cost of smoothing motion that changes within the window"),
     setting!("log.enabled", Boolean, true, "", (None, None), enabled, "Write the MCAP step log"),
     setting!("log.path", String, String::new(), "", (None, None), path, "Step log file; empty = <instanceName>.mcap in the working directory"),
-    setting!("log.decimation", Integer, 1, "", (Some(1.0), None), decimation, "Log every Nth communication step"),
+    setting!("log.decimation", Integer, 20, "", (Some(1.0), None), decimation, "Log every Nth communication step"),
     setting!("log.compression", Integer, 0, "", (Some(0.0), Some(1.0)), compression, "Chunk compression of the step log: 0 = none (cheapest to write, about 1.1 kB per logged step), 1 = LZ4 (about a third smaller, about three times the logger's cost)"),
     setting!("log.scene_rate", Real, 30.0, "Hz", (Some(0.0), None), scene_rate, "Rate of the /scene topic (3D view) in the step log"),
     setting!("log.epoch", Real, 0.0, "s", (Some(0.0), None), epoch, "Unix time (s) that simulation time 0 maps to in the log; 0 = the wall-clock time at instantiation"),
