@@ -3,19 +3,16 @@
 //! feasible one holds, bad parameters refused by name, the warm start in the snapshot, and the
 //! end-effector warning with fmi2Warning through the real C ABI.
 
-mod ffi_api;
+mod common;
 
 use cablerobot::control::EFFECTOR_RESIDUAL_WARNING;
 use cablerobot::params::{paper_set_point, AllocationMethod, Params};
 use cablerobot::rotator::{RotatorTrajectory, SinusoidalMotion};
 use cablerobot::runner::scenario::Scenario;
 use cablerobot::{Simulation, Targets};
-use ffi_api::{api, guid, instantiate, vr};
+use common::{api, Fmu, Kind, OK, WARNING};
 use std::os::raw::c_int;
 use std::path::Path;
-
-const OK: c_int = 0;
-const WARNING: c_int = 1;
 
 fn feasible(mut p: Params) -> Params {
     p.control.allocation = AllocationMethod::Feasible;
@@ -217,38 +214,26 @@ fn a_snapshot_keeps_the_warm_start_and_continues_bit_for_bit() {
 
 #[test]
 fn an_unmet_end_effector_wrench_is_a_warning_and_fmi2warning_through_the_c_abi() {
-    let (c, log, _cb) = instantiate("feasible", 1, &guid(), 1).unwrap();
-    let set_real = |name: &str, x: f64| {
-        let v = vr(name);
-        assert_eq!(unsafe { (api().fmi2SetReal)(c, &v, 1, &x) }, OK, "{name}");
-    };
-    let v = vr("control.allocation");
+    let mut fmu = Fmu::instantiate(Kind::Robot, "feasible", 1, &Kind::Robot.guid(), true, true)
+        .expect("instantiate");
+    let c = fmu.c;
     unsafe {
         assert_eq!((api().fmi2SetupExperiment)(c, 0, 0.0, 0.0, 0, 0.0), OK);
-        assert_eq!((api().fmi2SetInteger)(c, &v, 1, &1), OK);
     }
+    assert_eq!(fmu.set_int("control.allocation", 1), OK);
     // winches too weak for the end-effector's 500 kg over six pulley cables
-    set_real("cable.tension_max", 100.0);
+    assert_eq!(fmu.set_real(&["cable.tension_max"], &[100.0]), OK);
     unsafe {
         assert_eq!((api().fmi2EnterInitializationMode)(c), OK);
         assert_eq!((api().fmi2ExitInitializationMode)(c), OK);
     }
-    let statuses: Vec<c_int> = (0..20)
-        .map(|k| unsafe { (api().fmi2DoStep)(c, k as f64 * 1e-3, 1e-3, 1) })
-        .collect();
-    let mut r0 = [0.0; 3];
-    let vr0 = [
-        vr("control.residual_effector_force"),
-        vr("control.tension_margin_high"),
-        vr("cable[7].tension"),
-    ];
-    unsafe { (api().fmi2GetReal)(c, vr0.as_ptr(), 3, r0.as_mut_ptr()) };
-    assert_eq!(statuses[0], WARNING, "{statuses:?} {r0:?}");
+    let statuses: Vec<c_int> = (0..20).map(|k| fmu.do_step(k as f64 * 1e-3, 1e-3)).collect();
+    assert_eq!(statuses[0], WARNING, "{statuses:?}");
     assert!(
         statuses[1..].iter().all(|&s| s == OK),
         "one warning per episode: {statuses:?}"
     );
-    let msgs = log.lock().unwrap().clone();
+    let msgs = fmu.messages();
     let w: Vec<_> = msgs
         .iter()
         .filter(|m| m.2.contains("cannot be met"))
@@ -260,15 +245,11 @@ fn an_unmet_end_effector_wrench_is_a_warning_and_fmi2warning_through_the_c_abi()
         "{}",
         w[0].2
     );
-    let mut r = [0.0; 2];
-    let vrs = [
-        vr("control.residual_effector_force"),
-        vr("control.tension_margin_high"),
-    ];
-    unsafe {
-        assert_eq!((api().fmi2GetReal)(c, vrs.as_ptr(), 2, r.as_mut_ptr()), OK);
-        (api().fmi2FreeInstance)(c);
-    }
+    let r = fmu.get_reals(&[
+        fmu.vr("control.residual_effector_force"),
+        fmu.vr("control.tension_margin_high"),
+    ]);
+    fmu.free();
     assert!(r[0] > EFFECTOR_RESIDUAL_WARNING, "residual {}", r[0]);
     assert!(
         r[1].abs() < 10.0 + 1e-6,
