@@ -227,7 +227,9 @@ fn an_unmet_end_effector_wrench_is_a_warning_and_fmi2warning_through_the_c_abi()
         assert_eq!((api().fmi2EnterInitializationMode)(c), OK);
         assert_eq!((api().fmi2ExitInitializationMode)(c), OK);
     }
-    let statuses: Vec<c_int> = (0..20).map(|k| fmu.do_step(k as f64 * 1e-3, 1e-3)).collect();
+    let statuses: Vec<c_int> = (0..20)
+        .map(|k| fmu.do_step(k as f64 * 1e-3, 1e-3))
+        .collect();
     assert_eq!(statuses[0], WARNING, "{statuses:?}");
     assert!(
         statuses[1..].iter().all(|&s| s == OK),

@@ -470,3 +470,54 @@ fn bad_parameters_give_typed_errors_naming_the_value() {
     let calm = ShipMotion::new(&SeaState { hs: 0.0, ..base }, &vessel).unwrap();
     assert_eq!(calm.at(12.0), RotatorMotion::at_rest());
 }
+
+#[test]
+fn vectorised_synthesis_agrees_with_the_direct_sum_over_three_hours() {
+    // irregular times (as adaptive steps evaluate) across the whole record; each quantity's
+    // largest difference against its largest magnitude
+    for (name, sea) in [
+        ("sea state 4", SeaState::sea_state_4()),
+        ("sea state 5, beam", {
+            let mut s = SeaState::sea_state_5();
+            s.heading = 90f64.to_radians();
+            s
+        }),
+    ] {
+        let ship = ShipMotion::new(&sea, &ShipResponse::supply_vessel()).unwrap();
+        let fields = |m: &RotatorMotion| {
+            [
+                m.position,
+                m.attitude,
+                m.velocity,
+                m.attitude_rate,
+                m.acceleration,
+                m.attitude_acc,
+            ]
+        };
+        let mut diff = [0.0f64; 6];
+        let mut size = [0.0f64; 6];
+        let mut t = 0.0;
+        let mut k = 0u64;
+        while t < RECORD {
+            let fast = fields(&ship.reference_at(t));
+            let direct = fields(&ship.reference_at_direct(t));
+            for i in 0..6 {
+                diff[i] = diff[i].max((fast[i] - direct[i]).amax());
+                size[i] = size[i].max(direct[i].amax());
+            }
+            k += 1;
+            t += 0.1 + 0.0173 * (k % 17) as f64;
+        }
+        let worst = (0..6).map(|i| diff[i] / size[i]).fold(0.0, f64::max);
+        eprintln!("{name}: largest difference {worst:e} of the largest magnitude");
+        for i in 0..6 {
+            assert!(size[i] > 0.0, "{name}: field {i} moves");
+            assert!(
+                diff[i] <= 1e-12 * size[i],
+                "{name}: field {i}: {:e} of {:e}",
+                diff[i],
+                size[i]
+            );
+        }
+    }
+}

@@ -5,6 +5,7 @@ use crate::rotator::{RotatorFrame, RotatorMotion, RotatorTrajectory, SinusoidalM
 use nalgebra::{Complex, Vector3};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use wide::f64x4;
 
 /// `[sine.north.FIELD, sine.east.FIELD, ..., sine.yaw.FIELD]` as static strings: the names of
 /// the ShipMotion FMU's sinusoid parameters.
@@ -43,6 +44,70 @@ pub struct WaveComponent {
     pub pitch: Complex<f64>,
 }
 
+/// The components laid out four at a time for the synthesis: frequency, phase and the complex
+/// amplitudes of heave, roll and pitch, one lane per component (the last group padded with
+/// components of zero amplitude).
+#[derive(Debug, Clone, PartialEq, Default)]
+struct Lanes {
+    omega: Vec<[f64; 4]>,
+    phase: Vec<[f64; 4]>,
+    /// re and im of heave, roll, pitch.
+    amp: Vec<[[f64; 4]; 6]>,
+}
+
+impl Lanes {
+    fn new(components: &[WaveComponent]) -> Self {
+        let mut lanes = Self::default();
+        for group in components.chunks(4) {
+            let mut omega = [0.0; 4];
+            let mut phase = [0.0; 4];
+            let mut amp = [[0.0; 4]; 6];
+            for (j, c) in group.iter().enumerate() {
+                omega[j] = c.omega;
+                phase[j] = c.phase;
+                for (k, a) in [c.heave, c.roll, c.pitch].iter().enumerate() {
+                    amp[2 * k][j] = a.re;
+                    amp[2 * k + 1][j] = a.im;
+                }
+            }
+            lanes.omega.push(omega);
+            lanes.phase.push(phase);
+            lanes.amp.push(amp);
+        }
+        lanes
+    }
+
+    /// Heave, roll, pitch at `t` with their first and second derivatives: the sum of
+    /// Re[A_i e^{i theta_i}], theta_i = omega_i t + eps_i, with the sines and cosines of four
+    /// components at once (`wide`'s vectorised sin_cos, within a few ulp of the platform's).
+    fn sum(&self, t: f64) -> [[f64; 3]; 3] {
+        let tt = f64x4::splat(t);
+        let mut q = [f64x4::ZERO; 3];
+        let mut qd = [f64x4::ZERO; 3];
+        let mut qdd = [f64x4::ZERO; 3];
+        for ((omega, phase), amp) in self.omega.iter().zip(&self.phase).zip(&self.amp) {
+            let w = f64x4::from(*omega);
+            let (s, co) = (w * tt + f64x4::from(*phase)).sin_cos();
+            let w2 = w * w;
+            for k in 0..3 {
+                let re = f64x4::from(amp[2 * k]);
+                let im = f64x4::from(amp[2 * k + 1]);
+                let x = re * co - im * s;
+                q[k] += x;
+                qd[k] -= w * (re * s + im * co);
+                qdd[k] -= w2 * x;
+            }
+        }
+        let mut out = [[0.0; 3]; 3];
+        for k in 0..3 {
+            out[0][k] = q[k].reduce_add();
+            out[1][k] = qd[k].reduce_add();
+            out[2][k] = qdd[k].reduce_add();
+        }
+        out
+    }
+}
+
 #[derive(Debug, Clone, PartialEq)]
 enum Source {
     Waves {
@@ -50,6 +115,7 @@ enum Source {
         response: ShipResponse,
         spectrum: WaveSpectrum,
         components: Vec<WaveComponent>,
+        lanes: Lanes,
     },
     Sinusoids(SinusoidalMotion),
 }
@@ -113,6 +179,7 @@ impl ShipMotion {
                 sea: sea.clone(),
                 response: response.clone(),
                 spectrum,
+                lanes: Lanes::new(&components),
                 components,
             },
             point: Vector3::zeros(),
@@ -250,31 +317,35 @@ impl ShipMotion {
     }
 
     /// The motion of the reference point at time `t` (s).
+    ///
+    /// Waves: the components four at a time with vectorised sines and cosines; it agrees with
+    /// the plain sum [`Self::reference_at_direct`] to rounding (tests/sea.rs checks 1e-12 of
+    /// the motion's amplitude over 3 hours) and costs a fraction of it.
     pub fn reference_at(&self, t: f64) -> RotatorMotion {
+        match &self.source {
+            Source::Sinusoids(m) => m.at(t),
+            Source::Waves { lanes, .. } => wave_motion(lanes.sum(t)),
+        }
+    }
+
+    /// [`Self::reference_at`] summed component by component with the platform's sin_cos: the
+    /// reference the vectorised synthesis is checked against.
+    pub fn reference_at_direct(&self, t: f64) -> RotatorMotion {
         match &self.source {
             Source::Sinusoids(m) => m.at(t),
             Source::Waves { components, .. } => {
                 // q(t) = Re[A e^{i theta}] = A.re cos(theta) - A.im sin(theta), theta = omega t + eps.
-                let mut q = [0.0; 3];
-                let mut qd = [0.0; 3];
-                let mut qdd = [0.0; 3];
+                let mut q = [[0.0; 3]; 3];
                 for c in components {
                     let (s, co) = (c.omega * t + c.phase).sin_cos();
                     for (k, a) in [c.heave, c.roll, c.pitch].iter().enumerate() {
                         let x = a.re * co - a.im * s;
-                        q[k] += x;
-                        qd[k] -= c.omega * (a.re * s + a.im * co);
-                        qdd[k] -= c.omega * c.omega * x;
+                        q[0][k] += x;
+                        q[1][k] -= c.omega * (a.re * s + a.im * co);
+                        q[2][k] -= c.omega * c.omega * x;
                     }
                 }
-                RotatorMotion {
-                    position: Vector3::new(0.0, 0.0, -q[0]),
-                    attitude: Vector3::new(q[1], q[2], 0.0),
-                    velocity: Vector3::new(0.0, 0.0, -qd[0]),
-                    attitude_rate: Vector3::new(qd[1], qd[2], 0.0),
-                    acceleration: Vector3::new(0.0, 0.0, -qdd[0]),
-                    attitude_acc: Vector3::new(qdd[1], qdd[2], 0.0),
-                }
+                wave_motion(q)
             }
         }
     }
@@ -296,6 +367,18 @@ impl ShipMotion {
             m.acceleration += rot * (alpha.cross(&r) + w.cross(&w.cross(&r)));
         }
         m
+    }
+}
+
+/// Heave (up), roll, pitch with their rates and accelerations as the reference point's motion.
+fn wave_motion([q, qd, qdd]: [[f64; 3]; 3]) -> RotatorMotion {
+    RotatorMotion {
+        position: Vector3::new(0.0, 0.0, -q[0]),
+        attitude: Vector3::new(q[1], q[2], 0.0),
+        velocity: Vector3::new(0.0, 0.0, -qd[0]),
+        attitude_rate: Vector3::new(qd[1], qd[2], 0.0),
+        acceleration: Vector3::new(0.0, 0.0, -qdd[0]),
+        attitude_acc: Vector3::new(qdd[1], qdd[2], 0.0),
     }
 }
 
