@@ -9,7 +9,7 @@ SHIP_FMU := target/fmu/ShipMotion.fmu
 # pytest options for the host tests, e.g. `make test-host PYTEST_ARGS="-k osp -x"`
 PYTEST_ARGS ?=
 
-.PHONY: all test test-rust test-node test-valgrind test-host test-platforms fmu venv-build bench bench-ops bench-instructions solver-accuracy demo venv clean fmt lint
+.PHONY: all test test-rust test-node test-valgrind test-host test-platforms fmu venv-build bench bench-fmpy bench-ops bench-instructions solver-accuracy demo venv clean fmt lint
 
 all: fmu
 
@@ -87,6 +87,11 @@ bench:
 	$(CARGO) bench --bench abi
 	$(CARGO) bench --bench logging
 	$(CARGO) bench --bench allocation
+	$(MAKE) bench-fmpy
+
+## The robot FMU in fmpy, 10 ms communication steps (real-time factor).
+bench-fmpy: fmu venv
+	$(PY) scripts/bench_fmpy.py $(FMU)
 
 ## Operability campaigns: cases per minute on 1 and 2 workers, overhead against bare cablesim.
 bench-ops: venv

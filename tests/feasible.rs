@@ -220,6 +220,8 @@ fn an_unmet_end_effector_wrench_is_a_warning_and_fmi2warning_through_the_c_abi()
     unsafe {
         assert_eq!((api().fmi2SetupExperiment)(c, 0, 0.0, 0.0, 0, 0.0), OK);
     }
+    // no step log: a file left by an earlier run would make initialization warn
+    assert_eq!(fmu.set_bool("log.enabled", false), OK);
     assert_eq!(fmu.set_int("control.allocation", 1), OK);
     // winches too weak for the end-effector's 500 kg over six pulley cables
     assert_eq!(fmu.set_real(&["cable.tension_max"], &[100.0]), OK);

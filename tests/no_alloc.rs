@@ -91,3 +91,76 @@ fn stepping_allocates_nothing() {
         );
     }
 }
+
+/// The FMU's per-step path, as a host drives it through the C ABI (fmi2SetReal of the inputs,
+/// fmi2DoStep, fmi2GetReal of the outputs; the C functions only wrap these calls around the
+/// host's pointers): no heap allocation per call, for communication steps of 10 ms and 1 ms
+/// with control sampled at 1 kHz, with the fixed RK4 and BS 3(2).
+#[test]
+fn the_fmu_step_path_allocates_nothing() {
+    use cablerobot::fmi::instance::{Instance, Status};
+    use cablerobot::fmi::model::Model;
+    use cablerobot::fmi::robot::CableRobot;
+    let info = CableRobot::info();
+    let table = &info.table;
+    let inputs = [
+        table.vr("rotator.down"),
+        table.vr("rotator.v_down"),
+        table.vr("rotator.a_down"),
+    ];
+    let outputs: Vec<u32> = (1..=12)
+        .map(|i| table.vr(&format!("cable[{i}].tension")))
+        .chain(["effector.z", "spreader.z", "control.error_norm"].map(|n| table.vr(n)))
+        .collect();
+    for (method, period, h) in [
+        (0, 0.0, 0.01),
+        (1, 0.0, 0.01),
+        (0, 1e-3, 1e-3),
+        (1, 1e-3, 1e-3),
+    ] {
+        let Ok(mut inst) = Instance::new("no_alloc", 1, &info.guid, None, None, false) else {
+            panic!("instantiate");
+        };
+        assert_eq!(inst.setup_experiment(None, 0.0, None), Status::Ok);
+        assert_eq!(
+            inst.set_boolean(&[table.vr("log.enabled")], &[false]),
+            Status::Ok
+        );
+        assert_eq!(
+            inst.set_integer(&[table.vr("solver.method")], &[method]),
+            Status::Ok
+        );
+        assert_eq!(
+            inst.set_real(&[table.vr("control.period")], &[period]),
+            Status::Ok
+        );
+        assert_eq!(inst.enter_initialization(), Status::Ok);
+        assert_eq!(inst.exit_initialization(), Status::Ok);
+        let motion = SinusoidalMotion::paper_heave();
+        let mut y = vec![0.0; outputs.len()];
+        let mut step = |k: usize, inst: &mut Instance, y: &mut [f64]| {
+            let t = k as f64 * h;
+            let m = motion.at(t);
+            let u = [m.position[2], m.velocity[2], m.acceleration[2]];
+            assert_eq!(inst.set_real(&inputs, &u), Status::Ok);
+            assert_eq!(inst.do_step(t, h), Status::Ok);
+            assert_eq!(inst.get_real(&outputs, y), Status::Ok);
+        };
+        step(0, &mut inst, &mut y);
+        let before = ALLOCATIONS.load(Ordering::Relaxed);
+        COUNTING.with(|c| c.set(true));
+        let mut sum = 0.0;
+        for k in 1..300 {
+            step(k, &mut inst, &mut y);
+            sum += y[3];
+        }
+        COUNTING.with(|c| c.set(false));
+        let after = ALLOCATIONS.load(Ordering::Relaxed);
+        assert!(sum > 0.0);
+        assert_eq!(
+            after - before,
+            0,
+            "allocations in 300 FMU steps, solver.method = {method}, control.period = {period}"
+        );
+    }
+}
