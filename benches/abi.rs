@@ -52,6 +52,7 @@ struct Api {
 }
 
 struct Case {
+    key: &'static str,
     label: &'static str,
     method: Method,
     period: f64,
@@ -195,24 +196,28 @@ fn main() {
     let (runs, stop) = if quick { (1, 2.0) } else { (5, 20.0) };
     let cases = [
         Case {
+            key: "10ms-bs32",
             label: "10 ms steps, BS 3(2)",
             method: Method::Bs32,
             period: 0.0,
             h: 0.01,
         },
         Case {
+            key: "10ms-rk4",
             label: "10 ms steps, fixed RK4 1 ms",
             method: Method::Rk4,
             period: 0.0,
             h: 0.01,
         },
         Case {
+            key: "1khz-rk4",
             label: "control at 1 kHz, 1 ms steps, RK4",
             method: Method::Rk4,
             period: 1e-3,
             h: 1e-3,
         },
         Case {
+            key: "1khz-bs32",
             label: "control at 1 kHz, 1 ms steps, BS 3(2)",
             method: Method::Bs32,
             period: 1e-3,
@@ -220,11 +225,27 @@ fn main() {
         },
     ];
     println!("abi: paper scenario, {stop} s per run, {runs} runs each (median), one thread; 3 inputs set, 30 outputs read per step");
+    // BENCH_MODE=KEY runs one case, BENCH_SIDE=abi or core one side of it (instruction
+    // counting, scripts/bench-instructions.sh)
+    let mode = std::env::var("BENCH_MODE").unwrap_or_default();
+    let side = std::env::var("BENCH_SIDE").unwrap_or_default();
     for case in &cases {
-        let abi = median((0..runs).map(|_| abi_run(&api, case, stop)).collect());
-        let core = median((0..runs).map(|_| core_run(case, stop)).collect());
+        if !mode.is_empty() && mode != case.key {
+            continue;
+        }
+        let abi = if side == "core" {
+            f64::NAN
+        } else {
+            median((0..runs).map(|_| abi_run(&api, case, stop)).collect())
+        };
+        let core = if side == "abi" {
+            f64::NAN
+        } else {
+            median((0..runs).map(|_| core_run(case, stop)).collect())
+        };
         println!(
-            "  {:40}: C ABI {:7.1} ms ({:5.0}x real time), core {:7.1} ms ({:5.0}x), ABI overhead {:+.1} %",
+            "  {:10} {:40}: C ABI {:7.1} ms ({:5.0}x real time), core {:7.1} ms ({:5.0}x), ABI overhead {:+.1} %",
+            case.key,
             case.label,
             abi * 1e3,
             stop / abi,

@@ -22,4 +22,18 @@ for mode in ${BENCH_CASES:-paper-rk4 paper-default sea4-rk4 sea4-default sampled
     awk -v m="$mode" -v t="$total" -v n=$steps \
         'BEGIN { printf "core, %-16s: %6.1f k instructions per simulated ms\n", m, t / n / 1000 }'
 done
+# the same through the C ABI (benches/abi.rs, paper scenario, 3 inputs set and 30 outputs
+# read per communication step) and its core side
+abi=$(cargo bench --bench abi --no-run 2>&1 | grep -o 'target/release/deps/abi-[0-9a-f]*' | head -1)
+cargo build --release --lib >/dev/null 2>&1
+for mode in ${ABI_CASES:-10ms-bs32 10ms-rk4 1khz-rk4 1khz-bs32}; do
+    for side in abi core; do
+        file="$out/callgrind.abi-$mode-$side.out"
+        BENCH_QUICK=1 BENCH_MODE=$mode BENCH_SIDE=$side valgrind --tool=callgrind \
+            --callgrind-out-file="$file" "$abi" >/dev/null 2>"$out/valgrind.abi-$mode-$side.log"
+        total=$(grep -o 'Collected : [0-9]*' "$out/valgrind.abi-$mode-$side.log" | awk '{print $3}')
+        awk -v m="$mode" -v s="$side" -v t="$total" -v n=$steps \
+            'BEGIN { printf "abi,  %-10s %-4s: %6.1f k instructions per simulated ms\n", m, s, t / n / 1000 }'
+    done
+done
 [ -n "${KEEP:-}" ] || rm -rf "$out"
