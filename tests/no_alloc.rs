@@ -138,7 +138,7 @@ fn the_fmu_step_path_allocates_nothing() {
         assert_eq!(inst.exit_initialization(), Status::Ok);
         let motion = SinusoidalMotion::paper_heave();
         let mut y = vec![0.0; outputs.len()];
-        let mut step = |k: usize, inst: &mut Instance, y: &mut [f64]| {
+        let step = |k: usize, inst: &mut Instance, y: &mut [f64]| {
             let t = k as f64 * h;
             let m = motion.at(t);
             let u = [m.position[2], m.velocity[2], m.acceleration[2]];
