@@ -760,9 +760,20 @@ impl Instance {
 
     /// fmi2GetReal.
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
-        self.getter("fmi2GetReal", VarType::Real, vrs, out, |m, vr| {
-            m.get_real(vr)
-        })
+        const F: &str = "fmi2GetReal";
+        if let Err(s) = self.check_phase(F, GETTERS) {
+            return s;
+        }
+        for &vr in vrs {
+            if let Err(s) = self.lookup(F, vr, VarType::Real) {
+                return s;
+            }
+        }
+        // one pass over the model's values (the outputs looked up once per call)
+        match self.model.get_reals(vrs, out) {
+            Ok(()) => Status::Ok,
+            Err(e) => self.model_result(F, Err(e)),
+        }
     }
 
     /// fmi2GetInteger.

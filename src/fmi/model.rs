@@ -232,6 +232,14 @@ pub trait Model: Send {
             other => Err(self.wrong_type(vr, VarType::Real, &other)),
         }
     }
+    /// Reads the Real variables `vrs` into `out` (the glue checked that each is a Real): one
+    /// by one here; a model may read them in one pass.
+    fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), ModelError> {
+        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
+            *o = self.get_real(vr)?;
+        }
+        Ok(())
+    }
     /// Reads an Integer variable.
     fn get_integer(&mut self, vr: u32) -> Result<i32, ModelError> {
         match self.get_value(vr)? {

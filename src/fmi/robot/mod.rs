@@ -102,12 +102,25 @@ impl CableRobot {
     /// The rotator's motion at communication point `t` from the inputs, per `rotator.derivatives`,
     /// and the pose history including this point.
     fn rotator_at(&self, t: f64) -> (RotatorMotion, History) {
+        let mut history = self.history;
+        Self::advance(&mut history, &self.rotator_in, self.settings.window, t);
+        (self.rotator_motion(&history), history)
+    }
+
+    /// Adds the pose inputs at `t` to `history` and drops the points older than the window.
+    fn advance(history: &mut History, rotator_in: &[f64], window: f64, t: f64) {
+        let mut pose = [0.0; 6];
+        pose.copy_from_slice(&rotator_in[..6]);
+        history.push(t, pose);
+        history.keep_since(t - window * (1.0 + 1e-9));
+    }
+
+    /// The rotator's motion at the newest point of `history`: the pose inputs, their rates and
+    /// accelerations per `rotator.derivatives`.
+    fn rotator_motion(&self, history: &History) -> RotatorMotion {
         let mut pose = [0.0; 6];
         pose.copy_from_slice(&self.rotator_in[..6]);
-        let mut history = self.history;
-        history.push(t, pose);
         let window = self.settings.window;
-        history.keep_since(t - window * (1.0 + 1e-9));
         let (est_v, est_a) = estimate_window(history.points(), window);
         let mode = DerivativeSource::from_i32(self.settings.derivatives);
         let mut rate = [0.0; 6];
@@ -132,17 +145,14 @@ impl CableRobot {
             };
         }
         let v3 = |a: &[f64; 6], o: usize| Vector3::new(a[o], a[o + 1], a[o + 2]);
-        (
-            RotatorMotion {
-                position: v3(&pose, 0),
-                attitude: v3(&pose, 3),
-                velocity: v3(&rate, 0),
-                attitude_rate: v3(&rate, 3),
-                acceleration: v3(&acc, 0),
-                attitude_acc: v3(&acc, 3),
-            },
-            history,
-        )
+        RotatorMotion {
+            position: v3(&pose, 0),
+            attitude: v3(&pose, 3),
+            velocity: v3(&rate, 0),
+            attitude_rate: v3(&rate, 3),
+            acceleration: v3(&acc, 0),
+            attitude_acc: v3(&acc, 3),
+        }
     }
 
     /// Starts the simulation again at `t`, B and C at rest relative to the rotator motion
@@ -413,6 +423,25 @@ impl Model for CableRobot {
         self.write_value(vr, value)
     }
 
+    fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), ModelError> {
+        let slots = &tables().slots;
+        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
+            *o = match slots.get(vr as usize) {
+                Some(Slot::Out(row)) => {
+                    if self.outputs.is_none() {
+                        self.outputs()?;
+                    }
+                    match row.value(self.outputs.as_ref().expect("computed above")) {
+                        Scalar::Real(x) => x,
+                        _ => self.get_real(vr)?,
+                    }
+                }
+                _ => self.get_real(vr)?,
+            };
+        }
+        Ok(())
+    }
+
     fn set_input_derivative(&mut self, vr: u32, order: u32, value: f64) -> Result<(), ModelError> {
         match (Self::slot(vr)?, order) {
             (Slot::Rotator(i), 1 | 2) if i < 6 => {
@@ -507,7 +536,10 @@ impl Model for CableRobot {
             self.bind_at_first_step = false;
             self.bind_to_first_step(t, log)?;
         }
-        let (rot, history) = self.rotator_at(t);
+        // the history in place (a 7 kB array: no copy per step); pushing the same t again
+        // gives the same history, so a repeated call at t sees what this one saw
+        Self::advance(&mut self.history, &self.rotator_in, self.settings.window, t);
+        let rot = self.rotator_motion(&self.history);
         let targets = self.targets_at(t);
         let hold = TaylorHold { t0: t, sample: rot };
         let sim = self.sim.as_mut().ok_or(ModelError::NotInitialized)?;
@@ -529,7 +561,6 @@ impl Model for CableRobot {
         self.warn_allocation(&report, &outputs, log);
         self.outputs = Some(outputs);
         self.report = report;
-        self.history = history;
         self.log_outputs(log);
         Ok(())
     }
