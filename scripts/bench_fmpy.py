@@ -12,6 +12,8 @@ Usage: python scripts/bench_fmpy.py [path/to/TwoStageCableRobot.fmu]
 
 from __future__ import annotations
 
+import contextlib
+import io
 import math
 import statistics
 import sys
@@ -66,12 +68,14 @@ def simulate(method: int) -> float:
     t = np.arange(0.0, STOP + H / 2, H)
     rows = [(ti, *heave(ti)) for ti in t]
     table = np.array(rows, dtype=[("time", np.float64)] + [(n, np.float64) for n in INPUTS])
-    t0 = time.perf_counter()
-    simulate_fmu(
-        str(FMU), stop_time=STOP, step_size=H, output_interval=H, input=table,
-        start_values={"solver.method": method, "log.enabled": False},
-    )
-    return time.perf_counter() - t0
+    # fmpy prints a warning for every input the table leaves out (they keep their start values)
+    with contextlib.redirect_stdout(io.StringIO()):
+        t0 = time.perf_counter()
+        simulate_fmu(
+            str(FMU), stop_time=STOP, step_size=H, output_interval=H, input=table,
+            start_values={"solver.method": method, "log.enabled": False},
+        )
+        return time.perf_counter() - t0
 
 
 def main() -> None:
