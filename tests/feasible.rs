@@ -14,9 +14,6 @@ use common::{Fmu, Kind};
 use std::os::raw::c_int;
 use std::path::Path;
 
-const OK: c_int = 0;
-const WARNING: c_int = 1;
-
 fn feasible(mut p: Params) -> Params {
     p.control.allocation = AllocationMethod::Feasible;
     p

@@ -102,12 +102,25 @@ impl CableRobot {
     /// The rotator's motion at communication point `t` from the inputs, per `rotator.derivatives`,
     /// and the pose history including this point.
     fn rotator_at(&self, t: f64) -> (RotatorMotion, History) {
+        let mut history = self.history;
+        Self::advance(&mut history, &self.rotator_in, self.settings.window, t);
+        (self.rotator_motion(&history), history)
+    }
+
+    /// Adds the pose inputs at `t` to `history` and drops the points older than the window.
+    fn advance(history: &mut History, rotator_in: &[f64], window: f64, t: f64) {
+        let mut pose = [0.0; 6];
+        pose.copy_from_slice(&rotator_in[..6]);
+        history.push(t, pose);
+        history.keep_since(t - window * (1.0 + 1e-9));
+    }
+
+    /// The rotator's motion at the newest point of `history`: the pose inputs, their rates and
+    /// accelerations per `rotator.derivatives`.
+    fn rotator_motion(&self, history: &History) -> RotatorMotion {
         let mut pose = [0.0; 6];
         pose.copy_from_slice(&self.rotator_in[..6]);
-        let mut history = self.history;
-        history.push(t, pose);
         let window = self.settings.window;
-        history.keep_since(t - window * (1.0 + 1e-9));
         let (est_v, est_a) = estimate_window(history.points(), window);
         let mode = DerivativeSource::from_i32(self.settings.derivatives);
         let mut rate = [0.0; 6];
@@ -132,17 +145,14 @@ impl CableRobot {
             };
         }
         let v3 = |a: &[f64; 6], o: usize| Vector3::new(a[o], a[o + 1], a[o + 2]);
-        (
-            RotatorMotion {
-                position: v3(&pose, 0),
-                attitude: v3(&pose, 3),
-                velocity: v3(&rate, 0),
-                attitude_rate: v3(&rate, 3),
-                acceleration: v3(&acc, 0),
-                attitude_acc: v3(&acc, 3),
-            },
-            history,
-        )
+        RotatorMotion {
+            position: v3(&pose, 0),
+            attitude: v3(&pose, 3),
+            velocity: v3(&rate, 0),
+            attitude_rate: v3(&rate, 3),
+            acceleration: v3(&acc, 0),
+            attitude_acc: v3(&acc, 3),
+        }
     }
 
     /// Starts the simulation again at `t`, B and C at rest relative to the rotator motion
@@ -413,6 +423,25 @@ impl Model for CableRobot {
         self.write_value(vr, value)
     }
 
+    fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), ModelError> {
+        let slots = &tables().slots;
+        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
+            *o = match slots.get(vr as usize) {
+                Some(Slot::Out(row)) => {
+                    if self.outputs.is_none() {
+                        self.outputs()?;
+                    }
+                    match row.value(self.outputs.as_ref().expect("computed above")) {
+                        Scalar::Real(x) => x,
+                        _ => self.get_real(vr)?,
+                    }
+                }
+                _ => self.get_real(vr)?,
+            };
+        }
+        Ok(())
+    }
+
     fn set_input_derivative(&mut self, vr: u32, order: u32, value: f64) -> Result<(), ModelError> {
         match (Self::slot(vr)?, order) {
             (Slot::Rotator(i), 1 | 2) if i < 6 => {
@@ -436,6 +465,12 @@ impl Model for CableRobot {
         _log: &mut dyn MessageSink,
     ) -> Result<(), ModelError> {
         self.start_time = experiment.start_time;
+        // the host's tolerance replaces the default; a solver.tolerance set as a parameter wins
+        if let Some(tol) = experiment.tolerance {
+            if self.params.solver.tolerance == crate::params::DEFAULT_TOLERANCE {
+                self.params.solver.tolerance = tol;
+            }
+        }
         self.outputs = None;
         Ok(())
     }
@@ -501,17 +536,31 @@ impl Model for CableRobot {
             self.bind_at_first_step = false;
             self.bind_to_first_step(t, log)?;
         }
-        let (rot, history) = self.rotator_at(t);
+        // the history in place (a 7 kB array: no copy per step); pushing the same t again
+        // gives the same history, so a repeated call at t sees what this one saw
+        Self::advance(&mut self.history, &self.rotator_in, self.settings.window, t);
+        let rot = self.rotator_motion(&self.history);
         let targets = self.targets_at(t);
         let hold = TaylorHold { t0: t, sample: rot };
         let sim = self.sim.as_mut().ok_or(ModelError::NotInitialized)?;
         let report = sim.step(h, &hold, &targets).map_err(step_error)?;
         let outputs = *sim.outputs();
+        if report.floor_steps > 0 && self.report.floor_steps == 0 {
+            log.message(
+                Category::Warning,
+                &format!(
+                    "t = {:.6} s: {} solver steps at the floor of {} s did not meet solver.tolerance = {} (sgn switching or a discontinuity?); the results are less accurate there: loosen solver.tolerance or use solver.method = 0 (fixed RK4)",
+                    outputs.time,
+                    report.floor_steps,
+                    crate::sim::solver::MIN_STEP,
+                    sim.params().solver.tolerance
+                ),
+            );
+        }
         self.warn_clipping(&report, &outputs, log);
         self.warn_allocation(&report, &outputs, log);
         self.outputs = Some(outputs);
         self.report = report;
-        self.history = history;
         self.log_outputs(log);
         Ok(())
     }
@@ -564,6 +613,7 @@ impl Model for CableRobot {
                     }
                     None => w.bool(false),
                 }
+                w.f64(s.step_hint);
             }
             None => w.bool(false),
         }
@@ -623,6 +673,7 @@ impl Model for CableRobot {
             } else {
                 None
             };
+            let step_hint = r.f64().map_err(state_error)?;
             Some(SimulationSnapshot {
                 time,
                 time_lo,
@@ -630,6 +681,7 @@ impl Model for CableRobot {
                 next_sample,
                 held,
                 controller,
+                step_hint,
             })
         } else {
             None

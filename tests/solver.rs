@@ -1,0 +1,242 @@
+//! The error-controlled integrators against the fixed 1 ms RK4: the paper's scenario and 60 s
+//! of sea states 4 and 5 with outputs every 10 ms, at the default tolerance. (The 300 s
+//! figures of docs/performance.md come from `make solver-accuracy`, which sets
+//! SOLVER_ACCURACY_STOP=300 for the sea states.)
+
+use cablerobot::params::{Method, Params};
+use cablerobot::runner::scenario::Scenario;
+
+/// Largest differences over every output instant: (position m, angle rad, tension N).
+#[derive(Debug, Default, Clone, Copy)]
+struct Diff {
+    position: f64,
+    angle: f64,
+    tension: f64,
+}
+
+type Trace = Vec<([f64; 12], [f64; 3], [f64; 12])>;
+
+fn run(name: &str, stop: f64, interval: f64, method: Method) -> Trace {
+    let mut sc = Scenario::load(name).expect("scenario");
+    sc.stop_time = stop;
+    sc.output_interval = interval;
+    sc.params.solver.method = method;
+    let mut out = Vec::new();
+    sc.run(|o| {
+        let mut x = [0.0; 12];
+        x.copy_from_slice(o.x.as_slice());
+        out.push((x, o.effector_ned.into(), o.tension));
+    })
+    .expect("run");
+    out
+}
+
+fn diff(a: &Trace, b: &Trace) -> Diff {
+    assert_eq!(a.len(), b.len());
+    let mut d = Diff::default();
+    for (p, q) in a.iter().zip(b) {
+        for i in 0..12 {
+            let e = (p.0[i] - q.0[i]).abs();
+            if i % 6 < 3 {
+                d.position = d.position.max(e);
+            } else {
+                d.angle = d.angle.max(e);
+            }
+            d.tension = d.tension.max((p.2[i] - q.2[i]).abs());
+        }
+        for i in 0..3 {
+            d.position = d.position.max((p.1[i] - q.1[i]).abs());
+        }
+    }
+    d
+}
+
+fn check(name: &str, stop: f64) {
+    let stop = std::env::var("SOLVER_ACCURACY_STOP")
+        .ok()
+        .and_then(|v| v.parse::<f64>().ok())
+        .filter(|_| name != "paper")
+        .unwrap_or(stop);
+    let reference = run(name, stop, 0.01, Method::Rk4);
+    for method in [Method::Bs32, Method::Dp54] {
+        let d = diff(&reference, &run(name, stop, 0.01, method));
+        report(name, stop, method, d);
+    }
+}
+
+fn report(name: &str, stop: f64, method: Method, d: Diff) {
+    println!(
+        "{name}, {stop} s, {method:?}: position {:.3e} mm, angle {:.3e} rad, tension {:.3e} N",
+        d.position * 1e3,
+        d.angle,
+        d.tension
+    );
+    assert!(
+        d.position < 0.05e-3,
+        "{name}: position differs by {} m",
+        d.position
+    );
+    assert!(d.angle < 1e-5, "{name}: angle differs by {} rad", d.angle);
+    assert!(
+        d.tension < 0.5,
+        "{name}: tension differs by {} N",
+        d.tension
+    );
+}
+
+#[test]
+fn the_adaptive_methods_match_rk4_on_the_paper_scenario() {
+    // the adaptive methods are opt-in: the fixed RK4 stays the default
+    assert_eq!(Params::default().solver.method, Method::Rk4);
+    check("paper", 20.0);
+}
+
+#[test]
+fn the_adaptive_methods_match_rk4_at_sea_state_4() {
+    check("fixtures/sea-state-4.toml", 60.0);
+}
+
+#[test]
+fn the_adaptive_methods_match_rk4_at_sea_state_5() {
+    check("fixtures/sea-state-5.toml", 60.0);
+}
+
+/// Accepted and rejected steps per simulated second, printed; both pairs take fewer
+/// evaluations of the closed loop than the 1 ms RK4 (4000 per second).
+#[test]
+fn the_adaptive_methods_take_fewer_evaluations_than_rk4() {
+    for name in [
+        "paper",
+        "fixtures/sea-state-4.toml",
+        "fixtures/sea-state-5.toml",
+    ] {
+        for method in [Method::Bs32, Method::Dp54] {
+            let mut sc = Scenario::load(name).expect("scenario");
+            sc.stop_time = 20.0;
+            sc.output_interval = 0.01;
+            sc.params.solver.method = method;
+            let mut sim = cablerobot::Simulation::new(
+                sc.params,
+                0.0,
+                &cablerobot::rotator::RotatorTrajectory::at(&sc.motion, 0.0),
+                &sc.targets,
+            )
+            .unwrap();
+            let (mut steps, mut rejected) = (0u64, 0u64);
+            for _ in 0..2000 {
+                let r = sim.step(0.01, &sc.motion, &sc.targets).unwrap();
+                steps += u64::from(r.substeps);
+                rejected += u64::from(r.rejected);
+                assert_eq!(r.floor_steps, 0);
+            }
+            let stages = if method == Method::Bs32 { 3 } else { 6 };
+            let evals = (steps + rejected) * stages / 20;
+            println!(
+                "{name} {method:?}: {} steps/s, {} rejected/s, about {evals} evaluations/s",
+                steps / 20,
+                rejected / 20
+            );
+            assert!(
+                evals < 4000,
+                "{name} {method:?}: {evals} evaluations per second"
+            );
+        }
+    }
+}
+
+/// One call of 2 s, calls of 10 ms and calls of 1 ms end within the tolerance of each other
+/// (the steps differ: they end on every communication point).
+#[test]
+fn chopping_time_changes_the_result_only_within_the_tolerance() {
+    let mut sc = Scenario::load("paper").expect("scenario");
+    sc.params.solver.method = Method::Bs32;
+    let start = |_| {
+        cablerobot::Simulation::new(
+            sc.params,
+            0.0,
+            &cablerobot::rotator::RotatorTrajectory::at(&sc.motion, 0.0),
+            &sc.targets,
+        )
+        .unwrap()
+    };
+    let mut one = start(());
+    one.step(2.0, &sc.motion, &sc.targets).unwrap();
+    for h in [0.01, 0.001] {
+        let mut many = start(());
+        let n = (2.0 / h) as usize;
+        for _ in 0..n {
+            many.step(h, &sc.motion, &sc.targets).unwrap();
+        }
+        assert_eq!(many.time(), one.time());
+        let d = (one.state().x - many.state().x).amax();
+        println!("calls of {h} s against one call: {d:.3e}");
+        assert!(d > 0.0 && d < 1e-5, "calls of {h} s: {d}");
+    }
+}
+
+/// sgn switching chatters at every step: the steps stop at the floor, are counted, and the
+/// run goes on.
+#[test]
+fn sgn_switching_stops_at_the_floor_instead_of_hanging() {
+    let mut sc = Scenario::load("paper").expect("scenario");
+    sc.params.control.switching = cablerobot::params::Switching::Sign;
+    sc.params.solver.method = Method::Bs32;
+    let mut sim = cablerobot::Simulation::new(
+        sc.params,
+        0.0,
+        &cablerobot::rotator::RotatorTrajectory::at(&sc.motion, 0.0),
+        &sc.targets,
+    )
+    .unwrap();
+    let (mut steps, mut floor) = (0u64, 0u64);
+    // (later in the reaching phase sgn drives the tensions to 1e6 N, with either method)
+    for _ in 0..40 {
+        let r = sim.step(0.01, &sc.motion, &sc.targets).unwrap();
+        steps += u64::from(r.substeps);
+        floor += u64::from(r.floor_steps);
+    }
+    println!("0.4 s with sgn: {steps} steps, {floor} at the floor");
+    assert!(floor > 0);
+    // at most one step per floor interval, plus the steps that end on the calls
+    assert!(steps <= (0.4 / cablerobot::sim::solver::MIN_STEP) as u64 + 80);
+    assert!((sim.time() - 0.4).abs() < 1e-12);
+}
+
+/// With the feasible allocation (whose warm start is controller state) every method continues
+/// bit for bit from a snapshot: the warm start and the step hint are saved and restored.
+#[test]
+fn every_method_continues_bit_for_bit_from_a_snapshot_with_the_feasible_allocation() {
+    for method in [Method::Rk4, Method::Bs32, Method::Dp54] {
+        let mut sc = Scenario::load("fixtures/sea-state-5.toml").expect("scenario");
+        sc.params.solver.method = method;
+        sc.params.control.allocation = cablerobot::params::AllocationMethod::Feasible;
+        let mut sim = cablerobot::Simulation::new(
+            sc.params,
+            0.0,
+            &cablerobot::rotator::RotatorTrajectory::at(&sc.motion, 0.0),
+            &sc.targets,
+        )
+        .unwrap();
+        for _ in 0..50 {
+            sim.step(0.01, &sc.motion, &sc.targets).unwrap();
+        }
+        let snap = sim.snapshot();
+        assert!(method == Method::Rk4 || snap.step_hint > 0.0);
+        let mut allocations = 0;
+        for _ in 0..50 {
+            allocations += sim
+                .step(0.01, &sc.motion, &sc.targets)
+                .unwrap()
+                .allocation_count;
+        }
+        let first = *sim.outputs();
+        sim.restore(&snap, &sc.motion, &sc.targets).unwrap();
+        for _ in 0..50 {
+            sim.step(0.01, &sc.motion, &sc.targets).unwrap();
+        }
+        let again = *sim.outputs();
+        println!("{method:?}: {allocations} feasible allocations in the second 0.5 s");
+        assert_eq!(first.x, again.x, "{method:?}");
+        assert_eq!(first.tension_cmd, again.tension_cmd, "{method:?}");
+    }
+}
