@@ -10,7 +10,7 @@ use cablerobot::params::{paper_set_point, AllocationMethod, Params};
 use cablerobot::rotator::{RotatorTrajectory, SinusoidalMotion};
 use cablerobot::runner::scenario::Scenario;
 use cablerobot::{Simulation, Targets};
-use common::{Fmu, Kind};
+use common::{Fmu, Kind, OK, WARNING};
 use std::os::raw::c_int;
 use std::path::Path;
 
