@@ -3,6 +3,8 @@
 
     scripts/ss5_study.py [--out DIR] [--stop 10800] [--jobs 2] [--allocation feasible|exact]
                          [--set NAME=VALUE ...] [--headings 0,45] [--seeds 1,2,3]
+                         [--keep-trajectory] [--spreader-spread F] [--effector-spread F]
+                         [--effector-mass KG]
 
 Writes one scenario file per case under DIR/cases/, runs `nice cablesim run` on it (`--jobs`
 at a time), keeps each run's summary.json (the trajectory is deleted: 3 h at 0.1 s is
@@ -11,6 +13,7 @@ Needs `cargo build --release --bin cablesim` first.
 """
 import argparse
 import concurrent.futures as cf
+import csv
 import json
 import math
 import os
@@ -47,11 +50,38 @@ seed = {seed}
 """
 
 
+# Table I: spreader points B_1..B_12 and end-effector pulley points C_1..C_6 (x, y in m; z = 0),
+# and the end-effector's mass (kg), inertia (kg m^2) and the default cable.tension_max (N).
+SPREADER_ANCHORS = [(1.0, 2.0), (-1.0, 2.0), (-1.0, 2.0), (0.0, -2.0), (0.0, -2.0), (1.0, 2.0),
+                    (-1.0, 2.0), (1.0, 2.0), (-1.0, 2.0), (1.0, -2.0), (1.0, 2.0), (-1.0, -2.0)]
+EFFECTOR_ANCHORS = [(1.03, 3.04), (-1.03, 3.04), (-1.03, -1.01), (-1.03, -1.01), (1.03, -1.01),
+                    (1.03, -1.01)]
+EFFECTOR_MASS, EFFECTOR_INERTIA, TENSION_MAX = 500.0, (1550.0, 180.0, 1727.0), 10000.0
+
+
+def lever_params(args):
+    """The --set pairs of the lever options: anchors spread in x and y about the body's origin
+    by a factor; an end-effector mass with its inertia and cable.tension_max scaled alike."""
+    p = []
+    for name, points, f in (("spreader", SPREADER_ANCHORS, args.spreader_spread),
+                            ("effector", EFFECTOR_ANCHORS, args.effector_spread)):
+        if f is not None:
+            for i, (x, y) in enumerate(points):
+                p += [(f"anchor.{name}[{i + 1}].x", x * f), (f"anchor.{name}[{i + 1}].y", y * f)]
+    if args.effector_mass is not None:
+        r = args.effector_mass / EFFECTOR_MASS
+        p.append(("effector.mass", args.effector_mass))
+        p += [(f"effector.inertia[{i + 1}]", v * r) for i, v in enumerate(EFFECTOR_INERTIA)]
+        p.append(("cable.tension_max", TENSION_MAX * r))
+    return p
+
+
 def run_case(out, heading, seed, args):
     name = f"ss5-h{heading:03d}-s{seed}-{args.allocation}"
     case_dir = out / "cases" / name
     case_dir.mkdir(parents=True, exist_ok=True)
-    extra = "".join(f'"{k}" = {v}\n' for k, v in (s.split("=", 1) for s in args.set))
+    pairs = lever_params(args) + [tuple(s.split("=", 1)) for s in args.set]
+    extra = "".join(f'"{k}" = {v}\n' for k, v in pairs)
     toml = case_dir / "scenario.toml"
     toml.write_text(SCENARIO.format(
         name=name, heading=heading, heading_rad=repr(math.radians(heading)), seed=seed,
@@ -59,7 +89,8 @@ def run_case(out, heading, seed, args):
         allocation_code=1 if args.allocation == "feasible" else 0, extra=extra))
     p = subprocess.run(["nice", "-n", "10", str(CABLESIM), "run", "--scenario", str(toml),
                         "--out", str(case_dir)], capture_output=True, text=True)
-    (case_dir / "trajectory.csv").unlink(missing_ok=True)
+    if not args.keep_trajectory:
+        (case_dir / "trajectory.csv").unlink(missing_ok=True)
     if p.returncode not in (0, 3):
         raise RuntimeError(f"{name}: cablesim exit {p.returncode}: {p.stderr}")
     s = json.loads((case_dir / "summary.json").read_text())
@@ -98,6 +129,14 @@ def main():
     ap.add_argument("--set", action="append", default=[], help="extra parameter NAME=VALUE")
     ap.add_argument("--headings", default="0,45,90,135,180")
     ap.add_argument("--seeds", default="1,2,3")
+    ap.add_argument("--spreader-spread", type=float, metavar="F",
+                    help="scale x and y of the spreader's twelve anchors (Table I) by F")
+    ap.add_argument("--effector-spread", type=float, metavar="F",
+                    help="scale x and y of the end-effector's six pulley points (Table I) by F")
+    ap.add_argument("--effector-mass", type=float, metavar="KG",
+                    help="end-effector mass; its inertia and cable.tension_max scale alike")
+    ap.add_argument("--keep-trajectory", action="store_true",
+                    help="keep each case's trajectory.csv (3 h at 0.1 s is hundreds of MB)")
     args = ap.parse_args()
     if not CABLESIM.exists():
         sys.exit(f"{CABLESIM} missing: run cargo build --release --bin cablesim")
@@ -113,11 +152,10 @@ def main():
             rows.append(r)
             print(json.dumps(r), flush=True)
     rows.sort(key=lambda r: (r["heading_deg"], r["seed"]))
-    keys = list(rows[0])
-    with open(out / "study.csv", "w") as f:
-        f.write(",".join(keys) + "\n")
-        for r in rows:
-            f.write(",".join(str(r[k]) for k in keys) + "\n")
+    with open(out / "study.csv", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))  # a loss reason holds commas
+        w.writeheader()
+        w.writerows(rows)
     with open(out / "study.md", "w") as f:
         f.write("| heading | seed | outcome | effector error max (mm) | spreader attitude max (deg) "
                 "| tension min-max (N) | least margin low / high (N) | allocation active (s) "
