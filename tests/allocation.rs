@@ -12,37 +12,12 @@ use cablerobot::plant::kinematics::{
 };
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
-// ---- counting allocator (only the thread under test counts) ----
+#[path = "counting/mod.rs"]
+mod counting;
 
-struct Counting;
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
-thread_local! {
-    static COUNTING: Cell<bool> = const { Cell::new(false) };
-}
-fn count() {
-    if COUNTING.with(Cell::get) {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-    }
-}
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        count();
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        count();
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
 #[global_allocator]
-static GLOBAL: Counting = Counting;
+static GLOBAL: counting::Counting = counting::Counting;
 
 // ---- the problem at the real geometry ----
 
@@ -508,24 +483,23 @@ fn allocating_tensions_allocates_no_memory() {
     let mut alloc = Allocator::new(s).unwrap();
     let mut nan = static_wrench();
     nan[3] = f64::NAN;
-    let before = ALLOCATIONS.load(Ordering::Relaxed);
-    COUNTING.with(|c| c.set(true));
-    let mut sum = 0.0;
-    let mut active = 0;
-    for _ in 0..10 {
-        for (c, (j, w)) in cases.iter().zip(exact.iter()) {
-            let a = alloc.allocate(&c.j, &c.w).unwrap();
-            let b = alloc.allocate(j, w).unwrap();
-            sum += a.tensions[0] + b.tensions[0];
-            active += a.active as usize + b.active as usize;
+    let (allocations, (sum, active)) = counting::allocations_during(|| {
+        let mut sum = 0.0;
+        let mut active = 0;
+        for _ in 0..10 {
+            for (c, (j, w)) in cases.iter().zip(exact.iter()) {
+                let a = alloc.allocate(&c.j, &c.w).unwrap();
+                let b = alloc.allocate(j, w).unwrap();
+                sum += a.tensions[0] + b.tensions[0];
+                active += a.active as usize + b.active as usize;
+            }
+            // the error path too
+            sum += alloc.allocate(&exact[0].0, &nan).is_err() as usize as f64;
         }
-        // the error path too
-        sum += alloc.allocate(&exact[0].0, &nan).is_err() as usize as f64;
-    }
-    COUNTING.with(|c| c.set(false));
-    let after = ALLOCATIONS.load(Ordering::Relaxed);
+        (sum, active)
+    });
     assert!(sum > 0.0 && active >= 500);
-    assert_eq!(after - before, 0, "heap allocations in 1010 allocations");
+    assert_eq!(allocations, 0, "heap allocations in 1010 allocations");
 }
 
 // ---- errors and the iteration cap ----

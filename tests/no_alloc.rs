@@ -4,42 +4,12 @@
 use cablerobot::params::{paper_set_point, AllocationMethod, Params};
 use cablerobot::rotator::{RotatorTrajectory, SinusoidalMotion, TaylorHold};
 use cablerobot::{Simulation, Targets};
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
-struct Counting;
-
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
-
-thread_local! {
-    /// Only the stepping thread counts: libtest's own thread prints and allocates while a test
-    /// runs, which made a global count flaky on a loaded machine.
-    static COUNTING: Cell<bool> = const { Cell::new(false) };
-}
-
-fn count() {
-    if COUNTING.with(Cell::get) {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-    }
-}
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        count();
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        count();
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
+#[path = "counting/mod.rs"]
+mod counting;
 
 #[global_allocator]
-static GLOBAL: Counting = Counting;
+static GLOBAL: counting::Counting = counting::Counting;
 
 #[test]
 fn stepping_allocates_nothing() {
@@ -62,22 +32,21 @@ fn stepping_allocates_nothing() {
         let targets = Targets::set_point(paper_set_point());
         let mut sim = Simulation::new(params, 0.0, &motion.at(0.0), &targets).unwrap();
         sim.step(1e-3, &motion, &targets).unwrap();
-        let before = ALLOCATIONS.load(Ordering::Relaxed);
-        COUNTING.with(|c| c.set(true));
-        let mut sum = 0.0;
-        let mut bound = 0;
-        for _ in 0..2000 {
-            // as the FMU does: a second-order hold of the sampled motion
-            let hold = TaylorHold {
-                t0: sim.time(),
-                sample: motion.at(sim.time()),
-            };
-            sim.step(1e-3, &hold, &targets).unwrap();
-            sum += sim.outputs().tension[3];
-            bound += sim.outputs().allocation_count;
-        }
-        COUNTING.with(|c| c.set(false));
-        let after = ALLOCATIONS.load(Ordering::Relaxed);
+        let (allocations, (sum, bound)) = counting::allocations_during(|| {
+            let mut sum = 0.0;
+            let mut bound = 0;
+            for _ in 0..2000 {
+                // as the FMU does: a second-order hold of the sampled motion
+                let hold = TaylorHold {
+                    t0: sim.time(),
+                    sample: motion.at(sim.time()),
+                };
+                sim.step(1e-3, &hold, &targets).unwrap();
+                sum += sim.outputs().tension[3];
+                bound += sim.outputs().allocation_count;
+            }
+            (sum, bound)
+        });
         assert!(sum > 0.0);
         assert_eq!(
             bound > 0,
@@ -85,7 +54,7 @@ fn stepping_allocates_nothing() {
             "the bounds bind in the binding case only"
         );
         assert_eq!(
-            after - before,
+            allocations,
             0,
             "allocations in 2000 steps with control.period = {period}, {allocation:?}, margin {margin}"
         );
@@ -147,20 +116,26 @@ fn the_fmu_step_path_allocates_nothing() {
             assert_eq!(inst.get_real(&outputs, y), Status::Ok);
         };
         step(0, &mut inst, &mut y);
-        let before = ALLOCATIONS.load(Ordering::Relaxed);
-        COUNTING.with(|c| c.set(true));
-        let mut sum = 0.0;
-        for k in 1..300 {
-            step(k, &mut inst, &mut y);
-            sum += y[3];
-        }
-        COUNTING.with(|c| c.set(false));
-        let after = ALLOCATIONS.load(Ordering::Relaxed);
+        let (allocations, sum) = counting::allocations_during(|| {
+            let mut sum = 0.0;
+            for k in 1..300 {
+                step(k, &mut inst, &mut y);
+                sum += y[3];
+            }
+            sum
+        });
         assert!(sum > 0.0);
         assert_eq!(
-            after - before,
-            0,
+            allocations, 0,
             "allocations in 300 FMU steps, solver.method = {method}, control.period = {period}"
         );
     }
+}
+
+#[test]
+fn the_counting_allocator_sees_an_allocation() {
+    // the zero counts above mean something only if a real allocation is counted
+    let (n, v) =
+        counting::allocations_during(|| std::hint::black_box(Vec::<f64>::with_capacity(8)));
+    assert!(n >= 1 && v.capacity() >= 8, "{n} allocations counted");
 }
