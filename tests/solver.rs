@@ -16,6 +16,17 @@ struct Diff {
 
 type Trace = Vec<([f64; 12], [f64; 3], [f64; 12])>;
 
+/// The scenario's simulation at t = 0.
+fn start(sc: &Scenario) -> cablerobot::Simulation {
+    cablerobot::Simulation::new(
+        sc.params,
+        0.0,
+        &cablerobot::rotator::RotatorTrajectory::at(&sc.motion, 0.0),
+        &sc.targets,
+    )
+    .unwrap()
+}
+
 fn run(name: &str, stop: f64, interval: f64, method: Method) -> Trace {
     let mut sc = Scenario::load(name).expect("scenario");
     sc.stop_time = stop;
@@ -115,13 +126,7 @@ fn the_adaptive_methods_take_fewer_evaluations_than_rk4() {
             sc.stop_time = 20.0;
             sc.output_interval = 0.01;
             sc.params.solver.method = method;
-            let mut sim = cablerobot::Simulation::new(
-                sc.params,
-                0.0,
-                &cablerobot::rotator::RotatorTrajectory::at(&sc.motion, 0.0),
-                &sc.targets,
-            )
-            .unwrap();
+            let mut sim = start(&sc);
             let (mut steps, mut rejected) = (0u64, 0u64);
             for _ in 0..2000 {
                 let r = sim.step(0.01, &sc.motion, &sc.targets).unwrap();
@@ -150,15 +155,7 @@ fn the_adaptive_methods_take_fewer_evaluations_than_rk4() {
 fn chopping_time_changes_the_result_only_within_the_tolerance() {
     let mut sc = Scenario::load("paper").expect("scenario");
     sc.params.solver.method = Method::Bs32;
-    let start = |_| {
-        cablerobot::Simulation::new(
-            sc.params,
-            0.0,
-            &cablerobot::rotator::RotatorTrajectory::at(&sc.motion, 0.0),
-            &sc.targets,
-        )
-        .unwrap()
-    };
+    let start = |_| start(&sc);
     let mut one = start(());
     one.step(2.0, &sc.motion, &sc.targets).unwrap();
     for h in [0.01, 0.001] {
@@ -181,13 +178,7 @@ fn sgn_switching_stops_at_the_floor_instead_of_hanging() {
     let mut sc = Scenario::load("paper").expect("scenario");
     sc.params.control.switching = cablerobot::params::Switching::Sign;
     sc.params.solver.method = Method::Bs32;
-    let mut sim = cablerobot::Simulation::new(
-        sc.params,
-        0.0,
-        &cablerobot::rotator::RotatorTrajectory::at(&sc.motion, 0.0),
-        &sc.targets,
-    )
-    .unwrap();
+    let mut sim = start(&sc);
     let (mut steps, mut floor) = (0u64, 0u64);
     // (later in the reaching phase sgn drives the tensions to 1e6 N, with either method)
     for _ in 0..40 {
@@ -210,13 +201,7 @@ fn every_method_continues_bit_for_bit_from_a_snapshot_with_the_feasible_allocati
         let mut sc = Scenario::load("fixtures/sea-state-5.toml").expect("scenario");
         sc.params.solver.method = method;
         sc.params.control.allocation = cablerobot::params::AllocationMethod::Feasible;
-        let mut sim = cablerobot::Simulation::new(
-            sc.params,
-            0.0,
-            &cablerobot::rotator::RotatorTrajectory::at(&sc.motion, 0.0),
-            &sc.targets,
-        )
-        .unwrap();
+        let mut sim = start(&sc);
         for _ in 0..50 {
             sim.step(0.01, &sc.motion, &sc.targets).unwrap();
         }

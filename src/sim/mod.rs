@@ -399,6 +399,33 @@ impl Simulation {
         Ok(cmd)
     }
 
+    /// The command of a control sample at time `t`, taken at the step's `start` frame. The first
+    /// sample of a call (`at_call_start`) uses the relative coordinates the outputs were
+    /// computed with, when they belong to this rotator motion.
+    fn sample_command(
+        &self,
+        state: &PlantState,
+        start: &(RotatorFrame, TargetSample),
+        at_call_start: bool,
+        t: f64,
+        ctl: &mut ControllerState,
+    ) -> Result<Command, StepError> {
+        let (rel, config) = if at_call_start && self.outputs.rotator == start.0.motion {
+            let o = &self.outputs;
+            (
+                RelativeState {
+                    x: o.x,
+                    x_dot: o.x_dot,
+                },
+                self.configuration,
+            )
+        } else {
+            state.relative_with_configuration(&start.0)
+        };
+        self.command(&rel, &config, &start.0, &start.1, ctl)
+            .map_err(|source| StepError::Geometry { time: t, source })
+    }
+
     /// The tension command in force at a stage: the held (or already known) command, or a
     /// fresh evaluation.
     #[inline]
@@ -492,22 +519,7 @@ impl Simulation {
             let end = frame_at(t_next)?;
             if period > 0.0 && t >= next_sample as f64 * period - 1e-9 * period {
                 // the first sample of a call is taken where the outputs were computed
-                let (rel, config) = if k == 0 && self.outputs.rotator == start.0.motion {
-                    let o = &self.outputs;
-                    (
-                        RelativeState {
-                            x: o.x,
-                            x_dot: o.x_dot,
-                        },
-                        self.configuration,
-                    )
-                } else {
-                    state.relative_with_configuration(&start.0)
-                };
-                let cmd = self
-                    .command(&rel, &config, &start.0, &start.1, &mut ctl)
-                    .map_err(|source| StepError::Geometry { time: t, source })?;
-                held = Some(cmd);
+                held = Some(self.sample_command(&state, &start, k == 0, t, &mut ctl)?);
                 next_sample = (t / period + 1e-9).floor() as u64 + 1;
             }
             // the held command is clipped once for the four stages
@@ -658,22 +670,7 @@ impl Simulation {
         while s < h {
             let t = time_at(s);
             if period > 0.0 && t >= next_sample as f64 * period - 1e-9 * period {
-                let (rel, config) = if s == 0.0 && self.outputs.rotator == start.0.motion {
-                    let o = &self.outputs;
-                    (
-                        RelativeState {
-                            x: o.x,
-                            x_dot: o.x_dot,
-                        },
-                        self.configuration,
-                    )
-                } else {
-                    state.relative_with_configuration(&start.0)
-                };
-                let cmd = self
-                    .command(&rel, &config, &start.0, &start.1, &mut ctl)
-                    .map_err(|source| StepError::Geometry { time: t, source })?;
-                held = Some(cmd);
+                held = Some(self.sample_command(&state, &start, s == 0.0, t, &mut ctl)?);
                 next_sample = (t / period + 1e-9).floor() as u64 + 1;
                 first = None;
             }
@@ -859,15 +856,7 @@ impl Simulation {
         let (cmd, relative) = match end_basis {
             Some((cmd, relative)) if period == 0.0 => {
                 ctl_out = ctl_end;
-                let rel = &relative.0;
-                if !(rel.x.iter().chain(rel.x_dot.iter()).all(|v| v.is_finite())
-                    && cmd.tension.iter().all(|v| v.is_finite()))
-                {
-                    return Err(StepError::NonFiniteState {
-                        time: t_end,
-                        what: "relative state or tension command",
-                    });
-                }
+                check_finite(&relative.0, &cmd, t_end)?;
                 (cmd, relative)
             }
             _ => {
@@ -914,15 +903,7 @@ impl Simulation {
                 .command(&relative.0, &relative.1, rotator, target, ctl)
                 .map_err(|source| StepError::Geometry { time: t, source })?,
         };
-        let rel = &relative.0;
-        if !(rel.x.iter().chain(rel.x_dot.iter()).all(|v| v.is_finite())
-            && cmd.tension.iter().all(|v| v.is_finite()))
-        {
-            return Err(StepError::NonFiniteState {
-                time: t,
-                what: "relative state or tension command",
-            });
-        }
+        check_finite(&relative.0, &cmd, t)?;
         Ok((cmd, relative))
     }
 
@@ -996,6 +977,20 @@ fn two_sum(a: f64, b: f64) -> (f64, f64) {
     let bb = s - a;
     let e = (a - (s - bb)) + (b - bb);
     (s, e)
+}
+
+/// The outputs' basis at `time` is finite: the relative state and the tension command.
+fn check_finite(rel: &RelativeState, cmd: &Command, time: f64) -> Result<(), StepError> {
+    if rel.x.iter().chain(rel.x_dot.iter()).all(|v| v.is_finite())
+        && cmd.tension.iter().all(|v| v.is_finite())
+    {
+        Ok(())
+    } else {
+        Err(StepError::NonFiniteState {
+            time,
+            what: "relative state or tension command",
+        })
+    }
 }
 
 fn check_rotator(r: &RotatorMotion, time: f64) -> Result<(), StepError> {
