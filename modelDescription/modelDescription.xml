@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TwoStageCableRobot" guid="{691799e1-3a7c-bdbf-1b3f-2bdd33b73b14}" description="NIST two-stage cable robot (spreader B and end-effector C hung by 12 cables from a rotator on a moving ship) with the paper&apos;s sliding-mode controller" version="0.1.0" generationTool="two-stage-cable-robot 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TwoStageCableRobot" guid="{44e82ce3-972e-ae4d-95a2-6801c3b3fc16}" description="NIST two-stage cable robot (spreader B and end-effector C hung by 12 cables from a rotator on a moving ship) with the paper&apos;s sliding-mode controller" version="0.1.0" generationTool="two-stage-cable-robot 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TwoStageCableRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -1036,8 +1036,8 @@
     <ScalarVariable name="cable.tension_max" valueReference="327" description="Highest tension a winch applies; commands above it are clipped and flagged saturated" causality="parameter" variability="fixed" initial="exact">
       <Real start="10000" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.method" valueReference="328" description="Integrator: 0 = fixed-step RK4 (steps of solver.step; default), 1 = Bogacki-Shampine 3(2) with error control (opt-in), 2 = Dormand-Prince 5(4) with error control" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0" min="0" max="2"/>
+    <ScalarVariable name="solver.method" valueReference="328" description="Integrator: 0 = fixed-step RK4 (steps of solver.step), 1 = Bogacki-Shampine 3(2) with error control (default), 2 = Dormand-Prince 5(4) with error control" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="0" max="2"/>
     </ScalarVariable>
     <ScalarVariable name="solver.tolerance" valueReference="329" description="Local error allowed per step of the error-controlled methods, on each component of the inertial state (m, m/s, quaternion, rad/s); the host&apos;s fmi2SetupExperiment tolerance replaces the default" causality="parameter" variability="fixed" initial="exact">
       <Real start="1e-6"/>

@@ -798,10 +798,14 @@ fn geometry_breakdown_is_a_discard_or_error_with_a_message() {
     for _ in 0..3000 {
         let s = f.do_step(t, 1e-3);
         if s == WARNING {
-            // a slack or saturation warning: the step is done
+            // a slack or saturation warning, or (losing control, faster than the error-controlled
+            // integrator's floor) steps at the floor: the step is done
             let m = f.messages().last().cloned().unwrap();
             assert_eq!(m.0, WARNING);
-            assert!(m.2.contains("slack") || m.2.contains("saturated"), "{m:?}");
+            assert!(
+                m.2.contains("slack") || m.2.contains("saturated") || m.2.contains("at the floor"),
+                "{m:?}"
+            );
         } else if s != OK {
             assert!(s == DISCARD || s == ERROR);
             assert!(!f.last_message().is_empty());

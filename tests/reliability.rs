@@ -62,11 +62,15 @@ fn drive_to(name: &str, targets: &[(&str, f64)], steps: usize, allocation: Optio
         }
         let s = f.heave_step(t, H);
         if s == WARNING {
-            // a completed step that warned: a cable went slack or saturated, or (feasible
-            // allocation) the end-effector's wrench could not be met
+            // a completed step that warned: a cable went slack or saturated, (feasible
+            // allocation) the end-effector's wrench could not be met, or (the loop losing
+            // control faster than the error-controlled integrator's floor) steps at the floor
             let m = f.last_message();
             assert!(
-                m.contains("slack") || m.contains("saturated") || m.contains("cannot be met"),
+                m.contains("slack")
+                    || m.contains("saturated")
+                    || m.contains("cannot be met")
+                    || m.contains("at the floor"),
                 "{m}"
             );
         } else if s != OK {

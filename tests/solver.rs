@@ -97,8 +97,8 @@ fn report(name: &str, stop: f64, method: Method, d: Diff) {
 
 #[test]
 fn the_adaptive_methods_match_rk4_on_the_paper_scenario() {
-    // the adaptive methods are opt-in: the fixed RK4 stays the default
-    assert_eq!(Params::default().solver.method, Method::Rk4);
+    // Bogacki-Shampine is the default; the fixed RK4 is one parameter away
+    assert_eq!(Params::default().solver.method, Method::Bs32);
     check("paper", 20.0);
 }
 
@@ -188,8 +188,10 @@ fn sgn_switching_stops_at_the_floor_instead_of_hanging() {
     }
     println!("0.4 s with sgn: {steps} steps, {floor} at the floor");
     assert!(floor > 0);
-    // at most one step per floor interval, plus the steps that end on the calls
-    assert!(steps <= (0.4 / cablerobot::sim::solver::MIN_STEP) as u64 + 80);
+    // at most one step per floor interval, two more per kink resolved below the floor (one
+    // per KINK_SPACING at most), plus the steps that end on the calls
+    use cablerobot::sim::solver::{KINK_SPACING, MIN_STEP};
+    assert!(steps <= (0.4 / MIN_STEP) as u64 + 2 * (0.4 / KINK_SPACING) as u64 + 80);
     assert!((sim.time() - 0.4).abs() < 1e-12);
 }
 

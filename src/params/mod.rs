@@ -142,10 +142,10 @@ pub struct CableLimits {
 /// The integrator of the closed loop (`solver.method`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Method {
-    /// Classical fixed-step RK4, steps of `solver.step` (1 ms when it is 0) (default).
-    #[default]
+    /// Classical fixed-step RK4, steps of `solver.step` (1 ms when it is 0).
     Rk4,
-    /// Bogacki-Shampine 3(2), error-controlled, first stage same as last (opt-in).
+    /// Bogacki-Shampine 3(2), error-controlled, first stage same as last (default).
+    #[default]
     Bs32,
     /// Dormand-Prince 5(4), error-controlled, first stage same as last.
     Dp54,

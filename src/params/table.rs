@@ -389,7 +389,7 @@ fn build() -> Vec<ParamRow> {
         |p, _, v| p.cable.tension_max = v,
     );
     rows.push(ParamRow {
-        meta: Meta::new("solver.method", "", "Integrator: 0 = fixed-step RK4 (steps of solver.step; default), 1 = Bogacki-Shampine 3(2) with error control (opt-in), 2 = Dormand-Prince 5(4) with error control").range(Some(0.0), Some(2.0)),
+        meta: Meta::new("solver.method", "", "Integrator: 0 = fixed-step RK4 (steps of solver.step), 1 = Bogacki-Shampine 3(2) with error control (default), 2 = Dormand-Prince 5(4) with error control").range(Some(0.0), Some(2.0)),
         index: 0,
         access: ParamAccess::Integer {
             get: |p, _| match p.solver.method {

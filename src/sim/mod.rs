@@ -1,13 +1,16 @@
 //! The closed loop: plant, controller and its integrator, which sub-steps any communication
 //! step.
 //!
-//! `solver.method` picks the integrator: the fixed-step RK4 by default, or one of the opt-in
-//! error-controlled pairs (Bogacki-Shampine 3(2) and Dormand-Prince 5(4), [`solver`]), which choose each step from an estimate of its local
+//! `solver.method` picks the integrator: one of the error-controlled pairs (Bogacki-Shampine
+//! 3(2), the default, and Dormand-Prince 5(4), [`solver`]), or the fixed-step RK4. The pairs
+//! choose each step from an estimate of its local
 //! error, the largest absolute error on any component of the inertial state (m, m/s,
 //! quaternion, rad/s) against `solver.tolerance`; steps end exactly on the end of each call (a
 //! communication point) and on each control sample, and the step size carries over from one
 //! call to the next. A step that the tolerance would shrink below [`solver::MIN_STEP`] is taken
-//! at that floor and counted ([`StepReport::floor_steps`]). The result depends on how a caller
+//! at that floor and counted ([`StepReport::floor_steps`]), unless its stages straddle a kink
+//! (the bounds that hold change within the step), which is resolved down to
+//! [`solver::KINK_STEP`] at most once per [`solver::KINK_SPACING`]. The result depends on how a caller
 //! chops time only within the tolerance.
 //!
 //! With `solver.method` = RK4, a call of length h takes n = ceil(h / solver.step) equal RK4
@@ -31,7 +34,9 @@ use crate::plant::kinematics::{Configuration, KinematicsError, Vector12, CABLES}
 use crate::plant::{CableLoads, Plant, PlantState, RelativeState, StateVector};
 use crate::rotator::{RotatorFrame, RotatorMotion, RotatorTrajectory};
 use nalgebra::Vector3;
-use solver::{step_factor, Tableau, BS32, DP54, INITIAL_STEP, MAX_STAGES, MIN_STEP};
+use solver::{
+    step_factor, Tableau, BS32, DP54, INITIAL_STEP, KINK_SPACING, KINK_STEP, MAX_STAGES, MIN_STEP,
+};
 use thiserror::Error;
 
 mod outputs;
@@ -194,6 +199,24 @@ fn clip(cmd: &Vector12, min: f64, max: f64) -> Clip {
         }
     }
     c
+}
+
+impl Clip {
+    /// Which bounds hold at this evaluation, as bits: the clipped cables (low, high) and the
+    /// bounds the feasible allocation held. Two evaluations with different patterns lie on
+    /// either side of a kink of the closed loop.
+    fn pattern(&self, a: &AllocationReport) -> u64 {
+        let mut bits = 0u64;
+        for i in 0..CABLES {
+            bits |= u64::from(self.slack[i]) << i;
+            bits |= u64::from(self.saturated[i]) << (CABLES + i);
+        }
+        if a.active {
+            bits |= u64::from(a.at_lower) << (2 * CABLES);
+            bits |= u64::from(a.at_upper) << (3 * CABLES);
+        }
+        bits
+    }
 }
 
 /// The closed-loop simulation.
@@ -617,6 +640,9 @@ impl Simulation {
             f64::INFINITY
         };
         let h_floor = MIN_STEP.min(h_max);
+        let kink_floor = KINK_STEP.min(h_floor);
+        // elapsed time from which a kink may again be resolved below the floor
+        let mut kinks_from = 0.0;
         // the worst case: every step at the floor
         let worst = ((h / h_floor) - 1e-9).ceil().max(1.0);
         if worst > MAX_SUBSTEPS {
@@ -655,6 +681,7 @@ impl Simulation {
         let mut start = frame_at(time_at(0.0))?;
         // the first stage at the start of the next step, when known
         let mut first: Option<StateVector> = None;
+        let mut first_pattern: Option<u64> = None;
         if period == 0.0 && self.outputs.rotator == start.0.motion && self.outputs.target == start.1
         {
             // the outputs were computed at this state, time and inputs
@@ -705,12 +732,16 @@ impl Simulation {
                         trial: &mut StepReport,
                         keep: bool,
                         ctl: &mut ControllerState|
-             -> Result<(StateVector, Option<EndBasis>), StepError> {
+             -> Result<(StateVector, Option<EndBasis>, u64), StepError> {
                 match sampled {
                     Some((c, a)) => {
                         trial.record(&c);
                         trial.record_allocation(&a);
-                        Ok((plant.derivative(y, &frame.0, &c.applied), None))
+                        Ok((
+                            plant.derivative(y, &frame.0, &c.applied),
+                            None,
+                            c.pattern(&a),
+                        ))
                     }
                     None => {
                         let relative = y.relative_with_configuration(&frame.0);
@@ -721,21 +752,36 @@ impl Simulation {
                         trial.record(&c);
                         trial.record_allocation(&cmd.allocation);
                         let d = plant.derivative(y, &frame.0, &c.applied);
-                        Ok((d, keep.then_some((cmd, relative))))
+                        let pattern = c.pattern(&cmd.allocation);
+                        Ok((d, keep.then_some((cmd, relative)), pattern))
                     }
                 }
             };
             let mut trial = StepReport::default();
             let mut trial_ctl = ctl;
+            // the bounds that hold at each evaluation: a kink lies inside the step when they
+            // differ (the first stage's are those the last step ended with, when known)
+            let mut patterns = (u64::MAX, 0u64);
+            let mut seen = |p: u64| patterns = (patterns.0 & p, patterns.1 | p);
             k[0] = match first {
-                Some(d) => d,
-                None => eval(&state, &start, t, &mut trial, false, &mut trial_ctl)?.0,
+                Some(d) => {
+                    if let Some(p) = first_pattern {
+                        seen(p);
+                    }
+                    d
+                }
+                None => {
+                    let (d, _, p) = eval(&state, &start, t, &mut trial, false, &mut trial_ctl)?;
+                    seen(p);
+                    d
+                }
             };
             let mut trial_ctl_end = trial_ctl;
             // the remaining stages; the frame at the step's end is evaluated once
             let mut end: Option<(RotatorFrame, TargetSample)> = None;
             let mut y_new = state;
             let mut basis = None;
+            let mut end_pattern = None;
             let mut failed: Option<StepError> = None;
             for i in 1..tab.stages {
                 let mut acc = k[0] * tab.a[i][0];
@@ -759,7 +805,7 @@ impl Simulation {
                     ts = time_at(s + tab.c[i] * try_dt);
                     // a middle stage's frame is used once
                     let f = frame_at(ts)?;
-                    let (d, _) = match eval(&y, &f, ts, &mut trial, false, &mut trial_ctl) {
+                    let (d, _, p) = match eval(&y, &f, ts, &mut trial, false, &mut trial_ctl) {
                         Ok(v) => v,
                         Err(e @ StepError::Geometry { .. }) => {
                             failed = Some(e);
@@ -768,6 +814,7 @@ impl Simulation {
                         Err(e) => return Err(e),
                     };
                     k[i] = d;
+                    seen(p);
                     continue;
                 }
                 if i == last {
@@ -777,10 +824,12 @@ impl Simulation {
                     trial_ctl_end = trial_ctl;
                 }
                 match eval(&y, frame, ts, &mut trial, i == last, &mut trial_ctl) {
-                    Ok((d, b)) => {
+                    Ok((d, b, p)) => {
                         k[i] = d;
+                        seen(p);
                         if i == last {
                             basis = b;
+                            end_pattern = Some(p);
                         }
                     }
                     Err(e @ StepError::Geometry { .. }) => {
@@ -810,7 +859,10 @@ impl Simulation {
                 }
                 err.amax() * try_dt / tol
             };
-            let at_floor = try_dt <= h_floor * (1.0 + 1e-12);
+            // below the floor only to resolve a kink (solver::KINK_STEP)
+            let kink = patterns.0 != patterns.1 && s >= kinks_from;
+            let floor = if kink { kink_floor } else { h_floor };
+            let at_floor = try_dt <= floor * (1.0 + 1e-12);
             if norm <= 1.0 || (at_floor && norm.is_finite()) {
                 if !y_new.is_finite() {
                     return Err(StepError::NonFiniteState {
@@ -823,6 +875,10 @@ impl Simulation {
                 }
                 report.merge(&trial);
                 report.substeps += 1;
+                if try_dt < h_floor * (1.0 - 1e-12) && s_new < bound {
+                    // a kink resolved below the floor
+                    kinks_from = s_new + KINK_SPACING;
+                }
                 let grown = try_dt * step_factor(tab, norm, true);
                 // a step cut short to end on a boundary does not shrink the next one
                 dt = if try_dt < planned && grown >= try_dt {
@@ -835,6 +891,7 @@ impl Simulation {
                 ctl = trial_ctl;
                 ctl_end = trial_ctl_end;
                 first = Some(k[last]);
+                first_pattern = end_pattern;
                 end_basis = basis;
                 start = end.expect("the last stage is at the step's end");
                 s = s_new;
@@ -847,7 +904,7 @@ impl Simulation {
                     }));
                 }
                 report.rejected += 1;
-                dt = (try_dt * step_factor(tab, norm, false)).max(h_floor);
+                dt = (try_dt * step_factor(tab, norm, false)).max(floor);
             }
         }
         let (t_end, t_end_lo) = two_sum(t_start, self.time_lo + h);

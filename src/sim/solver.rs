@@ -14,6 +14,22 @@ pub(crate) const MAX_STAGES: usize = 7;
 /// [`super::StepReport::floor_steps`] so that the caller can warn.
 pub const MIN_STEP: f64 = 1e-4;
 
+/// The smallest step taken to resolve a kink (s): a step at [`MIN_STEP`] whose stages do not
+/// all clip the same cables (a tension reaching `tension_min` or `tension_max`, or a bound of
+/// the feasible allocation starting or ceasing to bind) straddles a kink of the closed loop,
+/// where the acceleration's slope jumps. The error there scales with the step squared, so a
+/// few more halvings meet the tolerance; each kink costs about ten rejected steps. Only when
+/// the error stays above the tolerance at this size, or without a kink at [`MIN_STEP`] (`sgn`
+/// switching), is a step accepted at the floor and counted. Kinks are resolved below the floor
+/// at most once per [`KINK_SPACING`].
+pub const KINK_STEP: f64 = 1e-7;
+
+/// After a kink is resolved below [`MIN_STEP`], the next kink is taken at the floor until this
+/// much time has passed (s). When the bounds switch at every step (`sgn` switching, a loop that
+/// has lost control), the steps stay bounded: at most about five more per millisecond than at
+/// the floor alone.
+pub const KINK_SPACING: f64 = 1e-3;
+
 /// The first step tried when nothing is known yet (s): the fixed RK4 step.
 pub(crate) const INITIAL_STEP: f64 = 1e-3;
 
