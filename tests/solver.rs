@@ -227,3 +227,31 @@ fn every_method_continues_bit_for_bit_from_a_snapshot_with_the_feasible_allocati
         assert_eq!(first.tension_cmd, again.tension_cmd, "{method:?}");
     }
 }
+
+/// The paper's exact law with targets 40 m away: the commanded tensions clip, and each change
+/// of the clipped cables is a kink of the closed loop. BS 3(2) resolves the kinks below the
+/// 0.1 ms floor instead of accepting an error above the tolerance there: no step at the floor
+/// in the first 0.3 s (the loop loses control later, near 0.8 s, and the floor is reached then).
+#[test]
+fn clipping_kinks_are_resolved_below_the_floor() {
+    let mut sc = Scenario::load("paper").expect("scenario");
+    sc.params.solver.method = Method::Bs32;
+    sc.params.control.allocation = cablerobot::params::AllocationMethod::Exact;
+    let mut sim = start(&sc);
+    let mut far = sc.targets.sample.x;
+    far[0] += 40.0; // spreader x
+    far[6] += 40.0; // end-effector x
+    let targets = cablerobot::control::Targets::set_point(far);
+    let (mut clipped, mut rejected, mut floor, mut steps) = (0u64, 0u64, 0u64, 0u64);
+    for _ in 0..300 {
+        let r = sim.step(1e-3, &sc.motion, &targets).unwrap();
+        clipped += u64::from(r.slack_count + r.saturated_count);
+        rejected += u64::from(r.rejected);
+        floor += u64::from(r.floor_steps);
+        steps += u64::from(r.substeps);
+    }
+    println!("0.3 s at the edge: {steps} steps, {rejected} rejected, {clipped} clipped evaluations, {floor} at the floor");
+    assert!(clipped > 0, "the targets clip tensions");
+    assert!(rejected > 0, "the kinks cost rejected steps");
+    assert_eq!(floor, 0, "every kink resolved within the tolerance");
+}
