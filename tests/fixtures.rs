@@ -6,7 +6,6 @@
 //! The committed files must equal a fresh generation; `UPDATE_FIXTURES=1 cargo test --release
 //! --test fixtures` rewrites them.
 
-use cablerobot::params::Method;
 use cablerobot::rotator::RotatorTrajectory;
 use cablerobot::runner::scenario::{InputHold, Scenario};
 use std::path::Path;
@@ -33,8 +32,8 @@ const REF_COLUMNS: [&str; 16] = [
 
 fn generate() -> (String, String, String) {
     let mut s = Scenario::load("paper").unwrap();
-    // the committed references are the fixed 1 ms RK4's
-    s.params.solver.method = Method::Rk4;
+    // the committed references are the default integrator's (BS 3(2) at the default
+    // tolerance): what a host running the FMU with its defaults reproduces
     s.input_hold = InputHold::Taylor;
     s.output_interval = STEP;
     let names = cablerobot::runner::scenario::output_columns();
