@@ -4,7 +4,9 @@ The paper's 20 s scenario, the heave set as inputs (position, rate, acceleration
 communication point, the log off, median of 5 runs, for the error-controlled BS 3(2) and the
 fixed 1 ms RK4:
 
-- an FMU2Slave loop: set 3 inputs, fmi2DoStep, read 30 outputs per step;
+- an FMU2Slave loop: set 3 inputs, fmi2DoStep, read 30 outputs per step, through fmpy's
+  setReal/getReal (new ctypes arrays from lists at every call);
+- the same loop through `cablerobot_host.slave.RealIO` (the same FMI calls, arrays made once);
 - fmpy's simulate_fmu with the heave as an input table and every output recorded.
 
 Usage: python scripts/bench_fmpy.py [path/to/TwoStageCableRobot.fmu]
@@ -64,6 +66,25 @@ def slave_loop(method: int) -> float:
         s.close()
 
 
+def real_io_loop(method: int) -> float:
+    s = Slave(FMU, f"benchio{method}")
+    try:
+        fmu = s.fmu
+        fmu.setInteger([s.vr["solver.method"]], [method])
+        fmu.setBoolean([s.vr["log.enabled"]], [False])
+        fmu.enterInitializationMode()
+        fmu.exitInitializationMode()
+        io = s.real_io(INPUTS, OUTPUTS)
+        n = round(STOP / H)
+        t0 = time.perf_counter()
+        for k in range(n):
+            t = k * H
+            io.step(t, H, heave(t))
+        return time.perf_counter() - t0
+    finally:
+        s.close()
+
+
 def simulate(method: int) -> float:
     t = np.arange(0.0, STOP + H / 2, H)
     rows = [(ti, *heave(ti)) for ti in t]
@@ -85,6 +106,7 @@ def main() -> None:
           f"median of {RUNS} runs")
     for label, method in (("BS 3(2)", 1), ("fixed RK4 1 ms", 0)):
         for what, run in (("FMU2Slave loop, 3 in / 30 out", slave_loop),
+                          ("RealIO loop, 3 in / 30 out", real_io_loop),
                           ("simulate_fmu, all outputs", simulate)):
             wall = statistics.median(run(method) for _ in range(RUNS))
             print(f"  {label:15} {what:32}: {wall * 1e3:7.1f} ms, {STOP / wall:5.0f}x real time")

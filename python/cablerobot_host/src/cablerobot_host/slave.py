@@ -12,14 +12,15 @@ passes every other message to fmpy's own printer, as fmpy's default callbacks wo
 
 from __future__ import annotations
 
-from ctypes import byref
+from ctypes import Array, byref
 from pathlib import Path
 from typing import Sequence
 
 from fmpy import calloc, extract, free, read_model_description
 from fmpy.fmi1 import printLogMessage
 from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
-                       fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
+                       fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2Real, fmi2True,
+                       fmi2ValueReference)
 from fmpy.logging import addLoggerProxy
 
 # instance name (bytes, as the FMU passes it) -> the message list of the Slave that owns it
@@ -75,6 +76,10 @@ class Slave:
     def set(self, names: Sequence[str], values) -> None:
         self.fmu.setReal([self.vr[n] for n in names], list(values))
 
+    def real_io(self, inputs: Sequence[str], outputs: Sequence[str]) -> RealIO:
+        """A set-step-get cycle for these Real inputs and outputs, through arrays made once."""
+        return RealIO(self, inputs, outputs)
+
     def close(self) -> None:
         """Terminate and free the instance (once); later messages of the name go to fmpy."""
         if self._open:
@@ -92,3 +97,35 @@ class Slave:
             self.fmu.freeInstance()
         finally:
             _ROUTES.pop(self._key, None)
+
+
+class RealIO:
+    """fmi2SetReal, fmi2DoStep and fmi2GetReal for fixed lists of Real variables, through
+    ctypes arrays made once.
+
+    fmpy's ``setReal`` and ``getReal`` build new ctypes arrays from their lists at every call;
+    at 10 ms communication steps that costs more than the robot's own step
+    (``scripts/bench_fmpy.py``). This calls the same FMI functions through fmpy's FMU2Slave
+    (whose wrappers still check every status and raise on an error), with the value
+    references and the values in arrays reused from step to step."""
+
+    def __init__(self, slave: Slave, inputs: Sequence[str], outputs: Sequence[str]):
+        fmu = slave.fmu
+        self._c = fmu.component
+        self._set, self._do, self._get = fmu.fmi2SetReal, fmu.fmi2DoStep, fmu.fmi2GetReal
+        self._n_in, self._n_out = len(inputs), len(outputs)
+        self._vin = (fmi2ValueReference * self._n_in)(*[slave.vr[n] for n in inputs])
+        self._vout = (fmi2ValueReference * self._n_out)(*[slave.vr[n] for n in outputs])
+        self._x = (fmi2Real * self._n_in)()
+        #: the outputs after the last step, in the order given (overwritten by each step)
+        self.y: Array = (fmi2Real * self._n_out)()
+
+    def step(self, t: float, h: float, values: Sequence[float]) -> Array:
+        """Set the inputs to ``values``, step from ``t`` by ``h``, read the outputs into ``y``."""
+        if len(values) != self._n_in:
+            raise ValueError(f"{len(values)} input values for {self._n_in} inputs")
+        self._x[:] = values
+        self._set(self._c, self._vin, self._n_in, self._x)
+        self._do(self._c, t, h, fmi2True)
+        self._get(self._c, self._vout, self._n_out, self.y)
+        return self.y
