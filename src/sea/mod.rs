@@ -32,6 +32,7 @@
 mod motion;
 mod rao;
 mod spectrum;
+mod synthesis;
 
 pub use motion::{ShipMotion, WaveComponent};
 pub use rao::{Dof, ShipResponse};

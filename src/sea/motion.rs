@@ -1,11 +1,11 @@
 //! Ship motion: the sum of the wave components filtered by the RAOs, or prescribed sinusoids.
 
+use super::synthesis::{phase_at, Term, WaveSynthesis};
 use super::{check, Dof, SeaError, SeaState, ShipResponse, WaveSpectrum};
 use crate::rotator::{RotatorFrame, RotatorMotion, RotatorTrajectory, SinusoidalMotion};
 use nalgebra::{Complex, Vector3};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use wide::f64x4;
 
 /// `[sine.north.FIELD, sine.east.FIELD, ..., sine.yaw.FIELD]` as static strings: the names of
 /// the ShipMotion FMU's sinusoid parameters.
@@ -44,70 +44,6 @@ pub struct WaveComponent {
     pub pitch: Complex<f64>,
 }
 
-/// The components laid out four at a time for the synthesis: frequency, phase and the complex
-/// amplitudes of heave, roll and pitch, one lane per component (the last group padded with
-/// components of zero amplitude).
-#[derive(Debug, Clone, PartialEq, Default)]
-struct Lanes {
-    omega: Vec<[f64; 4]>,
-    phase: Vec<[f64; 4]>,
-    /// re and im of heave, roll, pitch.
-    amp: Vec<[[f64; 4]; 6]>,
-}
-
-impl Lanes {
-    fn new(components: &[WaveComponent]) -> Self {
-        let mut lanes = Self::default();
-        for group in components.chunks(4) {
-            let mut omega = [0.0; 4];
-            let mut phase = [0.0; 4];
-            let mut amp = [[0.0; 4]; 6];
-            for (j, c) in group.iter().enumerate() {
-                omega[j] = c.omega;
-                phase[j] = c.phase;
-                for (k, a) in [c.heave, c.roll, c.pitch].iter().enumerate() {
-                    amp[2 * k][j] = a.re;
-                    amp[2 * k + 1][j] = a.im;
-                }
-            }
-            lanes.omega.push(omega);
-            lanes.phase.push(phase);
-            lanes.amp.push(amp);
-        }
-        lanes
-    }
-
-    /// Heave, roll, pitch at `t` with their first and second derivatives: the sum of
-    /// Re[A_i e^{i theta_i}], theta_i = omega_i t + eps_i, with the sines and cosines of four
-    /// components at once (`wide`'s vectorised sin_cos, within a few ulp of the platform's).
-    fn sum(&self, t: f64) -> [[f64; 3]; 3] {
-        let tt = f64x4::splat(t);
-        let mut q = [f64x4::ZERO; 3];
-        let mut qd = [f64x4::ZERO; 3];
-        let mut qdd = [f64x4::ZERO; 3];
-        for ((omega, phase), amp) in self.omega.iter().zip(&self.phase).zip(&self.amp) {
-            let w = f64x4::from(*omega);
-            let (s, co) = (w * tt + f64x4::from(*phase)).sin_cos();
-            let w2 = w * w;
-            for k in 0..3 {
-                let re = f64x4::from(amp[2 * k]);
-                let im = f64x4::from(amp[2 * k + 1]);
-                let x = re * co - im * s;
-                q[k] += x;
-                qd[k] -= w * (re * s + im * co);
-                qdd[k] -= w2 * x;
-            }
-        }
-        let mut out = [[0.0; 3]; 3];
-        for k in 0..3 {
-            out[0][k] = q[k].reduce_add();
-            out[1][k] = qd[k].reduce_add();
-            out[2][k] = qdd[k].reduce_add();
-        }
-        out
-    }
-}
-
 #[derive(Debug, Clone, PartialEq)]
 enum Source {
     Waves {
@@ -115,7 +51,7 @@ enum Source {
         response: ShipResponse,
         spectrum: WaveSpectrum,
         components: Vec<WaveComponent>,
-        lanes: Lanes,
+        synthesis: WaveSynthesis,
     },
     Sinusoids(SinusoidalMotion),
 }
@@ -179,7 +115,7 @@ impl ShipMotion {
                 sea: sea.clone(),
                 response: response.clone(),
                 spectrum,
-                lanes: Lanes::new(&components),
+                synthesis: WaveSynthesis::new(&terms(&components)),
                 components,
             },
             point: Vector3::zeros(),
@@ -318,18 +254,26 @@ impl ShipMotion {
 
     /// The motion of the reference point at time `t` (s).
     ///
-    /// Waves: the components four at a time with vectorised sines and cosines; it agrees with
-    /// the plain sum [`Self::reference_at_direct`] to rounding (tests/sea.rs checks 1e-12 of
-    /// the motion's amplitude over 3 hours) and costs a fraction of it.
+    /// Waves: the sum is band-limited, so on fixed windows of time (a few seconds, aligned to
+    /// t = 0) a Chebyshev interpolant of degree 24 of each of the nine quantities (heave, roll,
+    /// pitch, their rates and accelerations), built once per window from the exact sum at its
+    /// Chebyshev points, reproduces it to rounding: it agrees with the plain sum
+    /// [`Self::reference_at_direct`] within 1e-12 of each quantity's largest magnitude over 3
+    /// hours (tests/sea.rs), costs a Clenshaw sum instead of the sines and cosines of every
+    /// component, and gives the same bits at `t` whatever times were evaluated before (the
+    /// last two windows are cached behind a lock, so the motion stays `Send + Sync`).
     pub fn reference_at(&self, t: f64) -> RotatorMotion {
         match &self.source {
             Source::Sinusoids(m) => m.at(t),
-            Source::Waves { lanes, .. } => wave_motion(lanes.sum(t)),
+            Source::Waves { synthesis, .. } => wave_motion(synthesis.at(t)),
         }
     }
 
     /// [`Self::reference_at`] summed component by component with the platform's sin_cos: the
-    /// reference the vectorised synthesis is checked against.
+    /// reference the fast synthesis is checked against. The phases omega_i t + eps_i are
+    /// reduced modulo 2 pi with the rounding error of the product kept, so they are right to a
+    /// few ulp of pi however long the record (in plain f64 they would be off by up to half an
+    /// ulp of omega t, 2e-12 rad after 3 hours at 1.5 rad/s, a few 1e-13 of the motion).
     pub fn reference_at_direct(&self, t: f64) -> RotatorMotion {
         match &self.source {
             Source::Sinusoids(m) => m.at(t),
@@ -337,7 +281,7 @@ impl ShipMotion {
                 // q(t) = Re[A e^{i theta}] = A.re cos(theta) - A.im sin(theta), theta = omega t + eps.
                 let mut q = [[0.0; 3]; 3];
                 for c in components {
-                    let (s, co) = (c.omega * t + c.phase).sin_cos();
+                    let (s, co) = phase_at(c.omega, t, c.phase).sin_cos();
                     for (k, a) in [c.heave, c.roll, c.pitch].iter().enumerate() {
                         let x = a.re * co - a.im * s;
                         q[0][k] += x;
@@ -368,6 +312,18 @@ impl ShipMotion {
         }
         m
     }
+}
+
+/// The components as the synthesis's terms (heave up, roll, pitch).
+fn terms(components: &[WaveComponent]) -> Vec<Term> {
+    components
+        .iter()
+        .map(|c| Term {
+            omega: c.omega,
+            phase: c.phase,
+            amplitude: [c.heave, c.roll, c.pitch],
+        })
+        .collect()
 }
 
 /// Heave (up), roll, pitch with their rates and accelerations as the reference point's motion.
