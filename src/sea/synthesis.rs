@@ -101,18 +101,18 @@ pub(crate) struct Term {
     pub amplitude: [Complex<f64>; 3],
 }
 
-/// The Chebyshev coefficients of one window: per coefficient, one vector per degree of
-/// freedom k holding (q_k, q_k', q_k'', 0). `index` is the window's k (NaN: empty).
+/// The Chebyshev coefficients of one window: per degree of freedom k, one vector per
+/// coefficient holding those of (q_k, q_k', q_k'', 0). `index` is the window's k (NaN: empty).
 #[derive(Clone, Copy)]
 struct Window {
     index: f64,
-    coefficients: [[f64x4; 3]; NODES],
+    coefficients: [[f64x4; NODES]; 3],
 }
 
 impl Window {
     const EMPTY: Self = Self {
         index: f64::NAN,
-        coefficients: [[f64x4::ZERO; 3]; NODES],
+        coefficients: [[f64x4::ZERO; NODES]; 3],
     };
 }
 
@@ -273,19 +273,17 @@ impl WaveSynthesis {
             })
         });
         let scale = f64x4::splat(2.0 / NODES as f64);
-        let mut coefficients = [[f64x4::ZERO; 3]; NODES];
-        for (n, c) in coefficients.iter_mut().enumerate() {
-            let row = &table[n];
-            for k in 0..3 {
+        let mut coefficients = [[f64x4::ZERO; NODES]; 3];
+        for (k, ck) in coefficients.iter_mut().enumerate() {
+            for (n, c) in ck.iter_mut().enumerate() {
+                let row = &table[n];
                 let mut s = f64x4::ZERO;
                 for (j, v) in values.iter().enumerate() {
                     s += v[k] * f64x4::splat(row[j]);
                 }
-                c[k] = s * scale;
+                *c = s * scale;
             }
-        }
-        for c in &mut coefficients[0] {
-            *c *= f64x4::splat(0.5);
+            ck[0] *= f64x4::splat(0.5);
         }
         Window {
             index,
@@ -356,26 +354,34 @@ pub(crate) fn phase_at(omega: f64, t: f64, phase: f64) -> f64 {
 }
 
 /// sum_n c_n T_n(x) by Clenshaw's recurrence, for the nine quantities at once.
-fn clenshaw(c: &[[f64x4; 3]; NODES], x: f64) -> Quantities {
-    let x = f64x4::splat(x);
-    let x2 = x + x;
-    let mut b1 = [f64x4::ZERO; 3];
-    let mut b2 = [f64x4::ZERO; 3];
-    for cn in c[1..].iter().rev() {
-        for k in 0..3 {
-            let b0 = cn[k] + x2 * b1[k] - b2[k];
-            b2[k] = b1[k];
-            b1[k] = b0;
-        }
-    }
+fn clenshaw(c: &[[f64x4; NODES]; 3], x: f64) -> Quantities {
     let mut out = [[0.0; 3]; 3];
-    for k in 0..3 {
-        let v = (c[0][k] + x * b1[k] - b2[k]).to_array();
+    for (k, c) in c.iter().enumerate() {
+        let v = clenshaw1(c, x).to_array();
         out[0][k] = v[0];
         out[1][k] = v[1];
         out[2][k] = v[2];
     }
     out
+}
+
+/// sum_n c_n T_n(x) for one vector of coefficients, two terms per turn (so that b_{n+1} and
+/// b_{n+2} trade places without a copy).
+#[inline(always)]
+fn clenshaw1(c: &[f64x4; NODES], x: f64) -> f64x4 {
+    const _: () = assert!(
+        DEGREE % 2 == 0,
+        "the loop takes the terms 1..=DEGREE in pairs"
+    );
+    let x = f64x4::splat(x);
+    let x2 = x + x;
+    // p = b_{n+1}, q = b_{n+2}
+    let (mut p, mut q) = (f64x4::ZERO, f64x4::ZERO);
+    for pair in c[1..].rchunks_exact(2) {
+        q = pair[1] + x2 * p - q;
+        p = pair[0] + x2 * q - p;
+    }
+    c[0] + x * p - q
 }
 
 #[cfg(test)]
