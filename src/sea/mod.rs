@@ -37,6 +37,7 @@ mod synthesis;
 pub use motion::{ShipMotion, WaveComponent};
 pub use rao::{Dof, ShipResponse};
 pub use spectrum::{dnv_jonswap_normalization, SeaState, Spectrum, WaveSpectrum};
+pub(crate) use synthesis::{Term, WaveSynthesis};
 
 use thiserror::Error;
 

@@ -3,7 +3,7 @@
 use super::{Coefficients, VesselError, VesselParams};
 use crate::euler::rotation_zyx;
 use crate::rotator::{RotatorFrame, RotatorMotion};
-use crate::sea::{Dof, SeaState, ShipMotion, ShipResponse};
+use crate::sea::{Dof, SeaState, ShipMotion, ShipResponse, Term, WaveSynthesis};
 use nalgebra::{Complex, Vector3};
 
 /// Length of [`Vessel::state`]: time, deviation x (6), its rate x' (6), the held load's force
@@ -75,15 +75,6 @@ impl CraneLoad {
     }
 }
 
-/// One wave component's steady-state response: complex amplitudes of down (m), roll and
-/// pitch (rad), as Re[A e^{i (omega t + phase)}].
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct WaveTerm {
-    omega: f64,
-    phase: f64,
-    amplitude: [Complex<f64>; 3],
-}
-
 /// Index of the wave-driven degrees of freedom (down, roll, pitch) in the six.
 const WAVE_DOFS: [usize; 3] = [2, 3, 4];
 
@@ -98,7 +89,9 @@ const WAVE_DOFS: [usize; 3] = [2, 3, 4];
 pub struct Vessel {
     params: VesselParams,
     coefficients: Coefficients,
-    waves: Vec<WaveTerm>,
+    /// The steady-state wave response of (down, roll, pitch): each wave component's complex
+    /// amplitudes, summed by the same fast synthesis as [`ShipMotion`].
+    waves: WaveSynthesis,
     time: f64,
     /// Deviation x from the wave motion (surge, sway, down, roll, pitch, yaw).
     x: [f64; 6],
@@ -131,7 +124,7 @@ impl Vessel {
         Ok(Self {
             params,
             coefficients,
-            waves: Vec::new(),
+            waves: WaveSynthesis::new(&[]),
             time: start_time,
             x: [0.0; 6],
             v: [0.0; 6],
@@ -160,7 +153,7 @@ impl Vessel {
             ..response.clone()
         };
         let c = &vessel.coefficients;
-        vessel.waves = ship
+        let terms: Vec<Term> = ship
             .components()
             .iter()
             .map(|w| {
@@ -179,13 +172,14 @@ impl Vessel {
                     );
                     excitation / impedance
                 });
-                WaveTerm {
+                Term {
                     omega: w.omega,
                     phase: w.phase,
                     amplitude,
                 }
             })
             .collect();
+        vessel.waves = WaveSynthesis::new(&terms);
         Ok(vessel)
     }
 
@@ -398,29 +392,14 @@ impl Vessel {
 
     /// Steady-state wave motion of (down, roll, pitch) at `t`: values, rates, accelerations.
     fn wave_motion(&self, t: f64) -> ([f64; 3], [f64; 3], [f64; 3]) {
-        let (mut q, mut qd, mut qdd) = ([0.0; 3], [0.0; 3], [0.0; 3]);
-        for w in &self.waves {
-            let (s, c) = (w.omega * t + w.phase).sin_cos();
-            for (k, a) in w.amplitude.iter().enumerate() {
-                let x = a.re * c - a.im * s;
-                q[k] += x;
-                qd[k] -= w.omega * (a.re * s + a.im * c);
-                qdd[k] -= w.omega * w.omega * x;
-            }
-        }
+        let [q, qd, qdd] = self.waves.at(t);
         (q, qd, qdd)
     }
 
     /// Roll and pitch of the wave motion at `t` (rad).
     fn wave_attitude(&self, t: f64) -> [f64; 2] {
-        let mut q = [0.0; 2];
-        for w in &self.waves {
-            let (s, c) = (w.omega * t + w.phase).sin_cos();
-            for (k, a) in w.amplitude[1..].iter().enumerate() {
-                q[k] += a.re * c - a.im * s;
-            }
-        }
-        q
+        let q = self.waves.at(t)[0];
+        [q[1], q[2]]
     }
 
     /// x'' of the deviation: (F_load - B x' - C x) / (M + A), the load's moment taken with
