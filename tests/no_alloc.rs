@@ -133,6 +133,39 @@ fn the_fmu_step_path_allocates_nothing() {
 }
 
 #[test]
+fn stepping_at_sea_allocates_nothing() {
+    // sea state 4 with BS 3(2) and 10 ms calls for 8 s, a vessel in the same waves: the wave
+    // synthesis builds its windows of time (under 3 s each) as it goes, in fixed storage
+    use cablerobot::params::Method;
+    use cablerobot::runner::scenario::Scenario;
+    use cablerobot::sea::{SeaState, ShipResponse};
+    use cablerobot::vessel::{CraneLoad, Vessel, VesselParams};
+    let mut s = Scenario::load("sea-state-4").unwrap();
+    s.params.solver.method = Method::Bs32;
+    let mut sim = Simulation::new(s.params.clone(), 0.0, &s.motion.at(0.0), &s.targets).unwrap();
+    let mut vessel = Vessel::in_waves(
+        VesselParams::default(),
+        &SeaState::sea_state_4(),
+        &ShipResponse::supply_vessel(),
+        0.0,
+    )
+    .unwrap();
+    let load = CraneLoad::weight(500.0);
+    let (allocations, sum) = counting::allocations_during(|| {
+        let mut sum = 0.0;
+        for k in 0..800 {
+            sim.step(0.01, &s.motion, &s.targets).unwrap();
+            vessel.step(k as f64 * 0.01, 0.01, &load).unwrap();
+            sum += sim.outputs().tension[3] + vessel.crane_motion().position.z;
+        }
+        sum
+    });
+    assert!(sum.is_finite() && sum != 0.0);
+    assert!((sim.time() - 8.0).abs() < 1e-9, "t = {}", sim.time());
+    assert_eq!(allocations, 0, "allocations in 8 s of sea state 4");
+}
+
+#[test]
 fn the_counting_allocator_sees_an_allocation() {
     // the zero counts above mean something only if a real allocation is counted
     let (n, v) =

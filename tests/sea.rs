@@ -471,10 +471,46 @@ fn bad_parameters_give_typed_errors_naming_the_value() {
     assert_eq!(calm.at(12.0), RotatorMotion::at_rest());
 }
 
+fn fields(m: &RotatorMotion) -> [Vector3<f64>; 6] {
+    [
+        m.position,
+        m.attitude,
+        m.velocity,
+        m.attitude_rate,
+        m.acceleration,
+        m.attitude_acc,
+    ]
+}
+
+/// Per field (position, attitude, their rates and accelerations), the largest difference of
+/// `fast` against `direct` and the largest magnitude of `direct` over `times`.
+fn compare(
+    times: impl Iterator<Item = f64>,
+    fast: impl Fn(f64) -> RotatorMotion,
+    direct: impl Fn(f64) -> RotatorMotion,
+) -> ([f64; 6], [f64; 6], usize) {
+    let mut diff = [0.0f64; 6];
+    let mut size = [0.0f64; 6];
+    let mut n = 0;
+    for t in times {
+        let (f, d) = (fields(&fast(t)), fields(&direct(t)));
+        for i in 0..6 {
+            diff[i] = diff[i].max((f[i] - d[i]).amax());
+            size[i] = size[i].max(d[i].amax());
+        }
+        n += 1;
+    }
+    (diff, size, n)
+}
+
 #[test]
-fn vectorised_synthesis_agrees_with_the_direct_sum_over_three_hours() {
-    // irregular times (as adaptive steps evaluate) across the whole record; each quantity's
-    // largest difference against its largest magnitude
+fn fast_synthesis_agrees_with_the_direct_sum_over_three_hours() {
+    // The fast path (Chebyshev interpolants on fixed windows of time, built from the exact
+    // sum) against the plain sum component by component, each quantity's largest difference
+    // against its largest magnitude: at irregular times going forward through the whole record
+    // (as adaptive steps evaluate), going backward, and at random times (each in a window of
+    // its own, so every evaluation builds its window afresh).
+    use rand::{Rng, SeedableRng};
     for (name, sea) in [
         ("sea state 4", SeaState::sea_state_4()),
         ("sea state 5, beam", {
@@ -484,40 +520,95 @@ fn vectorised_synthesis_agrees_with_the_direct_sum_over_three_hours() {
         }),
     ] {
         let ship = ShipMotion::new(&sea, &ShipResponse::supply_vessel()).unwrap();
-        let fields = |m: &RotatorMotion| {
-            [
-                m.position,
-                m.attitude,
-                m.velocity,
-                m.attitude_rate,
-                m.acceleration,
-                m.attitude_acc,
-            ]
-        };
-        let mut diff = [0.0f64; 6];
-        let mut size = [0.0f64; 6];
-        let mut t = 0.0;
-        let mut k = 0u64;
-        while t < RECORD {
-            let fast = fields(&ship.reference_at(t));
-            let direct = fields(&ship.reference_at_direct(t));
-            for i in 0..6 {
-                diff[i] = diff[i].max((fast[i] - direct[i]).amax());
-                size[i] = size[i].max(direct[i].amax());
-            }
-            k += 1;
-            t += 0.1 + 0.0173 * (k % 17) as f64;
-        }
-        let worst = (0..6).map(|i| diff[i] / size[i]).fold(0.0, f64::max);
-        eprintln!("{name}: largest difference {worst:e} of the largest magnitude");
-        for i in 0..6 {
-            assert!(size[i] > 0.0, "{name}: field {i} moves");
-            assert!(
-                diff[i] <= 1e-12 * size[i],
-                "{name}: field {i}: {:e} of {:e}",
-                diff[i],
-                size[i]
+        let forward = (0..).scan(0.0, |t, k: u64| {
+            *t += 0.1 + 0.0173 * (k % 17) as f64;
+            (*t < RECORD).then_some(*t)
+        });
+        let backward = (0..3000).map(|k| RECORD - 0.37 * k as f64 - 1e-3 * (k % 7) as f64);
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+        let random: Vec<f64> = (0..3000).map(|_| rng.random::<f64>() * RECORD).collect();
+        for (order, times) in [
+            (
+                "forward",
+                Box::new(forward) as Box<dyn Iterator<Item = f64>>,
+            ),
+            ("backward", Box::new(backward)),
+            ("random", Box::new(random.into_iter())),
+        ] {
+            let (diff, size, n) = compare(
+                times,
+                |t| ship.reference_at(t),
+                |t| ship.reference_at_direct(t),
             );
+            let worst = (0..6).map(|i| diff[i] / size[i]).fold(0.0, f64::max);
+            eprintln!("{name}, {order} ({n} times): largest difference {worst:.2e} of the largest magnitude");
+            assert!(n >= 3000, "{name}, {order}: {n} times");
+            for i in 0..6 {
+                assert!(size[i] > 0.0, "{name}: field {i} moves");
+                assert!(
+                    diff[i] <= 1e-12 * size[i],
+                    "{name}, {order}: field {i}: {:e} of {:e}",
+                    diff[i],
+                    size[i]
+                );
+            }
         }
     }
+}
+
+#[test]
+fn the_motion_at_a_time_does_not_depend_on_what_was_asked_before() {
+    // the same times in order, backwards and shuffled, on a used motion and on fresh copies:
+    // the same bits (a host's step sizes, a restored state or a restart change nothing)
+    use rand::seq::SliceRandom;
+    use rand::SeedableRng;
+    let ship = ShipMotion::new(&SeaState::sea_state_4(), &ShipResponse::supply_vessel())
+        .unwrap()
+        .with_point(Vector3::new(-20.0, -8.0, -15.0))
+        .unwrap();
+    let times: Vec<f64> = (0..2000).map(|k| 1e-3 * k as f64 * 7.3).collect();
+    let in_order: Vec<Vec<u64>> = times.iter().map(|&t| bits(&ship.at(t))).collect();
+    let mut shuffled: Vec<usize> = (0..times.len()).collect();
+    shuffled.shuffle(&mut rand_chacha::ChaCha8Rng::seed_from_u64(3));
+    let other = ship.clone();
+    for &i in &shuffled {
+        assert_eq!(bits(&other.at(times[i])), in_order[i], "t = {}", times[i]);
+    }
+    for &i in shuffled.iter().rev().take(50) {
+        let fresh = ShipMotion::new(&SeaState::sea_state_4(), &ShipResponse::supply_vessel())
+            .unwrap()
+            .with_point(Vector3::new(-20.0, -8.0, -15.0))
+            .unwrap();
+        assert_eq!(bits(&fresh.at(times[i])), in_order[i], "t = {}", times[i]);
+        assert_eq!(bits(&ship.at(times[i])), in_order[i], "t = {}", times[i]);
+    }
+    assert_eq!(ship, other, "the cache is not part of the value");
+}
+
+#[test]
+fn the_motion_can_be_shared_between_threads() {
+    fn shared<T: Send + Sync>(_: &T) {}
+    let ship = ShipMotion::new(&SeaState::sea_state_4(), &ShipResponse::supply_vessel()).unwrap();
+    shared(&ship);
+    // two threads evaluating one motion at interleaved times see what one thread sees
+    let times: Vec<f64> = (0..4000).map(|k| 0.011 * k as f64).collect();
+    let alone: Vec<Vec<u64>> = times.iter().map(|&t| bits(&ship.clone().at(t))).collect();
+    std::thread::scope(|s| {
+        let handles: Vec<_> = (0..2)
+            .map(|th| {
+                let (ship, times) = (&ship, &times);
+                s.spawn(move || {
+                    let idx: Vec<usize> = (0..times.len()).filter(|i| i % 2 == th).collect();
+                    idx.into_iter()
+                        .map(|i| (i, bits(&ship.at(times[i]))))
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        for h in handles {
+            for (i, b) in h.join().unwrap() {
+                assert_eq!(b, alone[i], "t = {}", times[i]);
+            }
+        }
+    });
 }
