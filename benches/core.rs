@@ -4,7 +4,8 @@
 //!
 //! - the paper's 20 s scenario and 20 s of sea state 4, outputs every 10 ms (cablesim's loop),
 //!   with the default error-controlled method, Dormand-Prince 5(4) and the fixed 1 ms RK4;
-//! - the paper's scenario with control sampled at 1 kHz, one call per 1 ms sample.
+//! - the paper's scenario with control sampled at 1 kHz, one call per 1 ms sample;
+//! - `waves`: the wave synthesis alone (ShipMotion at 1 kHz, fast and plain) and the Vessel.
 //!
 //! `make bench` (or `cargo bench --bench core`). `BENCH_MODE=KEY` runs one case (the keys are
 //! printed), `BENCH_QUICK=1` one short pass of 2 s (for instruction counting under valgrind,
@@ -54,6 +55,64 @@ fn per_step(steps: usize, allocation: AllocationMethod, margin: f64) -> f64 {
         sim.step(1e-3, &motion, &targets).expect("step");
     }
     start.elapsed().as_secs_f64() / steps as f64
+}
+
+/// The wave synthesis alone: sea state 4's ship motion evaluated every 1 ms for 20 s (as the
+/// ShipMotion FMU at 1 ms communication steps, or the robot at 1 kHz), fast against the plain
+/// sum; and the Vessel in the same waves, 20 s in steps of 10 ms under a steady load.
+fn waves(runs: usize) {
+    use cablerobot::sea::{SeaState, ShipMotion, ShipResponse};
+    use cablerobot::vessel::{CraneLoad, Vessel, VesselParams};
+    let (sea, rao) = (SeaState::sea_state_4(), ShipResponse::supply_vessel());
+    let ship = ShipMotion::new(&sea, &rao).expect("sea state 4");
+    let evaluations = 20_000;
+    println!("  waves, sea state 4 (200 components), one evaluation per 1 ms for 20 s:");
+    let each = |f: &dyn Fn(f64) -> f64| {
+        median(
+            (0..runs)
+                .map(|_| {
+                    let start = Instant::now();
+                    let mut sum = 0.0;
+                    for k in 0..evaluations {
+                        sum += f(k as f64 * 1e-3);
+                    }
+                    black_box(sum);
+                    start.elapsed().as_secs_f64() / evaluations as f64
+                })
+                .collect(),
+        )
+    };
+    let fast = each(&|t| ship.at(t).position.z);
+    let direct = each(&|t| ship.reference_at_direct(t).position.z);
+    println!(
+        "    ShipMotion::at, windowed Chebyshev: {:7.3} us per evaluation",
+        fast * 1e6
+    );
+    println!(
+        "    the plain sum (reference_at_direct): {:7.3} us per evaluation",
+        direct * 1e6
+    );
+    let steps = 2_000;
+    let vessel = median(
+        (0..runs)
+            .map(|_| {
+                let mut v =
+                    Vessel::in_waves(VesselParams::default(), &sea, &rao, 0.0).expect("vessel");
+                let load = CraneLoad::weight(500.0);
+                let start = Instant::now();
+                for k in 0..steps {
+                    v.step(k as f64 * 0.01, 0.01, &load).expect("step");
+                    black_box(v.crane_motion());
+                }
+                start.elapsed().as_secs_f64() / steps as f64
+            })
+            .collect(),
+    );
+    println!(
+        "    Vessel::step of 10 ms and crane_motion: {:7.3} us per step (real-time factor {:.0}x)",
+        vessel * 1e6,
+        0.01 / vessel
+    );
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -136,6 +195,9 @@ fn main() {
             wall * 1e3,
             stop / wall
         );
+    }
+    if mode.is_empty() || mode == "waves" {
+        waves(runs);
     }
     if !mode.is_empty() && mode != "allocation" {
         return;
