@@ -142,7 +142,7 @@ fn stepping_at_sea_allocates_nothing() {
     use cablerobot::vessel::{CraneLoad, Vessel, VesselParams};
     let mut s = Scenario::load("sea-state-4").unwrap();
     s.params.solver.method = Method::Bs32;
-    let mut sim = Simulation::new(s.params.clone(), 0.0, &s.motion.at(0.0), &s.targets).unwrap();
+    let mut sim = Simulation::new(s.params, 0.0, &s.motion.at(0.0), &s.targets).unwrap();
     let mut vessel = Vessel::in_waves(
         VesselParams::default(),
         &SeaState::sea_state_4(),

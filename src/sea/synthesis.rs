@@ -126,15 +126,16 @@ struct Cache {
 
 /// The cache behind a lock: the synthesis stays `Send + Sync`, an uncontended lock costs a
 /// few instructions, and what a thread finds in it never changes a value (a window's
-/// coefficients depend on its index alone).
-struct WindowCache(Mutex<Cache>);
+/// coefficients depend on its index alone). Boxed: 5 kB, allocated with the synthesis (and
+/// with each clone), never while evaluating.
+struct WindowCache(Box<Mutex<Cache>>);
 
 impl WindowCache {
     fn new() -> Self {
-        Self(Mutex::new(Cache {
+        Self(Box::new(Mutex::new(Cache {
             windows: [Window::EMPTY; 2],
             recent: 0,
-        }))
+        })))
     }
 }
 
@@ -370,7 +371,7 @@ fn clenshaw(c: &[[f64x4; NODES]; 3], x: f64) -> Quantities {
 #[inline(always)]
 fn clenshaw1(c: &[f64x4; NODES], x: f64) -> f64x4 {
     const _: () = assert!(
-        DEGREE % 2 == 0,
+        DEGREE.is_multiple_of(2),
         "the loop takes the terms 1..=DEGREE in pairs"
     );
     let x = f64x4::splat(x);
