@@ -18,6 +18,10 @@
 //!    pitch follow the wave slope). See [`ShipResponse`] for the formulas and values.
 //! 4. [`ShipMotion`] sums the components: pose, Euler rates and accelerations are exact
 //!    derivatives of the same sum, at any time, as a [`RotatorTrajectory`] for the robot.
+//!    The sum is band-limited, so it is evaluated from Chebyshev interpolants on fixed windows
+//!    of a few seconds, each built once from the exact sum at its Chebyshev points: equal to
+//!    the exact sum to rounding, at a small fraction of its cost, the value at t a function of
+//!    t alone ([`ShipMotion::reference_at`]).
 //!    It can also follow prescribed sinusoids, e.g. the paper's heave
 //!    ([`ShipMotion::paper_heave`]).
 //!
