@@ -158,13 +158,15 @@ impl std::fmt::Debug for WindowCache {
     }
 }
 
-/// cos(pi n (j + 1/2) / NODES) for n, j < NODES: T_n at the Chebyshev points.
+/// cos(pi n (j + 1/2) / NODES) for n, j < NODES: T_n at the Chebyshev points (with `wide`'s
+/// cos, as the sums, so the same on every platform).
 fn chebyshev_table() -> &'static [[f64; NODES]; NODES] {
     static TABLE: OnceLock<[[f64; NODES]; NODES]> = OnceLock::new();
     TABLE.get_or_init(|| {
         std::array::from_fn(|n| {
             std::array::from_fn(|j| {
-                (std::f64::consts::PI * n as f64 * (j as f64 + 0.5) / NODES as f64).cos()
+                let angle = std::f64::consts::PI * n as f64 * (j as f64 + 0.5) / NODES as f64;
+                f64x4::splat(angle).cos().to_array()[0]
             })
         })
     })
