@@ -841,6 +841,7 @@ impl<T: Send + Sync + 'static> UnloadCell<T> {
     }
 
     /// The value, built by `build` on the first call.
+    #[inline]
     pub fn get_or_init(&'static self, build: fn() -> T) -> &'static T {
         let p = self.value.load(Ordering::Acquire);
         if !p.is_null() {
@@ -848,6 +849,13 @@ impl<T: Send + Sync + 'static> UnloadCell<T> {
             // when no instance and no call of the library can hold a reference.
             return unsafe { &*p };
         }
+        self.init_slow(build)
+    }
+
+    /// The first build (out of line: every later call takes the test above).
+    #[cold]
+    #[inline(never)]
+    fn init_slow(&'static self, build: fn() -> T) -> &'static T {
         let _g = self.init.lock().unwrap_or_else(PoisonError::into_inner);
         let p = self.value.load(Ordering::Acquire);
         if !p.is_null() {

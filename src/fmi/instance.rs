@@ -578,11 +578,22 @@ impl Instance {
         drop(self);
     }
 
+    /// The variable `vr`, checked to be of type `ty` (the per-value check of every get and
+    /// set call: inlined, its refusal out of line).
+    #[inline]
     fn lookup(&mut self, func: &str, vr: u32, ty: VarType) -> Result<&'static Variable, Status> {
+        match self.info.table.get(vr) {
+            Some(v) if v.var_type == ty => Ok(v),
+            _ => Err(self.refuse_lookup(func, vr, ty)),
+        }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn refuse_lookup(&mut self, func: &str, vr: u32, ty: VarType) -> Status {
         let info = self.info;
         match info.table.get(vr) {
-            Some(v) if v.var_type == ty => Ok(v),
-            Some(v) => Err(self.refuse(
+            Some(v) => self.refuse(
                 func,
                 &format!(
                     "{} (value reference {vr}) is a {}, not a {}",
@@ -590,14 +601,14 @@ impl Instance {
                     v.var_type.name(),
                     ty.name()
                 ),
-            )),
-            None => Err(self.refuse(
+            ),
+            None => self.refuse(
                 func,
                 &format!(
                     "unknown value reference {vr} (this model has 0..{})",
                     info.table.len().saturating_sub(1)
                 ),
-            )),
+            ),
         }
     }
 

@@ -208,7 +208,8 @@ impl PlantState {
 
     /// True when every component is finite.
     pub fn is_finite(&self) -> bool {
-        self.x.iter().all(|v| v.is_finite())
+        // x * 0 is 0 for a finite x and NaN otherwise: one branch-free pass
+        self.x.iter().fold(0.0, |z, v| z + v * 0.0) == 0.0
     }
 
     /// The paper's relative coordinates x, x_dot (in A).

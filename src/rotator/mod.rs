@@ -53,16 +53,20 @@ impl RotatorMotion {
     /// True when every component is finite.
     #[inline]
     pub fn is_finite(&self) -> bool {
-        [
+        // x * 0 is 0 for a finite x and NaN for an infinite or NaN one: the sum is 0 exactly
+        // when every component is finite (one branch-free pass)
+        let mut z = 0.0;
+        for v in [
             &self.position,
             &self.attitude,
             &self.velocity,
             &self.attitude_rate,
             &self.acceleration,
             &self.attitude_acc,
-        ]
-        .iter()
-        .all(|v| v.iter().all(|x| x.is_finite()))
+        ] {
+            z += v.x * 0.0 + v.y * 0.0 + v.z * 0.0;
+        }
+        z == 0.0
     }
 
     /// The motion a time `tau` later, extrapolated with constant second derivatives: the

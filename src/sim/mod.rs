@@ -524,7 +524,7 @@ impl Simulation {
             }
             // the held command is clipped once for the four stages
             let sampled = if period > 0.0 {
-                held.map(|c| (self.clip(&c.tension), c.allocation))
+                held.as_ref().map(|c| (self.clip(&c.tension), c.allocation))
             } else {
                 None
             };

@@ -120,25 +120,29 @@ impl CableRobot {
     fn rotator_motion(&self, history: &History) -> RotatorMotion {
         let mut pose = [0.0; 6];
         pose.copy_from_slice(&self.rotator_in[..6]);
-        let window = self.settings.window;
-        let (est_v, est_a) = estimate_window(history.points(), window);
         let mode = DerivativeSource::from_i32(self.settings.derivatives);
+        let source = |j: usize| match mode {
+            DerivativeSource::Auto => {
+                if self.rotator_set[6 + j] || self.rotator_set[12 + j] {
+                    DerivativeSource::Inputs
+                } else if self.input_der_set[j] {
+                    DerivativeSource::InputDerivatives
+                } else {
+                    DerivativeSource::History
+                }
+            }
+            m => m,
+        };
+        // the estimate from the history only when an axis takes it
+        let (est_v, est_a) = if (0..6).any(|j| source(j) == DerivativeSource::History) {
+            estimate_window(history.points(), self.settings.window)
+        } else {
+            ([0.0; 6], [0.0; 6])
+        };
         let mut rate = [0.0; 6];
         let mut acc = [0.0; 6];
         for j in 0..6 {
-            let src = match mode {
-                DerivativeSource::Auto => {
-                    if self.rotator_set[6 + j] || self.rotator_set[12 + j] {
-                        DerivativeSource::Inputs
-                    } else if self.input_der_set[j] {
-                        DerivativeSource::InputDerivatives
-                    } else {
-                        DerivativeSource::History
-                    }
-                }
-                m => m,
-            };
-            (rate[j], acc[j]) = match src {
+            (rate[j], acc[j]) = match source(j) {
                 DerivativeSource::Inputs => (self.rotator_in[6 + j], self.rotator_in[12 + j]),
                 DerivativeSource::InputDerivatives => (self.input_der[j], self.input_der[6 + j]),
                 DerivativeSource::History | DerivativeSource::Auto => (est_v[j], est_a[j]),
@@ -265,10 +269,11 @@ impl CableRobot {
     /// A logStatusWarning when a cable goes slack or saturates (a transition from the previous
     /// step), so that a lost tension is never silent; the first [`CLIP_WARNINGS`] transitions
     /// are reported, then one note says that the rest are only in the outputs.
-    fn warn_clipping(&mut self, report: &StepReport, o: &Outputs, log: &mut dyn MessageSink) {
-        if self.clip_warnings > CLIP_WARNINGS {
+    fn warn_clipping(&mut self, report: &StepReport, log: &mut dyn MessageSink) {
+        if self.clip_warnings > CLIP_WARNINGS || !report.clipped() {
             return;
         }
+        let o = self.outputs.as_ref().expect("set by the step");
         let limits = &self.params.cable;
         let mut parts = Vec::new();
         for i in 0..12 {
@@ -312,7 +317,7 @@ impl CableRobot {
     /// [`EFFECTOR_RESIDUAL_WARNING`] at an evaluation of the step) with the feasible
     /// allocation: the time, the cables held at their bounds and the residual; that step
     /// returns fmi2Warning. One per episode, not per step.
-    fn warn_allocation(&mut self, report: &StepReport, o: &Outputs, log: &mut dyn MessageSink) {
+    fn warn_allocation(&mut self, report: &StepReport, log: &mut dyn MessageSink) {
         let unmet = |r: &StepReport| r.effector_residual.0 > EFFECTOR_RESIDUAL_WARNING;
         // with the exact allocation the slack and saturation warnings say it
         let feasible = self.params.control.allocation == AllocationMethod::Feasible;
@@ -320,6 +325,7 @@ impl CableRobot {
         if !self.allocation_warned {
             return;
         }
+        let o = self.outputs.as_ref().expect("set by the step");
         let cables = |mask: u16| -> String {
             let v: Vec<String> = (0..12)
                 .filter(|i| mask & (1 << i) != 0)
@@ -442,6 +448,21 @@ impl Model for CableRobot {
         Ok(())
     }
 
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), ModelError> {
+        // the inputs a host sets at every step, straight into their arrays (what
+        // `write_value` does with a Real for these slots)
+        match tables().slots.get(vr as usize) {
+            Some(&Slot::Rotator(i)) => {
+                self.rotator_in[i] = value;
+                self.rotator_set[i] = true;
+            }
+            Some(&Slot::Target(i)) => self.targets_in[i] = value,
+            _ => return self.write_value(vr, Value::Real(value)),
+        }
+        self.invalidate();
+        Ok(())
+    }
+
     fn set_input_derivative(&mut self, vr: u32, order: u32, value: f64) -> Result<(), ModelError> {
         match (Self::slot(vr)?, order) {
             (Slot::Rotator(i), 1 | 2) if i < 6 => {
@@ -544,7 +565,8 @@ impl Model for CableRobot {
         let hold = TaylorHold { t0: t, sample: rot };
         let sim = self.sim.as_mut().ok_or(ModelError::NotInitialized)?;
         let report = sim.step(h, &hold, &targets).map_err(step_error)?;
-        let outputs = *sim.outputs();
+        // one copy of the outputs (they are large)
+        let outputs = self.outputs.insert(*sim.outputs());
         if report.floor_steps > 0 && self.report.floor_steps == 0 {
             log.message(
                 Category::Warning,
@@ -557,9 +579,8 @@ impl Model for CableRobot {
                 ),
             );
         }
-        self.warn_clipping(&report, &outputs, log);
-        self.warn_allocation(&report, &outputs, log);
-        self.outputs = Some(outputs);
+        self.warn_clipping(&report, log);
+        self.warn_allocation(&report, log);
         self.report = report;
         self.log_outputs(log);
         Ok(())
