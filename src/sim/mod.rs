@@ -511,15 +511,28 @@ impl Simulation {
             check_rotator(&r, t)?;
             Ok((RotatorFrame::new(&r), targets.at(t)))
         };
-        let mut start = frame_at(time_at(0))?;
+        // the frames (rotator and targets) at a step's start, middle and end, written in place
+        // (they are large enough for copies to show in a step's cost); `e` and `b` swap roles
+        // from one step to the next, the end of one being the start of the next
+        let set_frame = |f: &mut (RotatorFrame, TargetSample), t: f64| -> Result<(), StepError> {
+            let r = rotator.at(t);
+            check_rotator(&r, t)?;
+            f.0 = RotatorFrame::new(&r);
+            f.1 = targets.at(t);
+            Ok(())
+        };
+        let first = frame_at(time_at(0))?;
+        let mut frames = [first, first, first];
+        let (mut b, mut e) = (0, 2);
         for k in 0..n {
             let t = time_at(k);
             let t_next = time_at(k + 1);
-            let mid = frame_at(t + 0.5 * dt)?;
-            let end = frame_at(t_next)?;
+            set_frame(&mut frames[1], t + 0.5 * dt)?;
+            set_frame(&mut frames[e], t_next)?;
+            let [start, mid, end] = [&frames[b], &frames[1], &frames[e]];
             if period > 0.0 && t >= next_sample as f64 * period - 1e-9 * period {
                 // the first sample of a call is taken where the outputs were computed
-                held = Some(self.sample_command(&state, &start, k == 0, t, &mut ctl)?);
+                held = Some(self.sample_command(&state, start, k == 0, t, &mut ctl)?);
                 next_sample = (t / period + 1e-9).floor() as u64 + 1;
             }
             // the held command is clipped once for the four stages
@@ -536,12 +549,16 @@ impl Simulation {
                          report: &mut StepReport,
                          ctl: &mut ControllerState|
              -> Result<StateVector, StepError> {
-                let (c, a) = match sampled {
-                    Some(c) => c,
-                    None => self.stage_tension(known, s, frame, target, ts, ctl)?,
+                let fresh;
+                let (c, a) = match &sampled {
+                    Some((c, a)) => (c, a),
+                    None => {
+                        fresh = self.stage_tension(known, s, frame, target, ts, ctl)?;
+                        (&fresh.0, &fresh.1)
+                    }
                 };
-                report.record(&c);
-                report.record_allocation(&a);
+                report.record(c);
+                report.record_allocation(a);
                 Ok(plant.derivative(s, frame, &c.applied))
             };
             // continuous control: the first stage of a call is the state, time and inputs the
@@ -551,19 +568,19 @@ impl Simulation {
                 && self.outputs.rotator == start.0.motion
                 && self.outputs.target == start.1)
                 .then_some(&self.last);
-            let k1 = stage(&state, &start, t, known, &mut report, &mut ctl)?;
+            let k1 = stage(&state, start, t, known, &mut report, &mut ctl)?;
             let s2 = PlantState {
                 x: state.x + k1 * (0.5 * dt),
             };
-            let k2 = stage(&s2, &mid, t + 0.5 * dt, None, &mut report, &mut ctl)?;
+            let k2 = stage(&s2, mid, t + 0.5 * dt, None, &mut report, &mut ctl)?;
             let s3 = PlantState {
                 x: state.x + k2 * (0.5 * dt),
             };
-            let k3 = stage(&s3, &mid, t + 0.5 * dt, None, &mut report, &mut ctl)?;
+            let k3 = stage(&s3, mid, t + 0.5 * dt, None, &mut report, &mut ctl)?;
             let s4 = PlantState {
                 x: state.x + k3 * dt,
             };
-            let k4 = stage(&s4, &end, t_next, None, &mut report, &mut ctl)?;
+            let k4 = stage(&s4, end, t_next, None, &mut report, &mut ctl)?;
             state.x += (k1 + (k2 + k3) * 2.0 + k4) * (dt / 6.0);
             state.normalize();
             if !state.is_finite() {
@@ -573,8 +590,9 @@ impl Simulation {
                 });
             }
             report.substeps += 1;
-            start = end;
+            (b, e) = (e, b);
         }
+        let start = &frames[b];
         let (t_end, t_end_lo) = two_sum(t_start, self.time_lo + h);
         // the last stage's inputs serve the outputs when n dt rounds to h
         let exact_end;
