@@ -30,7 +30,7 @@ use crate::params::{Method, ParamError, Params, RK4_DEFAULT_STEP};
 use crate::plant::kinematics::{Configuration, KinematicsError, Vector12, CABLES};
 use crate::plant::{CableLoads, Plant, PlantState, RelativeState, StateVector};
 use crate::rotator::{RotatorFrame, RotatorMotion, RotatorTrajectory};
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 use solver::{step_factor, Tableau, BS32, DP54, INITIAL_STEP, MAX_STAGES, MIN_STEP};
 use thiserror::Error;
 
@@ -521,8 +521,8 @@ impl Simulation {
             f.1 = targets.at(t);
             Ok(())
         };
-        let first = frame_at(time_at(0))?;
-        let mut frames = [first, first, first];
+        let mut frames = [blank_frame(), blank_frame(), blank_frame()];
+        set_frame(&mut frames[0], time_at(0))?;
         let (mut b, mut e) = (0, 2);
         for k in 0..n {
             let t = time_at(k);
@@ -983,6 +983,23 @@ fn blank_command() -> Command {
         error: Vector12::zeros(),
         allocation: AllocationReport::default(),
     }
+}
+
+/// A frame of zeros, overwritten before use (cheaper to make than a copy of a real one).
+fn blank_frame() -> (RotatorFrame, TargetSample) {
+    (
+        RotatorFrame {
+            motion: RotatorMotion::default(),
+            rotation: Matrix3::zeros(),
+            omega: Vector3::zeros(),
+            alpha: Vector3::zeros(),
+        },
+        TargetSample {
+            x: Vector12::zeros(),
+            v: Vector12::zeros(),
+            a: Vector12::zeros(),
+        },
+    )
 }
 
 /// The command and the relative coordinates (with their rotations) at a step's end: the
