@@ -292,6 +292,8 @@ pub enum SetPhase {
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct VariableTable {
     vars: Vec<Variable>,
+    /// The names so far (the duplicate check of `add` without a pass over the table).
+    names: std::collections::HashSet<String>,
 }
 
 impl VariableTable {
@@ -304,7 +306,7 @@ impl VariableTable {
     /// Panics on a duplicate name (a programming error caught by every test).
     pub fn add(&mut self, mut v: Variable) -> u32 {
         assert!(
-            self.vars.iter().all(|w| w.name != v.name),
+            self.names.insert(v.name.clone()),
             "duplicate variable {}",
             v.name
         );
