@@ -563,10 +563,7 @@ impl Model for CableRobot {
         let rot = self.rotator_motion(&self.history);
         let targets = self.targets_at(t);
         let hold = TaylorHold { t0: t, sample: rot };
-        let sim = self
-            .sim
-            .as_mut()
-            .ok_or_else(|| ModelError::NotInitialized)?;
+        let sim = self.sim.as_mut().ok_or(ModelError::NotInitialized)?;
         let report = sim.step(h, &hold, &targets).map_err(step_error)?;
         // one copy of the outputs (they are large)
         let outputs = self.outputs.insert(*sim.outputs());
