@@ -33,7 +33,7 @@ use crate::params::{Method, ParamError, Params, RK4_DEFAULT_STEP};
 use crate::plant::kinematics::{Configuration, KinematicsError, Vector12, CABLES};
 use crate::plant::{CableLoads, Plant, PlantState, RelativeState, StateVector};
 use crate::rotator::{RotatorFrame, RotatorMotion, RotatorTrajectory};
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 use solver::{
     step_factor, Tableau, BS32, DP54, INITIAL_STEP, KINK_SPACING, KINK_STEP, MAX_STAGES, MIN_STEP,
 };
@@ -534,20 +534,33 @@ impl Simulation {
             check_rotator(&r, t)?;
             Ok((RotatorFrame::new(&r), targets.at(t)))
         };
-        let mut start = frame_at(time_at(0))?;
+        // the frames (rotator and targets) at a step's start, middle and end, written in place
+        // (they are large enough for copies to show in a step's cost); `e` and `b` swap roles
+        // from one step to the next, the end of one being the start of the next
+        let set_frame = |f: &mut (RotatorFrame, TargetSample), t: f64| -> Result<(), StepError> {
+            let r = rotator.at(t);
+            check_rotator(&r, t)?;
+            f.0 = RotatorFrame::new(&r);
+            f.1 = targets.at(t);
+            Ok(())
+        };
+        let mut frames = [blank_frame(), blank_frame(), blank_frame()];
+        set_frame(&mut frames[0], time_at(0))?;
+        let (mut b, mut e) = (0, 2);
         for k in 0..n {
             let t = time_at(k);
             let t_next = time_at(k + 1);
-            let mid = frame_at(t + 0.5 * dt)?;
-            let end = frame_at(t_next)?;
+            set_frame(&mut frames[1], t + 0.5 * dt)?;
+            set_frame(&mut frames[e], t_next)?;
+            let [start, mid, end] = [&frames[b], &frames[1], &frames[e]];
             if period > 0.0 && t >= next_sample as f64 * period - 1e-9 * period {
                 // the first sample of a call is taken where the outputs were computed
-                held = Some(self.sample_command(&state, &start, k == 0, t, &mut ctl)?);
+                held = Some(self.sample_command(&state, start, k == 0, t, &mut ctl)?);
                 next_sample = (t / period + 1e-9).floor() as u64 + 1;
             }
             // the held command is clipped once for the four stages
             let sampled = if period > 0.0 {
-                held.map(|c| (self.clip(&c.tension), c.allocation))
+                held.as_ref().map(|c| (self.clip(&c.tension), c.allocation))
             } else {
                 None
             };
@@ -559,12 +572,16 @@ impl Simulation {
                          report: &mut StepReport,
                          ctl: &mut ControllerState|
              -> Result<StateVector, StepError> {
-                let (c, a) = match sampled {
-                    Some(c) => c,
-                    None => self.stage_tension(known, s, frame, target, ts, ctl)?,
+                let fresh;
+                let (c, a) = match &sampled {
+                    Some((c, a)) => (c, a),
+                    None => {
+                        fresh = self.stage_tension(known, s, frame, target, ts, ctl)?;
+                        (&fresh.0, &fresh.1)
+                    }
                 };
-                report.record(&c);
-                report.record_allocation(&a);
+                report.record(c);
+                report.record_allocation(a);
                 Ok(plant.derivative(s, frame, &c.applied))
             };
             // continuous control: the first stage of a call is the state, time and inputs the
@@ -574,19 +591,19 @@ impl Simulation {
                 && self.outputs.rotator == start.0.motion
                 && self.outputs.target == start.1)
                 .then_some(&self.last);
-            let k1 = stage(&state, &start, t, known, &mut report, &mut ctl)?;
+            let k1 = stage(&state, start, t, known, &mut report, &mut ctl)?;
             let s2 = PlantState {
                 x: state.x + k1 * (0.5 * dt),
             };
-            let k2 = stage(&s2, &mid, t + 0.5 * dt, None, &mut report, &mut ctl)?;
+            let k2 = stage(&s2, mid, t + 0.5 * dt, None, &mut report, &mut ctl)?;
             let s3 = PlantState {
                 x: state.x + k2 * (0.5 * dt),
             };
-            let k3 = stage(&s3, &mid, t + 0.5 * dt, None, &mut report, &mut ctl)?;
+            let k3 = stage(&s3, mid, t + 0.5 * dt, None, &mut report, &mut ctl)?;
             let s4 = PlantState {
                 x: state.x + k3 * dt,
             };
-            let k4 = stage(&s4, &end, t_next, None, &mut report, &mut ctl)?;
+            let k4 = stage(&s4, end, t_next, None, &mut report, &mut ctl)?;
             state.x += (k1 + (k2 + k3) * 2.0 + k4) * (dt / 6.0);
             state.normalize();
             if !state.is_finite() {
@@ -596,8 +613,9 @@ impl Simulation {
                 });
             }
             report.substeps += 1;
-            start = end;
+            (b, e) = (e, b);
         }
+        let start = &frames[b];
         let (t_end, t_end_lo) = two_sum(t_start, self.time_lo + h);
         // the last stage's inputs serve the outputs when n dt rounds to h
         let exact_end;
@@ -1022,6 +1040,23 @@ fn blank_command() -> Command {
         error: Vector12::zeros(),
         allocation: AllocationReport::default(),
     }
+}
+
+/// A frame of zeros, overwritten before use (cheaper to make than a copy of a real one).
+fn blank_frame() -> (RotatorFrame, TargetSample) {
+    (
+        RotatorFrame {
+            motion: RotatorMotion::default(),
+            rotation: Matrix3::zeros(),
+            omega: Vector3::zeros(),
+            alpha: Vector3::zeros(),
+        },
+        TargetSample {
+            x: Vector12::zeros(),
+            v: Vector12::zeros(),
+            a: Vector12::zeros(),
+        },
+    )
 }
 
 /// The command and the relative coordinates (with their rotations) at a step's end: the
