@@ -44,45 +44,43 @@ def heave(t: float) -> list[float]:
     return [-math.sin(W * t), -W * math.cos(W * t), W * W * math.sin(W * t)]
 
 
-def slave_loop(method: int) -> float:
-    s = Slave(FMU, f"bench{method}")
+@contextlib.contextmanager
+def started(method: int, name: str):
+    """The robot FMU in a Slave with `method`, the log off, initialized at t = 0."""
+    s = Slave(FMU, name)
     try:
         fmu = s.fmu
         fmu.setInteger([s.vr["solver.method"]], [method])
         fmu.setBoolean([s.vr["log.enabled"]], [False])
         fmu.enterInitializationMode()
         fmu.exitInitializationMode()
+        yield s
+    finally:
+        s.close()
+
+
+def slave_loop(method: int) -> float:
+    with started(method, f"bench{method}") as s:
+        fmu = s.fmu
         vin = [s.vr[n] for n in INPUTS]
         vout = [s.vr[n] for n in OUTPUTS]
-        n = round(STOP / H)
         t0 = time.perf_counter()
-        for k in range(n):
+        for k in range(round(STOP / H)):
             t = k * H
             fmu.setReal(vin, heave(t))
             fmu.doStep(t, H)
             fmu.getReal(vout)
         return time.perf_counter() - t0
-    finally:
-        s.close()
 
 
 def real_io_loop(method: int) -> float:
-    s = Slave(FMU, f"benchio{method}")
-    try:
-        fmu = s.fmu
-        fmu.setInteger([s.vr["solver.method"]], [method])
-        fmu.setBoolean([s.vr["log.enabled"]], [False])
-        fmu.enterInitializationMode()
-        fmu.exitInitializationMode()
+    with started(method, f"benchio{method}") as s:
         io = s.real_io(INPUTS, OUTPUTS)
-        n = round(STOP / H)
         t0 = time.perf_counter()
-        for k in range(n):
+        for k in range(round(STOP / H)):
             t = k * H
             io.step(t, H, heave(t))
         return time.perf_counter() - t0
-    finally:
-        s.close()
 
 
 def simulate(method: int) -> float:
