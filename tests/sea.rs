@@ -136,17 +136,10 @@ fn jonswap_normalization_agrees_with_dnv_approximation() {
 }
 
 fn bits(m: &RotatorMotion) -> Vec<u64> {
-    [
-        m.position,
-        m.attitude,
-        m.velocity,
-        m.attitude_rate,
-        m.acceleration,
-        m.attitude_acc,
-    ]
-    .iter()
-    .flat_map(|v| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>())
-    .collect()
+    m.fields()
+        .iter()
+        .flat_map(|v| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>())
+        .collect()
 }
 
 #[test]
@@ -471,17 +464,6 @@ fn bad_parameters_give_typed_errors_naming_the_value() {
     assert_eq!(calm.at(12.0), RotatorMotion::at_rest());
 }
 
-fn fields(m: &RotatorMotion) -> [Vector3<f64>; 6] {
-    [
-        m.position,
-        m.attitude,
-        m.velocity,
-        m.attitude_rate,
-        m.acceleration,
-        m.attitude_acc,
-    ]
-}
-
 /// Per field (position, attitude, their rates and accelerations), the largest difference of
 /// `fast` against `direct` and the largest magnitude of `direct` over `times`.
 fn compare(
@@ -493,7 +475,7 @@ fn compare(
     let mut size = [0.0f64; 6];
     let mut n = 0;
     for t in times {
-        let (f, d) = (fields(&fast(t)), fields(&direct(t)));
+        let (f, d) = (fast(t).fields(), direct(t).fields());
         for i in 0..6 {
             diff[i] = diff[i].max((f[i] - d[i]).amax());
             size[i] = size[i].max(d[i].amax());

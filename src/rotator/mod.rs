@@ -34,6 +34,19 @@ impl RotatorMotion {
         Self::default()
     }
 
+    /// The six vectors in their declared order: position, attitude, velocity, attitude rate,
+    /// acceleration, attitude acceleration (the order of the FMUs' motion variables).
+    pub fn fields(&self) -> [Vector3<f64>; 6] {
+        [
+            self.position,
+            self.attitude,
+            self.velocity,
+            self.attitude_rate,
+            self.acceleration,
+            self.attitude_acc,
+        ]
+    }
+
     /// The rotation ^N R_A of Eq. (1).
     pub fn rotation(&self) -> Matrix3<f64> {
         rotation_zyx(&self.attitude)

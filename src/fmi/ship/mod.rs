@@ -655,14 +655,7 @@ impl Model for ShipMotion {
             Slot::Int(f) => Value::Integer(*f(&mut self.params.clone())),
             Slot::Motion(k) => {
                 let m = self.sample()?;
-                let v = [
-                    m.position,
-                    m.attitude,
-                    m.velocity,
-                    m.attitude_rate,
-                    m.acceleration,
-                    m.attitude_acc,
-                ][k / 3];
+                let v = m.fields()[k / 3];
                 Value::Real(v[k % 3])
             }
             Slot::Elevation => {

@@ -460,14 +460,7 @@ impl Model for Vessel {
             Slot::Param(i) => (ROWS[i].get)(&self.config),
             Slot::Motion(k) => {
                 let m = self.dynamics()?.crane_motion();
-                let v = [
-                    m.position,
-                    m.attitude,
-                    m.velocity,
-                    m.attitude_rate,
-                    m.acceleration,
-                    m.attitude_acc,
-                ][k / 3];
+                let v = m.fields()[k / 3];
                 Value::Real(v[k % 3])
             }
             Slot::Reference(i) => {
