@@ -1,8 +1,8 @@
 //! Packages every model of the library as an FMI 2.0 Co-Simulation .fmu under target/fmu/.
 //!
 //! `fmu-package [--lib PATH] [--win-lib PATH] [--out DIR]` writes `<out>/<modelIdentifier>.fmu`
-//! with modelDescription.xml, binaries/linux64/<modelIdentifier>.so (a copy of the one shared
-//! library), binaries/win64/<modelIdentifier>.dll (a copy of the Windows DLL, when `--win-lib`
+//! with modelDescription.xml, `binaries/linux64/<modelIdentifier>.so` (a copy of the one shared
+//! library), `binaries/win64/<modelIdentifier>.dll` (a copy of the Windows DLL, when `--win-lib`
 //! names one) and documentation/index.html. `make fmu` builds both (docs/platforms.md).
 //! `fmu-package --write-model-description` rewrites the committed
 //! modelDescription/modelDescription.xml, docs/variables.md, docs/ship-variables.md, docs/vessel-variables.md and the

@@ -1,0 +1,350 @@
+//! The error-controlled embedded pairs' loop ([`super::solver`]): steps chosen from each
+//! step's error estimate, ending on the call's end and on control samples, kinks resolved below
+//! the floor.
+
+use super::solver::{
+    step_factor, Tableau, INITIAL_STEP, KINK_SPACING, KINK_STEP, MAX_STAGES, MIN_STEP,
+};
+use super::{
+    check_finite, check_rotator, two_sum, Clip, Simulation, StepError, StepReport, MAX_SUBSTEPS,
+};
+use crate::control::{AllocationReport, Command, ControllerState, TargetSample, Targets};
+use crate::plant::kinematics::{Configuration, Vector12, CABLES};
+use crate::plant::{PlantState, RelativeState, StateVector};
+use crate::rotator::{RotatorFrame, RotatorTrajectory};
+
+impl Simulation {
+    /// [`Self::step`] with an error-controlled embedded pair.
+    #[allow(clippy::needless_range_loop)] // stage indices pick tableau rows and columns
+    pub(super) fn step_adaptive<R: RotatorTrajectory>(
+        &mut self,
+        h: f64,
+        rotator: &R,
+        targets: &Targets,
+        tab: &Tableau,
+    ) -> Result<StepReport, StepError> {
+        let tol = self.params.solver.tolerance;
+        let h_max = if self.params.solver.step > 0.0 {
+            self.params.solver.step
+        } else {
+            f64::INFINITY
+        };
+        let h_floor = MIN_STEP.min(h_max);
+        let kink_floor = KINK_STEP.min(h_floor);
+        // elapsed time from which a kink may again be resolved below the floor
+        let mut kinks_from = 0.0;
+        // the worst case: every step at the floor
+        let worst = ((h / h_floor) - 1e-9).ceil().max(1.0);
+        if worst > MAX_SUBSTEPS {
+            return Err(StepError::TooLong {
+                h,
+                substeps: worst,
+                dt: h_floor,
+            });
+        }
+        let t_start = self.time;
+        let t_lo = self.time_lo;
+        // elapsed time s within the call -> simulation time; s = h gives the call's end exactly
+        let time_at = |s: f64| t_start + (t_lo + s);
+        let frame_at = |t: f64| -> Result<(RotatorFrame, TargetSample), StepError> {
+            let r = rotator.at(t);
+            check_rotator(&r, t)?;
+            Ok((RotatorFrame::new(&r), targets.at(t)))
+        };
+        let plant = &self.plant;
+        let period = self.params.control.period;
+        let last = tab.stages - 1;
+        let mut state = self.state;
+        let mut held = self.held;
+        let mut next_sample = self.next_sample;
+        // the controller's state: advanced by the evaluations of accepted steps only (a
+        // rejected step's are discarded with it); `ctl_end` is the state the last accepted
+        // step's final stage (the outputs' basis under continuous control) started from
+        let mut ctl = self.ctl;
+        let mut ctl_end = ctl;
+        let mut report = StepReport::default();
+        let mut dt = if self.step_hint > 0.0 {
+            self.step_hint
+        } else {
+            INITIAL_STEP
+        };
+        let mut start = frame_at(time_at(0.0))?;
+        // the first stage at the start of the next step, when known
+        let mut first: Option<StateVector> = None;
+        let mut first_pattern: Option<u64> = None;
+        if period == 0.0 && self.outputs.rotator == start.0.motion && self.outputs.target == start.1
+        {
+            // the outputs were computed at this state, time and inputs
+            let c = self.clip(&Vector12::from(self.outputs.tension_cmd));
+            first = Some(plant.derivative(&state, &start.0, &c.applied));
+        }
+        // the command and relative coordinates at the end of the last accepted step
+        // (continuous control): the outputs' basis
+        let mut end_basis: Option<EndBasis> = None;
+        let mut s = 0.0;
+        let mut steps = 0.0;
+        let mut k = [StateVector::zeros(); MAX_STAGES];
+        while s < h {
+            let t = time_at(s);
+            if period > 0.0 && t >= next_sample as f64 * period - 1e-9 * period {
+                held = Some(self.sample_command(&state, &start, s == 0.0, t, &mut ctl)?);
+                next_sample = (t / period + 1e-9).floor() as u64 + 1;
+                first = None;
+            }
+            let sampled = if period > 0.0 {
+                held.map(|c| (self.clip(&c.tension), c.allocation))
+            } else {
+                None
+            };
+            // the step ends at the call's end or at the next control sample, whichever is first
+            let mut bound = h;
+            if period > 0.0 {
+                let e = next_sample as f64 * period - t_start - t_lo;
+                if e > s && e < h - 1e-9 * period {
+                    bound = e;
+                }
+            }
+            let remaining = bound - s;
+            let planned = dt.min(h_max);
+            let (try_dt, s_new) = if planned >= remaining * (1.0 - 1e-12) {
+                (remaining, bound)
+            } else if planned > 0.5 * remaining {
+                // two equal steps rather than a long one and a sliver
+                (0.5 * remaining, s + 0.5 * remaining)
+            } else {
+                (planned, s + planned)
+            };
+            let try_dt = try_dt.max(0.0);
+            let t_new = time_at(s_new);
+            let eval = |y: &PlantState,
+                        frame: &(RotatorFrame, TargetSample),
+                        ts: f64,
+                        trial: &mut StepReport,
+                        keep: bool,
+                        ctl: &mut ControllerState|
+             -> Result<(StateVector, Option<EndBasis>, u64), StepError> {
+                match sampled {
+                    Some((c, a)) => {
+                        trial.record(&c);
+                        trial.record_allocation(&a);
+                        Ok((
+                            plant.derivative(y, &frame.0, &c.applied),
+                            None,
+                            c.pattern(&a),
+                        ))
+                    }
+                    None => {
+                        let relative = y.relative_with_configuration(&frame.0);
+                        let cmd = self
+                            .command(&relative.0, &relative.1, &frame.0, &frame.1, ctl)
+                            .map_err(|source| StepError::Geometry { time: ts, source })?;
+                        let c = self.clip(&cmd.tension);
+                        trial.record(&c);
+                        trial.record_allocation(&cmd.allocation);
+                        let d = plant.derivative(y, &frame.0, &c.applied);
+                        let pattern = c.pattern(&cmd.allocation);
+                        Ok((d, keep.then_some((cmd, relative)), pattern))
+                    }
+                }
+            };
+            let mut trial = StepReport::default();
+            let mut trial_ctl = ctl;
+            // the bounds that hold at each evaluation: a kink lies inside the step when they
+            // differ (the first stage's are those the last step ended with, when known)
+            let mut patterns = (u64::MAX, 0u64);
+            let mut seen = |p: u64| patterns = (patterns.0 & p, patterns.1 | p);
+            k[0] = match first {
+                Some(d) => {
+                    if let Some(p) = first_pattern {
+                        seen(p);
+                    }
+                    d
+                }
+                None => {
+                    let (d, _, p) = eval(&state, &start, t, &mut trial, false, &mut trial_ctl)?;
+                    seen(p);
+                    d
+                }
+            };
+            let mut trial_ctl_end = trial_ctl;
+            // the remaining stages; the frame at the step's end is evaluated once
+            let mut end: Option<(RotatorFrame, TargetSample)> = None;
+            let mut y_new = state;
+            let mut basis = None;
+            let mut end_pattern = None;
+            let mut failed: Option<StepError> = None;
+            for i in 1..tab.stages {
+                let mut acc = k[0] * tab.a[i][0];
+                for j in 1..i {
+                    if tab.a[i][j] != 0.0 {
+                        acc += k[j] * tab.a[i][j];
+                    }
+                }
+                let mut y = PlantState {
+                    x: state.x + acc * try_dt,
+                };
+                let frame;
+                let ts;
+                if tab.c[i] == 1.0 {
+                    if end.is_none() {
+                        end = Some(frame_at(t_new)?);
+                    }
+                    frame = end.as_ref().expect("set above");
+                    ts = t_new;
+                } else {
+                    ts = time_at(s + tab.c[i] * try_dt);
+                    // a middle stage's frame is used once
+                    let f = frame_at(ts)?;
+                    let (d, _, p) = match eval(&y, &f, ts, &mut trial, false, &mut trial_ctl) {
+                        Ok(v) => v,
+                        Err(e @ StepError::Geometry { .. }) => {
+                            failed = Some(e);
+                            break;
+                        }
+                        Err(e) => return Err(e),
+                    };
+                    k[i] = d;
+                    seen(p);
+                    continue;
+                }
+                if i == last {
+                    // the new state, renormalized before its derivative (the next first stage)
+                    y.normalize();
+                    y_new = y;
+                    trial_ctl_end = trial_ctl;
+                }
+                match eval(&y, frame, ts, &mut trial, i == last, &mut trial_ctl) {
+                    Ok((d, b, p)) => {
+                        k[i] = d;
+                        seen(p);
+                        if i == last {
+                            basis = b;
+                            end_pattern = Some(p);
+                        }
+                    }
+                    Err(e @ StepError::Geometry { .. }) => {
+                        failed = Some(e);
+                        break;
+                    }
+                    Err(e) => return Err(e),
+                }
+            }
+            steps += 1.0;
+            if steps > MAX_SUBSTEPS {
+                return Err(StepError::TooLong {
+                    h,
+                    substeps: steps,
+                    dt: try_dt,
+                });
+            }
+            // the error estimate, in tolerances (infinite when a stage failed)
+            let norm = if failed.is_some() {
+                f64::INFINITY
+            } else {
+                let mut err = k[0] * tab.e[0];
+                for j in 1..tab.stages {
+                    if tab.e[j] != 0.0 {
+                        err += k[j] * tab.e[j];
+                    }
+                }
+                err.amax() * try_dt / tol
+            };
+            // below the floor only to resolve a kink (solver::KINK_STEP)
+            let kink = patterns.0 != patterns.1 && s >= kinks_from;
+            let floor = if kink { kink_floor } else { h_floor };
+            let at_floor = try_dt <= floor * (1.0 + 1e-12);
+            if norm <= 1.0 || (at_floor && norm.is_finite()) {
+                if !y_new.is_finite() {
+                    return Err(StepError::NonFiniteState {
+                        time: t_new,
+                        what: "platform state",
+                    });
+                }
+                if norm > 1.0 {
+                    report.floor_steps += 1;
+                }
+                report.merge(&trial);
+                report.substeps += 1;
+                if try_dt < h_floor * (1.0 - 1e-12) && s_new < bound {
+                    // a kink resolved below the floor
+                    kinks_from = s_new + KINK_SPACING;
+                }
+                let grown = try_dt * step_factor(tab, norm, true);
+                // a step cut short to end on a boundary does not shrink the next one
+                dt = if try_dt < planned && grown >= try_dt {
+                    grown.max(planned)
+                } else {
+                    grown
+                }
+                .max(h_floor);
+                state = y_new;
+                ctl = trial_ctl;
+                ctl_end = trial_ctl_end;
+                first = Some(k[last]);
+                first_pattern = end_pattern;
+                end_basis = basis;
+                start = end.expect("the last stage is at the step's end");
+                s = s_new;
+            } else {
+                if at_floor {
+                    // a stage failed even at the floor
+                    return Err(failed.unwrap_or(StepError::NonFiniteState {
+                        time: t_new,
+                        what: "error estimate",
+                    }));
+                }
+                report.rejected += 1;
+                dt = (try_dt * step_factor(tab, norm, false)).max(floor);
+            }
+        }
+        let (t_end, t_end_lo) = two_sum(t_start, self.time_lo + h);
+        debug_assert_eq!(time_at(h), t_end);
+        let ctl_out;
+        let (cmd, relative) = match end_basis {
+            Some((cmd, relative)) if period == 0.0 => {
+                ctl_out = ctl_end;
+                check_finite(&relative.0, &cmd, t_end)?;
+                (cmd, relative)
+            }
+            _ => {
+                ctl_out = ctl;
+                self.output_basis(&state, t_end, &held, &start.0, &start.1, &mut ctl)?
+            }
+        };
+        // nothing fails from here on: commit the step
+        self.state = state;
+        self.time = t_end;
+        self.time_lo = t_end_lo;
+        self.next_sample = next_sample;
+        self.held = held;
+        self.ctl = ctl;
+        self.ctl_out = ctl_out;
+        self.last = cmd;
+        self.step_hint = dt;
+        self.write_outputs(&cmd, &relative.0, &start.0, &start.1, Some(&report));
+        self.configuration = relative.1;
+        Ok(report)
+    }
+}
+
+impl Clip {
+    /// Which bounds hold at this evaluation, as bits: the clipped cables (low, high) and the
+    /// bounds the feasible allocation held. Two evaluations with different patterns lie on
+    /// either side of a kink of the closed loop.
+    fn pattern(&self, a: &AllocationReport) -> u64 {
+        let mut bits = 0u64;
+        for i in 0..CABLES {
+            bits |= u64::from(self.slack[i]) << i;
+            bits |= u64::from(self.saturated[i]) << (CABLES + i);
+        }
+        if a.active {
+            bits |= u64::from(a.at_lower) << (2 * CABLES);
+            bits |= u64::from(a.at_upper) << (3 * CABLES);
+        }
+        bits
+    }
+}
+
+/// The command and the relative coordinates (with their rotations) at a step's end: the
+/// outputs' basis.
+type EndBasis = (Command, (RelativeState, Configuration));

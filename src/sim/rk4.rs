@@ -1,0 +1,172 @@
+//! The fixed-step classical RK4 of `solver.method` = 0: a call of length h in n equal steps.
+
+use super::{check_rotator, two_sum, Simulation, StepError, StepReport, MAX_SUBSTEPS};
+use crate::control::{Command, ControllerState, TargetSample, Targets};
+use crate::params::RK4_DEFAULT_STEP;
+use crate::plant::kinematics::Vector12;
+use crate::plant::{PlantState, StateVector};
+use crate::rotator::{RotatorFrame, RotatorMotion, RotatorTrajectory};
+use nalgebra::{Matrix3, Vector3};
+
+impl Simulation {
+    /// [`Self::step`] with the fixed-step RK4.
+    pub(super) fn step_rk4<R: RotatorTrajectory>(
+        &mut self,
+        h: f64,
+        rotator: &R,
+        targets: &Targets,
+    ) -> Result<StepReport, StepError> {
+        let dt_max = if self.params.solver.step > 0.0 {
+            self.params.solver.step
+        } else {
+            RK4_DEFAULT_STEP
+        };
+        let n = ((h / dt_max) - 1e-9).ceil().max(1.0);
+        if n > MAX_SUBSTEPS {
+            return Err(StepError::TooLong {
+                h,
+                substeps: n,
+                dt: dt_max,
+            });
+        }
+        let n = n as u32;
+        let dt = h / n as f64;
+        let t_start = self.time;
+        let plant = &self.plant;
+        let period = self.params.control.period;
+        let mut state = self.state;
+        let mut held = self.held;
+        let mut next_sample = self.next_sample;
+        let mut ctl = self.ctl;
+        let mut report = StepReport::default();
+        let time_at = |k: u32| t_start + (self.time_lo + dt * k as f64);
+        let frame_at = |t: f64| -> Result<(RotatorFrame, TargetSample), StepError> {
+            let r = rotator.at(t);
+            check_rotator(&r, t)?;
+            Ok((RotatorFrame::new(&r), targets.at(t)))
+        };
+        // the frames (rotator and targets) at a step's start, middle and end, written in place
+        // (they are large enough for copies to show in a step's cost); `e` and `b` swap roles
+        // from one step to the next, the end of one being the start of the next
+        let set_frame = |f: &mut (RotatorFrame, TargetSample), t: f64| -> Result<(), StepError> {
+            let r = rotator.at(t);
+            check_rotator(&r, t)?;
+            f.0 = RotatorFrame::new(&r);
+            f.1 = targets.at(t);
+            Ok(())
+        };
+        let mut frames = [blank_frame(), blank_frame(), blank_frame()];
+        set_frame(&mut frames[0], time_at(0))?;
+        let (mut b, mut e) = (0, 2);
+        for k in 0..n {
+            let t = time_at(k);
+            let t_next = time_at(k + 1);
+            set_frame(&mut frames[1], t + 0.5 * dt)?;
+            set_frame(&mut frames[e], t_next)?;
+            let [start, mid, end] = [&frames[b], &frames[1], &frames[e]];
+            if period > 0.0 && t >= next_sample as f64 * period - 1e-9 * period {
+                // the first sample of a call is taken where the outputs were computed
+                held = Some(self.sample_command(&state, start, k == 0, t, &mut ctl)?);
+                next_sample = (t / period + 1e-9).floor() as u64 + 1;
+            }
+            // the held command is clipped once for the four stages
+            let sampled = if period > 0.0 {
+                held.as_ref().map(|c| (self.clip(&c.tension), c.allocation))
+            } else {
+                None
+            };
+            // RK4, with the rotator and the targets evaluated once per distinct stage time
+            let stage = |s: &PlantState,
+                         (frame, target): &(RotatorFrame, TargetSample),
+                         ts: f64,
+                         known: Option<&Command>,
+                         report: &mut StepReport,
+                         ctl: &mut ControllerState|
+             -> Result<StateVector, StepError> {
+                let fresh;
+                let (c, a) = match &sampled {
+                    Some((c, a)) => (c, a),
+                    None => {
+                        fresh = self.stage_tension(known, s, frame, target, ts, ctl)?;
+                        (&fresh.0, &fresh.1)
+                    }
+                };
+                report.record(c);
+                report.record_allocation(a);
+                Ok(plant.derivative(s, frame, &c.applied))
+            };
+            // continuous control: the first stage of a call is the state, time and inputs the
+            // outputs were computed at, unless the host changed the inputs in between
+            let known = (k == 0
+                && period == 0.0
+                && self.outputs.rotator == start.0.motion
+                && self.outputs.target == start.1)
+                .then_some(&self.last);
+            let k1 = stage(&state, start, t, known, &mut report, &mut ctl)?;
+            let s2 = PlantState {
+                x: state.x + k1 * (0.5 * dt),
+            };
+            let k2 = stage(&s2, mid, t + 0.5 * dt, None, &mut report, &mut ctl)?;
+            let s3 = PlantState {
+                x: state.x + k2 * (0.5 * dt),
+            };
+            let k3 = stage(&s3, mid, t + 0.5 * dt, None, &mut report, &mut ctl)?;
+            let s4 = PlantState {
+                x: state.x + k3 * dt,
+            };
+            let k4 = stage(&s4, end, t_next, None, &mut report, &mut ctl)?;
+            state.x += (k1 + (k2 + k3) * 2.0 + k4) * (dt / 6.0);
+            state.normalize();
+            if !state.is_finite() {
+                return Err(StepError::NonFiniteState {
+                    time: t_next,
+                    what: "platform state",
+                });
+            }
+            report.substeps += 1;
+            (b, e) = (e, b);
+        }
+        let start = &frames[b];
+        let (t_end, t_end_lo) = two_sum(t_start, self.time_lo + h);
+        // the last stage's inputs serve the outputs when n dt rounds to h
+        let exact_end;
+        let (rot_end, target_end) = if time_at(n) == t_end {
+            (&start.0, &start.1)
+        } else {
+            exact_end = frame_at(t_end)?;
+            (&exact_end.0, &exact_end.1)
+        };
+        let ctl_out = ctl;
+        let (cmd, relative) =
+            self.output_basis(&state, t_end, &held, rot_end, target_end, &mut ctl)?;
+        // nothing fails from here on: commit the step
+        self.state = state;
+        self.time = t_end;
+        self.time_lo = t_end_lo;
+        self.next_sample = next_sample;
+        self.held = held;
+        self.ctl = ctl;
+        self.ctl_out = ctl_out;
+        self.last = cmd;
+        self.write_outputs(&cmd, &relative.0, rot_end, target_end, Some(&report));
+        self.configuration = relative.1;
+        Ok(report)
+    }
+}
+
+/// A frame of zeros, overwritten before use (cheaper to make than a copy of a real one).
+fn blank_frame() -> (RotatorFrame, TargetSample) {
+    (
+        RotatorFrame {
+            motion: RotatorMotion::default(),
+            rotation: Matrix3::zeros(),
+            omega: Vector3::zeros(),
+            alpha: Vector3::zeros(),
+        },
+        TargetSample {
+            x: Vector12::zeros(),
+            v: Vector12::zeros(),
+            a: Vector12::zeros(),
+        },
+    )
+}
