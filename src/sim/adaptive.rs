@@ -6,7 +6,8 @@ use super::solver::{
     step_factor, Tableau, INITIAL_STEP, KINK_SPACING, KINK_STEP, MAX_STAGES, MIN_STEP,
 };
 use super::{
-    check_finite, check_rotator, two_sum, Clip, Simulation, StepError, StepReport, MAX_SUBSTEPS,
+    blank_frame, check_finite, check_rotator, two_sum, Clip, Simulation, StepError, StepReport,
+    MAX_SUBSTEPS,
 };
 use crate::control::{AllocationReport, Command, ControllerState, TargetSample, Targets};
 use crate::plant::kinematics::{Configuration, Vector12, CABLES};
@@ -46,10 +47,13 @@ impl Simulation {
         let t_lo = self.time_lo;
         // elapsed time s within the call -> simulation time; s = h gives the call's end exactly
         let time_at = |s: f64| t_start + (t_lo + s);
-        let frame_at = |t: f64| -> Result<(RotatorFrame, TargetSample), StepError> {
+        // the rotator and the targets at t, written in place (a frame is about 550 bytes)
+        let frame_into = |slot: &mut (RotatorFrame, TargetSample), t: f64| {
             let r = rotator.at(t);
             check_rotator(&r, t)?;
-            Ok((RotatorFrame::new(&r), targets.at(t)))
+            slot.0 = RotatorFrame::new(&r);
+            slot.1 = targets.at(t);
+            Ok::<(), StepError>(())
         };
         let plant = &self.plant;
         let period = self.params.control.period;
@@ -68,26 +72,33 @@ impl Simulation {
         } else {
             INITIAL_STEP
         };
-        let mut start = frame_at(time_at(0.0))?;
+        // frames[cur]: the current step's start; frames[1 - cur]: its end, which becomes the
+        // next start when the step is accepted; frames[2]: a middle stage
+        let mut frames = [blank_frame(), blank_frame(), blank_frame()];
+        let mut cur = 0;
+        frame_into(&mut frames[cur], time_at(0.0))?;
         // the first stage at the start of the next step, when known
         let mut first: Option<StateVector> = None;
         let mut first_pattern: Option<u64> = None;
-        if period == 0.0 && self.outputs.rotator == start.0.motion && self.outputs.target == start.1
+        if period == 0.0
+            && self.outputs.rotator == frames[cur].0.motion
+            && self.outputs.target == frames[cur].1
         {
             // the outputs were computed at this state, time and inputs
             let c = self.clip(&Vector12::from(self.outputs.tension_cmd));
-            first = Some(plant.derivative(&state, &start.0, &c.applied));
+            first = Some(plant.derivative(&state, &frames[cur].0, &c.applied));
         }
-        // the command and relative coordinates at the end of the last accepted step
-        // (continuous control): the outputs' basis
-        let mut end_basis: Option<EndBasis> = None;
+        // the command and relative coordinates at the end of a step (continuous control): the
+        // outputs' basis; bases[cur_basis] is the last accepted step's, the other a trial's
+        let mut bases: [Option<EndBasis>; 2] = [None, None];
+        let mut cur_basis = 0;
         let mut s = 0.0;
         let mut steps = 0.0;
         let mut k = [StateVector::zeros(); MAX_STAGES];
         while s < h {
             let t = time_at(s);
             if period > 0.0 && t >= next_sample as f64 * period - 1e-9 * period {
-                held = Some(self.sample_command(&state, &start, s == 0.0, t, &mut ctl)?);
+                held = Some(self.sample_command(&state, &frames[cur], s == 0.0, t, &mut ctl)?);
                 next_sample = (t / period + 1e-9).floor() as u64 + 1;
                 first = None;
             }
@@ -120,18 +131,17 @@ impl Simulation {
                         frame: &(RotatorFrame, TargetSample),
                         ts: f64,
                         trial: &mut StepReport,
-                        keep: bool,
+                        keep: Option<&mut Option<EndBasis>>,
                         ctl: &mut ControllerState|
-             -> Result<(StateVector, Option<EndBasis>, u64), StepError> {
+             -> Result<(StateVector, u64), StepError> {
                 match sampled {
                     Some((c, a)) => {
                         trial.record(&c);
                         trial.record_allocation(&a);
-                        Ok((
-                            plant.derivative(y, &frame.0, &c.applied),
-                            None,
-                            c.pattern(&a),
-                        ))
+                        if let Some(out) = keep {
+                            *out = None;
+                        }
+                        Ok((plant.derivative(y, &frame.0, &c.applied), c.pattern(&a)))
                     }
                     None => {
                         let relative = y.relative_with_configuration(&frame.0);
@@ -143,7 +153,10 @@ impl Simulation {
                         trial.record_allocation(&cmd.allocation);
                         let d = plant.derivative(y, &frame.0, &c.applied);
                         let pattern = c.pattern(&cmd.allocation);
-                        Ok((d, keep.then_some((cmd, relative)), pattern))
+                        if let Some(out) = keep {
+                            *out = Some((cmd, relative));
+                        }
+                        Ok((d, pattern))
                     }
                 }
             };
@@ -161,16 +174,16 @@ impl Simulation {
                     d
                 }
                 None => {
-                    let (d, _, p) = eval(&state, &start, t, &mut trial, false, &mut trial_ctl)?;
+                    let (d, p) = eval(&state, &frames[cur], t, &mut trial, None, &mut trial_ctl)?;
                     seen(p);
                     d
                 }
             };
             let mut trial_ctl_end = trial_ctl;
             // the remaining stages; the frame at the step's end is evaluated once
-            let mut end: Option<(RotatorFrame, TargetSample)> = None;
+            let nxt = 1 - cur;
+            let mut end_ready = false;
             let mut y_new = state;
-            let mut basis = None;
             let mut end_pattern = None;
             let mut failed: Option<StepError> = None;
             for i in 1..tab.stages {
@@ -183,19 +196,19 @@ impl Simulation {
                 let mut y = PlantState {
                     x: state.x + acc * try_dt,
                 };
-                let frame;
                 let ts;
                 if tab.c[i] == 1.0 {
-                    if end.is_none() {
-                        end = Some(frame_at(t_new)?);
+                    if !end_ready {
+                        frame_into(&mut frames[nxt], t_new)?;
+                        end_ready = true;
                     }
-                    frame = end.as_ref().expect("set above");
                     ts = t_new;
                 } else {
                     ts = time_at(s + tab.c[i] * try_dt);
                     // a middle stage's frame is used once
-                    let f = frame_at(ts)?;
-                    let (d, _, p) = match eval(&y, &f, ts, &mut trial, false, &mut trial_ctl) {
+                    frame_into(&mut frames[2], ts)?;
+                    let f = &frames[2];
+                    let (d, p) = match eval(&y, f, ts, &mut trial, None, &mut trial_ctl) {
                         Ok(v) => v,
                         Err(e @ StepError::Geometry { .. }) => {
                             failed = Some(e);
@@ -213,12 +226,12 @@ impl Simulation {
                     y_new = y;
                     trial_ctl_end = trial_ctl;
                 }
-                match eval(&y, frame, ts, &mut trial, i == last, &mut trial_ctl) {
-                    Ok((d, b, p)) => {
+                let keep = (i == last).then_some(&mut bases[1 - cur_basis]);
+                match eval(&y, &frames[nxt], ts, &mut trial, keep, &mut trial_ctl) {
+                    Ok((d, p)) => {
                         k[i] = d;
                         seen(p);
                         if i == last {
-                            basis = b;
                             end_pattern = Some(p);
                         }
                     }
@@ -282,8 +295,9 @@ impl Simulation {
                 ctl_end = trial_ctl_end;
                 first = Some(k[last]);
                 first_pattern = end_pattern;
-                end_basis = basis;
-                start = end.expect("the last stage is at the step's end");
+                debug_assert!(end_ready, "the last stage is at the step's end");
+                cur_basis = 1 - cur_basis;
+                cur = nxt;
                 s = s_new;
             } else {
                 if at_floor {
@@ -300,7 +314,8 @@ impl Simulation {
         let (t_end, t_end_lo) = two_sum(t_start, self.time_lo + h);
         debug_assert_eq!(time_at(h), t_end);
         let ctl_out;
-        let (cmd, relative) = match end_basis {
+        let start = &frames[cur];
+        let (cmd, relative) = match bases[cur_basis].take() {
             Some((cmd, relative)) if period == 0.0 => {
                 ctl_out = ctl_end;
                 check_finite(&relative.0, &cmd, t_end)?;

@@ -33,7 +33,7 @@ use crate::params::{Method, ParamError, Params};
 use crate::plant::kinematics::{Configuration, KinematicsError, Vector12, CABLES};
 use crate::plant::{CableLoads, Plant, PlantState, RelativeState, StateVector};
 use crate::rotator::{RotatorFrame, RotatorMotion, RotatorTrajectory};
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 use solver::{BS32, DP54};
 use thiserror::Error;
 
@@ -566,6 +566,23 @@ fn blank_command() -> Command {
         error: Vector12::zeros(),
         allocation: AllocationReport::default(),
     }
+}
+
+/// A frame of zeros, overwritten before use (cheaper to make than a copy of a real one).
+fn blank_frame() -> (RotatorFrame, TargetSample) {
+    (
+        RotatorFrame {
+            motion: RotatorMotion::default(),
+            rotation: Matrix3::zeros(),
+            omega: Vector3::zeros(),
+            alpha: Vector3::zeros(),
+        },
+        TargetSample {
+            x: Vector12::zeros(),
+            v: Vector12::zeros(),
+            a: Vector12::zeros(),
+        },
+    )
 }
 
 /// Knuth's TwoSum: s + e == a + b exactly.

@@ -1,12 +1,10 @@
 //! The fixed-step classical RK4 of `solver.method` = 0: a call of length h in n equal steps.
 
-use super::{check_rotator, two_sum, Simulation, StepError, StepReport, MAX_SUBSTEPS};
+use super::{blank_frame, check_rotator, two_sum, Simulation, StepError, StepReport, MAX_SUBSTEPS};
 use crate::control::{Command, ControllerState, TargetSample, Targets};
 use crate::params::RK4_DEFAULT_STEP;
-use crate::plant::kinematics::Vector12;
 use crate::plant::{PlantState, StateVector};
-use crate::rotator::{RotatorFrame, RotatorMotion, RotatorTrajectory};
-use nalgebra::{Matrix3, Vector3};
+use crate::rotator::{RotatorFrame, RotatorTrajectory};
 
 impl Simulation {
     /// [`Self::step`] with the fixed-step RK4.
@@ -152,21 +150,4 @@ impl Simulation {
         self.configuration = relative.1;
         Ok(report)
     }
-}
-
-/// A frame of zeros, overwritten before use (cheaper to make than a copy of a real one).
-fn blank_frame() -> (RotatorFrame, TargetSample) {
-    (
-        RotatorFrame {
-            motion: RotatorMotion::default(),
-            rotation: Matrix3::zeros(),
-            omega: Vector3::zeros(),
-            alpha: Vector3::zeros(),
-        },
-        TargetSample {
-            x: Vector12::zeros(),
-            v: Vector12::zeros(),
-            a: Vector12::zeros(),
-        },
-    )
 }
