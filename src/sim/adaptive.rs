@@ -6,8 +6,8 @@ use super::solver::{
     step_factor, Tableau, INITIAL_STEP, KINK_SPACING, KINK_STEP, MAX_STAGES, MIN_STEP,
 };
 use super::{
-    blank_frame, check_finite, check_rotator, two_sum, Clip, Simulation, StepError, StepReport,
-    MAX_SUBSTEPS,
+    blank_frame, check_finite, check_rotator, two_sum, Clip, Simulation, StepEnd, StepError,
+    StepReport, MAX_SUBSTEPS,
 };
 use crate::control::{AllocationReport, Command, ControllerState, TargetSample, Targets};
 use crate::plant::kinematics::{Configuration, Vector12, CABLES};
@@ -326,18 +326,20 @@ impl Simulation {
                 self.output_basis(&state, t_end, &held, &start.0, &start.1, &mut ctl)?
             }
         };
-        // nothing fails from here on: commit the step
-        self.state = state;
-        self.time = t_end;
-        self.time_lo = t_end_lo;
-        self.next_sample = next_sample;
-        self.held = held;
-        self.ctl = ctl;
-        self.ctl_out = ctl_out;
-        self.last = cmd;
+        // nothing fails from here on
         self.step_hint = dt;
-        self.write_outputs(&cmd, &relative.0, &start.0, &start.1, Some(&report));
-        self.configuration = relative.1;
+        let end = StepEnd {
+            state,
+            time: (t_end, t_end_lo),
+            next_sample,
+            held,
+            ctl,
+            ctl_out,
+            cmd: &cmd,
+            relative: &relative,
+            frame: start,
+        };
+        self.commit(end, &report);
         Ok(report)
     }
 }

@@ -510,6 +510,26 @@ impl Simulation {
 
     /// Writes the outputs at the current state and time from their basis, in place (they are
     /// large enough for copies to show in a step's cost).
+    /// Commits a step that can no longer fail: its end state and time, the controller's and
+    /// the sampler's state, and the outputs at `end`.
+    fn commit(&mut self, end: StepEnd<'_>, report: &StepReport) {
+        self.state = end.state;
+        (self.time, self.time_lo) = end.time;
+        self.next_sample = end.next_sample;
+        self.held = end.held;
+        self.ctl = end.ctl;
+        self.ctl_out = end.ctl_out;
+        self.last = *end.cmd;
+        self.write_outputs(
+            end.cmd,
+            &end.relative.0,
+            &end.frame.0,
+            &end.frame.1,
+            Some(report),
+        );
+        self.configuration = end.relative.1;
+    }
+
     fn write_outputs(
         &mut self,
         cmd: &Command,
@@ -556,6 +576,24 @@ impl Simulation {
         o.allocation_count = report.map_or(0, |r| r.allocation_count);
         o.allocation_active = a.active || o.allocation_count > 0;
     }
+}
+
+/// A step's end, as [`Simulation::commit`] takes it.
+struct StepEnd<'a> {
+    state: PlantState,
+    /// The end time as a compensated sum (high, low).
+    time: (f64, f64),
+    next_sample: u64,
+    held: Option<Command>,
+    /// The controller's state after the step's evaluations.
+    ctl: ControllerState,
+    /// The controller's state the outputs' evaluation started from.
+    ctl_out: ControllerState,
+    /// The command the outputs show, and the relative coordinates there.
+    cmd: &'a Command,
+    relative: &'a (RelativeState, Configuration),
+    /// The rotator and the targets at the end.
+    frame: &'a (RotatorFrame, TargetSample),
 }
 
 /// A command of nothing yet (replaced by the first evaluation).

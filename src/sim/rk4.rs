@@ -1,6 +1,8 @@
 //! The fixed-step classical RK4 of `solver.method` = 0: a call of length h in n equal steps.
 
-use super::{blank_frame, check_rotator, two_sum, Simulation, StepError, StepReport, MAX_SUBSTEPS};
+use super::{
+    blank_frame, check_rotator, two_sum, Simulation, StepEnd, StepError, StepReport, MAX_SUBSTEPS,
+};
 use crate::control::{Command, ControllerState, TargetSample, Targets};
 use crate::params::RK4_DEFAULT_STEP;
 use crate::plant::{PlantState, StateVector};
@@ -128,26 +130,28 @@ impl Simulation {
         let (t_end, t_end_lo) = two_sum(t_start, self.time_lo + h);
         // the last stage's inputs serve the outputs when n dt rounds to h
         let exact_end;
-        let (rot_end, target_end) = if time_at(n) == t_end {
-            (&start.0, &start.1)
+        let frame = if time_at(n) == t_end {
+            start
         } else {
             exact_end = frame_at(t_end)?;
-            (&exact_end.0, &exact_end.1)
+            &exact_end
         };
         let ctl_out = ctl;
         let (cmd, relative) =
-            self.output_basis(&state, t_end, &held, rot_end, target_end, &mut ctl)?;
-        // nothing fails from here on: commit the step
-        self.state = state;
-        self.time = t_end;
-        self.time_lo = t_end_lo;
-        self.next_sample = next_sample;
-        self.held = held;
-        self.ctl = ctl;
-        self.ctl_out = ctl_out;
-        self.last = cmd;
-        self.write_outputs(&cmd, &relative.0, rot_end, target_end, Some(&report));
-        self.configuration = relative.1;
+            self.output_basis(&state, t_end, &held, &frame.0, &frame.1, &mut ctl)?;
+        // nothing fails from here on
+        let end = StepEnd {
+            state,
+            time: (t_end, t_end_lo),
+            next_sample,
+            held,
+            ctl,
+            ctl_out,
+            cmd: &cmd,
+            relative: &relative,
+            frame,
+        };
+        self.commit(end, &report);
         Ok(report)
     }
 }
