@@ -1,5 +1,6 @@
 //! Names of coordinates shared by the FMU variables, the scenario and trajectory CSV columns,
-//! and the parameters: one list, so that `rotator.v_down` is spelled the same everywhere.
+//! and the parameters: one list, so that `rotator.v_down` is spelled the same everywhere; and
+//! the units of a pose's coordinates and their derivatives.
 
 /// The rotator's pose coordinates in N, as in `rotator.<name>`: position, then zyx Euler angles.
 pub const ROTATOR_AXES: [&str; 6] = ["north", "east", "down", "roll", "pitch", "yaw"];
@@ -33,3 +34,10 @@ pub const XYZ: [&str; 3] = ["x", "y", "z"];
 pub const NED: [&str; 3] = ["north", "east", "down"];
 /// The two platforms, in the order of the coordinates x = [spreader, effector].
 pub const BODIES: [&str; 2] = ["spreader", "effector"];
+
+/// The unit of a pose coordinate (`order` 0), of its rate (1) or of its acceleration (2): a
+/// position's when `linear`, else an angle's.
+pub fn motion_unit(order: usize, linear: bool) -> &'static str {
+    const UNITS: [[&str; 2]; 3] = [["m", "rad"], ["m/s", "rad/s"], ["m/s2", "rad/s2"]];
+    UNITS[order][usize::from(!linear)]
+}

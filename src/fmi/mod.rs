@@ -5,6 +5,8 @@
 //!   `fmi2Instantiate`), above the models [`robot`] and [`ship`].
 //! - [`variables`]: the variable table type that drives value references, get/set checks, the
 //!   generated XML, the GUID and the documentation.
+//! - `rows`: what the models' tables share: a slot per value reference and the models' own
+//!   parameters as rows of accessors.
 //! - `ffi`: every `extern "C"` function and all `unsafe` code.
 
 pub mod docs;
@@ -17,6 +19,7 @@ pub mod model;
 pub mod osp;
 pub mod registry;
 pub mod robot;
+pub(crate) mod rows;
 pub mod ship;
 pub mod state;
 pub mod variables;

@@ -5,6 +5,7 @@
 //! checksum (first 8 bytes) of everything before it. A blob with another magic, version or
 //! GUID, a wrong length or checksum is refused before anything is changed.
 
+use super::variables::{Value, VarType};
 use sha2::{Digest, Sha256};
 use thiserror::Error;
 
@@ -115,6 +116,16 @@ impl Writer {
     pub fn str(&mut self, s: &str) {
         self.bytes(s.as_bytes());
     }
+    /// A variable's value, in the encoding of its type (the type is not written: the reader
+    /// knows it from the variable, see [`Reader::value`]).
+    pub fn value(&mut self, v: &Value) {
+        match v {
+            Value::Real(x) => self.f64(*x),
+            Value::Integer(i) => self.i32(*i),
+            Value::Boolean(b) => self.bool(*b),
+            Value::String(s) => self.str(s),
+        }
+    }
 }
 
 /// Reads fields written by [`Writer`], refusing truncation.
@@ -219,6 +230,15 @@ impl<'a> Reader<'a> {
     pub fn str(&mut self) -> Result<&'a str, StateError> {
         let b = self.bytes()?;
         std::str::from_utf8(b).map_err(|e| StateError::Invalid(format!("string: {e}")))
+    }
+    /// A value of type `t` written by [`Writer::value`].
+    pub fn value(&mut self, t: VarType) -> Result<Value, StateError> {
+        Ok(match t {
+            VarType::Real => Value::Real(self.f64()?),
+            VarType::Integer => Value::Integer(self.i32()?),
+            VarType::Boolean => Value::Boolean(self.bool()?),
+            VarType::String => Value::String(self.str()?.to_owned()),
+        })
     }
     /// Refuses trailing bytes.
     pub fn finish(&self) -> Result<(), StateError> {

@@ -68,7 +68,7 @@ impl CableRobot {
         Self {
             ctx: ctx.clone(),
             params: Params::default(),
-            settings: Settings::at_start(),
+            settings: Settings::default(),
             rotator_in: [0.0; 18],
             rotator_set: [false; 18],
             input_der: [0.0; 12],
@@ -88,15 +88,11 @@ impl CableRobot {
     }
 
     fn slot(vr: u32) -> Result<Slot, ModelError> {
-        tables()
-            .slots
-            .get(vr as usize)
-            .copied()
-            .ok_or(ModelError::UnknownReference(vr))
+        tables().slot(vr).copied()
     }
 
     fn name(vr: u32) -> String {
-        tables().info.table.name(vr)
+        tables().name(vr)
     }
 
     /// The rotator's motion at communication point `t` from the inputs, per `rotator.derivatives`,
@@ -765,7 +761,7 @@ impl CableRobot {
     fn value_of(&mut self, vr: u32) -> Result<Value, ModelError> {
         Ok(match Self::slot(vr)? {
             Slot::Param(row) => value(row.get(&self.params)),
-            Slot::Setting(row) => (row.get)(&self.settings),
+            Slot::Setting(row) => row.get(&self.settings),
             Slot::Rotator(i) => Value::Real(self.rotator_in[i]),
             Slot::Target(i) => Value::Real(self.targets_in[i]),
             Slot::Out(row) => value(row.value(self.outputs()?)),
@@ -774,16 +770,7 @@ impl CableRobot {
 
     /// Writes variable `vr` (already checked by the glue: settable now, in range, finite).
     fn write_value(&mut self, vr: u32, v: Value) -> Result<(), ModelError> {
-        let actual = tables()
-            .info
-            .table
-            .get(vr)
-            .map_or(VarType::Real, |v| v.var_type);
-        let wrong = |v: Value| ModelError::WrongType {
-            name: Self::name(vr),
-            wanted: v.var_type(),
-            actual,
-        };
+        let wrong = |v: Value| tables().wrong_type(vr, v.var_type());
         match Self::slot(vr)? {
             Slot::Param(row) => {
                 let s = match v {
@@ -794,7 +781,7 @@ impl CableRobot {
                 };
                 row.set(&mut self.params, s).map_err(|s| wrong(value(s)))?;
             }
-            Slot::Setting(row) => (row.set)(&mut self.settings, v).map_err(wrong)?,
+            Slot::Setting(row) => row.set(&mut self.settings, v).map_err(wrong)?,
             Slot::Rotator(i) => {
                 let Value::Real(x) = v else {
                     return Err(wrong(v));
@@ -808,7 +795,7 @@ impl CableRobot {
                 };
                 self.targets_in[i] = x;
             }
-            Slot::Out(_) => return Err(ModelError::NotSettable(Self::name(vr))),
+            Slot::Out(_) => return Err(tables().not_settable(vr)),
         }
         self.invalidate();
         Ok(())
@@ -819,15 +806,10 @@ impl CableRobot {
         for slot in &tables().slots {
             let v = match slot {
                 Slot::Param(row) => value(row.get(&self.params)),
-                Slot::Setting(row) => (row.get)(&self.settings),
+                Slot::Setting(row) => row.get(&self.settings),
                 Slot::Rotator(_) | Slot::Target(_) | Slot::Out(_) => continue,
             };
-            match v {
-                Value::Real(x) => w.f64(x),
-                Value::Integer(i) => w.i32(i),
-                Value::Boolean(b) => w.bool(b),
-                Value::String(s) => w.str(&s),
-            }
+            w.value(&v);
         }
     }
 
@@ -838,12 +820,7 @@ impl CableRobot {
             if v.causality != Causality::Parameter {
                 continue;
             }
-            let value = match v.var_type {
-                VarType::Real => Value::Real(r.f64().map_err(e)?),
-                VarType::Integer => Value::Integer(r.i32().map_err(e)?),
-                VarType::Boolean => Value::Boolean(r.bool().map_err(e)?),
-                VarType::String => Value::String(r.str().map_err(e)?.to_owned()),
-            };
+            let value = r.value(v.var_type).map_err(e)?;
             self.write_value(v.vr, value)?;
         }
         Ok(())

@@ -6,7 +6,8 @@
 
 use crate::fmi::model::ModelInfo;
 use crate::fmi::osp::{Osp, OspGroup};
-use crate::fmi::variables::{Causality, Value, Variable, VariableTable};
+use crate::fmi::rows::{row, Builder, Row, Tables, NO_RANGE};
+use crate::fmi::variables::{Causality, Value, Variable};
 use crate::fmi::UnloadCell;
 use crate::params::table::{param_rows, ParamAccess, ParamRow};
 use crate::params::{paper_set_point, Params};
@@ -17,9 +18,12 @@ use crate::table::Scalar;
 /// The model identifier: the .fmu and .so base name.
 pub const MODEL_IDENTIFIER: &str = "TwoStageCableRobot";
 
+/// The FMU's `description`.
+const DESCRIPTION: &str = "NIST two-stage cable robot (spreader B and end-effector C hung by 12 cables from a rotator on a moving ship) with the paper's sliding-mode controller";
+
 use crate::names::{
-    BODIES, POSE, POSE_ACCS as POSE_ACC, POSE_RATES as POSE_RATE, ROTATOR_ACCS as ACCS,
-    ROTATOR_AXES as AXES, ROTATOR_RATES as RATES,
+    motion_unit, BODIES, POSE, POSE_ACCS as POSE_ACC, POSE_RATES as POSE_RATE,
+    ROTATOR_ACCS as ACCS, ROTATOR_AXES as AXES, ROTATOR_RATES as RATES,
 };
 
 /// Where a variable lives: a row of the core's parameter or output table, a setting of this
@@ -29,7 +33,7 @@ pub(super) enum Slot {
     /// A parameter of the core ([`param_rows`]).
     Param(&'static ParamRow),
     /// A setting of the FMU itself ([`SETTINGS`]).
-    Setting(&'static SettingRow),
+    Setting(&'static Row<Settings>),
     /// rotator input: 0..6 pose, 6..12 rates, 12..18 accelerations.
     Rotator(usize),
     /// target input: 0..12 x, 12..24 v, 24..36 a.
@@ -38,13 +42,8 @@ pub(super) enum Slot {
     Out(&'static OutputRow),
 }
 
-pub(super) struct Tables {
-    pub(super) info: ModelInfo,
-    pub(super) slots: Vec<Slot>,
-}
-
 /// The FMU's own settings: how the rotator's derivatives are obtained and the step log.
-#[derive(Debug, Clone, PartialEq, Default)]
+#[derive(Debug, Clone, PartialEq)]
 pub(super) struct Settings {
     /// `rotator.derivatives` (a [`DerivativeSource`] code).
     pub(super) derivatives: i32,
@@ -58,89 +57,32 @@ pub(super) struct Settings {
     pub(super) epoch: f64,
 }
 
-impl Settings {
-    /// Every setting at its row's start value.
-    pub(super) fn at_start() -> Self {
-        let mut s = Self::default();
-        for row in &SETTINGS {
-            (row.set)(&mut s, row.start()).expect("a start of the row's kind");
-        }
-        s
-    }
-}
-
-/// One setting of the FMU: its variable and accessors.
-pub(super) struct SettingRow {
-    name: &'static str,
-    unit: &'static str,
-    start: fn() -> Value,
-    range: (Option<f64>, Option<f64>),
-    description: &'static str,
-    pub(super) get: fn(&Settings) -> Value,
-    pub(super) set: fn(&mut Settings, Value) -> Result<(), Value>,
-}
-
-impl std::fmt::Debug for SettingRow {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("SettingRow")
-            .field("name", &self.name)
-            .finish()
-    }
-}
-
-impl SettingRow {
-    fn start(&self) -> Value {
-        (self.start)()
-    }
-
-    fn variable(&self) -> Variable {
-        let v = match self.start() {
-            Value::Real(_) => Variable::real(self.name, Causality::Parameter),
-            Value::Integer(_) => Variable::integer(self.name, Causality::Parameter),
-            Value::Boolean(_) => Variable::boolean(self.name, Causality::Parameter),
-            Value::String(_) => Variable::string(self.name, Causality::Parameter),
-        }
-        .start(self.start())
-        .range(self.range.0, self.range.1)
-        .describe(self.description);
-        if self.unit.is_empty() {
-            v
-        } else {
-            v.unit(self.unit)
+impl Default for Settings {
+    /// The start values of [`SETTINGS`].
+    fn default() -> Self {
+        Self {
+            derivatives: DerivativeSource::Auto as i32,
+            window: 0.0,
+            enabled: true,
+            path: String::new(),
+            decimation: 20,
+            compression: 0,
+            scene_rate: 30.0,
+            epoch: 0.0,
         }
     }
-}
-
-macro_rules! setting {
-    ($name:literal, $kind:ident, $start:expr, $unit:literal, $range:expr, $field:ident, $desc:expr) => {
-        SettingRow {
-            name: $name,
-            unit: $unit,
-            start: || Value::$kind($start),
-            range: $range,
-            description: $desc,
-            get: |s| Value::$kind(s.$field.clone()),
-            set: |s, v| match v {
-                Value::$kind(x) => {
-                    s.$field = x;
-                    Ok(())
-                }
-                other => Err(other),
-            },
-        }
-    };
 }
 
 /// The FMU's settings, in table order after the core's parameters.
-pub(super) static SETTINGS: [SettingRow; 8] = [
-    setting!("rotator.derivatives", Integer, DerivativeSource::Auto as i32, "", (Some(0.0), Some(3.0)), derivatives, "Source of the rotator's rates and accelerations: 0 = the rate/acceleration inputs as given; 1 = fmi2SetRealInputDerivatives on the pose inputs; 2 = finite differences of the pose history; 3 = auto, per axis: inputs if the host set any rate/acceleration input of that axis, else input derivatives if set, else the pose history"),
-    setting!("rotator.window", Real, 0.0, "s", (Some(0.0), Some(0.1)), window, "Window of the pose history's derivatives (rotator.derivatives = 2, or 3 without rate inputs): 0 = the quadratic through the last three communication points (exact for quadratic motion, no lag; spikes at the kinks of a linearly interpolated pose record); > 0 = the least-squares quadratic over the poses of the last window seconds (at most 128 points), differentiated at the newest: smooths the kinks of a pose record sampled coarser than the step (use 2 to 5 of its sample intervals) at the cost of smoothing motion that changes within the window"),
-    setting!("log.enabled", Boolean, true, "", (None, None), enabled, "Write the MCAP step log"),
-    setting!("log.path", String, String::new(), "", (None, None), path, "Step log file; empty = <instanceName>.mcap in the working directory"),
-    setting!("log.decimation", Integer, 20, "", (Some(1.0), None), decimation, "Log every Nth communication step"),
-    setting!("log.compression", Integer, 0, "", (Some(0.0), Some(1.0)), compression, "Chunk compression of the step log: 0 = none (cheapest to write, about 1.1 kB per logged step), 1 = LZ4 (about a third smaller, about three times the logger's cost)"),
-    setting!("log.scene_rate", Real, 30.0, "Hz", (Some(0.0), None), scene_rate, "Rate of the /scene topic (3D view) in the step log"),
-    setting!("log.epoch", Real, 0.0, "s", (Some(0.0), None), epoch, "Unix time (s) that simulation time 0 maps to in the log; 0 = the wall-clock time at instantiation"),
+pub(super) static SETTINGS: [Row<Settings>; 8] = [
+    row!(Integer, "rotator.derivatives", "", (Some(0.0), Some(3.0)), "Source of the rotator's rates and accelerations: 0 = the rate/acceleration inputs as given; 1 = fmi2SetRealInputDerivatives on the pose inputs; 2 = finite differences of the pose history; 3 = auto, per axis: inputs if the host set any rate/acceleration input of that axis, else input derivatives if set, else the pose history", |s| s.derivatives),
+    row!(Real, "rotator.window", "s", (Some(0.0), Some(0.1)), "Window of the pose history's derivatives (rotator.derivatives = 2, or 3 without rate inputs): 0 = the quadratic through the last three communication points (exact for quadratic motion, no lag; spikes at the kinks of a linearly interpolated pose record); > 0 = the least-squares quadratic over the poses of the last window seconds (at most 128 points), differentiated at the newest: smooths the kinks of a pose record sampled coarser than the step (use 2 to 5 of its sample intervals) at the cost of smoothing motion that changes within the window", |s| s.window),
+    row!(Boolean, "log.enabled", "", NO_RANGE, "Write the MCAP step log", |s| s.enabled),
+    row!(String, "log.path", "", NO_RANGE, "Step log file; empty = <instanceName>.mcap in the working directory", |s| s.path),
+    row!(Integer, "log.decimation", "", (Some(1.0), None), "Log every Nth communication step", |s| s.decimation),
+    row!(Integer, "log.compression", "", (Some(0.0), Some(1.0)), "Chunk compression of the step log: 0 = none (cheapest to write, about 1.1 kB per logged step), 1 = LZ4 (about a third smaller, about three times the logger's cost)", |s| s.compression),
+    row!(Real, "log.scene_rate", "Hz", (Some(0.0), None), "Rate of the /scene topic (3D view) in the step log", |s| s.scene_rate),
+    row!(Real, "log.epoch", "s", (Some(0.0), None), "Unix time (s) that simulation time 0 maps to in the log; 0 = the wall-clock time at instantiation", |s| s.epoch),
 ];
 
 pub(super) fn value(s: Scalar) -> Value {
@@ -151,26 +93,13 @@ pub(super) fn value(s: Scalar) -> Value {
     }
 }
 
-fn add(t: &mut VariableTable, slots: &mut Vec<Slot>, v: Variable, s: Slot) {
-    t.add(v);
-    slots.push(s);
-}
-
-fn build() -> Tables {
+fn build() -> Tables<Slot> {
     let d = Params::default();
-    let mut t = VariableTable::new();
-    let mut slots = Vec::new();
+    let mut t = Builder::new();
     // Inputs: rotator motion in N.
     for (k, groups) in [(0, AXES), (6, RATES), (12, ACCS)] {
         for (i, n) in groups.iter().enumerate() {
-            let unit = match (k, i < 3) {
-                (0, true) => "m",
-                (0, false) => "rad",
-                (6, true) => "m/s",
-                (6, false) => "rad/s",
-                (_, true) => "m/s2",
-                (_, false) => "rad/s2",
-            };
+            let unit = motion_unit(k / 6, i < 3);
             let what = match k {
                 0 if i < 3 => format!("Rotator origin O_A, {} coordinate in N (NED)", AXES[i]),
                 0 => format!("Rotator {} angle (zyx Euler, Eq. 1)", AXES[i]),
@@ -180,9 +109,7 @@ fn build() -> Tables {
                     AXES[i]
                 ),
             };
-            add(
-                &mut t,
-                &mut slots,
+            t.add(
                 Variable::real(format!("rotator.{n}"), Causality::Input)
                     .start(Value::Real(0.0))
                     .unit(unit)
@@ -196,14 +123,7 @@ fn build() -> Tables {
     for (k, names) in [(0, POSE), (12, POSE_RATE), (24, POSE_ACC)] {
         for (b, body) in BODIES.iter().enumerate() {
             for (i, n) in names.iter().enumerate() {
-                let unit = match (k, i < 3) {
-                    (0, true) => "m",
-                    (0, false) => "rad",
-                    (12, true) => "m/s",
-                    (12, false) => "rad/s",
-                    (_, true) => "m/s2",
-                    (_, false) => "rad/s2",
-                };
+                let unit = motion_unit(k / 12, i < 3);
                 let idx = 6 * b + i;
                 let start = if k == 0 { sp[idx] } else { 0.0 };
                 let kind = [
@@ -214,9 +134,7 @@ fn build() -> Tables {
                 // generous physical bounds: the cables are about 10 m long; a target beyond
                 // them is refused with its name instead of overflowing the error norms
                 let bound = [1e3, 1e2, 1e3][k / 12] * if i < 3 { 1.0 } else { 0.1 };
-                add(
-                    &mut t,
-                    &mut slots,
+                t.add(
                     Variable::real(format!("target.{body}.{n}"), Causality::Input)
                         .start(Value::Real(start))
                         .unit(unit)
@@ -237,7 +155,7 @@ fn build() -> Tables {
         }
         .describe(m.description.clone());
         let v = if m.unit.is_empty() { v } else { v.unit(m.unit) };
-        add(&mut t, &mut slots, v, Slot::Out(row));
+        t.add(v, Slot::Out(row));
     }
     // Parameters: the core's parameter table, then the FMU's settings.
     for row in param_rows() {
@@ -251,21 +169,23 @@ fn build() -> Tables {
         .range(m.min, m.max)
         .describe(m.description.clone());
         let v = if m.unit.is_empty() { v } else { v.unit(m.unit) };
-        add(&mut t, &mut slots, v, Slot::Param(row));
+        t.add(v, Slot::Param(row));
     }
+    let defaults = Settings::default();
     for row in &SETTINGS {
-        add(&mut t, &mut slots, row.variable(), Slot::Setting(row));
+        t.add(row.variable(&defaults), Slot::Setting(row));
     }
-    let info = ModelInfo::new(
-        MODEL_IDENTIFIER,
-        "NIST two-stage cable robot (spreader B and end-effector C hung by 12 cables from a rotator on a moving ship) with the paper's sliding-mode controller",
-        t,
-        (0.0, 20.0, 0.001),
-        true,
-    )
-    .with_documentation(DOCUMENTATION)
-    .with_osp(OSP);
-    Tables { info, slots }
+    t.finish(|table| {
+        ModelInfo::new(
+            MODEL_IDENTIFIER,
+            DESCRIPTION,
+            table,
+            (0.0, 20.0, 0.001),
+            true,
+        )
+        .with_documentation(DOCUMENTATION)
+        .with_osp(OSP)
+    })
 }
 
 /// The robot's sections of documentation/index.html.
@@ -371,7 +291,7 @@ const OSP: Osp = Osp {
     ],
 };
 
-pub(super) fn tables() -> &'static Tables {
-    static T: UnloadCell<Tables> = UnloadCell::new();
+pub(super) fn tables() -> &'static Tables<Slot> {
+    static T: UnloadCell<Tables<Slot>> = UnloadCell::new();
     T.get_or_init(build)
 }

@@ -19,9 +19,13 @@
 
 use super::model::{Experiment, InstanceContext, MessageSink, Model, ModelError, ModelInfo};
 use super::osp::{Osp, ROTATOR_MOTION_GROUPS};
+use super::rows::{self, row, row_at, Builder, Row, Tables, NO_RANGE};
 use super::state::{Reader, StateError, Writer};
-use super::variables::{Causality, Initial, Value, VarType, Variable, VariableTable};
+use super::variables::{Causality, Initial, Value, Variable};
 use crate::fmi::UnloadCell;
+use crate::names::{
+    motion_unit, ROTATOR_ACCS as ACCS, ROTATOR_AXES as AXES, ROTATOR_RATES as RATES, XYZ,
+};
 use crate::rotator::{RotatorMotion, Sinusoid, SinusoidalMotion};
 use crate::sea::{self, Dof, SeaState, ShipResponse, Spectrum};
 use nalgebra::Vector3;
@@ -29,7 +33,9 @@ use nalgebra::Vector3;
 /// The model identifier: the .fmu and .so base name.
 pub const MODEL_IDENTIFIER: &str = "ShipMotion";
 
-use crate::names::{ROTATOR_ACCS as ACCS, ROTATOR_AXES as AXES, ROTATOR_RATES as RATES, XYZ};
+/// The FMU's `description`.
+const DESCRIPTION: &str = "6-DOF motion of a point on a supply vessel from a sea state (JONSWAP or Pierson-Moskowitz waves through heave, roll and pitch RAOs) or from prescribed sinusoids, named to connect to the cable robot's rotator inputs";
+
 const SINE_FIELDS: [&str; 4] = ["amplitude", "omega", "phase", "offset"];
 
 /// `ship.mode`: where the motion comes from.
@@ -156,14 +162,10 @@ impl ShipParams {
 }
 
 /// Where a variable lives.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug)]
 enum Slot {
-    /// A Real parameter.
-    Real(fn(&mut ShipParams) -> &mut f64),
-    /// A Real parameter indexed by `usize` (point and sine arrays).
-    RealAt(fn(&mut ShipParams, usize) -> &mut f64, usize),
-    /// An Integer parameter.
-    Int(fn(&mut ShipParams) -> &mut i32),
+    /// A parameter: a row of [`PARAMS`], or of the point and sine arrays made in [`build`].
+    Param(Row<ShipParams>),
     /// Output: 0..6 pose, 6..12 rates, 12..18 accelerations, in the order of `AXES`.
     Motion(usize),
     /// Output: wave elevation at the reference point.
@@ -172,66 +174,49 @@ enum Slot {
     Std(Dof),
 }
 
-struct Tables {
-    info: ModelInfo,
-    slots: Vec<Slot>,
-}
+/// The parameters but the tracked point and the sinusoids (arrays, made in [`build`]), in
+/// table order after the outputs.
+static PARAMS: [Row<ShipParams>; 18] = [
+    row!(Integer, "ship.mode", "", (Some(0.0), Some(2.0)), "Motion source: 0 = irregular waves from sea.* through rao.*; 1 = the paper's heave, down = 1 m sin(0.5 pi t); 2 = one sinusoid per axis from sine.*", |c| c.mode),
+    row!(Real, "sea.hs", "m", (Some(0.0), None), "Significant wave height Hs = 4 sqrt(m0) (default: sea state 4)", |c| c.hs),
+    row!(Real, "sea.tp", "s", (Some(0.0), None), "Peak period Tp of the wave spectrum (> 0)", |c| c.tp),
+    row!(Real, "sea.heading", "rad", NO_RANGE, "Direction the waves come from, relative to the bow, positive to starboard: 0 = head seas, pi/2 = beam seas from starboard, pi = following seas", |c| c.heading),
+    row!(Integer, "sea.spectrum", "", (Some(0.0), Some(1.0)), "Wave spectrum: 0 = JONSWAP with peak factor sea.gamma, 1 = Pierson-Moskowitz", |c| c.spectrum),
+    row!(Real, "sea.gamma", "", (Some(1.0), Some(SeaState::MAX_GAMMA)), "JONSWAP peak enhancement factor gamma (1 = Pierson-Moskowitz shape)", |c| c.gamma),
+    row!(Integer, "sea.seed", "", (Some(0.0), Some(i32::MAX as f64)), "Seed of the ChaCha8 generator of the wave frequencies and phases: the same seed gives the same motion", |c| c.seed),
+    row!(Integer, "sea.components", "", (Some(1.0), Some(SeaState::MAX_COMPONENTS as f64)), "Number of regular wave components (equal frequency bins, a random frequency inside each)", |c| c.components),
+    row!(Real, "sea.omega_min", "rad/s", (Some(0.0), None), "Lower end of the components' frequency band; 0 = 0.5 omega_p", |c| c.omega_min),
+    row!(Real, "sea.omega_max", "rad/s", (Some(0.0), None), "Upper end of the components' frequency band; 0 = 5 omega_p", |c| c.omega_max),
+    row!(Real, "rao.heave_period", "s", (Some(0.0), None), "Heave natural period T3 of the RAO's second-order filter (0 = none)", |c| c.response.heave_period),
+    row!(Real, "rao.heave_damping", "", (Some(0.0), None), "Heave damping ratio zeta3 (> 0)", |c| c.response.heave_damping),
+    row!(Real, "rao.roll_period", "s", (Some(0.0), None), "Roll natural period T4 (0 = none)", |c| c.response.roll_period),
+    row!(Real, "rao.roll_damping", "", (Some(0.0), None), "Roll damping ratio zeta4 (> 0)", |c| c.response.roll_damping),
+    row!(Real, "rao.roll_slope_factor", "", (Some(0.0), None), "Effective wave slope coefficient kappa of roll", |c| c.response.roll_slope_factor),
+    row!(Real, "rao.pitch_period", "s", (Some(0.0), None), "Pitch natural period T5 (0 = none)", |c| c.response.pitch_period),
+    row!(Real, "rao.pitch_damping", "", (Some(0.0), None), "Pitch damping ratio zeta5 (> 0)", |c| c.response.pitch_damping),
+    row!(Real, "rao.draft", "m", (Some(0.0), None), "Draft d of the depth factor exp(-k d) of every RAO", |c| c.response.draft),
+];
 
-fn real_param(name: impl Into<String>, unit: &'static str, start: f64, desc: &str) -> Variable {
-    let v = Variable::real(name, Causality::Parameter)
-        .start(Value::Real(start))
-        .describe(desc);
-    if unit.is_empty() {
-        v
-    } else {
-        v.unit(unit)
-    }
-}
-
-fn int_param(name: &str, start: i32, min: f64, max: f64, desc: &str) -> Variable {
-    Variable::integer(name, Causality::Parameter)
-        .start(Value::Integer(start))
-        .range(Some(min), Some(max))
-        .describe(desc)
-}
-
-fn build() -> Tables {
+fn build() -> Tables<Slot> {
     let d = ShipParams::default();
-    let mut t = VariableTable::new();
-    let mut slots = Vec::new();
-    let mut add = |t: &mut VariableTable, v: Variable, s: Slot| {
-        t.add(v);
-        slots.push(s);
+    let mut t = Builder::new();
+    let param = |t: &mut Builder<Slot>, row: Row<ShipParams>| {
+        t.add(row.variable(&d), Slot::Param(row));
     };
 
     // Outputs: the motion of the tracked point, named as the robot's rotator inputs.
     for (k, names) in [(0, AXES), (6, RATES), (12, ACCS)] {
         for (i, n) in names.iter().enumerate() {
-            let (unit, what) = match (k, i < 3) {
-                (0, true) => (
-                    "m",
-                    format!(
-                        "Tracked point (rotator O_A), {} coordinate in N (NED)",
-                        AXES[i]
-                    ),
-                ),
-                (0, false) => ("rad", format!("Ship {} angle (zyx Euler, Eq. 1)", AXES[i])),
-                (6, true) => ("m/s", format!("Time derivative of rotator.{}", AXES[i])),
-                (6, false) => (
-                    "rad/s",
-                    format!("Time derivative of rotator.{} (Euler angle rate)", AXES[i]),
-                ),
-                (_, true) => (
-                    "m/s2",
-                    format!("Second time derivative of rotator.{}", AXES[i]),
-                ),
-                (_, false) => (
-                    "rad/s2",
-                    format!("Second time derivative of rotator.{}", AXES[i]),
-                ),
+            let axis = AXES[i];
+            let what = match (k, i < 3) {
+                (0, true) => format!("Tracked point (rotator O_A), {axis} coordinate in N (NED)"),
+                (0, false) => format!("Ship {axis} angle (zyx Euler, Eq. 1)"),
+                (6, true) => format!("Time derivative of rotator.{axis}"),
+                (6, false) => format!("Time derivative of rotator.{axis} (Euler angle rate)"),
+                _ => format!("Second time derivative of rotator.{axis}"),
             };
-            add(
-                &mut t,
+            let unit = motion_unit(k / 6, i < 3);
+            t.add(
                 Variable::real(format!("rotator.{n}"), Causality::Output)
                     .unit(unit)
                     .describe(what),
@@ -239,8 +224,7 @@ fn build() -> Tables {
             );
         }
     }
-    add(
-        &mut t,
+    t.add(
         Variable::real("wave.elevation", Causality::Output)
             .unit("m")
             .describe("Wave elevation (up) at the ship's reference point; 0 unless ship.mode = 0"),
@@ -248,167 +232,12 @@ fn build() -> Tables {
     );
 
     // Parameters.
-    add(&mut t, int_param("ship.mode", d.mode, 0.0, 2.0, "Motion source: 0 = irregular waves from sea.* through rao.*; 1 = the paper's heave, down = 1 m sin(0.5 pi t); 2 = one sinusoid per axis from sine.*"), Slot::Int(|p| &mut p.mode));
-    add(
-        &mut t,
-        real_param(
-            "sea.hs",
-            "m",
-            d.hs,
-            "Significant wave height Hs = 4 sqrt(m0) (default: sea state 4)",
-        )
-        .range(Some(0.0), None),
-        Slot::Real(|p| &mut p.hs),
-    );
-    add(
-        &mut t,
-        real_param(
-            "sea.tp",
-            "s",
-            d.tp,
-            "Peak period Tp of the wave spectrum (> 0)",
-        )
-        .range(Some(0.0), None),
-        Slot::Real(|p| &mut p.tp),
-    );
-    add(&mut t, real_param("sea.heading", "rad", d.heading, "Direction the waves come from, relative to the bow, positive to starboard: 0 = head seas, pi/2 = beam seas from starboard, pi = following seas"), Slot::Real(|p| &mut p.heading));
-    add(
-        &mut t,
-        int_param(
-            "sea.spectrum",
-            d.spectrum,
-            0.0,
-            1.0,
-            "Wave spectrum: 0 = JONSWAP with peak factor sea.gamma, 1 = Pierson-Moskowitz",
-        ),
-        Slot::Int(|p| &mut p.spectrum),
-    );
-    add(
-        &mut t,
-        real_param(
-            "sea.gamma",
-            "",
-            d.gamma,
-            "JONSWAP peak enhancement factor gamma (1 = Pierson-Moskowitz shape)",
-        )
-        .range(Some(1.0), Some(SeaState::MAX_GAMMA)),
-        Slot::Real(|p| &mut p.gamma),
-    );
-    add(&mut t, int_param("sea.seed", d.seed, 0.0, f64::from(i32::MAX), "Seed of the ChaCha8 generator of the wave frequencies and phases: the same seed gives the same motion"), Slot::Int(|p| &mut p.seed));
-    add(&mut t, int_param("sea.components", d.components, 1.0, SeaState::MAX_COMPONENTS as f64, "Number of regular wave components (equal frequency bins, a random frequency inside each)"), Slot::Int(|p| &mut p.components));
-    add(
-        &mut t,
-        real_param(
-            "sea.omega_min",
-            "rad/s",
-            d.omega_min,
-            "Lower end of the components' frequency band; 0 = 0.5 omega_p",
-        )
-        .range(Some(0.0), None),
-        Slot::Real(|p| &mut p.omega_min),
-    );
-    add(
-        &mut t,
-        real_param(
-            "sea.omega_max",
-            "rad/s",
-            d.omega_max,
-            "Upper end of the components' frequency band; 0 = 5 omega_p",
-        )
-        .range(Some(0.0), None),
-        Slot::Real(|p| &mut p.omega_max),
-    );
-    let r = &d.response;
-    add(
-        &mut t,
-        real_param(
-            "rao.heave_period",
-            "s",
-            r.heave_period,
-            "Heave natural period T3 of the RAO's second-order filter (0 = none)",
-        )
-        .range(Some(0.0), None),
-        Slot::Real(|p| &mut p.response.heave_period),
-    );
-    add(
-        &mut t,
-        real_param(
-            "rao.heave_damping",
-            "",
-            r.heave_damping,
-            "Heave damping ratio zeta3 (> 0)",
-        )
-        .range(Some(0.0), None),
-        Slot::Real(|p| &mut p.response.heave_damping),
-    );
-    add(
-        &mut t,
-        real_param(
-            "rao.roll_period",
-            "s",
-            r.roll_period,
-            "Roll natural period T4 (0 = none)",
-        )
-        .range(Some(0.0), None),
-        Slot::Real(|p| &mut p.response.roll_period),
-    );
-    add(
-        &mut t,
-        real_param(
-            "rao.roll_damping",
-            "",
-            r.roll_damping,
-            "Roll damping ratio zeta4 (> 0)",
-        )
-        .range(Some(0.0), None),
-        Slot::Real(|p| &mut p.response.roll_damping),
-    );
-    add(
-        &mut t,
-        real_param(
-            "rao.roll_slope_factor",
-            "",
-            r.roll_slope_factor,
-            "Effective wave slope coefficient kappa of roll",
-        )
-        .range(Some(0.0), None),
-        Slot::Real(|p| &mut p.response.roll_slope_factor),
-    );
-    add(
-        &mut t,
-        real_param(
-            "rao.pitch_period",
-            "s",
-            r.pitch_period,
-            "Pitch natural period T5 (0 = none)",
-        )
-        .range(Some(0.0), None),
-        Slot::Real(|p| &mut p.response.pitch_period),
-    );
-    add(
-        &mut t,
-        real_param(
-            "rao.pitch_damping",
-            "",
-            r.pitch_damping,
-            "Pitch damping ratio zeta5 (> 0)",
-        )
-        .range(Some(0.0), None),
-        Slot::Real(|p| &mut p.response.pitch_damping),
-    );
-    add(
-        &mut t,
-        real_param(
-            "rao.draft",
-            "m",
-            r.draft,
-            "Draft d of the depth factor exp(-k d) of every RAO",
-        )
-        .range(Some(0.0), None),
-        Slot::Real(|p| &mut p.response.draft),
-    );
+    for row in &PARAMS {
+        param(&mut t, row.clone());
+    }
     for (i, axis) in XYZ.iter().enumerate() {
-        add(&mut t, real_param(format!("ship.point.{axis}"), "m", d.point[i], &format!("Tracked point (the rotator) relative to the ship's reference point, {axis} in ship axes (x forward, y starboard, z down)")), Slot::RealAt(|p, i| &mut p.point[i], i));
+        let row: Row<ShipParams> = row_at!(Real, "m", NO_RANGE, |c, i| c.point[i]);
+        param(&mut t, row.at(i, format!("ship.point.{axis}"), format!("Tracked point (the rotator) relative to the ship's reference point, {axis} in ship axes (x forward, y starboard, z down)")));
     }
     for (axis, name) in AXES.iter().enumerate() {
         for (f, field) in SINE_FIELDS.iter().enumerate() {
@@ -426,10 +255,10 @@ fn build() -> Tables {
                 ),
                 _ => format!("ship.mode 2: constant offset of {name}"),
             };
-            add(
+            let row: Row<ShipParams> = row_at!(Real, unit, NO_RANGE, |c, j| c.sine[j / 4][j % 4]);
+            param(
                 &mut t,
-                real_param(format!("sine.{name}.{field}"), unit, d.sine[axis][f], &what),
-                Slot::RealAt(|p, j| &mut p.sine[j / 4][j % 4], 4 * axis + f),
+                row.at(4 * axis + f, format!("sine.{name}.{field}"), what),
             );
         }
     }
@@ -440,8 +269,7 @@ fn build() -> Tables {
         (Dof::Roll, "roll", "rad"),
         (Dof::Pitch, "pitch", "rad"),
     ] {
-        add(
-            &mut t,
+        t.add(
             Variable::real(format!("stats.{name}_std"), Causality::CalculatedParameter)
                 .initial(Initial::Calculated)
                 .unit(unit)
@@ -450,16 +278,17 @@ fn build() -> Tables {
         );
     }
 
-    let info = ModelInfo::new(
-        MODEL_IDENTIFIER,
-        "6-DOF motion of a point on a supply vessel from a sea state (JONSWAP or Pierson-Moskowitz waves through heave, roll and pitch RAOs) or from prescribed sinusoids, named to connect to the cable robot's rotator inputs",
-        t,
-        (0.0, 20.0, 0.001),
-        false,
-    )
-    .with_documentation(DOCUMENTATION)
-    .with_osp(OSP);
-    Tables { info, slots }
+    t.finish(|table| {
+        ModelInfo::new(
+            MODEL_IDENTIFIER,
+            DESCRIPTION,
+            table,
+            (0.0, 20.0, 0.001),
+            false,
+        )
+        .with_documentation(DOCUMENTATION)
+        .with_osp(OSP)
+    })
 }
 
 /// ShipMotion's sections of documentation/index.html.
@@ -491,8 +320,8 @@ const OSP: Osp = Osp {
     groups: &ROTATOR_MOTION_GROUPS,
 };
 
-fn tables() -> &'static Tables {
-    static T: UnloadCell<Tables> = UnloadCell::new();
+fn tables() -> &'static Tables<Slot> {
+    static T: UnloadCell<Tables<Slot>> = UnloadCell::new();
     T.get_or_init(build)
 }
 
@@ -527,27 +356,6 @@ impl ShipMotion {
             initialized: false,
             last_sample: None,
             stats: None,
-        }
-    }
-
-    fn slot(vr: u32) -> Result<Slot, ModelError> {
-        tables()
-            .slots
-            .get(vr as usize)
-            .copied()
-            .ok_or(ModelError::UnknownReference(vr))
-    }
-
-    fn name(vr: u32) -> String {
-        tables().info.table.name(vr)
-    }
-
-    /// A call of type `wanted` on variable `vr` of another type.
-    fn type_error(vr: u32, wanted: VarType) -> ModelError {
-        ModelError::WrongType {
-            name: Self::name(vr),
-            wanted,
-            actual: tables().info.table.get(vr).map_or(wanted, |v| v.var_type),
         }
     }
 
@@ -606,28 +414,12 @@ impl ShipMotion {
         }
     }
 
-    fn write_params(&self, w: &mut Writer) {
-        let mut p = self.params.clone();
-        for s in &tables().slots {
-            match *s {
-                Slot::Real(f) => w.f64(*f(&mut p)),
-                Slot::RealAt(f, i) => w.f64(*f(&mut p, i)),
-                Slot::Int(f) => w.i32(*f(&mut p)),
-                Slot::Motion(_) | Slot::Elevation | Slot::Std(_) => {}
-            }
-        }
-    }
-
-    fn read_params(&mut self, r: &mut Reader<'_>) -> Result<(), StateError> {
-        for s in &tables().slots {
-            match *s {
-                Slot::Real(f) => *f(&mut self.params) = r.f64()?,
-                Slot::RealAt(f, i) => *f(&mut self.params, i) = r.f64()?,
-                Slot::Int(f) => *f(&mut self.params) = r.i32()?,
-                Slot::Motion(_) | Slot::Elevation | Slot::Std(_) => {}
-            }
-        }
-        Ok(())
+    /// The parameter rows, in table order.
+    fn params() -> impl Iterator<Item = &'static Row<ShipParams>> {
+        tables().slots.iter().filter_map(|s| match s {
+            Slot::Param(row) => Some(row),
+            _ => None,
+        })
     }
 }
 
@@ -649,11 +441,9 @@ impl Model for ShipMotion {
     }
 
     fn get_value(&mut self, vr: u32) -> Result<Value, ModelError> {
-        Ok(match Self::slot(vr)? {
-            Slot::Real(f) => Value::Real(*f(&mut self.params.clone())),
-            Slot::RealAt(f, i) => Value::Real(*f(&mut self.params.clone(), i)),
-            Slot::Int(f) => Value::Integer(*f(&mut self.params.clone())),
-            Slot::Motion(k) => {
+        Ok(match tables().slot(vr)? {
+            Slot::Param(row) => row.get(&self.params),
+            &Slot::Motion(k) => {
                 let m = self.sample()?;
                 let v = m.fields()[k / 3];
                 Value::Real(v[k % 3])
@@ -662,22 +452,17 @@ impl Model for ShipMotion {
                 let t = self.time;
                 Value::Real(self.motion()?.wave_elevation(t))
             }
-            Slot::Std(dof) => Value::Real(self.std(dof)?),
+            &Slot::Std(dof) => Value::Real(self.std(dof)?),
         })
     }
 
     fn set_value(&mut self, vr: u32, value: Value) -> Result<(), ModelError> {
-        match (Self::slot(vr)?, value) {
-            (Slot::Real(f), Value::Real(x)) => *f(&mut self.params) = x,
-            (Slot::RealAt(f, i), Value::Real(x)) => *f(&mut self.params, i) = x,
-            (Slot::Int(f), Value::Integer(i)) => *f(&mut self.params) = i,
-            (Slot::Real(_) | Slot::RealAt(..), other) => {
-                return Err(Self::type_error(vr, other.var_type()))
-            }
-            (Slot::Int(_), other) => return Err(Self::type_error(vr, other.var_type())),
-            (Slot::Motion(_) | Slot::Elevation | Slot::Std(_), _) => {
-                return Err(ModelError::NotSettable(Self::name(vr)))
-            }
+        let t = tables();
+        match t.slot(vr)? {
+            Slot::Param(row) => row
+                .set(&mut self.params, value)
+                .map_err(|v| t.wrong_type(vr, v.var_type()))?,
+            Slot::Motion(_) | Slot::Elevation | Slot::Std(_) => return Err(t.not_settable(vr)),
         }
         self.invalidate();
         Ok(())
@@ -726,7 +511,7 @@ impl Model for ShipMotion {
 
     fn save_state(&self) -> Vec<u8> {
         let mut w = Writer::new();
-        self.write_params(&mut w);
+        rows::save(Self::params(), &self.params, &mut w);
         w.f64(self.start_time);
         w.f64(self.time);
         w.bool(self.initialized);
@@ -736,7 +521,7 @@ impl Model for ShipMotion {
     fn restore_state(&mut self, payload: &[u8]) -> Result<(), ModelError> {
         let mut r = Reader::new(payload);
         let mut next = Self::fresh();
-        next.read_params(&mut r).map_err(state_error)?;
+        rows::restore(Self::params(), &mut next.params, &mut r).map_err(state_error)?;
         next.start_time = r.f64().map_err(state_error)?;
         next.time = r.f64().map_err(state_error)?;
         next.initialized = r.bool().map_err(state_error)?;

@@ -11,16 +11,22 @@ use super::model::{
     Category, Experiment, InstanceContext, MessageSink, Model, ModelError, ModelInfo,
 };
 use super::osp::{Osp, OspGroup, ROTATOR_MOTION_GROUPS};
+use super::rows::{self, row, Builder, Row, Tables, NO_RANGE};
 use super::state::{Reader, StateError, Writer};
-use super::variables::{Causality, Initial, Value, VarType, Variable, VariableTable};
+use super::variables::{Causality, Value, Variable};
 use crate::fmi::UnloadCell;
-use crate::names::{ROTATOR_ACCS as ACCS, ROTATOR_AXES as AXES, ROTATOR_RATES as RATES};
+use crate::names::{
+    motion_unit, ROTATOR_ACCS as ACCS, ROTATOR_AXES as AXES, ROTATOR_RATES as RATES,
+};
 use crate::sea::{SeaState, ShipResponse};
 use crate::vessel::{CraneLoad, Vessel as Dynamics, VesselParams, STATE_LEN};
 use nalgebra::Vector3;
 
 /// The model identifier: the .fmu and .so base name.
 pub const MODEL_IDENTIFIER: &str = "Vessel";
+
+/// The FMU's `description`.
+const DESCRIPTION: &str = "A platform supply vessel that feels the load: linear 6-DOF seakeeping (mass and added mass, hydrostatic restoring, linear damping, station-keeping springs, wave excitation consistent with ShipMotion's RAOs) driven by the cable robot's load at the crane point, giving the crane point's motion as the robot's rotator inputs";
 
 /// Every parameter of the model, as set through FMI.
 #[derive(Debug, Clone, PartialEq)]
@@ -70,125 +76,62 @@ impl Config {
     }
 }
 
-/// A parameter row: its variable and accessors.
-struct Row {
-    name: &'static str,
-    unit: &'static str,
-    description: &'static str,
-    get: fn(&Config) -> Value,
-    set: fn(&mut Config, Value) -> Result<(), Value>,
-}
-
-macro_rules! real {
-    ($name:literal, $unit:literal, $desc:literal, |$c:ident| $place:expr) => {
-        Row {
-            name: $name,
-            unit: $unit,
-            description: $desc,
-            get: |$c| Value::Real($place),
-            set: |$c, v| match v {
-                Value::Real(x) => {
-                    $place = x;
-                    Ok(())
-                }
-                other => Err(other),
-            },
-        }
-    };
-}
-
-macro_rules! int {
-    ($name:literal, $desc:literal, |$c:ident| $place:expr) => {
-        Row {
-            name: $name,
-            unit: "",
-            description: $desc,
-            get: |$c| Value::Integer($place),
-            set: |$c, v| match v {
-                Value::Integer(x) => {
-                    $place = x;
-                    Ok(())
-                }
-                other => Err(other),
-            },
-        }
-    };
-}
-
 /// The parameters, in table order after the inputs and outputs. Sources and derivations of
 /// the defaults: [`crate::vessel`]'s parameter table (docs/coupling.md).
-static ROWS: [Row; 36] = [
-    real!("vessel.water_density", "kg/m3", "Water density rho (sea water, ITTC standard value)", |c| c.vessel.water_density),
-    real!("vessel.mass", "kg", "Displacement mass m without the crane's load (8,000 t: an 85 m platform supply vessel, L 85 m, B 19 m, d 6.5 m, C_B 0.74)", |c| c.vessel.mass),
-    real!("vessel.waterplane_area", "m2", "Waterplane area A_wp = C_wp L B, C_wp = 0.85; heave stiffness rho g A_wp", |c| c.vessel.waterplane_area),
-    real!("vessel.gm_transverse", "m", "Transverse metacentric height GM_T (> 0; roll period 11 s by the IMO weather criterion's formula); roll stiffness rho g V GM_T", |c| c.vessel.gm_transverse),
-    real!("vessel.gm_longitudinal", "m", "Longitudinal metacentric height GM_L (KB + BM_L - KG by the usual design estimates); pitch stiffness rho g V GM_L", |c| c.vessel.gm_longitudinal),
-    real!("vessel.gyradius.roll", "m", "Dry radius of gyration about the roll axis (0.37 B)", |c| c.vessel.gyradius[0]),
-    real!("vessel.gyradius.pitch", "m", "Dry radius of gyration about the pitch axis (0.25 L)", |c| c.vessel.gyradius[1]),
-    real!("vessel.gyradius.yaw", "m", "Dry radius of gyration about the yaw axis (0.25 L)", |c| c.vessel.gyradius[2]),
-    real!("vessel.added_mass.surge", "kg", "Constant added mass in surge (5 % of m)", |c| c.vessel.added_mass[0]),
-    real!("vessel.added_mass.sway", "kg", "Constant added mass in sway (strip theory, rho pi d^2 / 2 per metre)", |c| c.vessel.added_mass[1]),
-    real!("vessel.added_mass.heave", "kg", "Constant added mass in heave (heave period 7 s of the RAO)", |c| c.vessel.added_mass[2]),
-    real!("vessel.added_mass.roll", "kg.m2", "Constant added inertia in roll (roll period 11 s)", |c| c.vessel.added_mass[3]),
-    real!("vessel.added_mass.pitch", "kg.m2", "Constant added inertia in pitch (pitch period 6.5 s)", |c| c.vessel.added_mass[4]),
-    real!("vessel.added_mass.yaw", "kg.m2", "Constant added inertia in yaw (a22 L^2 / 12)", |c| c.vessel.added_mass[5]),
-    real!("vessel.damping_ratio.surge", "", "Linear damping of surge as a ratio of critical (a DP loop near critical)", |c| c.vessel.damping_ratio[0]),
-    real!("vessel.damping_ratio.sway", "", "Linear damping of sway as a ratio of critical", |c| c.vessel.damping_ratio[1]),
-    real!("vessel.damping_ratio.heave", "", "Linear damping of heave as a ratio of critical (the RAO's zeta3)", |c| c.vessel.damping_ratio[2]),
-    real!("vessel.damping_ratio.roll", "", "Linear damping of roll as a ratio of critical (the RAO's zeta4)", |c| c.vessel.damping_ratio[3]),
-    real!("vessel.damping_ratio.pitch", "", "Linear damping of pitch as a ratio of critical (the RAO's zeta5)", |c| c.vessel.damping_ratio[4]),
-    real!("vessel.damping_ratio.yaw", "", "Linear damping of yaw as a ratio of critical", |c| c.vessel.damping_ratio[5]),
-    real!("vessel.station_period.surge", "s", "Natural period of the station-keeping spring in surge (DP or soft mooring, 100-150 s)", |c| c.vessel.station_period[0]),
-    real!("vessel.station_period.sway", "s", "Natural period of the station-keeping spring in sway", |c| c.vessel.station_period[1]),
-    real!("vessel.station_period.yaw", "s", "Natural period of the station-keeping spring in yaw", |c| c.vessel.station_period[2]),
-    real!("vessel.crane_point.x", "m", "Crane point (the robot's rotator origin) from the reference point (centre of flotation at the waterline), x forward in ship axes", |c| c.vessel.crane_point[0]),
-    real!("vessel.crane_point.y", "m", "Crane point from the reference point, y starboard in ship axes", |c| c.vessel.crane_point[1]),
-    real!("vessel.crane_point.z", "m", "Crane point from the reference point, z down in ship axes (negative: above the waterline)", |c| c.vessel.crane_point[2]),
-    real!("vessel.heel_limit", "rad", "Largest heel or trim a step accepts (deck-edge immersion); beyond it the step ends with fmi2Discard", |c| c.vessel.heel_limit),
-    real!("sea.hs", "m", "Significant wave height Hs; 0 = calm water (default: sea state 4, as ShipMotion)", |c| c.hs),
-    real!("sea.tp", "s", "Peak period Tp of the JONSWAP spectrum", |c| c.tp),
-    real!("sea.heading", "rad", "Direction the waves come from relative to the bow, positive to starboard", |c| c.heading),
-    int!("sea.seed", "Seed of the wave components (the same seed and sea state as ShipMotion give the same waves)", |c| c.seed),
-    int!("sea.components", "Number of regular wave components", |c| c.components),
-    Row {
-        name: "vessel.settle",
-        unit: "",
-        description: "Start at the static equilibrium under the load inputs given in initialization mode (else at the calm-water equilibrium, the load taking effect from the first step)",
-        get: |c| Value::Boolean(c.settle),
-        set: |c, v| match v {
-            Value::Boolean(b) => {
-                c.settle = b;
-                Ok(())
-            }
-            other => Err(other),
-        },
-    },
-    // calculated: get only (set is refused by the glue: causality calculatedParameter)
-    Row {
-        name: "vessel.period.heave",
-        unit: "s",
-        description: "Undamped natural heave period 2 pi sqrt((m + A33) / (rho g A_wp))",
-        get: |c| Value::Real(c.vessel.coefficients().natural_periods()[2]),
-        set: |_, v| Err(v),
-    },
-    Row {
-        name: "vessel.period.roll",
-        unit: "s",
-        description: "Undamped natural roll period 2 pi sqrt((I44 + A44) / (rho g V GM_T))",
-        get: |c| Value::Real(c.vessel.coefficients().natural_periods()[3]),
-        set: |_, v| Err(v),
-    },
-    Row {
-        name: "vessel.period.pitch",
-        unit: "s",
-        description: "Undamped natural pitch period 2 pi sqrt((I55 + A55) / (rho g V GM_L))",
-        get: |c| Value::Real(c.vessel.coefficients().natural_periods()[4]),
-        set: |_, v| Err(v),
-    },
+static ROWS: [Row<Config>; 36] = [
+    row!(Real, "vessel.water_density", "kg/m3", NO_RANGE, "Water density rho (sea water, ITTC standard value)", |c| c.vessel.water_density),
+    row!(Real, "vessel.mass", "kg", NO_RANGE, "Displacement mass m without the crane's load (8,000 t: an 85 m platform supply vessel, L 85 m, B 19 m, d 6.5 m, C_B 0.74)", |c| c.vessel.mass),
+    row!(Real, "vessel.waterplane_area", "m2", NO_RANGE, "Waterplane area A_wp = C_wp L B, C_wp = 0.85; heave stiffness rho g A_wp", |c| c.vessel.waterplane_area),
+    row!(Real, "vessel.gm_transverse", "m", NO_RANGE, "Transverse metacentric height GM_T (> 0; roll period 11 s by the IMO weather criterion's formula); roll stiffness rho g V GM_T", |c| c.vessel.gm_transverse),
+    row!(Real, "vessel.gm_longitudinal", "m", NO_RANGE, "Longitudinal metacentric height GM_L (KB + BM_L - KG by the usual design estimates); pitch stiffness rho g V GM_L", |c| c.vessel.gm_longitudinal),
+    row!(Real, "vessel.gyradius.roll", "m", NO_RANGE, "Dry radius of gyration about the roll axis (0.37 B)", |c| c.vessel.gyradius[0]),
+    row!(Real, "vessel.gyradius.pitch", "m", NO_RANGE, "Dry radius of gyration about the pitch axis (0.25 L)", |c| c.vessel.gyradius[1]),
+    row!(Real, "vessel.gyradius.yaw", "m", NO_RANGE, "Dry radius of gyration about the yaw axis (0.25 L)", |c| c.vessel.gyradius[2]),
+    row!(Real, "vessel.added_mass.surge", "kg", NO_RANGE, "Constant added mass in surge (5 % of m)", |c| c.vessel.added_mass[0]),
+    row!(Real, "vessel.added_mass.sway", "kg", NO_RANGE, "Constant added mass in sway (strip theory, rho pi d^2 / 2 per metre)", |c| c.vessel.added_mass[1]),
+    row!(Real, "vessel.added_mass.heave", "kg", NO_RANGE, "Constant added mass in heave (heave period 7 s of the RAO)", |c| c.vessel.added_mass[2]),
+    row!(Real, "vessel.added_mass.roll", "kg.m2", NO_RANGE, "Constant added inertia in roll (roll period 11 s)", |c| c.vessel.added_mass[3]),
+    row!(Real, "vessel.added_mass.pitch", "kg.m2", NO_RANGE, "Constant added inertia in pitch (pitch period 6.5 s)", |c| c.vessel.added_mass[4]),
+    row!(Real, "vessel.added_mass.yaw", "kg.m2", NO_RANGE, "Constant added inertia in yaw (a22 L^2 / 12)", |c| c.vessel.added_mass[5]),
+    row!(Real, "vessel.damping_ratio.surge", "", NO_RANGE, "Linear damping of surge as a ratio of critical (a DP loop near critical)", |c| c.vessel.damping_ratio[0]),
+    row!(Real, "vessel.damping_ratio.sway", "", NO_RANGE, "Linear damping of sway as a ratio of critical", |c| c.vessel.damping_ratio[1]),
+    row!(Real, "vessel.damping_ratio.heave", "", NO_RANGE, "Linear damping of heave as a ratio of critical (the RAO's zeta3)", |c| c.vessel.damping_ratio[2]),
+    row!(Real, "vessel.damping_ratio.roll", "", NO_RANGE, "Linear damping of roll as a ratio of critical (the RAO's zeta4)", |c| c.vessel.damping_ratio[3]),
+    row!(Real, "vessel.damping_ratio.pitch", "", NO_RANGE, "Linear damping of pitch as a ratio of critical (the RAO's zeta5)", |c| c.vessel.damping_ratio[4]),
+    row!(Real, "vessel.damping_ratio.yaw", "", NO_RANGE, "Linear damping of yaw as a ratio of critical", |c| c.vessel.damping_ratio[5]),
+    row!(Real, "vessel.station_period.surge", "s", NO_RANGE, "Natural period of the station-keeping spring in surge (DP or soft mooring, 100-150 s)", |c| c.vessel.station_period[0]),
+    row!(Real, "vessel.station_period.sway", "s", NO_RANGE, "Natural period of the station-keeping spring in sway", |c| c.vessel.station_period[1]),
+    row!(Real, "vessel.station_period.yaw", "s", NO_RANGE, "Natural period of the station-keeping spring in yaw", |c| c.vessel.station_period[2]),
+    row!(Real, "vessel.crane_point.x", "m", NO_RANGE, "Crane point (the robot's rotator origin) from the reference point (centre of flotation at the waterline), x forward in ship axes", |c| c.vessel.crane_point[0]),
+    row!(Real, "vessel.crane_point.y", "m", NO_RANGE, "Crane point from the reference point, y starboard in ship axes", |c| c.vessel.crane_point[1]),
+    row!(Real, "vessel.crane_point.z", "m", NO_RANGE, "Crane point from the reference point, z down in ship axes (negative: above the waterline)", |c| c.vessel.crane_point[2]),
+    row!(Real, "vessel.heel_limit", "rad", NO_RANGE, "Largest heel or trim a step accepts (deck-edge immersion); beyond it the step ends with fmi2Discard", |c| c.vessel.heel_limit),
+    row!(Real, "sea.hs", "m", NO_RANGE, "Significant wave height Hs; 0 = calm water (default: sea state 4, as ShipMotion)", |c| c.hs),
+    row!(Real, "sea.tp", "s", NO_RANGE, "Peak period Tp of the JONSWAP spectrum", |c| c.tp),
+    row!(Real, "sea.heading", "rad", NO_RANGE, "Direction the waves come from relative to the bow, positive to starboard", |c| c.heading),
+    row!(Integer, "sea.seed", "", NO_RANGE, "Seed of the wave components (the same seed and sea state as ShipMotion give the same waves)", |c| c.seed),
+    row!(Integer, "sea.components", "", NO_RANGE, "Number of regular wave components", |c| c.components),
+    row!(Boolean, "vessel.settle", "", NO_RANGE, "Start at the static equilibrium under the load inputs given in initialization mode (else at the calm-water equilibrium, the load taking effect from the first step)", |c| c.settle),
+    // calculated: read only (the glue refuses a set by causality)
+    Row::calculated(
+        "vessel.period.heave",
+        "s",
+        "Undamped natural heave period 2 pi sqrt((m + A33) / (rho g A_wp))",
+        |c, _| Value::Real(c.vessel.coefficients().natural_periods()[2]),
+    ),
+    Row::calculated(
+        "vessel.period.roll",
+        "s",
+        "Undamped natural roll period 2 pi sqrt((I44 + A44) / (rho g V GM_T))",
+        |c, _| Value::Real(c.vessel.coefficients().natural_periods()[3]),
+    ),
+    Row::calculated(
+        "vessel.period.pitch",
+        "s",
+        "Undamped natural pitch period 2 pi sqrt((I55 + A55) / (rho g V GM_L))",
+        |c, _| Value::Real(c.vessel.coefficients().natural_periods()[4]),
+    ),
 ];
-
-/// How many of [`ROWS`] (the last) are calculated parameters.
-const CALCULATED: usize = 3;
 
 /// The load inputs, in the order force north, east, down, moment north, east, down.
 const LOAD: [&str; 6] = [
@@ -209,18 +152,12 @@ enum Slot {
     Motion(usize),
     /// Output: the reference point's heave (down), roll, pitch.
     Reference(usize),
-    /// A row of [`ROWS`].
-    Param(usize),
+    /// A parameter: a row of [`ROWS`].
+    Param(&'static Row<Config>),
 }
 
-struct Tables {
-    info: ModelInfo,
-    slots: Vec<Slot>,
-}
-
-fn build() -> Tables {
-    let mut t = VariableTable::new();
-    let mut slots = Vec::new();
+fn build() -> Tables<Slot> {
+    let mut t = Builder::new();
     for (i, n) in LOAD.iter().enumerate() {
         let (unit, what) = if i < 3 {
             (
@@ -238,20 +175,13 @@ fn build() -> Tables {
                 .start(Value::Real(0.0))
                 .unit(unit)
                 .describe(format!("{what} {n}")),
+            Slot::Load(i),
         );
-        slots.push(Slot::Load(i));
     }
     for (k, names) in [(0, AXES), (6, RATES), (12, ACCS)] {
         for (i, n) in names.iter().enumerate() {
             let lin = i < 3;
-            let unit = match (k, lin) {
-                (0, true) => "m",
-                (0, false) => "rad",
-                (6, true) => "m/s",
-                (6, false) => "rad/s",
-                (_, true) => "m/s2",
-                (_, false) => "rad/s2",
-            };
+            let unit = motion_unit(k / 6, lin);
             let what = match k {
                 0 if lin => format!(
                     "Crane point (rotator O_A), {} coordinate in N (NED)",
@@ -265,8 +195,8 @@ fn build() -> Tables {
                 Variable::real(format!("rotator.{n}"), Causality::Output)
                     .unit(unit)
                     .describe(what),
+                Slot::Motion(k + i),
             );
-            slots.push(Slot::Motion(k + i));
         }
     }
     for (i, (n, unit, what)) in [
@@ -289,45 +219,28 @@ fn build() -> Tables {
             Variable::real(n, Causality::Output)
                 .unit(unit)
                 .describe(what),
+            Slot::Reference(i),
         );
-        slots.push(Slot::Reference(i));
     }
     let d = Config::default();
-    for (i, row) in ROWS.iter().enumerate() {
-        let calculated = i >= ROWS.len() - CALCULATED;
-        let start = (row.get)(&d);
-        let mut v = match start {
-            Value::Real(_) => Variable::real(row.name, Causality::Parameter),
-            Value::Integer(_) => Variable::integer(row.name, Causality::Parameter),
-            _ => Variable::boolean(row.name, Causality::Parameter),
-        };
-        if calculated {
-            v = Variable::real(row.name, Causality::CalculatedParameter)
-                .initial(Initial::Calculated);
-        } else {
-            v = v.start(start);
-        }
-        v = v.describe(row.description);
-        if !row.unit.is_empty() {
-            v = v.unit(row.unit);
-        }
-        t.add(v);
-        slots.push(Slot::Param(i));
+    for row in &ROWS {
+        t.add(row.variable(&d), Slot::Param(row));
     }
-    let info = ModelInfo::new(
-        MODEL_IDENTIFIER,
-        "A platform supply vessel that feels the load: linear 6-DOF seakeeping (mass and added mass, hydrostatic restoring, linear damping, station-keeping springs, wave excitation consistent with ShipMotion's RAOs) driven by the cable robot's load at the crane point, giving the crane point's motion as the robot's rotator inputs",
-        t,
-        (0.0, 20.0, 0.01),
-        false,
-    )
-    .with_documentation(DOCUMENTATION)
-    .with_osp(OSP);
-    Tables { info, slots }
+    t.finish(|table| {
+        ModelInfo::new(
+            MODEL_IDENTIFIER,
+            DESCRIPTION,
+            table,
+            (0.0, 20.0, 0.01),
+            false,
+        )
+        .with_documentation(DOCUMENTATION)
+        .with_osp(OSP)
+    })
 }
 
-fn tables() -> &'static Tables {
-    static T: UnloadCell<Tables> = UnloadCell::new();
+fn tables() -> &'static Tables<Slot> {
+    static T: UnloadCell<Tables<Slot>> = UnloadCell::new();
     T.get_or_init(build)
 }
 
@@ -402,18 +315,6 @@ impl Vessel {
         }
     }
 
-    fn slot(vr: u32) -> Result<Slot, ModelError> {
-        tables()
-            .slots
-            .get(vr as usize)
-            .copied()
-            .ok_or(ModelError::UnknownReference(vr))
-    }
-
-    fn name(vr: u32) -> String {
-        tables().info.table.name(vr)
-    }
-
     fn crane_load(&self) -> CraneLoad {
         let l = &self.load;
         CraneLoad::new(
@@ -455,9 +356,9 @@ impl Model for Vessel {
     }
 
     fn get_value(&mut self, vr: u32) -> Result<Value, ModelError> {
-        Ok(match Self::slot(vr)? {
+        Ok(match *tables().slot(vr)? {
             Slot::Load(i) => Value::Real(self.load[i]),
-            Slot::Param(i) => (ROWS[i].get)(&self.config),
+            Slot::Param(row) => row.get(&self.config),
             Slot::Motion(k) => {
                 let m = self.dynamics()?.crane_motion();
                 let v = m.fields()[k / 3];
@@ -471,26 +372,17 @@ impl Model for Vessel {
     }
 
     fn set_value(&mut self, vr: u32, value: Value) -> Result<(), ModelError> {
-        let wrong = |v: Value| ModelError::WrongType {
-            name: Self::name(vr),
-            wanted: v.var_type(),
-            actual: tables()
-                .info
-                .table
-                .get(vr)
-                .map_or(VarType::Real, |x| x.var_type),
-        };
-        match Self::slot(vr)? {
+        let t = tables();
+        let wrong = |v: Value| t.wrong_type(vr, v.var_type());
+        match *t.slot(vr)? {
             Slot::Load(i) => match value {
                 Value::Real(x) => self.load[i] = x,
                 other => return Err(wrong(other)),
             },
-            Slot::Param(i) if i < ROWS.len() - CALCULATED => {
-                (ROWS[i].set)(&mut self.config, value).map_err(wrong)?
+            Slot::Param(row) if !row.is_calculated() => {
+                row.set(&mut self.config, value).map_err(wrong)?
             }
-            Slot::Param(_) | Slot::Motion(_) | Slot::Reference(_) => {
-                return Err(ModelError::NotSettable(Self::name(vr)))
-            }
+            Slot::Param(_) | Slot::Motion(_) | Slot::Reference(_) => return Err(t.not_settable(vr)),
         }
         if !self.initialized {
             self.dynamics = None;
@@ -542,14 +434,7 @@ impl Model for Vessel {
 
     fn save_state(&self) -> Vec<u8> {
         let mut w = Writer::new();
-        for row in &ROWS[..ROWS.len() - CALCULATED] {
-            match (row.get)(&self.config) {
-                Value::Real(x) => w.f64(x),
-                Value::Integer(i) => w.i32(i),
-                Value::Boolean(b) => w.bool(b),
-                Value::String(s) => w.str(&s),
-            }
-        }
+        rows::save(&ROWS, &self.config, &mut w);
         w.f64s(&self.load);
         w.f64(self.start_time);
         w.bool(self.initialized);
@@ -566,17 +451,7 @@ impl Model for Vessel {
     fn restore_state(&mut self, payload: &[u8]) -> Result<(), ModelError> {
         let mut r = Reader::finite_only(payload);
         let mut next = Self::fresh();
-        for row in &ROWS[..ROWS.len() - CALCULATED] {
-            let v = match (row.get)(&next.config) {
-                Value::Real(_) => Value::Real(r.f64().map_err(state_error)?),
-                Value::Integer(_) => Value::Integer(r.i32().map_err(state_error)?),
-                Value::Boolean(_) => Value::Boolean(r.bool().map_err(state_error)?),
-                Value::String(_) => Value::String(r.str().map_err(state_error)?.to_owned()),
-            };
-            (row.set)(&mut next.config, v).map_err(|_| {
-                state_error(StateError::Invalid(format!("{} of another type", row.name)))
-            })?;
-        }
+        rows::restore(&ROWS, &mut next.config, &mut r).map_err(state_error)?;
         next.load = r.f64s().map_err(state_error)?;
         next.start_time = r.f64().map_err(state_error)?;
         next.initialized = r.bool().map_err(state_error)?;

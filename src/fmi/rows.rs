@@ -1,0 +1,374 @@
+//! What the three models' variable tables share: where each variable lives ([`Tables`], one
+//! slot per value reference, built with [`Builder`]) and a model's own parameters as [`Row`]s,
+//! each one field of the model's configuration with its variable's attributes and accessors.
+//!
+//! The robot's FMU settings, the Vessel's and the ShipMotion's parameters are rows. The
+//! robot's core parameters and outputs have tables of their own ([`crate::params::table`],
+//! [`crate::sim::table`]), shared with `cablesim`, which knows nothing of FMI.
+
+use super::model::{ModelError, ModelInfo};
+use super::state::{Reader, StateError, Writer};
+use super::variables::{Causality, Initial, Value, VarType, Variable, VariableTable};
+use std::borrow::Cow;
+
+/// A model's variable table and, per value reference, where the variable lives (`S`, the
+/// model's own slot type).
+pub(crate) struct Tables<S> {
+    pub(crate) info: ModelInfo,
+    pub(crate) slots: Vec<S>,
+}
+
+impl<S> Tables<S> {
+    /// Where variable `vr` lives.
+    #[inline]
+    pub(crate) fn slot(&self, vr: u32) -> Result<&S, ModelError> {
+        self.slots
+            .get(vr as usize)
+            .ok_or(ModelError::UnknownReference(vr))
+    }
+
+    /// The name of variable `vr`, for messages.
+    pub(crate) fn name(&self, vr: u32) -> String {
+        self.info.table.name(vr)
+    }
+
+    /// The refusal of a value of type `given` for variable `vr` (of another type).
+    #[cold]
+    pub(crate) fn wrong_type(&self, vr: u32, given: VarType) -> ModelError {
+        ModelError::WrongType {
+            name: self.name(vr),
+            wanted: given,
+            actual: self.info.table.get(vr).map_or(given, |v| v.var_type),
+        }
+    }
+
+    /// The refusal of a value for variable `vr`, which no call sets (an output or a calculated
+    /// parameter).
+    #[cold]
+    pub(crate) fn not_settable(&self, vr: u32) -> ModelError {
+        ModelError::NotSettable(self.name(vr))
+    }
+}
+
+/// [`Tables`] under construction: each variable added with its slot, so the two cannot go out
+/// of step.
+pub(crate) struct Builder<S> {
+    table: VariableTable,
+    slots: Vec<S>,
+}
+
+impl<S> Builder<S> {
+    /// No variables yet.
+    pub(crate) fn new() -> Self {
+        Self {
+            table: VariableTable::new(),
+            slots: Vec::new(),
+        }
+    }
+
+    /// The next variable (its value reference is its position) and where it lives.
+    pub(crate) fn add(&mut self, v: Variable, slot: S) {
+        self.table.add(v);
+        self.slots.push(slot);
+    }
+
+    /// The finished tables, with the model description `info` makes of the variable table.
+    pub(crate) fn finish(self, info: impl FnOnce(VariableTable) -> ModelInfo) -> Tables<S> {
+        Tables {
+            info: info(self.table),
+            slots: self.slots,
+        }
+    }
+}
+
+/// A [`Row`]'s range when it has none.
+pub(crate) const NO_RANGE: (Option<f64>, Option<f64>) = (None, None);
+
+/// One parameter of a model: a field of its configuration `C`, with the attributes of its
+/// variable. Made by [`row!`] for a field, [`row_at!`] for an element of an array field,
+/// [`Row::calculated`] for a value computed from the configuration.
+pub(crate) struct Row<C> {
+    name: Cow<'static, str>,
+    unit: &'static str,
+    range: (Option<f64>, Option<f64>),
+    description: Cow<'static, str>,
+    /// The element of an array field that a row made in a loop stands for; 0 otherwise.
+    at: usize,
+    /// A calculated parameter: read from the configuration, never set.
+    calculated: bool,
+    get: fn(&C, usize) -> Value,
+    set: fn(&mut C, usize, Value) -> Result<(), Value>,
+}
+
+impl<C> Clone for Row<C> {
+    fn clone(&self) -> Self {
+        Self {
+            name: self.name.clone(),
+            description: self.description.clone(),
+            ..*self
+        }
+    }
+}
+
+impl<C> std::fmt::Debug for Row<C> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Row").field("name", &self.name).finish()
+    }
+}
+
+impl<C> Row<C> {
+    /// A settable parameter (use [`row!`] or [`row_at!`], which write the accessors).
+    pub(crate) const fn new(
+        name: &'static str,
+        unit: &'static str,
+        range: (Option<f64>, Option<f64>),
+        description: &'static str,
+        get: fn(&C, usize) -> Value,
+        set: fn(&mut C, usize, Value) -> Result<(), Value>,
+    ) -> Self {
+        Self {
+            name: Cow::Borrowed(name),
+            unit,
+            range,
+            description: Cow::Borrowed(description),
+            at: 0,
+            calculated: false,
+            get,
+            set,
+        }
+    }
+
+    /// A calculated parameter: `get` computes it from the configuration.
+    pub(crate) const fn calculated(
+        name: &'static str,
+        unit: &'static str,
+        description: &'static str,
+        get: fn(&C, usize) -> Value,
+    ) -> Self {
+        Self {
+            name: Cow::Borrowed(name),
+            unit,
+            range: NO_RANGE,
+            description: Cow::Borrowed(description),
+            at: 0,
+            calculated: true,
+            get,
+            set: |_, _, v| Err(v),
+        }
+    }
+
+    /// This row for element `at` of its array field, with the element's name and description.
+    pub(crate) fn at(
+        mut self,
+        at: usize,
+        name: impl Into<String>,
+        description: impl Into<String>,
+    ) -> Self {
+        self.at = at;
+        self.name = Cow::Owned(name.into());
+        self.description = Cow::Owned(description.into());
+        self
+    }
+
+    /// Whether it is a calculated parameter.
+    pub(crate) fn is_calculated(&self) -> bool {
+        self.calculated
+    }
+
+    /// Its value in `c`.
+    pub(crate) fn get(&self, c: &C) -> Value {
+        (self.get)(c, self.at)
+    }
+
+    /// Sets it in `c`; a value of another type is handed back (a calculated parameter refuses
+    /// every value: the glue refuses them first, by causality).
+    pub(crate) fn set(&self, c: &mut C, v: Value) -> Result<(), Value> {
+        (self.set)(c, self.at, v)
+    }
+
+    /// The row's variable; a parameter starts at its value in `defaults`.
+    pub(crate) fn variable(&self, defaults: &C) -> Variable {
+        let start = self.get(defaults);
+        let name = self.name.clone().into_owned();
+        let v = if self.calculated {
+            Variable::real(name, Causality::CalculatedParameter).initial(Initial::Calculated)
+        } else {
+            match start.var_type() {
+                VarType::Real => Variable::real(name, Causality::Parameter),
+                VarType::Integer => Variable::integer(name, Causality::Parameter),
+                VarType::Boolean => Variable::boolean(name, Causality::Parameter),
+                VarType::String => Variable::string(name, Causality::Parameter),
+            }
+            .start(start)
+        }
+        .range(self.range.0, self.range.1)
+        .describe(self.description.clone().into_owned());
+        if self.unit.is_empty() {
+            v
+        } else {
+            v.unit(self.unit)
+        }
+    }
+}
+
+/// Writes the values in `c` of the settable `rows`, in order (an FMU state's parameters).
+pub(crate) fn save<'r, C: 'r>(rows: impl IntoIterator<Item = &'r Row<C>>, c: &C, w: &mut Writer) {
+    for row in rows.into_iter().filter(|r| !r.calculated) {
+        w.value(&row.get(c));
+    }
+}
+
+/// Reads what [`save`] wrote of the same `rows` into `c`, each value of its row's type.
+pub(crate) fn restore<'r, C: 'r>(
+    rows: impl IntoIterator<Item = &'r Row<C>>,
+    c: &mut C,
+    r: &mut Reader<'_>,
+) -> Result<(), StateError> {
+    for row in rows.into_iter().filter(|r| !r.calculated) {
+        let v = r.value(row.get(c).var_type())?;
+        row.set(c, v).map_err(|_| {
+            StateError::Invalid(format!("{} of another type than its own", row.name))
+        })?;
+    }
+    Ok(())
+}
+
+/// A [`Row`] for a field of a configuration: `row!(Real, "name", "unit", (min, max),
+/// "description", |c| c.place)`, where `Real` is the [`Value`] variant of the field's type and
+/// `c.place` the field's place in the configuration `c`.
+macro_rules! row {
+    ($kind:ident, $name:expr, $unit:expr, $range:expr, $desc:expr, |$c:ident| $place:expr) => {
+        $crate::fmi::rows::Row::new(
+            $name,
+            $unit,
+            $range,
+            $desc,
+            |$c, _| $crate::fmi::variables::Value::$kind(::core::clone::Clone::clone(&$place)),
+            |$c, _, v| match v {
+                $crate::fmi::variables::Value::$kind(x) => {
+                    $place = x;
+                    Ok(())
+                }
+                other => Err(other),
+            },
+        )
+    };
+}
+
+/// A [`Row`] for the elements of an array field, to be given each element with [`Row::at`]:
+/// `row_at!(Real, "unit", (min, max), |c, i| c.array[i])`.
+macro_rules! row_at {
+    ($kind:ident, $unit:expr, $range:expr, |$c:ident, $i:ident| $place:expr) => {
+        $crate::fmi::rows::Row::new(
+            "",
+            $unit,
+            $range,
+            "",
+            |$c, $i| $crate::fmi::variables::Value::$kind(::core::clone::Clone::clone(&$place)),
+            |$c, $i, v| match v {
+                $crate::fmi::variables::Value::$kind(x) => {
+                    $place = x;
+                    Ok(())
+                }
+                other => Err(other),
+            },
+        )
+    };
+}
+
+pub(crate) use {row, row_at};
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[derive(Debug, Default, PartialEq)]
+    struct Config {
+        mass: f64,
+        count: i32,
+        on: bool,
+        path: String,
+        point: [f64; 3],
+    }
+
+    fn rows() -> Vec<Row<Config>> {
+        let mut rows: Vec<Row<Config>> = vec![
+            row!(Real, "mass", "kg", (Some(0.0), None), "Mass", |c| c.mass),
+            row!(Integer, "count", "", (Some(1.0), Some(9.0)), "Count", |c| c
+                .count),
+            row!(Boolean, "on", "", NO_RANGE, "On", |c| c.on),
+            row!(String, "path", "", NO_RANGE, "Path", |c| c.path),
+            Row::calculated("twice", "kg", "Twice the mass", |c, _| {
+                Value::Real(2.0 * c.mass)
+            }),
+        ];
+        for i in 0..3 {
+            let r: Row<Config> = row_at!(Real, "m", NO_RANGE, |c, i| c.point[i]);
+            rows.push(r.at(i, format!("point.{i}"), format!("Point, axis {i}")));
+        }
+        rows
+    }
+
+    #[test]
+    fn rows_get_set_and_refuse_another_type() {
+        let rows = rows();
+        let mut c = Config::default();
+        rows[0].set(&mut c, Value::Real(2.5)).unwrap();
+        rows[6].set(&mut c, Value::Real(-1.0)).unwrap();
+        assert_eq!((c.mass, c.point), (2.5, [0.0, -1.0, 0.0]));
+        assert_eq!(rows[4].get(&c), Value::Real(5.0));
+        assert_eq!(rows[1].set(&mut c, Value::Real(1.0)), Err(Value::Real(1.0)));
+        assert_eq!(rows[4].set(&mut c, Value::Real(1.0)), Err(Value::Real(1.0)));
+        assert_eq!(rows[7].variable(&c).name, "point.2");
+    }
+
+    #[test]
+    fn variables_carry_the_rows_attributes() {
+        let rows = rows();
+        let d = Config {
+            count: 3,
+            ..Config::default()
+        };
+        let count = rows[1].variable(&d);
+        assert_eq!(
+            (count.var_type, count.causality, count.start.clone()),
+            (
+                VarType::Integer,
+                Causality::Parameter,
+                Some(Value::Integer(3))
+            )
+        );
+        assert_eq!((count.min, count.max), (Some(1.0), Some(9.0)));
+        let twice = rows[4].variable(&d);
+        assert_eq!(
+            (twice.causality, twice.start, twice.unit),
+            (Causality::CalculatedParameter, None, Some("kg"))
+        );
+        assert_eq!(rows[7].variable(&d).description, "Point, axis 2");
+    }
+
+    #[test]
+    fn save_and_restore_round_trip_and_refuse_a_short_blob() {
+        let rows = rows();
+        let c = Config {
+            mass: 1.5,
+            count: 7,
+            on: true,
+            path: "a.mcap".into(),
+            point: [1.0, 2.0, 3.0],
+        };
+        let mut w = Writer::new();
+        save(&rows, &c, &mut w);
+        let bytes = w.into_bytes();
+        let mut back = Config::default();
+        restore(&rows, &mut back, &mut Reader::new(&bytes)).unwrap();
+        assert_eq!(back, c);
+        let mut short = Config::default();
+        assert!(restore(
+            &rows,
+            &mut short,
+            &mut Reader::new(&bytes[..bytes.len() - 1])
+        )
+        .is_err());
+    }
+}
