@@ -1,5 +1,6 @@
 //! The native runner end to end: scenario files in, trajectory.csv and a summary out.
 
+use cablerobot::params::Method;
 use cablerobot::runner::scenario::{output_columns, Scenario, ScenarioError};
 use std::path::Path;
 use std::process::Command;
@@ -71,12 +72,15 @@ fn csv_motion_and_overrides_are_read() {
     std::fs::write(dir.join("ship.csv"), table).unwrap();
     std::fs::write(
         dir.join("s.toml"),
-        "name = \"csv\"\nstop_time = 4.0\noutput_interval = 0.01\n[params]\n\"control.phi\" = 0.2\n\"effector.mass\" = 600\n[rotator]\nkind = \"csv\"\nfile = \"ship.csv\"\n",
+        "name = \"csv\"\nstop_time = 4.0\noutput_interval = 0.01\n[params]\n\"control.phi\" = 0.2\n\"effector.mass\" = 600\n\"solver.method\" = 2\n\"control.auto_gains\" = false\n[rotator]\nkind = \"csv\"\nfile = \"ship.csv\"\n",
     )
     .unwrap();
     let s = Scenario::load(dir.join("s.toml").to_str().unwrap()).unwrap();
     assert_eq!(s.params.control.phi, 0.2);
     assert_eq!(s.params.effector.mass, 600.0);
+    // enumerations beyond 0 and 1 (2 was read as 1: BS 3(2) instead of DP 5(4))
+    assert_eq!(s.params.solver.method, Method::Dp54);
+    assert!(!s.params.control.auto_gains);
     let mut last = None;
     let summary = s.run(|o| last = Some(*o)).unwrap();
     let o = last.unwrap();
@@ -102,6 +106,27 @@ fn bad_scenarios_are_refused_with_a_clear_message() {
     }
     let e = write(&format!("{base}[params]\n\"effector.mass\" = -1\n"));
     assert!(e.to_string().contains("effector.mass = -1"), "{e}");
+    // an enumeration takes its options, not just 0 and 1 (2 was read as 1), a flag 0 or 1
+    for (text, said) in [
+        (
+            "\"solver.method\" = 3",
+            "solver.method = 3 must be an integer from 0 to 2",
+        ),
+        (
+            "\"solver.method\" = 1.5",
+            "solver.method = 1.5 must be an integer",
+        ),
+        (
+            "\"control.auto_gains\" = 0.5",
+            "control.auto_gains = 0.5 must be 0 or 1",
+        ),
+    ] {
+        let e = write(&format!("{base}[params]\n{text}\n"));
+        assert!(
+            matches!(e, ScenarioError::Invalid { .. }) && e.to_string().contains(said),
+            "{text}: {e}"
+        );
+    }
     let e = write("name = \"b\"\nstop_time = -1.0\n[rotator]\nkind = \"sinusoids\"\n");
     assert!(e.to_string().contains("stop_time = -1"), "{e}");
     let e = write(&format!("{base}surprise = 3\n"));

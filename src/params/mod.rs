@@ -388,15 +388,40 @@ impl Params {
 #[error("unknown parameter {0:?}")]
 pub struct UnknownParameter(pub String);
 
+/// Why [`Params::set`] refused.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum SetError {
+    /// No parameter has this name.
+    #[error(transparent)]
+    Unknown(#[from] UnknownParameter),
+    /// The value is not one the parameter takes: an enumeration's option, a flag's 0 or 1.
+    #[error("{name} = {value} {expected}")]
+    Value {
+        /// The parameter.
+        name: String,
+        /// The value given.
+        value: f64,
+        /// What it takes.
+        expected: String,
+    },
+}
+
 impl Params {
     /// Sets a parameter by its FMU variable name (`spreader.mass`, `anchor.rotator[3].x`,
     /// `control.lambda[7]`, `initial.effector.z`, ...): a row of [`table::param_rows`].
-    /// Booleans and enumerations take 0 or 1. The value is not validated here: call
-    /// [`Params::validate`] when done.
-    pub fn set(&mut self, name: &str, value: f64) -> Result<(), UnknownParameter> {
+    /// Flags take 0 or 1, enumerations an integer among their options (`solver.method` = 2
+    /// is Dormand-Prince 5(4)); anything else is refused with the name. The value is not
+    /// validated further here: call [`Params::validate`] when done.
+    pub fn set(&mut self, name: &str, value: f64) -> Result<(), SetError> {
         let row = table::param_row(name).ok_or_else(|| UnknownParameter(name.to_string()))?;
-        row.set(self, row.scalar_from_f64(value))
-            .expect("a row's own kind");
+        let scalar = row
+            .scalar_from_f64(value)
+            .map_err(|expected| SetError::Value {
+                name: name.to_string(),
+                value,
+                expected,
+            })?;
+        row.set(self, scalar).expect("a row's own kind");
         Ok(())
     }
 }

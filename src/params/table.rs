@@ -67,13 +67,22 @@ impl ParamRow {
         Ok(())
     }
 
-    /// The value `x` read as this row's kind (flags and enumerations from 0 or 1, as in a
-    /// scenario file).
-    pub fn scalar_from_f64(&self, x: f64) -> Scalar {
+    /// The value `x` read as this row's kind, as a scenario file gives it: an enumeration
+    /// takes an integer within the row's range, a flag 0 or 1. `Err` says what the row takes.
+    pub fn scalar_from_f64(&self, x: f64) -> Result<Scalar, String> {
         match self.access {
-            ParamAccess::Real { .. } => Scalar::Real(x),
-            ParamAccess::Integer { .. } => Scalar::Integer(i32::from(x != 0.0)),
-            ParamAccess::Boolean { .. } => Scalar::Boolean(x != 0.0),
+            ParamAccess::Real { .. } => Ok(Scalar::Real(x)),
+            ParamAccess::Integer { .. } => {
+                let lo = self.meta.min.unwrap_or(f64::from(i32::MIN));
+                let hi = self.meta.max.unwrap_or(f64::from(i32::MAX));
+                if x.fract() == 0.0 && (lo..=hi).contains(&x) {
+                    Ok(Scalar::Integer(x as i32))
+                } else {
+                    Err(format!("must be an integer from {lo} to {hi}"))
+                }
+            }
+            ParamAccess::Boolean { .. } if x == 0.0 || x == 1.0 => Ok(Scalar::Boolean(x == 1.0)),
+            ParamAccess::Boolean { .. } => Err("must be 0 or 1 (false or true)".into()),
         }
     }
 }

@@ -29,7 +29,7 @@
 //! between rows every column is interpolated linearly. A `sea` rotator takes a wave spectrum
 //! (see [`crate::sea`]).
 
-use crate::params::{paper_set_point, Params};
+use crate::params::{paper_set_point, Params, SetError};
 use crate::rotator::{RotatorMotion, RotatorTrajectory, Sinusoid, SinusoidalMotion, TaylorHold};
 use crate::sea::{SeaState, ShipMotion, ShipResponse};
 use crate::sim::{Outputs, Simulation, Targets};
@@ -252,12 +252,13 @@ impl Scenario {
                     )))
                 }
             };
-            params
-                .set(name, v)
-                .map_err(|source| ScenarioError::UnknownParameter {
+            params.set(name, v).map_err(|e| match e {
+                SetError::Unknown(source) => ScenarioError::UnknownParameter {
                     path: path.to_path_buf(),
                     source,
-                })?;
+                },
+                value => invalid(format!("[params] {value}")),
+            })?;
         }
         params.validate().map_err(|source| ScenarioError::Params {
             path: path.to_path_buf(),
