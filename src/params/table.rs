@@ -87,24 +87,26 @@ impl ParamRow {
     }
 }
 
-fn real(
-    rows: &mut Vec<ParamRow>,
-    meta: Meta,
-    index: usize,
-    get: fn(&Params, usize) -> f64,
-    set: fn(&mut Params, usize, f64),
-) {
-    rows.push(ParamRow {
-        meta,
-        index,
-        access: ParamAccess::Real { get, set },
-    });
+/// Adds the Real row `meta` whose value is `place`: a field of the parameters `p`, or the
+/// element `i` of an array field that `index` picks. The place is written once, for the getter
+/// and the setter.
+macro_rules! real {
+    ($rows:expr, $meta:expr, $index:expr, |$p:ident, $i:tt| $place:expr) => {
+        $rows.push(ParamRow {
+            meta: $meta,
+            index: $index,
+            access: ParamAccess::Real {
+                get: |$p, $i| $place,
+                set: |$p, $i, v| $place = v,
+            },
+        })
+    };
 }
 
 fn build() -> Vec<ParamRow> {
     let mut r = Vec::new();
     let rows = &mut r;
-    real(
+    real!(
         rows,
         Meta::new(
             "spreader.mass",
@@ -112,10 +114,9 @@ fn build() -> Vec<ParamRow> {
             "Mass of the upper spreader B (Table I)",
         ),
         0,
-        |p, _| p.spreader.mass,
-        |p, _, v| p.spreader.mass = v,
+        |p, _| p.spreader.mass
     );
-    real(
+    real!(
         rows,
         Meta::new(
             "effector.mass",
@@ -123,11 +124,10 @@ fn build() -> Vec<ParamRow> {
             "Mass of the end-effector C with its load (Table I)",
         ),
         0,
-        |p, _| p.effector.mass,
-        |p, _, v| p.effector.mass = v,
+        |p, _| p.effector.mass
     );
     for i in 0..3 {
-        real(
+        real!(
             rows,
             Meta::new(
                 format!("spreader.inertia[{}]", i + 1),
@@ -138,12 +138,11 @@ fn build() -> Vec<ParamRow> {
                 ),
             ),
             i,
-            |p, i| p.spreader.inertia[i],
-            |p, i, v| p.spreader.inertia[i] = v,
+            |p, i| p.spreader.inertia[i]
         );
     }
     for i in 0..3 {
-        real(
+        real!(
             rows,
             Meta::new(
                 format!("effector.inertia[{}]", i + 1),
@@ -154,13 +153,12 @@ fn build() -> Vec<ParamRow> {
                 ),
             ),
             i,
-            |p, i| p.effector.inertia[i],
-            |p, i, v| p.effector.inertia[i] = v,
+            |p, i| p.effector.inertia[i]
         );
     }
     for i in 0..12 {
         for k in 0..3 {
-            real(
+            real!(
                 rows,
                 Meta::new(
                     format!("anchor.rotator[{}].{}", i + 1, XYZ[k]),
@@ -173,14 +171,13 @@ fn build() -> Vec<ParamRow> {
                     ),
                 ),
                 3 * i + k,
-                |p, j| p.geometry.rotator[j / 3][j % 3],
-                |p, j, v| p.geometry.rotator[j / 3][j % 3] = v,
+                |p, j| p.geometry.rotator[j / 3][j % 3]
             );
         }
     }
     for i in 0..12 {
         for k in 0..3 {
-            real(
+            real!(
                 rows,
                 Meta::new(
                     format!("anchor.spreader[{}].{}", i + 1, XYZ[k]),
@@ -193,14 +190,13 @@ fn build() -> Vec<ParamRow> {
                     ),
                 ),
                 3 * i + k,
-                |p, j| p.geometry.spreader[j / 3][j % 3],
-                |p, j, v| p.geometry.spreader[j / 3][j % 3] = v,
+                |p, j| p.geometry.spreader[j / 3][j % 3]
             );
         }
     }
     for i in 0..6 {
         for k in 0..3 {
-            real(
+            real!(
                 rows,
                 Meta::new(
                     format!("anchor.effector[{}].{}", i + 1, XYZ[k]),
@@ -213,13 +209,12 @@ fn build() -> Vec<ParamRow> {
                     ),
                 ),
                 3 * i + k,
-                |p, j| p.geometry.effector[j / 3][j % 3],
-                |p, j, v| p.geometry.effector[j / 3][j % 3] = v,
+                |p, j| p.geometry.effector[j / 3][j % 3]
             );
         }
     }
     for i in 0..12 {
-        real(
+        real!(
             rows,
             Meta::new(
                 format!("control.lambda[{}]", i + 1),
@@ -227,12 +222,11 @@ fn build() -> Vec<ParamRow> {
                 format!("Sliding surface slope Lambda_{} (Eq. 27)", i + 1),
             ),
             i,
-            |p, i| p.control.lambda[i],
-            |p, i, v| p.control.lambda[i] = v,
+            |p, i| p.control.lambda[i]
         );
     }
     for i in 0..12 {
-        real(
+        real!(
             rows,
             Meta::new(
                 format!("control.eta[{}]", i + 1),
@@ -243,32 +237,25 @@ fn build() -> Vec<ParamRow> {
                 ),
             ),
             i,
-            |p, i| p.control.eta[i],
-            |p, i, v| p.control.eta[i] = v,
+            |p, i| p.control.eta[i]
         );
     }
     for i in 0..12 {
-        real(
-            rows,
-            Meta::new(
+        real!(rows, Meta::new(
                 format!("control.k[{}]", i + 1),
                 accel_unit(i),
                 format!(
                     "Switching gain k_{} used when control.auto_gains is false (K sat(s/Phi) is an acceleration of its coordinate)",
                     i + 1
                 ),
-            ),
-            i,
-            |p, i| p.control.k[i],
-            |p, i, v| p.control.k[i] = v,
-        );
+            ), i, |p, i| p.control.k[i]);
     }
     rows.push(ParamRow {
         meta: Meta::new("control.auto_gains", "", "Derive the gains k_i from the sea bound (Eq. 31, 35) when true; use control.k otherwise"),
         index: 0,
         access: ParamAccess::Boolean { get: |p, _| p.control.auto_gains, set: |p, _, v| p.control.auto_gains = v },
     });
-    real(
+    real!(
         rows,
         Meta::new(
             "control.phi",
@@ -276,8 +263,7 @@ fn build() -> Vec<ParamRow> {
             "Boundary layer thickness Phi of sat(s/Phi) (Eq. 32; the paper gives none)",
         ),
         0,
-        |p, _| p.control.phi,
-        |p, _, v| p.control.phi = v,
+        |p, _| p.control.phi
     );
     rows.push(ParamRow {
         meta: Meta::new("control.switching", "", "Switching function: 0 = sat(s/Phi) boundary layer (Eq. 32), 1 = sgn(s) (Eq. 30, chatters)").range(Some(0.0), Some(1.0)),
@@ -305,7 +291,7 @@ fn build() -> Vec<ParamRow> {
             },
         },
     });
-    real(
+    real!(
         rows,
         Meta::new(
             "control.allocation_margin",
@@ -313,8 +299,7 @@ fn build() -> Vec<ParamRow> {
             "Margin the feasible allocation keeps from each tension limit",
         ),
         0,
-        |p, _| p.control.allocation_margin,
-        |p, _, v| p.control.allocation_margin = v,
+        |p, _| p.control.allocation_margin
     );
     for (i, (name, what)) in [
         ("effector", "the end-effector's six rows (first priority)"),
@@ -330,21 +315,15 @@ fn build() -> Vec<ParamRow> {
     .into_iter()
     .enumerate()
     {
-        real(
-            rows,
-            Meta::new(
+        real!(rows, Meta::new(
                 format!("control.allocation_weight_{name}"),
                 "",
                 format!(
                     "Weight of the feasible allocation on the squared wrench residual of {what}"
                 ),
-            ),
-            i,
-            |p, i| p.control.allocation_weights[i],
-            |p, i, v| p.control.allocation_weights[i] = v,
-        );
+            ), i, |p, i| p.control.allocation_weights[i]);
     }
-    real(
+    real!(
         rows,
         Meta::new(
             "control.period",
@@ -352,15 +331,14 @@ fn build() -> Vec<ParamRow> {
             "Controller sample period; 0 = continuous (evaluated at every integrator stage)",
         ),
         0,
-        |p, _| p.control.period,
-        |p, _, v| p.control.period = v,
+        |p, _| p.control.period
     );
     for i in 0..6 {
         let unit = if i < 3 { "m" } else { "rad" };
-        real(rows, Meta::new(format!("sea.amplitude.{}", AXES[i]), unit, format!("Design sea motion: amplitude of the rotator's {} motion behind the disturbance bound (Eq. 35)", AXES[i])), i, |p, i| p.control.sea.amplitude[i], |p, i, v| p.control.sea.amplitude[i] = v);
+        real!(rows, Meta::new(format!("sea.amplitude.{}", AXES[i]), unit, format!("Design sea motion: amplitude of the rotator's {} motion behind the disturbance bound (Eq. 35)", AXES[i])), i, |p, i| p.control.sea.amplitude[i]);
     }
     for i in 0..6 {
-        real(
+        real!(
             rows,
             Meta::new(
                 format!("sea.frequency.{}", AXES[i]),
@@ -371,11 +349,10 @@ fn build() -> Vec<ParamRow> {
                 ),
             ),
             i,
-            |p, i| p.control.sea.frequency[i],
-            |p, i, v| p.control.sea.frequency[i] = v,
+            |p, i| p.control.sea.frequency[i]
         );
     }
-    real(
+    real!(
         rows,
         Meta::new(
             "cable.tension_min",
@@ -383,10 +360,9 @@ fn build() -> Vec<ParamRow> {
             "Lowest tension a cable holds; commands below it are clipped and flagged slack",
         ),
         0,
-        |p, _| p.cable.tension_min,
-        |p, _, v| p.cable.tension_min = v,
+        |p, _| p.cable.tension_min
     );
-    real(
+    real!(
         rows,
         Meta::new(
             "cable.tension_max",
@@ -394,8 +370,7 @@ fn build() -> Vec<ParamRow> {
             "Highest tension a winch applies; commands above it are clipped and flagged saturated",
         ),
         0,
-        |p, _| p.cable.tension_max,
-        |p, _, v| p.cable.tension_max = v,
+        |p, _| p.cable.tension_max
     );
     rows.push(ParamRow {
         meta: Meta::new("solver.method", "", "Integrator: 0 = fixed-step RK4 (steps of solver.step), 1 = Bogacki-Shampine 3(2) with error control (default), 2 = Dormand-Prince 5(4) with error control").range(Some(0.0), Some(2.0)),
@@ -415,9 +390,9 @@ fn build() -> Vec<ParamRow> {
             },
         },
     });
-    real(rows, Meta::new("solver.tolerance", "", "Local error allowed per step of the error-controlled methods, on each component of the inertial state (m, m/s, quaternion, rad/s); the host's fmi2SetupExperiment tolerance replaces the default"), 0, |p, _| p.solver.tolerance, |p, _, v| p.solver.tolerance = v);
-    real(rows, Meta::new("solver.step", "s", "RK4: the fixed internal step (0 = 1 ms); error-controlled methods: the largest step (0 = no bound but the communication points and control samples). Each communication step is split into steps that end on it"), 0, |p, _| p.solver.step, |p, _, v| p.solver.step = v);
-    real(
+    real!(rows, Meta::new("solver.tolerance", "", "Local error allowed per step of the error-controlled methods, on each component of the inertial state (m, m/s, quaternion, rad/s); the host's fmi2SetupExperiment tolerance replaces the default"), 0, |p, _| p.solver.tolerance);
+    real!(rows, Meta::new("solver.step", "s", "RK4: the fixed internal step (0 = 1 ms); error-controlled methods: the largest step (0 = no bound but the communication points and control samples). Each communication step is split into steps that end on it"), 0, |p, _| p.solver.step);
+    real!(
         rows,
         Meta::new(
             "solver.max_condition",
@@ -425,20 +400,18 @@ fn build() -> Vec<ParamRow> {
             "Largest accepted condition number of the structure matrix J at the initial state",
         ),
         0,
-        |p, _| p.solver.max_condition,
-        |p, _, v| p.solver.max_condition = v,
+        |p, _| p.solver.max_condition
     );
-    real(
+    real!(
         rows,
         Meta::new("gravity", "m/s2", "Gravitational acceleration, +down in N"),
         0,
-        |p, _| p.gravity,
-        |p, _, v| p.gravity = v,
+        |p, _| p.gravity
     );
     for (b, body) in BODIES.iter().enumerate() {
         for i in 0..6 {
             let unit = if i < 3 { "m" } else { "rad" };
-            real(
+            real!(
                 rows,
                 Meta::new(
                     format!("initial.{body}.{}", POSE[i]),
@@ -449,8 +422,7 @@ fn build() -> Vec<ParamRow> {
                     ),
                 ),
                 6 * b + i,
-                |p, j| p.initial[j],
-                |p, j, v| p.initial[j] = v,
+                |p, j| p.initial[j]
             );
         }
     }
