@@ -400,10 +400,6 @@ fn step_error(e: StepError) -> ModelError {
     ModelError::Step(e)
 }
 
-fn state_error(e: StateError) -> ModelError {
-    ModelError::State(e)
-}
-
 impl Model for CableRobot {
     fn info() -> &'static ModelInfo {
         &tables().info
@@ -660,37 +656,36 @@ impl Model for CableRobot {
         let mut r = Reader::finite_only(payload);
         let mut next = Self::fresh(&self.ctx);
         next.read_params(&mut r)?;
-        next.rotator_in = r.f64s().map_err(state_error)?;
-        next.rotator_set = r.bools().map_err(state_error)?;
-        next.input_der = r.f64s().map_err(state_error)?;
-        next.input_der_set = r.bools().map_err(state_error)?;
-        let n = r.u32().map_err(state_error)?;
+        next.rotator_in = r.f64s()?;
+        next.rotator_set = r.bools()?;
+        next.input_der = r.f64s()?;
+        next.input_der_set = r.bools()?;
+        let n = r.u32()?;
         if n as usize > HISTORY_CAPACITY {
-            return Err(state_error(StateError::Invalid(format!(
+            return Err(ModelError::from(StateError::Invalid(format!(
                 "pose history of {n} points (at most {HISTORY_CAPACITY})"
             ))));
         }
         for _ in 0..n {
-            let t = r.f64().map_err(state_error)?;
-            let p = r.f64s().map_err(state_error)?;
+            let t = r.f64()?;
+            let p = r.f64s()?;
             next.history.push(t, p);
         }
-        next.targets_in = r.f64s().map_err(state_error)?;
-        next.start_time = r.f64().map_err(state_error)?;
-        let snap = if r.bool().map_err(state_error)? {
-            let time = r.f64().map_err(state_error)?;
-            let time_lo = r.f64().map_err(state_error)?;
-            let state: [f64; crate::plant::STATE_LEN] = r.f64s().map_err(state_error)?;
-            let next_sample = r.u64().map_err(state_error)?;
-            let invalid = |e: String| state_error(StateError::Invalid(e));
-            let controller =
-                ControllerState::decode(&r.f64s().map_err(state_error)?).map_err(invalid)?;
-            let held = if r.bool().map_err(state_error)? {
-                Some(Command::decode(&r.f64s().map_err(state_error)?).map_err(invalid)?)
+        next.targets_in = r.f64s()?;
+        next.start_time = r.f64()?;
+        let snap = if r.bool()? {
+            let time = r.f64()?;
+            let time_lo = r.f64()?;
+            let state: [f64; crate::plant::STATE_LEN] = r.f64s()?;
+            let next_sample = r.u64()?;
+            let invalid = |e: String| ModelError::from(StateError::Invalid(e));
+            let controller = ControllerState::decode(&r.f64s()?).map_err(invalid)?;
+            let held = if r.bool()? {
+                Some(Command::decode(&r.f64s()?).map_err(invalid)?)
             } else {
                 None
             };
-            let step_hint = r.f64().map_err(state_error)?;
+            let step_hint = r.f64()?;
             Some(SimulationSnapshot {
                 time,
                 time_lo,
@@ -703,23 +698,23 @@ impl Model for CableRobot {
         } else {
             None
         };
-        let outputs = if r.bool().map_err(state_error)? {
-            Some(read_outputs(&mut r).map_err(state_error)?)
+        let outputs = if r.bool()? {
+            Some(read_outputs(&mut r)?)
         } else {
             None
         };
-        next.report.substeps = r.u32().map_err(state_error)?;
-        next.report.slack_count = r.u32().map_err(state_error)?;
-        next.report.saturated_count = r.u32().map_err(state_error)?;
-        next.report.slack = r.bools().map_err(state_error)?;
-        next.report.saturated = r.bools().map_err(state_error)?;
-        let [ef, em] = r.f64s().map_err(state_error)?;
+        next.report.substeps = r.u32()?;
+        next.report.slack_count = r.u32()?;
+        next.report.saturated_count = r.u32()?;
+        next.report.slack = r.bools()?;
+        next.report.saturated = r.bools()?;
+        let [ef, em] = r.f64s()?;
         next.report.effector_residual = (ef, em);
-        next.bind_at_first_step = r.bool().map_err(state_error)?;
-        r.finish().map_err(state_error)?;
+        next.bind_at_first_step = r.bool()?;
+        r.finish()?;
         if let Some(snap) = snap {
             let mut out = outputs.ok_or_else(|| {
-                state_error(StateError::Invalid("simulation without outputs".into()))
+                ModelError::from(StateError::Invalid("simulation without outputs".into()))
             })?;
             out.slack_count = next.report.slack_count;
             out.saturated_count = next.report.saturated_count;
@@ -815,12 +810,11 @@ impl CableRobot {
 
     /// Reads the parameter values written by [`Self::write_params`].
     fn read_params(&mut self, r: &mut Reader<'_>) -> Result<(), ModelError> {
-        let e = state_error;
         for v in tables().info.table.variables() {
             if v.causality != Causality::Parameter {
                 continue;
             }
-            let value = r.value(v.var_type).map_err(e)?;
+            let value = r.value(v.var_type)?;
             self.write_value(v.vr, value)?;
         }
         Ok(())

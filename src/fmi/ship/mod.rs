@@ -423,10 +423,6 @@ impl ShipMotion {
     }
 }
 
-fn state_error(e: StateError) -> ModelError {
-    ModelError::State(e)
-}
-
 impl Model for ShipMotion {
     fn info() -> &'static ModelInfo {
         &tables().info
@@ -521,13 +517,13 @@ impl Model for ShipMotion {
     fn restore_state(&mut self, payload: &[u8]) -> Result<(), ModelError> {
         let mut r = Reader::new(payload);
         let mut next = Self::fresh();
-        rows::restore(Self::params(), &mut next.params, &mut r).map_err(state_error)?;
-        next.start_time = r.f64().map_err(state_error)?;
-        next.time = r.f64().map_err(state_error)?;
-        next.initialized = r.bool().map_err(state_error)?;
-        r.finish().map_err(state_error)?;
+        rows::restore(Self::params(), &mut next.params, &mut r)?;
+        next.start_time = r.f64()?;
+        next.time = r.f64()?;
+        next.initialized = r.bool()?;
+        r.finish()?;
         if !(next.start_time.is_finite() && next.time.is_finite()) {
-            return Err(state_error(StateError::Invalid(format!(
+            return Err(ModelError::from(StateError::Invalid(format!(
                 "times {} and {} s are not finite",
                 next.start_time, next.time
             ))));

@@ -12,7 +12,7 @@ use super::model::{
 };
 use super::osp::{Osp, OspGroup, ROTATOR_MOTION_GROUPS};
 use super::rows::{self, row, Builder, Row, Tables, NO_RANGE};
-use super::state::{Reader, StateError, Writer};
+use super::state::{Reader, Writer};
 use super::variables::{Causality, Value, Variable};
 use crate::fmi::UnloadCell;
 use crate::names::{
@@ -300,10 +300,6 @@ pub struct Vessel {
     initialized: bool,
 }
 
-fn state_error(e: StateError) -> ModelError {
-    ModelError::State(e)
-}
-
 impl Vessel {
     fn fresh() -> Self {
         Self {
@@ -451,16 +447,12 @@ impl Model for Vessel {
     fn restore_state(&mut self, payload: &[u8]) -> Result<(), ModelError> {
         let mut r = Reader::finite_only(payload);
         let mut next = Self::fresh();
-        rows::restore(&ROWS, &mut next.config, &mut r).map_err(state_error)?;
-        next.load = r.f64s().map_err(state_error)?;
-        next.start_time = r.f64().map_err(state_error)?;
-        next.initialized = r.bool().map_err(state_error)?;
-        let state: Option<[f64; STATE_LEN]> = if r.bool().map_err(state_error)? {
-            Some(r.f64s().map_err(state_error)?)
-        } else {
-            None
-        };
-        r.finish().map_err(state_error)?;
+        rows::restore(&ROWS, &mut next.config, &mut r)?;
+        next.load = r.f64s()?;
+        next.start_time = r.f64()?;
+        next.initialized = r.bool()?;
+        let state: Option<[f64; STATE_LEN]> = if r.bool()? { Some(r.f64s()?) } else { None };
+        r.finish()?;
         if let Some(s) = state {
             let mut d = next.config.dynamics(next.start_time)?;
             d.set_state(&s).map_err(ModelError::Vessel)?;
