@@ -5,12 +5,19 @@
 //! `ffi` converts pointers to slices and strings and calls the methods here; each method
 //! returns the [`Status`] that goes back to the host and sends a logger message for every
 //! refusal.
+//!
+//! Here: the call-sequence state machine, the logger, set-up, initialization, stepping and
+//! the status calls. `values`: the get and set calls and the input derivatives. `saved`: the
+//! FMU state.
 
 use super::model::{Category, Experiment, InstanceContext, Model, ModelError, ModelInfo};
 use super::registry::ModelEntry;
 use super::state::{self, Reader, Writer};
 use super::variables::{SetPhase, VarType, Variable};
 use std::ffi::CString;
+
+mod saved;
+mod values;
 
 /// fmi2Status.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
@@ -578,361 +585,6 @@ impl Instance {
         drop(self);
     }
 
-    /// The variable `vr`, checked to be of type `ty` (the per-value check of every get and
-    /// set call: inlined, its refusal out of line).
-    #[inline]
-    fn lookup(&mut self, func: &str, vr: u32, ty: VarType) -> Result<&'static Variable, Status> {
-        match self.info.table.get(vr) {
-            Some(v) if v.var_type == ty => Ok(v),
-            _ => Err(self.refuse_lookup(func, vr, ty)),
-        }
-    }
-
-    #[cold]
-    #[inline(never)]
-    fn refuse_lookup(&mut self, func: &str, vr: u32, ty: VarType) -> Status {
-        let info = self.info;
-        match info.table.get(vr) {
-            Some(v) => self.refuse(
-                func,
-                &format!(
-                    "{} (value reference {vr}) is a {}, not a {}",
-                    v.name,
-                    v.var_type.name(),
-                    ty.name()
-                ),
-            ),
-            None => self.refuse(
-                func,
-                &format!(
-                    "unknown value reference {vr} (this model has 0..{})",
-                    info.table.len().saturating_sub(1)
-                ),
-            ),
-        }
-    }
-
-    fn set_phase(&self) -> Option<SetPhase> {
-        match self.phase {
-            Instantiated => Some(SetPhase::Instantiated),
-            InitializationMode => Some(SetPhase::Initialization),
-            StepComplete => Some(SetPhase::Stepping),
-            _ => None,
-        }
-    }
-
-    fn check_set(
-        &mut self,
-        func: &str,
-        vr: u32,
-        ty: VarType,
-        value: Option<f64>,
-    ) -> Result<(), Status> {
-        let v = self.lookup(func, vr, ty)?;
-        let phase = self.set_phase().expect("checked by check_phase");
-        if !v.settable_in(phase) {
-            return Err(self.refuse(
-                func,
-                &format!(
-                    "{} (causality {}, variability {}) cannot be set in state {}",
-                    v.name,
-                    v.causality.name(),
-                    v.variability.name(),
-                    self.phase.name()
-                ),
-            ));
-        }
-        if let Some(x) = value {
-            if !x.is_finite() {
-                return Err(self.refuse(func, &format!("{} = {x} is not finite", v.name)));
-            }
-            if let Some(min) = v.min {
-                if x < min {
-                    return Err(self.refuse(
-                        func,
-                        &format!("{} = {x} is below its minimum {min}", v.name),
-                    ));
-                }
-            }
-            if let Some(max) = v.max {
-                if x > max {
-                    return Err(self.refuse(
-                        func,
-                        &format!("{} = {x} is above its maximum {max}", v.name),
-                    ));
-                }
-            }
-        }
-        Ok(())
-    }
-
-    fn setter<T: Copy>(
-        &mut self,
-        func: &str,
-        ty: VarType,
-        vrs: &[u32],
-        values: &[T],
-        as_f64: impl Fn(T) -> Option<f64>,
-        set: impl Fn(&mut dyn Model, u32, T) -> Result<(), ModelError>,
-    ) -> Status {
-        if let Err(s) = self.check_phase(func, &[Instantiated, InitializationMode, StepComplete]) {
-            return s;
-        }
-        for (&vr, &x) in vrs.iter().zip(values) {
-            if let Err(s) = self.check_set(func, vr, ty, as_f64(x)) {
-                return s;
-            }
-        }
-        for (&vr, &x) in vrs.iter().zip(values) {
-            if let Err(e) = set(self.model.as_mut(), vr, x) {
-                return self.model_result(func, Err(e));
-            }
-        }
-        Status::Ok
-    }
-
-    /// fmi2SetReal.
-    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
-        self.setter(
-            "fmi2SetReal",
-            VarType::Real,
-            vrs,
-            values,
-            Some,
-            |m, vr, x| m.set_real(vr, x),
-        )
-    }
-
-    /// fmi2SetInteger.
-    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Status {
-        self.setter(
-            "fmi2SetInteger",
-            VarType::Integer,
-            vrs,
-            values,
-            |x| Some(x as f64),
-            |m, vr, x| m.set_integer(vr, x),
-        )
-    }
-
-    /// fmi2SetBoolean (any non-zero fmi2Boolean is true).
-    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Status {
-        self.setter(
-            "fmi2SetBoolean",
-            VarType::Boolean,
-            vrs,
-            values,
-            |_| None,
-            |m, vr, x| m.set_boolean(vr, x),
-        )
-    }
-
-    /// fmi2SetString: `values[i]` is None for a NULL pointer or text that is not UTF-8.
-    pub fn set_string(&mut self, vrs: &[u32], values: &[Option<&str>]) -> Status {
-        const F: &str = "fmi2SetString";
-        if let Some(i) = values.iter().position(Option::is_none) {
-            let name = self.info.table.name(vrs[i]);
-            return self.refuse(F, &format!("value {i} for {name} is NULL or not UTF-8"));
-        }
-        self.setter(
-            F,
-            VarType::String,
-            vrs,
-            values,
-            |_| None,
-            |m, vr, x| m.set_string(vr, x.unwrap_or_default()),
-        )
-    }
-
-    fn getter<T>(
-        &mut self,
-        func: &str,
-        ty: VarType,
-        vrs: &[u32],
-        out: &mut [T],
-        get: impl Fn(&mut dyn Model, u32) -> Result<T, ModelError>,
-    ) -> Status {
-        if let Err(s) = self.check_phase(func, GETTERS) {
-            return s;
-        }
-        for &vr in vrs {
-            if let Err(s) = self.lookup(func, vr, ty) {
-                return s;
-            }
-        }
-        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
-            match get(self.model.as_mut(), vr) {
-                Ok(x) => *o = x,
-                Err(e) => return self.model_result(func, Err(e)),
-            }
-        }
-        Status::Ok
-    }
-
-    /// fmi2GetReal.
-    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
-        const F: &str = "fmi2GetReal";
-        if let Err(s) = self.check_phase(F, GETTERS) {
-            return s;
-        }
-        for &vr in vrs {
-            if let Err(s) = self.lookup(F, vr, VarType::Real) {
-                return s;
-            }
-        }
-        // one pass over the model's values (the outputs looked up once per call)
-        match self.model.get_reals(vrs, out) {
-            Ok(()) => Status::Ok,
-            Err(e) => self.model_result(F, Err(e)),
-        }
-    }
-
-    /// fmi2GetInteger.
-    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
-        self.getter("fmi2GetInteger", VarType::Integer, vrs, out, |m, vr| {
-            m.get_integer(vr)
-        })
-    }
-
-    /// fmi2GetBoolean.
-    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Status {
-        self.getter("fmi2GetBoolean", VarType::Boolean, vrs, out, |m, vr| {
-            m.get_boolean(vr)
-        })
-    }
-
-    /// fmi2GetString: the strings stay valid until the next call on this instance.
-    pub fn get_string(&mut self, vrs: &[u32]) -> Result<&[CString], Status> {
-        let mut texts = vec![String::new(); vrs.len()];
-        let s = self.getter(
-            "fmi2GetString",
-            VarType::String,
-            vrs,
-            &mut texts,
-            |m, vr| m.get_string(vr),
-        );
-        if s != Status::Ok {
-            return Err(s);
-        }
-        self.strings = texts
-            .into_iter()
-            .map(|t| CString::new(t.replace('\0', "")).unwrap_or_default())
-            .collect();
-        Ok(&self.strings)
-    }
-
-    /// fmi2SetRealInputDerivatives. Derivatives of any order >= 1 of any continuous Real input
-    /// are accepted: the model uses those it can (see [`Model::set_input_derivative`]) and the
-    /// rest are ignored with one warning per variable (and one per variable for orders above
-    /// the ones the model uses), not one per call.
-    pub fn set_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Status {
-        const F: &str = "fmi2SetRealInputDerivatives";
-        if let Err(s) = self.check_phase(F, &[Instantiated, InitializationMode, StepComplete]) {
-            return s;
-        }
-        for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
-            let v = match self.lookup(F, vr, VarType::Real) {
-                Ok(v) => v,
-                Err(s) => return s,
-            };
-            if v.causality != super::variables::Causality::Input
-                || v.variability != super::variables::Variability::Continuous
-            {
-                return self.refuse(
-                    F,
-                    &format!(
-                        "{} (causality {}, variability {}) is not a continuous Real input",
-                        v.name,
-                        v.causality.name(),
-                        v.variability.name()
-                    ),
-                );
-            }
-            if order < 1 {
-                return self.refuse(
-                    F,
-                    &format!("derivative order {order} of {} must be at least 1", v.name),
-                );
-            }
-            if !x.is_finite() {
-                return self.refuse(
-                    F,
-                    &format!(
-                        "derivative of order {order} of {} = {x} is not finite",
-                        v.name
-                    ),
-                );
-            }
-        }
-        // A dry run on the model's own rules first, so that a refusal changes nothing.
-        let mut probe = match self.probe_model() {
-            Ok(p) => p,
-            Err(s) => return s,
-        };
-        for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
-            match probe.set_input_derivative(vr, order as u32, x) {
-                Ok(())
-                | Err(ModelError::NoInputDerivatives(_) | ModelError::DerivativeOrder { .. }) => {}
-                Err(e) => return self.model_result(F, Err(e)),
-            }
-        }
-        for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
-            match self.model.set_input_derivative(vr, order as u32, x) {
-                Ok(()) => {}
-                Err(
-                    e @ (ModelError::NoInputDerivatives(_) | ModelError::DerivativeOrder { .. }),
-                ) => {
-                    let high = matches!(e, ModelError::DerivativeOrder { .. });
-                    if self.ignored_derivatives.insert((vr, high)) {
-                        self.emit(
-                            Category::Warning,
-                            &format!(
-                                "{F}: {e}: ignored; further derivatives {}of {} are ignored without a message",
-                                if high { "of such orders " } else { "" },
-                                self.info.table.name(vr)
-                            ),
-                        );
-                    }
-                }
-                Err(e) => return self.model_result(F, Err(e)),
-            }
-        }
-        Status::Ok
-    }
-
-    /// A fresh model of the same kind (for dry runs).
-    fn probe_model(&mut self) -> Result<Box<dyn Model>, Status> {
-        match (self.entry.create)(&self.ctx) {
-            Ok(m) => Ok(m),
-            Err(e) => Err(self.refuse("internal", &e.to_string())),
-        }
-    }
-
-    /// fmi2GetRealOutputDerivatives: not supported (maxOutputDerivativeOrder = 0).
-    pub fn get_output_derivatives(&mut self, vrs: &[u32]) -> Status {
-        const F: &str = "fmi2GetRealOutputDerivatives";
-        if let Err(s) = self.check_phase(F, &[StepComplete, StepFailed, Terminated, Error]) {
-            return s;
-        }
-        let _ = vrs;
-        self.refuse(
-            F,
-            "output derivatives are not supported (maxOutputDerivativeOrder = 0)",
-        )
-    }
-
-    /// fmi2GetDirectionalDerivative: not supported.
-    pub fn get_directional_derivative(&mut self) -> Status {
-        const F: &str = "fmi2GetDirectionalDerivative";
-        if let Err(s) = self.check_phase(F, GETTERS) {
-            return s;
-        }
-        self.refuse(
-            F,
-            "directional derivatives are not supported (providesDirectionalDerivative = false)",
-        )
-    }
-
     /// fmi2DoStep.
     pub fn do_step(&mut self, t: f64, h: f64) -> Status {
         const F: &str = "fmi2DoStep";
@@ -1042,87 +694,18 @@ impl Instance {
         self.not_available(func, &format!("status kind {kind} is not available: fmi2DoStep is synchronous, no step is pending"))
     }
 
+    /// A fresh model of the same kind (for dry runs).
+    fn probe_model(&mut self) -> Result<Box<dyn Model>, Status> {
+        match (self.entry.create)(&self.ctx) {
+            Ok(m) => Ok(m),
+            Err(e) => Err(self.refuse("internal", &e.to_string())),
+        }
+    }
+
     /// A status the slave cannot give: fmi2Discard with a message, the instance unchanged.
     fn not_available(&mut self, func: &str, msg: &str) -> Status {
         self.emit(Category::Discard, &format!("{func}: {msg}"));
         Status::Discard
-    }
-
-    fn glue_bytes(&self) -> Vec<u8> {
-        let mut w = Writer::new();
-        w.u32(self.phase.code() as u32);
-        w.f64(self.time);
-        w.f64(self.last_successful_time);
-        w.f64(self.experiment.start_time);
-        w.bool(self.experiment.stop_time.is_some());
-        w.f64(self.experiment.stop_time.unwrap_or(0.0));
-        w.bool(self.experiment.tolerance.is_some());
-        w.f64(self.experiment.tolerance.unwrap_or(0.0));
-        w.into_bytes()
-    }
-
-    /// fmi2GetFMUstate: the sealed state.
-    pub fn get_state(&mut self) -> Result<SavedState, Status> {
-        const F: &str = "fmi2GetFMUstate";
-        self.check_phase(F, STATE_FNS)?;
-        let bytes = state::seal(
-            &self.info.guid,
-            &self.glue_bytes(),
-            &self.model.save_state(),
-        );
-        Ok(SavedState { bytes })
-    }
-
-    /// Checks a blob fully (envelope and model payload) without touching this instance.
-    fn check_blob(&mut self, func: &str, bytes: &[u8]) -> Result<(), Status> {
-        let (glue, payload) = match state::open(bytes, &self.info.guid) {
-            Ok(x) => x,
-            Err(e) => return Err(self.refuse(func, &e.to_string())),
-        };
-        if let Err(e) = parse_glue(glue) {
-            return Err(self.refuse(func, &e));
-        }
-        let mut probe = self.probe_model()?;
-        if let Err(e) = probe.restore_state(payload) {
-            return Err(self.refuse(func, &e.to_string()));
-        }
-        Ok(())
-    }
-
-    /// fmi2SetFMUstate.
-    pub fn set_state(&mut self, s: &SavedState) -> Status {
-        const F: &str = "fmi2SetFMUstate";
-        if let Err(st) = self.check_phase(F, STATE_FNS) {
-            return st;
-        }
-        let (glue, payload) = match state::open(&s.bytes, &self.info.guid) {
-            Ok(x) => x,
-            Err(e) => return self.refuse(F, &e.to_string()),
-        };
-        let g = match parse_glue(glue) {
-            Ok(g) => g,
-            Err(e) => return self.refuse(F, &e),
-        };
-        if let Err(e) = self.model.restore_state(payload) {
-            return self.refuse(F, &e.to_string());
-        }
-        (
-            self.phase,
-            self.time,
-            self.last_successful_time,
-            self.experiment,
-        ) = g;
-        Status::Ok
-    }
-
-    /// fmi2DeSerializeFMUstate: a checked copy of the blob.
-    pub fn deserialize_state(&mut self, bytes: &[u8]) -> Result<SavedState, Status> {
-        const F: &str = "fmi2DeSerializeFMUstate";
-        self.check_phase(F, STATE_FNS)?;
-        self.check_blob(F, bytes)?;
-        Ok(SavedState {
-            bytes: bytes.to_vec(),
-        })
     }
 
     /// Phase check for the state functions that only read a SavedState.
@@ -1137,38 +720,6 @@ impl Instance {
         }
         self.refuse(func, msg)
     }
-}
-
-type Glue = (Phase, f64, f64, Experiment);
-
-fn parse_glue(glue: &[u8]) -> Result<Glue, String> {
-    let mut r = Reader::new(glue);
-    let e = |e: state::StateError| e.to_string();
-    let code = r.u32().map_err(e)?;
-    let phase = Phase::from_code(code as u8)
-        .filter(|_| code <= u8::MAX as u32)
-        .ok_or_else(|| format!("serialized FMU state holds an unknown phase {code}"))?;
-    let time = r.f64().map_err(e)?;
-    let last = r.f64().map_err(e)?;
-    let start = r.f64().map_err(e)?;
-    let has_stop = r.bool().map_err(e)?;
-    let stop = r.f64().map_err(e)?;
-    let has_tol = r.bool().map_err(e)?;
-    let tol = r.f64().map_err(e)?;
-    r.finish().map_err(e)?;
-    if !(time.is_finite() && last.is_finite() && start.is_finite()) {
-        return Err("serialized FMU state holds a non-finite time".into());
-    }
-    Ok((
-        phase,
-        time,
-        last,
-        Experiment {
-            start_time: start,
-            stop_time: has_stop.then_some(stop),
-            tolerance: has_tol.then_some(tol),
-        },
-    ))
 }
 
 #[cfg(test)]

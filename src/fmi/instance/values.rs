@@ -1,0 +1,354 @@
+//! The value calls of an [`Instance`]: `fmi2Get*` and `fmi2Set*` with the checks every value
+//! gets (reference, type, causality and variability in the phase, NaN, range), and the input
+//! and output derivatives.
+
+use super::*;
+
+impl Instance {
+    /// The variable `vr`, checked to be of type `ty` (the per-value check of every get and
+    /// set call: inlined, its refusal out of line).
+    #[inline]
+    fn lookup(&mut self, func: &str, vr: u32, ty: VarType) -> Result<&'static Variable, Status> {
+        match self.info.table.get(vr) {
+            Some(v) if v.var_type == ty => Ok(v),
+            _ => Err(self.refuse_lookup(func, vr, ty)),
+        }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn refuse_lookup(&mut self, func: &str, vr: u32, ty: VarType) -> Status {
+        let info = self.info;
+        match info.table.get(vr) {
+            Some(v) => self.refuse(
+                func,
+                &format!(
+                    "{} (value reference {vr}) is a {}, not a {}",
+                    v.name,
+                    v.var_type.name(),
+                    ty.name()
+                ),
+            ),
+            None => self.refuse(
+                func,
+                &format!(
+                    "unknown value reference {vr} (this model has 0..{})",
+                    info.table.len().saturating_sub(1)
+                ),
+            ),
+        }
+    }
+
+    fn set_phase(&self) -> Option<SetPhase> {
+        match self.phase {
+            Instantiated => Some(SetPhase::Instantiated),
+            InitializationMode => Some(SetPhase::Initialization),
+            StepComplete => Some(SetPhase::Stepping),
+            _ => None,
+        }
+    }
+
+    fn check_set(
+        &mut self,
+        func: &str,
+        vr: u32,
+        ty: VarType,
+        value: Option<f64>,
+    ) -> Result<(), Status> {
+        let v = self.lookup(func, vr, ty)?;
+        let phase = self.set_phase().expect("checked by check_phase");
+        if !v.settable_in(phase) {
+            return Err(self.refuse(
+                func,
+                &format!(
+                    "{} (causality {}, variability {}) cannot be set in state {}",
+                    v.name,
+                    v.causality.name(),
+                    v.variability.name(),
+                    self.phase.name()
+                ),
+            ));
+        }
+        if let Some(x) = value {
+            if !x.is_finite() {
+                return Err(self.refuse(func, &format!("{} = {x} is not finite", v.name)));
+            }
+            if let Some(min) = v.min {
+                if x < min {
+                    return Err(self.refuse(
+                        func,
+                        &format!("{} = {x} is below its minimum {min}", v.name),
+                    ));
+                }
+            }
+            if let Some(max) = v.max {
+                if x > max {
+                    return Err(self.refuse(
+                        func,
+                        &format!("{} = {x} is above its maximum {max}", v.name),
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn setter<T: Copy>(
+        &mut self,
+        func: &str,
+        ty: VarType,
+        vrs: &[u32],
+        values: &[T],
+        as_f64: impl Fn(T) -> Option<f64>,
+        set: impl Fn(&mut dyn Model, u32, T) -> Result<(), ModelError>,
+    ) -> Status {
+        if let Err(s) = self.check_phase(func, &[Instantiated, InitializationMode, StepComplete]) {
+            return s;
+        }
+        for (&vr, &x) in vrs.iter().zip(values) {
+            if let Err(s) = self.check_set(func, vr, ty, as_f64(x)) {
+                return s;
+            }
+        }
+        for (&vr, &x) in vrs.iter().zip(values) {
+            if let Err(e) = set(self.model.as_mut(), vr, x) {
+                return self.model_result(func, Err(e));
+            }
+        }
+        Status::Ok
+    }
+
+    /// fmi2SetReal.
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
+        self.setter(
+            "fmi2SetReal",
+            VarType::Real,
+            vrs,
+            values,
+            Some,
+            |m, vr, x| m.set_real(vr, x),
+        )
+    }
+
+    /// fmi2SetInteger.
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Status {
+        self.setter(
+            "fmi2SetInteger",
+            VarType::Integer,
+            vrs,
+            values,
+            |x| Some(x as f64),
+            |m, vr, x| m.set_integer(vr, x),
+        )
+    }
+
+    /// fmi2SetBoolean (any non-zero fmi2Boolean is true).
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Status {
+        self.setter(
+            "fmi2SetBoolean",
+            VarType::Boolean,
+            vrs,
+            values,
+            |_| None,
+            |m, vr, x| m.set_boolean(vr, x),
+        )
+    }
+
+    /// fmi2SetString: `values[i]` is None for a NULL pointer or text that is not UTF-8.
+    pub fn set_string(&mut self, vrs: &[u32], values: &[Option<&str>]) -> Status {
+        const F: &str = "fmi2SetString";
+        if let Some(i) = values.iter().position(Option::is_none) {
+            let name = self.info.table.name(vrs[i]);
+            return self.refuse(F, &format!("value {i} for {name} is NULL or not UTF-8"));
+        }
+        self.setter(
+            F,
+            VarType::String,
+            vrs,
+            values,
+            |_| None,
+            |m, vr, x| m.set_string(vr, x.unwrap_or_default()),
+        )
+    }
+
+    fn getter<T>(
+        &mut self,
+        func: &str,
+        ty: VarType,
+        vrs: &[u32],
+        out: &mut [T],
+        get: impl Fn(&mut dyn Model, u32) -> Result<T, ModelError>,
+    ) -> Status {
+        if let Err(s) = self.check_phase(func, GETTERS) {
+            return s;
+        }
+        for &vr in vrs {
+            if let Err(s) = self.lookup(func, vr, ty) {
+                return s;
+            }
+        }
+        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
+            match get(self.model.as_mut(), vr) {
+                Ok(x) => *o = x,
+                Err(e) => return self.model_result(func, Err(e)),
+            }
+        }
+        Status::Ok
+    }
+
+    /// fmi2GetReal.
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
+        const F: &str = "fmi2GetReal";
+        if let Err(s) = self.check_phase(F, GETTERS) {
+            return s;
+        }
+        for &vr in vrs {
+            if let Err(s) = self.lookup(F, vr, VarType::Real) {
+                return s;
+            }
+        }
+        // one pass over the model's values (the outputs looked up once per call)
+        match self.model.get_reals(vrs, out) {
+            Ok(()) => Status::Ok,
+            Err(e) => self.model_result(F, Err(e)),
+        }
+    }
+
+    /// fmi2GetInteger.
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
+        self.getter("fmi2GetInteger", VarType::Integer, vrs, out, |m, vr| {
+            m.get_integer(vr)
+        })
+    }
+
+    /// fmi2GetBoolean.
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Status {
+        self.getter("fmi2GetBoolean", VarType::Boolean, vrs, out, |m, vr| {
+            m.get_boolean(vr)
+        })
+    }
+
+    /// fmi2GetString: the strings stay valid until the next call on this instance.
+    pub fn get_string(&mut self, vrs: &[u32]) -> Result<&[CString], Status> {
+        let mut texts = vec![String::new(); vrs.len()];
+        let s = self.getter(
+            "fmi2GetString",
+            VarType::String,
+            vrs,
+            &mut texts,
+            |m, vr| m.get_string(vr),
+        );
+        if s != Status::Ok {
+            return Err(s);
+        }
+        self.strings = texts
+            .into_iter()
+            .map(|t| CString::new(t.replace('\0', "")).unwrap_or_default())
+            .collect();
+        Ok(&self.strings)
+    }
+
+    /// fmi2SetRealInputDerivatives. Derivatives of any order >= 1 of any continuous Real input
+    /// are accepted: the model uses those it can (see [`Model::set_input_derivative`]) and the
+    /// rest are ignored with one warning per variable (and one per variable for orders above
+    /// the ones the model uses), not one per call.
+    pub fn set_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Status {
+        const F: &str = "fmi2SetRealInputDerivatives";
+        if let Err(s) = self.check_phase(F, &[Instantiated, InitializationMode, StepComplete]) {
+            return s;
+        }
+        for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
+            let v = match self.lookup(F, vr, VarType::Real) {
+                Ok(v) => v,
+                Err(s) => return s,
+            };
+            if v.causality != crate::fmi::variables::Causality::Input
+                || v.variability != crate::fmi::variables::Variability::Continuous
+            {
+                return self.refuse(
+                    F,
+                    &format!(
+                        "{} (causality {}, variability {}) is not a continuous Real input",
+                        v.name,
+                        v.causality.name(),
+                        v.variability.name()
+                    ),
+                );
+            }
+            if order < 1 {
+                return self.refuse(
+                    F,
+                    &format!("derivative order {order} of {} must be at least 1", v.name),
+                );
+            }
+            if !x.is_finite() {
+                return self.refuse(
+                    F,
+                    &format!(
+                        "derivative of order {order} of {} = {x} is not finite",
+                        v.name
+                    ),
+                );
+            }
+        }
+        // A dry run on the model's own rules first, so that a refusal changes nothing.
+        let mut probe = match self.probe_model() {
+            Ok(p) => p,
+            Err(s) => return s,
+        };
+        for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
+            match probe.set_input_derivative(vr, order as u32, x) {
+                Ok(())
+                | Err(ModelError::NoInputDerivatives(_) | ModelError::DerivativeOrder { .. }) => {}
+                Err(e) => return self.model_result(F, Err(e)),
+            }
+        }
+        for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
+            match self.model.set_input_derivative(vr, order as u32, x) {
+                Ok(()) => {}
+                Err(
+                    e @ (ModelError::NoInputDerivatives(_) | ModelError::DerivativeOrder { .. }),
+                ) => {
+                    let high = matches!(e, ModelError::DerivativeOrder { .. });
+                    if self.ignored_derivatives.insert((vr, high)) {
+                        self.emit(
+                            Category::Warning,
+                            &format!(
+                                "{F}: {e}: ignored; further derivatives {}of {} are ignored without a message",
+                                if high { "of such orders " } else { "" },
+                                self.info.table.name(vr)
+                            ),
+                        );
+                    }
+                }
+                Err(e) => return self.model_result(F, Err(e)),
+            }
+        }
+        Status::Ok
+    }
+
+    /// fmi2GetRealOutputDerivatives: not supported (maxOutputDerivativeOrder = 0).
+    pub fn get_output_derivatives(&mut self, vrs: &[u32]) -> Status {
+        const F: &str = "fmi2GetRealOutputDerivatives";
+        if let Err(s) = self.check_phase(F, &[StepComplete, StepFailed, Terminated, Error]) {
+            return s;
+        }
+        let _ = vrs;
+        self.refuse(
+            F,
+            "output derivatives are not supported (maxOutputDerivativeOrder = 0)",
+        )
+    }
+
+    /// fmi2GetDirectionalDerivative: not supported.
+    pub fn get_directional_derivative(&mut self) -> Status {
+        const F: &str = "fmi2GetDirectionalDerivative";
+        if let Err(s) = self.check_phase(F, GETTERS) {
+            return s;
+        }
+        self.refuse(
+            F,
+            "directional derivatives are not supported (providesDirectionalDerivative = false)",
+        )
+    }
+}
