@@ -6,12 +6,13 @@
 //! name = "paper"
 //! stop_time = 20.0          # s
 //! output_interval = 0.001   # s: the communication step, and one CSV row per interval
-//! input_hold = "exact"      # "exact": the motion is evaluated at every RK4 stage;
+//! input_hold = "exact"      # "exact": the motion is evaluated at every integrator stage;
 //!                           # "taylor": sampled once per interval and extrapolated with its
 //!                           # rates and accelerations, as an FMI host drives the FMU
 //!
-//! [params]                  # overrides, by FMU variable name
-//! "control.phi" = 0.1
+//! [params]                  # overrides, by FMU variable name (docs/variables.md): numbers,
+//! "control.phi" = 0.1       # flags true or false, options by their number
+//! "solver.method" = 2       # (2: Dormand-Prince 5(4)); anything else is refused by name
 //!
 //! [rotator]                 # the ship motion: kind = "sinusoids", "csv" or "sea"
 //! kind = "sinusoids"
