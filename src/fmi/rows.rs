@@ -48,6 +48,21 @@ impl<S> Tables<S> {
     pub(crate) fn not_settable(&self, vr: u32) -> ModelError {
         ModelError::NotSettable(self.name(vr))
     }
+
+    /// Sets `row`, the parameter of variable `vr`, in `c`: a calculated parameter is refused
+    /// as not settable, a value of another type as such.
+    pub(crate) fn set_row<C>(
+        &self,
+        vr: u32,
+        row: &Row<C>,
+        c: &mut C,
+        v: Value,
+    ) -> Result<(), ModelError> {
+        if row.calculated {
+            return Err(self.not_settable(vr));
+        }
+        row.set(c, v).map_err(|v| self.wrong_type(vr, v.var_type()))
+    }
 }
 
 /// [`Tables`] under construction: each variable added with its slot, so the two cannot go out
@@ -86,7 +101,8 @@ pub(crate) const NO_RANGE: (Option<f64>, Option<f64>) = (None, None);
 
 /// One parameter of a model: a field of its configuration `C`, with the attributes of its
 /// variable. Made by [`row!`] for a field, [`row_at!`] for an element of an array field,
-/// [`Row::calculated`] for a value computed from the configuration.
+/// [`Row::calculated`] for a value computed from the configuration. The accessors take the
+/// configuration and the element's index (0 for a field that is no array).
 pub(crate) struct Row<C> {
     name: Cow<'static, str>,
     unit: &'static str,
@@ -138,7 +154,7 @@ impl<C> Row<C> {
         }
     }
 
-    /// A calculated parameter: `get` computes it from the configuration.
+    /// A Real calculated parameter: `get` computes it from the configuration.
     pub(crate) const fn calculated(
         name: &'static str,
         unit: &'static str,
@@ -157,22 +173,26 @@ impl<C> Row<C> {
         }
     }
 
-    /// This row for element `at` of its array field, with the element's name and description.
-    pub(crate) fn at(
-        mut self,
+    /// A settable parameter for element `at` of an array field (use [`row_at!`]).
+    pub(crate) fn element(
         at: usize,
-        name: impl Into<String>,
-        description: impl Into<String>,
+        name: String,
+        unit: &'static str,
+        range: (Option<f64>, Option<f64>),
+        description: String,
+        get: fn(&C, usize) -> Value,
+        set: fn(&mut C, usize, Value) -> Result<(), Value>,
     ) -> Self {
-        self.at = at;
-        self.name = Cow::Owned(name.into());
-        self.description = Cow::Owned(description.into());
-        self
-    }
-
-    /// Whether it is a calculated parameter.
-    pub(crate) fn is_calculated(&self) -> bool {
-        self.calculated
+        Self {
+            name: Cow::Owned(name),
+            unit,
+            range,
+            description: Cow::Owned(description),
+            at,
+            calculated: false,
+            get,
+            set,
+        }
     }
 
     /// Its value in `c`.
@@ -180,8 +200,8 @@ impl<C> Row<C> {
         (self.get)(c, self.at)
     }
 
-    /// Sets it in `c`; a value of another type is handed back (a calculated parameter refuses
-    /// every value: the glue refuses them first, by causality).
+    /// Sets it in `c`; a value of another type is handed back, and so is every value for a
+    /// calculated parameter ([`Tables::set_row`] tells the two apart).
     pub(crate) fn set(&self, c: &mut C, v: Value) -> Result<(), Value> {
         (self.set)(c, self.at, v)
     }
@@ -227,7 +247,10 @@ pub(crate) fn restore<'r, C: 'r>(
     for row in rows.into_iter().filter(|r| !r.calculated) {
         let v = r.value(row.get(c).var_type())?;
         row.set(c, v).map_err(|_| {
-            StateError::Invalid(format!("{} of another type than its own", row.name))
+            StateError::Invalid(format!(
+                "internal: {} refused a value of its own type",
+                row.name
+            ))
         })?;
     }
     Ok(())
@@ -255,15 +278,17 @@ macro_rules! row {
     };
 }
 
-/// A [`Row`] for the elements of an array field, to be given each element with [`Row::at`]:
-/// `row_at!(Real, "unit", (min, max), |c, i| c.array[i])`.
+/// A [`Row`] for element `at` of an array field: `row_at!(Real, at, name, "unit", (min, max),
+/// description, |c, i| c.array[i])`, where `i` is `at` and `name` and `description` are
+/// `String`s made for the element.
 macro_rules! row_at {
-    ($kind:ident, $unit:expr, $range:expr, |$c:ident, $i:ident| $place:expr) => {
-        $crate::fmi::rows::Row::new(
-            "",
+    ($kind:ident, $at:expr, $name:expr, $unit:expr, $range:expr, $desc:expr, |$c:ident, $i:ident| $place:expr) => {
+        $crate::fmi::rows::Row::element(
+            $at,
+            $name,
             $unit,
             $range,
-            "",
+            $desc,
             |$c, $i| $crate::fmi::variables::Value::$kind(::core::clone::Clone::clone(&$place)),
             |$c, $i, v| match v {
                 $crate::fmi::variables::Value::$kind(x) => {
@@ -303,8 +328,8 @@ mod tests {
             }),
         ];
         for i in 0..3 {
-            let r: Row<Config> = row_at!(Real, "m", NO_RANGE, |c, i| c.point[i]);
-            rows.push(r.at(i, format!("point.{i}"), format!("Point, axis {i}")));
+            let (name, what) = (format!("point.{i}"), format!("Point, axis {i}"));
+            rows.push(row_at!(Real, i, name, "m", NO_RANGE, what, |c, i| c.point[i]));
         }
         rows
     }
@@ -320,6 +345,37 @@ mod tests {
         assert_eq!(rows[1].set(&mut c, Value::Real(1.0)), Err(Value::Real(1.0)));
         assert_eq!(rows[4].set(&mut c, Value::Real(1.0)), Err(Value::Real(1.0)));
         assert_eq!(rows[7].variable(&c).name, "point.2");
+    }
+
+    #[test]
+    fn tables_refuse_a_calculated_parameter_as_not_settable_and_another_type_by_name() {
+        let rows = rows();
+        let d = Config::default();
+        let mut t = Builder::new();
+        for (i, row) in rows.iter().enumerate() {
+            t.add(row.variable(&d), i);
+        }
+        let t = t.finish(|table| ModelInfo::new("T", "rows", table, (0.0, 1.0, 0.1), false));
+        let mut c = Config::default();
+        let set = |c: &mut Config, vr: u32, v: Value| {
+            let row = &rows[*t.slot(vr).unwrap()];
+            t.set_row(vr, row, c, v)
+        };
+        assert_eq!(set(&mut c, 0, Value::Real(3.0)), Ok(()));
+        assert_eq!(c.mass, 3.0);
+        assert_eq!(
+            set(&mut c, 4, Value::Real(1.0)),
+            Err(ModelError::NotSettable("twice".into()))
+        );
+        assert_eq!(
+            set(&mut c, 1, Value::Real(1.0)),
+            Err(ModelError::WrongType {
+                name: "count".into(),
+                wanted: VarType::Real,
+                actual: VarType::Integer
+            })
+        );
+        assert_eq!(t.slot(99).unwrap_err(), ModelError::UnknownReference(99));
     }
 
     #[test]

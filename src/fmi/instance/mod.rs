@@ -12,8 +12,6 @@
 
 use super::model::{Category, Experiment, InstanceContext, Model, ModelError, ModelInfo};
 use super::registry::ModelEntry;
-use super::state::{self, Reader, Writer};
-use super::variables::{SetPhase, VarType, Variable};
 use std::ffi::CString;
 
 mod saved;

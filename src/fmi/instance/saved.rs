@@ -2,7 +2,9 @@
 //! `fmi2DeSerializeFMUstate`. The glue's part (phase, times, experiment) is sealed with the
 //! model's payload (src/fmi/state.rs); a blob is checked whole before anything changes.
 
-use super::*;
+use super::{Instance, Phase, SavedState, Status, STATE_FNS};
+use crate::fmi::model::Experiment;
+use crate::fmi::state::{self, Reader, Writer};
 
 impl Instance {
     fn glue_bytes(&self) -> Vec<u8> {

@@ -2,7 +2,11 @@
 //! gets (reference, type, causality and variability in the phase, NaN, range), and the input
 //! and output derivatives.
 
-use super::*;
+use super::Phase::{Error, InitializationMode, Instantiated, StepComplete, StepFailed, Terminated};
+use super::{Instance, Status, GETTERS};
+use crate::fmi::model::{Category, Model, ModelError};
+use crate::fmi::variables::{SetPhase, VarType, Variable};
+use std::ffi::CString;
 
 impl Instance {
     /// The variable `vr`, checked to be of type `ty` (the per-value check of every get and

@@ -776,7 +776,7 @@ impl CableRobot {
                 };
                 row.set(&mut self.params, s).map_err(|s| wrong(value(s)))?;
             }
-            Slot::Setting(row) => row.set(&mut self.settings, v).map_err(wrong)?,
+            Slot::Setting(row) => tables().set_row(vr, row, &mut self.settings, v)?,
             Slot::Rotator(i) => {
                 let Value::Real(x) = v else {
                     return Err(wrong(v));

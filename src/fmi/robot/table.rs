@@ -58,7 +58,7 @@ pub(super) struct Settings {
 }
 
 impl Default for Settings {
-    /// The start values of [`SETTINGS`].
+    /// The settings' start values ([`SETTINGS`]' variables take their `start` from here).
     fn default() -> Self {
         Self {
             derivatives: DerivativeSource::Auto as i32,

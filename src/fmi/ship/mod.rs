@@ -20,7 +20,7 @@
 use super::model::{Experiment, InstanceContext, MessageSink, Model, ModelError, ModelInfo};
 use super::osp::{Osp, ROTATOR_MOTION_GROUPS};
 use super::rows::{self, row, row_at, Builder, Row, Tables, NO_RANGE};
-use super::state::{Reader, StateError, Writer};
+use super::state::{Reader, Writer};
 use super::variables::{Causality, Initial, Value, Variable};
 use crate::fmi::UnloadCell;
 use crate::names::{
@@ -236,8 +236,12 @@ fn build() -> Tables<Slot> {
         param(&mut t, row.clone());
     }
     for (i, axis) in XYZ.iter().enumerate() {
-        let row: Row<ShipParams> = row_at!(Real, "m", NO_RANGE, |c, i| c.point[i]);
-        param(&mut t, row.at(i, format!("ship.point.{axis}"), format!("Tracked point (the rotator) relative to the ship's reference point, {axis} in ship axes (x forward, y starboard, z down)")));
+        let name = format!("ship.point.{axis}");
+        let what = format!("Tracked point (the rotator) relative to the ship's reference point, {axis} in ship axes (x forward, y starboard, z down)");
+        param(
+            &mut t,
+            row_at!(Real, i, name, "m", NO_RANGE, what, |c, i| c.point[i]),
+        );
     }
     for (axis, name) in AXES.iter().enumerate() {
         for (f, field) in SINE_FIELDS.iter().enumerate() {
@@ -255,11 +259,10 @@ fn build() -> Tables<Slot> {
                 ),
                 _ => format!("ship.mode 2: constant offset of {name}"),
             };
-            let row: Row<ShipParams> = row_at!(Real, unit, NO_RANGE, |c, j| c.sine[j / 4][j % 4]);
-            param(
-                &mut t,
-                row.at(4 * axis + f, format!("sine.{name}.{field}"), what),
-            );
+            let (at, name) = (4 * axis + f, format!("sine.{name}.{field}"));
+            let row: Row<ShipParams> = row_at!(Real, at, name, unit, NO_RANGE, what, |c, j| c.sine
+                [j / 4][j % 4]);
+            param(&mut t, row);
         }
     }
 
@@ -455,9 +458,7 @@ impl Model for ShipMotion {
     fn set_value(&mut self, vr: u32, value: Value) -> Result<(), ModelError> {
         let t = tables();
         match t.slot(vr)? {
-            Slot::Param(row) => row
-                .set(&mut self.params, value)
-                .map_err(|v| t.wrong_type(vr, v.var_type()))?,
+            Slot::Param(row) => t.set_row(vr, row, &mut self.params, value)?,
             Slot::Motion(_) | Slot::Elevation | Slot::Std(_) => return Err(t.not_settable(vr)),
         }
         self.invalidate();
@@ -515,19 +516,14 @@ impl Model for ShipMotion {
     }
 
     fn restore_state(&mut self, payload: &[u8]) -> Result<(), ModelError> {
-        let mut r = Reader::new(payload);
+        // every real in the payload is finite (the glue refuses non-finite parameters)
+        let mut r = Reader::finite_only(payload);
         let mut next = Self::fresh();
         rows::restore(Self::params(), &mut next.params, &mut r)?;
         next.start_time = r.f64()?;
         next.time = r.f64()?;
         next.initialized = r.bool()?;
         r.finish()?;
-        if !(next.start_time.is_finite() && next.time.is_finite()) {
-            return Err(ModelError::from(StateError::Invalid(format!(
-                "times {} and {} s are not finite",
-                next.start_time, next.time
-            ))));
-        }
         if next.initialized {
             // The motion is a pure function of the parameters: rebuild it.
             next.motion = Some(next.params.motion()?);
@@ -680,5 +676,20 @@ mod tests {
         }
         m.reset(&mut log);
         assert_eq!(m.get_real(vr("sea.hs")).unwrap(), 1.9);
+    }
+
+    #[test]
+    fn a_state_with_a_non_finite_parameter_is_refused() {
+        // a parameter the waves do not use, so that only the state reader can catch it
+        let mut m = ShipMotion::instantiate(&ctx()).unwrap();
+        m.set_real(vr("sine.north.phase"), 0.123456).unwrap();
+        run(&mut m, 1, 0.1);
+        let mut blob = m.save_state();
+        let mark = 0.123456f64.to_bits().to_le_bytes();
+        let at = blob.windows(8).position(|w| w == mark).unwrap();
+        blob[at..at + 8].copy_from_slice(&f64::NAN.to_bits().to_le_bytes());
+        let e = m.restore_state(&blob).unwrap_err();
+        assert!(matches!(e, ModelError::State(_)), "{e}");
+        assert_eq!(m.get_real(vr("sine.north.phase")).unwrap(), 0.123456);
     }
 }

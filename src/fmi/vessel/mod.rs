@@ -375,10 +375,8 @@ impl Model for Vessel {
                 Value::Real(x) => self.load[i] = x,
                 other => return Err(wrong(other)),
             },
-            Slot::Param(row) if !row.is_calculated() => {
-                row.set(&mut self.config, value).map_err(wrong)?
-            }
-            Slot::Param(_) | Slot::Motion(_) | Slot::Reference(_) => return Err(t.not_settable(vr)),
+            Slot::Param(row) => t.set_row(vr, row, &mut self.config, value)?,
+            Slot::Motion(_) | Slot::Reference(_) => return Err(t.not_settable(vr)),
         }
         if !self.initialized {
             self.dynamics = None;
