@@ -106,7 +106,8 @@ fn bad_scenarios_are_refused_with_a_clear_message() {
     }
     let e = write(&format!("{base}[params]\n\"effector.mass\" = -1\n"));
     assert!(e.to_string().contains("effector.mass = -1"), "{e}");
-    // an enumeration takes its options, not just 0 and 1 (2 was read as 1), a flag 0 or 1
+    // an enumeration takes its options, not just 0 and 1 (2 was read as 1), a flag 0 or 1,
+    // a number no flag
     for (text, said) in [
         (
             "\"solver.method\" = 3",
@@ -119,6 +120,10 @@ fn bad_scenarios_are_refused_with_a_clear_message() {
         (
             "\"control.auto_gains\" = 0.5",
             "control.auto_gains = 0.5 must be 0 or 1",
+        ),
+        (
+            "\"effector.mass\" = true",
+            "effector.mass = true must be a number",
         ),
     ] {
         let e = write(&format!("{base}[params]\n{text}\n"));

@@ -30,6 +30,7 @@
 //! between rows every column is interpolated linearly. A `sea` rotator takes a wave spectrum
 //! (see [`crate::sea`]).
 
+use crate::params::table::{param_row, ParamAccess};
 use crate::params::{paper_set_point, Params, SetError};
 use crate::rotator::{RotatorMotion, RotatorTrajectory, Sinusoid, SinusoidalMotion, TaylorHold};
 use crate::sea::{SeaState, ShipMotion, ShipResponse};
@@ -246,7 +247,15 @@ impl Scenario {
             let v = match value {
                 toml::Value::Float(f) => *f,
                 toml::Value::Integer(i) => *i as f64,
-                toml::Value::Boolean(b) => f64::from(u8::from(*b)),
+                toml::Value::Boolean(b) => {
+                    // a flag only: `true` is not 1.0 for a number (an unknown name is said below)
+                    let flag = param_row(name)
+                        .is_none_or(|r| matches!(r.access, ParamAccess::Boolean { .. }));
+                    if !flag {
+                        return Err(invalid(format!("[params] {name} = {b} must be a number")));
+                    }
+                    f64::from(u8::from(*b))
+                }
                 other => {
                     return Err(invalid(format!(
                         "[params] {name} = {other} must be a number or a Boolean"
