@@ -1,29 +1,28 @@
 //! The two-stage cable robot as an FMI model: the glue between its variables (`table`) and
-//! the core's [`Params`], rotator and target inputs, [`Simulation`] and [`Outputs`]; its FMU
-//! state (`codec` for the outputs); and the step log's wiring.
+//! the core's [`Params`], rotator and target inputs (`inputs`), [`Simulation`] and
+//! [`Outputs`]; its FMU state (`saved`, with `codec` for the outputs); and the step log and
+//! its warnings (`logging`).
 
 #![allow(clippy::needless_range_loop)] // one index runs over several parallel arrays
 
 use super::model::{
     Category, Experiment, InstanceContext, MessageSink, Model, ModelError, ModelInfo,
 };
-use super::state::{Reader, StateError, Writer};
-use super::variables::{Causality, Value, VarType};
-use crate::control::{Command, ControllerState, TargetSample, EFFECTOR_RESIDUAL_WARNING};
-use crate::log::{safe_file_stem, LogConfig, LogContext, LogLevel, StepLogger};
-use crate::params::{paper_set_point, AllocationMethod, Params};
-use crate::plant::kinematics::Vector12;
-use crate::rotator::estimator::{estimate_window, DerivativeSource, History, HISTORY_CAPACITY};
-use crate::rotator::{RotatorMotion, TaylorHold};
-use crate::sim::{Outputs, Simulation, SimulationSnapshot, StepError, StepReport, Targets};
+use super::variables::Value;
+use crate::log::{LogContext, StepLogger};
+use crate::params::{paper_set_point, Params};
+use crate::rotator::estimator::History;
+use crate::rotator::TaylorHold;
+use crate::sim::{Outputs, Simulation, StepError, StepReport};
 use crate::table::Scalar;
-use nalgebra::Vector3;
-use std::path::PathBuf;
 
 mod codec;
+mod inputs;
+mod logging;
+mod saved;
 mod table;
 
-use codec::{read_outputs, write_outputs};
+use logging::level;
 use table::{tables, value, Settings, Slot};
 
 pub use table::MODEL_IDENTIFIER;
@@ -95,103 +94,6 @@ impl CableRobot {
         tables().name(vr)
     }
 
-    /// The rotator's motion at communication point `t` from the inputs, per `rotator.derivatives`,
-    /// and the pose history including this point.
-    fn rotator_at(&self, t: f64) -> (RotatorMotion, History) {
-        let mut history = self.history;
-        Self::advance(&mut history, &self.rotator_in, self.settings.window, t);
-        (self.rotator_motion(&history), history)
-    }
-
-    /// Adds the pose inputs at `t` to `history` and drops the points older than the window.
-    fn advance(history: &mut History, rotator_in: &[f64], window: f64, t: f64) {
-        let mut pose = [0.0; 6];
-        pose.copy_from_slice(&rotator_in[..6]);
-        history.push(t, pose);
-        history.keep_since(t - window * (1.0 + 1e-9));
-    }
-
-    /// The rotator's motion at the newest point of `history`: the pose inputs, their rates and
-    /// accelerations per `rotator.derivatives`.
-    fn rotator_motion(&self, history: &History) -> RotatorMotion {
-        let mut pose = [0.0; 6];
-        pose.copy_from_slice(&self.rotator_in[..6]);
-        let mode = DerivativeSource::from_i32(self.settings.derivatives);
-        let source = |j: usize| match mode {
-            DerivativeSource::Auto => {
-                if self.rotator_set[6 + j] || self.rotator_set[12 + j] {
-                    DerivativeSource::Inputs
-                } else if self.input_der_set[j] {
-                    DerivativeSource::InputDerivatives
-                } else {
-                    DerivativeSource::History
-                }
-            }
-            m => m,
-        };
-        // the estimate from the history only when an axis takes it
-        let (est_v, est_a) = if (0..6).any(|j| source(j) == DerivativeSource::History) {
-            estimate_window(history.points(), self.settings.window)
-        } else {
-            ([0.0; 6], [0.0; 6])
-        };
-        let mut rate = [0.0; 6];
-        let mut acc = [0.0; 6];
-        for j in 0..6 {
-            (rate[j], acc[j]) = match source(j) {
-                DerivativeSource::Inputs => (self.rotator_in[6 + j], self.rotator_in[12 + j]),
-                DerivativeSource::InputDerivatives => (self.input_der[j], self.input_der[6 + j]),
-                DerivativeSource::History | DerivativeSource::Auto => (est_v[j], est_a[j]),
-            };
-        }
-        let v3 = |a: &[f64; 6], o: usize| Vector3::new(a[o], a[o + 1], a[o + 2]);
-        RotatorMotion {
-            position: v3(&pose, 0),
-            attitude: v3(&pose, 3),
-            velocity: v3(&rate, 0),
-            attitude_rate: v3(&rate, 3),
-            acceleration: v3(&acc, 0),
-            attitude_acc: v3(&acc, 3),
-        }
-    }
-
-    /// Starts the simulation again at `t`, B and C at rest relative to the rotator motion
-    /// given for this first step (their `initial.*` poses in A), and says so.
-    fn bind_to_first_step(&mut self, t: f64, log: &mut dyn MessageSink) -> Result<(), ModelError> {
-        self.history = History::default();
-        self.start_time = t;
-        let sim = self.build_sim()?;
-        let (rot, history) = self.rotator_at(t);
-        self.history = history;
-        self.outputs = Some(*sim.outputs());
-        self.sim = Some(sim);
-        let p = &rot.position;
-        let a = &rot.attitude;
-        log.message(
-            Category::Events,
-            &format!(
-                "no rotator input was set in initialization mode: the initial state binds to the \
-                 rotator motion of the first step at t = {t} s (rotator.north|east|down = \
-                 {:.6}|{:.6}|{:.6} m, roll|pitch|yaw = {:.6}|{:.6}|{:.6} rad), B and C at rest \
-                 relative to A at their initial.* poses",
-                p.x, p.y, p.z, a.x, a.y, a.z
-            ),
-        );
-        Ok(())
-    }
-
-    fn targets_at(&self, t: f64) -> Targets {
-        let v = |o: usize| Vector12::from_column_slice(&self.targets_in[o..o + 12]);
-        Targets {
-            t0: t,
-            sample: TargetSample {
-                x: v(0),
-                v: v(12),
-                a: v(24),
-            },
-        }
-    }
-
     fn build_sim(&self) -> Result<Simulation, ModelError> {
         let p = self.params;
         let (rot, _) = self.rotator_at(self.start_time);
@@ -214,182 +116,11 @@ impl CableRobot {
             self.outputs = None;
         }
     }
-
-    /// The log settings; the file: `log.path` as given, or `<instanceName>.mcap` (the name made
-    /// one safe file-name component, [`crate::log::safe_file_stem`]) in the working directory,
-    /// or in `log.path` when that is a directory (an existing one, or a path ending in `/`).
-    fn log_config(&self) -> LogConfig {
-        let file = || PathBuf::from(format!("{}.mcap", safe_file_stem(&self.ctx.instance_name)));
-        let p = &self.settings.path;
-        let path = if p.is_empty() {
-            file()
-        } else if p.ends_with('/') || p.ends_with('\\') || std::path::Path::new(p).is_dir() {
-            PathBuf::from(p).join(file())
-        } else {
-            PathBuf::from(p)
-        };
-        let epoch_ns = if self.settings.epoch == 0.0 {
-            self.ctx.instantiated_at_ns
-        } else {
-            (self.settings.epoch * 1e9) as u64
-        };
-        LogConfig {
-            enabled: self.settings.enabled,
-            path,
-            decimation: self.settings.decimation.max(1) as u32,
-            scene_rate: self.settings.scene_rate,
-            epoch_ns,
-            compression: if self.settings.compression == 1 {
-                crate::log::LogCompression::Lz4
-            } else {
-                crate::log::LogCompression::None
-            },
-        }
-    }
-
-    fn parameter_texts(&mut self) -> Vec<(String, String)> {
-        let vars = tables().info.table.variables();
-        let mut out = Vec::new();
-        for v in vars.iter().filter(|v| v.causality == Causality::Parameter) {
-            let text = match v.var_type {
-                VarType::Real => self.get_real(v.vr).map(super::variables::format_real),
-                VarType::Integer => self.get_integer(v.vr).map(|i| i.to_string()),
-                VarType::Boolean => self.get_boolean(v.vr).map(|b| b.to_string()),
-                VarType::String => self.get_string(v.vr),
-            };
-            out.push((v.name.clone(), text.unwrap_or_default()));
-        }
-        out
-    }
-
-    /// A logStatusWarning when a cable goes slack or saturates (a transition from the previous
-    /// step), so that a lost tension is never silent; the first [`CLIP_WARNINGS`] transitions
-    /// are reported, then one note says that the rest are only in the outputs.
-    fn warn_clipping(&mut self, report: &StepReport, log: &mut dyn MessageSink) {
-        if self.clip_warnings > CLIP_WARNINGS || !report.clipped() {
-            return;
-        }
-        let o = self.outputs.as_ref().expect("set by the step");
-        let limits = &self.params.cable;
-        let mut parts = Vec::new();
-        for i in 0..12 {
-            if report.slack[i] && !self.report.slack[i] {
-                parts.push(format!(
-                    "cable[{}] went slack (commanded {:.1} N, below cable.tension_min = {} N)",
-                    i + 1,
-                    o.tension_cmd[i],
-                    limits.tension_min
-                ));
-            }
-            if report.saturated[i] && !self.report.saturated[i] {
-                parts.push(format!(
-                    "cable[{}] saturated (commanded {:.1} N, above cable.tension_max = {} N)",
-                    i + 1,
-                    o.tension_cmd[i],
-                    limits.tension_max
-                ));
-            }
-        }
-        if parts.is_empty() {
-            return;
-        }
-        self.clip_warnings += 1;
-        let mut text = format!(
-            "t = {:.6} s: {}; the plant applies the clipped tension",
-            o.time,
-            parts.join(", ")
-        );
-        if self.clip_warnings > CLIP_WARNINGS {
-            text.push_str(
-                " (further slack and saturation warnings are not sent; see cable[i].slack, \
-                 cable[i].saturated and control.slack_count)",
-            );
-        }
-        log.message(Category::Warning, &text);
-    }
-
-    /// A logStatusWarning at each step where an episode begins in which the end-effector's
-    /// rows of the wrench cannot be met (its force residual above
-    /// [`EFFECTOR_RESIDUAL_WARNING`] at an evaluation of the step) with the feasible
-    /// allocation: the time, the cables held at their bounds and the residual; that step
-    /// returns fmi2Warning. One per episode, not per step.
-    fn warn_allocation(&mut self, report: &StepReport, log: &mut dyn MessageSink) {
-        let unmet = |r: &StepReport| r.effector_residual.0 > EFFECTOR_RESIDUAL_WARNING;
-        // with the exact allocation the slack and saturation warnings say it
-        let feasible = self.params.control.allocation == AllocationMethod::Feasible;
-        self.allocation_warned = feasible && unmet(report) && !unmet(&self.report);
-        if !self.allocation_warned {
-            return;
-        }
-        let o = self.outputs.as_ref().expect("set by the step");
-        let cables = |mask: u16| -> String {
-            let v: Vec<String> = (0..12)
-                .filter(|i| mask & (1 << i) != 0)
-                .map(|i| (i + 1).to_string())
-                .collect();
-            if v.is_empty() {
-                "none".into()
-            } else {
-                v.join(", ")
-            }
-        };
-        let (p, c) = (&self.params.cable, &self.params.control);
-        log.message(
-            Category::Warning,
-            &format!(
-                "t = {:.6} s: the end-effector's wrench cannot be met within the tension bounds: \
-                 residual {:.1} N, {:.1} N m (control.residual_effector_force, _moment); cables \
-                 at cable.tension_min + control.allocation_margin = {} N: {}; at \
-                 cable.tension_max - control.allocation_margin = {} N: {}",
-                o.time,
-                report.effector_residual.0,
-                report.effector_residual.1,
-                p.tension_min + c.allocation_margin,
-                cables(report.at_lower),
-                p.tension_max - c.allocation_margin,
-                cables(report.at_upper),
-            ),
-        );
-    }
-
-    fn flush_warnings(&mut self, log: &mut dyn MessageSink) {
-        for w in self.pending_warnings.drain(..) {
-            log.message(Category::Warning, &w);
-        }
-    }
-
-    fn log_outputs(&mut self, log: &mut dyn MessageSink) {
-        if let (Some(l), Some(o)) = (self.logger.as_mut(), self.outputs.as_ref()) {
-            if let Err(e) = l.log_step(o) {
-                self.logger = None;
-                log.message(
-                    Category::Warning,
-                    &format!("{e}; the step log is closed, the simulation goes on"),
-                );
-            }
-        }
-    }
-
-    fn finish_log(&mut self) -> Option<String> {
-        let mut l = self.logger.take()?;
-        l.finish().err().map(|e| format!("{e}"))
-    }
 }
 
 impl Drop for CableRobot {
     fn drop(&mut self) {
         let _ = self.finish_log();
-    }
-}
-
-/// Severity on the step log's `/log` topic of a message sent under `category`.
-fn level(category: Category) -> LogLevel {
-    match category {
-        Category::Events => LogLevel::Info,
-        Category::Warning | Category::Discard => LogLevel::Warning,
-        Category::Error => LogLevel::Error,
-        Category::Fatal => LogLevel::Fatal,
-        Category::Debug => LogLevel::Debug,
     }
 }
 
@@ -597,146 +328,11 @@ impl Model for CableRobot {
     }
 
     fn save_state(&self) -> Vec<u8> {
-        let mut w = Writer::new();
-        self.write_params(&mut w);
-        w.f64s(&self.rotator_in);
-        w.bools(&self.rotator_set);
-        w.f64s(&self.input_der);
-        w.bools(&self.input_der_set);
-        w.u32(self.history.points().len() as u32);
-        for (t, p) in self.history.points() {
-            w.f64(*t);
-            w.f64s(p);
-        }
-        w.f64s(&self.targets_in);
-        w.f64(self.start_time);
-        match &self.sim {
-            Some(sim) => {
-                w.bool(true);
-                let s = sim.snapshot();
-                w.f64(s.time);
-                w.f64(s.time_lo);
-                w.f64s(s.state.as_slice());
-                w.u64(s.next_sample);
-                w.f64s(&s.controller.encode());
-                match s.held {
-                    Some(h) => {
-                        w.bool(true);
-                        w.f64s(&h.encode());
-                    }
-                    None => w.bool(false),
-                }
-                w.f64(s.step_hint);
-            }
-            None => w.bool(false),
-        }
-        match (&self.sim, &self.outputs) {
-            (Some(_), Some(o)) => {
-                w.bool(true);
-                write_outputs(&mut w, o);
-            }
-            _ => w.bool(false),
-        }
-        w.u32(self.report.substeps);
-        w.u32(self.report.slack_count);
-        w.u32(self.report.saturated_count);
-        w.bools(&self.report.slack);
-        w.bools(&self.report.saturated);
-        w.f64s(&[
-            self.report.effector_residual.0,
-            self.report.effector_residual.1,
-        ]);
-        w.bool(self.bind_at_first_step);
-        w.into_bytes()
+        self.save()
     }
 
     fn restore_state(&mut self, payload: &[u8]) -> Result<(), ModelError> {
-        // every real of the robot's state is finite when saved (inputs and parameters are
-        // checked when set, the simulation's state after each step)
-        let mut r = Reader::finite_only(payload);
-        let mut next = Self::fresh(&self.ctx);
-        next.read_params(&mut r)?;
-        next.rotator_in = r.f64s()?;
-        next.rotator_set = r.bools()?;
-        next.input_der = r.f64s()?;
-        next.input_der_set = r.bools()?;
-        let n = r.u32()?;
-        if n as usize > HISTORY_CAPACITY {
-            return Err(ModelError::from(StateError::Invalid(format!(
-                "pose history of {n} points (at most {HISTORY_CAPACITY})"
-            ))));
-        }
-        for _ in 0..n {
-            let t = r.f64()?;
-            let p = r.f64s()?;
-            next.history.push(t, p);
-        }
-        next.targets_in = r.f64s()?;
-        next.start_time = r.f64()?;
-        let snap = if r.bool()? {
-            let time = r.f64()?;
-            let time_lo = r.f64()?;
-            let state: [f64; crate::plant::STATE_LEN] = r.f64s()?;
-            let next_sample = r.u64()?;
-            let invalid = |e: String| ModelError::from(StateError::Invalid(e));
-            let controller = ControllerState::decode(&r.f64s()?).map_err(invalid)?;
-            let held = if r.bool()? {
-                Some(Command::decode(&r.f64s()?).map_err(invalid)?)
-            } else {
-                None
-            };
-            let step_hint = r.f64()?;
-            Some(SimulationSnapshot {
-                time,
-                time_lo,
-                state: state.into(),
-                next_sample,
-                held,
-                controller,
-                step_hint,
-            })
-        } else {
-            None
-        };
-        let outputs = if r.bool()? {
-            Some(read_outputs(&mut r)?)
-        } else {
-            None
-        };
-        next.report.substeps = r.u32()?;
-        next.report.slack_count = r.u32()?;
-        next.report.saturated_count = r.u32()?;
-        next.report.slack = r.bools()?;
-        next.report.saturated = r.bools()?;
-        let [ef, em] = r.f64s()?;
-        next.report.effector_residual = (ef, em);
-        next.bind_at_first_step = r.bool()?;
-        r.finish()?;
-        if let Some(snap) = snap {
-            let mut out = outputs.ok_or_else(|| {
-                ModelError::from(StateError::Invalid("simulation without outputs".into()))
-            })?;
-            out.slack_count = next.report.slack_count;
-            out.saturated_count = next.report.saturated_count;
-            let mut sim = next.build_sim()?;
-            sim.restore(
-                &snap,
-                &out.rotator,
-                &Targets {
-                    t0: snap.time,
-                    sample: out.target,
-                },
-            )
-            .map_err(ModelError::Restore)?;
-            next.sim = Some(sim);
-            next.outputs = Some(out);
-        }
-        // Keep the open step log (and its warnings) of this instance.
-        next.logger = self.logger.take();
-        next.pending_warnings = std::mem::take(&mut self.pending_warnings);
-        // `next` replaces `self`; the old value's Drop has no logger left to finish.
-        *self = next;
-        Ok(())
+        self.restore(payload)
     }
 
     fn on_message(&mut self, time: f64, category: Category, text: &str) {
@@ -795,35 +391,12 @@ impl CableRobot {
         self.invalidate();
         Ok(())
     }
-
-    /// Writes the parameter values in table order.
-    fn write_params(&self, w: &mut Writer) {
-        for slot in &tables().slots {
-            let v = match slot {
-                Slot::Param(row) => value(row.get(&self.params)),
-                Slot::Setting(row) => row.get(&self.settings),
-                Slot::Rotator(_) | Slot::Target(_) | Slot::Out(_) => continue,
-            };
-            w.value(&v);
-        }
-    }
-
-    /// Reads the parameter values written by [`Self::write_params`].
-    fn read_params(&mut self, r: &mut Reader<'_>) -> Result<(), ModelError> {
-        for v in tables().info.table.variables() {
-            if v.causality != Causality::Parameter {
-                continue;
-            }
-            let value = r.value(v.var_type)?;
-            self.write_value(v.vr, value)?;
-        }
-        Ok(())
-    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fmi::variables::Causality;
 
     fn ctx() -> InstanceContext {
         InstanceContext {

@@ -1,0 +1,184 @@
+//! The robot's FMU state: its parameters, inputs, pose history, simulation and outputs
+//! (`codec`), in a fixed order; a blob is read whole into a fresh instance before it replaces
+//! this one.
+
+use super::codec::{read_outputs, write_outputs};
+use super::table::{tables, value, Slot};
+use super::CableRobot;
+use crate::control::{Command, ControllerState};
+use crate::fmi::model::ModelError;
+use crate::fmi::state::{Reader, StateError, Writer};
+use crate::fmi::variables::Causality;
+use crate::rotator::estimator::HISTORY_CAPACITY;
+use crate::sim::{SimulationSnapshot, Targets};
+
+impl CableRobot {
+    /// The FMU state's payload: parameters, inputs, the simulation and its outputs.
+    pub(super) fn save(&self) -> Vec<u8> {
+        let mut w = Writer::new();
+        self.write_params(&mut w);
+        w.f64s(&self.rotator_in);
+        w.bools(&self.rotator_set);
+        w.f64s(&self.input_der);
+        w.bools(&self.input_der_set);
+        w.u32(self.history.points().len() as u32);
+        for (t, p) in self.history.points() {
+            w.f64(*t);
+            w.f64s(p);
+        }
+        w.f64s(&self.targets_in);
+        w.f64(self.start_time);
+        match &self.sim {
+            Some(sim) => {
+                w.bool(true);
+                let s = sim.snapshot();
+                w.f64(s.time);
+                w.f64(s.time_lo);
+                w.f64s(s.state.as_slice());
+                w.u64(s.next_sample);
+                w.f64s(&s.controller.encode());
+                match s.held {
+                    Some(h) => {
+                        w.bool(true);
+                        w.f64s(&h.encode());
+                    }
+                    None => w.bool(false),
+                }
+                w.f64(s.step_hint);
+            }
+            None => w.bool(false),
+        }
+        match (&self.sim, &self.outputs) {
+            (Some(_), Some(o)) => {
+                w.bool(true);
+                write_outputs(&mut w, o);
+            }
+            _ => w.bool(false),
+        }
+        w.u32(self.report.substeps);
+        w.u32(self.report.slack_count);
+        w.u32(self.report.saturated_count);
+        w.bools(&self.report.slack);
+        w.bools(&self.report.saturated);
+        w.f64s(&[
+            self.report.effector_residual.0,
+            self.report.effector_residual.1,
+        ]);
+        w.bool(self.bind_at_first_step);
+        w.into_bytes()
+    }
+
+    /// Replaces this instance by the one [`Self::save`] wrote, checked whole first.
+    pub(super) fn restore(&mut self, payload: &[u8]) -> Result<(), ModelError> {
+        // every real of the robot's state is finite when saved (inputs and parameters are
+        // checked when set, the simulation's state after each step)
+        let mut r = Reader::finite_only(payload);
+        let mut next = Self::fresh(&self.ctx);
+        next.read_params(&mut r)?;
+        next.rotator_in = r.f64s()?;
+        next.rotator_set = r.bools()?;
+        next.input_der = r.f64s()?;
+        next.input_der_set = r.bools()?;
+        let n = r.u32()?;
+        if n as usize > HISTORY_CAPACITY {
+            return Err(ModelError::from(StateError::Invalid(format!(
+                "pose history of {n} points (at most {HISTORY_CAPACITY})"
+            ))));
+        }
+        for _ in 0..n {
+            let t = r.f64()?;
+            let p = r.f64s()?;
+            next.history.push(t, p);
+        }
+        next.targets_in = r.f64s()?;
+        next.start_time = r.f64()?;
+        let snap = if r.bool()? {
+            let time = r.f64()?;
+            let time_lo = r.f64()?;
+            let state: [f64; crate::plant::STATE_LEN] = r.f64s()?;
+            let next_sample = r.u64()?;
+            let invalid = |e: String| ModelError::from(StateError::Invalid(e));
+            let controller = ControllerState::decode(&r.f64s()?).map_err(invalid)?;
+            let held = if r.bool()? {
+                Some(Command::decode(&r.f64s()?).map_err(invalid)?)
+            } else {
+                None
+            };
+            let step_hint = r.f64()?;
+            Some(SimulationSnapshot {
+                time,
+                time_lo,
+                state: state.into(),
+                next_sample,
+                held,
+                controller,
+                step_hint,
+            })
+        } else {
+            None
+        };
+        let outputs = if r.bool()? {
+            Some(read_outputs(&mut r)?)
+        } else {
+            None
+        };
+        next.report.substeps = r.u32()?;
+        next.report.slack_count = r.u32()?;
+        next.report.saturated_count = r.u32()?;
+        next.report.slack = r.bools()?;
+        next.report.saturated = r.bools()?;
+        let [ef, em] = r.f64s()?;
+        next.report.effector_residual = (ef, em);
+        next.bind_at_first_step = r.bool()?;
+        r.finish()?;
+        if let Some(snap) = snap {
+            let mut out = outputs.ok_or_else(|| {
+                ModelError::from(StateError::Invalid("simulation without outputs".into()))
+            })?;
+            out.slack_count = next.report.slack_count;
+            out.saturated_count = next.report.saturated_count;
+            let mut sim = next.build_sim()?;
+            sim.restore(
+                &snap,
+                &out.rotator,
+                &Targets {
+                    t0: snap.time,
+                    sample: out.target,
+                },
+            )
+            .map_err(ModelError::Restore)?;
+            next.sim = Some(sim);
+            next.outputs = Some(out);
+        }
+        // Keep the open step log (and its warnings) of this instance.
+        next.logger = self.logger.take();
+        next.pending_warnings = std::mem::take(&mut self.pending_warnings);
+        // `next` replaces `self`; the old value's Drop has no logger left to finish.
+        *self = next;
+        Ok(())
+    }
+
+    /// Writes the parameter values in table order.
+    fn write_params(&self, w: &mut Writer) {
+        for slot in &tables().slots {
+            let v = match slot {
+                Slot::Param(row) => value(row.get(&self.params)),
+                Slot::Setting(row) => row.get(&self.settings),
+                Slot::Rotator(_) | Slot::Target(_) | Slot::Out(_) => continue,
+            };
+            w.value(&v);
+        }
+    }
+
+    /// Reads the parameter values written by [`Self::write_params`].
+    fn read_params(&mut self, r: &mut Reader<'_>) -> Result<(), ModelError> {
+        for v in tables().info.table.variables() {
+            if v.causality != Causality::Parameter {
+                continue;
+            }
+            let value = r.value(v.var_type)?;
+            self.write_value(v.vr, value)?;
+        }
+        Ok(())
+    }
+}
