@@ -161,16 +161,9 @@ impl<C> Row<C> {
         description: &'static str,
         get: fn(&C, usize) -> Value,
     ) -> Self {
-        Self {
-            name: Cow::Borrowed(name),
-            unit,
-            range: NO_RANGE,
-            description: Cow::Borrowed(description),
-            at: 0,
-            calculated: true,
-            get,
-            set: |_, _, v| Err(v),
-        }
+        let mut row = Self::new(name, unit, NO_RANGE, description, get, |_, _, v| Err(v));
+        row.calculated = true;
+        row
     }
 
     /// A settable parameter for element `at` of an array field (use [`row_at!`]).
@@ -185,13 +178,9 @@ impl<C> Row<C> {
     ) -> Self {
         Self {
             name: Cow::Owned(name),
-            unit,
-            range,
             description: Cow::Owned(description),
             at,
-            calculated: false,
-            get,
-            set,
+            ..Self::new("", unit, range, "", get, set)
         }
     }
 

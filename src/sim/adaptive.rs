@@ -6,7 +6,7 @@ use super::solver::{
     step_factor, Tableau, INITIAL_STEP, KINK_SPACING, KINK_STEP, MAX_STAGES, MIN_STEP,
 };
 use super::{
-    blank_frame, check_finite, check_rotator, two_sum, Clip, Simulation, StepEnd, StepError,
+    blank_frame, check_finite, set_frame, two_sum, Clip, Simulation, StepEnd, StepError,
     StepReport, MAX_SUBSTEPS,
 };
 use crate::control::{AllocationReport, Command, ControllerState, TargetSample, Targets};
@@ -47,14 +47,8 @@ impl Simulation {
         let t_lo = self.time_lo;
         // elapsed time s within the call -> simulation time; s = h gives the call's end exactly
         let time_at = |s: f64| t_start + (t_lo + s);
-        // the rotator and the targets at t, written in place (a frame is about 550 bytes)
-        let frame_into = |slot: &mut (RotatorFrame, TargetSample), t: f64| {
-            let r = rotator.at(t);
-            check_rotator(&r, t)?;
-            slot.0 = RotatorFrame::new(&r);
-            slot.1 = targets.at(t);
-            Ok::<(), StepError>(())
-        };
+        let frame_into =
+            |slot: &mut (RotatorFrame, TargetSample), t: f64| set_frame(slot, rotator, targets, t);
         let plant = &self.plant;
         let period = self.params.control.period;
         let last = tab.stages - 1;

@@ -623,6 +623,22 @@ fn blank_frame() -> (RotatorFrame, TargetSample) {
     )
 }
 
+/// Writes the rotator's frame and the targets at `t` into `slot`, in place (a frame is about
+/// 550 bytes, large enough for copies to show in a step's cost); a rotator motion that is not
+/// finite is refused by name.
+fn set_frame<R: RotatorTrajectory>(
+    slot: &mut (RotatorFrame, TargetSample),
+    rotator: &R,
+    targets: &Targets,
+    t: f64,
+) -> Result<(), StepError> {
+    let r = rotator.at(t);
+    check_rotator(&r, t)?;
+    slot.0 = RotatorFrame::new(&r);
+    slot.1 = targets.at(t);
+    Ok(())
+}
+
 /// Knuth's TwoSum: s + e == a + b exactly.
 fn two_sum(a: f64, b: f64) -> (f64, f64) {
     let s = a + b;
@@ -649,15 +665,16 @@ fn check_rotator(r: &RotatorMotion, time: f64) -> Result<(), StepError> {
     if r.is_finite() {
         return Ok(());
     }
-    let fields: [(&'static str, &Vector3<f64>); 6] = [
-        ("rotator position", &r.position),
-        ("rotator attitude", &r.attitude),
-        ("rotator velocity", &r.velocity),
-        ("rotator attitude rate", &r.attitude_rate),
-        ("rotator acceleration", &r.acceleration),
-        ("rotator attitude acceleration", &r.attitude_acc),
+    // in the order of RotatorMotion::fields
+    const NAMES: [&str; 6] = [
+        "rotator position",
+        "rotator attitude",
+        "rotator velocity",
+        "rotator attitude rate",
+        "rotator acceleration",
+        "rotator attitude acceleration",
     ];
-    for (name, v) in fields {
+    for (name, v) in NAMES.into_iter().zip(r.fields()) {
         if let Some(&value) = v.iter().find(|x| !x.is_finite()) {
             return Err(StepError::NonFiniteInput { name, value, time });
         }

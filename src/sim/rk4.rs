@@ -1,7 +1,7 @@
 //! The fixed-step classical RK4 of `solver.method` = 0: a call of length h in n equal steps.
 
 use super::{
-    blank_frame, check_rotator, two_sum, Simulation, StepEnd, StepError, StepReport, MAX_SUBSTEPS,
+    blank_frame, set_frame, two_sum, Simulation, StepEnd, StepError, StepReport, MAX_SUBSTEPS,
 };
 use crate::control::{Command, ControllerState, TargetSample, Targets};
 use crate::params::RK4_DEFAULT_STEP;
@@ -40,21 +40,11 @@ impl Simulation {
         let mut ctl = self.ctl;
         let mut report = StepReport::default();
         let time_at = |k: u32| t_start + (self.time_lo + dt * k as f64);
-        let frame_at = |t: f64| -> Result<(RotatorFrame, TargetSample), StepError> {
-            let r = rotator.at(t);
-            check_rotator(&r, t)?;
-            Ok((RotatorFrame::new(&r), targets.at(t)))
-        };
-        // the frames (rotator and targets) at a step's start, middle and end, written in place
-        // (they are large enough for copies to show in a step's cost); `e` and `b` swap roles
-        // from one step to the next, the end of one being the start of the next
-        let set_frame = |f: &mut (RotatorFrame, TargetSample), t: f64| -> Result<(), StepError> {
-            let r = rotator.at(t);
-            check_rotator(&r, t)?;
-            f.0 = RotatorFrame::new(&r);
-            f.1 = targets.at(t);
-            Ok(())
-        };
+        // the frames (rotator and targets) at a step's start, middle and end, written in
+        // place; `e` and `b` swap roles from one step to the next, the end of one being the
+        // start of the next
+        let set_frame =
+            |f: &mut (RotatorFrame, TargetSample), t: f64| set_frame(f, rotator, targets, t);
         let mut frames = [blank_frame(), blank_frame(), blank_frame()];
         set_frame(&mut frames[0], time_at(0))?;
         let (mut b, mut e) = (0, 2);
@@ -129,11 +119,12 @@ impl Simulation {
         let start = &frames[b];
         let (t_end, t_end_lo) = two_sum(t_start, self.time_lo + h);
         // the last stage's inputs serve the outputs when n dt rounds to h
-        let exact_end;
+        let mut exact_end;
         let frame = if time_at(n) == t_end {
             start
         } else {
-            exact_end = frame_at(t_end)?;
+            exact_end = blank_frame();
+            set_frame(&mut exact_end, t_end)?;
             &exact_end
         };
         let ctl_out = ctl;
