@@ -542,32 +542,26 @@ impl Allocation {
 }
 
 /// Words of [`Command::encode`].
-pub const COMMAND_WORDS: usize = 36 + 11;
+pub const COMMAND_WORDS: usize = 12 + 11;
 
 /// One evaluation of the controller.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Command {
     /// Commanded tensions (N), before any clipping.
     pub tension: Vector12,
-    /// The law's signal ([`Demand::signal`]).
-    pub signal: Vector12,
-    /// Tracking error x - x_d.
-    pub error: Vector12,
     /// What the allocation did.
     pub allocation: AllocationReport,
 }
 
 impl Command {
     /// The command as [`COMMAND_WORDS`] reals, for a saved state (a held sample): tension,
-    /// signal, error, then the allocation's report (flags and masks as small integers).
+    /// then the allocation's report (flags and masks as small integers).
     pub fn encode(&self) -> [f64; COMMAND_WORDS] {
         let mut w = [0.0; COMMAND_WORDS];
         w[..12].copy_from_slice(self.tension.as_slice());
-        w[12..24].copy_from_slice(self.signal.as_slice());
-        w[24..36].copy_from_slice(self.error.as_slice());
         let a = &self.allocation;
         let r = &a.residual;
-        w[36..].copy_from_slice(&[
+        w[12..].copy_from_slice(&[
             f64::from(u8::from(a.active)),
             r.effector_force,
             r.effector_moment,
@@ -585,7 +579,6 @@ impl Command {
 
     /// The command [`Command::encode`] wrote; `Err` names what is impossible.
     pub fn decode(w: &[f64; COMMAND_WORDS]) -> Result<Self, String> {
-        let v12 = |o: usize| Vector12::from_column_slice(&w[o..o + 12]);
         let small = |x: f64, max: f64, what: &str| -> Result<f64, String> {
             if x.fract() == 0.0 && (0.0..=max).contains(&x) {
                 Ok(x)
@@ -594,27 +587,25 @@ impl Command {
             }
         };
         let mask = (1u16 << 12) as f64 - 1.0;
-        let active = small(w[36], 1.0, "allocation active flag")? == 1.0;
-        let at_lower = small(w[43], mask, "cables at the lower bound")? as u16;
-        let at_upper = small(w[44], mask, "cables at the upper bound")? as u16;
-        let peak = small(w[45], 11.0, "peak cable")? as usize;
+        let active = small(w[12], 1.0, "allocation active flag")? == 1.0;
+        let at_lower = small(w[19], mask, "cables at the lower bound")? as u16;
+        let at_upper = small(w[20], mask, "cables at the upper bound")? as u16;
+        let peak = small(w[21], 11.0, "peak cable")? as usize;
         Ok(Self {
-            tension: v12(0),
-            signal: v12(12),
-            error: v12(24),
+            tension: Vector12::from_column_slice(&w[..12]),
             allocation: AllocationReport {
                 active,
                 residual: Residuals {
-                    effector_force: w[37],
-                    effector_moment: w[38],
-                    spreader_position: w[39],
-                    spreader_attitude: w[40],
+                    effector_force: w[13],
+                    effector_moment: w[14],
+                    spreader_position: w[15],
+                    spreader_attitude: w[16],
                 },
-                margin_low: w[41],
-                margin_high: w[42],
+                margin_low: w[17],
+                margin_high: w[18],
                 at_lower,
                 at_upper,
-                exact_peak: (peak, w[46]),
+                exact_peak: (peak, w[22]),
             },
         })
     }
@@ -744,8 +735,6 @@ impl Controller {
         Ok((
             Command {
                 tension,
-                signal: demand.signal,
-                error: state.x - target.x,
                 allocation,
             },
             demand.rate,

@@ -8,8 +8,8 @@ use super::solver::{
     MIN_STEP,
 };
 use super::{
-    blank_frame, check_finite, set_frame, two_sum, Clip, Simulation, StepEnd, StepError,
-    StepReport, MAX_SUBSTEPS,
+    check_finite, set_frame, two_sum, Clip, Simulation, StepEnd, StepError, StepReport,
+    BLANK_FRAME, MAX_SUBSTEPS,
 };
 use crate::control::{
     AllocationReport, Command, ControllerState, LawMemory, TargetSample, Targets,
@@ -74,7 +74,7 @@ impl Simulation {
         };
         // frames[cur]: the current step's start; frames[1 - cur]: its end, which becomes the
         // next start when the step is accepted; frames[2]: a middle stage
-        let mut frames = [blank_frame(), blank_frame(), blank_frame()];
+        let mut frames = [BLANK_FRAME; 3];
         let mut cur = 0;
         frame_into(&mut frames[cur], time_at(0.0))?;
         // the first stage at the start of the next step, when known: the plant's derivative

@@ -802,29 +802,36 @@ struct StepEnd<'a, A> {
 fn blank_command() -> Command {
     Command {
         tension: Vector12::zeros(),
-        signal: Vector12::zeros(),
-        error: Vector12::zeros(),
         allocation: AllocationReport::default(),
     }
 }
 
-/// A frame of zeros, overwritten before use (cheaper to make than a copy of a real one).
-#[inline(always)]
-fn blank_frame() -> (RotatorFrame, TargetSample) {
+/// A frame of zeros, overwritten before use: a constant, so that the integrators' frame arrays
+/// are filled with zeros in place rather than built and copied.
+const BLANK_FRAME: (RotatorFrame, TargetSample) = {
+    const Z3: Vector3<f64> = Vector3::new(0.0, 0.0, 0.0);
+    const Z12: Vector12 = Vector12::from_array_storage(nalgebra::ArrayStorage([[0.0; 12]; 1]));
     (
         RotatorFrame {
-            motion: RotatorMotion::default(),
-            rotation: Matrix3::zeros(),
-            omega: Vector3::zeros(),
-            alpha: Vector3::zeros(),
+            motion: RotatorMotion {
+                position: Z3,
+                attitude: Z3,
+                velocity: Z3,
+                attitude_rate: Z3,
+                acceleration: Z3,
+                attitude_acc: Z3,
+            },
+            rotation: Matrix3::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+            omega: Z3,
+            alpha: Z3,
         },
         TargetSample {
-            x: Vector12::zeros(),
-            v: Vector12::zeros(),
-            a: Vector12::zeros(),
+            x: Z12,
+            v: Z12,
+            a: Z12,
         },
     )
-}
+};
 
 /// Writes the rotator's frame and the targets at `t` into `slot`, in place (a frame is about
 /// 550 bytes, large enough for copies to show in a step's cost); a rotator motion that is not

@@ -2,7 +2,7 @@
 
 use super::drive::Actuators;
 use super::{
-    blank_frame, set_frame, two_sum, Simulation, StepEnd, StepError, StepReport, MAX_SUBSTEPS,
+    set_frame, two_sum, Simulation, StepEnd, StepError, StepReport, BLANK_FRAME, MAX_SUBSTEPS,
 };
 use crate::control::{Command, ControllerState, LawMemory, TargetSample, Targets};
 use crate::params::RK4_DEFAULT_STEP;
@@ -49,7 +49,7 @@ impl Simulation {
         // start of the next
         let set_frame =
             |f: &mut (RotatorFrame, TargetSample), t: f64| set_frame(f, rotator, targets, t);
-        let mut frames = [blank_frame(), blank_frame(), blank_frame()];
+        let mut frames = [BLANK_FRAME; 3];
         set_frame(&mut frames[0], time_at(0))?;
         let (mut b, mut e) = (0, 2);
         for k in 0..n {
@@ -197,7 +197,7 @@ impl Simulation {
         let frame = if time_at(n) == t_end {
             start
         } else {
-            exact_end = blank_frame();
+            exact_end = BLANK_FRAME;
             set_frame(&mut exact_end, t_end)?;
             &exact_end
         };
