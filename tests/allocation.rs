@@ -4,7 +4,8 @@
 //! call, and parameters refused by name.
 
 use cablerobot::control::allocation::{
-    AllocationError, AllocationSettings, AllocationSettingsError, Allocator,
+    AllocationError, AllocationSettings, AllocationSettingsError, Allocator, Band, WarmStart,
+    BAND_MIN_WIDTH,
 };
 use cablerobot::params::{paper_set_point, Params};
 use cablerobot::plant::kinematics::{
@@ -103,21 +104,22 @@ fn effector_reachable(j: &StructureMatrix, w: &Vector12, lo: f64, hi: f64) -> bo
 }
 
 /// Independent reference: a primal-dual interior-point method on 1/2 x^T H x - f^T x over the
-/// box, on the normal equations with nalgebra's Cholesky. The slacks x - lo and hi - x are
-/// iterated as variables of their own, so that they can shrink far below the rounding of x.
-fn interior_point(h: &Matrix12, f: &Vector12, lo: f64, hi: f64) -> Vector12 {
-    let mut sl = Vector12::repeat(0.5 * (hi - lo));
+/// box [lo_i, hi_i], on the normal equations with nalgebra's Cholesky. The slacks x - lo and
+/// hi - x are iterated as variables of their own, so that they can shrink far below the
+/// rounding of x.
+fn interior_point(h: &Matrix12, f: &Vector12, lo: &Vector12, hi: &Vector12) -> Vector12 {
+    let mut sl = 0.5 * (hi - lo);
     let mut su = sl;
     let x_of = |sl: &Vector12, su: &Vector12| {
         Vector12::from_fn(|i, _| {
             if sl[i] < su[i] {
-                lo + sl[i]
+                lo[i] + sl[i]
             } else {
-                hi - su[i]
+                hi[i] - su[i]
             }
         })
     };
-    let scale = h.norm() * hi.abs().max(1.0);
+    let scale = h.norm() * hi.amax().max(1.0);
     let mut zl = Vector12::repeat(scale * 1e-2);
     let mut zu = Vector12::repeat(scale * 1e-2);
     for _ in 0..300 {
@@ -355,7 +357,7 @@ fn bounded_allocations_agree_with_an_interior_point_solver() {
             let mut alloc = Allocator::new(*s).unwrap();
             let a = alloc.allocate(&case.j, &case.w).unwrap();
             let (h, f) = normal_equations(&case.j, &case.w, s);
-            let x = interior_point(&h, &f, lo, hi);
+            let x = interior_point(&h, &f, &Vector12::repeat(lo), &Vector12::repeat(hi));
             let diff = (x - a.tensions).norm();
             assert!(
                 diff <= 1e-6 * a.tensions.norm(),
@@ -365,6 +367,129 @@ fn bounded_allocations_agree_with_an_interior_point_solver() {
             );
         }
     }
+}
+
+// ---- (c') per-cable bands: the drives' reachable tensions ----
+
+/// Random per-cable bands inside [lo, hi]: each cable's band is a random sub-interval at least
+/// a fifth of the box wide.
+fn random_band(rng: &mut ChaCha8Rng, lo: f64, hi: f64) -> Band {
+    let mut band = Band {
+        lo: [lo; 12],
+        hi: [hi; 12],
+    };
+    let width = hi - lo;
+    for i in 0..12 {
+        let a = lo + rng.random_range(0.0..0.8) * width;
+        let b = a + rng.random_range(0.2..1.0) * (hi - a).min(width);
+        band.lo[i] = a;
+        band.hi[i] = b.min(hi);
+    }
+    band
+}
+
+#[test]
+fn a_band_wider_than_the_bounds_changes_nothing_bit_for_bit() {
+    for (k, s) in test_settings().iter().enumerate() {
+        let alloc = Allocator::new(*s).unwrap();
+        let wide = Band {
+            lo: [-1e9; 12],
+            hi: [1e9; 12],
+        };
+        for case in bounded_cases(40 + k as u64, 200, s) {
+            let (mut w1, mut w2) = (WarmStart::default(), WarmStart::default());
+            let a = alloc.tensions_with(&mut w1, &case.j, &case.w).unwrap();
+            let b = alloc
+                .tensions_within(&mut w2, &case.j, &case.w, &wide)
+                .unwrap();
+            assert!(a.active && b.active);
+            assert_eq!((a.at_lower, a.at_upper), (b.at_lower, b.at_upper));
+            for i in 0..12 {
+                assert_eq!(
+                    a.tensions[i].to_bits(),
+                    b.tensions[i].to_bits(),
+                    "T{}",
+                    i + 1
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn per_cable_bands_are_kept_and_give_the_interior_point_optimum() {
+    let s = &test_settings()[0];
+    let (lo, hi) = s.bounds();
+    let alloc = Allocator::new(*s).unwrap();
+    let mut rng = ChaCha8Rng::seed_from_u64(50);
+    let mut narrowed = 0;
+    for case in bounded_cases(51, 200, s) {
+        let band = random_band(&mut rng, lo, hi);
+        let mut warm = WarmStart::default();
+        let t = alloc
+            .tensions_within(&mut warm, &case.j, &case.w, &band)
+            .unwrap();
+        let (blo, bhi) = (Vector12::from(band.lo), Vector12::from(band.hi));
+        for i in 0..12 {
+            assert!(
+                t.tensions[i] >= band.lo[i] && t.tensions[i] <= band.hi[i],
+                "T{} = {} outside its band [{}, {}]",
+                i + 1,
+                t.tensions[i],
+                band.lo[i],
+                band.hi[i]
+            );
+        }
+        let (h, f) = normal_equations(&case.j, &case.w, s);
+        let x = interior_point(&h, &f, &blo, &bhi);
+        let diff = (x - t.tensions).norm();
+        assert!(
+            diff <= 1e-6 * t.tensions.norm(),
+            "active set {:?} vs interior point {:?}: |diff| = {diff}",
+            t.tensions.as_slice(),
+            x.as_slice()
+        );
+        // the band decided something: the optimum in the box leaves some cable's band
+        let mut w = WarmStart::default();
+        let boxed = alloc.tensions_with(&mut w, &case.j, &case.w).unwrap();
+        narrowed += (0..12)
+            .any(|i| boxed.tensions[i] < band.lo[i] || boxed.tensions[i] > band.hi[i])
+            as usize;
+    }
+    assert!(
+        narrowed > 150,
+        "the bands bound in only {narrowed} of 200 cases"
+    );
+}
+
+#[test]
+fn a_band_outside_the_bounds_leaves_the_least_width_at_the_nearer_bound() {
+    let s = &test_settings()[0];
+    let (lo, hi) = s.bounds();
+    let alloc = Allocator::new(*s).unwrap();
+    let j = j_at(&paper_set_point());
+    let w = static_wrench();
+    let min_width = BAND_MIN_WIDTH * (hi - lo);
+    // cable 4 (907 N at rest) may only reach above the box, cable 7 (327 N) only below it
+    let mut band = Band {
+        lo: [lo; 12],
+        hi: [hi; 12],
+    };
+    (band.lo[3], band.hi[3]) = (hi + 100.0, hi + 200.0);
+    (band.lo[6], band.hi[6]) = (lo - 200.0, lo - 100.0);
+    let mut warm = WarmStart::default();
+    let t = alloc.tensions_within(&mut warm, &j, &w, &band).unwrap();
+    assert!(t.active);
+    assert!(
+        t.tensions[3] >= hi - min_width && t.tensions[3] <= hi,
+        "{}",
+        t.tensions[3]
+    );
+    assert!(
+        t.tensions[6] >= lo && t.tensions[6] <= lo + min_width,
+        "{}",
+        t.tensions[6]
+    );
 }
 
 // ---- (d) the end-effector rows first ----

@@ -790,3 +790,55 @@ fn with_the_drives_on_the_motors_work_goes_into_energy_and_dissipation() {
         "unbalanced by {balance} J of {work} J"
     );
 }
+
+/// The largest share by which a commanded tension exceeds what its winch could reach within
+/// the band's horizon (a torque lag's time constant, continuous control), bounded from the
+/// outputs: the lag's state is at most `winch.torque_max`, the command at most the torque and
+/// power cap at the output's drum speed, so the reachable tension is at most
+/// (tau_max e^-1 + cap (1 - e^-1) - b w) / r; the allocation's own lower bound (margin) may
+/// stand above that.
+fn worst_reach_excess(s: &Scenario, out: &[Outputs]) -> f64 {
+    let w = &s.params.winch;
+    let (r, b) = (w.drum_radius, w.friction);
+    let reach = 1.0 - (-1.0f64).exp();
+    let floor = s.params.cable.tension_min + s.params.control.allocation.margin;
+    let mut worst: f64 = 0.0;
+    for o in out.iter().filter(|o| o.time > 0.0) {
+        for i in 0..CABLES {
+            let omega = o.drive.speed[i] / r;
+            let cap = w.torque_max.min(w.power_max / omega.abs().max(1e-300));
+            let bound = ((w.torque_max * (1.0 - reach) + cap * reach - b * omega) / r).max(floor);
+            worst = worst.max(o.tension_cmd[i] / bound - 1.0);
+        }
+    }
+    worst
+}
+
+#[test]
+fn the_feasible_allocation_asks_a_power_limited_drive_only_what_it_can_reach() {
+    // half the lab's power: the heave's peaks (about 1.8 kW per winch) run into the power cap
+    let weak = LAB.replace(
+        "\"winch.power_max\" = 5000.0",
+        "\"winch.power_max\" = 2500.0",
+    );
+    let feasible = scenario(&weak);
+    let exact = scenario(&format!("{weak}\"control.allocation\" = 0\n"));
+    let (mut out, mut out_exact) = (Vec::new(), Vec::new());
+    let kept = feasible.run(|o| out.push(*o));
+    // the exact allocation ignores the band (and here loses control at t = 5.45 s)
+    let _ = exact.run(|o| out_exact.push(*o));
+    assert!(kept.is_ok(), "{:?}", kept.err());
+    let (f, e) = (
+        worst_reach_excess(&feasible, &out),
+        worst_reach_excess(&exact, &out_exact),
+    );
+    // without the band the feasible allocation asked up to 2.4 % above the reach
+    assert!(
+        f <= 1e-9,
+        "the feasible allocation asked {f} above the reachable tension"
+    );
+    assert!(
+        e > 0.05,
+        "the exact allocation kept within reach ({e}): the test sees nothing"
+    );
+}

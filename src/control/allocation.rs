@@ -15,6 +15,9 @@
 //! lo = T_min + margin,  hi = T_max - margin.
 //! ```
 //!
+//! With winch drives each cable's bounds narrow further to the tensions its drive can reach
+//! ([`Band`], [`Allocator::tensions_within`]); the solver is the same with per-cable bounds.
+//!
 //! The weights are on the squared residual; the defaults ([`DEFAULT_WEIGHT_EFFECTOR`] = 1e6,
 //! [`DEFAULT_WEIGHT_SPREADER_POSITION`] = 1e2, [`DEFAULT_WEIGHT_SPREADER_ATTITUDE`] = 1e4) make
 //! one newton of end-effector residual cost as much as 100 N of spreader force residual and
@@ -636,6 +639,67 @@ const RANK_TOLERANCE: f64 = 1e-12;
 /// column norm times the scale of the objective's gradient) to be released.
 const KKT_TOLERANCE: f64 = 1e-10;
 
+/// Per-cable tension bounds (N), cable i at index i - 1: the band a drive can reach within a
+/// horizon (`crate::plant::winch::DriveSet::band`), which [`Allocator::tensions_within`]
+/// narrows the allocator's own bounds to.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Band {
+    /// Lower bounds.
+    pub lo: [f64; N],
+    /// Upper bounds.
+    pub hi: [f64; N],
+}
+
+/// The least width of a cable's bounds after [`Band`] narrowed them, as a fraction of the
+/// allocator's own width: a band wholly outside them leaves this much at the nearer bound.
+pub const BAND_MIN_WIDTH: f64 = 0.01;
+
+/// A box of bounds on the tensions, as the solver reads it: one pair for every cable
+/// ([`Uniform`], the allocator's own) or one per cable ([`Band`]). Generic, so that the
+/// uniform box compiles to what it was before bands existed.
+trait Bounds: Copy {
+    fn lo(&self, i: usize) -> f64;
+    fn hi(&self, i: usize) -> f64;
+    /// The largest |bound|: the scale of the tensions, for the release test.
+    fn scale(&self) -> f64;
+}
+
+/// The same bounds for every cable.
+#[derive(Clone, Copy)]
+struct Uniform(f64, f64);
+
+impl Bounds for Uniform {
+    #[inline(always)]
+    fn lo(&self, _: usize) -> f64 {
+        self.0
+    }
+    #[inline(always)]
+    fn hi(&self, _: usize) -> f64 {
+        self.1
+    }
+    #[inline(always)]
+    fn scale(&self) -> f64 {
+        self.0.abs().max(self.1.abs())
+    }
+}
+
+impl Bounds for &Band {
+    #[inline(always)]
+    fn lo(&self, i: usize) -> f64 {
+        self.lo[i]
+    }
+    #[inline(always)]
+    fn hi(&self, i: usize) -> f64 {
+        self.hi[i]
+    }
+    fn scale(&self) -> f64 {
+        self.lo
+            .iter()
+            .chain(&self.hi)
+            .fold(0.0, |m: f64, b| m.max(b.abs()))
+    }
+}
+
 /// The tension allocator: settings, bounds, and the warm start (the cables held at a bound in
 /// its last step).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -733,6 +797,38 @@ impl Allocator {
         j: &StructureMatrix,
         wrench: &Vector12,
     ) -> Result<Tensions, AllocationError> {
+        self.solve_within(warm, j, wrench, Uniform(self.lo, self.hi))
+    }
+
+    /// [`Allocator::tensions_with`] within the per-cable `band` as well as the allocator's own
+    /// bounds: cable i's bounds are [lo, hi] narrowed to `band`'s, and where the band lies
+    /// wholly outside [lo, hi] they are the [`BAND_MIN_WIDTH`] of it at the nearer end.
+    pub fn tensions_within(
+        &self,
+        warm: &mut WarmStart,
+        j: &StructureMatrix,
+        wrench: &Vector12,
+        band: &Band,
+    ) -> Result<Tensions, AllocationError> {
+        let (lo, hi) = (self.lo, self.hi);
+        let min_width = BAND_MIN_WIDTH * (hi - lo);
+        let mut b = *band;
+        for i in 0..N {
+            let l = band.lo[i].clamp(lo, hi - min_width);
+            b.lo[i] = l;
+            b.hi[i] = band.hi[i].clamp(l + min_width, hi);
+        }
+        self.solve_within(warm, j, wrench, &b)
+    }
+
+    #[inline(always)]
+    fn solve_within<B: Bounds>(
+        &self,
+        warm: &mut WarmStart,
+        j: &StructureMatrix,
+        wrench: &Vector12,
+        bounds: B,
+    ) -> Result<Tensions, AllocationError> {
         let Some(exact) = block_solve(j, wrench) else {
             return Err(if all_finite(j, wrench) {
                 let block = if solve6(&j.lower, &wrench.fixed_rows::<6>(6).into_owned()).is_none() {
@@ -750,8 +846,11 @@ impl Allocator {
         };
         let peak = exact.iamax();
         let exact_peak = (peak, exact[peak]);
-        let (lo, hi) = (self.lo, self.hi);
-        if exact.iter().all(|t| *t >= lo && *t <= hi) {
+        if exact
+            .iter()
+            .enumerate()
+            .all(|(i, t)| *t >= bounds.lo(i) && *t <= bounds.hi(i))
+        {
             *warm = Held::default();
             return Ok(Tensions {
                 tensions: exact,
@@ -762,7 +861,7 @@ impl Allocator {
                 exact_peak,
             });
         }
-        let (t, held, iterations) = self.bounded(*warm, j, wrench, &exact)?;
+        let (t, held, iterations) = self.bounded(*warm, j, wrench, &exact, bounds)?;
         *warm = held;
         Ok(Tensions {
             tensions: t,
@@ -776,19 +875,20 @@ impl Allocator {
 
     /// The active-set method, started from the warm start (or, without one, from the exact
     /// solution clipped to the box).
-    fn bounded(
+    fn bounded<B: Bounds>(
         &self,
         warm: Held,
         j: &StructureMatrix,
         wrench: &Vector12,
         exact: &Vector12,
+        bounds: B,
     ) -> Result<(Vector12, Held, u32), AllocationError> {
-        let (lo, hi) = (self.lo, self.hi);
         let ws = Weighted::new(j, wrench, &self.scale);
         // a feasible start: the exact solution clipped, the held cables at their bounds
         let mut x = [0.0; N];
         let mut held = Held::default();
         for i in 0..N {
+            let (lo, hi) = (bounds.lo(i), bounds.hi(i));
             x[i] = exact[i].clamp(lo, hi);
             if exact[i] < lo {
                 held.lower |= 1 << i;
@@ -801,15 +901,15 @@ impl Allocator {
         }
         for (i, xi) in x.iter_mut().enumerate() {
             if held.lower & (1 << i) != 0 {
-                *xi = lo;
+                *xi = bounds.lo(i);
             } else if held.upper & (1 << i) != 0 {
-                *xi = hi;
+                *xi = bounds.hi(i);
             }
         }
         // scale of the gradient, for the release test
         let a_norm = ws.col_norm.iter().map(|v| v * v).sum::<f64>().sqrt();
         let b_norm = ws.b.iter().map(|v| v * v).sum::<f64>().sqrt();
-        let x_scale = lo.abs().max(hi.abs());
+        let x_scale = bounds.scale();
         let g_scale = KKT_TOLERANCE * (a_norm * x_scale + b_norm);
         // cables released whose first step went the wrong way: not released again until x moves
         let mut tabu: u16 = 0;
@@ -830,6 +930,7 @@ impl Allocator {
                 if !held.is_free(i) {
                     continue;
                 }
+                let (lo, hi) = (bounds.lo(i), bounds.hi(i));
                 let step = if z[i] < lo {
                     (x[i] - lo) / (x[i] - z[i])
                 } else if z[i] > hi {
@@ -896,6 +997,7 @@ impl Allocator {
                 if !held.is_free(i) {
                     continue;
                 }
+                let (lo, hi) = (bounds.lo(i), bounds.hi(i));
                 if i == blocking {
                     if z[i] < lo {
                         x[i] = lo;

@@ -58,7 +58,8 @@ use crate::plant::{Body, Geometry, RelativeState};
 use crate::table::Row;
 use allocation::{AllocationConfig, AllocationMethod};
 use allocation::{
-    AllocationError, AllocationSettings, AllocationSettingsError, Allocator, Residuals, WarmStart,
+    AllocationError, AllocationSettings, AllocationSettingsError, Allocator, Band, Residuals,
+    WarmStart,
 };
 use model::RotatorFrameModel;
 use sliding_mode::Gains;
@@ -491,14 +492,17 @@ pub struct AllocationReport {
 
 impl Allocation {
     /// The tensions (N) that produce `wrench` through the structure matrix of `model`, and
-    /// what the allocation did (`limits` = (tension_min, tension_max)). `warm` is the feasible
-    /// allocation's warm start, updated (untouched by the exact one).
+    /// what the allocation did (`limits` = (tension_min, tension_max)). The feasible allocation
+    /// keeps within `band` too, when given (the drives' reachable tensions; the exact one
+    /// ignores it). `warm` is the feasible allocation's warm start, updated (untouched by the
+    /// exact one).
     #[inline]
     pub fn tensions(
         &self,
         model: &RotatorFrameModel,
         wrench: &Vector12,
         limits: (f64, f64),
+        band: Option<&Band>,
         warm: &mut WarmStart,
     ) -> Result<(Vector12, AllocationReport), KinematicsError> {
         let (tension, active, at_lower, at_upper, exact_peak) = match self {
@@ -507,7 +511,10 @@ impl Allocation {
                 let peak = t.iamax();
                 (t, false, 0, 0, (peak, t[peak]))
             }
-            Allocation::Feasible(a) => match a.tensions_with(warm, &model.j, wrench) {
+            Allocation::Feasible(a) => match match band {
+                None => a.tensions_with(warm, &model.j, wrench),
+                Some(band) => a.tensions_within(warm, &model.j, wrench, band),
+            } {
                 Ok(r) => (r.tensions, r.active, r.at_lower, r.at_upper, r.exact_peak),
                 Err(AllocationError::SingularBlock { block, condition }) => {
                     return Err(KinematicsError::SingularStructure { block, condition })
@@ -718,7 +725,8 @@ impl Controller {
     }
 
     /// The command at `state` for `target` with the law's memory `memory`, and the memory's
-    /// rate there; `state_c` is the controller's state (the warm start), updated.
+    /// rate there; `band` the drives' reachable tensions, if any ([`Allocation::tensions`]);
+    /// `state_c` is the controller's state (the warm start), updated.
     #[inline]
     pub fn command(
         &self,
@@ -726,12 +734,17 @@ impl Controller {
         state: &RelativeState,
         target: &TargetSample,
         memory: &LawMemory,
+        band: Option<&Band>,
         state_c: &mut ControllerState,
     ) -> Result<(Command, LawMemory), KinematicsError> {
         let demand = self.law.demand(model, state, target, memory);
-        let (tension, allocation) =
-            self.allocation
-                .tensions(model, &demand.wrench, self.limits, &mut state_c.warm)?;
+        let (tension, allocation) = self.allocation.tensions(
+            model,
+            &demand.wrench,
+            self.limits,
+            band,
+            &mut state_c.warm,
+        )?;
         Ok((
             Command {
                 tension,

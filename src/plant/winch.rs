@@ -421,6 +421,29 @@ impl DriveSet {
         Vector12::from_fn(|i, _| self.tension(i, d, big_l[i], rate[i]))
     }
 
+    /// The tensions the drives in state `d` can reach within `horizon` seconds (lower, upper;
+    /// N), for the feasible allocation: the torque lag moves the torque from its state toward
+    /// any command by the share 1 - exp(-w_b horizon) of the way, and the command is within the
+    /// torque and power limits at the present drum speed, |tau| <= min(torque_max,
+    /// power_max / |w|). A torque tau holds the tension (tau - b w) / r at that speed (the
+    /// drum's balance without acceleration). The speed limit is left to the drive's governor:
+    /// it limits how fast the line moves, not the tension, and a bound at the present tension
+    /// while a drum runs at it starved the other cables (measured on the winch-lab preset).
+    pub fn band(&self, d: &Drives, horizon: f64) -> ([f64; CABLES], [f64; CABLES]) {
+        let w = &self.winch;
+        let (r, b) = (w.drum_radius, w.friction);
+        let reach = -(-TAU * w.bandwidth * horizon).exp_m1();
+        let (mut lo, mut hi) = ([0.0; CABLES], [0.0; CABLES]);
+        for i in 0..CABLES {
+            let (omega, tau) = (d.speed[i], d.torque[i]);
+            let cap = w.torque_max.min(w.power_max / omega.abs().max(1e-300));
+            let hold = |c: f64| (tau + reach * (c - tau) - b * omega) / r;
+            lo[i] = hold(-cap);
+            hi[i] = hold(cap);
+        }
+        (lo, hi)
+    }
+
     /// The drives' rates in state `d` with the law's tensions `demand` (clipped here to the
     /// band), the carried tensions `t` and the cables' length rates `rate`: the rate of every
     /// state word, and what acts.

@@ -108,8 +108,16 @@ impl Simulation {
         while s < h {
             let t = time_at(s);
             if period > 0.0 && t >= next_sample as f64 * period - 1e-9 * period {
-                let (cmd, rate) =
-                    self.sample_command(&state, &memory, &frames[cur], s == 0.0, t, &mut ctl)?;
+                let band = act.band(self);
+                let (cmd, rate) = self.sample_command(
+                    &state,
+                    &memory,
+                    &frames[cur],
+                    s == 0.0,
+                    t,
+                    band.as_ref(),
+                    &mut ctl,
+                )?;
                 // the memory moves once per sample, after the sample's command
                 law.sample(&mut memory, &rate, period);
                 held = Some(cmd);
@@ -165,8 +173,17 @@ impl Simulation {
                     }
                     None => {
                         let relative = y.relative_with_configuration(&frame.0);
+                        let band = yd.band(self);
                         let (cmd, rate) = self
-                            .command(&relative.0, ym, &relative.1, &frame.0, &frame.1, ctl)
+                            .command(
+                                &relative.0,
+                                ym,
+                                &relative.1,
+                                &frame.0,
+                                &frame.1,
+                                band.as_ref(),
+                                ctl,
+                            )
                             .map_err(|source| StepError::Geometry { time: ts, source })?;
                         let c = self.clip(&cmd.tension);
                         trial.record(&c);
@@ -419,7 +436,17 @@ impl Simulation {
             }
             _ => {
                 ctl_out = ctl;
-                self.output_basis(&state, &memory, t_end, &held, &start.0, &start.1, &mut ctl)?
+                let band = act.band(self);
+                self.output_basis(
+                    &state,
+                    &memory,
+                    t_end,
+                    &held,
+                    &start.0,
+                    &start.1,
+                    band.as_ref(),
+                    &mut ctl,
+                )?
             }
         };
         // nothing fails from here on

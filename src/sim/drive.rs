@@ -3,6 +3,7 @@
 //! are generic over it, so that the ideal robot's steps compile to what they were without it.
 
 use super::{Clip, Simulation};
+use crate::control::allocation::Band;
 use crate::plant::kinematics::CABLES;
 use crate::plant::winch::{DriveSet, Drives};
 use crate::plant::{PlantState, StateVector};
@@ -25,6 +26,10 @@ pub(super) trait Actuators: Copy {
         frame: &RotatorFrame,
         cmd: &Clip,
     ) -> (StateVector, Self);
+    /// The tensions the actuators can reach within the control's horizon, for the feasible
+    /// allocation ([`crate::plant::winch::DriveSet::band`]); `None` for ideal winches, which
+    /// reach any tension at once.
+    fn band(&self, sim: &Simulation) -> Option<Band>;
     /// A rate of nothing.
     fn zero() -> Self;
     /// self += a r.
@@ -56,6 +61,10 @@ impl Actuators for Ideal {
         cmd: &Clip,
     ) -> (StateVector, Self) {
         (sim.plant.derivative(y, frame, &cmd.applied), Ideal)
+    }
+    #[inline(always)]
+    fn band(&self, _: &Simulation) -> Option<Band> {
+        None
     }
     #[inline(always)]
     fn zero() -> Self {
@@ -95,6 +104,10 @@ impl Actuators for Drives {
         let (rates, _) = set.rates(self, &cmd.applied, &t, &rate);
         (dx, rates)
     }
+    fn band(&self, sim: &Simulation) -> Option<Band> {
+        let (lo, hi) = sim.drive_set().band(self, sim.band_horizon());
+        Some(Band { lo, hi })
+    }
     fn zero() -> Self {
         Drives::zeros()
     }
@@ -113,6 +126,17 @@ impl Actuators for Drives {
 }
 
 impl Simulation {
+    /// The horizon of the drives' reachable band (s): the control period when the control is
+    /// sampled, else the torque lag's time constant 1 / (2 pi `winch.bandwidth`).
+    pub(super) fn band_horizon(&self) -> f64 {
+        let period = self.params.control.period;
+        if period > 0.0 {
+            period
+        } else {
+            1.0 / (std::f64::consts::TAU * self.params.winch.bandwidth)
+        }
+    }
+
     /// The drives' figures (only called with drives: `winch.model` = 1).
     pub(super) fn drive_set(&self) -> &DriveSet {
         self.drive_set

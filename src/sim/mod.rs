@@ -28,6 +28,7 @@
 //! alone), its first stage reuses them: the command with continuous control, the relative
 //! coordinates with sampled control: what a fresh evaluation of the same state and inputs gives.
 
+use crate::control::allocation::Band;
 use crate::control::model::RotatorFrameModel;
 use crate::control::{
     AllocationReport, Command, Controller, ControllerError, ControllerState, LawMemory,
@@ -350,7 +351,9 @@ impl Simulation {
         let target = targets.at(t0);
         let mut ctl = sim.ctl;
         let (cmd, rate, relative) = sim
-            .output_basis(&sim.state, &memory, t0, &None, &frame, &target, &mut ctl)
+            .output_basis(
+                &sim.state, &memory, t0, &None, &frame, &target, None, &mut ctl,
+            )
             .map_err(|e| ParamError::InitialState(e.to_string()))?;
         if sim.params.winch.model == WinchModel::Drive {
             sim.start_drives(&cmd, &frame, &target)?;
@@ -433,6 +436,10 @@ impl Simulation {
         let frame = RotatorFrame::new(&rotator.at(snap.time));
         let target = targets.at(snap.time);
         let mut ctl = snap.controller;
+        let band = match next.drive_set {
+            Some(_) => next.drives.band(&next),
+            None => None,
+        };
         let (cmd, rate, relative) = next.output_basis(
             &next.state,
             &snap.memory,
@@ -440,6 +447,7 @@ impl Simulation {
             &next.held,
             &frame,
             &target,
+            band.as_ref(),
             &mut ctl,
         )?;
         next.write_outputs(&cmd, &relative.0, &frame, &target, None);
@@ -453,8 +461,10 @@ impl Simulation {
     }
 
     /// The control law at the relative coordinates `rel` (with their rotations `config`) and
-    /// the law's memory `memory`: the command and the memory's rate.
+    /// the law's memory `memory`, the feasible allocation within the drives' reachable `band`
+    /// if any: the command and the memory's rate.
     #[inline]
+    #[allow(clippy::too_many_arguments)]
     fn command(
         &self,
         rel: &RelativeState,
@@ -462,12 +472,15 @@ impl Simulation {
         config: &Configuration,
         rotator: &RotatorFrame,
         target: &TargetSample,
+        band: Option<&Band>,
         ctl: &mut ControllerState,
     ) -> Result<(Command, LawMemory), KinematicsError> {
         let mut model = RotatorFrameModel::zeros();
         model.update(&self.params, config, &rel.x, &rel.x_dot, rotator)?;
         let leaned = crate::control::lean::leaned(&self.params, target, rotator);
-        let (cmd, rate) = self.controller.command(&model, rel, &leaned, memory, ctl)?;
+        let (cmd, rate) = self
+            .controller
+            .command(&model, rel, &leaned, memory, band, ctl)?;
         // exact tensions beyond the winches' range: check that J is not near singular, where
         // they would be meaningless (the SVD runs only in this rare case)
         let (cable, tension) = cmd.allocation.exact_peak;
@@ -490,6 +503,7 @@ impl Simulation {
     /// sample of a call (`at_call_start`) uses the relative coordinates the outputs were
     /// computed with, when they belong to this rotator motion. With the command, the memory's
     /// rate there, which [`crate::control::Law::sample`] takes.
+    #[allow(clippy::too_many_arguments)]
     fn sample_command(
         &self,
         state: &PlantState,
@@ -497,6 +511,7 @@ impl Simulation {
         start: &(RotatorFrame, TargetSample),
         at_call_start: bool,
         t: f64,
+        band: Option<&Band>,
         ctl: &mut ControllerState,
     ) -> Result<(Command, LawMemory), StepError> {
         let (rel, config) = if at_call_start && self.outputs.rotator == start.0.motion {
@@ -511,7 +526,7 @@ impl Simulation {
         } else {
             state.relative_with_configuration(&start.0)
         };
-        self.command(&rel, memory, &config, &start.0, &start.1, ctl)
+        self.command(&rel, memory, &config, &start.0, &start.1, band, ctl)
             .map_err(|source| StepError::Geometry { time: t, source })
     }
 
@@ -527,13 +542,14 @@ impl Simulation {
         rotator: &RotatorFrame,
         target: &TargetSample,
         t: f64,
+        band: Option<&Band>,
         ctl: &mut ControllerState,
     ) -> Result<(Clip, AllocationReport, LawMemory), StepError> {
         let (cmd, rate) = match known {
             Some((c, r)) => (*c, *r),
             None => {
                 let (rel, config) = state.relative_with_configuration(rotator);
-                self.command(&rel, memory, &config, rotator, target, ctl)
+                self.command(&rel, memory, &config, rotator, target, band, ctl)
                     .map_err(|source| StepError::Geometry { time: t, source })?
             }
         };
@@ -579,6 +595,7 @@ impl Simulation {
         held: &Option<Command>,
         rotator: &RotatorFrame,
         target: &TargetSample,
+        band: Option<&Band>,
         ctl: &mut ControllerState,
     ) -> Result<(Command, LawMemory, (RelativeState, Configuration)), StepError> {
         let sampled = if self.params.control.period > 0.0 {
@@ -590,7 +607,7 @@ impl Simulation {
         let (cmd, rate) = match sampled {
             Some(c) => (c, memory.zero()),
             None => self
-                .command(&relative.0, memory, &relative.1, rotator, target, ctl)
+                .command(&relative.0, memory, &relative.1, rotator, target, band, ctl)
                 .map_err(|source| StepError::Geometry { time: t, source })?,
         };
         check_finite(&relative.0, &cmd, t)?;

@@ -60,8 +60,16 @@ impl Simulation {
             let [start, mid, end] = [&frames[b], &frames[1], &frames[e]];
             if period > 0.0 && t >= next_sample as f64 * period - 1e-9 * period {
                 // the first sample of a call is taken where the outputs were computed
-                let (cmd, rate) =
-                    self.sample_command(&state, &memory, start, k == 0, t, &mut ctl)?;
+                let band = act.band(self);
+                let (cmd, rate) = self.sample_command(
+                    &state,
+                    &memory,
+                    start,
+                    k == 0,
+                    t,
+                    band.as_ref(),
+                    &mut ctl,
+                )?;
                 // the memory moves once per sample, after the sample's command
                 law.sample(&mut memory, &rate, period);
                 held = Some(cmd);
@@ -89,7 +97,9 @@ impl Simulation {
                     // the memory is held between samples
                     Some((c, a)) => (c, a, m.zero()),
                     None => {
-                        fresh = self.stage_tension(known, s, m, frame, target, ts, ctl)?;
+                        let band = d.band(self);
+                        fresh =
+                            self.stage_tension(known, s, m, frame, target, ts, band.as_ref(), ctl)?;
                         (&fresh.0, &fresh.1, fresh.2)
                     }
                 };
@@ -202,8 +212,17 @@ impl Simulation {
             &exact_end
         };
         let ctl_out = ctl;
-        let (cmd, rate, relative) =
-            self.output_basis(&state, &memory, t_end, &held, &frame.0, &frame.1, &mut ctl)?;
+        let band = act.band(self);
+        let (cmd, rate, relative) = self.output_basis(
+            &state,
+            &memory,
+            t_end,
+            &held,
+            &frame.0,
+            &frame.1,
+            band.as_ref(),
+            &mut ctl,
+        )?;
         // nothing fails from here on
         let end = StepEnd {
             state,
