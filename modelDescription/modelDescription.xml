@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TwoStageCableRobot" guid="{1309fba8-10c9-c18e-cfd6-575790829f68}" description="NIST two-stage cable robot (spreader B and end-effector C hung by 12 cables from a rotator on a moving ship) with the paper&apos;s sliding-mode controller" version="0.1.0" generationTool="two-stage-cable-robot 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TwoStageCableRobot" guid="{f05c1e57-e19e-b578-c39d-3febfa30abf0}" description="NIST two-stage cable robot (spreader B and end-effector C hung by 12 cables from a rotator on a moving ship) with the paper&apos;s sliding-mode controller" version="0.1.0" generationTool="two-stage-cable-robot 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TwoStageCableRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -1519,6 +1519,21 @@
     <ScalarVariable name="winch.speed_gain" valueReference="483" description="k_w of the drive: torque J k_w (w_f - w) toward the drum speed w_f that keeps the stretch (0 = the default, per cable: 1.4 w_n sqrt(1 + K_p), a damping ratio of 0.7)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="1/s" min="0"/>
     </ScalarVariable>
+    <ScalarVariable name="log.live" valueReference="484" description="Serve the live view: a Foxglove WebSocket server (foxglove.sdk.v1) with the step log&apos;s topics, from fmi2ExitInitializationMode to fmi2FreeInstance (docs/live.md)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="log.live_port" valueReference="485" description="Port of the live view; 0 = a free port (log.live_port_bound reads it)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="8765" min="0" max="65535"/>
+    </ScalarVariable>
+    <ScalarVariable name="log.live_address" valueReference="486" description="Address the live view binds; the default is loopback only (another address is warned about once)" causality="parameter" variability="fixed" initial="exact">
+      <String start="127.0.0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="log.live_rate" valueReference="487" description="The most live-view messages per topic per second of wall-clock time (the newest state wins; /log is never throttled)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="30" unit="Hz" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="log.live_port_bound" valueReference="488" description="The port the live view listens on; 0 while it does not run" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -1727,6 +1742,7 @@
       <Unknown index="439" dependencies=""/>
       <Unknown index="440" dependencies=""/>
       <Unknown index="441" dependencies=""/>
+      <Unknown index="489" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="55"/>
@@ -1934,6 +1950,7 @@
       <Unknown index="439"/>
       <Unknown index="440"/>
       <Unknown index="441"/>
+      <Unknown index="489"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -203,6 +203,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
         };
         // SAFETY: as above.
         let resources = unsafe { text(resource_location) };
+        crate::log::live::set_pin_hook(pin_library);
         let Some(live) = LiveGuard::enter() else {
             if let Some(l) = &logger {
                 l.log(
@@ -747,6 +748,67 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
 }
 
 // ---------------------------------------------------------------------------------------------
+// Pinning: a library whose live view started is never unloaded.
+//
+// The live view's tokio runtime opens a process-wide pipe for its signal driver the first
+// time a runtime starts in this copy of the library, kept in a static that nothing closes: a
+// host that unloads and reloads the library would leak two sockets per cycle (and a reloaded
+// copy opens its own). So before the first live view of the process starts, the library
+// marks itself not unloadable (Linux: `dlopen` of its own file with `RTLD_NODELETE |
+// RTLD_NOLOAD`; Windows: `GetModuleHandleExW` with `GET_MODULE_HANDLE_EX_FLAG_PIN`). Its
+// threads all end in `fmi2FreeInstance` (the runtime is shut down and joined there), so
+// pinning is for the sockets only. A library that never starts a live view unloads as before.
+// ---------------------------------------------------------------------------------------------
+
+/// Pins this library in the process (once; see above). Failure leaves it unloadable as before.
+fn pin_library() {
+    static PINNED: std::sync::Once = std::sync::Once::new();
+    PINNED.call_once(|| {
+        #[cfg(target_os = "linux")]
+        {
+            let mut info = std::mem::MaybeUninit::<libc::Dl_info>::zeroed();
+            // SAFETY: dladdr writes `info` for an address inside a loaded object (a function
+            // of this library); `dli_fname` is then a C string owned by the loader, which
+            // dlopen reads.
+            unsafe {
+                if libc::dladdr(pin_library as *const c_void, info.as_mut_ptr()) != 0 {
+                    let info = info.assume_init();
+                    if !info.dli_fname.is_null() {
+                        // a second reference that is never closed, on an object marked
+                        // RTLD_NODELETE: the loader keeps it until the process exits
+                        libc::dlopen(
+                            info.dli_fname,
+                            libc::RTLD_NOW | libc::RTLD_NOLOAD | libc::RTLD_NODELETE,
+                        );
+                    }
+                }
+            }
+        }
+        #[cfg(windows)]
+        {
+            const FROM_ADDRESS: u32 = 0x4;
+            const PIN: u32 = 0x1;
+            unsafe extern "system" {
+                fn GetModuleHandleExW(
+                    flags: u32,
+                    name: *const u16,
+                    module: *mut *mut c_void,
+                ) -> i32;
+            }
+            let mut module = std::ptr::null_mut();
+            // SAFETY: with FROM_ADDRESS the name is an address inside the module (a function
+            // of this library); the call writes the module handle.
+            unsafe {
+                GetModuleHandleExW(
+                    FROM_ADDRESS | PIN,
+                    pin_library as *const c_void as *const u16,
+                    &mut module,
+                );
+            }
+        }
+    });
+}
+
 // Unloading: a host that loads the library once per run of a sweep.
 //
 // The variable tables live in `UnloadCell`s ([`crate::fmi::unload`]), which the library's ELF

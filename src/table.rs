@@ -310,6 +310,15 @@ impl<C> Row<C> {
         }
     }
 
+    /// The row made a discrete output that the model writes (read only): for a value a
+    /// configuration reports back, such as a port the model bound.
+    pub const fn reported(mut self) -> Self {
+        self.causality = Causality::Output;
+        self.variability = Variability::Discrete;
+        self.access = Access::ReadOnly;
+        self
+    }
+
     /// With the allowed range.
     pub fn range(mut self, min: Option<f64>, max: Option<f64>) -> Self {
         self.min = min;

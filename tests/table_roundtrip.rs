@@ -94,9 +94,15 @@ fn every_output_is_an_fmu_variable_a_csv_column_and_in_the_xml() {
         .collect();
     let outputs = output_rows();
     let rows: Vec<&str> = outputs.iter().map(|r| r.name.as_ref()).collect();
+    // then the one setting the FMU reports back itself (the live view's port)
+    let with_port: Vec<&str> = rows
+        .iter()
+        .copied()
+        .chain(["log.live_port_bound"])
+        .collect();
     assert_eq!(
-        fmu_outputs, rows,
-        "the FMU's outputs are the output table, in order"
+        fmu_outputs, with_port,
+        "the FMU's outputs are the output table, in order, then log.live_port_bound"
     );
     assert_eq!(
         columns, rows,

@@ -71,6 +71,7 @@
 //!   overwritten, since [`StepLogger::open_new`] takes `<stem>-1.mcap`, `<stem>-2.mcap`, ...
 //!   beside a path that exists, and the FMU reports the name it used (`log.path` reads it back).
 
+pub mod live;
 pub mod recover;
 pub mod scene;
 pub mod state;

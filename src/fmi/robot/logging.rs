@@ -3,8 +3,10 @@
 
 use super::{CableRobot, CLIP_WARNINGS};
 use crate::control::EFFECTOR_RESIDUAL_WARNING;
+use crate::fmi::model::ModelError;
 use crate::fmi::model::{Category, MessageSink, Model};
 use crate::fmi::variables::{format_real, Causality, VarType};
+use crate::log::live::{is_loopback, LiveConfig, LiveView, LIVE_TOPICS};
 use crate::log::{safe_file_stem, LogConfig, LogLevel};
 use crate::params::AllocationMethod;
 use crate::plant::winch::{LIMIT_POWER, LIMIT_SPEED, LIMIT_TORQUE};
@@ -203,6 +205,9 @@ impl CableRobot {
     }
 
     pub(super) fn log_outputs(&mut self, log: &mut dyn MessageSink) {
+        if let (Some(v), Some(o)) = (self.live.as_mut(), self.outputs.as_ref()) {
+            v.publish_step(o);
+        }
         if let (Some(l), Some(o)) = (self.logger.as_mut(), self.outputs.as_ref()) {
             if let Err(e) = l.log_step(o) {
                 self.logger = None;
@@ -212,6 +217,77 @@ impl CableRobot {
                 );
             }
         }
+    }
+
+    /// Starts the live view at the end of initialization when `log.live` asks for it (after a
+    /// reset the running one serves the new run, with a fresh scene): the address and port go
+    /// to the FMI logger, the port to `log.live_port_bound`. A port that cannot be bound is
+    /// refused (fmi2Error) with the port and the advice to use 0.
+    pub(super) fn start_live(&mut self, log: &mut dyn MessageSink) -> Result<(), ModelError> {
+        if !self.settings.live {
+            return Ok(());
+        }
+        let address = self.settings.live_address.clone();
+        if !is_loopback(&address) && !self.live_address_warned {
+            self.live_address_warned = true;
+            log.message(
+                Category::Warning,
+                &format!("log.live_address = {address} is not a loopback address: the live view is open to other machines, without authentication"),
+            );
+        }
+        let params = *self
+            .sim
+            .as_ref()
+            .ok_or(ModelError::NotInitialized)?
+            .params();
+        let view = match self.live.as_mut() {
+            Some(v) => {
+                v.fresh_scene(&params);
+                v
+            }
+            None => {
+                let cfg = LiveConfig {
+                    address: address.clone(),
+                    port: u16::try_from(self.settings.live_port).unwrap_or(0),
+                    rate: self.settings.live_rate,
+                    epoch_ns: self.log_config().epoch_ns,
+                };
+                let v = LiveView::start(&cfg, &params)
+                    .map_err(|e| ModelError::refused(e.to_string()))?;
+                self.live.insert(v)
+            }
+        };
+        self.settings.live_port_bound = i32::from(view.port());
+        log.message(
+            Category::Events,
+            &format!(
+                "live view: ws://{address}:{} (Foxglove WebSocket, foxglove.sdk.v1; topics /state, /tf, /scene, /log)",
+                view.port()
+            ),
+        );
+        Ok(())
+    }
+
+    /// The live view's throttle figures, to the FMI logger and `/log`.
+    pub(super) fn report_live(&mut self, log: &mut dyn MessageSink) {
+        let Some(v) = self.live.as_ref() else {
+            return;
+        };
+        let skipped = v.skipped();
+        let parts: Vec<String> = LIVE_TOPICS
+            .iter()
+            .zip(skipped)
+            .map(|(t, n)| format!("{t} {n}"))
+            .collect();
+        log.message(
+            Category::Events,
+            &format!(
+                "live view on port {}: messages the throttle skipped (log.live_rate = {} Hz): {}",
+                v.port(),
+                self.settings.live_rate,
+                parts.join(", ")
+            ),
+        );
     }
 
     pub(super) fn finish_log(&mut self) -> Option<String> {

@@ -9,6 +9,7 @@ use super::model::{
     Category, Experiment, InstanceContext, MessageSink, Model, ModelError, ModelInfo,
 };
 use super::variables::Value;
+use crate::log::live::LiveView;
 use crate::log::{LogContext, StepLogger};
 use crate::params::{paper_set_point, Params};
 use crate::rotator::estimator::History;
@@ -49,6 +50,10 @@ pub struct CableRobot {
     outputs: Option<Outputs>,
     report: StepReport,
     logger: Option<StepLogger>,
+    /// The live view (`log.live`): kept across fmi2Reset, stopped when the instance is freed.
+    live: Option<LiveView>,
+    /// A non-loopback `log.live_address` was warned about.
+    live_address_warned: bool,
     pending_warnings: Vec<String>,
     /// Slack and saturation warnings sent so far.
     clip_warnings: u32,
@@ -83,6 +88,8 @@ impl CableRobot {
             outputs: None,
             report: StepReport::default(),
             logger: None,
+            live: None,
+            live_address_warned: false,
             pending_warnings: Vec::new(),
             clip_warnings: 0,
             allocation_warned: false,
@@ -279,6 +286,7 @@ impl Model for CableRobot {
                 ),
             }
         }
+        self.start_live(log)?;
         self.log_outputs(log);
         Ok(())
     }
@@ -327,6 +335,7 @@ impl Model for CableRobot {
 
     fn terminate(&mut self, log: &mut dyn MessageSink) {
         self.flush_warnings(log);
+        self.report_live(log);
         if let Some(e) = self.finish_log() {
             log.message(Category::Warning, &e);
         }
@@ -336,7 +345,12 @@ impl Model for CableRobot {
         if let Some(e) = self.finish_log() {
             log.message(Category::Warning, &e);
         }
+        // the live view runs on: its clients stay connected and see the next run
+        let live = self.live.take();
+        let warned = self.live_address_warned;
         *self = Self::fresh(&self.ctx, Arc::clone(&self.tables));
+        self.live = live;
+        self.live_address_warned = warned;
     }
 
     fn save_state(&self) -> Vec<u8> {
@@ -348,6 +362,9 @@ impl Model for CableRobot {
     }
 
     fn on_message(&mut self, time: f64, category: Category, text: &str) {
+        if let Some(v) = self.live.as_mut() {
+            v.publish_log(time, level(category), category.name(), text);
+        }
         if let Some(l) = self.logger.as_mut() {
             if let Err(e) = l.log_message(time, level(category), category.name(), text) {
                 self.logger = None;

@@ -192,8 +192,11 @@ impl CableRobot {
             next.sim = Some(sim);
             next.outputs = Some(out);
         }
-        // Keep the open step log (and its warnings) of this instance.
+        // Keep the open step log (and its warnings) and the live view of this instance.
         next.logger = self.logger.take();
+        next.live = self.live.take();
+        next.live_address_warned = self.live_address_warned;
+        next.settings.live_port_bound = self.settings.live_port_bound;
         next.pending_warnings = std::mem::take(&mut self.pending_warnings);
         // `next` replaces `self`; the old value's Drop has no logger left to finish.
         *self = next;
@@ -205,8 +208,11 @@ impl CableRobot {
         for slot in &self.tables.slots {
             let v = match *slot {
                 Slot::Param(i) => self.tables.param(i).get(&self.params),
-                Slot::Setting(row) => row.get(&self.settings),
-                Slot::Rotator(_) | Slot::Target(_) | Slot::Out(_) => continue,
+                // a setting the model reports (log.live_port_bound) is no parameter
+                Slot::Setting(row) if row.causality == crate::table::Causality::Parameter => {
+                    row.get(&self.settings)
+                }
+                Slot::Setting(_) | Slot::Rotator(_) | Slot::Target(_) | Slot::Out(_) => continue,
             };
             w.value(&v);
         }

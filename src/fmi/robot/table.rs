@@ -57,6 +57,13 @@ pub(super) struct Settings {
     pub(super) compression: i32,
     pub(super) scene_rate: f64,
     pub(super) epoch: f64,
+    /// `log.live`: serve the live view (module [`crate::log::live`]).
+    pub(super) live: bool,
+    pub(super) live_port: i32,
+    pub(super) live_address: String,
+    pub(super) live_rate: f64,
+    /// The port the live view listens on (0 while it does not run).
+    pub(super) live_port_bound: i32,
 }
 
 impl Default for Settings {
@@ -71,12 +78,27 @@ impl Default for Settings {
             compression: 0,
             scene_rate: 30.0,
             epoch: 0.0,
+            live: false,
+            live_port: 8765,
+            live_address: "127.0.0.1".into(),
+            live_rate: 30.0,
+            live_port_bound: 0,
         }
     }
 }
 
 /// The FMU's settings, in table order after the core's parameters.
-pub(super) static SETTINGS: [Row<Settings>; 8] = [
+/// `log.live_port_bound`: reported by the model, not set.
+const LIVE_PORT_BOUND: Row<Settings> = row!(
+    Integer,
+    "log.live_port_bound",
+    "",
+    NO_RANGE,
+    "The port the live view listens on; 0 while it does not run",
+    |s| s.live_port_bound
+);
+
+pub(super) static SETTINGS: [Row<Settings>; 13] = [
     row!(Integer, "rotator.derivatives", "", (Some(0.0), Some(3.0)), "Source of the rotator's rates and accelerations: 0 = the rate/acceleration inputs as given; 1 = fmi2SetRealInputDerivatives on the pose inputs; 2 = finite differences of the pose history; 3 = auto, per axis: inputs if the host set any rate/acceleration input of that axis, else input derivatives if set, else the pose history", |s| s.derivatives),
     row!(Real, "rotator.window", "s", (Some(-1.0), Some(0.1)), "Window of the pose history's derivatives (rotator.derivatives = 2, or 3 without rate inputs): -1 (default; any negative value) = automatic, per axis from the last 128 communication points: 0 when the pose changes at every point, else 4 times the median spacing of the changes (of the pose for a record held piecewise constant, of its slope for one interpolated linearly; 0.04 s for a 10 ms record at 1 ms steps), at most 0.1 s; 0 = the quadratic through the last three communication points (exact for quadratic motion, no lag; spikes at the kinks of a linearly interpolated pose record); > 0 = the least-squares quadratic over the poses of the last window seconds (at most 128 points), differentiated at the newest: smooths the kinks of a pose record sampled coarser than the step (use 2 to 5 of its sample intervals) at the cost of smoothing motion that changes within the window", |s| s.window),
     row!(Boolean, "log.enabled", "", NO_RANGE, "Write the MCAP step log", |s| s.enabled),
@@ -85,6 +107,11 @@ pub(super) static SETTINGS: [Row<Settings>; 8] = [
     row!(Integer, "log.compression", "", (Some(0.0), Some(1.0)), "Chunk compression of the step log: 0 = none (cheapest to write, about 1.1 kB per logged step), 1 = LZ4 (about a third smaller, about three times the logger's cost)", |s| s.compression),
     row!(Real, "log.scene_rate", "Hz", (Some(0.0), None), "Rate of the /scene topic (3D view) in the step log", |s| s.scene_rate),
     row!(Real, "log.epoch", "s", (Some(0.0), None), "Unix time (s) that simulation time 0 maps to in the log; 0 = the wall-clock time at instantiation", |s| s.epoch),
+    row!(Boolean, "log.live", "", NO_RANGE, "Serve the live view: a Foxglove WebSocket server (foxglove.sdk.v1) with the step log's topics, from fmi2ExitInitializationMode to fmi2FreeInstance (docs/live.md)", |s| s.live),
+    row!(Integer, "log.live_port", "", (Some(0.0), Some(65535.0)), "Port of the live view; 0 = a free port (log.live_port_bound reads it)", |s| s.live_port),
+    row!(String, "log.live_address", "", NO_RANGE, "Address the live view binds; the default is loopback only (another address is warned about once)", |s| s.live_address),
+    row!(Real, "log.live_rate", "Hz", (Some(0.0), None), "The most live-view messages per topic per second of wall-clock time (the newest state wins; /log is never throttled)", |s| s.live_rate),
+    LIVE_PORT_BOUND.reported(),
 ];
 
 fn build() -> RobotTables {
@@ -208,7 +235,7 @@ T = J^-1 [ F + D_known + M ( x_ddot_d - Lambda (x_dot - x_dot_d) - K sat(s / Phi
 <h2>Stepping</h2>
 <p>fmi2DoStep(t, h) holds the rotator motion given at t with its rates and accelerations (second-order hold) and the targets with their feed-forward terms, and integrates to t + h in steps that end exactly on t + h and on every control sample (with <code>solver.method</code> = 0: ceil(h / solver.step) equal RK4 steps); the error-controlled methods carry their step size over to the next call, so how a host chops time changes the results only within the tolerance. Rates and accelerations come from <code>rotator.derivatives</code>: 0 = the rate/acceleration inputs, 1 = fmi2SetRealInputDerivatives (orders 1 and 2) on the pose inputs, 2 = finite differences of the pose at the last three communication points, 3 (default) = per axis, inputs if the host set any, else input derivatives if set, else the history. <code>rotator.window</code> &gt; 0 takes the history's derivatives from a least-squares quadratic over that many seconds of poses (for pose records sampled coarser than the step); the default, -1, chooses it per axis from how often the poses change (0, the last three points, when they change at every communication point; four sample intervals of a coarser record). When no rotator input was set in initialization mode, the first step whose rotator inputs are not all zero binds the initial state to that motion (B and C at rest relative to A at their initial.* poses) and says so under logEvents. Outputs are the values at the end of the step (no direct feedthrough). A step that breaks the geometry returns fmi2Discard; a non-finite state returns fmi2Error; fmi2GetRealStatus(fmi2LastSuccessfulTime) gives the last good time.</p>
 <h2>Logging</h2>
-<p>Messages go to the FMI logger under logEvents, logStatusWarning, logStatusError, logStatusFatal and logDebug (fmi2SetDebugLogging filters them; warnings and errors are always sent when debug logging is off). With <code>log.enabled</code> the instance writes an MCAP step log to <code>log.path</code> (empty: &lt;instanceName&gt;.mcap in the working directory), every <code>log.decimation</code>-th step, with the 3D scene at <code>log.scene_rate</code> Hz; <code>log.epoch</code> is the Unix time of t = 0 (0: the wall-clock time at instantiation).</p>
+<p>Messages go to the FMI logger under logEvents, logStatusWarning, logStatusError, logStatusFatal and logDebug (fmi2SetDebugLogging filters them; warnings and errors are always sent when debug logging is off). With <code>log.enabled</code> the instance writes an MCAP step log to <code>log.path</code> (empty: &lt;instanceName&gt;.mcap in the working directory), every <code>log.decimation</code>-th step, with the 3D scene at <code>log.scene_rate</code> Hz; <code>log.epoch</code> is the Unix time of t = 0 (0: the wall-clock time at instantiation). With <code>log.live</code> it also serves the log's topics live on a Foxglove WebSocket (<code>ws://127.0.0.1:8765</code>; <code>log.live_port</code>, 0 = a free port, read back in <code>log.live_port_bound</code>; at most <code>log.live_rate</code> messages per topic per second), from fmi2ExitInitializationMode to fmi2FreeInstance.</p>
 "#;
 
 /// The OSP variable groups (examples/osp/TwoStageCableRobot_OspModelDescription.xml).

@@ -1,0 +1,302 @@
+//! The live view: a Foxglove WebSocket server that streams the step log's topics while the
+//! simulation runs, so that the Foxglove app (`ws://127.0.0.1:8765`, "Foxglove WebSocket")
+//! shows the scene move and plots the tensions as they come.
+//!
+//! - **The server** is the `foxglove` crate's own (feature `live_visualization`), speaking the
+//!   `foxglove.sdk.v1` subprotocol the app uses. It advertises the topics and schemas of the
+//!   MCAP log ([`super`]): `/state` (`cablerobot.State`), `/tf`, `/scene` and `/log`, so the
+//!   shipped Foxglove layout works for both. It offers no capability: clients cannot publish,
+//!   set parameters, call services or fetch assets.
+//! - **Never blocking the step.** [`LiveView::publish_step`] hands each message to the crate,
+//!   which queues it per client in a bounded queue (dropping the oldest when a client does not
+//!   keep up) and sends it from its own threads: the caller never waits on a socket. Messages
+//!   are encoded only while a client subscribes to their topic.
+//! - **Throttled.** At most `rate` messages per topic per second of wall-clock time; a step
+//!   inside the interval is skipped (the next one sent is the newest state) and counted
+//!   ([`LiveView::skipped`]). `/log` messages are never throttled. The crate does not report
+//!   how many messages its queues dropped, so those are not counted.
+//! - **Lifecycle.** Each view owns a tokio runtime with one worker thread, on which its server
+//!   runs; [`LiveView::stop`] (or dropping the view) stops the server and shuts the runtime
+//!   down, joining its threads, so that nothing outlives the view.
+
+use super::scene::{self, SceneBuilder};
+use super::state::{StateLayout, STATE_SCHEMA_NAME};
+use super::{log_time, LogLevel};
+use crate::sim::Outputs;
+use foxglove::{Context, Encode, RawChannel, Schema, WebSocketServer, WebSocketServerHandle};
+use std::net::IpAddr;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+use thiserror::Error;
+
+/// The live view's settings (the FMU's `log.live_*`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct LiveConfig {
+    /// The address to bind (`log.live_address`).
+    pub address: String,
+    /// The port (`log.live_port`); 0 picks a free one.
+    pub port: u16,
+    /// The most messages per topic per second of wall-clock time (`log.live_rate`).
+    pub rate: f64,
+    /// Unix ns of simulation time 0 (as the MCAP log's).
+    pub epoch_ns: u64,
+}
+
+/// Why the live view did not start.
+#[derive(Debug, Error)]
+pub enum LiveError {
+    /// The server could not bind (a port in use, an address not on this machine).
+    #[error("log.live: the live view could not listen on {address}:{port} ({message}); choose another log.live_port, or 0 to pick a free one")]
+    Bind {
+        /// The address.
+        address: String,
+        /// The port asked for.
+        port: u16,
+        /// What the OS or the crate said.
+        message: String,
+    },
+    /// A setting is out of range.
+    #[error("log.live_rate = {0} Hz: the live view needs a rate above 0")]
+    Rate(f64),
+    /// The runtime could not start (no threads available).
+    #[error("log.live: the live view's runtime did not start: {0}")]
+    Runtime(std::io::Error),
+}
+
+/// Called once before the first live view of the process starts its runtime: the FMU's
+/// library pins itself there (`src/ffi.rs`; docs/platforms.md), since the runtime's I/O driver
+/// opens process-wide sockets (tokio's signal pipe) that an unloaded library could not close.
+static PIN_HOOK: std::sync::OnceLock<fn()> = std::sync::OnceLock::new();
+
+/// Sets the hook [`LiveView::start`] calls before it starts a runtime (the first call wins).
+pub fn set_pin_hook(hook: fn()) {
+    let _ = PIN_HOOK.set(hook);
+}
+
+/// Topics in the order of [`LiveView::skipped`].
+pub const LIVE_TOPICS: [&str; 3] = ["/state", "/tf", "/scene"];
+
+/// A running live view.
+pub struct LiveView {
+    runtime: Option<tokio::runtime::Runtime>,
+    server: Option<WebSocketServerHandle>,
+    /// The view's own context (the server holds it weakly: it lives as long as the view).
+    _context: Arc<Context>,
+    port: u16,
+    state: Arc<RawChannel>,
+    tf: Arc<RawChannel>,
+    scene_channel: Arc<RawChannel>,
+    log: Arc<RawChannel>,
+    interval: Duration,
+    /// When each throttled topic ([`LIVE_TOPICS`]) was last sent.
+    last: [Option<Instant>; 3],
+    skipped: [u64; 3],
+    epoch_ns: u64,
+    layout: StateLayout,
+    scene: SceneBuilder,
+    buf: Vec<u8>,
+}
+
+impl std::fmt::Debug for LiveView {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("LiveView")
+            .field("port", &self.port)
+            .field("skipped", &self.skipped)
+            .finish_non_exhaustive()
+    }
+}
+
+/// Whether `address` is a loopback address (`localhost` counts).
+pub fn is_loopback(address: &str) -> bool {
+    address == "localhost" || address.parse::<IpAddr>().is_ok_and(|a| a.is_loopback())
+}
+
+fn raw_channel(
+    ctx: &Arc<Context>,
+    topic: &str,
+    schema: Schema,
+) -> Result<Arc<RawChannel>, foxglove::FoxgloveError> {
+    ctx.channel_builder(topic)
+        .message_encoding("protobuf")
+        .schema(schema)
+        .build_raw()
+}
+
+fn foxglove_schema<T: Encode>() -> Schema {
+    T::get_schema().expect("foxglove's message types carry their schemas")
+}
+
+impl LiveView {
+    /// Starts the server on `config.address`:`config.port` for a robot of parameters `params`
+    /// (the scene's geometry).
+    pub fn start(config: &LiveConfig, params: &crate::Params) -> Result<Self, LiveError> {
+        if !(config.rate.is_finite() && config.rate > 0.0) {
+            return Err(LiveError::Rate(config.rate));
+        }
+        let bind = |message: String| LiveError::Bind {
+            address: config.address.clone(),
+            port: config.port,
+            message,
+        };
+        if let Some(pin) = PIN_HOOK.get() {
+            pin();
+        }
+        let runtime = tokio::runtime::Builder::new_multi_thread()
+            .worker_threads(1)
+            .thread_name("cablerobot-live")
+            .enable_all()
+            .build()
+            .map_err(LiveError::Runtime)?;
+        // a context of its own: two instances in one process serve their own topics
+        let ctx = Context::new();
+        let layout = StateLayout::default();
+        let channel = |topic: &str, schema: Schema| {
+            raw_channel(&ctx, topic, schema).map_err(|e| bind(e.to_string()))
+        };
+        let state = channel(
+            "/state",
+            Schema::new(STATE_SCHEMA_NAME, "protobuf", layout.descriptor_set()),
+        )?;
+        let tf = channel(
+            "/tf",
+            foxglove_schema::<foxglove::messages::FrameTransforms>(),
+        )?;
+        let scene_channel = channel(
+            "/scene",
+            foxglove_schema::<foxglove::messages::SceneUpdate>(),
+        )?;
+        let log = channel("/log", foxglove_schema::<foxglove::messages::Log>())?;
+        let server = runtime
+            .block_on(
+                WebSocketServer::new()
+                    .name("two-stage-cable-robot")
+                    .bind(config.address.clone(), config.port)
+                    .context(&ctx)
+                    .start(),
+            )
+            .map_err(|e| bind(e.to_string()))?;
+        let port = server.port();
+        Ok(Self {
+            runtime: Some(runtime),
+            server: Some(server),
+            _context: ctx,
+            port,
+            state,
+            tf,
+            scene_channel,
+            log,
+            interval: Duration::from_secs_f64(1.0 / config.rate),
+            last: [None; 3],
+            skipped: [0; 3],
+            epoch_ns: config.epoch_ns.max(1),
+            layout,
+            scene: SceneBuilder::new(
+                &params.geometry,
+                params.cable.tension_min,
+                params.cable.tension_max,
+            ),
+            buf: Vec::with_capacity(4096),
+        })
+    }
+
+    /// The port the server listens on.
+    pub fn port(&self) -> u16 {
+        self.port
+    }
+
+    /// Messages the throttle skipped, per topic of [`LIVE_TOPICS`].
+    pub fn skipped(&self) -> [u64; 3] {
+        self.skipped
+    }
+
+    /// Whether topic `k` of [`LIVE_TOPICS`] may be sent now (counting a skip if not).
+    fn due(&mut self, k: usize, now: Instant) -> bool {
+        match self.last[k] {
+            Some(t) if now.duration_since(t) < self.interval => {
+                self.skipped[k] += 1;
+                false
+            }
+            _ => {
+                self.last[k] = Some(now);
+                true
+            }
+        }
+    }
+
+    /// Sends the step's `/state`, and `/tf` with `/scene`, where the throttle lets them through
+    /// and a client subscribes.
+    pub fn publish_step(&mut self, o: &Outputs) {
+        let now = Instant::now();
+        let t = log_time(self.epoch_ns, o.time);
+        let meta = foxglove::PartialMetadata { log_time: Some(t) };
+        if self.due(0, now) && self.state.has_sinks() {
+            self.buf.clear();
+            self.layout.encode(o, &mut self.buf);
+            self.state.log_with_meta(&self.buf, meta);
+        }
+        let tf_due = self.due(1, now);
+        let scene_due = self.due(2, now);
+        let ts = scene::timestamp(t);
+        if tf_due && self.tf.has_sinks() {
+            self.buf.clear();
+            if Encode::encode(&scene::frame_transforms(o, ts), &mut self.buf).is_ok() {
+                self.tf.log_with_meta(&self.buf, meta);
+            }
+        }
+        if scene_due && self.scene_channel.has_sinks() {
+            self.buf.clear();
+            if Encode::encode(&self.scene.scene_update(o, ts), &mut self.buf).is_ok() {
+                self.scene_channel.log_with_meta(&self.buf, meta);
+            }
+        }
+    }
+
+    /// Sends the next scene in full (after a reset: a new run starts).
+    pub fn fresh_scene(&mut self, params: &crate::Params) {
+        self.scene = SceneBuilder::new(
+            &params.geometry,
+            params.cable.tension_min,
+            params.cable.tension_max,
+        );
+        self.last = [None; 3];
+    }
+
+    /// Sends a `/log` message (never throttled).
+    pub fn publish_log(&mut self, time: f64, level: LogLevel, category: &str, text: &str) {
+        if !self.log.has_sinks() {
+            return;
+        }
+        let t = log_time(self.epoch_ns, time);
+        let msg = foxglove::messages::Log {
+            timestamp: Some(scene::timestamp(t)),
+            level: level.foxglove() as i32,
+            message: text.to_string(),
+            name: category.to_string(),
+            file: String::new(),
+            line: 0,
+        };
+        self.buf.clear();
+        if Encode::encode(&msg, &mut self.buf).is_ok() {
+            self.log
+                .log_with_meta(&self.buf, foxglove::PartialMetadata { log_time: Some(t) });
+        }
+    }
+
+    /// Stops the server, closing its connections, and shuts its runtime down, joining its
+    /// threads. Calling it again does nothing.
+    pub fn stop(&mut self) {
+        if let (Some(server), Some(runtime)) = (self.server.take(), self.runtime.as_ref()) {
+            let shutdown = server.stop();
+            runtime.block_on(shutdown.wait());
+        }
+        if let Some(runtime) = self.runtime.take() {
+            runtime.shutdown_timeout(Duration::from_secs(5));
+        }
+    }
+}
+
+impl Drop for LiveView {
+    fn drop(&mut self) {
+        self.stop();
+    }
+}

@@ -1,0 +1,216 @@
+"""The live view (`log.live`, docs/live.md): the FMU's Foxglove WebSocket server, in fmpy, read by
+a WebSocket client (the PyPI `websockets` package) that offers the `foxglove.sdk.v1`
+subprotocol as the Foxglove app does."""
+
+import base64
+import json
+import os
+import struct
+import time
+
+import pytest
+from fmpy import extract, read_model_description
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import FMU2Slave
+from websockets.sync.client import connect
+
+from cablerobot_host.slave import Slave
+
+SUBPROTOCOL = "foxglove.sdk.v1"
+#: the MCAP log's topics and schemas (tests/host/test_mcap.py)
+SCHEMAS = {
+    "/tf": "foxglove.FrameTransforms",
+    "/scene": "foxglove.SceneUpdate",
+    "/log": "foxglove.Log",
+    "/state": "cablerobot.State",
+}
+
+
+def live_slave(robot_fmu, name, port=0, rate=None):
+    """An instance with the live view on `port` (0: a free one) and the file log off, initialized."""
+    s = Slave(robot_fmu, name)
+    fmu, vr = s.fmu, s.vr
+    fmu.enterInitializationMode()
+    fmu.setBoolean([vr["log.live"], vr["log.enabled"]], [True, False])
+    fmu.setInteger([vr["log.live_port"]], [port])
+    if rate is not None:
+        fmu.setReal([vr["log.live_rate"]], [rate])
+    return s
+
+
+def bound_port(s):
+    return s.fmu.getInteger([s.vr["log.live_port_bound"]])[0]
+
+
+class Client:
+    """A Foxglove WebSocket client: the server's info and advertised channels, subscriptions,
+    and the message data frames received (subscription id -> payloads)."""
+
+    def __init__(self, port):
+        self.ws = connect(f"ws://127.0.0.1:{port}", subprotocols=[SUBPROTOCOL], open_timeout=5)
+        self.info = None
+        self.channels = {}
+        self.data = {}
+        deadline = time.monotonic() + 5
+        while (self.info is None or len(self.channels) < len(SCHEMAS)) and time.monotonic() < deadline:
+            self.handle(self.ws.recv(timeout=5))
+
+    def handle(self, m):
+        if isinstance(m, str):
+            j = json.loads(m)
+            if j["op"] == "serverInfo":
+                self.info = j
+            elif j["op"] == "advertise":
+                for c in j["channels"]:
+                    self.channels[c["topic"]] = c
+        elif m[0] == 1:  # message data: opcode, subscription id, log time, payload
+            sub, _ = struct.unpack_from("<IQ", m, 1)
+            self.data.setdefault(sub, []).append(m[13:])
+
+    def subscribe(self, topics):
+        subs = [{"id": k, "channelId": self.channels[t]["id"]} for k, t in enumerate(topics)]
+        self.ws.send(json.dumps({"op": "subscribe", "subscriptions": subs}))
+
+    def drain(self, timeout=0.0):
+        try:
+            while True:
+                self.handle(self.ws.recv(timeout=timeout))
+        except TimeoutError:
+            pass
+
+    def close(self):
+        self.ws.close()
+
+
+def decode_state(channel, payload):
+    """A /state payload decoded with the FileDescriptorSet the channel advertises."""
+    from google.protobuf import descriptor_pb2, descriptor_pool, message_factory
+
+    assert channel["encoding"] == "protobuf" and channel["schemaEncoding"] == "protobuf"
+    fds = descriptor_pb2.FileDescriptorSet.FromString(base64.b64decode(channel["schema"]))
+    pool = descriptor_pool.DescriptorPool()
+    for f in fds.file:
+        pool.Add(f)
+    cls = message_factory.GetMessageClass(pool.FindMessageTypeByName(channel["schemaName"]))
+    return cls.FromString(payload)
+
+
+def test_a_foxglove_client_sees_the_logs_topics_and_the_state_as_it_runs(robot_fmu):
+    rate = 20.0
+    s = live_slave(robot_fmu, "live_topics", rate=rate)
+    try:
+        s.fmu.exitInitializationMode()
+        port = bound_port(s)
+        assert port > 0
+        assert any(f"ws://127.0.0.1:{port}" in m for m in s.messages), s.messages
+        c = Client(port)
+        assert c.ws.subprotocol == SUBPROTOCOL
+        # read only: no client publishing, parameters, services or assets
+        assert c.info["capabilities"] == []
+        assert {t: ch["schemaName"] for t, ch in c.channels.items()} == SCHEMAS
+        c.subscribe(["/state", "/scene"])
+        time.sleep(0.2)
+        # 1 ms steps spread over about 0.6 s of wall-clock time
+        t, start = 0.0, time.monotonic()
+        while time.monotonic() - start < 0.6:
+            s.fmu.doStep(t, 1e-3)
+            t += 1e-3
+            time.sleep(5e-4)
+            c.drain()
+        wall = time.monotonic() - start
+        time.sleep(0.2)
+        c.drain(0.1)
+        states, scenes = c.data.get(0, []), c.data.get(1, [])
+        # throttled to the rate (per topic), and not starved
+        assert 0.5 * rate * wall <= len(states) <= rate * wall + 2, (len(states), wall)
+        assert 1 <= len(scenes) <= rate * wall + 2, (len(scenes), wall)
+        last = decode_state(c.channels["/state"], states[-1])
+        assert 0.0 < last.time <= t + 1e-12
+        assert len(last.tension) == 12 and all(x > 0.0 for x in last.tension)
+        c.close()
+        s.fmu.terminate()
+        assert any("throttle skipped" in m for m in s.messages), s.messages
+    finally:
+        s.free()
+
+
+def test_a_port_in_use_is_refused_with_the_port_and_the_advice(robot_fmu):
+    a = live_slave(robot_fmu, "live_first")
+    try:
+        a.fmu.exitInitializationMode()
+        port = bound_port(a)
+        b = live_slave(robot_fmu, "live_second", port=port)
+        try:
+            with pytest.raises(FMICallException):
+                b.fmu.exitInitializationMode()
+            text = "\n".join(b.messages)
+            assert f":{port}" in text and "0 to pick a free one" in text, text
+        finally:
+            b.free()
+        # the first one serves on
+        c = Client(port)
+        assert set(c.channels) == set(SCHEMAS)
+        c.close()
+    finally:
+        a.close()
+
+
+def counts():
+    return len(os.listdir("/proc/self/task")), len(os.listdir("/proc/self/fd"))
+
+
+def test_a_hundred_instances_with_live_views_leave_no_thread_or_socket(robot_fmu):
+    """Instantiate, serve and free 100 times in one process from one extracted FMU (fmpy loads
+    the library at each instance and unloads it at each free; the library pins itself once a
+    live view started, docs/platforms.md)."""
+    md = read_model_description(str(robot_fmu))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    unzipped = extract(str(robot_fmu))
+    before = None
+    for k in range(101):
+        fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipped,
+                        modelIdentifier=md.coSimulation.modelIdentifier, instanceName=f"cycle{k}")
+        fmu.instantiate()
+        fmu.setupExperiment(startTime=0.0)
+        fmu.enterInitializationMode()
+        fmu.setBoolean([vr["log.live"], vr["log.enabled"]], [True, False])
+        fmu.setInteger([vr["log.live_port"]], [0])
+        fmu.exitInitializationMode()
+        assert fmu.getInteger([vr["log.live_port_bound"]])[0] > 0
+        if k == 50:
+            # a connected client at free: its connection is closed with the server
+            c = Client(fmu.getInteger([vr["log.live_port_bound"]])[0])
+        fmu.doStep(0.0, 1e-3)
+        fmu.terminate()
+        fmu.freeInstance()
+        if k == 50:
+            c.close()
+        if k == 0:
+            # the first live view opened the runtime's process-wide pipe (kept, pinned)
+            before = counts()
+    assert counts() == before
+
+
+def test_reset_keeps_the_live_view_and_its_clients(robot_fmu):
+    s = live_slave(robot_fmu, "live_reset")
+    try:
+        s.fmu.exitInitializationMode()
+        port = bound_port(s)
+        c = Client(port)
+        c.subscribe(["/state"])
+        time.sleep(0.1)
+        s.fmu.doStep(0.0, 1e-3)
+        s.fmu.reset()
+        s.fmu.setupExperiment(startTime=0.0)
+        s.fmu.enterInitializationMode()
+        s.fmu.setBoolean([s.vr["log.live"], s.vr["log.enabled"]], [True, False])
+        s.fmu.exitInitializationMode()
+        assert bound_port(s) == port
+        time.sleep(0.1)
+        s.fmu.doStep(0.0, 1e-3)
+        time.sleep(0.2)
+        c.drain(0.1)
+        assert len(c.data.get(0, [])) >= 1
+        c.close()
+    finally:
+        s.close()
