@@ -92,6 +92,7 @@ bench:
 	$(CARGO) bench --locked --bench abi
 	$(CARGO) bench --locked --bench logging
 	$(CARGO) bench --locked --bench allocation
+	$(CARGO) bench --locked --bench live
 	$(MAKE) bench-fmpy
 
 ## The robot FMU in fmpy, 10 ms communication steps (real-time factor).
