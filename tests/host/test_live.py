@@ -214,3 +214,47 @@ def test_reset_keeps_the_live_view_and_its_clients(robot_fmu):
         c.close()
     finally:
         s.close()
+
+
+def test_garbage_huge_frames_and_a_hundred_connections_leave_the_instance_serving(robot_fmu):
+    import socket
+
+    s = live_slave(robot_fmu, "live_hostile")
+    try:
+        s.fmu.exitInitializationMode()
+        port = bound_port(s)
+        # raw TCP garbage, an HTTP request that is no WebSocket upgrade, and a dropped socket
+        for payload in [b"\x00\xff" * 1000, b"GET / HTTP/1.1\r\nHost: x\r\n\r\n", b""]:
+            with socket.create_connection(("127.0.0.1", port), timeout=2) as raw:
+                raw.sendall(payload)
+        # a client that speaks the protocol badly: unknown ops, broken JSON, a 4 MB frame
+        bad = Client(port)
+        for m in ['{"op": "no such op"}', "{not json", json.dumps({"op": "subscribe", "subscriptions": [{"id": 1, "channelId": 99999}]})]:
+            bad.ws.send(m)
+        try:
+            bad.ws.send(b"\x02" + os.urandom(4 << 20))
+        except Exception:
+            pass  # the server may close this connection: that is its right
+        # a hundred connections at once
+        many = [Client(port) for _ in range(100)]
+        t = 0.0
+        for _ in range(200):
+            s.fmu.doStep(t, 1e-3)
+            t += 1e-3
+        # a fresh client is served as usual
+        good = Client(port)
+        assert {t: ch["schemaName"] for t, ch in good.channels.items()} == SCHEMAS
+        good.subscribe(["/state"])
+        time.sleep(0.2)
+        s.fmu.doStep(t, 1e-3)
+        time.sleep(0.2)
+        good.drain(0.2)
+        assert len(good.data.get(0, [])) >= 1
+        for c in many + [good]:
+            c.close()
+        try:
+            bad.close()
+        except Exception:
+            pass
+    finally:
+        s.close()
