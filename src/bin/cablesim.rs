@@ -2,7 +2,7 @@
 //!
 //! ```text
 //! cablesim run --scenario paper --out DIR
-//! cablesim run --scenario FILE.toml --out DIR
+//! cablesim run --scenario FILE.toml --out DIR [--live [--live-port N] [--speed S]]
 //! cablesim reach --scenario (paper | FILE.toml) [--from S] [--json]
 //! ```
 //!
@@ -10,6 +10,11 @@
 //! `DIR/summary.json` (see `cablerobot::runner::summary`), and prints a summary: tension range, slack
 //! events and the steady tracking error. A run longer than a second shows a progress bar on
 //! stderr when stderr is a terminal.
+//!
+//! With `--live` the run also serves the live view (docs/live.md) on `ws://127.0.0.1:N`
+//! (`--live-port`, default 8765, 0 = a free one; the address goes to stderr) and paces itself
+//! to the wall clock at `--speed` times real time (default 1): the Foxglove app's playback bar
+//! plays, pauses and changes the speed. Files are written as without it.
 //!
 //! `reach` runs the scenario without writing files and prints what the control law asks of the
 //! cables from `--from` seconds on (default 10): the demanded wrench split into gravity, the
@@ -21,6 +26,7 @@
 //! summary and the trajectory up to that instant are written, and the summary says why);
 //! 2 bad input (usage, scenario file, parameters); 1 any other failure (e.g. writing files).
 
+use cablerobot::log::live::{LiveConfig, LiveView, Playback};
 use cablerobot::plant::RelativeState;
 use cablerobot::rotator::RotatorTrajectory;
 use cablerobot::runner::reach::{PartStats, ReachBuilder, ReachSummary};
@@ -34,9 +40,10 @@ use std::fs::File;
 use std::io::{BufWriter, IsTerminal, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
+use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-const USAGE: &str = "usage: cablesim run --scenario (paper | FILE.toml) --out DIR\n       cablesim reach --scenario (paper | FILE.toml) [--from S] [--json]";
+const USAGE: &str = "usage: cablesim run --scenario (paper | FILE.toml) --out DIR [--live [--live-port N] [--speed S]]\n       cablesim reach --scenario (paper | FILE.toml) [--from S] [--json]";
 
 /// Exit code of a run that lost control.
 const CONTROL_LOST: u8 = 3;
@@ -90,11 +97,22 @@ fn run() -> Result<ExitCode, Box<dyn std::error::Error>> {
     }
     let scenario_name: String = args.value_from_str("--scenario")?;
     let out: PathBuf = args.value_from_str("--out")?;
+    let live = args.contains("--live");
+    let live_port: u16 = args.opt_value_from_str("--live-port")?.unwrap_or(8765);
+    let speed: f32 = args.opt_value_from_str("--speed")?.unwrap_or(1.0);
     let rest = args.finish();
     if !rest.is_empty() {
         return Err(BadInput(format!("unexpected arguments {rest:?}\n{USAGE}")).into());
     }
+    if !(speed.is_finite() && speed > 0.0) {
+        return Err(BadInput(format!("--speed {speed}: a factor of real time above 0")).into());
+    }
     let scenario = Scenario::load(&scenario_name)?;
+    let mut pacer = if live {
+        Some(Pacer::start(&scenario, live_port, speed)?)
+    } else {
+        None
+    };
     std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
     let csv_path = out.join("trajectory.csv");
     let csv_error = |e: std::io::Error| format!("{}: {e}", csv_path.display());
@@ -149,7 +167,11 @@ fn run() -> Result<ExitCode, Box<dyn std::error::Error>> {
             shown = true;
         }
         bar.set_position((o.time * 1000.0) as u64);
+        if let Some(p) = pacer.as_mut() {
+            p.step(o);
+        }
     });
+    drop(pacer);
     bar.finish_and_clear();
     if let Some(e) = write_error {
         return Err(csv_error(e).into());
@@ -205,6 +227,78 @@ fn run() -> Result<ExitCode, Box<dyn std::error::Error>> {
         summary_path.display()
     );
     Ok(ExitCode::SUCCESS)
+}
+
+/// The live view of a run and its pace: simulation time follows the wall clock at the speed
+/// the playback bar sets, and stands while it is paused.
+struct Pacer {
+    view: LiveView,
+    playback: Arc<Playback>,
+    /// Wall-clock instant and simulation time of the last change of pace, and the speed since.
+    anchor: (Instant, f64, f64),
+}
+
+impl Pacer {
+    fn start(
+        scenario: &Scenario,
+        port: u16,
+        speed: f32,
+    ) -> Result<Self, Box<dyn std::error::Error>> {
+        let epoch_ns = std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map_or(1, |d| d.as_nanos() as u64);
+        let config = LiveConfig {
+            address: "127.0.0.1".into(),
+            port,
+            rate: 30.0,
+            epoch_ns,
+        };
+        let playback = Playback::new(speed);
+        let end = epoch_ns + (scenario.stop_time * 1e9) as u64;
+        let view = LiveView::start_with_playback(
+            &config,
+            &scenario.params,
+            playback.clone(),
+            (epoch_ns, end),
+        )
+        .map_err(|e| BadInput(e.to_string()))?;
+        eprintln!(
+            "cablesim: live view: ws://127.0.0.1:{} (Foxglove WebSocket; the playback bar plays, pauses and sets the speed)",
+            view.port()
+        );
+        Ok(Self {
+            view,
+            anchor: (Instant::now(), 0.0, f64::from(speed)),
+            playback,
+        })
+    }
+
+    /// Sends the outputs `o` and waits until the wall clock reaches their time.
+    fn step(&mut self, o: &cablerobot::Outputs) {
+        self.view.publish_step(o);
+        loop {
+            let (wall0, sim0, speed) = self.anchor;
+            if self.playback.paused() {
+                std::thread::sleep(Duration::from_millis(10));
+                // resume from here
+                self.anchor = (Instant::now(), o.time, speed);
+                continue;
+            }
+            let asked = self.playback.speed();
+            if asked != speed {
+                let now = Instant::now();
+                let at = sim0 + now.duration_since(wall0).as_secs_f64() * speed;
+                self.anchor = (now, at.min(o.time), asked);
+                continue;
+            }
+            let due = wall0 + Duration::from_secs_f64(((o.time - sim0) / speed).max(0.0));
+            let now = Instant::now();
+            if now >= due {
+                return;
+            }
+            std::thread::sleep((due - now).min(Duration::from_millis(10)));
+        }
+    }
 }
 
 /// `cablesim reach`: the figures of [`ReachBuilder`] for a scenario.

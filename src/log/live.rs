@@ -18,13 +18,20 @@
 //! - **Lifecycle.** Each view owns a tokio runtime with one worker thread, on which its server
 //!   runs; [`LiveView::stop`] (or dropping the view) stops the server and shuts the runtime
 //!   down, joining its threads, so that nothing outlives the view.
+//! - **Playback control** (play, pause, speed: [`Playback`]) only for a run that paces itself
+//!   (`cablesim run --live`); the FMU's view is read only.
 
 use super::scene::{self, SceneBuilder};
 use super::state::{StateLayout, STATE_SCHEMA_NAME};
 use super::{log_time, LogLevel};
 use crate::sim::Outputs;
+use foxglove::websocket::{
+    Capability, PlaybackCommand, PlaybackControlRequest, PlaybackState, PlaybackStatus,
+    ServerListener,
+};
 use foxglove::{Context, Encode, RawChannel, Schema, WebSocketServer, WebSocketServerHandle};
 use std::net::IpAddr;
+use std::sync::atomic::{AtomicBool, AtomicU32, AtomicU64, Ordering};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 use thiserror::Error;
@@ -73,6 +80,69 @@ pub fn set_pin_hook(hook: fn()) {
     let _ = PIN_HOOK.set(hook);
 }
 
+/// Play, pause and speed from the Foxglove app's playback bar, for a run that paces itself to
+/// the wall clock (`cablesim run --live`; the FMU's view offers no playback control: its host
+/// sets the pace). The run reads [`Playback::paused`] and [`Playback::speed`] between steps; a
+/// seek is not possible (the simulation only goes forward) and is answered with the present
+/// state.
+#[derive(Debug)]
+pub struct Playback {
+    paused: AtomicBool,
+    /// f32 bits of the speed, a factor of real time.
+    speed: AtomicU32,
+    /// The log time of the last step sent (Unix ns).
+    time_ns: AtomicU64,
+}
+
+impl Playback {
+    /// Playing at `speed` (a factor of real time, above 0).
+    pub fn new(speed: f32) -> Arc<Self> {
+        Arc::new(Self {
+            paused: AtomicBool::new(false),
+            speed: AtomicU32::new(speed.to_bits()),
+            time_ns: AtomicU64::new(0),
+        })
+    }
+
+    /// Whether a client paused the run.
+    pub fn paused(&self) -> bool {
+        self.paused.load(Ordering::Relaxed)
+    }
+
+    /// The speed asked for, a factor of real time.
+    pub fn speed(&self) -> f64 {
+        f64::from(f32::from_bits(self.speed.load(Ordering::Relaxed)))
+    }
+
+    fn state(&self, request_id: Option<String>) -> PlaybackState {
+        PlaybackState {
+            status: if self.paused() {
+                PlaybackStatus::Paused
+            } else {
+                PlaybackStatus::Playing
+            },
+            current_time: self.time_ns.load(Ordering::Relaxed),
+            playback_speed: f32::from_bits(self.speed.load(Ordering::Relaxed)),
+            did_seek: false,
+            request_id,
+        }
+    }
+}
+
+impl ServerListener for Playback {
+    fn on_playback_control_request(&self, r: PlaybackControlRequest) -> Option<PlaybackState> {
+        self.paused.store(
+            r.playback_command == PlaybackCommand::Pause,
+            Ordering::Relaxed,
+        );
+        if r.playback_speed.is_finite() && r.playback_speed > 0.0 {
+            self.speed
+                .store(r.playback_speed.to_bits(), Ordering::Relaxed);
+        }
+        Some(self.state(Some(r.request_id)))
+    }
+}
+
 /// Topics in the order of [`LiveView::skipped`].
 pub const LIVE_TOPICS: [&str; 3] = ["/state", "/tf", "/scene"];
 
@@ -80,6 +150,8 @@ pub const LIVE_TOPICS: [&str; 3] = ["/state", "/tf", "/scene"];
 pub struct LiveView {
     runtime: Option<tokio::runtime::Runtime>,
     server: Option<WebSocketServerHandle>,
+    /// Play, pause and speed, for a run that paces itself ([`LiveView::start_with_playback`]).
+    playback: Option<Arc<Playback>>,
     /// The view's own context (the server holds it weakly: it lives as long as the view).
     _context: Arc<Context>,
     port: u16,
@@ -130,6 +202,25 @@ impl LiveView {
     /// Starts the server on `config.address`:`config.port` for a robot of parameters `params`
     /// (the scene's geometry).
     pub fn start(config: &LiveConfig, params: &crate::Params) -> Result<Self, LiveError> {
+        Self::start_inner(config, params, None)
+    }
+
+    /// [`LiveView::start`] with the playback control capability (play, pause, speed) over the
+    /// log times `range` (Unix ns), for a run that paces itself by `playback`.
+    pub fn start_with_playback(
+        config: &LiveConfig,
+        params: &crate::Params,
+        playback: Arc<Playback>,
+        range: (u64, u64),
+    ) -> Result<Self, LiveError> {
+        Self::start_inner(config, params, Some((playback, range)))
+    }
+
+    fn start_inner(
+        config: &LiveConfig,
+        params: &crate::Params,
+        playback: Option<(Arc<Playback>, (u64, u64))>,
+    ) -> Result<Self, LiveError> {
         if !(config.rate.is_finite() && config.rate > 0.0) {
             return Err(LiveError::Rate(config.rate));
         }
@@ -166,19 +257,24 @@ impl LiveView {
             foxglove_schema::<foxglove::messages::SceneUpdate>(),
         )?;
         let log = channel("/log", foxglove_schema::<foxglove::messages::Log>())?;
+        let mut server = WebSocketServer::new()
+            .name("two-stage-cable-robot")
+            .bind(config.address.clone(), config.port)
+            .context(&ctx);
+        if let Some((p, (start, end))) = &playback {
+            server = server
+                .capabilities([Capability::PlaybackControl])
+                .playback_time_range(*start, *end)
+                .listener(p.clone());
+        }
         let server = runtime
-            .block_on(
-                WebSocketServer::new()
-                    .name("two-stage-cable-robot")
-                    .bind(config.address.clone(), config.port)
-                    .context(&ctx)
-                    .start(),
-            )
+            .block_on(server.start())
             .map_err(|e| bind(e.to_string()))?;
         let port = server.port();
         Ok(Self {
             runtime: Some(runtime),
             server: Some(server),
+            playback: playback.map(|(p, _)| p),
             _context: ctx,
             port,
             state,
@@ -229,6 +325,9 @@ impl LiveView {
         let now = Instant::now();
         let t = log_time(self.epoch_ns, o.time);
         let meta = foxglove::PartialMetadata { log_time: Some(t) };
+        if let Some(p) = &self.playback {
+            p.time_ns.store(t, Ordering::Relaxed);
+        }
         if self.due(0, now) && self.state.has_sinks() {
             self.buf.clear();
             self.layout.encode(o, &mut self.buf);

@@ -12,6 +12,7 @@ import pytest
 from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave
+from websockets.exceptions import ConnectionClosed
 from websockets.sync.client import connect
 
 from cablerobot_host.slave import Slave
@@ -51,6 +52,7 @@ class Client:
         self.info = None
         self.channels = {}
         self.data = {}
+        self.playback = []
         deadline = time.monotonic() + 5
         while (self.info is None or len(self.channels) < len(SCHEMAS)) and time.monotonic() < deadline:
             self.handle(self.ws.recv(timeout=5))
@@ -66,16 +68,21 @@ class Client:
         elif m[0] == 1:  # message data: opcode, subscription id, log time, payload
             sub, _ = struct.unpack_from("<IQ", m, 1)
             self.data.setdefault(sub, []).append(m[13:])
+        elif m[0] == 5:  # playback state: status, time, speed, did seek, request id
+            status, _, speed, _, n = struct.unpack_from("<BQfBI", m, 1)
+            self.playback.append((status, speed, m[19:19 + n].decode()))
 
     def subscribe(self, topics):
         subs = [{"id": k, "channelId": self.channels[t]["id"]} for k, t in enumerate(topics)]
         self.ws.send(json.dumps({"op": "subscribe", "subscriptions": subs}))
 
     def drain(self, timeout=0.0):
+        """Handle what arrived (waiting up to `timeout` for each message), until none is left
+        or the server closed the connection."""
         try:
             while True:
                 self.handle(self.ws.recv(timeout=timeout))
-        except TimeoutError:
+        except (TimeoutError, ConnectionClosed):
             pass
 
     def close(self):
@@ -258,3 +265,56 @@ def test_garbage_huge_frames_and_a_hundred_connections_leave_the_instance_servin
             pass
     finally:
         s.close()
+
+
+def playback_request(command, speed, request_id):
+    """A playback control request (binary opcode 3): command (0 play, 1 pause), speed, no seek."""
+    rid = request_id.encode()
+    return bytes([3, command]) + struct.pack("<fBQI", speed, 0, 0, len(rid)) + rid
+
+
+def test_cablesim_live_plays_pauses_and_sets_the_speed_from_the_playback_bar(tmp_path):
+    import subprocess
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[2]
+    scenario = tmp_path / "short.toml"
+    text = (root / "fixtures/paper.toml").read_text()
+    scenario.write_text(text.replace("stop_time = 20.0", "stop_time = 3.0").replace(
+        "output_interval = 0.001", "output_interval = 0.01"))
+    exe = os.environ.get("CABLESIM", str(root / "target/release/cablesim"))
+    cmd = [exe] if os.path.isfile(exe) else ["cargo", "run", "--locked", "--release", "--quiet", "--bin", "cablesim", "--"]
+    p = subprocess.Popen(cmd + ["run", "--scenario", str(scenario), "--out", str(tmp_path / "out"),
+                                "--live", "--live-port", "0", "--speed", "2"],
+                         cwd=root, stderr=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
+    try:
+        line = p.stderr.readline()
+        assert "live view: ws://127.0.0.1:" in line, line
+        port = int(line.split("ws://127.0.0.1:")[1].split()[0])
+        c = Client(port)
+        assert c.info["capabilities"] == ["playbackControl"], c.info
+        c.subscribe(["/state"])
+        time.sleep(0.3)
+        c.ws.send(playback_request(1, 2.0, "pause"))
+        time.sleep(0.2)
+        c.drain(0.1)
+        assert (1, 2.0, "pause") in c.playback, c.playback  # paused
+        states = lambda: [decode_state(c.channels["/state"], m).time for m in c.data.get(0, [])]
+        at_pause = max(states())
+        time.sleep(0.6)
+        c.drain(0.1)
+        # paused: at most the step under way when the pause landed (10 ms outputs); playing at
+        # 2x the 0.8 s would have gone 1.6 s on
+        assert max(states()) <= at_pause + 0.05, (at_pause, max(states()))
+        assert p.poll() is None, "the run ended while paused"
+        # play on at 8x
+        c.ws.send(playback_request(0, 8.0, "play"))
+        time.sleep(0.1)
+        c.drain(0.1)
+        assert (0, 8.0, "play") in c.playback, c.playback  # playing, at the new speed
+        assert p.wait(timeout=30) == 0, p.stderr.read()
+        c.close()
+    finally:
+        if p.poll() is None:
+            p.kill()
+    assert (tmp_path / "out/trajectory.csv").exists()
