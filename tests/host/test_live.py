@@ -318,3 +318,61 @@ def test_cablesim_live_plays_pauses_and_sets_the_speed_from_the_playback_bar(tmp
         if p.poll() is None:
             p.kill()
     assert (tmp_path / "out/trajectory.csv").exists()
+
+
+def test_off_by_default_no_thread_or_socket_starts(robot_fmu):
+    s = Slave(robot_fmu, "live_off")
+    try:
+        s.fmu.enterInitializationMode()
+        s.fmu.setBoolean([s.vr["log.enabled"]], [False])
+        before = counts()
+        s.fmu.exitInitializationMode()
+        s.fmu.doStep(0.0, 1e-3)
+        assert counts() == before
+        assert bound_port(s) == 0
+    finally:
+        s.close()
+
+
+def test_a_non_loopback_address_is_warned_about_once(robot_fmu):
+    s = live_slave(robot_fmu, "live_any")
+    try:
+        s.fmu.setString([s.vr["log.live_address"]], ["0.0.0.0"])
+        s.fmu.exitInitializationMode()
+        warned = [m for m in s.messages if "not a loopback address" in m]
+        assert len(warned) == 1, s.messages
+        s.fmu.reset()
+        s.fmu.setupExperiment(startTime=0.0)
+        s.fmu.enterInitializationMode()
+        s.fmu.setBoolean([s.vr["log.live"], s.vr["log.enabled"]], [True, False])
+        s.fmu.setString([s.vr["log.live_address"]], ["0.0.0.0"])
+        s.fmu.exitInitializationMode()
+        assert len([m for m in s.messages if "not a loopback address" in m]) == 1
+    finally:
+        s.close()
+
+
+def test_a_process_that_exits_without_freeing_a_serving_instance_does_not_hang(robot_fmu, tmp_path):
+    import subprocess
+    import sys
+
+    script = tmp_path / "leave.py"
+    script.write_text(f"""
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+md = read_model_description({str(robot_fmu)!r})
+vr = {{v.name: v.valueReference for v in md.modelVariables}}
+fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract({str(robot_fmu)!r}),
+                modelIdentifier=md.coSimulation.modelIdentifier, instanceName="left")
+fmu.instantiate()
+fmu.setupExperiment(startTime=0.0)
+fmu.enterInitializationMode()
+fmu.setBoolean([vr["log.live"], vr["log.enabled"]], [True, False])
+fmu.setInteger([vr["log.live_port"]], [0])
+fmu.exitInitializationMode()
+fmu.doStep(0.0, 1e-3)
+print(fmu.getInteger([vr["log.live_port_bound"]])[0])
+""")
+    r = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stderr
+    assert int(r.stdout.split()[-1]) > 0
