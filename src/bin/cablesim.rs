@@ -11,10 +11,11 @@
 //! events and the steady tracking error. A run longer than a second shows a progress bar on
 //! stderr when stderr is a terminal.
 //!
-//! With `--live` the run also serves the live view (docs/live.md) on `ws://127.0.0.1:N`
-//! (`--live-port`, default 8765, 0 = a free one; the address goes to stderr) and paces itself
-//! to the wall clock at `--speed` times real time (default 1): the Foxglove app's playback bar
-//! plays, pauses and changes the speed. Files are written as without it.
+//! With `--live` (or a scenario's `[live]` section) the run also serves the live view
+//! (docs/live.md) on `ws://127.0.0.1:N` (`--live-port`, default 8765, 0 = a free one; the
+//! address goes to stderr) and paces itself to the wall clock at `--speed` times real time
+//! (default 1): the Foxglove app's playback bar plays, pauses and changes the speed. Files are
+//! written as without it.
 //!
 //! `reach` runs the scenario without writing files and prints what the control law asks of the
 //! cables from `--from` seconds on (default 10): the demanded wrench split into gravity, the
@@ -26,12 +27,12 @@
 //! summary and the trajectory up to that instant are written, and the summary says why);
 //! 2 bad input (usage, scenario file, parameters); 1 any other failure (e.g. writing files).
 
-use cablerobot::log::live::{LiveConfig, LiveView, Playback};
+use cablerobot::log::live::{is_loopback, LiveConfig, LiveView, Playback};
 use cablerobot::plant::RelativeState;
 use cablerobot::rotator::RotatorTrajectory;
 use cablerobot::runner::reach::{PartStats, ReachBuilder, ReachSummary};
 use cablerobot::runner::scenario::{
-    output_columns, output_values, Motion, Scenario, ScenarioError,
+    output_columns, output_values, LiveSpec, Motion, Scenario, ScenarioError,
 };
 use cablerobot::runner::summary::SummaryBuilder;
 use cablerobot::StepError;
@@ -98,18 +99,27 @@ fn run() -> Result<ExitCode, Box<dyn std::error::Error>> {
     let scenario_name: String = args.value_from_str("--scenario")?;
     let out: PathBuf = args.value_from_str("--out")?;
     let live = args.contains("--live");
-    let live_port: u16 = args.opt_value_from_str("--live-port")?.unwrap_or(8765);
-    let speed: f32 = args.opt_value_from_str("--speed")?.unwrap_or(1.0);
+    let live_port: Option<u16> = args.opt_value_from_str("--live-port")?;
+    let speed: Option<f64> = args.opt_value_from_str("--speed")?;
     let rest = args.finish();
     if !rest.is_empty() {
         return Err(BadInput(format!("unexpected arguments {rest:?}\n{USAGE}")).into());
     }
-    if !(speed.is_finite() && speed > 0.0) {
-        return Err(BadInput(format!("--speed {speed}: a factor of real time above 0")).into());
-    }
     let scenario = Scenario::load(&scenario_name)?;
-    let mut pacer = if live {
-        Some(Pacer::start(&scenario, live_port, speed)?)
+    // the scenario's [live] section, the flags over it
+    let mut spec = scenario.live.clone();
+    spec.enabled |= live;
+    spec.port = live_port.unwrap_or(spec.port);
+    spec.speed = speed.unwrap_or(spec.speed);
+    if !(spec.speed.is_finite() && spec.speed > 0.0) {
+        return Err(BadInput(format!(
+            "live speed {}: a factor of real time above 0",
+            spec.speed
+        ))
+        .into());
+    }
+    let mut pacer = if spec.enabled {
+        Some(Pacer::start(&scenario, &spec)?)
     } else {
         None
     };
@@ -239,21 +249,23 @@ struct Pacer {
 }
 
 impl Pacer {
-    fn start(
-        scenario: &Scenario,
-        port: u16,
-        speed: f32,
-    ) -> Result<Self, Box<dyn std::error::Error>> {
+    fn start(scenario: &Scenario, spec: &LiveSpec) -> Result<Self, Box<dyn std::error::Error>> {
         let epoch_ns = std::time::SystemTime::now()
             .duration_since(std::time::UNIX_EPOCH)
             .map_or(1, |d| d.as_nanos() as u64);
         let config = LiveConfig {
-            address: "127.0.0.1".into(),
-            port,
-            rate: 30.0,
+            address: spec.address.clone(),
+            port: spec.port,
+            rate: spec.rate,
             epoch_ns,
         };
-        let playback = Playback::new(speed);
+        if !is_loopback(&spec.address) {
+            eprintln!(
+                "cablesim: warning: the live view's address {} is not a loopback address: it is open to other machines, without authentication",
+                spec.address
+            );
+        }
+        let playback = Playback::new(spec.speed as f32);
         let end = epoch_ns + (scenario.stop_time * 1e9) as u64;
         let view = LiveView::start_with_playback(
             &config,
@@ -263,12 +275,13 @@ impl Pacer {
         )
         .map_err(|e| BadInput(e.to_string()))?;
         eprintln!(
-            "cablesim: live view: ws://127.0.0.1:{} (Foxglove WebSocket; the playback bar plays, pauses and sets the speed)",
+            "cablesim: live view: ws://{}:{} (Foxglove WebSocket; the playback bar plays, pauses and sets the speed)",
+            spec.address,
             view.port()
         );
         Ok(Self {
             view,
-            anchor: (Instant::now(), 0.0, f64::from(speed)),
+            anchor: (Instant::now(), 0.0, f64::from(spec.speed as f32)),
             playback,
         })
     }

@@ -21,6 +21,10 @@
 //! [targets]                 # set points in A; default: the paper's
 //! spreader = [0, 0, 6, 0, 0, 0]
 //! effector = [0, 0, 10, 0, 0, 0]
+//!
+//! [live]                    # optional: cablesim serves the live view (docs/live.md), paced
+//! port = 8765               # 0 = a free port; address = "127.0.0.1", rate = 30.0 (Hz),
+//! speed = 1.0               # a factor of real time; enabled = true
 //! ```
 //!
 //! Ship to ship (`fixtures/ship-to-ship.toml`, [`crate::transfer`]): in place of `[targets]`,
@@ -171,6 +175,58 @@ struct ScenarioFile {
     receiver: Option<ReceiverSpec>,
     #[serde(default)]
     landing: Option<LandingSpec>,
+    #[serde(default)]
+    live: Option<LiveSpec>,
+}
+
+/// The `[live]` section: the live view of `cablesim run` (docs/live.md), with the FMU's
+/// `log.live_*` defaults. `cablesim run --live`, `--live-port` and `--speed` override it.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LiveSpec {
+    /// Serve the live view (`log.live`).
+    #[serde(default = "default_true")]
+    pub enabled: bool,
+    /// The port; 0 picks a free one (`log.live_port`).
+    #[serde(default = "default_live_port")]
+    pub port: u16,
+    /// The address to bind (`log.live_address`).
+    #[serde(default = "default_live_address")]
+    pub address: String,
+    /// The most messages per topic per second of wall-clock time (`log.live_rate`).
+    #[serde(default = "default_live_rate")]
+    pub rate: f64,
+    /// The pace, a factor of real time.
+    #[serde(default = "default_live_speed")]
+    pub speed: f64,
+}
+
+impl Default for LiveSpec {
+    fn default() -> Self {
+        Self {
+            enabled: false,
+            port: default_live_port(),
+            address: default_live_address(),
+            rate: default_live_rate(),
+            speed: default_live_speed(),
+        }
+    }
+}
+
+fn default_true() -> bool {
+    true
+}
+fn default_live_port() -> u16 {
+    8765
+}
+fn default_live_address() -> String {
+    "127.0.0.1".into()
+}
+fn default_live_rate() -> f64 {
+    30.0
+}
+fn default_live_speed() -> f64 {
+    1.0
 }
 
 fn default_interval() -> f64 {
@@ -219,6 +275,8 @@ pub struct Scenario {
     pub targets: Targets,
     /// A ship-to-ship transfer: the set point follows the receiver's deck ([`Transfer`]).
     pub transfer: Option<Transfer>,
+    /// The live view of `cablesim run` (the `[live]` section; off without it).
+    pub live: LiveSpec,
 }
 
 /// The built-in scenarios, by name: the files in `fixtures/`.
@@ -403,6 +461,7 @@ impl Scenario {
             motion,
             targets,
             transfer,
+            live: file.live.unwrap_or_default(),
         })
     }
 

@@ -280,12 +280,12 @@ def test_cablesim_live_plays_pauses_and_sets_the_speed_from_the_playback_bar(tmp
     root = Path(__file__).resolve().parents[2]
     scenario = tmp_path / "short.toml"
     text = (root / "fixtures/paper.toml").read_text()
+    # the live view from the scenario's [live] section (a free port, twice real time)
     scenario.write_text(text.replace("stop_time = 20.0", "stop_time = 3.0").replace(
-        "output_interval = 0.001", "output_interval = 0.01"))
+        "output_interval = 0.001", "output_interval = 0.01") + "\n[live]\nport = 0\nspeed = 2.0\n")
     exe = os.environ.get("CABLESIM", str(root / "target/release/cablesim"))
     cmd = [exe] if os.path.isfile(exe) else ["cargo", "run", "--locked", "--release", "--quiet", "--bin", "cablesim", "--"]
-    p = subprocess.Popen(cmd + ["run", "--scenario", str(scenario), "--out", str(tmp_path / "out"),
-                                "--live", "--live-port", "0", "--speed", "2"],
+    p = subprocess.Popen(cmd + ["run", "--scenario", str(scenario), "--out", str(tmp_path / "out")],
                          cwd=root, stderr=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
     try:
         line = p.stderr.readline()
