@@ -2,7 +2,7 @@
 //!
 //! ```text
 //! cablesim run --scenario paper --out DIR
-//! cablesim run --scenario FILE.toml --out DIR [--live [--live-port N] [--speed S]]
+//! cablesim run --scenario FILE.toml --out DIR [--live [--live-port N] [--realtime X]]
 //! cablesim reach --scenario (paper | FILE.toml) [--from S] [--json]
 //! ```
 //!
@@ -13,8 +13,9 @@
 //!
 //! With `--live` (or a scenario's `[live]` section) the run also serves the live view
 //! (docs/live.md) on `ws://127.0.0.1:N` (`--live-port`, default 8765, 0 = a free one; the
-//! address goes to stderr) and paces itself to the wall clock at `--speed` times real time
-//! (default 1): the Foxglove app's playback bar plays, pauses and changes the speed. Files are
+//! address goes to stderr). It runs as fast as it can, or with `--realtime X` paced to X times
+//! the wall clock so that a person can watch; the Foxglove app's playback bar pauses it, plays
+//! it on and sets the pace (a request's speed paces an unpaced run from then on). Files are
 //! written as without it.
 //!
 //! `reach` runs the scenario without writing files and prints what the control law asks of the
@@ -44,7 +45,7 @@ use std::process::ExitCode;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-const USAGE: &str = "usage: cablesim run --scenario (paper | FILE.toml) --out DIR [--live [--live-port N] [--speed S]]\n       cablesim reach --scenario (paper | FILE.toml) [--from S] [--json]";
+const USAGE: &str = "usage: cablesim run --scenario (paper | FILE.toml) --out DIR [--live [--live-port N] [--realtime X]]\n       cablesim reach --scenario (paper | FILE.toml) [--from S] [--json]";
 
 /// Exit code of a run that lost control.
 const CONTROL_LOST: u8 = 3;
@@ -100,7 +101,7 @@ fn run() -> Result<ExitCode, Box<dyn std::error::Error>> {
     let out: PathBuf = args.value_from_str("--out")?;
     let live = args.contains("--live");
     let live_port: Option<u16> = args.opt_value_from_str("--live-port")?;
-    let speed: Option<f64> = args.opt_value_from_str("--speed")?;
+    let realtime: Option<f64> = args.opt_value_from_str("--realtime")?;
     let rest = args.finish();
     if !rest.is_empty() {
         return Err(BadInput(format!("unexpected arguments {rest:?}\n{USAGE}")).into());
@@ -110,13 +111,9 @@ fn run() -> Result<ExitCode, Box<dyn std::error::Error>> {
     let mut spec = scenario.live.clone();
     spec.enabled |= live;
     spec.port = live_port.unwrap_or(spec.port);
-    spec.speed = speed.unwrap_or(spec.speed);
-    if !(spec.speed.is_finite() && spec.speed > 0.0) {
-        return Err(BadInput(format!(
-            "live speed {}: a factor of real time above 0",
-            spec.speed
-        ))
-        .into());
+    spec.realtime = realtime.or(spec.realtime);
+    if let Some(x) = spec.realtime.filter(|x| !(x.is_finite() && *x > 0.0)) {
+        return Err(BadInput(format!("--realtime {x}: a factor of real time above 0")).into());
     }
     let mut pacer = if spec.enabled {
         Some(Pacer::start(&scenario, &spec)?)
@@ -244,8 +241,9 @@ fn run() -> Result<ExitCode, Box<dyn std::error::Error>> {
 struct Pacer {
     view: LiveView,
     playback: Arc<Playback>,
-    /// Wall-clock instant and simulation time of the last change of pace, and the speed since.
-    anchor: (Instant, f64, f64),
+    /// Wall-clock instant and simulation time of the last change of pace, and the speed since
+    /// (`None`: as fast as possible).
+    anchor: (Instant, f64, Option<f64>),
 }
 
 impl Pacer {
@@ -265,7 +263,7 @@ impl Pacer {
                 spec.address
             );
         }
-        let playback = Playback::new(spec.speed as f32);
+        let playback = Playback::new(spec.realtime.unwrap_or(1.0) as f32);
         let end = epoch_ns + (scenario.stop_time * 1e9) as u64;
         let view = LiveView::start_with_playback(
             &config,
@@ -281,7 +279,7 @@ impl Pacer {
         );
         Ok(Self {
             view,
-            anchor: (Instant::now(), 0.0, f64::from(spec.speed as f32)),
+            anchor: (Instant::now(), 0.0, spec.realtime),
             playback,
         })
     }
@@ -297,13 +295,23 @@ impl Pacer {
                 self.anchor = (Instant::now(), o.time, speed);
                 continue;
             }
-            let asked = self.playback.speed();
+            // a client's request sets the pace from then on
+            let asked = if self.playback.requested() {
+                Some(self.playback.speed())
+            } else {
+                speed
+            };
             if asked != speed {
                 let now = Instant::now();
-                let at = sim0 + now.duration_since(wall0).as_secs_f64() * speed;
+                let at = speed.map_or(o.time, |v| {
+                    sim0 + now.duration_since(wall0).as_secs_f64() * v
+                });
                 self.anchor = (now, at.min(o.time), asked);
                 continue;
             }
+            let Some(speed) = speed else {
+                return;
+            };
             let due = wall0 + Duration::from_secs_f64(((o.time - sim0) / speed).max(0.0));
             let now = Instant::now();
             if now >= due {

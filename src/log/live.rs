@@ -92,16 +92,24 @@ pub struct Playback {
     speed: AtomicU32,
     /// The log time of the last step sent (Unix ns).
     time_ns: AtomicU64,
+    /// A client sent a request (its speed then sets the pace).
+    requested: AtomicBool,
 }
 
 impl Playback {
-    /// Playing at `speed` (a factor of real time, above 0).
+    /// Playing at `speed` (a factor of real time, above 0; reported to clients).
     pub fn new(speed: f32) -> Arc<Self> {
         Arc::new(Self {
             paused: AtomicBool::new(false),
             speed: AtomicU32::new(speed.to_bits()),
             time_ns: AtomicU64::new(0),
+            requested: AtomicBool::new(false),
         })
+    }
+
+    /// Whether a client has sent a playback request (play or pause, with its speed).
+    pub fn requested(&self) -> bool {
+        self.requested.load(Ordering::Relaxed)
     }
 
     /// Whether a client paused the run.

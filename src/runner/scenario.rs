@@ -22,9 +22,9 @@
 //! spreader = [0, 0, 6, 0, 0, 0]
 //! effector = [0, 0, 10, 0, 0, 0]
 //!
-//! [live]                    # optional: cablesim serves the live view (docs/live.md), paced
+//! [live]                    # optional: cablesim serves the live view (docs/live.md)
 //! port = 8765               # 0 = a free port; address = "127.0.0.1", rate = 30.0 (Hz),
-//! speed = 1.0               # a factor of real time; enabled = true
+//! realtime = 1.0            # pace, a factor of real time (none: as fast as possible)
 //! ```
 //!
 //! Ship to ship (`fixtures/ship-to-ship.toml`, [`crate::transfer`]): in place of `[targets]`,
@@ -196,9 +196,9 @@ pub struct LiveSpec {
     /// The most messages per topic per second of wall-clock time (`log.live_rate`).
     #[serde(default = "default_live_rate")]
     pub rate: f64,
-    /// The pace, a factor of real time.
-    #[serde(default = "default_live_speed")]
-    pub speed: f64,
+    /// The pace, a factor of real time; none: as fast as possible.
+    #[serde(default)]
+    pub realtime: Option<f64>,
 }
 
 impl Default for LiveSpec {
@@ -208,7 +208,7 @@ impl Default for LiveSpec {
             port: default_live_port(),
             address: default_live_address(),
             rate: default_live_rate(),
-            speed: default_live_speed(),
+            realtime: None,
         }
     }
 }
@@ -224,9 +224,6 @@ fn default_live_address() -> String {
 }
 fn default_live_rate() -> f64 {
     30.0
-}
-fn default_live_speed() -> f64 {
-    1.0
 }
 
 fn default_interval() -> f64 {

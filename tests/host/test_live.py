@@ -273,7 +273,7 @@ def playback_request(command, speed, request_id):
     return bytes([3, command]) + struct.pack("<fBQI", speed, 0, 0, len(rid)) + rid
 
 
-def test_cablesim_live_plays_pauses_and_sets_the_speed_from_the_playback_bar(tmp_path):
+def test_cablesim_live_paced_plays_pauses_and_sets_the_speed_from_the_playback_bar(tmp_path):
     import subprocess
     from pathlib import Path
 
@@ -282,7 +282,7 @@ def test_cablesim_live_plays_pauses_and_sets_the_speed_from_the_playback_bar(tmp
     text = (root / "fixtures/paper.toml").read_text()
     # the live view from the scenario's [live] section (a free port, twice real time)
     scenario.write_text(text.replace("stop_time = 20.0", "stop_time = 3.0").replace(
-        "output_interval = 0.001", "output_interval = 0.01") + "\n[live]\nport = 0\nspeed = 2.0\n")
+        "output_interval = 0.001", "output_interval = 0.01") + "\n[live]\nport = 0\nrealtime = 2.0\n")
     exe = os.environ.get("CABLESIM", str(root / "target/release/cablesim"))
     cmd = [exe] if os.path.isfile(exe) else ["cargo", "run", "--locked", "--release", "--quiet", "--bin", "cablesim", "--"]
     p = subprocess.Popen(cmd + ["run", "--scenario", str(scenario), "--out", str(tmp_path / "out")],
@@ -376,3 +376,82 @@ print(fmu.getInteger([vr["log.live_port_bound"]])[0])
     r = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=60)
     assert r.returncode == 0, r.stderr
     assert int(r.stdout.split()[-1]) > 0
+
+
+def test_live_values_equal_the_mcap_of_the_same_run_at_the_same_log_times(robot_fmu, tmp_path):
+    from mcap.reader import make_reader
+
+    path = tmp_path / "same.mcap"
+    s = live_slave(robot_fmu, "live_same")
+    try:
+        fmu, vr = s.fmu, s.vr
+        fmu.setBoolean([vr["log.enabled"]], [True])
+        fmu.setString([vr["log.path"]], [str(path)])
+        fmu.setInteger([vr["log.decimation"]], [1])
+        fmu.exitInitializationMode()
+        c = Client(bound_port(s))
+        c.subscribe(["/state", "/tf"])
+        time.sleep(0.2)
+        t = 0.0
+        for _ in range(400):
+            fmu.doStep(t, 1e-3)
+            t += 1e-3
+            time.sleep(5e-4)
+        time.sleep(0.2)
+        c.drain(0.1)
+        fmu.terminate()
+    finally:
+        s.free()
+    live_states = c.data.get(0, [])
+    live_tf = c.data.get(1, [])
+    assert len(live_states) >= 3 and len(live_tf) >= 3, (len(live_states), len(live_tf))
+    logged = {}
+    with open(path, "rb") as f:
+        for schema, channel, message in make_reader(f).iter_messages(topics=["/state"]):
+            logged[message.log_time] = (decode_state_schema(schema, message.data), message.data)
+    for payload in live_states:
+        m = decode_state(c.channels["/state"], payload)
+        ref, data = logged[round(m.time * 1e9) + epoch_of(logged, m)]
+        assert list(m.tension) == list(ref.tension) and list(m.error) == list(ref.error), m.time
+        assert payload == data, m.time  # every field, bit for bit
+    c.close()
+
+
+def decode_state_schema(schema, data):
+    from google.protobuf import descriptor_pb2, descriptor_pool, message_factory
+
+    fds = descriptor_pb2.FileDescriptorSet.FromString(schema.data)
+    pool = descriptor_pool.DescriptorPool()
+    for f in fds.file:
+        pool.Add(f)
+    return message_factory.GetMessageClass(pool.FindMessageTypeByName(schema.name)).FromString(data)
+
+
+def epoch_of(logged, m):
+    """The log's epoch (ns): the log time of the logged message with the same simulated time."""
+    for log_time, (ref, _) in logged.items():
+        if ref.time == m.time:
+            return log_time - round(m.time * 1e9)
+    raise AssertionError(f"no logged /state at t = {m.time}")
+
+
+def test_a_client_that_never_reads_does_not_stop_the_steps_and_the_skips_grow(robot_fmu):
+    s = live_slave(robot_fmu, "live_stalled", rate=30.0)
+    try:
+        s.fmu.exitInitializationMode()
+        c = Client(bound_port(s))
+        c.subscribe(["/state", "/tf", "/scene", "/log"])
+        time.sleep(0.2)
+        # never read again; 5000 steps go through regardless
+        t = 0.0
+        for _ in range(5000):
+            s.fmu.doStep(t, 1e-3)
+            t += 1e-3
+        s.fmu.terminate()
+        report = [m for m in s.messages if "throttle skipped" in m]
+        assert report, s.messages
+        skipped = [int(x.split()[1]) for x in report[-1].rsplit(": ", 1)[1].split(", ")]
+        assert len(skipped) == 3 and min(skipped) > 100, report[-1]
+        c.close()
+    finally:
+        s.free()

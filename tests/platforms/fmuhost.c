@@ -8,6 +8,8 @@
  *                                      acceleration, set exactly before every step
  *   string=VR:VALUE                    an fmi2SetString before initialization (log.path)
  *   boolean=VR:0|1                     an fmi2SetBoolean before initialization
+ *   integer=VR:N                       an fmi2SetInteger before initialization
+ *   logging=1                          instantiate with loggingOn (every category to stderr)
  *   outputs=VR,VR,...                  the Reals written to OUT_CSV after every step
  * The lifecycle: fmi2GetVersion, fmi2GetTypesPlatform, fmi2Instantiate, fmi2SetupExperiment,
  * fmi2EnterInitializationMode, fmi2ExitInitializationMode, (fmi2SetReal, fmi2DoStep,
@@ -63,6 +65,8 @@ typedef fmi2Status (*SetString)(fmi2Component, const fmi2ValueReference *, size_
                                 const fmi2String *);
 typedef fmi2Status (*SetBoolean)(fmi2Component, const fmi2ValueReference *, size_t,
                                  const fmi2Boolean *);
+typedef fmi2Status (*SetInteger)(fmi2Component, const fmi2ValueReference *, size_t,
+                                 const int *);
 typedef fmi2Status (*DoStep)(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean);
 
 #define MAX_VR 512
@@ -123,7 +127,10 @@ int main(int argc, char **argv) {
     static fmi2Real out[MAX_VR];
     fmi2String str_val[MAX_STR];
     fmi2Boolean bool_val[MAX_STR];
-    size_t n_out = 0, n_heave = 0, n_str = 0, n_bool = 0;
+    fmi2ValueReference int_vr[MAX_STR];
+    int int_val[MAX_STR];
+    size_t n_out = 0, n_heave = 0, n_str = 0, n_bool = 0, n_int = 0;
+    int logging_on = 0;
     int i;
     if (argc < 8) die("usage: fmuhost LIBRARY GUID RESOURCE_URI INSTANCE STOP DT OUT_CSV [ARG...]");
     const char *path = argv[1], *guid = argv[2], *resources = argv[3], *instance = argv[4];
@@ -140,6 +147,13 @@ int main(int argc, char **argv) {
             *colon = '\0';
             str_vr[n_str] = (fmi2ValueReference)strtoul(argv[i] + 7, NULL, 10);
             str_val[n_str++] = colon + 1;
+        } else if (strcmp(argv[i], "logging=1") == 0) {
+            logging_on = 1;
+        } else if (strncmp(argv[i], "integer=", 8) == 0 && n_int < MAX_STR) {
+            char *colon = strchr(argv[i] + 8, ':');
+            if (!colon) die("integer= needs VR:N");
+            int_vr[n_int] = (fmi2ValueReference)strtoul(argv[i] + 8, NULL, 10);
+            int_val[n_int++] = atoi(colon + 1);
         } else if (strncmp(argv[i], "boolean=", 8) == 0 && n_bool < MAX_STR) {
             char *colon = strchr(argv[i] + 8, ':');
             if (!colon) die("boolean= needs VR:0 or VR:1");
@@ -173,14 +187,16 @@ int main(int argc, char **argv) {
     RealIO get_real = (RealIO)need(lib, "fmi2GetReal");
     SetString set_string = (SetString)need(lib, "fmi2SetString");
     SetBoolean set_boolean = (SetBoolean)need(lib, "fmi2SetBoolean");
+    SetInteger set_integer = (SetInteger)need(lib, "fmi2SetInteger");
     DoStep do_step = (DoStep)need(lib, "fmi2DoStep");
 
     fmi2CallbackFunctions cb = {logger, calloc, free, NULL, NULL};
-    fmi2Component c = instantiate(instance, fmi2CoSimulation, guid, resources, &cb, 0, 0);
+    fmi2Component c = instantiate(instance, fmi2CoSimulation, guid, resources, &cb, 0, logging_on);
     if (!c) die("fmi2Instantiate returned NULL");
     check(setup(c, 0, 0.0, 0.0, 1, stop), "fmi2SetupExperiment");
     if (n_str) check(set_string(c, str_vr, n_str, str_val), "fmi2SetString");
     if (n_bool) check(set_boolean(c, bool_vr, n_bool, bool_val), "fmi2SetBoolean");
+    if (n_int) check(set_integer(c, int_vr, n_int, int_val), "fmi2SetInteger");
     check(enter_init(c), "fmi2EnterInitializationMode");
 
     const double w = 0.5 * 3.14159265358979323846;

@@ -257,3 +257,22 @@ def test_windows_step_log_reads_back_with_the_run_tensions(robot_runs):
             assert list(s.tension) == list(by_time[k][cols]), f"/state at t = {s.time}"
             checked += 1
     assert checked >= len(states) - 1 > 100, f"{checked} of {len(states)} /state messages checked"
+
+
+def test_the_windows_dll_starts_and_stops_a_live_view(packaged_robot, hosts, tmp_path):
+    """Under Wine: log.live on a free port, 100 steps, then fmi2Terminate (the throttle's report)
+    and fmi2FreeInstance, which stops the server and joins its thread; the host exits."""
+    ident, root = packaged_robot
+    _, win_host, wine, env = hosts
+    guid, vars_ = variables(root)
+    lib = root / "binaries" / "win64" / f"{ident}.dll"
+    args = [f"boolean={vars_['log.live'][0]}:1", f"boolean={vars_['log.enabled'][0]}:0",
+            f"integer={vars_['log.live_port'][0]}:0", "logging=1"]
+    cmd = [wine, win_host, windows_path(lib), guid,
+           "file:///" + windows_path(root / "resources").replace("\\", "/"), "live", "0.1",
+           str(DT), "out.csv", *args]
+    r = run([str(c) for c in cmd], cwd=tmp_path, env=env)
+    assert "100 steps" in r.stdout, r.stdout
+    bound = re.search(r"live view: ws://127\.0\.0\.1:(\d+)", r.stderr)
+    assert bound and int(bound.group(1)) > 0, r.stderr
+    assert "throttle skipped" in r.stderr, r.stderr
