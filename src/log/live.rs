@@ -23,7 +23,7 @@
 
 use super::scene::{self, SceneBuilder};
 use super::state::{StateLayout, STATE_SCHEMA_NAME};
-use super::{log_time, LogLevel};
+use super::{log_record, log_time, LogLevel};
 use crate::sim::Outputs;
 use foxglove::websocket::{
     Capability, PlaybackCommand, PlaybackControlRequest, PlaybackState, PlaybackStatus,
@@ -374,14 +374,7 @@ impl LiveView {
             return;
         }
         let t = log_time(self.epoch_ns, time);
-        let msg = foxglove::messages::Log {
-            timestamp: Some(scene::timestamp(t)),
-            level: level.foxglove() as i32,
-            message: text.to_string(),
-            name: category.to_string(),
-            file: String::new(),
-            line: 0,
-        };
+        let msg = log_record(t, level, category, text);
         self.buf.clear();
         if Encode::encode(&msg, &mut self.buf).is_ok() {
             self.log

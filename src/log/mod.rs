@@ -604,14 +604,7 @@ impl StepLogger {
             return Ok(());
         };
         let t = log_time(self.epoch_ns, time);
-        let msg = foxglove::messages::Log {
-            timestamp: Some(scene::timestamp(t)),
-            level: level.foxglove() as i32,
-            message: text.to_string(),
-            name: category.to_string(),
-            file: String::new(),
-            line: 0,
-        };
+        let msg = log_record(t, level, category, text);
         self.buf.clear();
         let result = Encode::encode(&msg, &mut self.buf)
             .map_err(|e| mcap::McapError::Io(std::io::Error::other(e)))
@@ -662,6 +655,18 @@ impl StepLogger {
 impl Drop for StepLogger {
     fn drop(&mut self) {
         let _ = self.finish();
+    }
+}
+
+/// A `/log` message at log time `t` (Unix ns): the FMI logger's `category` as its name.
+fn log_record(t: u64, level: LogLevel, category: &str, text: &str) -> foxglove::messages::Log {
+    foxglove::messages::Log {
+        timestamp: Some(scene::timestamp(t)),
+        level: level.foxglove() as i32,
+        message: text.to_string(),
+        name: category.to_string(),
+        file: String::new(),
+        line: 0,
     }
 }
 
