@@ -455,3 +455,27 @@ def test_a_client_that_never_reads_does_not_stop_the_steps_and_the_skips_grow(ro
         c.close()
     finally:
         s.free()
+
+
+def test_the_sdk_subprotocols_are_spoken_and_the_old_websocket_v1_is_not(robot_fmu):
+    from websockets.exceptions import InvalidHandshake
+
+    s = live_slave(robot_fmu, "live_protocols")
+    try:
+        s.fmu.exitInitializationMode()
+        url = f"ws://127.0.0.1:{bound_port(s)}"
+        for offered in (["foxglove.sdk.v1.1"], ["foxglove.sdk.v1.1", "foxglove.sdk.v1"]):
+            with connect(url, subprotocols=offered, open_timeout=5) as ws:
+                assert ws.subprotocol in offered
+                ops = set()
+                deadline = time.monotonic() + 5
+                while not {"serverInfo", "advertise"} <= ops and time.monotonic() < deadline:
+                    m = ws.recv(timeout=5)
+                    if isinstance(m, str):
+                        ops.add(json.loads(m)["op"])
+                assert {"serverInfo", "advertise"} <= ops, (offered, ops)
+        # the npm @foxglove/ws-protocol client offers only this one: the server refuses it
+        with pytest.raises(InvalidHandshake):
+            connect(url, subprotocols=["foxglove.websocket.v1"], open_timeout=5).close()
+    finally:
+        s.close()
