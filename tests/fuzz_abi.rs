@@ -14,7 +14,7 @@
 //! finite, fmi2GetString returns valid C strings, and the logger is always called with "%s".
 //!
 //! `cargo test --release --test fuzz_abi` runs a fixed set of sequences (seeds 0..FUZZ_SEQUENCES,
-//! default 400). `FUZZ_SECONDS=3600` runs for that long instead; `FUZZ_SEED=n` runs one seed
+//! default 400; 200 in the quick tier's `cargo test`, a debug build). `FUZZ_SECONDS=3600` runs for that long instead; `FUZZ_SEED=n` runs one seed
 //! (to reproduce a finding). The summary line gives sequences, calls and statuses.
 
 mod common;
@@ -929,7 +929,8 @@ fn fuzz_the_fmi_calls_of_both_models() {
     let seconds = env_u64("FUZZ_SECONDS");
     let first = env_u64("FUZZ_SEED_BASE").unwrap_or(0);
     let one = env_u64("FUZZ_SEED");
-    let count = env_u64("FUZZ_SEQUENCES").unwrap_or(400);
+    // 400 in `make test` (release), 200 in the quick tier (debug assertions on)
+    let count = env_u64("FUZZ_SEQUENCES").unwrap_or(if cfg!(debug_assertions) { 200 } else { 400 });
     let t0 = Instant::now();
     let mut stats = Stats::default();
     let mut seed = one.unwrap_or(first);

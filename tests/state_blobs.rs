@@ -8,7 +8,8 @@
 //! (after fmi2SetFMUstate from a state taken before, which the refusal's Error phase requires)
 //! the next steps equal to the twin's bit for bit.
 //!
-//! Blobs: every truncation, single-bit flips at every byte (first half of the bits, seeded),
+//! Blobs: every truncation, single-bit flips at every byte (first half of the bits, seeded;
+//! in the quick tier's debug build the truncations at even lengths and the flips at odd bytes),
 //! appended bytes, empty, random garbage, the other model's state, a state sealed under another
 //! GUID, another format version with a valid checksum, and re-sealed blobs (valid envelope and
 //! checksum) whose glue or model section is truncated, extended, bit-flipped or has NaN/inf
@@ -158,13 +159,16 @@ fn blobs_are_refused_and_change_nothing(kind: Kind, resealed: bool) -> (usize, u
             state::seal(&guid, &glue, &[]),
         ),
     ];
-    for n in 0..blob.len() {
+    // every byte in `make test` (release); every other byte, alternating between the two, in
+    // the quick tier (debug assertions on), which keeps it within its minutes
+    let stride = if cfg!(debug_assertions) { 2 } else { 1 };
+    for n in (0..blob.len()).step_by(stride) {
         bad.push((
             format!("truncated to {n} of {}", blob.len()),
             blob[..n].to_vec(),
         ));
     }
-    for i in 0..blob.len() {
+    for i in (stride - 1..blob.len()).step_by(stride) {
         let mut b = blob.clone();
         b[i] ^= 1 << r.random_range(0..8);
         bad.push((format!("bit flip in byte {i}"), b));

@@ -559,7 +559,7 @@ impl StepLogger {
                     // A scene is due at t0 + k period; tolerate rounding of the step times.
                     let k = ((o.time - t0) / period + 1e-6).floor();
                     if k >= next as f64 {
-                        self.scene_clock = Some((t0, k as u64 + 1));
+                        self.scene_clock = Some((t0, (k as u64).saturating_add(1)));
                         true
                     } else {
                         false

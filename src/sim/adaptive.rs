@@ -121,7 +121,7 @@ impl Simulation {
                 // the memory moves once per sample, after the sample's command
                 law.sample(&mut memory, &rate, period);
                 held = Some(cmd);
-                next_sample = (t / period + 1e-9).floor() as u64 + 1;
+                next_sample = ((t / period + 1e-9).floor() as u64).saturating_add(1);
                 first = None;
             }
             let sampled = if period > 0.0 {

@@ -73,7 +73,7 @@ impl Simulation {
                 // the memory moves once per sample, after the sample's command
                 law.sample(&mut memory, &rate, period);
                 held = Some(cmd);
-                next_sample = (t / period + 1e-9).floor() as u64 + 1;
+                next_sample = ((t / period + 1e-9).floor() as u64).saturating_add(1);
             }
             // the held command is clipped once for the four stages
             let sampled = if period > 0.0 {
