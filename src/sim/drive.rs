@@ -3,7 +3,7 @@
 //! are generic over it, so that the ideal robot's steps compile to what they were without it.
 
 use super::{Clip, Simulation};
-use crate::control::allocation::Band;
+use crate::control::allocation::{AllocationMethod, Band};
 use crate::plant::kinematics::CABLES;
 use crate::plant::winch::{DriveSet, Drives};
 use crate::plant::{PlantState, StateVector};
@@ -105,6 +105,10 @@ impl Actuators for Drives {
         (dx, rates)
     }
     fn band(&self, sim: &Simulation) -> Option<Band> {
+        // the exact allocation ignores the band: not worked out at every stage for nothing
+        if sim.params.control.allocation.method == AllocationMethod::Exact {
+            return None;
+        }
         let (lo, hi) = sim.drive_set().band(self, sim.band_horizon());
         Some(Band { lo, hi })
     }

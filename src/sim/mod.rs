@@ -436,10 +436,7 @@ impl Simulation {
         let frame = RotatorFrame::new(&rotator.at(snap.time));
         let target = targets.at(snap.time);
         let mut ctl = snap.controller;
-        let band = match next.drive_set {
-            Some(_) => next.drives.band(&next),
-            None => None,
-        };
+        let band = next.drive_set.and_then(|_| next.drives.band(&next));
         let (cmd, rate, relative) = next.output_basis(
             &next.state,
             &snap.memory,

@@ -89,17 +89,32 @@ class Client:
         self.ws.close()
 
 
-def decode_state(channel, payload):
-    """A /state payload decoded with the FileDescriptorSet the channel advertises."""
+def message_class(descriptor_set, name):
+    """The protobuf message class `name` of a serialized FileDescriptorSet."""
     from google.protobuf import descriptor_pb2, descriptor_pool, message_factory
 
-    assert channel["encoding"] == "protobuf" and channel["schemaEncoding"] == "protobuf"
-    fds = descriptor_pb2.FileDescriptorSet.FromString(base64.b64decode(channel["schema"]))
+    fds = descriptor_pb2.FileDescriptorSet.FromString(descriptor_set)
     pool = descriptor_pool.DescriptorPool()
     for f in fds.file:
         pool.Add(f)
-    cls = message_factory.GetMessageClass(pool.FindMessageTypeByName(channel["schemaName"]))
-    return cls.FromString(payload)
+    return message_factory.GetMessageClass(pool.FindMessageTypeByName(name))
+
+
+def decode_state(channel, payload):
+    """A /state payload decoded with the FileDescriptorSet the channel advertises."""
+    assert channel["encoding"] == "protobuf" and channel["schemaEncoding"] == "protobuf"
+    return message_class(base64.b64decode(channel["schema"]), channel["schemaName"]).FromString(payload)
+
+
+def reinitialize(s, address=None):
+    """fmi2Reset, then initialize again with the live view on (and the file log off)."""
+    s.fmu.reset()
+    s.fmu.setupExperiment(startTime=0.0)
+    s.fmu.enterInitializationMode()
+    s.fmu.setBoolean([s.vr["log.live"], s.vr["log.enabled"]], [True, False])
+    if address is not None:
+        s.fmu.setString([s.vr["log.live_address"]], [address])
+    s.fmu.exitInitializationMode()
 
 
 def test_a_foxglove_client_sees_the_logs_topics_and_the_state_as_it_runs(robot_fmu):
@@ -207,11 +222,7 @@ def test_reset_keeps_the_live_view_and_its_clients(robot_fmu):
         c.subscribe(["/state"])
         time.sleep(0.1)
         s.fmu.doStep(0.0, 1e-3)
-        s.fmu.reset()
-        s.fmu.setupExperiment(startTime=0.0)
-        s.fmu.enterInitializationMode()
-        s.fmu.setBoolean([s.vr["log.live"], s.vr["log.enabled"]], [True, False])
-        s.fmu.exitInitializationMode()
+        reinitialize(s)
         assert bound_port(s) == port
         time.sleep(0.1)
         s.fmu.doStep(0.0, 1e-3)
@@ -341,12 +352,7 @@ def test_a_non_loopback_address_is_warned_about_once(robot_fmu):
         s.fmu.exitInitializationMode()
         warned = [m for m in s.messages if "not a loopback address" in m]
         assert len(warned) == 1, s.messages
-        s.fmu.reset()
-        s.fmu.setupExperiment(startTime=0.0)
-        s.fmu.enterInitializationMode()
-        s.fmu.setBoolean([s.vr["log.live"], s.vr["log.enabled"]], [True, False])
-        s.fmu.setString([s.vr["log.live_address"]], ["0.0.0.0"])
-        s.fmu.exitInitializationMode()
+        reinitialize(s, address="0.0.0.0")
         assert len([m for m in s.messages if "not a loopback address" in m]) == 1
     finally:
         s.close()
@@ -418,13 +424,7 @@ def test_live_values_equal_the_mcap_of_the_same_run_at_the_same_log_times(robot_
 
 
 def decode_state_schema(schema, data):
-    from google.protobuf import descriptor_pb2, descriptor_pool, message_factory
-
-    fds = descriptor_pb2.FileDescriptorSet.FromString(schema.data)
-    pool = descriptor_pool.DescriptorPool()
-    for f in fds.file:
-        pool.Add(f)
-    return message_factory.GetMessageClass(pool.FindMessageTypeByName(schema.name)).FromString(data)
+    return message_class(schema.data, schema.name).FromString(data)
 
 
 def epoch_of(logged, m):
