@@ -122,50 +122,61 @@ fn waves(runs: usize) {
 /// 1e-6), with the default error-controlled method and outputs every 10 ms.
 fn drives(runs: usize, quick: bool, only: Option<&str>) {
     println!("  drives, the default method (ROS34PW2 with drives, BS 3(2) without), the presets' tolerance, outputs 10 ms (median of {runs}):");
+    // BENCH_STOP=S overrides the simulated time (the per-step instruction figures of
+    // scripts/bench-instructions.sh difference two lengths)
+    let stop_override = std::env::var("BENCH_STOP")
+        .ok()
+        .and_then(|s| s.parse::<f64>().ok());
     for (name, stop) in [("winch-lab", 20.0), ("container", 1800.0)] {
         if only.is_some_and(|o| o != name) {
             continue;
         }
-        let stop = if quick { 2.0 } else { stop };
+        let stop = stop_override.unwrap_or(if quick { 2.0 } else { stop });
         let time = |ideal: bool| {
-            median(
-                (0..runs)
-                    .map(|_| {
-                        let mut s = Scenario::load(name).expect("built-in scenario");
-                        s.stop_time = stop;
-                        if ideal {
-                            s.params.wire = Default::default();
-                            s.params.winch = Default::default();
-                            s.params.solver = Params::default().solver;
-                        }
-                        let start = Instant::now();
-                        s.run(|o| {
+            let runs: Vec<(f64, (u64, u64))> = (0..runs)
+                .map(|_| {
+                    let mut s = Scenario::load(name).expect("built-in scenario");
+                    s.stop_time = stop;
+                    if ideal {
+                        s.params.wire = Default::default();
+                        s.params.winch = Default::default();
+                        s.params.solver = Params::default().solver;
+                    }
+                    let start = Instant::now();
+                    let summary = s
+                        .run(|o| {
                             black_box(o);
                         })
                         .expect("run");
-                        start.elapsed().as_secs_f64()
-                    })
-                    .collect(),
-            )
+                    (
+                        start.elapsed().as_secs_f64(),
+                        (summary.steps, summary.rejected),
+                    )
+                })
+                .collect();
+            let steps = runs[0].1;
+            (median(runs.into_iter().map(|r| r.0).collect()), steps)
         };
         // BENCH_SIDE=drives (or ideal) times one side only (instruction counts)
         let side = std::env::var("BENCH_SIDE").unwrap_or_default();
-        let with = if side == "ideal" {
-            f64::NAN
+        let (with, steps) = if side == "ideal" {
+            (f64::NAN, (0, 0))
         } else {
             time(false)
         };
         let without = if side == "drives" {
             f64::NAN
         } else {
-            time(true)
+            time(true).0
         };
         println!(
-            "    {name:10} {stop:6.0} s: drives {:8.1} ms ({:6.0}x real time), ideal winches {:8.1} ms ({:6.0}x)",
+            "    {name:10} {stop:6.0} s: drives {:8.1} ms ({:6.0}x real time), ideal winches {:8.1} ms ({:6.0}x); drives' steps {} ({} rejected)",
             with * 1e3,
             stop / with,
             without * 1e3,
-            stop / without
+            stop / without,
+            steps.0,
+            steps.1
         );
     }
 }

@@ -536,6 +536,8 @@ impl Scenario {
                 }
             };
             summary.record(sim.outputs(), report.slack_count);
+            summary.steps += u64::from(report.substeps);
+            summary.rejected += u64::from(report.rejected);
             each(sim.outputs());
         }
         Ok(summary)
@@ -559,6 +561,10 @@ pub struct RunSummary {
     pub steady_error_max: f64,
     /// RMS of the end-effector's position error norm after settle_time (m).
     pub steady_error_rms: f64,
+    /// Solver steps taken (accepted ones for the error-controlled methods).
+    pub steps: u64,
+    /// Steps an error-controlled method rejected and retried shorter.
+    pub rejected: u64,
     sum_sq: f64,
     count: u64,
 }
@@ -573,6 +579,8 @@ impl RunSummary {
             settle_time: (0.5 * stop_time).min(5.0),
             steady_error_max: 0.0,
             steady_error_rms: 0.0,
+            steps: 0,
+            rejected: 0,
             sum_sq: 0.0,
             count: 0,
         }
