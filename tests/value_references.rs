@@ -70,7 +70,17 @@ fn releases() -> Vec<PathBuf> {
         .map(|e| e.unwrap().path())
         .filter(|p| p.is_dir())
         .collect();
-    dirs.sort();
+    // by version number, not by text ("0.10.0" after "0.9.0")
+    let version = |p: &PathBuf| -> Vec<u32> {
+        let name = p.file_name().unwrap().to_string_lossy().into_owned();
+        name.split('.')
+            .map(|n| {
+                n.parse()
+                    .unwrap_or_else(|_| panic!("release directory {name:?}"))
+            })
+            .collect()
+    };
+    dirs.sort_by_key(version);
     dirs
 }
 
@@ -84,10 +94,12 @@ fn fresh(id: &str) -> String {
 #[test]
 fn every_released_variable_keeps_its_reference_type_causality_and_variability() {
     let releases = releases();
-    assert!(
-        releases.iter().any(|d| d.ends_with("0.1.0")),
-        "the 0.1.0 model descriptions are committed"
-    );
+    for version in ["0.1.0", "0.2.0"] {
+        assert!(
+            releases.iter().any(|d| d.ends_with(version)),
+            "the {version} model descriptions are committed"
+        );
+    }
     let mut checked = 0;
     for dir in &releases {
         for entry in registry::registry() {
@@ -131,8 +143,12 @@ fn every_released_variable_keeps_its_reference_type_causality_and_variability() 
             }
         }
     }
-    // 0.1.0 alone: the robot's 353, the ShipMotion's and the Vessel's variables.
-    assert!(checked >= 353 + 67 + 63, "checked {checked} variables");
+    // 0.1.0: the robot's 353, the ShipMotion's 67 and the Vessel's 63 variables; 0.2.0: 489,
+    // 114 and 63
+    assert!(
+        checked >= (353 + 67 + 63) + (489 + 114 + 63),
+        "checked {checked} variables"
+    );
 }
 
 #[test]
@@ -174,6 +190,39 @@ fn the_pins_are_the_last_release() {
         let expected: BTreeMap<String, u32> =
             released.iter().map(|(n, c)| (n.clone(), c.0)).collect();
         assert_eq!(pinned, expected, "{id}: pins differ from {}", rel(&newest));
+    }
+}
+
+#[test]
+fn a_variable_added_after_the_last_release_is_numbered_above_every_pin() {
+    // A variable the newest release does not name gets a reference above the highest pinned
+    // one, so that no later insertion of a row can move a released variable, nor fill a gap.
+    let newest = releases().pop().expect("a release");
+    for entry in registry::registry() {
+        let id = (entry.info)().model_identifier;
+        let released =
+            contracts(&std::fs::read_to_string(newest.join(format!("{id}.xml"))).unwrap());
+        let highest = released.values().map(|c| c.0).max().expect("variables");
+        let now = contracts(&fresh(id));
+        for (name, c) in &now {
+            if !released.contains_key(name) {
+                assert!(
+                    c.0 > highest,
+                    "{id}: {name}, added after {}, has value reference {} at or below the highest \
+                     pinned one, {highest}",
+                    rel(&newest),
+                    c.0
+                );
+            }
+        }
+        // and the references stay dense: the build numbers every variable 0..n
+        let mut refs: Vec<u32> = now.values().map(|c| c.0).collect();
+        refs.sort_unstable();
+        assert!(
+            refs.iter().enumerate().all(|(i, &vr)| vr == i as u32),
+            "{id}: value references are not 0..{}",
+            refs.len()
+        );
     }
 }
 
