@@ -34,9 +34,9 @@ for preset in ${DRIVE_CASES:-winch-lab container}; do
             valgrind --tool=callgrind --callgrind-out-file="$file" "$bin" \
             >"$out/bench.drives-$preset-$stop.txt" 2>"$out/valgrind.drives-$preset-$stop.log"
         total=$(grep -o 'Collected : [0-9]*' "$out/valgrind.drives-$preset-$stop.log" | awk '{print $3}')
-        steps=$(grep -o "drives' steps [0-9]* ([0-9]* rejected)" "$out/bench.drives-$preset-$stop.txt" \
+        figures=$(grep -o "drives' steps [0-9]* ([0-9]* rejected)" "$out/bench.drives-$preset-$stop.txt" \
             | awk '{print $3, substr($4, 2)}')
-        counts+=("$total $steps")
+        counts+=("$total $figures")
     done
     echo "${counts[0]} ${counts[1]}" | awk -v p="$preset" -v long=$long \
         '{ printf "core, drives-%-9s: %6.1f k instructions per simulated ms (2 s), %6.1f k per step (%d steps, %d rejected, in %d s)\n",
