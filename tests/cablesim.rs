@@ -76,11 +76,11 @@ fn csv_motion_and_overrides_are_read() {
     )
     .unwrap();
     let s = Scenario::load(dir.join("s.toml").to_str().unwrap()).unwrap();
-    assert_eq!(s.params.control.sliding.phi, 0.2);
+    assert_eq!(s.params.control.laws.sliding_mode.phi, 0.2);
     assert_eq!(s.params.effector.mass, 600.0);
     // enumerations beyond 0 and 1 (2 was read as 1: BS 3(2) instead of DP 5(4))
     assert_eq!(s.params.solver.method, Method::Dp54);
-    assert!(!s.params.control.sliding.auto_gains);
+    assert!(!s.params.control.laws.sliding_mode.auto_gains);
     let mut last = None;
     let summary = s.run(|o| last = Some(*o)).unwrap();
     let o = last.unwrap();

@@ -47,7 +47,7 @@ fn paper_run(p: Params, settle: f64, stop: f64) -> PaperRun {
         let o = sim.outputs();
         if o.time > settle {
             worst = worst.max(o.error.fixed_rows::<3>(6).norm());
-            for (m, v) in memory.iter_mut().zip(sim.snapshot().memory.encode()) {
+            for (m, v) in memory.iter_mut().zip(sim.snapshot().state.memory.encode()) {
                 *m = m.max(v.abs());
             }
         }
@@ -66,7 +66,7 @@ fn the_paper_law_is_the_default_and_has_no_memory() {
     assert_eq!(p.control.law, LawId::SlidingMode);
     assert_eq!(p.control.law.code(), 0);
     let run = paper_run(p, 0.0, 0.01);
-    assert_eq!(run.sim.snapshot().memory.encode(), Vec::<f64>::new());
+    assert_eq!(run.sim.snapshot().state.memory.encode(), Vec::<f64>::new());
 }
 
 #[test]
@@ -136,9 +136,9 @@ fn a_snapshot_keeps_the_integrator_and_continues_bit_for_bit() {
         }
         let snap = sim.snapshot();
         assert!(
-            snap.memory.encode().iter().any(|v| v.abs() > 0.1),
+            snap.state.memory.encode().iter().any(|v| v.abs() > 0.1),
             "an integrator to carry: {:?}",
-            snap.memory
+            snap.state.memory
         );
         let mut a = sim.clone();
         let mut b = Simulation::new(p, 0.0, &motion.at(0.0), &targets).unwrap();
@@ -153,7 +153,7 @@ fn a_snapshot_keeps_the_integrator_and_continues_bit_for_bit() {
 
         // restored without its integrator, the same state continues differently
         let mut zeroed = snap;
-        zeroed.memory = LawMemory::decode(LawId::SuperTwisting, &[0.0; 12]).unwrap();
+        zeroed.state.memory = LawMemory::decode(LawId::SuperTwisting, &[0.0; 12]).unwrap();
         let mut c = Simulation::new(p, 0.0, &motion.at(0.0), &targets).unwrap();
         c.restore(&zeroed, &motion, &targets).unwrap();
         let mut d = sim.clone();

@@ -198,7 +198,11 @@ fn a_snapshot_keeps_the_warm_start_and_continues_bit_for_bit() {
         }
         assert!(sim.outputs().allocation_active);
         let snap = sim.snapshot();
-        assert_ne!(snap.controller.warm.masks(), (0, 0), "a held set to carry");
+        assert_ne!(
+            snap.state.controller.warm.masks(),
+            (0, 0),
+            "a held set to carry"
+        );
         let mut a = sim.clone();
         let mut b = Simulation::new(p, 0.0, &motion.at(0.0), &targets).unwrap();
         b.restore(&snap, &motion, &targets).unwrap();

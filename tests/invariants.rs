@@ -246,9 +246,9 @@ fn rolling_and_pitching_ship_for_one_hour_stays_finite_and_bounded() {
         phase: 1.1,
     });
     let mut params = Params::default();
-    params.control.sliding.sea.amplitude =
+    params.control.laws.sliding_mode.sea.amplitude =
         [0.0, 0.0, 0.95, 3f64.to_radians(), 2f64.to_radians(), 0.0];
-    params.control.sliding.sea.frequency = [0.0, 0.0, w(8.8), w(10.0), w(7.0), 0.0];
+    params.control.laws.sliding_mode.sea.frequency = [0.0, 0.0, w(8.8), w(10.0), w(7.0), 0.0];
     params.solver.step = 2e-3;
     let targets = Targets::set_point(paper_set_point());
     let mut sim = Simulation::new(params, 0.0, &motion.at(0.0), &targets).unwrap();

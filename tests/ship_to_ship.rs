@@ -216,7 +216,7 @@ fn the_design_sea_follows_the_crane_tops_motion() {
         panic!("a sea rotator")
     };
     let d = ship.design_sea();
-    let sea = &s.params.control.sliding.sea;
+    let sea = &s.params.control.laws.sliding_mode.sea;
     assert_eq!(sea.amplitude, d.amplitude);
     assert_eq!(sea.frequency, d.frequency);
     // lateral motion included: 25 m up, roll and pitch move the crane top sideways

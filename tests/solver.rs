@@ -176,7 +176,7 @@ fn chopping_time_changes_the_result_only_within_the_tolerance() {
 #[test]
 fn sgn_switching_stops_at_the_floor_instead_of_hanging() {
     let mut sc = Scenario::load("paper").expect("scenario");
-    sc.params.control.sliding.switching = cablerobot::params::Switching::Sign;
+    sc.params.control.laws.sliding_mode.switching = cablerobot::params::Switching::Sign;
     sc.params.solver.method = Method::Bs32;
     let mut sim = start(&sc);
     let (mut steps, mut floor) = (0u64, 0u64);

@@ -137,9 +137,14 @@ fn blobs_are_refused_and_change_nothing(kind: Kind, resealed: bool) -> (usize, u
             reseal_with_version(&blob, state::VERSION + 1),
         ),
         (
-            // the format before the winch drives' state (one release older)
+            // release 0.2.0's format, the loop's state in four pieces (one release older)
             format!("format version {}, valid checksum", state::VERSION - 1),
             reseal_with_version(&blob, state::VERSION - 1),
+        ),
+        (
+            // the format before the winch drives' state (two releases older)
+            format!("format version {}, valid checksum", state::VERSION - 2),
+            reseal_with_version(&blob, state::VERSION - 2),
         ),
         (
             "format version 0, valid checksum".into(),

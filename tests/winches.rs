@@ -756,7 +756,7 @@ fn with_the_drives_on_the_motors_work_goes_into_energy_and_dissipation() {
     // energy, and the dissipated power, at the simulation's state
     let reading = |sim: &Simulation| {
         let s = sim.state();
-        let d = sim.snapshot().drives;
+        let d = sim.snapshot().state.actuators;
         let loads = plant.cable_loads(s, &frame, &Vector12::zeros());
         let (mut e, mut lost) = (0.0, 0.0);
         for i in 0..CABLES {

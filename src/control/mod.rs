@@ -62,7 +62,6 @@ use allocation::{
     WarmStart,
 };
 use model::RotatorFrameModel;
-use sliding_mode::Gains;
 use std::fmt::Debug;
 use thiserror::Error;
 
@@ -164,7 +163,7 @@ pub trait ControlLaw: Sized + Copy + Debug + PartialEq {
     }
 
     /// Checks its config; the error names the row and the value.
-    fn validate(_config: &Config) -> Result<(), LawConfigError> {
+    fn validate(_config: &Self::Config) -> Result<(), LawConfigError> {
         Ok(())
     }
 
@@ -413,7 +412,7 @@ macro_rules! laws {
         /// Checks the selected law's config ([`ControlLaw::validate`]).
         pub fn validate_law(config: &Config) -> Result<(), LawConfigError> {
             match config.law {
-                $(LawId::$variant => <$module::$ty as ControlLaw>::validate(config),)+
+                $(LawId::$variant => <$module::$ty as ControlLaw>::validate(&config.laws.$module),)+
             }
         }
     };
@@ -649,17 +648,16 @@ impl ControllerState {
 }
 
 /// Controller settings, composed of its parts' own configs: the law (`control.law`) and each
-/// law's config, the paper's sliding-mode law's gains ([`Gains`]), the allocation's
+/// law's config (the paper's sliding-mode law's is its [`sliding_mode::Gains`]), the allocation's
 /// ([`AllocationConfig`]), the spreader's lean and the sample period.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Config {
     /// Which control law runs (`control.law`).
     pub law: LawId,
-    /// The laws' own rows (`control.<law>.*`), one field per law.
+    /// Each law's own config, one field per law: the paper's sliding-mode gains and design sea
+    /// motion (Sec. 3, errata 1-5 (docs/errata.md) fixed) in `laws.sliding_mode`, which the
+    /// super-twisting law's surface and automatic gains share on purpose (docs/control.md).
     pub laws: LawConfigs,
-    /// The paper's sliding-mode gains and design sea motion (Sec. 3, errata 1-5
-    /// (docs/errata.md) fixed); the super-twisting law's surface uses its Lambda too.
-    pub sliding: Gains,
     /// Sample period of the controller (s); 0 evaluates it continuously, at every integrator stage.
     pub period: f64,
     /// How the wrench becomes tensions.
@@ -675,7 +673,6 @@ impl Default for Config {
         Self {
             law: LawId::default(),
             laws: LawConfigs::default(),
-            sliding: Gains::default(),
             period: 0.0,
             allocation: AllocationConfig::default(),
             spreader_lean: lean::DEFAULT_FACTOR,

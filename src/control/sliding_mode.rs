@@ -19,7 +19,8 @@
 //! `control.law` = 0 (the default). Its signal is the sliding surface s of Eq. 27; it has no
 //! memory ([`NoMemory`]), and its rows are the paper's, kept as they were: `control.lambda`,
 //! `control.eta`, `control.k`, `control.auto_gains`, `control.phi`, `control.switching` and the
-//! design sea motion `sea.*` ([`Gains`], the field `sliding` of [`crate::control::Config`]).
+//! design sea motion `sea.*` ([`Gains`], the law's config: `laws.sliding_mode` of
+//! [`crate::control::Config`]).
 
 use super::model::RotatorFrameModel;
 use super::{ControlLaw, Demand, NoMemory, TargetSample};
@@ -103,7 +104,7 @@ pub struct SlidingModeController {
 
 /// The disturbance bound D_bar (Eq. 35, generalized as in the module doc), without gravity.
 pub fn disturbance_bound<P: Robot>(params: &P) -> Vector12 {
-    let sea = &params.control().sliding.sea;
+    let sea = &params.control().laws.sliding_mode.sea;
     let mut alpha_max = 0.0;
     let mut omega_max = 0.0;
     for axis in 3..6 {
@@ -129,7 +130,7 @@ impl SlidingModeController {
     /// D_bar_j + eta_i with M at the initial state (Eq. 31); the paper's case gives
     /// k = (0.5 pi)^2 + 5 on the two z rows and 5 elsewhere (Eq. 36).
     pub fn new<P: Robot>(params: &P) -> Result<Self, KinematicsError> {
-        let gains = &params.control().sliding;
+        let gains = &params.control().laws.sliding_mode;
         let k = if gains.auto_gains {
             reaching_bound(
                 params,
@@ -179,8 +180,10 @@ pub fn reaching_bound<P: Robot>(
 }
 
 impl ControlLaw for SlidingModeController {
-    /// The paper's rows, kept where they were (module doc).
-    type Config = ();
+    /// The paper's gains and design sea motion. Their rows keep the paper's names
+    /// (`control.lambda[i]`, `control.eta[i]`, `control.phi`, `sea.*`, ...: module doc) and
+    /// their place in the parameter table, outside `control.sliding_mode.*`.
+    type Config = Gains;
     type State = NoMemory;
     const NAME: &'static str = "sliding_mode";
     const DESCRIPTION: &'static str = "the paper's sliding-mode law (Sec. 3, Eq. 33): -K sat(s/Phi) on the sliding surface s (Eq. 27), which is its signal, and no memory";

@@ -176,15 +176,15 @@ impl ControlLaw for SuperTwisting {
     }
 
     /// Every range of the law's rows is checked with the other rows' (`Params::validate`).
-    fn validate(_: &super::Config) -> Result<(), super::LawConfigError> {
+    fn validate(_: &SuperTwistingConfig) -> Result<(), super::LawConfigError> {
         Ok(())
     }
 
     fn new<P: Robot>(params: &P) -> Result<Self, KinematicsError> {
         let c = params.control();
         let st = &c.laws.super_twisting;
-        let (k1, k2) = if c.sliding.auto_gains {
-            let sea = &c.sliding.sea;
+        let (k1, k2) = if c.laws.sliding_mode.auto_gains {
+            let sea = &c.laws.sliding_mode.sea;
             let omega_max = (0..6)
                 .filter(|&a| sea.amplitude[a] > 0.0)
                 .map(|a| sea.frequency[a])
@@ -199,7 +199,7 @@ impl ControlLaw for SuperTwisting {
             )
         };
         Ok(Self {
-            lambda: Vector12::from_column_slice(&c.sliding.lambda),
+            lambda: Vector12::from_column_slice(&c.laws.sliding_mode.lambda),
             k1,
             k2,
             phi: st.phi,
@@ -265,7 +265,7 @@ mod tests {
     #[test]
     fn manual_gains_and_the_law_within_and_outside_the_layer() {
         let mut p = Params::default();
-        p.control.sliding.auto_gains = false;
+        p.control.laws.sliding_mode.auto_gains = false;
         p.control.laws.super_twisting.k1 = [2.0; 12];
         p.control.laws.super_twisting.k2 = [3.0; 12];
         let l = law(&p);

@@ -11,8 +11,20 @@ use thiserror::Error;
 
 /// The 8 magic bytes that open a serialized state.
 pub const MAGIC: &[u8; 8] = b"CRFMU2ST";
-/// The format version this library writes and reads.
-pub const VERSION: u32 = 2;
+/// The format version this library writes and reads: 3 from release 0.3.0 (the closed loop's
+/// state as one record, `crate::sim::LoopState`).
+pub const VERSION: u32 = 3;
+
+/// The releases that wrote each earlier format version, for the refusal's message.
+const WRITTEN_BY: [(u32, &str); 2] = [(1, "0.1.0"), (2, "0.2.0")];
+
+/// " (written by release X)" for a format version an earlier release wrote, else nothing.
+fn written_by(version: u32) -> String {
+    WRITTEN_BY
+        .iter()
+        .find(|(v, _)| *v == version)
+        .map_or_else(String::new, |(_, r)| format!(" (written by release {r})"))
+}
 const CHECKSUM_LEN: usize = 8;
 
 /// Why a blob was refused.
@@ -34,7 +46,7 @@ pub enum StateError {
     #[error("serialized FMU state has a wrong magic (not written by this FMU)")]
     BadMagic,
     /// Another format version.
-    #[error("serialized FMU state has format version {found}; this FMU reads version {expected} only (a state saved by another release of this FMU cannot be restored: save it again with this one)")]
+    #[error("serialized FMU state has format version {found}{by}; this FMU reads version {expected} only (a state saved by another release of this FMU cannot be restored: save it again with this one)", by = written_by(*.found))]
     Version {
         /// Found.
         found: u32,
@@ -324,5 +336,28 @@ mod tests {
             b[i] ^= 0x10;
             assert!(open(&b, "{g}").is_err(), "bit flip at {i}");
         }
+    }
+
+    #[test]
+    fn an_earlier_format_is_refused_with_the_release_that_wrote_it() {
+        let blob = seal("{g}", b"glue", b"model");
+        let mut b = blob[..blob.len() - CHECKSUM_LEN].to_vec();
+        b[8..12].copy_from_slice(&2u32.to_le_bytes());
+        let d = Sha256::digest(&b);
+        b.extend_from_slice(&d[..CHECKSUM_LEN]);
+        let e = open(&b, "{g}").unwrap_err();
+        assert_eq!(
+            e,
+            StateError::Version {
+                found: 2,
+                expected: VERSION
+            }
+        );
+        let msg = e.to_string();
+        assert!(
+            msg.contains("format version 2 (written by release 0.2.0)")
+                && msg.contains(&format!("reads version {VERSION} only")),
+            "{msg}"
+        );
     }
 }

@@ -151,7 +151,7 @@ fn build() -> Vec<Row<Params>> {
             "1/s",
             NO_RANGE,
             format!("Sliding surface slope Lambda_{} (Eq. 27)", i + 1),
-            |p, i| p.control.sliding.lambda[i]
+            |p, i| p.control.laws.sliding_mode.lambda[i]
         )));
     }
     for i in 0..12 {
@@ -165,14 +165,14 @@ fn build() -> Vec<Row<Params>> {
                 "Reaching margin eta_{} (Eq. 31; an acceleration of its coordinate)",
                 i + 1
             ),
-            |p, i| p.control.sliding.eta[i]
+            |p, i| p.control.laws.sliding_mode.eta[i]
         )));
     }
     for i in 0..12 {
         rows.push(non_negative(row_at!(Real, i, format!("control.k[{}]", i + 1), accel_unit(i), NO_RANGE, format!(
                     "Switching gain k_{} used when control.auto_gains is false (K sat(s/Phi) is an acceleration of its coordinate)",
                     i + 1
-                ), |p, i| p.control.sliding.k[i])));
+                ), |p, i| p.control.laws.sliding_mode.k[i])));
     }
     rows.push(row!(
         Boolean,
@@ -180,7 +180,7 @@ fn build() -> Vec<Row<Params>> {
         "",
         NO_RANGE,
         "Derive the gains k_i from the sea bound (Eq. 31, 35) when true; use control.k otherwise",
-        |p| p.control.sliding.auto_gains
+        |p| p.control.laws.sliding_mode.auto_gains
     ));
     rows.push(positive(row!(
         Real,
@@ -188,18 +188,18 @@ fn build() -> Vec<Row<Params>> {
         "",
         NO_RANGE,
         "Boundary layer thickness Phi of sat(s/Phi) (Eq. 32; the paper gives none)",
-        |p| p.control.sliding.phi
+        |p| p.control.laws.sliding_mode.phi
     )));
     rows.push(enumeration!(
         "control.switching",
         1,
         "Switching function: 0 = sat(s/Phi) boundary layer (Eq. 32), 1 = sgn(s) (Eq. 30, chatters)",
-        |p| match p.control.sliding.switching {
+        |p| match p.control.laws.sliding_mode.switching {
             Switching::Saturation => 0,
             Switching::Sign => 1,
         },
         |p, v| {
-            p.control.sliding.switching = if v == 0 {
+            p.control.laws.sliding_mode.switching = if v == 0 {
                 Switching::Saturation
             } else {
                 Switching::Sign
@@ -283,7 +283,7 @@ fn build() -> Vec<Row<Params>> {
     )));
     for i in 0..6 {
         let unit = if i < 3 { "m" } else { "rad" };
-        rows.push(non_negative(row_at!(Real, i, format!("sea.amplitude.{}", AXES[i]), unit, NO_RANGE, format!("Design sea motion: amplitude of the rotator's {} motion behind the disturbance bound (Eq. 35)", AXES[i]), |p, i| p.control.sliding.sea.amplitude[i])));
+        rows.push(non_negative(row_at!(Real, i, format!("sea.amplitude.{}", AXES[i]), unit, NO_RANGE, format!("Design sea motion: amplitude of the rotator's {} motion behind the disturbance bound (Eq. 35)", AXES[i]), |p, i| p.control.laws.sliding_mode.sea.amplitude[i])));
     }
     for i in 0..6 {
         rows.push(non_negative(row_at!(
@@ -296,7 +296,7 @@ fn build() -> Vec<Row<Params>> {
                 "Design sea motion: angular frequency of the rotator's {} motion (Eq. 35)",
                 AXES[i]
             ),
-            |p, i| p.control.sliding.sea.frequency[i]
+            |p, i| p.control.laws.sliding_mode.sea.frequency[i]
         )));
     }
     rows.push(row!(

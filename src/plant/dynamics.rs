@@ -29,6 +29,29 @@ pub type StateVector = SVector<f64, STATE_LEN>;
 
 /// Offsets of the two bodies in the state vector.
 const BODY: [usize; 2] = [0, 13];
+/// Offsets within a body's part of the state vector: position p, velocity v, attitude q and
+/// angular velocity w.
+const P: usize = 0;
+const V: usize = 3;
+const Q: usize = 6;
+const W: usize = 10;
+
+/// The velocity entries of the state vector, v (3) then w (3) of the spreader, then of the
+/// end-effector: the unknowns of the linearly implicit method (crate::sim's ROS34PW2 stages).
+pub const VELOCITIES: [usize; 12] = {
+    let mut out = [0; 12];
+    let mut k = 0;
+    while k < 2 {
+        let mut i = 0;
+        while i < 3 {
+            out[6 * k + i] = BODY[k] + V + i;
+            out[6 * k + 3 + i] = BODY[k] + W + i;
+            i += 1;
+        }
+        k += 1;
+    }
+    out
+};
 
 /// One rigid body's state in N.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -83,13 +106,13 @@ struct Pose {
 
 impl Pose {
     fn read(x: &StateVector, o: usize) -> Self {
-        let quaternion = Quaternion::new(x[o + 6], x[o + 7], x[o + 8], x[o + 9]);
+        let quaternion = Quaternion::new(x[o + Q], x[o + Q + 1], x[o + Q + 2], x[o + Q + 3]);
         Self {
-            position: x.fixed_rows::<3>(o).into_owned(),
-            velocity: x.fixed_rows::<3>(o + 3).into_owned(),
+            position: x.fixed_rows::<3>(o + P).into_owned(),
+            velocity: x.fixed_rows::<3>(o + V).into_owned(),
             rotation: rotation_matrix(&quaternion),
             quaternion,
-            omega: x.fixed_rows::<3>(o + 10).into_owned(),
+            omega: x.fixed_rows::<3>(o + W).into_owned(),
         }
     }
 
@@ -101,24 +124,24 @@ impl Pose {
 
 impl BodyState {
     fn read(x: &StateVector, o: usize) -> Self {
-        let q = Quaternion::new(x[o + 6], x[o + 7], x[o + 8], x[o + 9]);
+        let q = Quaternion::new(x[o + Q], x[o + Q + 1], x[o + Q + 2], x[o + Q + 3]);
         Self {
-            position: x.fixed_rows::<3>(o).into_owned(),
-            velocity: x.fixed_rows::<3>(o + 3).into_owned(),
+            position: x.fixed_rows::<3>(o + P).into_owned(),
+            velocity: x.fixed_rows::<3>(o + V).into_owned(),
             attitude: UnitQuaternion::new_normalize(q),
-            omega: x.fixed_rows::<3>(o + 10).into_owned(),
+            omega: x.fixed_rows::<3>(o + W).into_owned(),
         }
     }
 
     fn write(&self, x: &mut StateVector, o: usize) {
-        x.fixed_rows_mut::<3>(o).copy_from(&self.position);
-        x.fixed_rows_mut::<3>(o + 3).copy_from(&self.velocity);
+        x.fixed_rows_mut::<3>(o + P).copy_from(&self.position);
+        x.fixed_rows_mut::<3>(o + V).copy_from(&self.velocity);
         let q = self.attitude.quaternion();
-        x[o + 6] = q.w;
-        x[o + 7] = q.i;
-        x[o + 8] = q.j;
-        x[o + 9] = q.k;
-        x.fixed_rows_mut::<3>(o + 10).copy_from(&self.omega);
+        x[o + Q] = q.w;
+        x[o + Q + 1] = q.i;
+        x[o + Q + 2] = q.j;
+        x[o + Q + 3] = q.k;
+        x.fixed_rows_mut::<3>(o + W).copy_from(&self.omega);
     }
 }
 
@@ -196,13 +219,13 @@ impl PlantState {
 
     /// The position in N of body `k`'s origin (without reading, and normalizing, its attitude).
     pub fn position(&self, k: usize) -> Vector3<f64> {
-        self.x.fixed_rows::<3>(BODY[k]).into_owned()
+        self.x.fixed_rows::<3>(BODY[k] + P).into_owned()
     }
 
     /// Renormalizes both quaternions (after each integrator step).
     pub fn normalize(&mut self) {
         for &o in &BODY {
-            self.x.fixed_rows_mut::<4>(o + 6).normalize_mut();
+            self.x.fixed_rows_mut::<4>(o + Q).normalize_mut();
         }
     }
 
@@ -634,13 +657,13 @@ impl Plant {
             let tau = s.rotation.transpose() * wrenches[k].moment;
             let omega_dot = euler_equations(body, &s.omega, &tau);
             let q_dot = s.quaternion * Quaternion::from_imag(s.omega) * 0.5;
-            dx.fixed_rows_mut::<3>(o).copy_from(&s.velocity);
-            dx.fixed_rows_mut::<3>(o + 3).copy_from(&acc);
-            dx[o + 6] = q_dot.w;
-            dx[o + 7] = q_dot.i;
-            dx[o + 8] = q_dot.j;
-            dx[o + 9] = q_dot.k;
-            dx.fixed_rows_mut::<3>(o + 10).copy_from(&omega_dot);
+            dx.fixed_rows_mut::<3>(o + P).copy_from(&s.velocity);
+            dx.fixed_rows_mut::<3>(o + V).copy_from(&acc);
+            dx[o + Q] = q_dot.w;
+            dx[o + Q + 1] = q_dot.i;
+            dx[o + Q + 2] = q_dot.j;
+            dx[o + Q + 3] = q_dot.k;
+            dx.fixed_rows_mut::<3>(o + W).copy_from(&omega_dot);
         }
         dx
     }

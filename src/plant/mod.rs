@@ -9,5 +9,5 @@ pub mod winch;
 
 pub use body::{Body, Geometry};
 pub use dynamics::{
-    BodyState, CableLoads, Plant, PlantState, RelativeState, StateVector, STATE_LEN,
+    BodyState, CableLoads, Plant, PlantState, RelativeState, StateVector, STATE_LEN, VELOCITIES,
 };

@@ -432,7 +432,7 @@ impl Scenario {
                 )));
             }
             let d = ship.design_sea();
-            let sea = &mut params.control.sliding.sea;
+            let sea = &mut params.control.laws.sliding_mode.sea;
             sea.amplitude = d.amplitude;
             sea.frequency = d.frequency;
             params.validate_in(&rows).map_err(refused)?;

@@ -612,16 +612,16 @@ impl SummaryBuilder {
         let mut params: BTreeMap<String, f64> = [
             ("spreader.mass", p.spreader.mass),
             ("effector.mass", p.effector.mass),
-            ("control.phi", c.sliding.phi),
+            ("control.phi", c.laws.sliding_mode.phi),
             ("control.period", c.period),
             (
                 "control.auto_gains",
-                f64::from(u8::from(c.sliding.auto_gains)),
+                f64::from(u8::from(c.laws.sliding_mode.auto_gains)),
             ),
             ("control.law", f64::from(c.law.code())),
             (
                 "control.switching",
-                f64::from(u8::from(c.sliding.switching == Switching::Sign)),
+                f64::from(u8::from(c.laws.sliding_mode.switching == Switching::Sign)),
             ),
             (
                 "control.allocation",
@@ -651,8 +651,14 @@ impl SummaryBuilder {
         .map(|(k, v)| (k.to_string(), v))
         .collect();
         for (i, axis) in ROTATOR_AXES.iter().enumerate() {
-            params.insert(format!("sea.amplitude.{axis}"), c.sliding.sea.amplitude[i]);
-            params.insert(format!("sea.frequency.{axis}"), c.sliding.sea.frequency[i]);
+            params.insert(
+                format!("sea.amplitude.{axis}"),
+                c.laws.sliding_mode.sea.amplitude[i],
+            );
+            params.insert(
+                format!("sea.frequency.{axis}"),
+                c.laws.sliding_mode.sea.frequency[i],
+            );
         }
         Summary {
             version: SUMMARY_VERSION,

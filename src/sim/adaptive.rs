@@ -9,14 +9,14 @@ use super::solver::{
     MIN_STEP,
 };
 use super::{
-    check_finite, set_frame, two_sum, Clip, Simulation, StepEnd, StepError, StepReport,
-    BLANK_FRAME, MAX_SUBSTEPS,
+    check_finite, set_frame, two_sum, Clip, LoopRate, LoopState, Simulation, StepEnd, StepError,
+    StepReport, BLANK_FRAME, MAX_SUBSTEPS,
 };
 use crate::control::{
     AllocationReport, Command, ControllerState, LawMemory, TargetSample, Targets,
 };
 use crate::plant::kinematics::{Configuration, Vector12, CABLES};
-use crate::plant::{PlantState, RelativeState, StateVector};
+use crate::plant::RelativeState;
 use crate::rotator::{RotatorFrame, RotatorTrajectory};
 
 impl Simulation {
@@ -57,10 +57,8 @@ impl Simulation {
             |slot: &mut (RotatorFrame, TargetSample), t: f64| set_frame(slot, rotator, targets, t);
         let period = self.params.control.period;
         let last = tab.stages - 1;
-        let mut state = self.state;
+        let mut y0 = LoopState::<A>::load(&self.state);
         let mut held = self.held;
-        let mut memory = self.memory;
-        let mut act = A::of(self);
         let law = &self.controller.law;
         let mut next_sample = self.next_sample;
         // the controller's state: advanced by the evaluations of accepted steps only (a
@@ -79,10 +77,9 @@ impl Simulation {
         let mut frames = [BLANK_FRAME; 3];
         let mut cur = 0;
         frame_into(&mut frames[cur], time_at(0.0))?;
-        let mut lin = L::begin(self, &state, &act, &frames[cur].0);
-        // the first stage at the start of the next step, when known: the plant's derivative
-        // and the memory's rate
-        let mut first: Option<(StateVector, LawMemory, A)> = None;
+        let mut lin = L::begin(self, &y0.plant, &y0.actuators, &frames[cur].0);
+        // the first stage at the start of the next step, when known: the loop's rates
+        let mut first: Option<LoopRate<A>> = None;
         let mut first_pattern: Option<u64> = None;
         if period == 0.0
             && self.outputs.rotator == frames[cur].0.motion
@@ -90,8 +87,12 @@ impl Simulation {
         {
             // the outputs were computed at this state, time and inputs
             let c = self.clip(&Vector12::from(self.outputs.tension_cmd));
-            let (d, rate) = act.derivative(self, &state, &frames[cur].0, &c);
-            first = Some((d, self.last_rate, rate));
+            let (d, rate) = y0.actuators.derivative(self, &y0.plant, &frames[cur].0, &c);
+            first = Some(LoopRate {
+                plant: d,
+                memory: self.last_rate,
+                actuators: rate,
+            });
         }
         // the command and relative coordinates at the end of a step (continuous control): the
         // outputs' basis; bases[cur_basis] is the last accepted step's, the other a trial's
@@ -103,18 +104,15 @@ impl Simulation {
         // estimate, and whether a step was rejected since
         let mut prev_norm = 1.0;
         let mut rejected_last = false;
-        let mut k = [StateVector::zeros(); MAX_STAGES];
-        // the memory's rates at the stages
-        let mut km = [memory.zero(); MAX_STAGES];
-        // the actuators' rates at the stages
-        let mut kd = [A::zero(); MAX_STAGES];
+        // the loop's rates at the stages
+        let mut k = [LoopRate::<A>::zero(&y0.memory); MAX_STAGES];
         while s < h {
             let t = time_at(s);
             if period > 0.0 && t >= next_sample as f64 * period - 1e-9 * period {
-                let band = act.band(self);
+                let band = y0.actuators.band(self);
                 let (cmd, rate) = self.sample_command(
-                    &state,
-                    &memory,
+                    &y0.plant,
+                    &y0.memory,
                     &frames[cur],
                     s == 0.0,
                     t,
@@ -122,7 +120,7 @@ impl Simulation {
                     &mut ctl,
                 )?;
                 // the memory moves once per sample, after the sample's command
-                law.sample(&mut memory, &rate, period);
+                law.sample(&mut y0.memory, &rate, period);
                 held = Some(cmd);
                 next_sample = ((t / period + 1e-9).floor() as u64).saturating_add(1);
                 first = None;
@@ -153,17 +151,14 @@ impl Simulation {
             let try_dt = try_dt.max(0.0);
             lin.prepare(try_dt);
             let t_new = time_at(s_new);
-            // a stage: the plant's derivative, the bounds that hold and the memory's rate at the
-            // plant state `y` and the memory `ym`
-            let eval = |y: &PlantState,
-                        ym: &LawMemory,
-                        yd: &A,
+            // a stage: the loop's rates and the bounds that hold at the loop's state `y`
+            let eval = |y: &LoopState<A>,
                         frame: &(RotatorFrame, TargetSample),
                         ts: f64,
                         trial: &mut StepReport,
                         keep: Option<&mut Option<EndBasis>>,
                         ctl: &mut ControllerState|
-             -> Result<(StateVector, u64, LawMemory, A), StepError> {
+             -> Result<(LoopRate<A>, u64), StepError> {
                 match sampled {
                     Some((c, a)) => {
                         trial.record(&c);
@@ -172,16 +167,21 @@ impl Simulation {
                             *out = None;
                         }
                         // the memory is held between samples
-                        let (d, rate) = yd.derivative(self, y, &frame.0, &c);
-                        Ok((d, c.pattern(&a), ym.zero(), rate))
+                        let (d, rate) = y.actuators.derivative(self, &y.plant, &frame.0, &c);
+                        let rates = LoopRate {
+                            plant: d,
+                            memory: y.memory.zero(),
+                            actuators: rate,
+                        };
+                        Ok((rates, c.pattern(&a)))
                     }
                     None => {
-                        let relative = y.relative_with_configuration(&frame.0);
-                        let band = yd.band(self);
+                        let relative = y.plant.relative_with_configuration(&frame.0);
+                        let band = y.actuators.band(self);
                         let (cmd, rate) = self
                             .command(
                                 &relative.0,
-                                ym,
+                                &y.memory,
                                 &relative.1,
                                 &frame.0,
                                 &frame.1,
@@ -192,12 +192,17 @@ impl Simulation {
                         let c = self.clip(&cmd.tension);
                         trial.record(&c);
                         trial.record_allocation(&cmd.allocation);
-                        let (d, act_rate) = yd.derivative(self, y, &frame.0, &c);
+                        let (d, act_rate) = y.actuators.derivative(self, &y.plant, &frame.0, &c);
                         let pattern = c.pattern(&cmd.allocation);
                         if let Some(out) = keep {
                             *out = Some((cmd, rate, relative));
                         }
-                        Ok((d, pattern, rate, act_rate))
+                        let rates = LoopRate {
+                            plant: d,
+                            memory: rate,
+                            actuators: act_rate,
+                        };
+                        Ok((rates, pattern))
                     }
                 }
             };
@@ -207,7 +212,7 @@ impl Simulation {
             // differ (the first stage's are those the last step ended with, when known)
             let mut patterns = (u64::MAX, 0u64);
             let mut seen = |p: u64| patterns = (patterns.0 & p, patterns.1 | p);
-            (k[0], km[0], kd[0]) = match first {
+            k[0] = match first {
                 Some(d) => {
                     if let Some(p) = first_pattern {
                         seen(p);
@@ -215,48 +220,21 @@ impl Simulation {
                     d
                 }
                 None => {
-                    let (d, p, r, rd) = eval(
-                        &state,
-                        &memory,
-                        &act,
-                        &frames[cur],
-                        t,
-                        &mut trial,
-                        None,
-                        &mut trial_ctl,
-                    )?;
+                    let (d, p) = eval(&y0, &frames[cur], t, &mut trial, None, &mut trial_ctl)?;
                     seen(p);
-                    (d, r, rd)
+                    d
                 }
             };
-            lin.stage(0, &mut k[0], &mut kd[0], &[], &[]);
+            lin.stage(0, &mut k[0], &[]);
             let mut trial_ctl_end = trial_ctl;
             // the remaining stages; the frame at the step's end is evaluated once
             let nxt = 1 - cur;
             let mut end_ready = false;
-            let mut y_new = state;
-            let mut ym_new = memory;
-            let mut yd_new = act;
+            let mut y_new = y0;
             let mut end_pattern = None;
             let mut failed: Option<StepError> = None;
             for i in 1..tab.stages {
-                let mut acc = k[0] * tab.a[i][0];
-                for j in 1..i {
-                    if tab.a[i][j] != 0.0 {
-                        acc += k[j] * tab.a[i][j];
-                    }
-                }
-                let mut y = PlantState {
-                    x: state.x + acc * try_dt,
-                };
-                let mut ym = memory;
-                let mut yd = act;
-                for j in 0..i {
-                    if tab.a[i][j] != 0.0 {
-                        ym.add_scaled(tab.a[i][j] * try_dt, &km[j]);
-                        yd.add_scaled(tab.a[i][j] * try_dt, &kd[j]);
-                    }
-                }
+                let mut y = y0.stage_input(&k[..i], &tab.a[i][..i], try_dt);
                 let ts;
                 if tab.c[i] == 1.0 {
                     if !end_ready {
@@ -269,50 +247,32 @@ impl Simulation {
                     // a middle stage's frame is used once
                     frame_into(&mut frames[2], ts)?;
                     let f = &frames[2];
-                    let (d, p, r, rd) =
-                        match eval(&y, &ym, &yd, f, ts, &mut trial, None, &mut trial_ctl) {
-                            Ok(v) => v,
-                            Err(e @ StepError::Geometry { .. }) => {
-                                failed = Some(e);
-                                break;
-                            }
-                            Err(e) => return Err(e),
-                        };
+                    let (d, p) = match eval(&y, f, ts, &mut trial, None, &mut trial_ctl) {
+                        Ok(v) => v,
+                        Err(e @ StepError::Geometry { .. }) => {
+                            failed = Some(e);
+                            break;
+                        }
+                        Err(e) => return Err(e),
+                    };
                     k[i] = d;
-                    km[i] = r;
-                    kd[i] = rd;
                     let (done, rest) = k.split_at_mut(i);
-                    let (done_d, rest_d) = kd.split_at_mut(i);
-                    lin.stage(i, &mut rest[0], &mut rest_d[0], done, done_d);
+                    lin.stage(i, &mut rest[0], done);
                     seen(p);
                     continue;
                 }
                 if L::FSAL && i == last {
                     // the new state, renormalized before its derivative (the next first stage)
-                    y.normalize();
+                    y.plant.normalize();
                     y_new = y;
-                    ym_new = ym;
-                    yd_new = yd;
                     trial_ctl_end = trial_ctl;
                 }
                 let keep = (L::FSAL && i == last).then_some(&mut bases[1 - cur_basis]);
-                match eval(
-                    &y,
-                    &ym,
-                    &yd,
-                    &frames[nxt],
-                    ts,
-                    &mut trial,
-                    keep,
-                    &mut trial_ctl,
-                ) {
-                    Ok((d, p, r, rd)) => {
+                match eval(&y, &frames[nxt], ts, &mut trial, keep, &mut trial_ctl) {
+                    Ok((d, p)) => {
                         k[i] = d;
-                        km[i] = r;
-                        kd[i] = rd;
                         let (done, rest) = k.split_at_mut(i);
-                        let (done_d, rest_d) = kd.split_at_mut(i);
-                        lin.stage(i, &mut rest[0], &mut rest_d[0], done, done_d);
+                        lin.stage(i, &mut rest[0], done);
                         seen(p);
                         if L::FSAL && i == last {
                             end_pattern = Some(p);
@@ -327,22 +287,7 @@ impl Simulation {
             }
             if !L::FSAL && failed.is_none() {
                 // the new state from the solution's weights (the last stage's input is not it)
-                let b = lin.weights();
-                let mut acc = k[0] * b[0];
-                for j in 1..tab.stages {
-                    acc += k[j] * b[j];
-                }
-                y_new = PlantState {
-                    x: state.x + acc * try_dt,
-                };
-                y_new.normalize();
-                ym_new = memory;
-                yd_new = act;
-                let tally = lin.tally_weights();
-                for j in 0..tab.stages {
-                    ym_new.add_scaled(b[j] * try_dt, &km[j]);
-                    yd_new.add_split(b[j] * try_dt, tally[j] * try_dt, &kd[j]);
-                }
+                y_new = y0.solution(&k[..tab.stages], lin.weights(), lin.tally_weights(), try_dt);
                 trial_ctl_end = trial_ctl;
             }
             steps += 1.0;
@@ -357,56 +302,17 @@ impl Simulation {
             let norm = if failed.is_some() {
                 f64::INFINITY
             } else {
-                let mut err = k[0] * tab.e[0];
-                for j in 1..tab.stages {
-                    if tab.e[j] != 0.0 {
-                        err += k[j] * tab.e[j];
-                    }
-                }
-                // the memory's estimate too (none for a law without memory), counted by the
-                // change of the plant's rates its error makes over the step (the memory is an
-                // acceleration: module crate::control); a NaN of either estimate stays NaN
-                let mut err_m = memory.zero();
-                for j in 0..tab.stages {
-                    if tab.e[j] != 0.0 {
-                        err_m.add_scaled(tab.e[j], &km[j]);
-                    }
-                }
-                let (e, e_m) = (err.amax(), err_m.amax() * try_dt);
-                let e = if e_m > e || e_m.is_nan() { e_m } else { e };
-                // the actuators' estimate, in the plant's units (m, m/s)
-                let mut err_d = A::zero();
-                for j in 0..tab.stages {
-                    if tab.e[j] != 0.0 {
-                        err_d.add_scaled(tab.e[j], &kd[j]);
-                    }
-                }
-                let e_d = err_d.amax(self);
-                (if e_d > e || e_d.is_nan() { e_d } else { e }) * try_dt / tol
+                let radius = self.params.winch.drum_radius;
+                LoopRate::error_amax(&k[..tab.stages], &tab.e[..tab.stages], try_dt, radius)
+                    * try_dt
+                    / tol
             };
             // below the floor only to resolve a kink (solver::KINK_STEP)
             let kink = patterns.0 != patterns.1 && s >= kinks_from;
             let floor = if kink { kink_floor } else { h_floor };
             let at_floor = try_dt <= floor * (1.0 + 1e-12);
             if norm <= 1.0 || (at_floor && norm.is_finite()) {
-                if !y_new.is_finite() {
-                    return Err(StepError::NonFiniteState {
-                        time: t_new,
-                        what: "platform state",
-                    });
-                }
-                if !ym_new.is_finite() {
-                    return Err(StepError::NonFiniteState {
-                        time: t_new,
-                        what: "control law memory",
-                    });
-                }
-                if !yd_new.is_finite() {
-                    return Err(StepError::NonFiniteState {
-                        time: t_new,
-                        what: "winch drives",
-                    });
-                }
+                y_new.check_finite(t_new)?;
                 if norm > 1.0 {
                     report.floor_steps += 1;
                 }
@@ -431,12 +337,10 @@ impl Simulation {
                     grown
                 }
                 .max(h_floor);
-                state = y_new;
-                memory = ym_new;
-                act = yd_new;
+                y0 = y_new;
                 ctl = trial_ctl;
                 ctl_end = trial_ctl_end;
-                first = L::FSAL.then_some((k[last], km[last], kd[last]));
+                first = L::FSAL.then_some(k[last]);
                 first_pattern = end_pattern;
                 debug_assert!(end_ready, "the last stage is at the step's end");
                 cur_basis = 1 - cur_basis;
@@ -457,20 +361,21 @@ impl Simulation {
         }
         let (t_end, t_end_lo) = two_sum(t_start, self.time_lo + h);
         debug_assert_eq!(time_at(h), t_end);
-        let ctl_out;
         let start = &frames[cur];
+        // the controller's part of the end state: the warm start the outputs' evaluation
+        // started from
         let (cmd, rate, relative) = match bases[cur_basis].take() {
             Some((cmd, rate, relative)) if period == 0.0 => {
-                ctl_out = ctl_end;
+                y0.controller = ctl_end;
                 check_finite(&relative.0, &cmd, t_end)?;
                 (cmd, rate, relative)
             }
             _ => {
-                ctl_out = ctl;
-                let band = act.band(self);
+                y0.controller = ctl;
+                let band = y0.actuators.band(self);
                 self.output_basis(
-                    &state,
-                    &memory,
+                    &y0.plant,
+                    &y0.memory,
                     t_end,
                     &held,
                     &start.0,
@@ -483,15 +388,12 @@ impl Simulation {
         // nothing fails from here on
         self.step_hint = dt;
         let end = StepEnd {
-            state,
-            actuators: act,
+            state: y0,
             time: (t_end, t_end_lo),
             next_sample,
             held,
-            memory,
             rate,
             ctl,
-            ctl_out,
             cmd: &cmd,
             relative: &relative,
             frame: start,

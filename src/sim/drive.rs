@@ -15,8 +15,8 @@ pub(super) trait Actuators: Copy {
     /// ([`super::solver::step_factor_pi`]): the drives' stiff modes hold the step at the
     /// stability limit, where the plain controller is rejected about every third step.
     const PI_STEP_CONTROL: bool;
-    /// The state of `sim` (its drives, or nothing).
-    fn of(sim: &Simulation) -> Self;
+    /// The integrators' view of the stored drives (the drives, or nothing).
+    fn of(stored: &Drives) -> Self;
     /// The plant's derivative at `y` with the law's clipped command `cmd`, and this state's
     /// rate.
     fn derivative(
@@ -36,12 +36,13 @@ pub(super) trait Actuators: Copy {
     fn add_scaled(&mut self, a: f64, r: &Self);
     /// self += a r on the dynamic words and t r on the tallies ([`Drives::add_split`]).
     fn add_split(&mut self, a: f64, t: f64, r: &Self);
-    /// The largest component of an error estimate, in the plant's units (m, m/s).
-    fn amax(&self, sim: &Simulation) -> f64;
+    /// The largest component of an error estimate, in the plant's units (m, m/s), with drums
+    /// of radius `radius`.
+    fn amax(&self, radius: f64) -> f64;
     /// Whether it is finite.
     fn is_finite(&self) -> bool;
-    /// Stores it as the state of `sim`.
-    fn store(self, sim: &mut Simulation);
+    /// Stores it in the stored drives (nothing for ideal winches).
+    fn store(self, stored: &mut Drives);
 }
 
 /// Ideal winches: the plant applies the clipped command itself.
@@ -51,7 +52,7 @@ pub(super) struct Ideal;
 impl Actuators for Ideal {
     const PI_STEP_CONTROL: bool = false;
     #[inline(always)]
-    fn of(_: &Simulation) -> Self {
+    fn of(_: &Drives) -> Self {
         Ideal
     }
     #[inline(always)]
@@ -77,7 +78,7 @@ impl Actuators for Ideal {
     #[inline(always)]
     fn add_split(&mut self, _: f64, _: f64, _: &Self) {}
     #[inline(always)]
-    fn amax(&self, _: &Simulation) -> f64 {
+    fn amax(&self, _: f64) -> f64 {
         0.0
     }
     #[inline(always)]
@@ -85,13 +86,13 @@ impl Actuators for Ideal {
         true
     }
     #[inline(always)]
-    fn store(self, _: &mut Simulation) {}
+    fn store(self, _: &mut Drives) {}
 }
 
 impl Actuators for Drives {
     const PI_STEP_CONTROL: bool = true;
-    fn of(sim: &Simulation) -> Self {
-        sim.drives
+    fn of(stored: &Drives) -> Self {
+        *stored
     }
     fn derivative(
         &self,
@@ -125,14 +126,14 @@ impl Actuators for Drives {
     fn add_split(&mut self, a: f64, t: f64, r: &Self) {
         Drives::add_split(self, a, t, r);
     }
-    fn amax(&self, sim: &Simulation) -> f64 {
-        Drives::amax(self, sim.params.winch.drum_radius)
+    fn amax(&self, radius: f64) -> f64 {
+        Drives::amax(self, radius)
     }
     fn is_finite(&self) -> bool {
         Drives::is_finite(self)
     }
-    fn store(self, sim: &mut Simulation) {
-        sim.drives = self;
+    fn store(self, stored: &mut Drives) {
+        *stored = self;
     }
 }
 

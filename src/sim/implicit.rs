@@ -13,17 +13,16 @@
 //! explicitly by the same formula, and any W keeps the method's order.
 
 use super::solver::{RosenbrockW, ROS34PW2};
-use super::Simulation;
+use super::{LoopRate, Simulation};
 use crate::plant::kinematics::Matrix12;
 use crate::plant::kinematics::CABLES;
 use crate::plant::winch::Drives;
-use crate::plant::{PlantState, StateVector};
+use crate::plant::PlantState;
+#[cfg(test)]
+use crate::plant::StateVector;
+use crate::plant::VELOCITIES as VELOCITY;
 use crate::rotator::RotatorFrame;
 use nalgebra::{SMatrix, SVector, LU, U12};
-
-/// The velocity entries of the plant's state vector: per body v (3) and w (3), after p (3)
-/// and before and after q (4).
-const VELOCITY: [usize; 12] = [3, 4, 5, 10, 11, 12, 16, 17, 18, 23, 24, 25];
 
 /// How the loop turns a stage's derivatives (the plant's, the actuators' `A`) into its
 /// increment rates.
@@ -36,9 +35,9 @@ pub(super) trait StageSolve<A>: Sized {
     const FSAL: bool;
     /// Sets the step size of the stages to come.
     fn prepare(&mut self, dt: f64);
-    /// Turns stage `i`'s derivatives `d`, `dd` into the stage's increment rates, given the
-    /// earlier stages' `k`, `kd` (explicit: unchanged).
-    fn stage(&self, i: usize, d: &mut StateVector, dd: &mut A, k: &[StateVector], kd: &[A]);
+    /// Turns stage `i`'s rates `d` into the stage's increment rates, given the earlier stages'
+    /// `k` (explicit: unchanged).
+    fn stage(&self, i: usize, d: &mut LoopRate<A>, k: &[LoopRate<A>]);
     /// The solution's weights (only read when not [`Self::FSAL`]).
     fn weights(&self) -> &[f64];
     /// The weights of the tallies, a rule of positive weights (only read when not
@@ -58,7 +57,7 @@ impl<A> StageSolve<A> for Explicit {
     #[inline(always)]
     fn prepare(&mut self, _: f64) {}
     #[inline(always)]
-    fn stage(&self, _: usize, _: &mut StateVector, _: &mut A, _: &[StateVector], _: &[A]) {}
+    fn stage(&self, _: usize, _: &mut LoopRate<A>, _: &[LoopRate<A>]) {}
     #[inline(always)]
     fn weights(&self) -> &[f64] {
         &[]
@@ -191,21 +190,16 @@ impl StageSolve<Drives> for VelocityW {
 
     /// Solves (I - h W) x = f + dt W sum_j gamma_ij k_j for the velocities' and drums' part
     /// of stage `i`.
-    fn stage(
-        &self,
-        i: usize,
-        d: &mut StateVector,
-        dd: &mut Drives,
-        k: &[StateVector],
-        kd: &[Drives],
-    ) {
+    fn stage(&self, i: usize, rates: &mut LoopRate<Drives>, k: &[LoopRate<Drives>]) {
         let Some(lu) = self.lu.as_ref() else {
             return;
         };
+        let (d, dd) = (&mut rates.plant, &mut rates.actuators);
         let gamma = &self.method.gamma[i];
         let mut g1 = SVector::<f64, 12>::zeros();
         let mut g2 = [0.0; CABLES];
-        for (j, (kj, kdj)) in k.iter().zip(kd).enumerate() {
+        for (j, kj) in k.iter().enumerate() {
+            let (kj, kdj) = (&kj.plant, &kj.actuators);
             if gamma[j] != 0.0 {
                 for (r, &v) in VELOCITY.iter().enumerate() {
                     g1[r] += gamma[j] * kj[v];
@@ -316,11 +310,11 @@ mod tests {
             let s = Scenario::load(preset).unwrap();
             let sim =
                 Simulation::new(s.params, 0.0, &RotatorMotion::at_rest(), &s.targets).unwrap();
-            let mut y = sim.state;
+            let mut y = sim.state.plant;
             for (n, &v) in VELOCITY.iter().enumerate() {
                 y.x[v] += 0.05 * (n as f64 - 5.5) / 5.5;
             }
-            let mut d = sim.drives;
+            let mut d = sim.state.actuators;
             for i in 0..CABLES {
                 d.speed[i] += 0.1 * (i as f64 - 5.5) / 5.5;
             }
@@ -343,7 +337,12 @@ mod tests {
             // h W)^-1 f) at a step of 2 ms
             let mut lin = VelocityW::at(&super::super::solver::ROS34PW2, &sim, &y, &d, &frame);
             lin.prepare(0.002);
-            let (mut f, mut fd_) = (StateVector::zeros(), Drives::zeros());
+            let mut rates = LoopRate {
+                plant: StateVector::zeros(),
+                memory: sim.state.memory,
+                actuators: Drives::zeros(),
+            };
+            let (f, fd_) = (&mut rates.plant, &mut rates.actuators);
             let mut rhs = VectorN::zeros();
             for (n, &v) in VELOCITY.iter().enumerate() {
                 f[v] = (n as f64 - 3.3).sin();
@@ -353,7 +352,8 @@ mod tests {
                 fd_.speed[c] = (c as f64 * 0.7).cos();
                 rhs[12 + c] = fd_.speed[c];
             }
-            lin.stage(0, &mut f, &mut fd_, &[], &[]);
+            lin.stage(0, &mut rates, &[]);
+            let (f, fd_) = (&rates.plant, &rates.actuators);
             let h = 0.002 * lin.method.gamma_diag;
             let x = (MatrixN::identity() - w * h).lu().solve(&rhs).unwrap();
             for n in 0..N {

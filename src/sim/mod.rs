@@ -40,7 +40,7 @@ use crate::plant::kinematics::{Configuration, KinematicsError, Vector12, CABLES}
 use crate::plant::winch::{
     unstretched_length, CableModel, DriveSet, Drives, WinchModel, DERIVED_WORDS,
 };
-use crate::plant::{CableLoads, Plant, PlantState, RelativeState, StateVector};
+use crate::plant::{CableLoads, Plant, PlantState, RelativeState};
 use crate::rotator::{RotatorFrame, RotatorMotion, RotatorTrajectory};
 use implicit::{Explicit, VelocityW};
 use nalgebra::{Matrix3, Vector3};
@@ -50,6 +50,7 @@ use thiserror::Error;
 mod adaptive;
 mod drive;
 mod implicit;
+mod loop_state;
 mod outputs;
 mod rk4;
 pub mod solver;
@@ -57,6 +58,8 @@ pub mod table;
 pub use crate::control::Targets;
 pub use drive::DriveOutputs;
 use drive::{Actuators, Ideal};
+use loop_state::LoopRate;
+pub use loop_state::LoopState;
 use outputs::blank_outputs;
 pub use outputs::Outputs;
 
@@ -230,7 +233,11 @@ pub struct Simulation {
     params: Params,
     plant: Plant,
     controller: Controller,
-    state: PlantState,
+    /// The closed loop's state at `time`: the platforms, the law's memory (integrated with the
+    /// plant under continuous control, moved at each sample when sampled), the drives (zeros
+    /// without drives) and the controller's warm start the outputs' evaluation started from
+    /// (what a snapshot keeps, so that a restore repeats that evaluation bit for bit).
+    state: LoopState,
     time: f64,
     /// Rounding error of `time` (compensated summation), so that many short steps and one long
     /// step reach the same time to the last bit.
@@ -239,17 +246,12 @@ pub struct Simulation {
     next_sample: u64,
     /// The held command when sampled.
     held: Option<Command>,
-    /// The control law's memory at `time` (module [`crate::control`]: integrated with the
-    /// plant under continuous control, moved at each sample when sampled).
-    memory: LawMemory,
     /// The memory's rate at the outputs' evaluation under continuous control (reused with the
     /// command behind the outputs as the next call's first stage); zero when sampled.
     last_rate: LawMemory,
-    /// The controller's state after the outputs' evaluation (the warm start of the next).
+    /// The controller's state after the outputs' evaluation (the warm start of the next; a
+    /// function of `state`, recomputed by a restore).
     ctl: ControllerState,
-    /// The controller's state the outputs' evaluation started from (what a snapshot keeps, so
-    /// that a restore repeats that evaluation bit for bit).
-    ctl_out: ControllerState,
     /// The command behind the outputs.
     last: Command,
     outputs: Outputs,
@@ -263,8 +265,6 @@ pub struct Simulation {
     /// The tension band the command is clipped to (and flagged slack or saturated outside):
     /// [`cable.tension_min`, `cable.tension_max`], with drives at most `winch.torque_max` / r.
     limits: (f64, f64),
-    /// The drives' state at `time` (zeros without drives).
-    drives: Drives,
 }
 
 /// Snapshot of everything that evolves, for FMU state save and restore.
@@ -274,21 +274,16 @@ pub struct SimulationSnapshot {
     pub time: f64,
     /// Rounding error of `time`.
     pub time_lo: f64,
-    /// Plant state vector.
-    pub state: StateVector,
+    /// The closed loop's state: the platforms, the law's memory, the drives (zeros without
+    /// drives, `winch.model` = 0) and the controller's warm start the outputs' evaluation
+    /// started from.
+    pub state: LoopState,
     /// Next controller sample index.
     pub next_sample: u64,
     /// Held command when sampled.
     pub held: Option<Command>,
-    /// The control law's memory.
-    pub memory: LawMemory,
-    /// The controller's state (the feasible allocation's warm start) the outputs' evaluation
-    /// started from.
-    pub controller: ControllerState,
     /// The step an error-controlled method tries next (s); 0 before the first step.
     pub step_hint: f64,
-    /// The winch drives' state (zeros without drives, `winch.model` = 0).
-    pub drives: Drives,
     /// What the drives' start derived from the inputs then (their gains, damping and band,
     /// [`DriveSet::derived`]); None without drives.
     pub drive_derived: Option<[f64; DERIVED_WORDS]>,
@@ -322,7 +317,7 @@ impl Simulation {
             ControllerError::Allocation(a) => ParamError::Allocation(a.to_string()),
         })?;
         let frame = RotatorFrame::new(rotator);
-        let state = PlantState::at_rest_relative(&params.initial, &frame);
+        let plant = PlantState::at_rest_relative(&params.initial, &frame);
         // replaced by the outputs' below
         let configuration = Configuration::from_coordinates(&params.initial);
         let memory = controller.law.initial_memory();
@@ -330,21 +325,23 @@ impl Simulation {
             plant: params.plant(),
             params,
             controller,
-            state,
+            state: LoopState {
+                plant,
+                memory,
+                actuators: Drives::zeros(),
+                controller: ControllerState::default(),
+            },
             time: t0,
             time_lo: 0.0,
             next_sample: 0,
             held: None,
-            memory,
             last_rate: memory.zero(),
             ctl: ControllerState::default(),
-            ctl_out: ControllerState::default(),
             last: blank_command(),
             outputs: blank_outputs(t0),
             configuration,
             step_hint: 0.0,
             drive_set: None,
-            drives: Drives::zeros(),
             limits: (params.cable.tension_min, controller_max),
         };
         if sim.params.control.period > 0.0 {
@@ -354,7 +351,14 @@ impl Simulation {
         let mut ctl = sim.ctl;
         let (cmd, rate, relative) = sim
             .output_basis(
-                &sim.state, &memory, t0, &None, &frame, &target, None, &mut ctl,
+                &sim.state.plant,
+                &memory,
+                t0,
+                &None,
+                &frame,
+                &target,
+                None,
+                &mut ctl,
             )
             .map_err(|e| ParamError::InitialState(e.to_string()))?;
         if sim.params.winch.model == WinchModel::Drive {
@@ -385,6 +389,11 @@ impl Simulation {
 
     /// The plant's state.
     pub fn state(&self) -> &PlantState {
+        &self.state.plant
+    }
+
+    /// The closed loop's state (module [`loop_state`]).
+    pub fn loop_state(&self) -> &LoopState {
         &self.state
     }
 
@@ -398,13 +407,10 @@ impl Simulation {
         SimulationSnapshot {
             time: self.time,
             time_lo: self.time_lo,
-            state: self.state.x,
+            state: self.state,
             next_sample: self.next_sample,
             held: self.held,
-            memory: self.memory,
-            controller: self.ctl_out,
             step_hint: self.step_hint,
-            drives: self.drives,
             drive_derived: self.drive_set.map(|d| d.derived()),
         }
     }
@@ -417,31 +423,31 @@ impl Simulation {
         rotator: &R,
         targets: &Targets,
     ) -> Result<(), StepError> {
-        if snap.memory.id() != self.controller.law.id() {
+        if snap.state.memory.id() != self.controller.law.id() {
             return Err(StepError::ForeignLawMemory {
                 expected: self.controller.law.id().name(),
-                found: snap.memory.id().name(),
+                found: snap.state.memory.id().name(),
             });
         }
         let mut next = self.clone();
         next.time = snap.time;
         next.time_lo = snap.time_lo;
-        next.state = PlantState { x: snap.state };
+        next.state = snap.state;
         next.next_sample = snap.next_sample;
         next.held = snap.held;
-        next.memory = snap.memory;
         next.step_hint = snap.step_hint;
-        next.drives = snap.drives;
         if let (Some(set), Some(w)) = (next.drive_set, snap.drive_derived) {
             next.drive_set = Some(set.with_derived(&w));
         }
         let frame = RotatorFrame::new(&rotator.at(snap.time));
         let target = targets.at(snap.time);
-        let mut ctl = snap.controller;
-        let band = next.drive_set.and_then(|_| next.drives.band(&next));
+        let mut ctl = snap.state.controller;
+        let band = next
+            .drive_set
+            .and_then(|_| next.state.actuators.band(&next));
         let (cmd, rate, relative) = next.output_basis(
-            &next.state,
-            &snap.memory,
+            &next.state.plant,
+            &snap.state.memory,
             next.time,
             &next.held,
             &frame,
@@ -451,7 +457,6 @@ impl Simulation {
         )?;
         next.write_outputs(&cmd, &relative.0, &frame, &target, None);
         next.configuration = relative.1;
-        next.ctl_out = snap.controller;
         next.ctl = ctl;
         next.last = cmd;
         next.last_rate = rate;
@@ -628,15 +633,12 @@ impl Simulation {
     /// Commits a step that can no longer fail: its end state and time, the controller's and
     /// the sampler's state, and the outputs at `end`.
     fn commit<A: Actuators>(&mut self, end: StepEnd<'_, A>, report: &StepReport) {
-        self.state = end.state;
-        end.actuators.store(self);
+        end.state.store(&mut self.state);
         (self.time, self.time_lo) = end.time;
         self.next_sample = end.next_sample;
         self.held = end.held;
-        self.memory = end.memory;
         self.last_rate = end.rate;
         self.ctl = end.ctl;
-        self.ctl_out = end.ctl_out;
         self.last = *end.cmd;
         self.write_outputs(
             end.cmd,
@@ -657,12 +659,14 @@ impl Simulation {
         report: Option<&StepReport>,
     ) {
         let c = self.clip(&cmd.tension);
-        let mut loads: CableLoads = self.plant.cable_loads(&self.state, rotator, &c.applied);
+        let mut loads: CableLoads = self
+            .plant
+            .cable_loads(&self.state.plant, rotator, &c.applied);
         let carried = self.write_drive_outputs(&c.applied, &loads);
         if self.drive_set.is_some() {
-            loads = self.plant.cable_loads(&self.state, rotator, &carried);
+            loads = self.plant.cable_loads(&self.state.plant, rotator, &carried);
         }
-        let effector_ned = self.state.position(1);
+        let effector_ned = self.state.plant.position(1);
         let o = &mut self.outputs;
         o.time = self.time;
         o.tension = carried.into();
@@ -685,10 +689,10 @@ impl Simulation {
         o.rotator_force = loads.rotator_force;
         o.rotator_moment = loads.rotator_moment;
         o.error = rel.x - target.x;
-        o.signal = self
-            .controller
-            .law
-            .signal(&o.error, &(rel.x_dot - target.v), &self.memory);
+        o.signal =
+            self.controller
+                .law
+                .signal(&o.error, &(rel.x_dot - target.v), &self.state.memory);
         o.rotator = rotator.motion;
         o.target = *target;
         let a = &cmd.allocation;
@@ -743,9 +747,16 @@ impl Simulation {
         let hold = self.clip(&cmd.tension).applied;
         let loads = self
             .plant
-            .cable_loads(&self.state, frame, &Vector12::zeros());
-        self.drives = Drives::holding(&loads.length, &hold, p.wire.ea, r);
-        let set = DriveSet::new(p.wire, p.winch, &statics, &self.drives.payout, g, band);
+            .cable_loads(&self.state.plant, frame, &Vector12::zeros());
+        self.state.actuators = Drives::holding(&loads.length, &hold, p.wire.ea, r);
+        let set = DriveSet::new(
+            p.wire,
+            p.winch,
+            &statics,
+            &self.state.actuators.payout,
+            g,
+            band,
+        );
         self.drive_set = Some(set);
         Ok(())
     }
@@ -760,9 +771,10 @@ impl Simulation {
         let carried = match &self.drive_set {
             Some(set) => {
                 let r = set.radius();
-                let t = set.tensions(&self.drives, &loads.length, &loads.length_rate);
-                let (_, reading) = set.rates(&self.drives, applied, &t, &loads.length_rate);
-                let (d, o) = (&self.drives, &mut self.outputs.drive);
+                let d = &self.state.actuators;
+                let t = set.tensions(d, &loads.length, &loads.length_rate);
+                let (_, reading) = set.rates(d, applied, &t, &loads.length_rate);
+                let o = &mut self.outputs.drive;
                 for i in 0..CABLES {
                     o.payout[i] = d.payout[i];
                     o.stretch[i] = loads.length[i] - d.payout[i];
@@ -803,20 +815,17 @@ impl Simulation {
 
 /// A step's end, as [`Simulation::commit`] takes it.
 struct StepEnd<'a, A> {
-    state: PlantState,
-    /// The actuators' state at the end.
-    actuators: A,
+    /// The loop's state at the end, its controller's part the warm start the outputs'
+    /// evaluation started from.
+    state: LoopState<A>,
     /// The end time as a compensated sum (high, low).
     time: (f64, f64),
     next_sample: u64,
     held: Option<Command>,
-    /// The law's memory at the end, and its rate in the outputs' evaluation.
-    memory: LawMemory,
+    /// The law memory's rate in the outputs' evaluation.
     rate: LawMemory,
     /// The controller's state after the step's evaluations.
     ctl: ControllerState,
-    /// The controller's state the outputs' evaluation started from.
-    ctl_out: ControllerState,
     /// The command the outputs show, and the relative coordinates there.
     cmd: &'a Command,
     relative: &'a (RelativeState, Configuration),

@@ -5,14 +5,17 @@
 use super::codec::{read_outputs, write_outputs};
 use super::table::Slot;
 use super::CableRobot;
-use crate::control::{Command, ControllerState, LawMemory};
+use crate::control::Command;
 use crate::fmi::model::ModelError;
 use crate::fmi::state::{Reader, StateError, Writer};
 use crate::fmi::variables::{Causality, Value};
-use crate::plant::winch::{Drives, DERIVED_WORDS, DRIVE_WORDS};
+use crate::plant::winch::DERIVED_WORDS;
 use crate::rotator::estimator::HISTORY_CAPACITY;
-use crate::sim::{SimulationSnapshot, Targets};
+use crate::sim::{LoopState, SimulationSnapshot, Targets};
 use std::sync::Arc;
+
+/// The longest closed-loop state record a blob may announce (words): far above any law's.
+const LOOP_STATE_MAX_WORDS: usize = 4096;
 
 impl CableRobot {
     /// The FMU state's payload: parameters, inputs, the simulation and its outputs.
@@ -36,9 +39,13 @@ impl CableRobot {
                 let s = sim.snapshot();
                 w.f64(s.time);
                 w.f64(s.time_lo);
-                w.f64s(s.state.as_slice());
+                // the closed loop's state, one record (crate::sim::LoopState::write_words: the
+                // plant, the law's memory, the drives, the controller)
+                let mut words = Vec::with_capacity(LoopState::words(s.state.memory.id()));
+                s.state.write_words(&mut words);
+                w.u32(words.len() as u32);
+                w.f64s(&words);
                 w.u64(s.next_sample);
-                w.f64s(&s.controller.encode());
                 match s.held {
                     Some(h) => {
                         w.bool(true);
@@ -47,14 +54,7 @@ impl CableRobot {
                     None => w.bool(false),
                 }
                 w.f64(s.step_hint);
-                // the control law's memory: its word count, then its words (the law is
-                // `control.law` among the parameters above)
-                let memory = s.memory.encode();
-                w.u32(memory.len() as u32);
-                w.f64s(&memory);
-                // the winch drives' state (all zero without drives, winch.model = 0), and what
-                // their start derived from the inputs then
-                w.f64s(&s.drives.words());
+                // what the drives' start derived from the inputs then
                 match &s.drive_derived {
                     Some(d) => {
                         w.bool(true);
@@ -112,31 +112,36 @@ impl CableRobot {
         let snap = if r.bool()? {
             let time = r.f64()?;
             let time_lo = r.f64()?;
-            let state: [f64; crate::plant::STATE_LEN] = r.f64s()?;
-            let next_sample = r.u64()?;
             let invalid = |e: String| ModelError::from(StateError::Invalid(e));
-            let controller = ControllerState::decode(&r.f64s()?).map_err(invalid)?;
+            let law = next.params.control.law;
+            // the record's length is read before its parts are checked: a state of another law
+            // is refused by its memory's word count (LoopState::read_words)
+            let words = r.u32()? as usize;
+            if words > LOOP_STATE_MAX_WORDS {
+                return Err(invalid(format!(
+                    "closed-loop state of {words} words (at most {LOOP_STATE_MAX_WORDS})"
+                )));
+            }
+            let words = (0..words)
+                .map(|_| r.f64())
+                .collect::<Result<Vec<f64>, _>>()?;
+            let (state, rest) = LoopState::read_words(&words, law).map_err(invalid)?;
+            if !rest.is_empty() {
+                return Err(invalid(format!(
+                    "closed-loop state of {} words; control law {} ({}) keeps {}",
+                    words.len(),
+                    law.code(),
+                    law.name(),
+                    LoopState::words(law)
+                )));
+            }
+            let next_sample = r.u64()?;
             let held = if r.bool()? {
                 Some(Command::decode(&r.f64s()?).map_err(invalid)?)
             } else {
                 None
             };
             let step_hint = r.f64()?;
-            let law = next.params.control.law;
-            let words = r.u32()? as usize;
-            if words != law.memory_words() {
-                return Err(invalid(format!(
-                    "control law memory of {words} words; control law {} ({}) keeps {}",
-                    law.code(),
-                    law.name(),
-                    law.memory_words()
-                )));
-            }
-            let memory = (0..words)
-                .map(|_| r.f64())
-                .collect::<Result<Vec<f64>, _>>()?;
-            let memory = LawMemory::decode(law, &memory).map_err(invalid)?;
-            let drives = Drives::from_words(&r.f64s::<DRIVE_WORDS>()?);
             let drive_derived = if r.bool()? {
                 Some(r.f64s::<DERIVED_WORDS>()?)
             } else {
@@ -145,13 +150,10 @@ impl CableRobot {
             Some(SimulationSnapshot {
                 time,
                 time_lo,
-                state: state.into(),
+                state,
                 next_sample,
                 held,
-                memory,
-                controller,
                 step_hint,
-                drives,
                 drive_derived,
             })
         } else {
