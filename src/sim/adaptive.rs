@@ -109,16 +109,7 @@ impl Simulation {
         while s < h {
             let t = time_at(s);
             if period > 0.0 && t >= next_sample as f64 * period - 1e-9 * period {
-                let band = y0.actuators.band(self);
-                let (cmd, rate) = self.sample_command(
-                    &y0.plant,
-                    &y0.memory,
-                    &frames[cur],
-                    s == 0.0,
-                    t,
-                    band.as_ref(),
-                    &mut ctl,
-                )?;
+                let (cmd, rate) = self.sample_command(&y0, &frames[cur], s == 0.0, t, &mut ctl)?;
                 // the memory moves once per sample, after the sample's command
                 law.sample(&mut y0.memory, &rate, period);
                 held = Some(cmd);
@@ -181,10 +172,9 @@ impl Simulation {
                         let (cmd, rate) = self
                             .command(
                                 &relative.0,
-                                &y.memory,
                                 &relative.1,
-                                &frame.0,
-                                &frame.1,
+                                &y.memory,
+                                frame,
                                 band.as_ref(),
                                 ctl,
                             )
@@ -372,17 +362,7 @@ impl Simulation {
             }
             _ => {
                 y0.controller = ctl;
-                let band = y0.actuators.band(self);
-                self.output_basis(
-                    &y0.plant,
-                    &y0.memory,
-                    t_end,
-                    &held,
-                    &start.0,
-                    &start.1,
-                    band.as_ref(),
-                    &mut ctl,
-                )?
+                self.output_basis(&y0, t_end, &held, start, &mut ctl)?
             }
         };
         // nothing fails from here on

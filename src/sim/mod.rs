@@ -349,15 +349,13 @@ impl Simulation {
         }
         let target = targets.at(t0);
         let mut ctl = sim.ctl;
+        // the drives start from the first command: none is modelled before
         let (cmd, rate, relative) = sim
             .output_basis(
-                &sim.state.plant,
-                &memory,
+                &LoopState::<Ideal>::load(&sim.state),
                 t0,
                 &None,
-                &frame,
-                &target,
-                None,
+                &(frame, target),
                 &mut ctl,
             )
             .map_err(|e| ParamError::InitialState(e.to_string()))?;
@@ -442,19 +440,14 @@ impl Simulation {
         let frame = RotatorFrame::new(&rotator.at(snap.time));
         let target = targets.at(snap.time);
         let mut ctl = snap.state.controller;
-        let band = next
-            .drive_set
-            .and_then(|_| next.state.actuators.band(&next));
-        let (cmd, rate, relative) = next.output_basis(
-            &next.state.plant,
-            &snap.state.memory,
-            next.time,
-            &next.held,
-            &frame,
-            &target,
-            band.as_ref(),
-            &mut ctl,
-        )?;
+        let at = (frame, target);
+        let (cmd, rate, relative) = if next.drive_set.is_some() {
+            let y = LoopState::<Drives>::load(&next.state);
+            next.output_basis(&y, next.time, &next.held, &at, &mut ctl)?
+        } else {
+            let y = LoopState::<Ideal>::load(&next.state);
+            next.output_basis(&y, next.time, &next.held, &at, &mut ctl)?
+        };
         next.write_outputs(&cmd, &relative.0, &frame, &target, None);
         next.configuration = relative.1;
         next.ctl = ctl;
@@ -465,17 +458,16 @@ impl Simulation {
     }
 
     /// The control law at the relative coordinates `rel` (with their rotations `config`) and
-    /// the law's memory `memory`, the feasible allocation within the drives' reachable `band`
-    /// if any: the command and the memory's rate.
+    /// the law's memory `memory`, with the rotator and the targets of `frame`, the feasible
+    /// allocation within the drives' reachable `band` if any: the command and the memory's
+    /// rate.
     #[inline]
-    #[allow(clippy::too_many_arguments)]
     fn command(
         &self,
         rel: &RelativeState,
-        memory: &LawMemory,
         config: &Configuration,
-        rotator: &RotatorFrame,
-        target: &TargetSample,
+        memory: &LawMemory,
+        (rotator, target): &(RotatorFrame, TargetSample),
         band: Option<&Band>,
         ctl: &mut ControllerState,
     ) -> Result<(Command, LawMemory), KinematicsError> {
@@ -503,19 +495,16 @@ impl Simulation {
         Ok((cmd, rate))
     }
 
-    /// The command of a control sample at time `t`, taken at the step's `start` frame. The first
-    /// sample of a call (`at_call_start`) uses the relative coordinates the outputs were
-    /// computed with, when they belong to this rotator motion. With the command, the memory's
-    /// rate there, which [`crate::control::Law::sample`] takes.
-    #[allow(clippy::too_many_arguments)]
-    fn sample_command(
+    /// The command of a control sample at time `t` in the loop's state `y`, taken at the step's
+    /// `start` frame. The first sample of a call (`at_call_start`) uses the relative
+    /// coordinates the outputs were computed with, when they belong to this rotator motion.
+    /// With the command, the memory's rate there, which [`crate::control::Law::sample`] takes.
+    fn sample_command<A: Actuators>(
         &self,
-        state: &PlantState,
-        memory: &LawMemory,
+        y: &LoopState<A>,
         start: &(RotatorFrame, TargetSample),
         at_call_start: bool,
         t: f64,
-        band: Option<&Band>,
         ctl: &mut ControllerState,
     ) -> Result<(Command, LawMemory), StepError> {
         let (rel, config) = if at_call_start && self.outputs.rotator == start.0.motion {
@@ -528,32 +517,31 @@ impl Simulation {
                 self.configuration,
             )
         } else {
-            state.relative_with_configuration(&start.0)
+            y.plant.relative_with_configuration(&start.0)
         };
-        self.command(&rel, memory, &config, &start.0, &start.1, band, ctl)
+        let band = y.actuators.band(self);
+        self.command(&rel, &config, &y.memory, start, band.as_ref(), ctl)
             .map_err(|source| StepError::Geometry { time: t, source })
     }
 
     /// The tension command in force at a stage and the law memory's rate there: the already
-    /// known command with its rate, or a fresh evaluation at `state` with the memory `memory`.
+    /// known command with its rate, or a fresh evaluation in the loop's state `y`, within the
+    /// band its drives reach.
     #[inline]
-    #[allow(clippy::too_many_arguments)]
-    fn stage_tension(
+    fn stage_tension<A: Actuators>(
         &self,
         known: Option<(&Command, &LawMemory)>,
-        state: &PlantState,
-        memory: &LawMemory,
-        rotator: &RotatorFrame,
-        target: &TargetSample,
+        y: &LoopState<A>,
+        frame: &(RotatorFrame, TargetSample),
         t: f64,
-        band: Option<&Band>,
         ctl: &mut ControllerState,
     ) -> Result<(Clip, AllocationReport, LawMemory), StepError> {
         let (cmd, rate) = match known {
             Some((c, r)) => (*c, *r),
             None => {
-                let (rel, config) = state.relative_with_configuration(rotator);
-                self.command(&rel, memory, &config, rotator, target, band, ctl)
+                let (rel, config) = y.plant.relative_with_configuration(&frame.0);
+                let band = y.actuators.band(self);
+                self.command(&rel, &config, &y.memory, frame, band.as_ref(), ctl)
                     .map_err(|source| StepError::Geometry { time: t, source })?
             }
         };
@@ -596,20 +584,17 @@ impl Simulation {
         }
     }
 
-    /// The command in force at `state` (with the law's memory `memory`) and time `t`, the
-    /// memory's rate and the relative coordinates there: the fallible part of the outputs. The
-    /// command is the held sample when the controller is sampled (the rate is then zero: the
-    /// memory moves at the samples only), a fresh evaluation when it is continuous.
-    #[allow(clippy::too_many_arguments)]
-    fn output_basis(
+    /// The command in force in the loop's state `y` at time `t` with the rotator and the targets
+    /// of `frame`, the memory's rate and the relative coordinates there: the fallible part of
+    /// the outputs. The command is the held sample when the controller is sampled (the rate is
+    /// then zero: the memory moves at the samples only), a fresh evaluation within the band the
+    /// drives reach when it is continuous.
+    fn output_basis<A: Actuators>(
         &self,
-        state: &PlantState,
-        memory: &LawMemory,
+        y: &LoopState<A>,
         t: f64,
         held: &Option<Command>,
-        rotator: &RotatorFrame,
-        target: &TargetSample,
-        band: Option<&Band>,
+        frame: &(RotatorFrame, TargetSample),
         ctl: &mut ControllerState,
     ) -> Result<(Command, LawMemory, (RelativeState, Configuration)), StepError> {
         let sampled = if self.params.control.period > 0.0 {
@@ -617,12 +602,21 @@ impl Simulation {
         } else {
             None
         };
-        let relative = state.relative_with_configuration(rotator);
+        let relative = y.plant.relative_with_configuration(&frame.0);
         let (cmd, rate) = match sampled {
-            Some(c) => (c, memory.zero()),
-            None => self
-                .command(&relative.0, memory, &relative.1, rotator, target, band, ctl)
-                .map_err(|source| StepError::Geometry { time: t, source })?,
+            Some(c) => (c, y.memory.zero()),
+            None => {
+                let band = y.actuators.band(self);
+                self.command(
+                    &relative.0,
+                    &relative.1,
+                    &y.memory,
+                    frame,
+                    band.as_ref(),
+                    ctl,
+                )
+                .map_err(|source| StepError::Geometry { time: t, source })?
+            }
         };
         check_finite(&relative.0, &cmd, t)?;
         Ok((cmd, rate, relative))

@@ -58,16 +58,7 @@ impl Simulation {
             let [start, mid, end] = [&frames[b], &frames[1], &frames[e]];
             if period > 0.0 && t >= next_sample as f64 * period - 1e-9 * period {
                 // the first sample of a call is taken where the outputs were computed
-                let band = y.actuators.band(self);
-                let (cmd, rate) = self.sample_command(
-                    &y.plant,
-                    &y.memory,
-                    start,
-                    k == 0,
-                    t,
-                    band.as_ref(),
-                    &mut ctl,
-                )?;
+                let (cmd, rate) = self.sample_command(&y, start, k == 0, t, &mut ctl)?;
                 // the memory moves once per sample, after the sample's command
                 law.sample(&mut y.memory, &rate, period);
                 held = Some(cmd);
@@ -82,7 +73,7 @@ impl Simulation {
             // RK4 over the loop's state, with the rotator and the targets evaluated once per
             // distinct stage time; a stage gives every part's rate
             let stage = |s: &LoopState<A>,
-                         (frame, target): &(RotatorFrame, TargetSample),
+                         frame: &(RotatorFrame, TargetSample),
                          ts: f64,
                          known: Option<(&Command, &LawMemory)>,
                          report: &mut StepReport,
@@ -93,23 +84,13 @@ impl Simulation {
                     // the memory is held between samples
                     Some((c, a)) => (c, a, s.memory.zero()),
                     None => {
-                        let band = s.actuators.band(self);
-                        fresh = self.stage_tension(
-                            known,
-                            &s.plant,
-                            &s.memory,
-                            frame,
-                            target,
-                            ts,
-                            band.as_ref(),
-                            ctl,
-                        )?;
+                        fresh = self.stage_tension(known, s, frame, ts, ctl)?;
                         (&fresh.0, &fresh.1, fresh.2)
                     }
                 };
                 report.record(c);
                 report.record_allocation(a);
-                let (dx, dd) = s.actuators.derivative(self, &s.plant, frame, c);
+                let (dx, dd) = s.actuators.derivative(self, &s.plant, &frame.0, c);
                 Ok(LoopRate {
                     plant: dx,
                     memory: rate,
@@ -148,17 +129,7 @@ impl Simulation {
         };
         // the controller's state the outputs' evaluation starts from is the state's
         y.controller = ctl;
-        let band = y.actuators.band(self);
-        let (cmd, rate, relative) = self.output_basis(
-            &y.plant,
-            &y.memory,
-            t_end,
-            &held,
-            &frame.0,
-            &frame.1,
-            band.as_ref(),
-            &mut ctl,
-        )?;
+        let (cmd, rate, relative) = self.output_basis(&y, t_end, &held, frame, &mut ctl)?;
         // nothing fails from here on
         let end = StepEnd {
             state: y,
