@@ -172,3 +172,128 @@ fn the_counting_allocator_sees_an_allocation() {
         counting::allocations_during(|| std::hint::black_box(Vec::<f64>::with_capacity(8)));
     assert!(n >= 1 && v.capacity() >= 8, "{n} allocations counted");
 }
+
+// The C ABI's own value getters and setters, linked from this crate's library (the exports of
+// src/ffi), with the host's arrays as a C host passes them.
+mod c_abi {
+    use std::ffi::{c_char, c_int, c_void};
+    pub type Comp = *mut c_void;
+    #[repr(C)]
+    pub struct Callbacks {
+        pub logger: *const c_void,
+        pub allocate: *const c_void,
+        pub free: *const c_void,
+        pub step_finished: *const c_void,
+        pub env: *mut c_void,
+    }
+    unsafe extern "C" {
+        pub fn fmi2Instantiate(
+            name: *const c_char,
+            kind: c_int,
+            guid: *const c_char,
+            resources: *const c_char,
+            functions: *const Callbacks,
+            visible: c_int,
+            logging_on: c_int,
+        ) -> Comp;
+        pub fn fmi2FreeInstance(c: Comp);
+        pub fn fmi2SetupExperiment(c: Comp, td: c_int, t: f64, t0: f64, sd: c_int, s: f64)
+            -> c_int;
+        pub fn fmi2EnterInitializationMode(c: Comp) -> c_int;
+        pub fn fmi2ExitInitializationMode(c: Comp) -> c_int;
+        pub fn fmi2DoStep(c: Comp, t: f64, h: f64, no_prior: c_int) -> c_int;
+        pub fn fmi2GetReal(c: Comp, vr: *const u32, n: usize, v: *mut f64) -> c_int;
+        pub fn fmi2GetInteger(c: Comp, vr: *const u32, n: usize, v: *mut c_int) -> c_int;
+        pub fn fmi2GetBoolean(c: Comp, vr: *const u32, n: usize, v: *mut c_int) -> c_int;
+        pub fn fmi2SetReal(c: Comp, vr: *const u32, n: usize, v: *const f64) -> c_int;
+        pub fn fmi2SetInteger(c: Comp, vr: *const u32, n: usize, v: *const c_int) -> c_int;
+        pub fn fmi2SetBoolean(c: Comp, vr: *const u32, n: usize, v: *const c_int) -> c_int;
+    }
+}
+
+#[test]
+fn the_c_abis_getters_and_setters_allocate_nothing() {
+    use c_abi::*;
+    use cablerobot::fmi::model::Model;
+    use cablerobot::fmi::robot::CableRobot;
+    use std::ffi::c_int;
+    use std::ffi::CString;
+    let info = CableRobot::info();
+    let t = &info.table;
+    let vrs = |names: &[&str]| -> Vec<u32> { names.iter().map(|n| t.vr(n)).collect() };
+    let params_real = vrs(&["spreader.mass", "control.phi", "cable.tension_min"]);
+    let params_int = vrs(&["solver.method", "control.law"]);
+    let params_bool = vrs(&["log.enabled", "log.live"]);
+    let inputs = vrs(&["rotator.down", "rotator.v_down", "rotator.a_down"]);
+    let out_real = vrs(&["effector.z", "cable[4].tension", "control.error_norm"]);
+    let out_int = vrs(&["control.law", "solver.method", "control.allocation_count"]);
+    let out_bool = vrs(&["cable[1].slack", "control.allocation_active", "log.enabled"]);
+    let cb = Callbacks {
+        logger: std::ptr::null(),
+        allocate: std::ptr::null(),
+        free: std::ptr::null(),
+        step_finished: std::ptr::null(),
+        env: std::ptr::null_mut(),
+    };
+    let (name, guid) = (
+        CString::new("abi").unwrap(),
+        CString::new(info.guid.clone()).unwrap(),
+    );
+    // SAFETY: the arguments follow FMI 2.0's contract: NUL-terminated strings, callbacks
+    // without a logger, arrays of the lengths given, the instance freed once at the end.
+    unsafe {
+        let c = fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), std::ptr::null(), &cb, 0, 0);
+        assert!(!c.is_null());
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), 0);
+        assert_eq!(fmi2EnterInitializationMode(c), 0);
+        let (mut r, mut i, mut b) = ([0.0f64; 3], [0 as c_int; 3], [0 as c_int; 3]);
+        let mut calls = |c: Comp| {
+            assert_eq!(fmi2GetReal(c, params_real.as_ptr(), 3, r.as_mut_ptr()), 0);
+            assert_eq!(fmi2SetReal(c, params_real.as_ptr(), 3, r.as_ptr()), 0);
+            assert_eq!(fmi2GetInteger(c, params_int.as_ptr(), 2, i.as_mut_ptr()), 0);
+            assert_eq!(fmi2SetInteger(c, params_int.as_ptr(), 2, i.as_ptr()), 0);
+            assert_eq!(
+                fmi2GetBoolean(c, params_bool.as_ptr(), 2, b.as_mut_ptr()),
+                0
+            );
+            b[0] = 0; // the step log off
+            assert_eq!(fmi2SetBoolean(c, params_bool.as_ptr(), 2, b.as_ptr()), 0);
+        };
+        calls(c);
+        let (n, ()) = counting::allocations_during(|| {
+            for _ in 0..200 {
+                calls(c);
+            }
+        });
+        assert_eq!(
+            n, 0,
+            "allocations in 200 rounds of get and set in initialization mode"
+        );
+        assert_eq!(fmi2ExitInitializationMode(c), 0);
+        let (mut y, mut yi, mut yb) = ([0.0f64; 3], [0 as c_int; 3], [7 as c_int; 3]);
+        let motion = SinusoidalMotion::paper_heave();
+        let mut step = |k: usize| {
+            let m = motion.at(k as f64 * 0.01);
+            let u = [m.position[2], m.velocity[2], m.acceleration[2]];
+            assert_eq!(fmi2SetReal(c, inputs.as_ptr(), 3, u.as_ptr()), 0);
+            assert_eq!(fmi2DoStep(c, k as f64 * 0.01, 0.01, 1), 0);
+            assert_eq!(fmi2GetReal(c, out_real.as_ptr(), 3, y.as_mut_ptr()), 0);
+            assert_eq!(fmi2GetInteger(c, out_int.as_ptr(), 3, yi.as_mut_ptr()), 0);
+            assert_eq!(fmi2GetBoolean(c, out_bool.as_ptr(), 3, yb.as_mut_ptr()), 0);
+        };
+        step(0);
+        let (n, ()) = counting::allocations_during(|| {
+            for k in 1..200 {
+                step(k);
+            }
+        });
+        assert_eq!(
+            n, 0,
+            "allocations in 200 steps with the getters of three types"
+        );
+        // the getters wrote the host's arrays: a Boolean is 0 or 1, the step log is off
+        assert!(yb.iter().all(|&x| x == 0 || x == 1) && yb[2] == 0, "{yb:?}");
+        assert!(y[0] > 0.0 && yi[0] == 0, "{y:?} {yi:?}");
+        fmi2FreeInstance(c);
+    }
+}

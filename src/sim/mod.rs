@@ -390,7 +390,8 @@ impl Simulation {
         &self.state.plant
     }
 
-    /// The closed loop's state (module [`loop_state`]).
+    /// The closed loop's state ([`LoopState`]: the platforms, the law's memory, the drives, the
+    /// controller).
     pub fn loop_state(&self) -> &LoopState {
         &self.state
     }

@@ -182,15 +182,20 @@ impl Instance {
         )
     }
 
-    /// fmi2SetBoolean (any non-zero fmi2Boolean is true).
-    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Status {
+    /// fmi2SetBoolean: a value other than `I::default()` (false, or 0 for a C fmi2Boolean) is
+    /// true, so that the C ABI passes the host's array as it is.
+    pub fn set_boolean<I: Copy + Default + PartialEq>(
+        &mut self,
+        vrs: &[u32],
+        values: &[I],
+    ) -> Status {
         self.setter(
             "fmi2SetBoolean",
             VarType::Boolean,
             vrs,
             values,
             |_| None,
-            |m, vr, x| m.set_boolean(vr, x),
+            |m, vr, x| m.set_boolean(vr, x != I::default()),
         )
     }
 
@@ -211,12 +216,14 @@ impl Instance {
         )
     }
 
-    fn getter<T>(
+    /// The values of `vrs` into `out`, each converted from the model's type `T` (the C ABI's
+    /// fmi2Boolean is an int: `i32::from(bool)`), with no buffer of their own.
+    fn getter<T, O: From<T>>(
         &mut self,
         func: &str,
         ty: VarType,
         vrs: &[u32],
-        out: &mut [T],
+        out: &mut [O],
         get: impl Fn(&mut dyn Model, u32) -> Result<T, ModelError>,
     ) -> Status {
         if let Err(s) = self.check_phase(func, GETTERS) {
@@ -229,7 +236,7 @@ impl Instance {
         }
         for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
             match get(self.model.as_mut(), vr) {
-                Ok(x) => *o = x,
+                Ok(x) => *o = O::from(x),
                 Err(e) => return self.model_result(func, Err(e)),
             }
         }
@@ -261,8 +268,8 @@ impl Instance {
         })
     }
 
-    /// fmi2GetBoolean.
-    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Status {
+    /// fmi2GetBoolean, into booleans or into the C ABI's ints (1 for true).
+    pub fn get_boolean<O: From<bool>>(&mut self, vrs: &[u32], out: &mut [O]) -> Status {
         self.getter("fmi2GetBoolean", VarType::Boolean, vrs, out, |m, vr| {
             m.get_boolean(vr)
         })

@@ -5,13 +5,34 @@
 //! out-pointer or a misaligned pointer is an `fmi2Error` with a logger message, never a
 //! dereference), turn them into slices and strings, call the safe [`Instance`] method inside
 //! `catch_unwind` (a panic becomes `fmi2Fatal` and poisons the instance) and return its status.
-//! An `fmi2Component` is a `Box<Instance>` handed out as a raw pointer by `fmi2Instantiate` and
-//! taken back by `fmi2FreeInstance`; an `fmi2FMUstate` is a `Box<SavedState>`.
+//! The value getters and setters of Real, Integer and Boolean are one macro each
+//! ([`getter!`], [`setter!`]): the glue reads and writes the host's arrays in place, so that
+//! no call allocates.
 //!
-//! No global mutable state: many instances can run on different threads at once (each
-//! instance is used by one thread at a time, as FMI requires).
+//! # Safety: the contract every export relies on
+//! - An `fmi2Component` (`c`) is NULL or a `Box<Instance>` handed out as a raw pointer by
+//!   [`fmi2Instantiate`] and not yet taken back by [`fmi2FreeInstance`], called by one thread
+//!   at a time (as FMI requires). A NULL or misaligned one is refused; a dangling one cannot be
+//!   detected.
+//! - An `fmi2FMUstate` is NULL or a `Box<SavedState>` of this library's
+//!   (`fmi2GetFMUstate`, `fmi2DeSerializeFMUstate`) not yet freed.
+//! - An array argument with a length `n` points to `n` valid elements, or is NULL only when n
+//!   is 0; strings are NUL-terminated. The functions check what can be checked (NULL,
+//!   alignment, lengths that overflow) and refuse it by name.
+//!
+//! # Global state
+//! Instances share nothing mutable, so many can run on different threads at once. The
+//! library's own global state is in [`lifetime`] (the instance count that guards the unload
+//! and the pinning's `Once`), the variable tables behind `crate::fmi::unload`'s cells (set once
+//! per table, emptied by the unload) with their registry, and the live view's pin hook
+//! (`crate::log::live`'s `PIN_HOOK`, set here; `crate::fmi::unload`'s `FILLED`, the cells to
+//! empty).
 
-#![allow(non_snake_case, clippy::missing_safety_doc)]
+#![allow(non_snake_case)]
+
+mod lifetime;
+
+use lifetime::{instance_freed, pin_library, LiveGuard};
 
 use crate::fmi::instance::{HostLogger, Instance, SavedState, Status};
 use crate::fmi::model::Category;
@@ -144,16 +165,30 @@ fn null_arg(inst: &mut Instance, func: &str, what: &str) -> Status {
     inst.refuse_call(func, &format!("{what} is NULL"))
 }
 
+/// `fmi2GetTypesPlatform` (FMI 2.0 Co-Simulation).
+///
+/// # Safety
+/// The module's contract.
 #[no_mangle]
 pub extern "C" fn fmi2GetTypesPlatform() -> Str {
     c"default".as_ptr()
 }
 
+/// `fmi2GetVersion` (FMI 2.0 Co-Simulation).
+///
+/// # Safety
+/// The module's contract.
 #[no_mangle]
 pub extern "C" fn fmi2GetVersion() -> Str {
     c"2.0".as_ptr()
 }
 
+/// `fmi2Instantiate` (FMI 2.0 Co-Simulation).
+///
+/// # Safety
+/// The module's contract; `instance_name`, `guid`, `resource_location`, `functions` are NULL or
+/// valid for the lengths given (an array of `n` elements, a NUL-terminated string, one of this
+/// library's states), and a NULL array with n > 0 is refused.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Instantiate(
     instance_name: Str,
@@ -231,6 +266,11 @@ pub unsafe extern "C" fn fmi2Instantiate(
     r.unwrap_or(std::ptr::null_mut())
 }
 
+/// `fmi2FreeInstance` (FMI 2.0 Co-Simulation).
+///
+/// # Safety
+/// `c` follows the module's contract (NULL, or an instance of this library not yet freed, one
+/// thread at a time).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: Component) {
     if c.is_null() || !(c as *const Instance).is_aligned() {
@@ -244,6 +284,13 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: Component) {
     instance_freed();
 }
 
+/// `fmi2SetDebugLogging` (FMI 2.0 Co-Simulation).
+///
+/// # Safety
+/// `c` follows the module's contract (NULL, or an instance of this library not yet freed, one
+/// thread at a time); `categories` is NULL or valid for the lengths given (an array of `n`
+/// elements, a NUL-terminated string, one of this library's states), and a NULL array with n >
+/// 0 is refused.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetDebugLogging(
     c: Component,
@@ -271,8 +318,13 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     })
 }
 
+/// `fmi2SetupExperiment` (FMI 2.0 Co-Simulation).
+///
+/// # Safety
+/// `c` follows the module's contract (NULL, or an instance of this library not yet freed, one
+/// thread at a time).
 #[no_mangle]
-pub extern "C" fn fmi2SetupExperiment(
+pub unsafe extern "C" fn fmi2SetupExperiment(
     c: Component,
     tolerance_defined: Boolean,
     tolerance: Real,
@@ -289,30 +341,58 @@ pub extern "C" fn fmi2SetupExperiment(
     })
 }
 
+/// `fmi2EnterInitializationMode` (FMI 2.0 Co-Simulation).
+///
+/// # Safety
+/// `c` follows the module's contract (NULL, or an instance of this library not yet freed, one
+/// thread at a time).
 #[no_mangle]
-pub extern "C" fn fmi2EnterInitializationMode(c: Component) -> c_int {
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Component) -> c_int {
     with_instance(c, "fmi2EnterInitializationMode", |i| {
         i.enter_initialization()
     })
 }
 
+/// `fmi2ExitInitializationMode` (FMI 2.0 Co-Simulation).
+///
+/// # Safety
+/// `c` follows the module's contract (NULL, or an instance of this library not yet freed, one
+/// thread at a time).
 #[no_mangle]
-pub extern "C" fn fmi2ExitInitializationMode(c: Component) -> c_int {
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Component) -> c_int {
     with_instance(c, "fmi2ExitInitializationMode", |i| i.exit_initialization())
 }
 
+/// `fmi2Terminate` (FMI 2.0 Co-Simulation).
+///
+/// # Safety
+/// `c` follows the module's contract (NULL, or an instance of this library not yet freed, one
+/// thread at a time).
 #[no_mangle]
-pub extern "C" fn fmi2Terminate(c: Component) -> c_int {
+pub unsafe extern "C" fn fmi2Terminate(c: Component) -> c_int {
     with_instance(c, "fmi2Terminate", |i| i.terminate())
 }
 
+/// `fmi2Reset` (FMI 2.0 Co-Simulation).
+///
+/// # Safety
+/// `c` follows the module's contract (NULL, or an instance of this library not yet freed, one
+/// thread at a time).
 #[no_mangle]
-pub extern "C" fn fmi2Reset(c: Component) -> c_int {
+pub unsafe extern "C" fn fmi2Reset(c: Component) -> c_int {
     with_instance(c, "fmi2Reset", |i| i.reset())
 }
 
+/// One export of fmi2Get{Real,Integer,Boolean}: the arrays checked, then the instance's getter
+/// writes the host's `value` array in place (no buffer of its own, no allocation per call).
 macro_rules! getter {
-    ($fname:ident, $cty:ty, $method:ident, $rty:ty, $conv:expr) => {
+    ($fname:ident, $cty:ty, $method:ident) => {
+        #[doc = concat!("`", stringify!($fname), "`: the values of `n` variables.")]
+        ///
+        /// # Safety
+        /// `c` is NULL or an instance of [`fmi2Instantiate`] not yet freed, used by one thread at
+        /// a time. `vr` and `value` point to `n` elements each (readable and writable); with
+        /// n > 0 a NULL or misaligned array is refused with `fmi2Error`.
         #[no_mangle]
         pub unsafe extern "C" fn $fname(
             c: Component,
@@ -330,44 +410,59 @@ macro_rules! getter {
                 let Some(out) = (unsafe { slice_mut(value, n) }) else {
                     return null_arg(inst, F, "value");
                 };
-                let mut tmp: Vec<$rty> = vec![Default::default(); n];
-                let s = inst.$method(vrs, &mut tmp);
-                if s == Status::Ok {
-                    for (o, x) in out.iter_mut().zip(tmp) {
-                        *o = $conv(x);
-                    }
-                }
-                s
+                inst.$method(vrs, out)
             })
         }
     };
 }
 
-getter!(fmi2GetInteger, Integer, get_integer, i32, |x| x);
-getter!(fmi2GetBoolean, Boolean, get_boolean, bool, |x: bool| x
-    as c_int);
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetReal(
-    c: Component,
-    vr: *const VR,
-    n: usize,
-    value: *mut Real,
-) -> c_int {
-    const F: &str = "fmi2GetReal";
-    with_instance(c, F, |inst| {
-        // SAFETY: `n` elements at each pointer (FMI contract).
-        let Some(vrs) = (unsafe { slice(vr, n) }) else {
-            return null_arg(inst, F, "vr");
-        };
-        // SAFETY: as above.
-        let Some(out) = (unsafe { slice_mut(value, n) }) else {
-            return null_arg(inst, F, "value");
-        };
-        inst.get_real(vrs, out)
-    })
+/// One export of fmi2Set{Real,Integer,Boolean}: the arrays checked, then the instance's setter
+/// reads the host's `value` array as it is (no copy, no allocation per call).
+macro_rules! setter {
+    ($fname:ident, $cty:ty, $method:ident) => {
+        #[doc = concat!("`", stringify!($fname), "`: sets `n` variables.")]
+        ///
+        /// # Safety
+        /// `c` is NULL or an instance of [`fmi2Instantiate`] not yet freed, used by one thread at
+        /// a time. `vr` and `value` point to `n` readable elements each; with n > 0 a NULL or
+        /// misaligned array is refused with `fmi2Error`.
+        #[no_mangle]
+        pub unsafe extern "C" fn $fname(
+            c: Component,
+            vr: *const VR,
+            n: usize,
+            value: *const $cty,
+        ) -> c_int {
+            const F: &str = stringify!($fname);
+            with_instance(c, F, |inst| {
+                // SAFETY: `n` elements at each pointer (FMI contract).
+                let Some(vrs) = (unsafe { slice(vr, n) }) else {
+                    return null_arg(inst, F, "vr");
+                };
+                // SAFETY: as above.
+                let Some(vals) = (unsafe { slice(value, n) }) else {
+                    return null_arg(inst, F, "value");
+                };
+                inst.$method(vrs, vals)
+            })
+        }
+    };
 }
 
+getter!(fmi2GetReal, Real, get_real);
+getter!(fmi2GetInteger, Integer, get_integer);
+getter!(fmi2GetBoolean, Boolean, get_boolean);
+setter!(fmi2SetReal, Real, set_real);
+setter!(fmi2SetInteger, Integer, set_integer);
+setter!(fmi2SetBoolean, Boolean, set_boolean);
+
+/// `fmi2GetString` (FMI 2.0 Co-Simulation).
+///
+/// # Safety
+/// `c` follows the module's contract (NULL, or an instance of this library not yet freed, one
+/// thread at a time); `vr`, `value` are NULL or valid for the lengths given (an array of `n`
+/// elements, a NUL-terminated string, one of this library's states), and a NULL array with n >
+/// 0 is refused.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetString(
     c: Component,
@@ -397,58 +492,13 @@ pub unsafe extern "C" fn fmi2GetString(
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetReal(
-    c: Component,
-    vr: *const VR,
-    n: usize,
-    value: *const Real,
-) -> c_int {
-    const F: &str = "fmi2SetReal";
-    with_instance(c, F, |inst| {
-        // SAFETY: `n` elements at each pointer (FMI contract).
-        let (Some(vrs), Some(vals)) = (unsafe { slice(vr, n) }, unsafe { slice(value, n) }) else {
-            return null_arg(inst, F, "vr or value");
-        };
-        inst.set_real(vrs, vals)
-    })
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetInteger(
-    c: Component,
-    vr: *const VR,
-    n: usize,
-    value: *const Integer,
-) -> c_int {
-    const F: &str = "fmi2SetInteger";
-    with_instance(c, F, |inst| {
-        // SAFETY: `n` elements at each pointer (FMI contract).
-        let (Some(vrs), Some(vals)) = (unsafe { slice(vr, n) }, unsafe { slice(value, n) }) else {
-            return null_arg(inst, F, "vr or value");
-        };
-        inst.set_integer(vrs, vals)
-    })
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetBoolean(
-    c: Component,
-    vr: *const VR,
-    n: usize,
-    value: *const Boolean,
-) -> c_int {
-    const F: &str = "fmi2SetBoolean";
-    with_instance(c, F, |inst| {
-        // SAFETY: `n` elements at each pointer (FMI contract).
-        let (Some(vrs), Some(vals)) = (unsafe { slice(vr, n) }, unsafe { slice(value, n) }) else {
-            return null_arg(inst, F, "vr or value");
-        };
-        let b: Vec<bool> = vals.iter().map(|&x| x != 0).collect();
-        inst.set_boolean(vrs, &b)
-    })
-}
-
+/// `fmi2SetString` (FMI 2.0 Co-Simulation).
+///
+/// # Safety
+/// `c` follows the module's contract (NULL, or an instance of this library not yet freed, one
+/// thread at a time); `vr`, `value` are NULL or valid for the lengths given (an array of `n`
+/// elements, a NUL-terminated string, one of this library's states), and a NULL array with n >
+/// 0 is refused.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetString(
     c: Component,
@@ -477,6 +527,13 @@ unsafe fn saved<'a>(s: FmuState) -> Option<&'a mut SavedState> {
     Some(unsafe { &mut *(s as *mut SavedState) })
 }
 
+/// `fmi2GetFMUstate` (FMI 2.0 Co-Simulation).
+///
+/// # Safety
+/// `c` follows the module's contract (NULL, or an instance of this library not yet freed, one
+/// thread at a time); `state` is NULL or valid for the lengths given (an array of `n` elements,
+/// a NUL-terminated string, one of this library's states), and a NULL array with n > 0 is
+/// refused.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: Component, state: *mut FmuState) -> c_int {
     const F: &str = "fmi2GetFMUstate";
@@ -499,6 +556,13 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Component, state: *mut FmuState) -> 
     })
 }
 
+/// `fmi2SetFMUstate` (FMI 2.0 Co-Simulation).
+///
+/// # Safety
+/// `c` follows the module's contract (NULL, or an instance of this library not yet freed, one
+/// thread at a time); `state` is NULL or valid for the lengths given (an array of `n` elements,
+/// a NUL-terminated string, one of this library's states), and a NULL array with n > 0 is
+/// refused.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: Component, state: FmuState) -> c_int {
     const F: &str = "fmi2SetFMUstate";
@@ -514,6 +578,13 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: Component, state: FmuState) -> c_int
     })
 }
 
+/// `fmi2FreeFMUstate` (FMI 2.0 Co-Simulation).
+///
+/// # Safety
+/// `c` follows the module's contract (NULL, or an instance of this library not yet freed, one
+/// thread at a time); `state` is NULL or valid for the lengths given (an array of `n` elements,
+/// a NUL-terminated string, one of this library's states), and a NULL array with n > 0 is
+/// refused.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeFMUstate(c: Component, state: *mut FmuState) -> c_int {
     const F: &str = "fmi2FreeFMUstate";
@@ -532,6 +603,13 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: Component, state: *mut FmuState) ->
     })
 }
 
+/// `fmi2SerializedFMUstateSize` (FMI 2.0 Co-Simulation).
+///
+/// # Safety
+/// `c` follows the module's contract (NULL, or an instance of this library not yet freed, one
+/// thread at a time); `state`, `size` are NULL or valid for the lengths given (an array of `n`
+/// elements, a NUL-terminated string, one of this library's states), and a NULL array with n >
+/// 0 is refused.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     c: Component,
@@ -556,6 +634,13 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     })
 }
 
+/// `fmi2SerializeFMUstate` (FMI 2.0 Co-Simulation).
+///
+/// # Safety
+/// `c` follows the module's contract (NULL, or an instance of this library not yet freed, one
+/// thread at a time); `state`, `bytes` are NULL or valid for the lengths given (an array of `n`
+/// elements, a NUL-terminated string, one of this library's states), and a NULL array with n >
+/// 0 is refused.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SerializeFMUstate(
     c: Component,
@@ -588,6 +673,13 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     })
 }
 
+/// `fmi2DeSerializeFMUstate` (FMI 2.0 Co-Simulation).
+///
+/// # Safety
+/// `c` follows the module's contract (NULL, or an instance of this library not yet freed, one
+/// thread at a time); `bytes`, `state` are NULL or valid for the lengths given (an array of `n`
+/// elements, a NUL-terminated string, one of this library's states), and a NULL array with n >
+/// 0 is refused.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     c: Component,
@@ -619,8 +711,13 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     })
 }
 
+/// `fmi2GetDirectionalDerivative` (FMI 2.0 Co-Simulation).
+///
+/// # Safety
+/// `c` follows the module's contract (NULL, or an instance of this library not yet freed, one
+/// thread at a time).
 #[no_mangle]
-pub extern "C" fn fmi2GetDirectionalDerivative(
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: Component,
     _unknown: *const VR,
     _n_unknown: usize,
@@ -634,6 +731,13 @@ pub extern "C" fn fmi2GetDirectionalDerivative(
     })
 }
 
+/// `fmi2SetRealInputDerivatives` (FMI 2.0 Co-Simulation).
+///
+/// # Safety
+/// `c` follows the module's contract (NULL, or an instance of this library not yet freed, one
+/// thread at a time); `vr`, `order`, `value` are NULL or valid for the lengths given (an array
+/// of `n` elements, a NUL-terminated string, one of this library's states), and a NULL array
+/// with n > 0 is refused.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     c: Component,
@@ -656,32 +760,65 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     })
 }
 
+/// `fmi2GetRealOutputDerivatives` (FMI 2.0 Co-Simulation).
+///
+/// # Safety
+/// `c` follows the module's contract (NULL, or an instance of this library not yet freed, one
+/// thread at a time); `vr`, `order`, `value` are NULL or valid for the lengths given (an array
+/// of `n` elements, a NUL-terminated string, one of this library's states), and a NULL array
+/// with n > 0 is refused.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     c: Component,
     vr: *const VR,
     n: usize,
-    _order: *const Integer,
-    _value: *mut Real,
+    order: *const Integer,
+    value: *mut Real,
 ) -> c_int {
     const F: &str = "fmi2GetRealOutputDerivatives";
     with_instance(c, F, |inst| {
-        // SAFETY: `n` elements at `vr`.
-        let vrs = unsafe { slice(vr, n) }.unwrap_or(&[]);
+        // SAFETY: `n` elements at each pointer (FMI contract).
+        let (Some(vrs), Some(_), Some(_)) = (
+            unsafe { slice(vr, n) },
+            unsafe { slice(order, n) },
+            unsafe { slice_mut(value, n) },
+        ) else {
+            return null_arg(inst, F, "vr, order or value");
+        };
         inst.get_output_derivatives(vrs)
     })
 }
 
+/// `fmi2DoStep` (FMI 2.0 Co-Simulation).
+///
+/// # Safety
+/// `c` follows the module's contract (NULL, or an instance of this library not yet freed, one
+/// thread at a time).
 #[no_mangle]
-pub extern "C" fn fmi2DoStep(c: Component, t: Real, h: Real, _no_set_prior: Boolean) -> c_int {
+pub unsafe extern "C" fn fmi2DoStep(
+    c: Component,
+    t: Real,
+    h: Real,
+    _no_set_prior: Boolean,
+) -> c_int {
     with_instance(c, "fmi2DoStep", |i| i.do_step(t, h))
 }
 
+/// `fmi2CancelStep` (FMI 2.0 Co-Simulation).
+///
+/// # Safety
+/// `c` follows the module's contract (NULL, or an instance of this library not yet freed, one
+/// thread at a time).
 #[no_mangle]
-pub extern "C" fn fmi2CancelStep(c: Component) -> c_int {
+pub unsafe extern "C" fn fmi2CancelStep(c: Component) -> c_int {
     with_instance(c, "fmi2CancelStep", |i| i.cancel_step())
 }
 
+/// `fmi2GetStatus` (FMI 2.0 Co-Simulation).
+///
+/// # Safety
+/// `c` follows the module's contract (NULL, or an instance of this library not yet freed, one
+/// thread at a time).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetStatus(c: Component, kind: c_int, _value: *mut c_int) -> c_int {
     with_instance(c, "fmi2GetStatus", |i| {
@@ -689,6 +826,11 @@ pub unsafe extern "C" fn fmi2GetStatus(c: Component, kind: c_int, _value: *mut c
     })
 }
 
+/// `fmi2GetIntegerStatus` (FMI 2.0 Co-Simulation).
+///
+/// # Safety
+/// `c` follows the module's contract (NULL, or an instance of this library not yet freed, one
+/// thread at a time).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetIntegerStatus(
     c: Component,
@@ -700,6 +842,11 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     })
 }
 
+/// `fmi2GetStringStatus` (FMI 2.0 Co-Simulation).
+///
+/// # Safety
+/// `c` follows the module's contract (NULL, or an instance of this library not yet freed, one
+/// thread at a time).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetStringStatus(c: Component, kind: c_int, _value: *mut Str) -> c_int {
     with_instance(c, "fmi2GetStringStatus", |i| {
@@ -707,6 +854,13 @@ pub unsafe extern "C" fn fmi2GetStringStatus(c: Component, kind: c_int, _value: 
     })
 }
 
+/// `fmi2GetRealStatus` (FMI 2.0 Co-Simulation).
+///
+/// # Safety
+/// `c` follows the module's contract (NULL, or an instance of this library not yet freed, one
+/// thread at a time); `value` is NULL or valid for the lengths given (an array of `n` elements,
+/// a NUL-terminated string, one of this library's states), and a NULL array with n > 0 is
+/// refused.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetRealStatus(c: Component, kind: c_int, value: *mut Real) -> c_int {
     const F: &str = "fmi2GetRealStatus";
@@ -725,6 +879,13 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: Component, kind: c_int, value: *mu
     })
 }
 
+/// `fmi2GetBooleanStatus` (FMI 2.0 Co-Simulation).
+///
+/// # Safety
+/// `c` follows the module's contract (NULL, or an instance of this library not yet freed, one
+/// thread at a time); `value` is NULL or valid for the lengths given (an array of `n` elements,
+/// a NUL-terminated string, one of this library's states), and a NULL array with n > 0 is
+/// refused.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetBooleanStatus(
     c: Component,
@@ -746,172 +907,3 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
         }
     })
 }
-
-// ---------------------------------------------------------------------------------------------
-// Pinning: a library whose live view started is never unloaded.
-//
-// The live view's tokio runtime opens a process-wide pipe for its signal driver the first
-// time a runtime starts in this copy of the library, kept in a static that nothing closes: a
-// host that unloads and reloads the library would leak two sockets per cycle (and a reloaded
-// copy opens its own). So before the first live view of the process starts, the library
-// marks itself not unloadable (Linux: `dlopen` of its own file with `RTLD_NODELETE |
-// RTLD_NOLOAD`; Windows: `GetModuleHandleExW` with `GET_MODULE_HANDLE_EX_FLAG_PIN`). Its
-// threads all end in `fmi2FreeInstance` (the runtime is shut down and joined there), so
-// pinning is for the sockets only. A library that never starts a live view unloads as before.
-// ---------------------------------------------------------------------------------------------
-
-/// Pins this library in the process (once; see above). Failure leaves it unloadable as before.
-fn pin_library() {
-    static PINNED: std::sync::Once = std::sync::Once::new();
-    PINNED.call_once(|| {
-        #[cfg(target_os = "linux")]
-        {
-            let mut info = std::mem::MaybeUninit::<libc::Dl_info>::zeroed();
-            // SAFETY: dladdr writes `info` for an address inside a loaded object (a function
-            // of this library); `dli_fname` is then a C string owned by the loader, which
-            // dlopen reads.
-            unsafe {
-                if libc::dladdr(pin_library as *const c_void, info.as_mut_ptr()) != 0 {
-                    let info = info.assume_init();
-                    if !info.dli_fname.is_null() {
-                        // a second reference that is never closed, on an object marked
-                        // RTLD_NODELETE: the loader keeps it until the process exits
-                        libc::dlopen(
-                            info.dli_fname,
-                            libc::RTLD_NOW | libc::RTLD_NOLOAD | libc::RTLD_NODELETE,
-                        );
-                    }
-                }
-            }
-        }
-        #[cfg(windows)]
-        {
-            const FROM_ADDRESS: u32 = 0x4;
-            const PIN: u32 = 0x1;
-            unsafe extern "system" {
-                fn GetModuleHandleExW(
-                    flags: u32,
-                    name: *const u16,
-                    module: *mut *mut c_void,
-                ) -> i32;
-            }
-            let mut module = std::ptr::null_mut();
-            // SAFETY: with FROM_ADDRESS the name is an address inside the module (a function
-            // of this library); the call writes the module handle.
-            unsafe {
-                GetModuleHandleExW(
-                    FROM_ADDRESS | PIN,
-                    pin_library as *const c_void as *const u16,
-                    &mut module,
-                );
-            }
-        }
-    });
-}
-
-// Unloading: a host that loads the library once per run of a sweep.
-//
-// The variable tables live in `UnloadCell`s ([`crate::fmi::unload`]), which the library's ELF
-// destructor (`.fini_array`, run by `dlclose` when the object is unmapped, and at `exit`)
-// empties again with `release_all`. The tables are `Arc`s, so freeing them early could not
-// leave a dangling reference; the destructor still frees only when no instance is alive (an
-// instance keeps its own share, and nothing else runs then):
-// - `LIVE` counts the instances alive and the `fmi2Instantiate` calls under way; the
-//   destructor frees only when it can swap a 0 for `CLOSED`, and an `fmi2Instantiate` that
-//   finds `CLOSED` refuses (a host calling into a library it is unloading). With an instance
-//   left alive (at `exit`, or a host that unloads without `fmi2FreeInstance`) the tables are
-//   kept.
-// - The same code linked into an executable (the `rlib`: cablesim, fmu-package, the tests)
-//   is only ever unloaded by `exit`, where the kernel takes the memory back and threads that
-//   outlive `main` may still use the tables: there the destructor frees nothing.
-// ---------------------------------------------------------------------------------------------
-
-use std::sync::atomic::{AtomicUsize, Ordering};
-
-/// Instances alive plus `fmi2Instantiate` calls under way; [`CLOSED`] once the tables are
-/// freed.
-static LIVE: AtomicUsize = AtomicUsize::new(0);
-/// `LIVE` after the destructor freed the tables (far above any count of instances).
-const CLOSED: usize = usize::MAX / 2;
-
-/// An instantiation in progress (and, once [`Self::keep`] is called, the instance it made):
-/// holds one count in `LIVE`. `None` when the library is being unloaded.
-struct LiveGuard;
-
-impl LiveGuard {
-    fn enter() -> Option<Self> {
-        if LIVE.fetch_add(1, Ordering::AcqRel) >= CLOSED {
-            LIVE.fetch_sub(1, Ordering::AcqRel);
-            return None;
-        }
-        Some(LiveGuard)
-    }
-
-    /// The instantiation succeeded: the count now belongs to the instance, given back by
-    /// `fmi2FreeInstance` ([`instance_freed`]).
-    fn keep(self) {
-        std::mem::forget(self);
-    }
-}
-
-impl Drop for LiveGuard {
-    fn drop(&mut self) {
-        LIVE.fetch_sub(1, Ordering::AcqRel);
-    }
-}
-
-/// An instance was freed.
-fn instance_freed() {
-    LIVE.fetch_sub(1, Ordering::AcqRel);
-}
-
-/// Whether this code runs from a shared object (the FMU's library) rather than from the
-/// executable it was linked into: whether this function lies outside every loadable segment
-/// of the executable, read from its program headers (`AT_PHDR`, `AT_PHNUM`; `getauxval` is in
-/// libc itself since glibc 2.16, so the packaged library needs nothing newer and no libdl).
-#[cfg(target_os = "linux")]
-fn in_shared_object() -> bool {
-    let own = in_shared_object as *const () as usize;
-    // SAFETY: getauxval only reads the auxiliary vector.
-    let (phdr, phnum) = unsafe {
-        (
-            libc::getauxval(libc::AT_PHDR) as usize,
-            libc::getauxval(libc::AT_PHNUM) as usize,
-        )
-    };
-    if phdr == 0 || phnum == 0 || !(phdr as *const libc::Elf64_Phdr).is_aligned() {
-        return false; // unknown: keep the tables
-    }
-    // SAFETY: the loader maps the executable's `phnum` program headers at `phdr`.
-    let headers = unsafe { std::slice::from_raw_parts(phdr as *const libc::Elf64_Phdr, phnum) };
-    // The load bias: where the headers are minus where the file says they are.
-    let bias = headers
-        .iter()
-        .find(|h| h.p_type == libc::PT_PHDR)
-        .map_or(0, |h| phdr.wrapping_sub(h.p_vaddr as usize));
-    !headers.iter().any(|h| {
-        let start = bias.wrapping_add(h.p_vaddr as usize);
-        h.p_type == libc::PT_LOAD && (start..start.wrapping_add(h.p_memsz as usize)).contains(&own)
-    })
-}
-
-/// The library's destructor: frees the tables when no instance is alive.
-#[cfg(target_os = "linux")]
-extern "C" fn unload() {
-    let _ = catch_unwind(|| {
-        if !in_shared_object()
-            || LIVE
-                .compare_exchange(0, CLOSED, Ordering::AcqRel, Ordering::Acquire)
-                .is_err()
-        {
-            return;
-        }
-        crate::fmi::unload::release_all();
-    });
-}
-
-/// Registers [`unload`] as an ELF destructor of this object.
-#[cfg(target_os = "linux")]
-#[used]
-#[link_section = ".fini_array"]
-static UNLOAD: extern "C" fn() = unload;
