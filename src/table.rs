@@ -9,7 +9,11 @@
 //! names, the trajectory CSV and the docs.
 //!
 //! Make rows with [`row!`](crate::row) (a field) and [`row_at!`](crate::row_at) (an element of
-//! an array field), [`Row::output`] and [`Row::calculated`].
+//! an array field), [`Row::output`] and [`Row::calculated`]. A part of a larger configuration
+//! (the sea state, the receiver, the landing task) writes its rows once with
+//! [`part_row!`](crate::part_row) and [`part_row_at!`](crate::part_row_at), for any `P` that
+//! holds it ([`Part`]): the part itself (a scenario section) or a model's whole configuration
+//! (the ShipMotion FMU's parameters).
 
 use std::borrow::Cow;
 
@@ -556,4 +560,78 @@ macro_rules! row_at {
     };
 }
 
-pub use crate::{row, row_at};
+/// A configuration that holds a part `T`: the rows of `T` made with [`part_row!`](crate::part_row)
+/// reach it through this, in any `P: Part<T>`. Every `T` is its own part.
+pub trait Part<T> {
+    /// The part.
+    fn part(&self) -> &T;
+    /// The part, to set.
+    fn part_mut(&mut self) -> &mut T;
+}
+
+impl<T> Part<T> for T {
+    fn part(&self) -> &T {
+        self
+    }
+    fn part_mut(&mut self) -> &mut T {
+        self
+    }
+}
+
+/// A [`Row`] of a part `T` of any configuration `P:` [`Part<T>`] in scope (the generic
+/// parameter must be named `P`): `part_row!(T, Real, "name", "unit", (min, max),
+/// "description", |c| c.field)` with `c` the `T`.
+#[macro_export]
+macro_rules! part_row {
+    ($part:ty, $kind:ident, $name:expr, $unit:expr, $range:expr, $desc:expr, |$c:ident| $place:expr) => {
+        $crate::table::Row::new(
+            $name,
+            $unit,
+            $crate::table::Kind::$kind,
+            $range,
+            $desc,
+            |p: &P, _| {
+                let $c: &$part = $crate::table::Part::<$part>::part(p);
+                $crate::table::Value::$kind(::core::clone::Clone::clone(&$place))
+            },
+            |p: &mut P, _, v| match v {
+                $crate::table::Value::$kind(x) => {
+                    let $c: &mut $part = $crate::table::Part::<$part>::part_mut(p);
+                    $place = x;
+                    Ok(())
+                }
+                other => Err(other),
+            },
+        )
+    };
+}
+
+/// [`part_row!`] for element `at` of an array field: `part_row_at!(T, Real, at, name, "unit",
+/// (min, max), description, |c, i| c.array[i])`.
+#[macro_export]
+macro_rules! part_row_at {
+    ($part:ty, $kind:ident, $at:expr, $name:expr, $unit:expr, $range:expr, $desc:expr, |$c:ident, $i:tt| $place:expr) => {
+        $crate::table::Row::element(
+            $at,
+            $name,
+            $unit,
+            $crate::table::Kind::$kind,
+            $range,
+            $desc,
+            |p: &P, $i| {
+                let $c: &$part = $crate::table::Part::<$part>::part(p);
+                $crate::table::Value::$kind(::core::clone::Clone::clone(&$place))
+            },
+            |p: &mut P, $i, v| match v {
+                $crate::table::Value::$kind(x) => {
+                    let $c: &mut $part = $crate::table::Part::<$part>::part_mut(p);
+                    $place = x;
+                    Ok(())
+                }
+                other => Err(other),
+            },
+        )
+    };
+}
+
+pub use crate::{part_row, part_row_at, row, row_at};

@@ -21,16 +21,90 @@
 //! motion's amplitude (`tests/ship_to_ship.rs` checks the rate of x_c against the exact
 //! relative velocity R_A^T (v_q - v_A) - omega_A x x_c). The robot's target inputs keep their
 //! meaning, set points in A: this computes them, as a host would.
+//!
+//! The task's configuration is two parts with their own rows, shared by the ShipMotion FMU
+//! (its parameters `receiver.*`, `landing.*`) and the scenario (its sections `[receiver]`,
+//! `[landing]`, whose keys are the rows' names without the section): [`Receiver`], where the
+//! second ship lies and the deck point on it, and [`Landing`], what the set point does over the
+//! deck. A new figure or choice of the task is one row in [`Landing::rows`] or
+//! [`Receiver::rows`] (with its field and default): both the FMU and the scenario then take it.
+//! [`Transfer::new`] builds the set point from them and the crane ship's motion; its schedule
+//! has the phases of [`Phase`] ([`Landing::phase_at`]); [`set_point`] is what a run hands the
+//! robot at any time, with or without a task.
 
 use crate::control::TargetSample;
 use crate::euler::{euler_zyx, rotation_zyx};
+use crate::params::paper_set_point;
 use crate::plant::kinematics::Vector12;
-use crate::sea::ShipMotion;
+use crate::sea::{Placement, SeaError, SeaState, ShipMotion, ShipResponse};
+use crate::table::{check_ranges, part_row, part_row_at, Part, Row, RowError, NO_RANGE};
 use nalgebra::{Matrix3, Vector3};
 use std::f64::consts::{PI, TAU};
 
+/// The second ship, the receiver: where it lies in the crane ship's sea and the landing point
+/// on its deck (the FMU's `receiver.*` parameters, the scenario's `[receiver]`). Its RAOs are
+/// given apart: the FMU's `rao.*` (both ships alike), the scenario's `[receiver] response`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Receiver {
+    /// Its reference point's mean position from the crane ship's, and its heading.
+    pub placement: Placement,
+    /// The landing point on its deck, in its ship axes (x forward, y starboard, z down) from
+    /// its reference point (m).
+    pub deck: [f64; 3],
+}
+
+impl Default for Receiver {
+    /// Alongside to starboard, 30 m east, the same heading; the deck point 8 m to port of its
+    /// reference point and 3 m above it (`fixtures/ship-to-ship.toml`).
+    fn default() -> Self {
+        Self {
+            placement: Placement {
+                north: 0.0,
+                east: 30.0,
+                heading: 0.0,
+            },
+            deck: [0.0, -8.0, -3.0],
+        }
+    }
+}
+
+impl Receiver {
+    /// The keys of [`Self::rows`] that a scenario's `[receiver]` must give: all (where the
+    /// second ship lies is the scenario's own choice).
+    pub const SCENARIO_REQUIRED: [&'static str; 4] = ["north", "east", "heading", "deck"];
+
+    /// The rows `receiver.*` of any configuration that holds a receiver.
+    pub fn rows<P: Part<Receiver>>() -> Vec<Row<P>> {
+        let mut rows = vec![
+            part_row!(Receiver, Real, "receiver.north", "m", NO_RANGE, "The receiver's reference point north of this ship's (its mean position in N)", |c| c.placement.north),
+            part_row!(Receiver, Real, "receiver.east", "m", NO_RANGE, "The receiver's reference point east of this ship's (30 m: alongside to starboard, fixtures/ship-to-ship.toml)", |c| c.placement.east),
+            part_row!(Receiver, Real, "receiver.heading", "rad", NO_RANGE, "The receiver's bow from north, positive towards east (this ship's bow points north); it meets the waves from sea.heading - receiver.heading with the RAOs rao.*", |c| c.placement.heading),
+        ];
+        for (i, axis) in crate::names::XYZ.iter().enumerate() {
+            let name = format!("receiver.deck.{axis}");
+            let what = format!("The landing point on the receiver's deck, {axis} in its ship axes (x forward, y starboard, z down) from its reference point");
+            rows.push(part_row_at!(
+                Receiver,
+                Real,
+                i,
+                name,
+                "m",
+                NO_RANGE,
+                what,
+                |c, i| c.deck[i]
+            ));
+        }
+        rows
+    }
+
+    /// The first value out of its row's range ([`Self::rows`]), by the row's name.
+    pub fn refused(&self) -> Option<RowError> {
+        check_ranges(&Self::rows::<Self>(), self).err()
+    }
+}
+
 /// The landing task, in plain numbers (the FMU's `landing.*` parameters, the scenario's
-/// `[landing]`).
+/// `[landing]`; [`Landing::rows`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Landing {
     /// Height above the deck point while holding (m, >= 0).
@@ -43,7 +117,35 @@ pub struct Landing {
     pub spreader_above: f64,
 }
 
+impl Default for Landing {
+    /// 2 m above the deck point for 60 s, lowered over 20 s; the spreader 4 m above the
+    /// end-effector, as in the paper's set points (`fixtures/ship-to-ship.toml`).
+    fn default() -> Self {
+        Self {
+            height: 2.0,
+            hold: 60.0,
+            lowering: 20.0,
+            spreader_above: 4.0,
+        }
+    }
+}
+
 impl Landing {
+    /// The keys of [`Self::rows`] that a scenario's `[landing]` must give (the others take
+    /// their defaults): the task's own figures.
+    pub const SCENARIO_REQUIRED: [&'static str; 3] = ["height", "hold", "lowering"];
+
+    /// The rows `landing.*` of any configuration that holds a landing task: the one list of the
+    /// task's figures and choices, with their ranges (checked by [`Self::refused`]).
+    pub fn rows<P: Part<Landing>>() -> Vec<Row<P>> {
+        vec![
+            part_row!(Landing, Real, "landing.height", "m", (Some(0.0), None), "Height of the end-effector's set point above the deck point, along the deck's normal, while holding", |c| c.height),
+            part_row!(Landing, Real, "landing.hold", "s", (Some(0.0), None), "Time from the start the load holds at landing.height", |c| c.hold),
+            part_row!(Landing, Real, "landing.lowering", "s", (Some(0.0), None), "Duration of the lowering onto the deck point (> 0; a quintic smoothstep), after which the set point stays on it", |c| c.lowering).positive(),
+            part_row!(Landing, Real, "landing.spreader_above", "m", (Some(0.0), None), "Height of the spreader's set point above the end-effector's, in A (> 0; the paper's set points: 4)", |c| c.spreader_above).positive(),
+        ]
+    }
+
     /// The set point's height above the deck point at `t` (m): `height` while holding, then a
     /// quintic smoothstep down to 0 over `lowering` (zero rate and acceleration at both ends;
     /// its peak speed is 15/8 height / lowering, at mid-lowering), then 0.
@@ -68,50 +170,85 @@ impl Landing {
         self.hold + self.lowering
     }
 
-    /// The first value out of range: its key, the value and the rule.
-    pub fn refused(&self) -> Option<(&'static str, f64, &'static str)> {
-        [
-            ("height", self.height, self.height >= 0.0, "finite and >= 0"),
-            ("hold", self.hold, self.hold >= 0.0, "finite and >= 0"),
-            (
-                "lowering",
-                self.lowering,
-                self.lowering > 0.0,
-                "finite and > 0",
-            ),
-            (
-                "spreader_above",
-                self.spreader_above,
-                self.spreader_above > 0.0,
-                "finite and > 0",
-            ),
-        ]
-        .into_iter()
-        .find(|&(_, v, ok, _)| !(ok && v.is_finite()))
-        .map(|(key, v, _, rule)| (key, v, rule))
+    /// The first value out of its row's range ([`Self::rows`]), by the row's name.
+    pub fn refused(&self) -> Option<RowError> {
+        check_ranges(&Self::rows::<Self>(), self).err()
+    }
+}
+
+/// The phases of the landing task's schedule, one vocabulary for the runner, `cablesim reach`
+/// and cableops. Until the model has deck contact they are read off the set point's schedule
+/// alone ([`Landing::phase_at`]): **hover** while it holds `height` above the deck point;
+/// **lowering** while it comes down; **touchdown** the [`TOUCHDOWN`] seconds either side of the
+/// instant it reaches the deck point ([`Landing::landed_at`]; before it, at most half the
+/// lowering); **seated** from then on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Phase {
+    /// Holding above the deck point.
+    Hover,
+    /// Coming down onto it.
+    Lowering,
+    /// Around the instant the set point reaches the deck.
+    Touchdown,
+    /// On the deck.
+    Seated,
+}
+
+/// Half-width of the touchdown phase around the set point's arrival on the deck (s).
+pub const TOUCHDOWN: f64 = 1.0;
+
+impl Phase {
+    /// Every phase, in the schedule's order.
+    pub const ALL: [Phase; 4] = [
+        Phase::Hover,
+        Phase::Lowering,
+        Phase::Touchdown,
+        Phase::Seated,
+    ];
+
+    /// Its name: `hover`, `lowering`, `touchdown` or `seated`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Phase::Hover => "hover",
+            Phase::Lowering => "lowering",
+            Phase::Touchdown => "touchdown",
+            Phase::Seated => "seated",
+        }
+    }
+
+    /// The phase of a name of [`Self::name`].
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|p| p.name() == name)
+    }
+}
+
+impl Landing {
+    /// The phase of the schedule at `t` ([`Phase`]).
+    pub fn phase_at(&self, t: f64) -> Phase {
+        let landed = self.landed_at();
+        if t < self.hold {
+            Phase::Hover
+        } else if t < landed - TOUCHDOWN.min(0.5 * self.lowering) {
+            Phase::Lowering
+        } else if t < landed + TOUCHDOWN {
+            Phase::Touchdown
+        } else {
+            Phase::Seated
+        }
     }
 }
 
 /// A refused part of a transfer, for the caller to name by its own keys (the scenario's
 /// `[landing] hold`, the FMU's `landing.hold`).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum TransferError {
-    /// A landing value ([`Landing::refused`]).
-    Landing {
-        /// Its key: `height`, `hold`, `lowering` or `spreader_above`.
-        key: &'static str,
-        /// The value.
-        value: f64,
-        /// The rule it breaks.
-        rule: &'static str,
-    },
-    /// A coordinate of the deck point (0 x, 1 y, 2 z) that is not finite.
-    Deck {
-        /// The coordinate.
-        index: usize,
-        /// The value.
-        value: f64,
-    },
+    /// A value of [`Receiver::rows`] or [`Landing::rows`] out of its range, by the row's name
+    /// (`landing.lowering`, `receiver.deck.z`).
+    #[error(transparent)]
+    Refused(RowError),
+    /// The receiver's motion cannot be made in that sea with those RAOs.
+    #[error(transparent)]
+    Sea(#[from] SeaError),
 }
 
 /// The receiver, its deck point and the landing task: the set point in A at any time.
@@ -127,21 +264,42 @@ pub struct Transfer {
 const STEP: f64 = 1.0 / 32.0;
 
 impl Transfer {
+    /// The transfer from the crane ship's motion (the rotator at its crane top), the sea both
+    /// ships sail in, the receiver's RAOs and where it lies, and the task. Errors with the row
+    /// of a refused value, or the sea's refusal of the receiver's motion.
+    pub fn new(
+        crane: ShipMotion,
+        sea: &SeaState,
+        response: &ShipResponse,
+        receiver: &Receiver,
+        landing: Landing,
+    ) -> Result<Self, TransferError> {
+        if let Some(e) = receiver.refused() {
+            return Err(TransferError::Refused(e));
+        }
+        let ship = ShipMotion::placed(sea, response, receiver.placement)?;
+        let [x, y, z] = receiver.deck;
+        Self::with_parts(crane, ship, Vector3::new(x, y, z), landing)
+    }
+
     /// The transfer from the crane ship's motion (the rotator at its crane top), the
     /// receiver's (placed in the same sea, [`ShipMotion::placed`]), the deck point in the
-    /// receiver's axes and the task. Errors with the key, value and rule of a refused value.
+    /// receiver's axes and the task. Errors with the row of a refused value.
     pub fn with_parts(
         crane: ShipMotion,
         receiver: ShipMotion,
         deck: Vector3<f64>,
         landing: Landing,
     ) -> Result<Self, TransferError> {
-        if let Some((key, value, rule)) = landing.refused() {
-            return Err(TransferError::Landing { key, value, rule });
+        if let Some(e) = landing.refused() {
+            return Err(TransferError::Refused(e));
         }
-        if let Some(index) = (0..3).find(|&i| !deck[i].is_finite()) {
-            let value = deck[index];
-            return Err(TransferError::Deck { index, value });
+        let at = Receiver {
+            placement: Placement::default(),
+            deck: [deck.x, deck.y, deck.z],
+        };
+        if let Some(e) = at.refused() {
+            return Err(TransferError::Refused(e));
         }
         Ok(Self {
             crane,
@@ -164,6 +322,11 @@ impl Transfer {
     /// The task.
     pub fn landing(&self) -> &Landing {
         &self.landing
+    }
+
+    /// The phase of the task's schedule at `t` ([`Landing::phase_at`]).
+    pub fn phase(&self, t: f64) -> Phase {
+        self.landing.phase_at(t)
     }
 
     /// The load's target in N at `t`: the deck point raised by [`Self::height`] along the
@@ -215,6 +378,25 @@ impl Transfer {
             a: ((p1 + m1) * 16.0 - (p2 + m2) - x * 30.0) / (12.0 * STEP * STEP),
         }
     }
+}
+
+/// The set point a run hands the robot at `t`, with its rates and accelerations: the task's
+/// ([`Transfer::sample`]) when there is one, else the paper's, at rest. `None` when a value is
+/// not finite (the caller names the time).
+pub fn set_point(task: Option<&Transfer>, t: f64) -> Option<TargetSample> {
+    let s = match task {
+        Some(task) => task.sample(t),
+        None => TargetSample {
+            x: paper_set_point(),
+            v: Vector12::zeros(),
+            a: Vector12::zeros(),
+        },
+    };
+    s.x.iter()
+        .chain(&s.v)
+        .chain(&s.a)
+        .all(|v| v.is_finite())
+        .then_some(s)
 }
 
 /// An angle difference in (-pi, pi].

@@ -76,7 +76,8 @@ use std::path::{Path, PathBuf};
 pub use super::error::ScenarioError;
 pub use super::motion_table::MotionTable;
 pub use super::trajectory::{output_columns, output_values};
-pub use super::transfer::{LandingSpec, ReceiverSpec, Transfer};
+pub use super::transfer::Transfer;
+use super::transfer::{Section, Source};
 
 /// How the runner feeds the rotator motion to the simulation.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
@@ -177,9 +178,9 @@ struct ScenarioFile {
     #[serde(default)]
     targets: Option<TargetSpec>,
     #[serde(default)]
-    receiver: Option<ReceiverSpec>,
+    receiver: Option<Section>,
     #[serde(default)]
-    landing: Option<LandingSpec>,
+    landing: Option<Section>,
     #[serde(default)]
     live: Option<LiveSpec>,
     #[serde(default)]
@@ -453,7 +454,11 @@ impl Scenario {
                 }
                 let sea = sea_state.as_ref().expect("a sea rotator has its sea state");
                 Some(super::transfer::transfer(
-                    crane, sea, receiver, landing, path, text,
+                    crane,
+                    sea,
+                    receiver,
+                    landing,
+                    Source { path, text },
                 )?)
             }
             (Some(_), Some(_), _) => {

@@ -31,13 +31,18 @@
 //! speed, as in ship-to-ship cargo transfer), so encounter and wave frequency are equal, and
 //! its mean heading is north (yaw 0); the wave heading is relative to the bow anyway.
 //!
+//! [`SeaConfig`] is the sea state in plain numbers, as the ShipMotion FMU's `sea.*` parameters,
+//! and with [`ShipResponse::rows`] the rows of those parameters (module `config`).
+//!
 //! [`RotatorTrajectory`]: crate::rotator::RotatorTrajectory
 
+mod config;
 mod motion;
 mod rao;
 mod spectrum;
 mod synthesis;
 
+pub use config::SeaConfig;
 pub use motion::{DesignSea, Placement, ShipMotion, WaveComponent};
 pub use rao::{Dof, ShipResponse};
 pub use spectrum::{dnv_jonswap_normalization, SeaState, Spectrum, WaveSpectrum};

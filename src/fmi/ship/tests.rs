@@ -1,0 +1,215 @@
+//! ShipMotion's unit tests.
+
+use super::*;
+use crate::rotator::RotatorTrajectory;
+
+fn ctx() -> InstanceContext {
+    InstanceContext {
+        instance_name: "ship".into(),
+        resource_dir: None,
+        instantiated_at_ns: 0,
+    }
+}
+
+fn vr(name: &str) -> u32 {
+    tables().info.table.vr(name)
+}
+
+fn run(m: &mut ShipMotion, steps: usize, h: f64) {
+    let mut log = Vec::new();
+    m.enter_initialization(&Experiment::default(), &mut log)
+        .unwrap();
+    m.exit_initialization(&mut log).unwrap();
+    for i in 0..steps {
+        m.do_step(i as f64 * h, h, &mut log).unwrap();
+    }
+}
+
+#[test]
+fn every_variable_has_a_slot_and_the_outputs_match_the_robot_inputs() {
+    let t = tables();
+    assert_eq!(t.slots.len(), t.info.table.len());
+    for v in t.info.table.variables() {
+        if let Some(u) = v.unit {
+            assert!(super::super::variables::base_units(u).is_some(), "{u}");
+        }
+    }
+    let robot = super::super::robot::CableRobot::info();
+    let mut n = 0;
+    for v in robot
+        .table
+        .variables()
+        .iter()
+        .filter(|v| v.causality == Causality::Input && v.name.starts_with("rotator."))
+    {
+        let mine = t
+            .info
+            .table
+            .by_name(&v.name)
+            .unwrap_or_else(|| panic!("no output {}", v.name));
+        assert_eq!(mine.causality, Causality::Output, "{}", v.name);
+        assert_eq!(mine.unit, v.unit, "{}", v.name);
+        n += 1;
+    }
+    assert_eq!(n, 18);
+}
+
+#[test]
+fn outputs_follow_the_sea_state_motion() {
+    let mut m = ShipMotion::instantiate(&ctx()).unwrap();
+    m.set_integer(vr("sea.seed"), 7).unwrap();
+    m.set_real(vr("ship.point.z"), -12.0).unwrap();
+    run(&mut m, 250, 0.04);
+    let expected = sea::ShipMotion::new(
+        &SeaState::sea_state_4().with_seed(7),
+        &ShipResponse::supply_vessel(),
+    )
+    .unwrap()
+    .with_point(Vector3::new(0.0, 0.0, -12.0))
+    .unwrap()
+    .at(10.0);
+    let get = |m: &mut ShipMotion, n: &str| m.get_real(vr(n)).unwrap();
+    assert_eq!(get(&mut m, "rotator.down"), expected.position.z);
+    assert_eq!(get(&mut m, "rotator.north"), expected.position.x);
+    assert_eq!(get(&mut m, "rotator.roll"), expected.attitude.x);
+    assert_eq!(get(&mut m, "rotator.pitch_rate"), expected.attitude_rate.y);
+    assert_eq!(get(&mut m, "rotator.a_down"), expected.acceleration.z);
+    assert_eq!(get(&mut m, "rotator.roll_acc"), expected.attitude_acc.x);
+    assert!(get(&mut m, "rotator.roll").abs() > 0.0 && get(&mut m, "rotator.north").abs() > 0.0);
+    let heave_std = get(&mut m, "stats.heave_std");
+    assert!((0.2..0.5).contains(&heave_std), "heave std {heave_std}");
+}
+
+#[test]
+fn the_receiver_gives_the_transfer_set_point_as_target_outputs() {
+    let mut m = ShipMotion::instantiate(&ctx()).unwrap();
+    let mut fresh = ShipMotion::instantiate(&ctx()).unwrap();
+    // off: the paper's set point at rest
+    run(&mut fresh, 2, 0.5);
+    assert_eq!(
+        fresh.get_value(vr("target.effector.z")).unwrap(),
+        Value::Real(10.0)
+    );
+    m.set_value(vr("receiver.enabled"), Value::Boolean(true))
+        .unwrap();
+    m.set_real(vr("ship.point.y"), 22.0).unwrap();
+    m.set_real(vr("ship.point.z"), -25.0).unwrap();
+    run(&mut m, 250, 0.04);
+    let sea = SeaState::sea_state_4();
+    let crane = sea::ShipMotion::new(&sea, &ShipResponse::supply_vessel())
+        .unwrap()
+        .with_point(Vector3::new(0.0, 22.0, -25.0))
+        .unwrap();
+    let at = Placement {
+        north: 0.0,
+        east: 30.0,
+        heading: 0.0,
+    };
+    let receiver = sea::ShipMotion::placed(&sea, &ShipResponse::supply_vessel(), at).unwrap();
+    let landing = Landing {
+        height: 2.0,
+        hold: 60.0,
+        lowering: 20.0,
+        spreader_above: 4.0,
+    };
+    let expected = Transfer::with_parts(crane, receiver, Vector3::new(0.0, -8.0, -3.0), landing)
+        .unwrap()
+        .sample(10.0);
+    for (b, body) in BODIES.iter().enumerate() {
+        for (i, n) in POSE.iter().enumerate() {
+            let got = m.get_value(vr(&format!("target.{body}.{n}"))).unwrap();
+            assert_eq!(got, Value::Real(expected.x[6 * b + i]), "{body}.{n}");
+            let got = m.get_value(vr(&format!("target.{body}.{}", POSE_ACCS[i])));
+            assert_eq!(got.unwrap(), Value::Real(expected.a[6 * b + i]));
+        }
+    }
+    assert!(m
+        .set_value(vr("target.effector.x"), Value::Real(0.0))
+        .is_err());
+    // a bad landing value is refused at initialization, by name
+    let mut bad = ShipMotion::instantiate(&ctx()).unwrap();
+    bad.set_value(vr("receiver.enabled"), Value::Boolean(true))
+        .unwrap();
+    bad.set_real(vr("landing.lowering"), 0.0).unwrap();
+    let mut log = Vec::new();
+    bad.enter_initialization(&Experiment::default(), &mut log)
+        .unwrap();
+    let e = bad.exit_initialization(&mut log).unwrap_err();
+    assert!(e.to_string().contains("landing.lowering = 0"), "{e}");
+}
+
+#[test]
+fn paper_mode_gives_the_paper_heave() {
+    for mode in [1, 2] {
+        let mut m = ShipMotion::instantiate(&ctx()).unwrap();
+        m.set_integer(vr("ship.mode"), mode).unwrap();
+        run(&mut m, 37, 0.01);
+        let t = 0.37;
+        let p = SinusoidalMotion::paper_heave().at(t);
+        for (name, x) in [
+            ("rotator.down", p.position.z),
+            ("rotator.v_down", p.velocity.z),
+            ("rotator.a_down", p.acceleration.z),
+            ("rotator.roll", 0.0),
+            ("rotator.north", 0.0),
+        ] {
+            let got = m.get_real(vr(name)).unwrap();
+            assert!((got - x).abs() < 1e-12, "mode {mode}: {name} {got} vs {x}");
+        }
+    }
+}
+
+#[test]
+fn bad_parameters_are_refused_at_initialization_with_the_value() {
+    let mut m = ShipMotion::instantiate(&ctx()).unwrap();
+    m.set_real(vr("sea.tp"), 0.0).unwrap();
+    let mut log = Vec::new();
+    m.enter_initialization(&Experiment::default(), &mut log)
+        .unwrap();
+    let e = m.exit_initialization(&mut log).unwrap_err();
+    assert!(e.to_string().contains("sea.tp = 0"), "{e}");
+    m.set_real(vr("sea.tp"), 8.8).unwrap();
+    m.set_real(vr("rao.roll_damping"), 0.0).unwrap();
+    let e = m.exit_initialization(&mut log).unwrap_err();
+    assert!(e.to_string().contains("rao.roll_damping = 0"), "{e}");
+    m.set_real(vr("rao.roll_damping"), 0.08).unwrap();
+    m.exit_initialization(&mut log).unwrap();
+}
+
+#[test]
+fn state_round_trips_and_reset_restores_the_defaults() {
+    let mut m = ShipMotion::instantiate(&ctx()).unwrap();
+    m.set_real(vr("sea.hs"), 3.25).unwrap();
+    run(&mut m, 10, 0.1);
+    let blob = m.save_state();
+    let mut log = Vec::new();
+    m.do_step(1.0, 0.1, &mut log).unwrap();
+    let a = m.get_real(vr("rotator.a_down")).unwrap();
+    m.restore_state(&blob).unwrap();
+    assert_eq!(m.get_real(vr("sea.hs")).unwrap(), 3.25);
+    m.do_step(1.0, 0.1, &mut log).unwrap();
+    assert_eq!(
+        m.get_real(vr("rotator.a_down")).unwrap().to_bits(),
+        a.to_bits()
+    );
+    for n in [0, 8, blob.len() - 1] {
+        assert!(m.restore_state(&blob[..n]).is_err());
+    }
+    m.reset(&mut log);
+    assert_eq!(m.get_real(vr("sea.hs")).unwrap(), 1.9);
+}
+
+#[test]
+fn a_state_with_a_non_finite_parameter_is_refused() {
+    // a parameter the waves do not use, so that only the state reader can catch it
+    let mut m = ShipMotion::instantiate(&ctx()).unwrap();
+    m.set_real(vr("sine.north.phase"), 0.123456).unwrap();
+    run(&mut m, 1, 0.1);
+    let mut blob = m.save_state();
+    let mark = 0.123456f64.to_bits().to_le_bytes();
+    let at = blob.windows(8).position(|w| w == mark).unwrap();
+    blob[at..at + 8].copy_from_slice(&f64::NAN.to_bits().to_le_bytes());
+    let e = m.restore_state(&blob).unwrap_err();
+    assert!(matches!(e, ModelError::State(_)), "{e}");
+    assert_eq!(m.get_real(vr("sine.north.phase")).unwrap(), 0.123456);
+}
