@@ -408,3 +408,72 @@ fn wrap(d: f64) -> f64 {
         w
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::table::Value;
+
+    #[test]
+    fn the_rows_reach_their_fields_and_refuse_by_name() {
+        let mut l = Landing::default();
+        assert_eq!(l.refused(), None);
+        let rows = Landing::rows::<Landing>();
+        let names: Vec<&str> = rows.iter().map(|r| &*r.name).collect();
+        assert_eq!(
+            names,
+            [
+                "landing.height",
+                "landing.hold",
+                "landing.lowering",
+                "landing.spreader_above"
+            ]
+        );
+        rows[1].set(&mut l, Value::Real(5.0)).unwrap();
+        assert_eq!(l.hold, 5.0);
+        l.lowering = 0.0;
+        let e = l.refused().unwrap();
+        assert_eq!(
+            (e.name.as_str(), e.value.as_str()),
+            ("landing.lowering", "0")
+        );
+        let mut r = Receiver::default();
+        let rows = Receiver::rows::<Receiver>();
+        rows[5].set(&mut r, Value::Real(f64::NAN)).unwrap();
+        assert!(r.deck[2].is_nan());
+        assert_eq!(r.refused().unwrap().name, "receiver.deck.z");
+        for key in Receiver::SCENARIO_REQUIRED {
+            assert!(rows
+                .iter()
+                .any(|row| row.name.starts_with(&format!("receiver.{key}"))));
+        }
+    }
+
+    #[test]
+    fn the_phases_follow_the_schedule() {
+        let l = Landing::default();
+        let at = |t| l.phase_at(t).name();
+        assert_eq!(
+            [at(0.0), at(60.0), at(78.9), at(79.0), at(80.9), at(81.0)],
+            [
+                "hover",
+                "lowering",
+                "lowering",
+                "touchdown",
+                "touchdown",
+                "seated"
+            ]
+        );
+        for p in Phase::ALL {
+            assert_eq!(Phase::from_name(p.name()), Some(p));
+        }
+        assert_eq!(Phase::from_name("landed"), None);
+    }
+
+    #[test]
+    fn without_a_task_the_set_point_is_the_papers_at_rest() {
+        let s = set_point(None, 12.5).unwrap();
+        assert_eq!(s.x, paper_set_point());
+        assert!(s.v.iter().chain(&s.a).all(|&v| v == 0.0));
+    }
+}

@@ -1,7 +1,12 @@
 //! ShipMotion's unit tests.
 
 use super::*;
-use crate::rotator::RotatorTrajectory;
+use crate::fmi::variables::Causality;
+use crate::names::{BODIES, POSE, POSE_ACCS};
+use crate::rotator::{RotatorTrajectory, SinusoidalMotion};
+use crate::sea::{Placement, SeaState, ShipResponse};
+use crate::transfer::Landing;
+use nalgebra::Vector3;
 
 fn ctx() -> InstanceContext {
     InstanceContext {
@@ -212,4 +217,49 @@ fn a_state_with_a_non_finite_parameter_is_refused() {
     let e = m.restore_state(&blob).unwrap_err();
     assert!(matches!(e, ModelError::State(_)), "{e}");
     assert_eq!(m.get_real(vr("sine.north.phase")).unwrap(), 0.123456);
+}
+
+#[test]
+fn the_parameters_of_the_parts_are_the_cores_rows() {
+    use crate::sea::SeaConfig;
+    use crate::transfer::Receiver;
+    let t = tables();
+    let core: Vec<String> = SeaConfig::rows::<SeaConfig>()
+        .iter()
+        .map(|r| r.name.to_string())
+        .chain(
+            ShipResponse::rows::<ShipResponse>()
+                .iter()
+                .map(|r| r.name.to_string()),
+        )
+        .chain(
+            Receiver::rows::<Receiver>()
+                .iter()
+                .map(|r| r.name.to_string()),
+        )
+        .chain(
+            Landing::rows::<Landing>()
+                .iter()
+                .map(|r| r.name.to_string()),
+        )
+        .collect();
+    let mine: Vec<&str> = ShipMotion::params(&t)
+        .map(|r| &*r.name)
+        .filter(|n| {
+            ["sea.", "rao.", "receiver.", "landing."]
+                .iter()
+                .any(|p| n.starts_with(p))
+        })
+        .filter(|n| *n != "receiver.enabled")
+        .collect();
+    let mut core_sorted: Vec<&str> = core.iter().map(|s| s.as_str()).collect();
+    let mut mine_sorted = mine.clone();
+    core_sorted.sort_unstable();
+    mine_sorted.sort_unstable();
+    assert_eq!(mine_sorted, core_sorted);
+    // the defaults are the parts' own
+    let m = ShipMotion::instantiate(&ctx()).unwrap();
+    assert_eq!(m.params.landing, Landing::default());
+    assert_eq!(m.params.receiver, Receiver::default());
+    assert_eq!(m.params.sea, SeaConfig::default());
 }
