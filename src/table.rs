@@ -606,6 +606,78 @@ macro_rules! part_row {
     };
 }
 
+/// A choice among named options, an FMI Integer by its code: its place in [`Choice::ALL`]
+/// (0, 1, ...), so that the row's range is the codes ([`Choice::range`]). Make its row with
+/// [`part_choice!`](crate::part_choice); a new option is one more entry in `ALL`.
+pub trait Choice: Copy + PartialEq + 'static {
+    /// Every option, in the order of their codes.
+    const ALL: &'static [Self];
+
+    /// Its name, for messages.
+    fn name(self) -> &'static str;
+
+    /// Its code.
+    fn code(self) -> i32 {
+        Self::ALL.iter().position(|&o| o == self).unwrap_or(0) as i32
+    }
+
+    /// The option of `code`, if any.
+    fn from_code(code: i32) -> Option<Self> {
+        usize::try_from(code)
+            .ok()
+            .and_then(|i| Self::ALL.get(i).copied())
+    }
+
+    /// The range of the codes.
+    fn range() -> (Option<f64>, Option<f64>) {
+        (Some(0.0), Some((Self::ALL.len() - 1) as f64))
+    }
+}
+
+/// The value of choice `c` (the getter of [`part_choice!`](crate::part_choice)).
+pub fn choice_value<T: Choice>(c: &T) -> Value {
+    Value::Integer(c.code())
+}
+
+/// Sets the choice `place` to the option of the code `v` (the setter of
+/// [`part_choice!`](crate::part_choice)): another kind, or a code of no option, is handed back.
+pub fn set_choice<T: Choice>(place: &mut T, v: Value) -> Result<(), Value> {
+    match v {
+        Value::Integer(code) => match T::from_code(code) {
+            Some(o) => {
+                *place = o;
+                Ok(())
+            }
+            None => Err(v),
+        },
+        other => Err(other),
+    }
+}
+
+/// The Integer [`Row`] of a choice ([`Choice`]) of a part `T` of any configuration `P:`
+/// [`Part<T>`] in scope: `part_choice!(T, Choice, "name", "description", |c| c.field)`, its
+/// range the choice's codes.
+#[macro_export]
+macro_rules! part_choice {
+    ($part:ty, $choice:ty, $name:expr, $desc:expr, |$c:ident| $place:expr) => {
+        $crate::table::Row::new(
+            $name,
+            "",
+            $crate::table::Kind::Integer,
+            <$choice as $crate::table::Choice>::range(),
+            $desc,
+            |p: &P, _| {
+                let $c: &$part = $crate::table::Part::<$part>::part(p);
+                $crate::table::choice_value::<$choice>(&$place)
+            },
+            |p: &mut P, _, v| {
+                let $c: &mut $part = $crate::table::Part::<$part>::part_mut(p);
+                $crate::table::set_choice::<$choice>(&mut $place, v)
+            },
+        )
+    };
+}
+
 /// [`part_row!`] for element `at` of an array field: `part_row_at!(T, Real, at, name, "unit",
 /// (min, max), description, |c, i| c.array[i])`.
 #[macro_export]
@@ -634,4 +706,4 @@ macro_rules! part_row_at {
     };
 }
 
-pub use crate::{part_row, part_row_at, row, row_at};
+pub use crate::{part_choice, part_row, part_row_at, row, row_at};

@@ -3,10 +3,30 @@
 //! [`ShipResponse::rows`]).
 
 use super::{SeaState, ShipResponse, Spectrum};
-use crate::table::{part_row, Part, Row, NO_RANGE};
+use crate::table::{part_choice, part_row, Choice, Part, Row, NO_RANGE};
+
+/// The shape of the wave spectrum (`sea.spectrum`), its peak factor apart ([`SeaConfig::gamma`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SpectrumShape {
+    /// 0: JONSWAP, with the peak enhancement factor `sea.gamma`.
+    Jonswap,
+    /// 1: Pierson-Moskowitz.
+    PiersonMoskowitz,
+}
+
+impl Choice for SpectrumShape {
+    const ALL: &'static [Self] = &[Self::Jonswap, Self::PiersonMoskowitz];
+
+    fn name(self) -> &'static str {
+        match self {
+            Self::Jonswap => "JONSWAP",
+            Self::PiersonMoskowitz => "Pierson-Moskowitz",
+        }
+    }
+}
 
 /// The sea state in plain numbers, as the ShipMotion FMU's `sea.*` parameters give it: the
-/// spectrum by its code ([`SeaConfig::SPECTRA`]) with its own peak factor, a seed and a number
+/// spectrum's shape ([`SpectrumShape`]) with a peak factor of its own, a seed and a number
 /// of components that fit an FMI Integer, and a frequency band whose ends default (0) to those
 /// of [`SeaState::frequency_range`]. [`SeaConfig::sea_state`] makes the [`SeaState`].
 #[derive(Debug, Clone, PartialEq)]
@@ -17,8 +37,8 @@ pub struct SeaConfig {
     pub tp: f64,
     /// Direction the waves come from, relative to the bow (rad).
     pub heading: f64,
-    /// The spectrum's code: 0 JONSWAP with `gamma`, 1 Pierson-Moskowitz.
-    pub spectrum: i32,
+    /// The spectrum's shape.
+    pub spectrum: SpectrumShape,
     /// JONSWAP peak enhancement factor.
     pub gamma: f64,
     /// Seed of the wave frequencies and phases.
@@ -39,7 +59,7 @@ impl Default for SeaConfig {
             hs: sea.hs,
             tp: sea.tp,
             heading: sea.heading,
-            spectrum: 0,
+            spectrum: SpectrumShape::Jonswap,
             gamma: sea.spectrum.gamma(),
             seed: 0,
             components: sea.components as i32,
@@ -50,16 +70,12 @@ impl Default for SeaConfig {
 }
 
 impl SeaConfig {
-    /// The spectra by code (`sea.spectrum`).
-    pub const SPECTRA: [&'static str; 2] = ["JONSWAP", "Pierson-Moskowitz"];
-
     /// The sea state. `omega_min` / `omega_max` equal to 0 take the default band [0.5, 5]
     /// omega_p.
     pub fn sea_state(&self) -> SeaState {
-        let spectrum = if self.spectrum == 1 {
-            Spectrum::PiersonMoskowitz
-        } else {
-            Spectrum::Jonswap { gamma: self.gamma }
+        let spectrum = match self.spectrum {
+            SpectrumShape::PiersonMoskowitz => Spectrum::PiersonMoskowitz,
+            SpectrumShape::Jonswap => Spectrum::Jonswap { gamma: self.gamma },
         };
         let mut sea = SeaState::new(self.hs, self.tp, self.heading).with_spectrum(spectrum);
         sea.seed = u64::from(self.seed.max(0) as u32);
@@ -88,7 +104,7 @@ impl SeaConfig {
             part_row!(SeaConfig, Real, "sea.hs", "m", (Some(0.0), None), "Significant wave height Hs = 4 sqrt(m0) (default: sea state 4)", |c| c.hs),
             part_row!(SeaConfig, Real, "sea.tp", "s", (Some(0.0), None), "Peak period Tp of the wave spectrum (> 0)", |c| c.tp),
             part_row!(SeaConfig, Real, "sea.heading", "rad", NO_RANGE, "Direction the waves come from, relative to the bow, positive to starboard: 0 = head seas, pi/2 = beam seas from starboard, pi = following seas", |c| c.heading),
-            part_row!(SeaConfig, Integer, "sea.spectrum", "", (Some(0.0), Some(1.0)), "Wave spectrum: 0 = JONSWAP with peak factor sea.gamma, 1 = Pierson-Moskowitz", |c| c.spectrum),
+            part_choice!(SeaConfig, SpectrumShape, "sea.spectrum", "Wave spectrum: 0 = JONSWAP with peak factor sea.gamma, 1 = Pierson-Moskowitz", |c| c.spectrum),
             part_row!(SeaConfig, Real, "sea.gamma", "", (Some(1.0), Some(SeaState::MAX_GAMMA)), "JONSWAP peak enhancement factor gamma (1 = Pierson-Moskowitz shape)", |c| c.gamma),
             part_row!(SeaConfig, Integer, "sea.seed", "", (Some(0.0), Some(i32::MAX as f64)), "Seed of the ChaCha8 generator of the wave frequencies and phases: the same seed gives the same motion", |c| c.seed),
             part_row!(SeaConfig, Integer, "sea.components", "", (Some(1.0), Some(SeaState::MAX_COMPONENTS as f64)), "Number of regular wave components (equal frequency bins, a random frequency inside each)", |c| c.components),
@@ -181,6 +197,7 @@ impl ShipResponse {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::table::Value;
 
     #[test]
     fn the_default_is_sea_state_4_and_the_rows_reach_their_fields() {
@@ -189,16 +206,25 @@ mod tests {
         let mut c = c;
         let rows = SeaConfig::rows::<SeaConfig>();
         let hs = rows.iter().find(|r| r.name == "sea.hs").unwrap();
-        hs.set(&mut c, crate::table::Value::Real(3.25)).unwrap();
+        hs.set(&mut c, Value::Real(3.25)).unwrap();
         assert_eq!(c.sea_state().hs, 3.25);
-        c.spectrum = 1;
+        let spectrum = rows.iter().find(|r| r.name == "sea.spectrum").unwrap();
+        assert_eq!((spectrum.min, spectrum.max), (Some(0.0), Some(1.0)));
+        spectrum.set(&mut c, Value::Integer(1)).unwrap();
+        assert_eq!(spectrum.get(&c), Value::Integer(1));
+        // a code of no option is handed back, and the choice kept
+        assert_eq!(
+            spectrum.set(&mut c, Value::Integer(2)),
+            Err(Value::Integer(2))
+        );
+        assert_eq!(c.spectrum, SpectrumShape::PiersonMoskowitz);
         c.omega_min = 0.4;
         let sea = c.sea_state();
         assert_eq!(sea.spectrum, Spectrum::PiersonMoskowitz);
         assert_eq!(sea.omega_range.map(|r| r.0), Some(0.4));
         let mut r = ShipResponse::supply_vessel();
         let rows = ShipResponse::rows::<ShipResponse>();
-        rows[7].set(&mut r, crate::table::Value::Real(4.0)).unwrap();
+        rows[7].set(&mut r, Value::Real(4.0)).unwrap();
         assert_eq!(r.draft, 4.0);
     }
 }

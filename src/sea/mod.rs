@@ -42,7 +42,7 @@ mod rao;
 mod spectrum;
 mod synthesis;
 
-pub use config::SeaConfig;
+pub use config::{SeaConfig, SpectrumShape};
 pub use motion::{DesignSea, Placement, ShipMotion, WaveComponent};
 pub use rao::{Dof, ShipResponse};
 pub use spectrum::{dnv_jonswap_normalization, SeaState, Spectrum, WaveSpectrum};

@@ -6,7 +6,7 @@
 use crate::fmi::model::ModelError;
 use crate::rotator::{Sinusoid, SinusoidalMotion};
 use crate::sea::{self, SeaConfig, ShipResponse};
-use crate::table::Part;
+use crate::table::{Choice, Part};
 use crate::transfer::{Landing, Receiver, Transfer, TransferError};
 use nalgebra::Vector3;
 
@@ -21,10 +21,22 @@ pub enum Mode {
     Sinusoids = 2,
 }
 
+impl Choice for Mode {
+    const ALL: &'static [Self] = &[Self::Waves, Self::PaperHeave, Self::Sinusoids];
+
+    fn name(self) -> &'static str {
+        match self {
+            Self::Waves => "waves",
+            Self::PaperHeave => "paper heave",
+            Self::Sinusoids => "sinusoids",
+        }
+    }
+}
+
 /// Every parameter of the model, as set through FMI.
 #[derive(Debug, Clone, PartialEq)]
 pub(super) struct ShipParams {
-    pub(super) mode: i32,
+    pub(super) mode: Mode,
     /// `sea.*`.
     pub(super) sea: SeaConfig,
     /// `rao.*`: the crane ship's RAOs, and the receiver's.
@@ -50,7 +62,7 @@ impl Default for ShipParams {
             }
         }
         Self {
-            mode: Mode::Waves as i32,
+            mode: Mode::Waves,
             sea: SeaConfig::default(),
             response: ShipResponse::supply_vessel(),
             point: [0.0; 3],
@@ -82,9 +94,11 @@ impl ShipParams {
     pub(super) fn motion(&self) -> Result<sea::ShipMotion, ModelError> {
         let refused = |e: sea::SeaError| ModelError::refused(format!("parameters refused: {e}"));
         let motion = match self.mode {
-            0 => sea::ShipMotion::new(&self.sea.sea_state(), &self.response).map_err(refused)?,
-            1 => sea::ShipMotion::paper_heave(),
-            2 => {
+            Mode::Waves => {
+                sea::ShipMotion::new(&self.sea.sea_state(), &self.response).map_err(refused)?
+            }
+            Mode::PaperHeave => sea::ShipMotion::paper_heave(),
+            Mode::Sinusoids => {
                 let mut m = SinusoidalMotion::default();
                 for (axis, [amplitude, omega, phase, offset]) in
                     self.sine.iter().copied().enumerate()
@@ -100,13 +114,6 @@ impl ShipParams {
                 }
                 sea::ShipMotion::sinusoidal(m).map_err(refused)?
             }
-            other => {
-                return Err(ModelError::Option {
-                    name: "ship.mode",
-                    value: other,
-                    options: "must be 0 (waves), 1 (paper heave) or 2 (sinusoids)",
-                })
-            }
         };
         let [x, y, z] = self.point;
         motion.with_point(Vector3::new(x, y, z)).map_err(refused)
@@ -121,10 +128,11 @@ impl ShipParams {
         if !self.receiver_enabled {
             return Ok(None);
         }
-        if self.mode != Mode::Waves as i32 {
+        if self.mode != Mode::Waves {
             return Err(ModelError::refused(format!(
-                "parameters refused: receiver.enabled needs ship.mode = 0 (waves): the receiver sails in the same sea, ship.mode = {}",
-                self.mode
+                "parameters refused: receiver.enabled needs ship.mode = 0 (waves): the receiver sails in the same sea, ship.mode = {} ({})",
+                self.mode.code(),
+                self.mode.name()
             )));
         }
         Transfer::new(

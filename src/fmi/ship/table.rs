@@ -3,7 +3,7 @@
 //! [`Receiver::rows`], [`Landing::rows`]) and the model's own; the calculated statistics and
 //! the robot's set point; and where each variable lives ([`Slot`]).
 
-use super::params::ShipParams;
+use super::params::{Mode, ShipParams};
 use crate::fmi::model::ModelInfo;
 use crate::fmi::osp::{Osp, ROTATOR_MOTION_GROUPS};
 use crate::fmi::rows::{row, row_at, Builder, Pins, Row, RowVariable, Tables, NO_RANGE};
@@ -14,6 +14,7 @@ use crate::names::{
 };
 use crate::names::{BODIES, POSE, POSE_ACCS, POSE_RATES};
 use crate::sea::{Dof, SeaConfig, ShipResponse};
+use crate::table::part_choice;
 use crate::transfer::{Landing, Receiver};
 use std::sync::Arc;
 
@@ -76,8 +77,9 @@ fn build() -> Tables<Slot> {
     );
 
     // Parameters: the motion source, the sea state and the RAOs, the tracked point, the
-    // sinusoids.
-    param(&mut t, row!(Integer, "ship.mode", "", (Some(0.0), Some(2.0)), "Motion source: 0 = irregular waves from sea.* through rao.*; 1 = the paper's heave, down = 1 m sin(0.5 pi t); 2 = one sinusoid per axis from sine.*", |c| c.mode));
+    // sinusoids. (`P`: the configuration the choice's row reaches, here the parameters.)
+    type P = ShipParams;
+    param(&mut t, part_choice!(ShipParams, Mode, "ship.mode", "Motion source: 0 = irregular waves from sea.* through rao.*; 1 = the paper's heave, down = 1 m sin(0.5 pi t); 2 = one sinusoid per axis from sine.*", |c| c.mode));
     for row in SeaConfig::rows().into_iter().chain(ShipResponse::rows()) {
         param(&mut t, row);
     }
