@@ -51,6 +51,10 @@
 //! spreader_above = 4.0      # m, the spreader's set point above the end-effector's (default 4)
 //! ```
 //!
+//! The keys of both sections are the ShipMotion FMU's parameters `receiver.*` and `landing.*`
+//! without the section's name (`deck` holds `receiver.deck.x|y|z`), with their ranges: one list
+//! of rows in the core ([`crate::transfer::Receiver::rows`], [`crate::transfer::Landing::rows`]).
+//!
 //! Unknown or missing keys and values that are not finite are refused with the file's line and
 //! the key. Unless `[params]` sets an `initial.*` value, the robot starts at rest in A at the
 //! first set point.

@@ -141,3 +141,84 @@ pub fn read<C>(
     }
     Ok(defaults)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::transfer::{Landing, Receiver};
+
+    #[derive(serde::Deserialize)]
+    struct File {
+        receiver: Section,
+        landing: Section,
+    }
+
+    fn read_both(text: &str) -> Result<(Receiver, Landing), String> {
+        let f: File = toml::from_str(text).map_err(|e| e.to_string())?;
+        let src = Source {
+            path: Path::new("t.toml"),
+            text,
+        };
+        let r = read(
+            &f.receiver,
+            "receiver",
+            &Receiver::rows::<Receiver>(),
+            Receiver::default(),
+            &Receiver::SCENARIO_REQUIRED,
+            &["response"],
+            src,
+        )
+        .map_err(|e| e.to_string())?;
+        let l = read(
+            &f.landing,
+            "landing",
+            &Landing::rows::<Landing>(),
+            Landing::default(),
+            &Landing::SCENARIO_REQUIRED,
+            &[],
+            src,
+        )
+        .map_err(|e| e.to_string())?;
+        Ok((r, l))
+    }
+
+    const TEXT: &str = "[receiver]\nnorth = 1\neast = 30.5\nheading = 0.25\ndeck = [0.5, -8, -3]\n\n[landing]\nheight = 2.0\nhold = 10\nlowering = 5.0\n";
+
+    #[test]
+    fn keys_are_the_rows_names_and_an_array_holds_the_elements() {
+        let (r, l) = read_both(TEXT).unwrap();
+        assert_eq!(
+            (r.placement.north, r.placement.east, r.placement.heading),
+            (1.0, 30.5, 0.25)
+        );
+        assert_eq!(r.deck, [0.5, -8.0, -3.0]);
+        // spreader_above is not required: the default
+        assert_eq!(
+            (l.height, l.hold, l.lowering, l.spreader_above),
+            (2.0, 10.0, 5.0, 4.0)
+        );
+    }
+
+    #[test]
+    fn refusals_name_the_line_the_section_and_the_key() {
+        let e = read_both(&TEXT.replace("hold = 10", "hold = -1")).unwrap_err();
+        assert!(
+            e.contains("line 9: [landing] hold = -1: must be finite and at least 0"),
+            "{e}"
+        );
+        let e = read_both(&TEXT.replace("[0.5, -8, -3]", "[0.5, -8]")).unwrap_err();
+        assert!(
+            e.contains("line 5: [receiver] deck") && e.contains("array of 3"),
+            "{e}"
+        );
+        let e = read_both(&TEXT.replace("-8, -3]", "-8, true]")).unwrap_err();
+        assert!(e.contains("deck[2] = true: must be a number"), "{e}");
+        let e = read_both(&TEXT.replace("height = 2.0\n", "")).unwrap_err();
+        assert!(e.contains("line 7: [landing] missing key height"), "{e}");
+        let e = read_both(&TEXT.replace("north = 1", "nort = 1")).unwrap_err();
+        assert!(
+            e.contains("line 2: [receiver] unknown key nort (known: north"),
+            "{e}"
+        );
+    }
+}
