@@ -51,6 +51,10 @@
 //! spreader_above = 4.0      # m, the spreader's set point above the end-effector's (default 4)
 //! ```
 //!
+//! The keys of both sections are the ShipMotion FMU's parameters `receiver.*` and `landing.*`
+//! without the section's name (`deck` holds `receiver.deck.x|y|z`), with their ranges: one list
+//! of rows in the core ([`crate::transfer::Receiver::rows`], [`crate::transfer::Landing::rows`]).
+//!
 //! Unknown or missing keys and values that are not finite are refused with the file's line and
 //! the key. Unless `[params]` sets an `initial.*` value, the robot starts at rest in A at the
 //! first set point.
@@ -76,7 +80,8 @@ use std::path::{Path, PathBuf};
 pub use super::error::ScenarioError;
 pub use super::motion_table::MotionTable;
 pub use super::trajectory::{output_columns, output_values};
-pub use super::transfer::{LandingSpec, ReceiverSpec, Transfer};
+pub use super::transfer::Transfer;
+use super::transfer::{Section, Source};
 
 /// How the runner feeds the rotator motion to the simulation.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
@@ -177,9 +182,9 @@ struct ScenarioFile {
     #[serde(default)]
     targets: Option<TargetSpec>,
     #[serde(default)]
-    receiver: Option<ReceiverSpec>,
+    receiver: Option<Section>,
     #[serde(default)]
-    landing: Option<LandingSpec>,
+    landing: Option<Section>,
     #[serde(default)]
     live: Option<LiveSpec>,
     #[serde(default)]
@@ -453,7 +458,11 @@ impl Scenario {
                 }
                 let sea = sea_state.as_ref().expect("a sea rotator has its sea state");
                 Some(super::transfer::transfer(
-                    crane, sea, receiver, landing, path, text,
+                    crane,
+                    sea,
+                    receiver,
+                    landing,
+                    Source { path, text },
                 )?)
             }
             (Some(_), Some(_), _) => {
