@@ -5,6 +5,8 @@
 //! Medians of 5 runs of 10 s simulated; the ratios are to the run without a view.
 //!
 //!   cargo bench --bench live            (BENCH_QUICK=1: one run of 2 s)
+//!   BENCH_MODE=no-view|no-client|reading|stalled: that case alone (scripts/bench-instructions.sh
+//!   counts the instructions of no-view and no-client)
 
 use cablerobot::log::live::{LiveConfig, LiveView};
 use cablerobot::rotator::RotatorTrajectory;
@@ -140,13 +142,17 @@ fn main() {
     let (runs, stop) = if quick { (1, 2.0) } else { (5, 10.0) };
     let s = Scenario::load("paper").expect("built-in scenario");
     println!("live view, paper scenario in 1 ms calls, {stop} s simulated (median of {runs}):");
+    let mode = std::env::var("BENCH_MODE").ok();
     let mut base = f64::NAN;
-    for (name, side) in [
-        ("no view", Side::NoView),
-        ("view, no client", Side::NoClient),
-        ("view, one client reading", Side::Reading),
-        ("view, one client stalled", Side::Stalled),
+    for (key, name, side) in [
+        ("no-view", "no view", Side::NoView),
+        ("no-client", "view, no client", Side::NoClient),
+        ("reading", "view, one client reading", Side::Reading),
+        ("stalled", "view, one client stalled", Side::Stalled),
     ] {
+        if mode.as_deref().is_some_and(|m| m != key) {
+            continue;
+        }
         let mut walls = Vec::new();
         let mut read = 0;
         for _ in 0..runs {

@@ -37,3 +37,19 @@ for mode in ${ABI_CASES:-10ms-bs32 10ms-rk4 1khz-rk4 1khz-bs32}; do
     done
 done
 [ -n "${KEEP:-}" ] || rm -rf "$out"
+# the live view (benches/live.rs: the paper scenario in 1 ms calls, each call's outputs handed
+# to the view as the FMU does): no view, and a view on with no client; the difference per
+# simulated ms is what serving costs the step while nobody watches
+live=$(cargo bench --locked --bench live --no-run 2>&1 | grep -o 'target/release/deps/live-[0-9a-f]*' | head -1)
+[ -n "$live" ] || { echo "could not build the live benchmark" >&2; exit 1; }
+lout=${KEEP:-$(mktemp -d)}
+mkdir -p "$lout"
+for mode in ${LIVE_CASES:-no-view no-client}; do
+    BENCH_QUICK=1 BENCH_MODE=$mode valgrind --tool=callgrind \
+        --callgrind-out-file="$lout/callgrind.live-$mode.out" "$live" >/dev/null \
+        2>"$lout/valgrind.live-$mode.log"
+    total=$(grep -o 'Collected : [0-9]*' "$lout/valgrind.live-$mode.log" | awk '{print $3}')
+    awk -v m="$mode" -v t="$total" -v n=$steps \
+        'BEGIN { printf "live, %-16s: %6.1f k instructions per simulated ms\n", m, t / n / 1000 }'
+done
+[ -n "${KEEP:-}" ] || rm -rf "$lout"
