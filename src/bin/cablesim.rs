@@ -14,9 +14,11 @@
 //! With `--live` (or a scenario's `[live]` section) the run also serves the live view
 //! (docs/live.md) on `ws://127.0.0.1:N` (`--live-port`, default 8765, 0 = a free one; the
 //! address goes to stderr). It runs as fast as it can, or with `--realtime X` paced to X times
-//! the wall clock so that a person can watch; the Foxglove app's playback bar pauses it, plays
-//! it on and sets the pace (a request's speed paces an unpaced run from then on). Files are
-//! written as without it.
+//! the wall clock so that a person can watch (X within 0.01-1000); the Foxglove app's playback
+//! bar pauses it, plays it on and sets the pace (from a client's first request on, its speed,
+//! clamped to 0.01-1000x, paces the run, also one started unpaced). At the end the view sends
+//! the last step and "ended", and waits half a second for its clients before it stops. Files
+//! are written as without it.
 //!
 //! `reach` runs the scenario without writing files and prints what the control law asks of the
 //! cables from `--from` seconds on (default 10): the demanded wrench split into gravity, the
@@ -29,7 +31,7 @@
 //! 2 bad input (usage, scenario file, parameters); 1 any other failure (e.g. writing files).
 
 use cablerobot::fmi::{registry, robot};
-use cablerobot::log::live::{is_loopback, LiveConfig, LiveView, Playback};
+use cablerobot::log::live::{is_loopback, LiveConfig, LiveView, Playback, SPEED_RANGE};
 use cablerobot::plant::RelativeState;
 use cablerobot::rotator::RotatorTrajectory;
 use cablerobot::runner::reach::{PartStats, ReachBuilder, ReachSummary};
@@ -124,8 +126,12 @@ fn run() -> Result<ExitCode, Box<dyn std::error::Error>> {
     spec.enabled |= live;
     spec.port = live_port.unwrap_or(spec.port);
     spec.realtime = realtime.or(spec.realtime);
-    if let Some(x) = spec.realtime.filter(|x| !(x.is_finite() && *x > 0.0)) {
-        return Err(BadInput(format!("--realtime {x}: a factor of real time above 0")).into());
+    let (least, most) = (f64::from(SPEED_RANGE.0), f64::from(SPEED_RANGE.1));
+    if let Some(x) = spec.realtime.filter(|x| !(*x >= least && *x <= most)) {
+        return Err(BadInput(format!(
+            "--realtime {x} (or the scenario's live.realtime): a factor of real time from {least} to {most}"
+        ))
+        .into());
     }
     let mut pacer = if spec.enabled {
         Some(Pacer::start(&scenario, &spec)?)
@@ -193,6 +199,9 @@ fn run() -> Result<ExitCode, Box<dyn std::error::Error>> {
             p.step(o);
         }
     });
+    if let Some(p) = pacer.as_mut() {
+        p.finish();
+    }
     drop(pacer);
     bar.finish_and_clear();
     if let Some(e) = write_error {
@@ -256,9 +265,13 @@ fn run() -> Result<ExitCode, Box<dyn std::error::Error>> {
 struct Pacer {
     view: LiveView,
     playback: Arc<Playback>,
+    /// `--realtime` (`None`: as fast as possible), until a client asks for a speed.
+    realtime: Option<f64>,
     /// Wall-clock instant and simulation time of the last change of pace, and the speed since
     /// (`None`: as fast as possible).
     anchor: (Instant, f64, Option<f64>),
+    /// The last step, sent at the end whatever the throttle said.
+    last: Option<cablerobot::Outputs>,
 }
 
 impl Pacer {
@@ -295,28 +308,34 @@ impl Pacer {
         Ok(Self {
             view,
             anchor: (Instant::now(), 0.0, spec.realtime),
+            realtime: spec.realtime,
             playback,
+            last: None,
         })
     }
 
-    /// Sends the outputs `o` and waits until the wall clock reaches their time.
+    /// Sends the outputs `o` and waits until the wall clock reaches their time, at the pace
+    /// asked for.
     fn step(&mut self, o: &cablerobot::Outputs) {
         self.view.publish_step(o);
+        self.last = Some(*o);
         loop {
             let (wall0, sim0, speed) = self.anchor;
-            if self.playback.paused() {
+            let control = self.playback.control();
+            if control.paused {
                 std::thread::sleep(Duration::from_millis(10));
                 // resume from here
                 self.anchor = (Instant::now(), o.time, speed);
                 continue;
             }
-            // a client's request sets the pace from then on
-            let asked = if self.playback.requested() {
-                Some(self.playback.speed())
+            // from a client's first request on, its speed sets the pace
+            let asked = if control.requested {
+                Some(f64::from(control.speed))
             } else {
-                speed
+                self.realtime
             };
             if asked != speed {
+                // where the old pace has got to, on at the new one
                 let now = Instant::now();
                 let at = speed.map_or(o.time, |v| {
                     sim0 + now.duration_since(wall0).as_secs_f64() * v
@@ -327,13 +346,20 @@ impl Pacer {
             let Some(speed) = speed else {
                 return;
             };
-            let due = wall0 + Duration::from_secs_f64(((o.time - sim0) / speed).max(0.0));
-            let now = Instant::now();
-            if now >= due {
+            // the wall-clock seconds until the step's time (the speed is at least SPEED_RANGE.0),
+            // slept in slices of at most 10 ms that look at the playback bar again
+            let wait = (o.time - sim0) / speed - wall0.elapsed().as_secs_f64();
+            if !(wait > 0.0) {
                 return;
             }
-            std::thread::sleep((due - now).min(Duration::from_millis(10)));
+            std::thread::sleep(Duration::from_secs_f64(wait.min(0.01)));
         }
+    }
+
+    /// The end of the run: the last step whatever the throttle said, "ended" to the clients,
+    /// and the wait for them ([`LiveView::end`]).
+    fn finish(&mut self) {
+        self.view.end(self.last.as_ref());
     }
 }
 

@@ -45,14 +45,26 @@ def bound_port(s):
 
 class Client:
     """A Foxglove WebSocket client: the server's info and advertised channels, subscriptions,
-    and the message data frames received (subscription id -> payloads)."""
+    the message data frames received (subscription id -> payloads, and their log times), the
+    time messages and the playback states. `rcvbuf` shrinks its socket's receive buffer (bytes),
+    so that a client that stops reading stalls the server's sends soon."""
 
-    def __init__(self, port):
-        self.ws = connect(f"ws://127.0.0.1:{port}", subprotocols=[SUBPROTOCOL], open_timeout=5)
+    def __init__(self, port, rcvbuf=None):
+        sock = None
+        if rcvbuf is not None:
+            import socket
+
+            sock = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+            sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, rcvbuf)
+            sock.connect(("127.0.0.1", port))
+        self.ws = connect(f"ws://127.0.0.1:{port}", subprotocols=[SUBPROTOCOL], open_timeout=5, sock=sock)
         self.info = None
         self.channels = {}
         self.data = {}
+        self.stamps = {}
+        self.clock = []
         self.playback = []
+        self.closed = False
         deadline = time.monotonic() + 5
         while (self.info is None or len(self.channels) < len(SCHEMAS)) and time.monotonic() < deadline:
             self.handle(self.ws.recv(timeout=5))
@@ -66,8 +78,11 @@ class Client:
                 for c in j["channels"]:
                     self.channels[c["topic"]] = c
         elif m[0] == 1:  # message data: opcode, subscription id, log time, payload
-            sub, _ = struct.unpack_from("<IQ", m, 1)
+            sub, stamp = struct.unpack_from("<IQ", m, 1)
             self.data.setdefault(sub, []).append(m[13:])
+            self.stamps.setdefault(sub, []).append(stamp)
+        elif m[0] == 2:  # time: the server's clock (ns)
+            self.clock.append(struct.unpack_from("<Q", m, 1)[0])
         elif m[0] == 5:  # playback state: status, time, speed, did seek, request id
             status, _, speed, _, n = struct.unpack_from("<BQfBI", m, 1)
             self.playback.append((status, speed, m[19:19 + n].decode()))
@@ -76,14 +91,18 @@ class Client:
         subs = [{"id": k, "channelId": self.channels[t]["id"]} for k, t in enumerate(topics)]
         self.ws.send(json.dumps({"op": "subscribe", "subscriptions": subs}))
 
-    def drain(self, timeout=0.0):
-        """Handle what arrived (waiting up to `timeout` for each message), until none is left
-        or the server closed the connection."""
+    def drain(self, timeout=0.0, at_most=None):
+        """Handle what arrived (waiting up to `timeout` for each message), until none is left,
+        the server closed the connection, or `at_most` seconds passed (a running cablesim sends
+        without a pause)."""
+        deadline = None if at_most is None else time.monotonic() + at_most
         try:
-            while True:
+            while deadline is None or time.monotonic() < deadline:
                 self.handle(self.ws.recv(timeout=timeout))
-        except (TimeoutError, ConnectionClosed):
+        except TimeoutError:
             pass
+        except ConnectionClosed:
+            self.closed = True
 
     def close(self):
         self.ws.close()
@@ -127,8 +146,9 @@ def test_a_foxglove_client_sees_the_logs_topics_and_the_state_as_it_runs(robot_f
         assert any(f"ws://127.0.0.1:{port}" in m for m in s.messages), s.messages
         c = Client(port)
         assert c.ws.subprotocol == SUBPROTOCOL
-        # read only: no client publishing, parameters, services or assets
-        assert c.info["capabilities"] == []
+        # the simulation's clock; read only: no client publishing, parameters, services, assets
+        # or playback control (the host sets the pace)
+        assert c.info["capabilities"] == ["time"]
         assert {t: ch["schemaName"] for t, ch in c.channels.items()} == SCHEMAS
         c.subscribe(["/state", "/scene"])
         time.sleep(0.2)
@@ -146,11 +166,22 @@ def test_a_foxglove_client_sees_the_logs_topics_and_the_state_as_it_runs(robot_f
         # throttled to the rate (per topic), and not starved
         assert 0.5 * rate * wall <= len(states) <= rate * wall + 2, (len(states), wall)
         assert 1 <= len(scenes) <= rate * wall + 2, (len(scenes), wall)
-        last = decode_state(c.channels["/state"], states[-1])
-        assert 0.0 < last.time <= t + 1e-12
-        assert len(last.tension) == 12 and all(x > 0.0 for x in last.tension)
-        c.close()
+        # at fmi2Terminate the last step goes out whatever the throttle said, and the view waits
+        # for it to be sent
         s.fmu.terminate()
+        c.drain(0.1)
+        states = c.data[0]
+        last = decode_state(c.channels["/state"], states[-1])
+        assert abs(last.time - t) < 1e-9, (last.time, t)
+        assert len(last.tension) == 12 and all(x > 0.0 for x in last.tension)
+        # a time message (the simulation's clock: the log's epoch plus simulated time) with each
+        # step sent, before its messages; the clock only goes forward
+        assert set(c.stamps[0]) <= set(c.clock), (c.stamps[0][:3], c.clock[:3])
+        assert all(b > a for a, b in zip(c.clock, c.clock[1:]))
+        epoch = c.stamps[0][-1] - round(last.time * 1e9)
+        for stamp, payload in zip(c.stamps[0], states):
+            assert abs(stamp - epoch - decode_state(c.channels["/state"], payload).time * 1e9) < 1e3
+        c.close()
         assert any("throttle skipped" in m for m in s.messages), s.messages
     finally:
         s.free()
@@ -222,13 +253,27 @@ def test_reset_keeps_the_live_view_and_its_clients(robot_fmu):
         c.subscribe(["/state"])
         time.sleep(0.1)
         s.fmu.doStep(0.0, 1e-3)
+        time.sleep(0.1)
+        c.drain(0.1)
+        # before the reset: simulated time up to 1 ms
+        before = [decode_state(c.channels["/state"], m).time for m in c.data.get(0, [])]
+        assert before and max(before) <= 1e-3 + 1e-12, before
         reinitialize(s)
         assert bound_port(s) == port
-        time.sleep(0.1)
-        s.fmu.doStep(0.0, 1e-3)
+        # the next run goes to 0.2 s in 1 ms steps, slowly enough for the 30 Hz throttle to let
+        # some steps through: a /state beyond anything before the reset, with its log time (the
+        # same epoch: the instance's), can only come from the run after it
+        t = 0.0
+        for _ in range(200):
+            s.fmu.doStep(t, 1e-3)
+            t += 1e-3
+            time.sleep(5e-4)
         time.sleep(0.2)
         c.drain(0.1)
-        assert len(c.data.get(0, [])) >= 1
+        after = [(decode_state(c.channels["/state"], m).time, stamp)
+                 for m, stamp in zip(c.data[0][len(before):], c.stamps[0][len(before):])]
+        assert any(x > 0.05 for x, _ in after), after
+        assert max(stamp for _, stamp in after) > max(c.stamps[0][:len(before)]) + 50_000_000
         c.close()
     finally:
         s.close()
@@ -284,26 +329,32 @@ def playback_request(command, speed, request_id):
     return bytes([3, command]) + struct.pack("<fBQI", speed, 0, 0, len(rid)) + rid
 
 
-def test_cablesim_live_paced_plays_pauses_and_sets_the_speed_from_the_playback_bar(tmp_path):
+def start_cablesim(tmp_path, stop_time, realtime):
+    """`cablesim run` of the paper scenario cut to `stop_time` (10 ms outputs), with the live
+    view from the scenario's [live] section (a free port, `realtime` times real time): the
+    process and the view's port."""
     import subprocess
     from pathlib import Path
 
     root = Path(__file__).resolve().parents[2]
     scenario = tmp_path / "short.toml"
     text = (root / "fixtures/paper.toml").read_text()
-    # the live view from the scenario's [live] section (a free port, twice real time)
-    scenario.write_text(text.replace("stop_time = 20.0", "stop_time = 3.0").replace(
-        "output_interval = 0.001", "output_interval = 0.01") + "\n[live]\nport = 0\nrealtime = 2.0\n")
+    scenario.write_text(text.replace("stop_time = 20.0", f"stop_time = {stop_time}").replace(
+        "output_interval = 0.001", "output_interval = 0.01") + f"\n[live]\nport = 0\nrealtime = {realtime}\n")
     exe = os.environ.get("CABLESIM", str(root / "target/release/cablesim"))
     cmd = [exe] if os.path.isfile(exe) else ["cargo", "run", "--locked", "--release", "--quiet", "--bin", "cablesim", "--"]
     p = subprocess.Popen(cmd + ["run", "--scenario", str(scenario), "--out", str(tmp_path / "out")],
                          cwd=root, stderr=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
+    line = p.stderr.readline()
+    assert "live view: ws://127.0.0.1:" in line, line
+    return p, int(line.split("ws://127.0.0.1:")[1].split()[0])
+
+
+def test_cablesim_live_paced_plays_pauses_and_sets_the_speed_from_the_playback_bar(tmp_path):
+    p, port = start_cablesim(tmp_path, 3.0, 2.0)
     try:
-        line = p.stderr.readline()
-        assert "live view: ws://127.0.0.1:" in line, line
-        port = int(line.split("ws://127.0.0.1:")[1].split()[0])
         c = Client(port)
-        assert c.info["capabilities"] == ["playbackControl"], c.info
+        assert sorted(c.info["capabilities"]) == ["playbackControl", "time"], c.info
         c.subscribe(["/state"])
         time.sleep(0.3)
         c.ws.send(playback_request(1, 2.0, "pause"))
@@ -324,11 +375,76 @@ def test_cablesim_live_paced_plays_pauses_and_sets_the_speed_from_the_playback_b
         c.drain(0.1)
         assert (0, 8.0, "play") in c.playback, c.playback  # playing, at the new speed
         assert p.wait(timeout=30) == 0, p.stderr.read()
+        c.drain(0.1)
+        # the end: the run's last step, then "ended"
+        assert max(states()) == 3.0, max(states())
+        assert c.playback[-1][0] == 3, c.playback[-1]
         c.close()
     finally:
         if p.poll() is None:
             p.kill()
     assert (tmp_path / "out/trajectory.csv").exists()
+
+
+def test_cablesim_live_clamps_bad_speeds_and_the_last_of_two_clients_wins(tmp_path):
+    """Speeds of 0, below 0, tiny (1e-21 s would overflow a wait of dt / speed), huge, infinite
+    and not a number, sent with a pause so that the run stands meanwhile: each is clamped to
+    0.01-1000x, or (not a number) keeps the speed, and the state says what applied. Then two
+    clients' play and pause interleaved: each state goes to both, the last request wins."""
+    p, port = start_cablesim(tmp_path, 3.0, 1.0)
+    try:
+        a, b = Client(port), Client(port)
+        a.subscribe(["/state"])
+        states = lambda: [decode_state(a.channels["/state"], m).time for m in a.data.get(0, [])]
+        nan, inf = float("nan"), float("inf")
+        bad = [(0.0, 0.01), (-3.0, 0.01), (1e-21, 0.01), (-inf, 0.01), (1e9, 1000.0),
+               (inf, 1000.0), (nan, 1000.0), (2.5, 2.5), (nan, 2.5)]
+        for k, (speed, applied) in enumerate(bad):
+            a.ws.send(playback_request(1, speed, f"bad{k}"))
+        time.sleep(0.3)
+        a.drain(0.1, at_most=0.3)
+        b.drain(0.1, at_most=0.3)
+        for c in (a, b):
+            got = [(st, sp) for st, sp, rid in c.playback if rid.startswith("bad")]
+            expected = [(1, pytest.approx(applied, rel=1e-6)) for _, applied in bad]
+            assert got == expected, got
+        assert p.poll() is None, "cablesim ended"
+        # interleaved: a pauses, b plays at 4x, a pauses, b plays at 2x
+        for c, command, speed, rid in [(a, 1, 1.0, "a1"), (b, 0, 4.0, "b1"), (a, 1, 1.0, "a2"), (b, 0, 2.0, "b2")]:
+            c.ws.send(playback_request(command, speed, rid))
+            time.sleep(0.05)
+        time.sleep(0.2)
+        a.drain(0.1, at_most=0.3)
+        b.drain(0.1, at_most=0.3)
+        for c in (a, b):
+            order = [(st, sp, rid) for st, sp, rid in c.playback if rid in ("a1", "b1", "a2", "b2")]
+            assert order == [(1, 1.0, "a1"), (0, 4.0, "b1"), (1, 1.0, "a2"), (0, 2.0, "b2")], order
+        # b's play won: the run goes on
+        at = max(states())
+        a.drain(0.1, at_most=0.3)
+        assert max(states()) > at, (at, max(states()))
+        b.ws.send(playback_request(0, 1000.0, "end"))
+        assert p.wait(timeout=30) == 0, p.stderr.read()
+        a.drain(0.1)
+        b.drain(0.1)
+        assert a.playback[-1][0] == 3 and b.playback[-1][0] == 3, (a.playback[-1], b.playback[-1])
+        for c in (a, b):
+            c.close()
+    finally:
+        if p.poll() is None:
+            p.kill()
+
+
+def test_the_shipped_layouts_plots_run_on_simulated_time():
+    """Every Plot panel of examples/foxglove/cable-robot.layout.json plots against
+    `/state.time` (docs/live.md: the same in a file and live, whichever viewer and clock)."""
+    from pathlib import Path
+
+    layout = json.loads((Path(__file__).resolve().parents[2] / "examples/foxglove/cable-robot.layout.json").read_text())
+    plots = {k: v for k, v in layout["configById"].items() if k.startswith("Plot!")}
+    assert len(plots) >= 3, list(layout["configById"])
+    for k, v in plots.items():
+        assert v["xAxisVal"] == "custom" and v["xAxisPath"] == {"value": "/state.time", "enabled": True}, k
 
 
 def test_off_by_default_no_thread_or_socket_starts(robot_fmu):
@@ -436,25 +552,58 @@ def epoch_of(logged, m):
 
 
 def test_a_client_that_never_reads_does_not_stop_the_steps_and_the_skips_grow(robot_fmu):
-    s = live_slave(robot_fmu, "live_stalled", rate=30.0)
+    """A client with a 4 KB receive buffer subscribes to everything and stops reading, while 1 ms
+    steps go for 1.5 s of wall-clock time with the throttle at 10 kHz: the server is handed
+    thousands of steps of /state, /tf, /scene and a time message, far more than the socket
+    buffers and the crate's queues (1024 messages) hold. The crate drops for this client (or disconnects it,
+    once its queue of control messages, the time messages among them, is full), and the steps
+    go on. A send that waited for the client would stall the steps, which run in a thread with a
+    deadline."""
+    import threading
+
+    rate, wall = 1e4, 1.5
+    s = live_slave(robot_fmu, "live_stalled", rate=rate)
+    stepped = threading.Event()
+    n = 0
     try:
         s.fmu.exitInitializationMode()
-        c = Client(bound_port(s))
+        c = Client(bound_port(s), rcvbuf=4096)
         c.subscribe(["/state", "/tf", "/scene", "/log"])
         time.sleep(0.2)
-        # never read again; 5000 steps go through regardless
-        t = 0.0
-        for _ in range(5000):
-            s.fmu.doStep(t, 1e-3)
-            t += 1e-3
+
+        def steps():
+            nonlocal n
+            t, start = 0.0, time.monotonic()
+            while time.monotonic() - start < wall:
+                s.fmu.doStep(t, 1e-3)
+                t += 1e-3
+                n += 1
+            stepped.set()
+
+        worker = threading.Thread(target=steps, daemon=True)
+        worker.start()
+        # never read while the steps go
+        assert stepped.wait(120), "the steps stalled behind a client that does not read"
         s.fmu.terminate()
         report = [m for m in s.messages if "throttle skipped" in m]
         assert report, s.messages
         skipped = [int(x.split()[1]) for x in report[-1].rsplit(": ", 1)[1].split(", ")]
         assert len(skipped) == 3 and min(skipped) > 100, report[-1]
-        c.close()
+        # what the server was handed for this client against what reached it: the steps (and
+        # the initialization's outputs) less the throttle's skips
+        sent = n + 1 - skipped[0]
+        assert sent > 2000, (sent, n, skipped)  # far beyond what the buffers and the queue hold
+        c.drain(0.5)
+        got = len(c.data.get(0, []))
+        print(f"{n} steps, {sent} /state handed to the server, {got} read, disconnected: {c.closed}")
+        assert got < sent, (got, sent, c.closed)
+        try:
+            c.close()
+        except Exception:
+            pass  # the server may have disconnected it
     finally:
-        s.free()
+        if stepped.is_set():
+            s.free()
 
 
 def test_the_sdk_subprotocols_are_spoken_and_the_old_websocket_v1_is_not(robot_fmu):

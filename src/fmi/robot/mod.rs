@@ -339,6 +339,10 @@ impl Model for CableRobot {
         if let Some(e) = self.finish_log() {
             log.message(Category::Warning, &e);
         }
+        // the last step whatever the throttle said, and the wait for the clients
+        if let Some(v) = self.live.as_mut() {
+            v.end(self.outputs.as_ref());
+        }
     }
 
     fn reset(&mut self, log: &mut dyn MessageSink) {
