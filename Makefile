@@ -25,9 +25,11 @@ test-rust:
 	$(CARGO) test --locked --release -- --include-ignored
 
 ## The step log of an FMU run (left by tests/fmu_log.rs) opened with @mcap/core's indexed
-## reader under Node: the reader Foxglove itself uses.
+## reader under Node: the reader Foxglove itself uses; then cablesim's live view read by the npm
+## Foxglove client (tests/node/live.mjs, a few seconds).
 test-node: test-rust
 	cd tests/node && npm ci --silent --no-audit --no-fund && node check.mjs ../../target/tmp/fmu-log/robot.mcap 1500
+	cd tests/node && node live.mjs ../../target/release/cablesim
 
 ## valgrind memcheck of the ABI lifecycle with bad calls (installs valgrind if missing).
 test-valgrind:

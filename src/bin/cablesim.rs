@@ -349,7 +349,7 @@ impl Pacer {
             // the wall-clock seconds until the step's time (the speed is at least SPEED_RANGE.0),
             // slept in slices of at most 10 ms that look at the playback bar again
             let wait = (o.time - sim0) / speed - wall0.elapsed().as_secs_f64();
-            if !(wait > 0.0) {
+            if wait.is_nan() || wait <= 0.0 {
                 return;
             }
             std::thread::sleep(Duration::from_secs_f64(wait.min(0.01)));

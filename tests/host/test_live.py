@@ -623,8 +623,10 @@ def test_the_sdk_subprotocols_are_spoken_and_the_old_websocket_v1_is_not(robot_f
                     if isinstance(m, str):
                         ops.add(json.loads(m)["op"])
                 assert {"serverInfo", "advertise"} <= ops, (offered, ops)
-        # the npm @foxglove/ws-protocol client offers only this one: the server refuses it
-        with pytest.raises(InvalidHandshake):
+        # what Foxglove Studio up to 1.87 and Lichtblick before 1.22.0 offer: refused with
+        # HTTP 400 (docs/live.md, "Viewers")
+        with pytest.raises(InvalidHandshake) as refused:
             connect(url, subprotocols=["foxglove.websocket.v1"], open_timeout=5).close()
+        assert refused.value.response.status_code == 400, refused.value
     finally:
         s.close()
