@@ -129,7 +129,8 @@ fn run() -> Result<ExitCode, Box<dyn std::error::Error>> {
     let (least, most) = (f64::from(SPEED_RANGE.0), f64::from(SPEED_RANGE.1));
     if let Some(x) = spec.realtime.filter(|x| !(*x >= least && *x <= most)) {
         return Err(BadInput(format!(
-            "--realtime {x} (or the scenario's live.realtime): a factor of real time from {least} to {most}"
+            "--realtime {x} (or the scenario's live.realtime): a factor of real time from {} to {}",
+            SPEED_RANGE.0, SPEED_RANGE.1
         ))
         .into());
     }

@@ -435,6 +435,15 @@ def test_cablesim_live_clamps_bad_speeds_and_the_last_of_two_clients_wins(tmp_pa
             p.kill()
 
 
+def test_cablesim_refuses_a_realtime_factor_outside_the_speed_range(tmp_path):
+    from conftest import cablesim
+
+    for x in ["0", "1e-21", "5000", "inf", "nan"]:
+        r = cablesim("run", "--scenario", "paper", "--out", tmp_path / "out", "--live", "--live-port", "0",
+                     "--realtime", x, check=False)
+        assert r.returncode == 2 and "--realtime" in r.stderr and "from 0.01 to 1000" in r.stderr, (x, r.stderr)
+
+
 def test_the_shipped_layouts_plots_run_on_simulated_time():
     """Every Plot panel of examples/foxglove/cable-robot.layout.json plots against
     `/state.time` (docs/live.md: the same in a file and live, whichever viewer and clock)."""
