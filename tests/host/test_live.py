@@ -592,7 +592,7 @@ def test_a_client_that_never_reads_does_not_stop_the_steps_and_the_skips_grow(ro
         worker = threading.Thread(target=steps, daemon=True)
         worker.start()
         # never read while the steps go
-        assert stepped.wait(120), "the steps stalled behind a client that does not read"
+        assert stepped.wait(60), "the steps stalled behind a client that does not read"
         s.fmu.terminate()
         report = [m for m in s.messages if "throttle skipped" in m]
         assert report, s.messages
