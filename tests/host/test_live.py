@@ -57,7 +57,9 @@ class Client:
             sock = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
             sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, rcvbuf)
             sock.connect(("127.0.0.1", port))
-        self.ws = connect(f"ws://127.0.0.1:{port}", subprotocols=[SUBPROTOCOL], open_timeout=5, sock=sock)
+        # a stalled client sends no keepalive pings either (an unanswered one would close it)
+        self.ws = connect(f"ws://127.0.0.1:{port}", subprotocols=[SUBPROTOCOL], open_timeout=5, sock=sock,
+                          ping_interval=None if rcvbuf is not None else 20)
         self.info = None
         self.channels = {}
         self.data = {}
