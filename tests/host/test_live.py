@@ -333,16 +333,17 @@ def playback_request(command, speed, request_id):
 
 def start_cablesim(tmp_path, stop_time, realtime):
     """`cablesim run` of the paper scenario cut to `stop_time` (10 ms outputs), with the live
-    view from the scenario's [live] section (a free port, `realtime` times real time): the
-    process and the view's port."""
+    view from the scenario's [live] section (a free port, `realtime` times real time, None: as
+    fast as it can): the process and the view's port."""
     import subprocess
     from pathlib import Path
 
     root = Path(__file__).resolve().parents[2]
     scenario = tmp_path / "short.toml"
     text = (root / "fixtures/paper.toml").read_text()
+    pace = "" if realtime is None else f"realtime = {realtime}\n"
     scenario.write_text(text.replace("stop_time = 20.0", f"stop_time = {stop_time}").replace(
-        "output_interval = 0.001", "output_interval = 0.01") + f"\n[live]\nport = 0\nrealtime = {realtime}\n")
+        "output_interval = 0.001", "output_interval = 0.01") + f"\n[live]\nport = 0\n{pace}")
     exe = os.environ.get("CABLESIM", str(root / "target/release/cablesim"))
     cmd = [exe] if os.path.isfile(exe) else ["cargo", "run", "--locked", "--release", "--quiet", "--bin", "cablesim", "--"]
     p = subprocess.Popen(cmd + ["run", "--scenario", str(scenario), "--out", str(tmp_path / "out")],
@@ -386,6 +387,30 @@ def test_cablesim_live_paced_plays_pauses_and_sets_the_speed_from_the_playback_b
         if p.poll() is None:
             p.kill()
     assert (tmp_path / "out/trajectory.csv").exists()
+
+
+def test_cablesim_live_unpaced_is_paced_once_a_client_asks(tmp_path):
+    """A run without a realtime factor goes as fast as it can (about fifty simulated seconds
+    per second here) until a client's request: from then on its speed paces the run."""
+    p, port = start_cablesim(tmp_path, 20.0, None)
+    try:
+        c = Client(port)
+        c.subscribe(["/state"])
+        states = lambda: [decode_state(c.channels["/state"], m).time for m in c.data.get(0, [])]
+        c.ws.send(playback_request(0, 1.0, "pace"))
+        c.drain(0.1, at_most=0.3)
+        assert (0, 1.0, "pace") in c.playback, c.playback
+        at = max(states())
+        c.drain(0.1, at_most=0.5)
+        # at 1x about 0.5 s on; unpaced it would have gone tens of seconds or ended
+        assert max(states()) - at < 2.0, (at, max(states()))
+        assert p.poll() is None, "the run ended"
+        c.ws.send(playback_request(0, 1000.0, "end"))
+        assert p.wait(timeout=30) == 0, p.stderr.read()
+        c.close()
+    finally:
+        if p.poll() is None:
+            p.kill()
 
 
 def test_cablesim_live_clamps_bad_speeds_and_the_last_of_two_clients_wins(tmp_path):
