@@ -16,8 +16,11 @@ The format is documented in docs/operability.md. In short:
 
     [params]                 # fixed robot parameters, by FMU variable name
     [vary]                   # robot parameters to vary: name = [values]; every combination
-    [criteria]               # every criterion of CRITERIA (docs/operability.md)
-    [pass_rule]              # rule = "gumbel" (quantile, confidence) or "every-seed"
+    [criteria]               # every criterion of CRITERIA (docs/operability.md): a number,
+                             # or { value = number, source = "where it comes from" }
+    [pass_rule]              # rule = "fragility" (target, target_catastrophic, confidence,
+                             # seeds_near_limit, bootstrap), "gumbel" (quantile, confidence)
+                             # or "every-seed"
     [sea]                    # components (default 200), gamma (default 3.3)
     [operability]            # scatter = "FILE.csv" (default: the IACS Rec. 34 North Atlantic
                              # table); alpha = a number (DNV-ST-N001's alpha factor)
@@ -68,8 +71,11 @@ TOP_KEYS = {
 HS_KEYS = {"grid", "min", "max", "tolerance"}
 SEA_KEYS = {"components", "gamma"}
 OPERABILITY_KEYS = {"scatter", "alpha", "operation_period", "forecast"}
-PASS_RULE_KEYS = {"rule", "quantile", "confidence"}
-PASS_RULES = ("gumbel", "every-seed")
+PASS_RULE_KEYS = {"rule", "quantile", "confidence", "target", "target_catastrophic",
+                  "seeds_near_limit", "bootstrap"}
+PASS_RULES = ("fragility", "gumbel", "every-seed")
+FRAGILITY_KEYS = {"target", "target_catastrophic", "seeds_near_limit", "bootstrap"}
+CRITERION_KEYS = {"value", "source"}
 # the ship-to-ship task of the scenario files (src/runner/scenario.rs, fixtures/ship-to-ship.toml)
 ROTATOR_KEYS = {"point"}
 RECEIVER_KEYS = {"north", "east", "heading", "deck"}
@@ -117,6 +123,10 @@ class Criterion:
     # response over the operation, "empirical" (the sample's quantile) for a figure that is
     # not one: a time (zero in most seeds), a value at one instant, a figure held at a floor
     distribution: str = "gumbel"
+    # an exceedance is a catastrophic outcome (judged against target_catastrophic too)
+    catastrophic: bool = False
+    # what the value docs/operability.md gives for it is (None: no source known)
+    guide: str | None = None
 
     def value(self, summary: dict) -> float | None:
         """The case's figure (None when the summary has none, e.g. no landing)."""
@@ -166,7 +176,28 @@ CRITERIA = {c.name: c for c in [
               ("tension", "static_fraction_min"), fraction=True),
     Criterion("winch_limit_time_max", "s", "max", "time with any winch drive at a limit",
               ("drives", "limit_time"), distribution="empirical"),
+    # the touchdown figures: read when the summary has them (a summary without them gives no
+    # figure, and the case fails the criterion)
+    Criterion("rehits_max", "", "max", "re-hits after seating (seated, clear, touching again)",
+              ("contact", "rehits"), distribution="empirical"),
+    Criterion("slip_max", "m", "max", "tangential travel of the load on the deck after seating",
+              ("contact", "slip")),
+    Criterion("snatch_fraction_max", "", "max",
+              "peak tension after a slack episode over cable.breaking_force",
+              ("snatch", "breaking_fraction"), fraction=True, catastrophic=True),
 ]}
+# what the documented values are (docs/operability.md, "Criteria"): shown beside a criterion in
+# the report when the campaign gives no source of its own
+GUIDES = {
+    "effector_error_along_max": "Lloyd's Register, Rules for Ships (July 2022), Pt 3 Ch 14, "
+    "7.2.4: 25/40 mm total clearance of a container in a hold's cell guides (a hold's guide, "
+    "not a deck landing)",
+    "effector_error_across_max": "Lloyd's Register, Rules for Ships (July 2022), Pt 3 Ch 14, "
+    "7.2.4: 25/40 mm total clearance of a container in a hold's cell guides (a hold's guide, "
+    "not a deck landing)",
+    "landing_speed_max": "Norwegian Dynamics, 'Landing speed reduction': 0.1-0.5 m/s with "
+    "active heave compensation (a vendor's figure)",
+}
 
 
 @dataclasses.dataclass(frozen=True)
@@ -174,12 +205,18 @@ class Criteria:
     """What a case must meet to pass: every criterion given (a loss of control always fails)."""
 
     limits: tuple[tuple[str, float], ...] = ()
+    # the campaign's source for each value (name -> text); a criterion without one has none
+    sources: tuple[tuple[str, str], ...] = ()
 
     def items(self) -> list[tuple[Criterion, float]]:
         return [(CRITERIA[k], v) for k, v in self.limits]
 
     def as_dict(self) -> dict[str, float]:
         return dict(self.limits)
+
+    def source_of(self, name: str) -> dict:
+        """{"source": the campaign's text, or None; "guide": what the docs say the figure is}."""
+        return {"source": dict(self.sources).get(name), "guide": GUIDES.get(name)}
 
     def values(self, summary: dict | None) -> dict[str, float | None]:
         """Each criterion's figure for a case; None for a run that lost control or has none."""
@@ -191,6 +228,8 @@ class Criteria:
         """(passed, why not) for a completed run's summary."""
         if summary.get("outcome") != "completed":
             loss = summary.get("control_lost") or {}
+            if summary.get("outcome") not in (None, "control_lost"):
+                return False, f"task failed: {summary.get('outcome')}"
             return False, f"control lost at t = {loss.get('time')} s"
         for c, limit in self.items():
             v = c.value(summary)
@@ -205,11 +244,31 @@ class Criteria:
 class PassRule:
     """How a level's seeds make its verdict (cableops.rules)."""
 
-    rule: str = "gumbel"
+    rule: str = "fragility"
     quantile: float = 0.9
     confidence: float = 0.9
+    target: float = 0.1
+    target_catastrophic: float = 0.01
+    seeds_near_limit: int = 10
+    bootstrap: int = 1000
 
     def describe(self) -> dict:
+        if self.rule == "fragility":
+            return {
+                "name": "fragility",
+                "target": self.target,
+                "target_catastrophic": self.target_catastrophic,
+                "confidence": self.confidence,
+                "seeds_near_limit": self.seeds_near_limit,
+                "bootstrap": self.bootstrap,
+                "text": (f"per cell, P(the operation fails | Hs) is fitted over every case run "
+                         "(logistic in ln Hs, Firth's penalised likelihood); the limit is the Hs "
+                         f"where it reaches {self.target:g}, or where the loss-of-control curve "
+                         f"reaches {self.target_catastrophic:g} if lower; its "
+                         f"{self.confidence:g} interval from a parametric bootstrap of the "
+                         f"cell's cases ({self.bootstrap} draws, joint over the cells)"),
+                "source": "docs/operability.md, 'The pass rule'",
+            }
         if self.rule == "every-seed":
             return {"name": "every-seed",
                     "text": "a level passes when every seed meets every criterion"}
@@ -513,28 +572,57 @@ def load(path: str | Path) -> Campaign:
 
     crit = table("criteria", set(CRITERIA))
     limits = []
+    sources = []
     for k, v in crit.items():
         c = CRITERIA[k]
+        if isinstance(v, dict):
+            for key in v:
+                if key not in CRITERION_KEYS:
+                    raise check("criteria", k, f"unknown key {key!r} (known: value, source)")
+            src = v.get("source")
+            if src is not None and (not isinstance(src, str) or not src.strip()):
+                raise check("criteria", k, f"source = {src!r} must be a non-empty text")
+            if "value" not in v:
+                raise check("criteria", k, "no value" + ("" if src else " and no source")
+                            + ": give value = a number (and source = where it comes from)")
+            if src:
+                sources.append((k, src.strip()))
+            v = v["value"]
         v = float(_number(check, "criteria", k, v, non_negative=(k != "least_margin_min")))
         if c.fraction and v > 1:
             raise check("criteria", k, f"{v!r} is a share: it must lie between 0 and 1")
         limits.append((k, v))
-    criteria = Criteria(tuple(limits))
+    criteria = Criteria(tuple(limits), tuple(sources))
 
     rule = table("pass_rule", PASS_RULE_KEYS)
-    name_ = rule.get("rule", "gumbel")
+    name_ = rule.get("rule", "fragility")
     if name_ not in PASS_RULES:
         raise check("pass_rule", "rule", f"{name_!r} must be one of {', '.join(PASS_RULES)}")
-    share = {}
-    for key in ("quantile", "confidence"):
+    share: dict[str, Any] = {}
+    for key in ("quantile", "confidence", "target", "target_catastrophic"):
         if key in rule:
             v = float(_number(check, "pass_rule", key, rule[key]))
             if not 0 < v < 1:
                 raise check("pass_rule", key, f"{v!r} must lie strictly between 0 and 1")
             share[key] = v
-    if name_ == "every-seed" and share:
-        raise check("pass_rule", sorted(share)[0], "applies to rule = \"gumbel\" only")
+    for key, least in (("seeds_near_limit", 2), ("bootstrap", 100)):
+        if key in rule:
+            v = _number(check, "pass_rule", key, rule[key], integer=True)
+            if v < least:
+                raise check("pass_rule", key, f"{v!r} must be at least {least}")
+            share[key] = int(v)
+    for key in share:
+        if name_ == "every-seed":
+            raise check("pass_rule", key, f"does not apply to rule = \"{name_}\"")
+        if name_ == "gumbel" and key in FRAGILITY_KEYS:
+            raise check("pass_rule", key, "applies to rule = \"fragility\" only")
+        if name_ == "fragility" and key == "quantile":
+            raise check("pass_rule", key, "applies to rule = \"gumbel\" only (the fragility "
+                        "rule's threshold is target)")
     pass_rule = PassRule(name_, **share)
+    if name_ == "fragility" and grid is not None and len(grid) < 2:
+        raise check("hs", "grid", f"{grid!r}: the fragility rule fits P(fail | Hs) over the "
+                    "levels of a cell and needs at least two (or a bisection)")
     sea = table("sea", SEA_KEYS)
     components = _number(check, "sea", "components", sea.get("components", 200), integer=True)
     if not 1 <= components <= 100_000:

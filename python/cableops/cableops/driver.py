@@ -64,6 +64,29 @@ class Cell:
         return [mid]
 
 
+def plan_of(campaign: Campaign):
+    """The fragility rule's sampling of a cell (cableops.fragility.Plan)."""
+    from cableops import fragility as fr
+
+    r = campaign.pass_rule
+    return fr.Plan(target=r.target, base_seeds=len(campaign.seeds),
+                   near_seeds=max(r.seeds_near_limit, len(campaign.seeds)),
+                   hs_min=campaign.hs_min, hs_max=campaign.hs_max,
+                   tolerance=campaign.hs_tolerance,
+                   grid=None if campaign.hs_grid is None else tuple(campaign.hs_grid),
+                   digits=HS_DIGITS)
+
+
+def seed_list(campaign: Campaign, n: int) -> list[int]:
+    """The campaign's seeds, continued with the integers after the largest, to n."""
+    seeds = list(campaign.seeds)
+    nxt = max(seeds) + 1
+    while len(seeds) < n:
+        seeds.append(nxt)
+        nxt += 1
+    return seeds[:n]
+
+
 def case_verdict(campaign: Campaign, record: dict) -> tuple[bool, str]:
     status = record.get("status")
     if status in (CRASHED, TIMEOUT, ERROR):
@@ -106,6 +129,10 @@ def run(campaign: Campaign, out: Path, client, cablesim: str, log=None) -> dict:
             f" {stats['running']} remaining; cells {cells_done}/{len(cells)} resolved"
         )
 
+    fragile = campaign.pass_rule.rule == "fragility"
+    plan = plan_of(campaign) if fragile else None
+    wanted: dict[tuple, list[int]] = {}  # (cell key, hs) -> the seeds the level runs
+
     def finish(record: dict, reused: bool):
         records[record["id"]] = record
         case = Case(**record["case"])
@@ -117,17 +144,25 @@ def run(campaign: Campaign, out: Path, client, cablesim: str, log=None) -> dict:
         stats["failed"] += not passed
         level = levels[(case.cell(), case.hs)]
         level[case.seed] = record
-        if len(level) == len(campaign.seeds):
+        want = wanted.get((case.cell(), case.hs), campaign.seeds)
+        if case.seed in want and all(s in level for s in want):
             ready.append((case.cell(), case.hs))
 
-    def request(cell: Cell, hs: float):
+    def request(cell: Cell, hs: float, seeds: list[int] | None = None):
         nonlocal submitted
         hs = round(float(hs), HS_DIGITS)
-        if hs in cell.outstanding or hs in cell.passes or hs in cell.fails:
+        if seeds is None:
+            if hs in cell.outstanding or hs in cell.passes or hs in cell.fails:
+                return
+            seeds = list(campaign.seeds)
+        have = wanted.get((cell.key, hs), [])
+        new = [s for s in seeds if s not in have]
+        if not new:
             return
+        wanted[(cell.key, hs)] = have + new
         cell.outstanding.add(hs)
         v, tp, heading = cell.key
-        for seed in campaign.seeds:
+        for seed in new:
             case = Case(variant=v, tp=tp, heading=heading, hs=hs, seed=seed)
             cid = campaign.case_id(case)
             if cid in records:
@@ -150,6 +185,32 @@ def run(campaign: Campaign, out: Path, client, cablesim: str, log=None) -> dict:
             submitted += 1
             stats["running"] += 1
 
+    def fragility_step(cell: Cell, hs: float):
+        """A level of a cell is complete: once none is outstanding, fit the cell's cases,
+        judge every level by the fit and ask the plan what to run next."""
+        from cableops import fragility as fr
+
+        cell.outstanding.discard(hs)
+        if cell.outstanding:
+            return
+        recs = [r for (ck, _), lv in levels.items() if ck == cell.key for r in lv.values()]
+        counts = {h: len(lv) for (ck, h), lv in levels.items() if ck == cell.key}
+        outs = [rules.case_outcome(campaign.criteria, r) for r in recs]
+        curve = fr.fit([r["case"]["hs"] for r in recs], [o["failed"] for o in outs])
+        cell.passes.clear()
+        cell.fails.clear()
+        for h in counts:
+            p = float(curve.p(h))
+            passed = p <= campaign.pass_rule.target
+            (cell.passes if passed else cell.fails).add(h)
+            verdicts[(cell.key, h)] = {"passed": passed, "p_fit": p, "fits": {}}
+        want = plan.next(counts, curve)
+        if not want:
+            cell.done = True
+            return
+        for h, n in want.items():
+            request(cell, h, seed_list(campaign, n))
+
     for cell in cells.values():
         for hs in cell.first():
             request(cell, hs)
@@ -157,6 +218,9 @@ def run(campaign: Campaign, out: Path, client, cablesim: str, log=None) -> dict:
     while True:
         while ready:
             key, hs = ready.pop()
+            if fragile:
+                fragility_step(cells[key], hs)
+                continue
             level = levels[(key, hs)]
             seeds = [level[s] for s in sorted(level)]
             verdict = rules.level_verdict(campaign.criteria, campaign.pass_rule, seeds)

@@ -52,6 +52,9 @@ h3 { font-size: 1.05em; margin: 1.2em 0 0.4em; }
 p.sub { margin: 0 0 1em; color: #555; }
 .alert { background: #b71c1c; color: #fff; font-weight: bold; padding: 0.8em 1.1em;
          border-radius: 4px; margin: 0.5em 0 1em; font-size: 1.05em; }
+.warn { background: #fff3cd; border: 1px solid #d9a400; padding: 0.6em 1em; margin: 0.5em 0 1em; }
+p.headline { font-size: 1.3em; margin: 0.6em 0; }
+.nosource { color: #b71c1c; font-style: italic; }
 table { border-collapse: collapse; margin: 0.4em 0 1em; font-size: 0.92em; }
 th, td { border: 1px solid #c9d1d9; padding: 0.25em 0.6em; text-align: left;
          vertical-align: top; }
@@ -266,6 +269,82 @@ def header(data: Data) -> str:
         f"{esc(now.strftime('%Y-%m-%d %H:%M UTC'))}.</p>"
         + (f"<p>{esc(op['description'])}</p>" if op.get("description") else "")
     )
+
+
+def headline_text(op: dict) -> tuple[str, str]:
+    """(the figure, its interval) as the headline shows them: operability.json's
+    operability_percent and operability_interval_percent, one decimal."""
+    fig = op.get("operability_percent")
+    iv = op.get("operability_interval_percent")
+    shown = "not recorded" if fig is None else f"{fig:.1f} %"
+    ivs = (f"{iv[0]:.1f}-{iv[1]:.1f} %" if isinstance(iv, list) and len(iv) == 2
+           else "no interval (this pass rule gives none)")
+    return shown, ivs
+
+
+def headline(data: Data) -> str:
+    """The one figure to sign: operability.json's, with its interval and the rule."""
+    op = data.op
+    fig, iv = headline_text(op)
+    rule = op.get("pass_rule") or {}
+    conf = rule.get("confidence")
+    what = (f"{conf * 100:g} % interval" if conf is not None and rule.get("name") == "fragility"
+            else "interval")
+    warn = op.get("warnings") or []
+    warn_html = ("" if not warn else
+                 '<div id="fit-warnings" class="warn"><b>Thin fits.</b><ul>'
+                 + "".join(f"<li>{esc(w)}</li>" for w in warn) + "</ul></div>")
+    return (
+        '<div id="headline"><p class="headline">Operability: '
+        f'<b id="headline-figure">{esc(fig)}</b> of the year '
+        f'({esc(what)} <span id="headline-interval">{esc(iv)}</span>), '
+        f"pass rule <b>{esc(rule.get('name', 'not recorded'))}</b>"
+        + (f", target P(fail) {rule['target']:g}" if rule.get("target") is not None else "")
+        + ". The same figure as operability.json's <code>operability_percent</code>.</p></div>"
+        + warn_html
+    )
+
+
+def fragility_section(data: Data) -> str:
+    """Per cell under the fragility rule: the limit with its bootstrap interval beside the
+    bisection's bracket, the binding criterion and its cause, the fit, the catastrophic
+    bound against its target."""
+    cells = data.op.get("cells")
+    if not isinstance(cells, list) or not cells:
+        return ""
+    cols = ["variant", "Tp (s)", "heading", "limit Hs (m)", "interval (m)", "bracket (m)",
+            "binding", "cause", "fit a, b", "cases (failed)", "P(lost) 95 % bound",
+            "target", "cases needed", "warning"]
+    limits = {(int(l.get("variant") or 0), l.get("tp"), l.get("heading_deg")): l
+              for l in data.limits}
+    rows = []
+    for c in cells:
+        l = limits.get((c.get("variant"), c.get("tp"), c.get("heading_deg")), {})
+        br = (f"{fmt(l.get('bracket_low'))} to {fmt(l.get('bracket_high'))}" if l else "")
+        fit = c.get("fit") or {}
+        rows.append([
+            fmt(c.get("variant")), fmt(c.get("tp")), fmt(c.get("heading_deg")),
+            fmt(c.get("hs_limit"), 3) + (" (at least: the highest level run)"
+                                         if c.get("at_highest_level") else ""),
+            f"{fmt(c.get('hs_limit_low'), 3)}-{fmt(c.get('hs_limit_high'), 3)}", br,
+            esc(c.get("binding") or "none failed"),
+            esc(c.get("cause") or "not labelled"),
+            f"{fmt(fit.get('a'), 3)}, {fmt(fit.get('b'), 3)}",
+            f"{fmt(c.get('cases'))} ({fmt(c.get('failures'))})",
+            fmt(c.get("catastrophic_upper_95"), 3)
+            + f" ({fmt(c.get('catastrophic_at_or_above_limit'))} of "
+              f"{fmt(c.get('catastrophic_cases_at_or_above_limit'))} at or above the limit)",
+            fmt(c.get("catastrophic_target")), fmt(c.get("cases_for_catastrophic_target")),
+            esc(c.get("warning") or ""),
+        ])
+    return ("<h2>The fragility fit per cell</h2><p>P(the operation fails | Hs), logistic in "
+            "ln Hs with Firth's penalty, over every case of the cell. The limit is where it "
+            "reaches the target (or where the loss-of-control curve reaches its own target, "
+            "if lower); its interval is the joint bootstrap's; the bracket is the bisection's, "
+            "shown beside it. The catastrophic bound is the exact one-sided 95 % upper bound on "
+            "P(loss of control) from the cases at or above the limit: with none lost in n it "
+            "is about 3/n, so a target of 1 % needs the number of cases shown.</p>"
+            + table(cols, rows, "fragility", num={0, 1, 2, 3}))
 
 
 def _pass_rule(rule) -> str:
@@ -784,12 +863,29 @@ def criteria_section(data: Data) -> str:
     if not items:
         return head + table(["criterion", "value"], [[NOT_RECORDED, ""]], "criteria")
     meaning = doc if isinstance(doc, dict) else known_criteria()
-    rows = [[f"<code>{esc(k)}</code>", fmt(v), _meaning(meaning.get(k))] for k, v in items]
+    sources = data.op.get("criteria_sources") or {}
+    rows = [[f"<code>{esc(k)}</code>", fmt(v), _meaning(meaning.get(k)),
+             _source(sources.get(k))] for k, v in items]
     note = "" if isinstance(doc, dict) else (
         "<p>The campaign recorded no criteria_doc: the meanings are those of the campaign "
         "format (docs/operability.md).</p>")
-    return head + table(["criterion", "value", "unit and meaning"], rows, "criteria",
-                        num={1}) + note
+    return head + table(["criterion", "value", "unit and meaning", "source of the value"],
+                        rows, "criteria", num={1}) + note
+
+
+def _source(entry) -> str:
+    """A criterion's source: the campaign's, else what the documented figure is (labelled as
+    such, not as this value's source), else "no source"."""
+    if not isinstance(entry, dict):
+        return '<span class="nosource">no source recorded</span>'
+    out = []
+    if entry.get("source"):
+        out.append(esc(entry["source"]))
+    else:
+        out.append('<span class="nosource">no source</span>')
+    if entry.get("guide"):
+        out.append(f"(the documented figure: {esc(entry['guide'])})")
+    return " ".join(out)
 
 
 def _param_value(v) -> tuple[str, str]:
@@ -879,7 +975,7 @@ def limits_table_section(data: Data) -> str:
 
 
 SECTIONS = [
-    banner, header, summary, scatter_section, limits_section, operability_section,
+    banner, header, headline, summary, fragility_section, scatter_section, limits_section, operability_section,
     power_section, convergence_section, criteria_section, preset_section, limits_table_section,
 ]
 

@@ -1,8 +1,15 @@
-"""DIR/cases.csv, DIR/limits.csv and DIR/operability.json from a finished campaign."""
+"""DIR/cases.csv, DIR/limits.csv and DIR/operability.json from a finished campaign.
+
+The cause of a failure (reach, drives or control: docs/operability.md) comes from an optional
+module, `cableops.cause`: when it exists and defines `label_case(record)` and
+`label_cell(records, cell)` (each returning "reach", "drives", "control" or None), its labels
+fill the `cause` columns of cases.csv and limits.csv; without it they stay empty.
+"""
 
 from __future__ import annotations
 
 import csv
+import dataclasses
 import io
 import json
 from pathlib import Path
@@ -58,6 +65,18 @@ CASE_COLUMNS = [
     ("tension_margin_fraction_min", ("tension", "margin_fraction_min")),
     ("tension_static_fraction_min", ("tension", "static_fraction_min")),
     ("winch_limit_time", ("drives", "limit_time")),
+    # filled when the summary has them (empty otherwise): the loss of control's reason, the
+    # reach and governor shares, the touchdown figures
+    ("control_lost_reason", ("control_lost", "reason")),
+    ("reach_infeasible_share", ("reach", "infeasible_share")),
+    ("reach_drive_band_share", ("reach", "drive_band_share")),
+    ("governor_share", ("governor", "active_share")),
+    ("impact_speed", ("contact", "impact_speed")),
+    ("rehits", ("contact", "rehits")),
+    ("slip", ("contact", "slip")),
+    ("slack_time_real", ("slack", "real_time")),
+    ("snatch_tension_max", ("snatch", "tension_max")),
+    ("snatch_fraction", ("snatch", "breaking_fraction")),
 ]
 TOOL_FAILURES = ("crashed", "timeout", "error")
 
@@ -69,6 +88,86 @@ def _csv(rows: list[dict], columns: list[str]) -> str:
     for r in rows:
         w.writerow({k: ("" if r.get(k) is None else r[k]) for k in columns})
     return buf.getvalue()
+
+
+def _cause_module():
+    try:
+        from cableops import cause  # noqa: PLC0415  optional (docstring)
+    except ImportError:
+        return None
+    return cause
+
+
+def case_cause(record: dict) -> str | None:
+    mod = _cause_module()
+    f = getattr(mod, "label_case", None) if mod is not None else None
+    return f(record) if f is not None else None
+
+
+def cell_cause(records: list[dict], cell: dict) -> str | None:
+    mod = _cause_module()
+    f = getattr(mod, "label_cell", None) if mod is not None else None
+    return f(records, cell) if f is not None else None
+
+
+def fragility_cells(campaign: Campaign, result: dict) -> dict:
+    """The fragility rule's answer per cell key, with one joint bootstrap: draw b of every
+    cell comes from the same stream, so the draws' operability figures are the operability
+    figure's bootstrap (the caller reads "draws")."""
+    import numpy as np
+
+    from cableops import driver, fragility as fr
+
+    plan = driver.plan_of(campaign)
+    rng = np.random.default_rng(int(campaign.sha256[:8], 16))
+    out = {}
+    for key in sorted(result["cells"]):
+        recs = [r for (ck, _), lv in sorted(result["levels"].items()) if ck == key
+                for _, r in sorted(lv.items())]
+        if not recs:
+            continue
+        u = fr.parametric_uniforms(len(recs), campaign.pass_rule.bootstrap, rng)
+        cell = rules.fragility_cell(campaign.criteria, campaign.pass_rule, plan, recs, u)
+        cell["cause"] = cell_cause(recs, cell)
+        out[key] = cell
+    return out
+
+
+def _operability(campaign: Campaign, table, limits: list[dict], key: str = "hs_limit"):
+    """Per variant: the share below the limits (by heading, overall, best heading, and
+    alpha-factored), and the share of the Tp outside the campaign's."""
+    alpha = (campaign.alpha or {}).get("value")
+    variants = []
+    outside = 0.0
+    for v in range(len(campaign.variants)):
+        by_heading, by_heading_alpha = {}, {}
+        for h in campaign.headings:
+            cells = [l for l in limits if l["variant"] == v and l["heading_deg"] == h]
+            tps = [l["tp"] for l in cells]
+            hs = [l[key] or 0.0 for l in cells]
+            share = sc.operable_share(table, tps, hs, campaign.gamma)
+            by_heading[f"{h:g}"] = share["percent"]
+            outside = share["tp_outside_range_percent"]
+            if alpha is not None:
+                # the forecast limit OP_WF = alpha OP_LIM (DNV-ST-N001): the sea states below it
+                factored = sc.operable_share(table, tps, [alpha * x for x in hs], campaign.gamma)
+                by_heading_alpha[f"{h:g}"] = factored["percent"]
+        best = max(by_heading, key=by_heading.get)
+        entry = {
+            "variant": v,
+            "params": campaign.variants[v],
+            "operability_percent": sum(by_heading.values()) / len(by_heading),
+            "best_heading": float(best),
+            "best_heading_percent": by_heading[best],
+            "by_heading_percent": by_heading,
+        }
+        if alpha is not None:
+            entry["operability_alpha_percent"] = (
+                sum(by_heading_alpha.values()) / len(by_heading_alpha))
+            entry["best_heading_alpha_percent"] = by_heading_alpha[best]
+            entry["by_heading_alpha_percent"] = by_heading_alpha
+        variants.append(entry)
+    return variants, outside
 
 
 def write(campaign: Campaign, out: Path, result: dict) -> dict:
@@ -96,11 +195,18 @@ def write(campaign: Campaign, out: Path, result: dict) -> dict:
         }
         for name, path in CASE_COLUMNS:
             row[name] = _get(r.get("summary"), *path)
+        o = rules.case_outcome(campaign.criteria, r)
+        row["failed_causes"] = ";".join(o["causes"])
+        row["catastrophic"] = int(o["catastrophic"])
+        row["cause"] = case_cause(r) if o["failed"] else None
         rows.append(row)
     case_cols = ["id", "variant", *varied, "tp", "heading_deg", "hs", "seed", "status",
-                 "verdict", "why", "exit_code", "wall_time", *[n for n, _ in CASE_COLUMNS]]
+                 "verdict", "why", "failed_causes", "catastrophic", "cause", "exit_code",
+                 "wall_time", *[n for n, _ in CASE_COLUMNS]]
     write_atomic(out / "cases.csv", _csv(rows, case_cols))
 
+    fragile = campaign.pass_rule.rule == "fragility"
+    frag = fragility_cells(campaign, result) if fragile else {}
     limits = []
     for key, cell in sorted(result["cells"].items()):
         v, tp, heading = key
@@ -110,14 +216,18 @@ def write(campaign: Campaign, out: Path, result: dict) -> dict:
         k = sum(rec["verdict"] == "fail" for rec in level.values())
         lo, hi = wilson(k, n) if n else (None, None)
         at_limit = result["levels"].get((key, limit), {}) if limit is not None else {}
-        limit_hi = wilson(0, len(at_limit))[1] if at_limit else None
+        k_limit = sum(rec["verdict"] == "fail" for rec in at_limit.values())
+        limit_hi = wilson(k_limit, len(at_limit))[1] if at_limit else None
         cell_levels = [(hs, v) for (ck, hs), v in result.get("verdicts", {}).items() if ck == key]
-        interval = rules.limit_interval(cell_levels) if cell_levels else (None, None)
+        if fragile:
+            interval = (None, None)
+        else:
+            interval = rules.limit_interval(cell_levels) if cell_levels else (None, None)
         errors = sum(
             rec["status"] in ("crashed", "timeout", "error")
             for (ck, _), lv in result["levels"].items() if ck == key for rec in lv.values()
         )
-        limits.append({
+        row = {
             "variant": v,
             **{p: campaign.variants[v][p] for p in varied},
             "tp": tp,
@@ -125,54 +235,57 @@ def write(campaign: Campaign, out: Path, result: dict) -> dict:
             "hs_limit": limit,
             "hs_limit_low": interval[0],
             "hs_limit_high": interval[1],
+            "bracket_low": limit,
+            "bracket_high": fail,
             "hs_fail": fail,
             "seeds": len(campaign.seeds),
             "failures_at_fail": k if n else None,
             "failure_share": k / n if n else None,
             "wilson_low": lo,
             "wilson_high": hi,
+            "cases_at_limit": len(at_limit) if at_limit else None,
+            "failures_at_limit": k_limit if at_limit else None,
             "limit_failure_wilson_high": limit_hi,
-            "levels_run": len(cell.passes) + len(cell.fails),
+            "levels_run": len({hs for (ck, hs) in result["levels"] if ck == key}),
             "tool_failures": errors,
-        })
+        }
+        f = frag.get(key)
+        if f is not None:
+            row.update({
+                "hs_limit": round(f["hs_limit"], 4),
+                "hs_limit_low": round(f["hs_limit_low"], 4),
+                "hs_limit_high": round(f["hs_limit_high"], 4),
+                "at_highest_level": int(f["at_highest_level"]),
+                "binding": f["binding"],
+                "cause": f["cause"],
+                "fit_a": f["fit"]["a"],
+                "fit_b": f["fit"]["b"],
+                "fit_median_hs": f["fit"]["median_hs"],
+                "cases": f["cases"],
+                "failures": f["failures"],
+                "catastrophic": f["catastrophic"],
+                "catastrophic_upper_95": f["catastrophic_upper_95"],
+                "catastrophic_target": f["catastrophic_target"],
+                "cases_for_catastrophic_target": f["cases_for_catastrophic_target"],
+                "warning": f["warning"],
+            })
+        limits.append(row)
     lim_cols = ["variant", *varied, "tp", "heading_deg", "hs_limit", "hs_limit_low",
-                "hs_limit_high", "hs_fail", "seeds",
+                "hs_limit_high", "bracket_low", "bracket_high", "hs_fail", "seeds",
                 "failures_at_fail", "failure_share", "wilson_low", "wilson_high",
+                "cases_at_limit", "failures_at_limit",
                 "limit_failure_wilson_high", "levels_run", "tool_failures"]
+    if fragile:
+        lim_cols += ["at_highest_level", "binding", "cause", "fit_a", "fit_b", "fit_median_hs",
+                     "cases", "failures", "catastrophic", "catastrophic_upper_95",
+                     "catastrophic_target", "cases_for_catastrophic_target", "warning"]
     write_atomic(out / "limits.csv", _csv(limits, lim_cols))
 
     table = sc.load(campaign.scatter)
-    alpha = (campaign.alpha or {}).get("value")
-    variants = []
-    outside = 0.0
-    for v in range(len(campaign.variants)):
-        by_heading, by_heading_alpha = {}, {}
-        for h in campaign.headings:
-            cells = [l for l in limits if l["variant"] == v and l["heading_deg"] == h]
-            tps = [l["tp"] for l in cells]
-            hs = [l["hs_limit"] or 0.0 for l in cells]
-            share = sc.operable_share(table, tps, hs, campaign.gamma)
-            by_heading[f"{h:g}"] = share["percent"]
-            outside = share["tp_outside_range_percent"]
-            if alpha is not None:
-                # the forecast limit OP_WF = alpha OP_LIM (DNV-ST-N001): the sea states below it
-                factored = sc.operable_share(table, tps, [alpha * x for x in hs], campaign.gamma)
-                by_heading_alpha[f"{h:g}"] = factored["percent"]
-        best = max(by_heading, key=by_heading.get)
-        entry = {
-            "variant": v,
-            "params": campaign.variants[v],
-            "operability_percent": sum(by_heading.values()) / len(by_heading),
-            "best_heading": float(best),
-            "best_heading_percent": by_heading[best],
-            "by_heading_percent": by_heading,
-        }
-        if alpha is not None:
-            entry["operability_alpha_percent"] = (
-                sum(by_heading_alpha.values()) / len(by_heading_alpha))
-            entry["best_heading_alpha_percent"] = by_heading_alpha[best]
-            entry["by_heading_alpha_percent"] = by_heading_alpha
-        variants.append(entry)
+    variants, outside = _operability(campaign, table, limits)
+    interval = None
+    if frag:
+        interval = _joint_interval(campaign, table, limits, frag, variants)
     tool_failures = sum(r["status"] in TOOL_FAILURES for r in records)
     core = next((r["summary"]["core"] for r in records
                  if isinstance(r.get("summary"), dict) and r["summary"].get("core")), None)
@@ -181,6 +294,7 @@ def write(campaign: Campaign, out: Path, result: dict) -> dict:
         "campaign_file": shown_path(campaign.path),
         "campaign_sha256": campaign.sha256,
         "operability_percent": variants[0]["operability_percent"],
+        "operability_interval_percent": interval,
         "operability_alpha_percent": variants[0].get("operability_alpha_percent"),
         "definition": (
             "share of the sea states of the scatter diagram below the limiting Hs, averaged "
@@ -193,6 +307,8 @@ def write(campaign: Campaign, out: Path, result: dict) -> dict:
         "tz_to_tp": sc.describe_conversion(campaign.gamma),
         "tp_outside_range_percent": outside,
         "criteria": campaign.criteria.as_dict(),
+        "criteria_sources": {k: campaign.criteria.source_of(k)
+                             for k in campaign.criteria.as_dict()},
         "criteria_doc": {
             k: f"{CRITERIA[k].meaning} ({'at most' if CRITERIA[k].bound == 'max' else 'at least'}"
                f"{' ' + CRITERIA[k].unit if CRITERIA[k].unit else ', a share'})"
@@ -209,10 +325,50 @@ def write(campaign: Campaign, out: Path, result: dict) -> dict:
         "core": core,
         "cases": len(records),
         "cases_failed": sum(r["verdict"] == "fail" for r in records),
+        "cases_failed_note": "every case run, at every level (the bounds included)",
         "tool_failures": tool_failures,
     }
+    if frag:
+        op["cells"] = [
+            {"variant": k[0], "tp": k[1], "heading_deg": k[2],
+             **{x: y for x, y in f.items() if x != "draws"}}
+            for k, f in sorted(frag.items())
+        ]
+        op["warnings"] = [f"variant {k[0]}, Tp {k[1]:g} s, heading {k[2]:g} deg: {f['warning']}"
+                          for k, f in sorted(frag.items()) if f["warning"]]
     write_atomic(out / "operability.json", json.dumps(op, indent=1))
     return {"rows": rows, "limits": limits, "operability": op}
+
+
+def _joint_interval(campaign: Campaign, table, limits: list[dict], frag: dict,
+                    variants: list[dict]) -> list[float]:
+    """The operability figure's interval (variant 0's, and each variant's under
+    "operability_interval_percent"): the figure of every joint bootstrap draw (each cell's
+    limit of that draw), then the same normal interval as the limits' (no log)."""
+    import numpy as np
+
+    from cableops import fragility as fr
+
+    draws = campaign.pass_rule.bootstrap
+    figures = np.zeros((len(campaign.variants), draws))
+    for b in range(draws):
+        rows = []
+        for l in limits:
+            key = (l["variant"], l["tp"], l["heading_deg"])
+            f = frag.get(key)
+            rows.append({**l, "hs_draw": float(f["draws"][b]) if f is not None else 0.0})
+        vs, _ = _operability(dataclasses.replace(campaign, alpha=None), table, rows, "hs_draw")
+        figures[:, b] = [v["operability_percent"] for v in vs]
+    out = None
+    for v, entry in zip(range(len(variants)), variants):
+        lo, hi = fr.normal_interval(entry["operability_percent"], figures[v],
+                                    campaign.pass_rule.confidence, log=False)
+        iv = [max(0.0, min(lo, entry["operability_percent"])),
+              min(100.0, max(hi, entry["operability_percent"]))]
+        entry["operability_interval_percent"] = iv
+        if v == 0:
+            out = iv
+    return out
 
 
 def _preset(campaign: Campaign) -> dict:

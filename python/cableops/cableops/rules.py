@@ -230,3 +230,142 @@ def limit_interval(levels: list[tuple[float, dict]]) -> tuple[float | None, floa
         low = hs
     high = next((hs for hs, m in margins if m["optimistic"] < 0), None)
     return low, high
+
+
+# ---------------------------------------------------------------------------------------------
+# the fragility rule (cableops.fragility): per cell, over every case run
+
+TOOL_STATUSES = ("crashed", "timeout", "error")
+
+
+def case_outcome(criteria: Criteria, record: dict) -> dict:
+    """A case as the fragility rule sees it: failed (a criterion exceeded, control lost, the
+    task given up, or no answer from the tool), catastrophic (control lost, or a catastrophic
+    criterion exceeded) and its causes (the criteria it missed, "control_lost", "task:OUTCOME"
+    or "tool:STATUS")."""
+    status = record.get("status")
+    summary = record.get("summary")
+    causes: list[str] = []
+    catastrophic = False
+    if status in TOOL_STATUSES:
+        causes = [f"tool:{status}"]
+    elif not isinstance(summary, dict) or summary.get("outcome") != "completed":
+        outcome = (summary or {}).get("outcome") if isinstance(summary, dict) else None
+        outcome = outcome or status
+        if outcome == "control_lost":
+            causes, catastrophic = ["control_lost"], True
+        else:
+            causes = [f"task:{outcome}"]
+    else:
+        for c, limit in criteria.items():
+            if not c.met(c.value(summary), limit):
+                causes.append(c.name)
+                catastrophic |= c.catastrophic
+    return {"failed": bool(causes), "catastrophic": catastrophic, "causes": causes}
+
+
+def _cap(x: float, cap: float) -> float:
+    return float(min(x, cap))
+
+
+def fragility_cell(criteria: Criteria, rule: PassRule, plan, records: list[dict],
+                   u: np.ndarray | None = None) -> dict:
+    """The fragility rule's answer for one cell from its records (each with case.hs): the
+    limit, its bootstrap interval, the fit, the binding cause, the catastrophic bound and the
+    cases near the limit. `u`: the bootstrap's uniforms (draws x cases, in the records' order),
+    shared with the other cells' draws by the caller for the joint interval; the limit of every
+    draw is returned under "draws" (not for the JSON)."""
+    from cableops import fragility as fr
+
+    hs = np.array([float(r["case"]["hs"]) for r in records])
+    outs = [case_outcome(criteria, r) for r in records]
+    failed = np.array([o["failed"] for o in outs], float)
+    cat = np.array([o["catastrophic"] for o in outs], float)
+    cap = float(hs.max())
+    curve = fr.fit(hs, failed)
+    lim_fail = _cap(curve.hs_at(rule.target), cap)
+    cat_curve = fr.fit(hs, cat) if cat.any() else None
+    lim_cat = (_cap(cat_curve.hs_at(rule.target_catastrophic), cap)
+               if cat_curve is not None else math.inf)
+    limit = min(lim_fail, lim_cat)
+
+    # one curve per cause, to name the one that binds (they do not decide)
+    causes = sorted({c for o in outs for c in o["causes"]})
+    per_cause = {}
+    for c in causes:
+        y = np.array([c in o["causes"] for o in outs], float)
+        cc = fr.fit(hs, y)
+        per_cause[c] = {"a": cc.a, "b": cc.b, "failures": int(y.sum()),
+                        "hs_at_target": _cap(cc.hs_at(rule.target), cap)}
+    if lim_cat < lim_fail:
+        binding = "control_lost"
+        binding_note = "the loss-of-control curve reaches target_catastrophic first"
+    elif per_cause:
+        binding = min(per_cause, key=lambda c: (per_cause[c]["hs_at_target"], c))
+        binding_note = "the cause whose own curve reaches the target at the lowest Hs"
+    else:
+        binding, binding_note = None, "no case failed"
+
+    draws = None
+    lo = hi = None
+    if u is None:
+        u = fr.parametric_uniforms(len(hs), rule.bootstrap, np.random.default_rng(0))
+    d_fail = fr.bootstrap_limits(hs, curve, rule.target, u, cap)
+    draws = d_fail
+    if cat_curve is not None:
+        p_cat = np.minimum(cat_curve.p(hs), curve.p(hs))
+        d_cat = fr.bootstrap_limits(hs, cat_curve, rule.target_catastrophic, u, cap, p=p_cat)
+        draws = np.minimum(d_fail, d_cat)
+    lo, hi = fr.normal_interval(limit, draws, rule.confidence)
+    lo, hi = min(lo, limit), min(max(hi, limit), cap)
+
+    levels = sorted(set(hs.tolist()))
+    near = plan.near(limit, levels)
+    per_level = []
+    for h in levels:
+        idx = np.flatnonzero(hs == h)
+        per_level.append({
+            "hs": h, "cases": int(len(idx)), "failures": int(failed[idx].sum()),
+            "catastrophic": int(cat[idx].sum()), "p_fit": float(curve.p(h)),
+            "near_limit": h in near,
+            "causes": {c: sum(c in outs[i]["causes"] for i in idx) for c in causes
+                       if any(c in outs[i]["causes"] for i in idx)},
+        })
+    thin = [lv for lv in per_level if lv["near_limit"] and lv["cases"] < fr.SEEDS_NEAR_LIMIT]
+    warning = None
+    if thin:
+        warning = (f"the fit rests on fewer than {fr.SEEDS_NEAR_LIMIT} cases at "
+                   + ", ".join(f"Hs {lv['hs']:g} m ({lv['cases']})" for lv in thin)
+                   + f", within {fr.NEAR_STEPS} bisection steps of the limit")
+    above = hs >= limit - 1e-9
+    n_above, k_above = int(above.sum()), int(cat[above].sum())
+    return {
+        "hs_limit": limit,
+        "hs_limit_low": lo,
+        "hs_limit_high": hi,
+        "at_highest_level": bool(limit >= cap - 1e-9),
+        "hs_limit_any_failure": lim_fail,
+        "hs_limit_catastrophic": None if cat_curve is None else lim_cat,
+        "fit": {"model": "logistic in ln Hs, Firth", "a": curve.a, "b": curve.b,
+                "median_hs": (math.exp(-curve.a / curve.b) if curve.b > 1e-9 else None),
+                "converged": curve.converged},
+        "fit_catastrophic": (None if cat_curve is None else
+                             {"a": cat_curve.a, "b": cat_curve.b,
+                              "converged": cat_curve.converged}),
+        "binding": binding,
+        "binding_note": binding_note,
+        "per_cause": per_cause,
+        "cases": int(len(hs)),
+        "failures": int(failed.sum()),
+        "catastrophic": int(cat.sum()),
+        "catastrophic_cases_at_or_above_limit": n_above,
+        "catastrophic_at_or_above_limit": k_above,
+        "catastrophic_upper_95": fr.clopper_pearson_upper(k_above, n_above, 0.95),
+        "catastrophic_p_fit_at_limit": (None if cat_curve is None
+                                        else float(cat_curve.p(limit))),
+        "catastrophic_target": rule.target_catastrophic,
+        "cases_for_catastrophic_target": fr.cases_needed(rule.target_catastrophic, 0.95),
+        "levels": per_level,
+        "warning": warning,
+        "draws": draws,
+    }
