@@ -256,24 +256,23 @@ def simulate(plan: Plan, truth, rng: np.random.Generator, rounds: int = 60):
     return np.array(hs_list), np.array(y_list), curve
 
 
-Z90 = float(stats.norm.ppf(0.95))
-
-
 def normal_interval(estimate: float, draws: np.ndarray, confidence: float,
                     log: bool = True) -> tuple[float, float]:
-    """The interval estimate +- z sd, sd the bootstrap draws' standard deviation taken from
-    their interquartile range (robust to the few draws whose curve does not rise, whose limit
-    is then 0 or the cap), on ln Hs when `log` (a limit is positive and its error relative)."""
-    z = float(stats.norm.ppf(0.5 + confidence / 2.0))
+    """The interval centred on the estimate whose half-width is half the spread of the
+    draws' central `confidence` share (for normal draws: the estimate +- z sd), on ln Hs when
+    `log` (a limit is positive and its error relative). Centred on the estimate, not on the
+    draws: Firth's penalty pulls the fitted limit low (a flatter curve), and the draws, fitted
+    the same way, carry that pull twice."""
     v = np.asarray(draws, float)
     if log:
         v = np.log(np.maximum(v, 1e-6))
         est = math.log(max(estimate, 1e-6))
     else:
         est = estimate
-    q25, q75 = np.quantile(v, [0.25, 0.75])
-    sd = float(q75 - q25) / 1.3489795
-    lo, hi = est - z * sd, est + z * sd
+    tail = (1.0 - confidence) / 2.0
+    q_lo, q_hi = np.quantile(v, [tail, 1.0 - tail])
+    half = float(q_hi - q_lo) / 2.0
+    lo, hi = est - half, est + half
     return (math.exp(lo), math.exp(hi)) if log else (lo, hi)
 
 
@@ -293,6 +292,80 @@ def bootstrap_limits(hs: np.ndarray, curve: Curve, target: float, u: np.ndarray,
     y = (u < p[None, :]).astype(float)
     a, b, _ = fit_batch(np.log(hs), y, np.ones((1, len(hs))), (curve.a, curve.b))
     return hs_at(a, b, target, cap)
+
+
+def separated(hs, failed) -> bool:
+    """Whether the cases are separated by Hs: every passing case at or below every failing one
+    (or no case of one kind). The bootstrap's draws of such cases are separated too, and its
+    interval then collapses onto the fit: `profile_interval` takes over."""
+    hs = np.asarray(hs, float)
+    f = np.asarray(failed, bool)
+    if f.all() or not f.any():
+        return True
+    return bool(hs[~f].max() <= hs[f].min())
+
+
+def _loglik(t, y, a, b, penalised: bool = False):
+    """The log-likelihood l (penalised: l + 1/2 ln det I, Firth's) at every (a, b) of the
+    arrays a and b (any shape), for cases (t, y)."""
+    eta = a[..., None] + b[..., None] * t
+    logp = -np.logaddexp(0.0, -eta)
+    log1p = -np.logaddexp(0.0, eta)
+    ll = (y * logp + (1.0 - y) * log1p).sum(-1)
+    if not penalised:
+        return ll
+    v = np.exp(logp + log1p)
+    i00 = v.sum(-1)
+    i01 = (v * t).sum(-1)
+    i11 = (v * t * t).sum(-1)
+    det = np.maximum(i00 * i11 - i01 * i01, 1e-300)
+    return ll + 0.5 * np.log(det)
+
+
+def profile_interval(hs, failed, target: float, confidence: float, cap: float,
+                     curve: Curve | None = None) -> tuple[float, float]:
+    """The profile-likelihood interval of the limit, for separated cases: the limits L whose
+    best curve through P(L) = target has a log-likelihood within chi2_1(confidence) / 2 of the
+    best curve's (the plain likelihood: Firth's penalty, which keeps the estimate finite,
+    would also keep the interval off the steep curves that separated cases cannot exclude).
+    Searched on a grid of ln L (from 1/20 of the lowest level to the cap) and of slopes up to
+    a step (a slope of 2000 in ln Hs); an end beyond the grid is the grid's end."""
+    hs = np.asarray(hs, float)
+    y = np.asarray(failed, float)
+    t = np.log(hs)
+    curve = curve or fit(hs, y)
+    z = math.log(target / (1.0 - target))
+    drop = float(stats.chi2.ppf(confidence, 1)) / 2.0
+    lnl = np.linspace(math.log(hs.min() / 20.0), math.log(cap), 201)
+    slopes = np.geomspace(0.05, 2000.0, 120)
+    bb = slopes[None, :]
+    aa = z - bb * lnl[:, None]
+    prof = _loglik(t, y, aa, np.broadcast_to(bb, aa.shape)).max(1)
+    best = max(float(prof.max()),
+               float(_loglik(t, y, np.array(curve.a), np.array(curve.b))))
+    inside = lnl[prof >= best - drop]
+    if len(inside) == 0:
+        lim = curve.hs_at(target)
+        return lim, lim
+    return float(math.exp(inside.min())), float(math.exp(inside.max()))
+
+
+def limit_interval(hs, failed, curve: Curve, target: float, confidence: float, cap: float,
+                   u: np.ndarray) -> tuple[float, float, str, np.ndarray]:
+    """The limit's interval: (low, high, how, the bootstrap draws' limits). The parametric
+    bootstrap's (estimate +- z sd on ln Hs), widened to the profile likelihood's when the cases
+    are separated by Hs (its draws are then separated too, and collapse onto the fit)."""
+    hs = np.asarray(hs, float)
+    failed = np.asarray(failed, float)
+    limit = min(curve.hs_at(target), cap)
+    draws = bootstrap_limits(hs, curve, target, u, cap)
+    lo, hi = normal_interval(limit, draws, confidence)
+    how = "parametric bootstrap: the estimate +- half the draws' central spread, on ln Hs"
+    if failed.any() and separated(hs, failed):
+        plo, phi = profile_interval(hs, failed, target, confidence, cap, curve)
+        lo, hi = min(lo, plo), max(hi, phi)
+        how = "profile likelihood (the cases are separated by Hs), or the bootstrap's if wider"
+    return min(lo, limit), min(max(hi, limit), cap), how, draws
 
 
 def interval(values: np.ndarray, confidence: float) -> tuple[float, float]:

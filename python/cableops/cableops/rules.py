@@ -306,18 +306,20 @@ def fragility_cell(criteria: Criteria, rule: PassRule, plan, records: list[dict]
     else:
         binding, binding_note = None, "no case failed"
 
-    draws = None
-    lo = hi = None
     if u is None:
         u = fr.parametric_uniforms(len(hs), rule.bootstrap, np.random.default_rng(0))
-    d_fail = fr.bootstrap_limits(hs, curve, rule.target, u, cap)
-    draws = d_fail
+    lo, hi, method, draws = fr.limit_interval(hs, failed, curve, rule.target, rule.confidence,
+                                              cap, u)
     if cat_curve is not None:
         p_cat = np.minimum(cat_curve.p(hs), curve.p(hs))
         d_cat = fr.bootstrap_limits(hs, cat_curve, rule.target_catastrophic, u, cap, p=p_cat)
-        draws = np.minimum(d_fail, d_cat)
-    lo, hi = fr.normal_interval(limit, draws, rule.confidence)
-    lo, hi = min(lo, limit), min(max(hi, limit), cap)
+        draws = np.minimum(draws, d_cat)
+        if lim_cat < lim_fail:
+            # the catastrophic curve binds: the interval of the draws' lower limit
+            lo, hi = fr.normal_interval(limit, draws, rule.confidence)
+            lo, hi = min(lo, limit), min(max(hi, limit), cap)
+            method = ("parametric bootstrap of both curves (the loss-of-control one binds): "
+                      "the estimate +- half the draws' central spread, on ln Hs")
 
     levels = sorted(set(hs.tolist()))
     near = plan.near(limit, levels)
@@ -343,6 +345,7 @@ def fragility_cell(criteria: Criteria, rule: PassRule, plan, records: list[dict]
         "hs_limit": limit,
         "hs_limit_low": lo,
         "hs_limit_high": hi,
+        "interval_method": method,
         "at_highest_level": bool(limit >= cap - 1e-9),
         "hs_limit_any_failure": lim_fail,
         "hs_limit_catastrophic": None if cat_curve is None else lim_cat,
