@@ -79,22 +79,24 @@ output_interval = 0.1
 tp = [9.7]
 headings = [40]
 seeds = [1]
+# the mechanics of the tool, on the former rule (tests/ops/test_fragility.py has the default)
+pass_rule = { rule = "gumbel" }
 """
 
 
 def test_a_bad_campaign_file_is_refused_naming_the_key_and_its_line(tmp_path):
     cases = [
-        (BASE + "surprise = 1\n[hs]\ngrid = [1.0]\n", ":7: surprise: unknown key"),
+        (BASE + "surprise = 1\n[hs]\ngrid = [1.0]\n", ":9: surprise: unknown key"),
         (BASE.replace("tp = [9.7]", "tp = [9.7, -2]") + "[hs]\ngrid = [1.0]\n",
          ":4: tp: -2 must be positive"),
-        (BASE + "[hs]\nmin = 3.0\nmax = 1.0\ntolerance = 0.5\n", ":9: hs.max: 1.0 must exceed"),
+        (BASE + "[hs]\nmin = 3.0\nmax = 1.0\ntolerance = 0.5\n", ":11: hs.max: 1.0 must exceed"),
         (BASE + "[hs]\ngrid = [1.0]\n[criteria]\nslack_time_max = \"long\"\n",
-         ":10: criteria.slack_time_max: 'long' must be a number"),
+         ":12: criteria.slack_time_max: 'long' must be a number"),
         (BASE + "[hs]\ngrid = [1.0]\n[params]\n\"spreader.colour\" = 3\n",
-         ":10: params.spreader.colour:"),
+         ":12: params.spreader.colour:"),
         (BASE + "[hs]\ngrid = [1.0]\n[vary]\n\"effector.mass\" = [500, -1]\n",
-         ":10: vary.effector.mass:"),
-        (BASE + "[hs\n", "(at line 7, column 4)"),
+         ":12: vary.effector.mass:"),
+        (BASE + "[hs\n", "(at line 9, column 4)"),
     ]
     for text, expected in cases:
         p = write_campaign(tmp_path, text)
@@ -242,3 +244,51 @@ def test_a_bad_ship_to_ship_table_is_refused_naming_the_key_and_its_line(tmp_pat
     run = cableops("run", p, "--out", tmp_path / "o")
     line = 1 + text.splitlines().index("east = 30.0")
     assert run.returncode == 2 and f":{line}: receiver.east: nan must be finite" in run.stderr, run.stderr
+
+
+def test_the_fragility_rule_runs_ten_seeds_near_each_limit_and_publishes_its_fit(tmp_path):
+    """The default rule end to end: a bisection with 2 seeds a level, then 10 at the levels near
+    each cell's fitted limit; limits.csv carries the limit, its bootstrap interval beside the
+    bisection's bracket, the binding criterion and the catastrophic bound; cases.csv the
+    causes and the loss of control's reason."""
+    body = (BASE.replace('pass_rule = { rule = "gumbel" }\n', "")
+            .replace("seeds = [1]", "seeds = [1, 2]")
+            + "[hs]\nmin = 0.5\nmax = 6.0\ntolerance = 1.0\n"
+            + "[criteria]\neffector_error_max = 0.05\n" + CONTROLLER)
+    p = write_campaign(tmp_path, body)
+    assert cp.load(p).pass_rule.rule == "fragility"
+    out = tmp_path / "out"
+    run = cableops("run", p, "--out", out, "--workers", 2)
+    assert run.returncode == 0, run.stderr
+    rows = read_csv(out / "cases.csv")
+    (limit,) = read_csv(out / "limits.csv")
+    op = json.loads((out / "operability.json").read_text())
+    (cell,) = op["cells"]
+    hs_limit = float(limit["hs_limit"])
+    assert hs_limit == pytest.approx(cell["hs_limit"], abs=1e-4)
+    assert float(limit["hs_limit_low"]) <= hs_limit <= float(limit["hs_limit_high"])
+    near = [lv for lv in cell["levels"] if lv["near_limit"]]
+    assert near and all(lv["cases"] >= 10 for lv in near), cell["levels"]
+    assert cell["warning"] is None and limit["warning"] == ""
+    by_level = {}
+    for r in rows:
+        by_level.setdefault(float(r["hs"]), []).append(r)
+    for lv in cell["levels"]:
+        assert len(by_level[lv["hs"]]) == lv["cases"]
+        assert sum(r["failed_causes"] != "" for r in by_level[lv["hs"]]) == lv["failures"]
+    # the rough cases lose control: a catastrophic cause with its reason, and the bound
+    lost = [r for r in rows if r["status"] == "control_lost"]
+    assert lost and all(r["failed_causes"] == "control_lost" and r["catastrophic"] == "1"
+                        and r["control_lost_reason"] for r in lost)
+    n_above = sum(float(r["hs"]) >= hs_limit - 1e-9 for r in rows)
+    k_above = sum(float(r["hs"]) >= hs_limit - 1e-9 and r["catastrophic"] == "1" for r in rows)
+    assert cell["catastrophic_cases_at_or_above_limit"] == n_above
+    assert float(limit["catastrophic_upper_95"]) == pytest.approx(
+        float(__import__("scipy").stats.beta.ppf(0.95, k_above + 1, n_above - k_above))
+        if k_above < n_above else 1.0)
+    assert limit["binding"] in ("effector_error_max", "control_lost")
+    # the failures at the bracket's low end are counted, not taken as none
+    at_low = [r for r in rows if float(r["hs"]) == float(limit["bracket_low"])]
+    assert int(limit["failures_at_limit"]) == sum(r["verdict"] == "fail" for r in at_low)
+    lo, hi = op["operability_interval_percent"]
+    assert lo <= op["operability_percent"] <= hi

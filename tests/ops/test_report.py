@@ -187,6 +187,24 @@ def test_the_report_of_a_real_campaign_is_self_contained_and_renders_cleanly(cam
     assert 'id="tool-failures"' not in dom
     assert "fig-convergence" not in dom  # no convergence.json
     op = json.loads((campaign / "operability.json").read_text())
+    # one figure to sign: the headline is operability.json's, with its interval
+    assert op["pass_rule"]["name"] == "fragility"
+    assert element(dom, "b", "headline-figure") == f"{op['operability_percent']:.1f} %"
+    lo, hi = op["operability_interval_percent"]
+    assert lo <= op["operability_percent"] <= hi
+    assert element(dom, "span", "headline-interval") == f"{lo:.1f}-{hi:.1f} %"
+    # every cell shows its binding criterion (or that none failed) and its cause's column
+    frag = element(dom, "table", "fragility")
+    assert frag is not None
+    frag_rows = re.findall(r"<tr>(.*?)</tr>", frag, re.S)[1:]
+    assert len(frag_rows) == len(op["cells"]) == 8
+    for row, cell in zip(frag_rows, op["cells"]):
+        shown = cell["binding"] or "none failed"
+        assert f"<td>{shown}</td>" in row, row
+        assert "<td>not labelled</td>" in row or f"<td>{cell['cause']}</td>" in row
+    # criteria without a source say so
+    crit = element(dom, "table", "criteria")
+    assert crit.count("no source") == len(op["criteria"]), crit
     summary = element(dom, "table", "summary")
     assert f"<td>{op['cases']}</td>" in summary
     ops = element(dom, "table", "operability")
@@ -222,20 +240,19 @@ def enrich(op: dict) -> None:
 
 
 CONVERGENCE = {
-    "cell": {"tp": 11.0, "heading": 90.0, "variant": 0},
+    "version": 2,
     "tolerance": 0.25,
-    "durations": [10.0, 30.0, 60.0],
-    "seed_counts": [2, 4, 8],
+    "seed_counts": [3, 5, 10],
+    "cells": [{"variant": 0, "tp": 11.0, "heading": h} for h in (90.0, 270.0, 0.0, 180.0)],
     "runs": [
-        {"duration": d, "seeds": n, "hs_limit": 3.0 + 0.1 * n - 0.005 * d,
-         "hs_limit_low": None if n == 2 else 2.8 + 0.1 * n - 0.005 * d,
-         "hs_limit_high": 3.3 + 0.1 * n - 0.005 * d,
-         "failure_share": None if (d, n) == (10.0, 2) else 0.5 / n}
-        for d in (10.0, 30.0, 60.0) for n in (2, 4, 8)
+        {"cell": {"variant": 0, "tp": 11.0, "heading": h}, "seeds": n,
+         "hs_limit": 2.0 + 0.1 * n - 0.001 * h, "hs_limit_low": 1.8 + 0.1 * n - 0.001 * h,
+         "hs_limit_high": 2.3 + 0.1 * n - 0.001 * h, "cases": 10 * n}
+        for h in (90.0, 270.0, 0.0, 180.0) for n in (3, 5, 10)
     ],
-    "reference": {"duration": 60.0, "seeds": 8},
-    "chosen": {"duration": 30.0, "seeds": 4},
-    "rule": "the shortest duration, then the fewest seeds, within the tolerance",
+    "reference": {"seeds": 10},
+    "chosen": {"seeds": 5},
+    "rule": "the fewest seeds within the tolerance on every one of the hardest cells",
 }
 
 
@@ -256,8 +273,8 @@ def test_every_key_a_campaign_may_record_is_shown(campaign, chromium, tmp_path):
     text = page.read_text()
     check_self_contained(text)
     dom = render(chromium, page)
-    check_figures(dom, [*FIGURES, "fig-power", "fig-convergence-duration",
-                        "fig-convergence-seeds"])
+    check_figures(dom, [*FIGURES, "fig-power", "fig-convergence-seeds"])
+    assert "fig-convergence-duration" not in dom  # the case length is the task's
     assert 'id="tool-failures"' not in dom  # 0 recorded
     summary = element(dom, "table", "summary")
     for shown in ["ab" * 32, "9.8.7", "{01234567-89ab-cdef-0123-456789abcdef}",

@@ -1,6 +1,6 @@
 """What an operability study is made of: a preset robot, its design sea at the crane top, the
 job's criteria, the pass rule and the alpha factor as a campaign gives them, refused with the
-file, line and key when wrong; `cableops converge` on a real cell of the real cablesim."""
+file, line and key when wrong; `cableops converge` on the hardest cells of a real campaign of the real cablesim."""
 
 from __future__ import annotations
 
@@ -12,7 +12,7 @@ from pathlib import Path
 
 from cableops import campaign as cp
 
-from opsbase import CABLEOPS, ROOT
+from opsbase import CABLEOPS, CONTROLLER, ROOT
 from opsbase import cablesim  # noqa: F401  the autouse fixture
 
 CONTAINER = ROOT / "fixtures/container.toml"
@@ -156,32 +156,37 @@ def test_bad_criteria_alpha_pass_rules_and_vary_names_exit_2_naming_file_line_an
         assert not (out / "cases").exists(), extra  # refused before any cluster started
 
 
-def test_converge_runs_one_cell_at_every_duration_and_seed_count_and_picks_the_shortest(
-        tmp_path):
-    # the load lands at 9.5 s (2 s of hold, 7.5 s of lowering): placement is judged after it
-    p = write(tmp_path, PRESET + TASK + "[criteria]\neffector_error_across_max = 0.04\n")
+def test_converge_runs_the_hardest_cells_at_every_seed_count_and_picks_the_fewest(tmp_path):
+    # 2 Tp x 2 headings of the paper's law (it loses control in rough seas: opsbase), 8 s cases
+    body = ("name = \"conv\"\nduration = 8.0\ntp = [8.0, 11.0]\nheadings = [0, 90]\n"
+            "seeds = [1, 2]\n[hs]\nmin = 0.5\nmax = 6.0\ntolerance = 1.0\n"
+            "[criteria]\neffector_error_max = 0.05\n" + CONTROLLER)
+    p = write(tmp_path, body)
     out = tmp_path / "conv"
-    run = cableops("converge", p, "--out", out, "--workers", 2, "--durations", "15,25",
-                   "--seed-counts", "2,3")
+    run = cableops("converge", p, "--out", out, "--workers", 2, "--seed-counts", "2,3",
+                   "--cells", 4)
     assert run.returncode == 0, run.stderr
     conv = json.loads((out / "convergence.json").read_text())
-    pairs = [(r["duration"], r["seeds"]) for r in conv["runs"]]
-    assert pairs == [(15.0, 2), (15.0, 3), (25.0, 2), (25.0, 3)]
-    assert conv["reference"] == {"duration": 25.0, "seeds": 3}
-    assert conv["seeds"] == [1, 2, 3]  # the campaign's, continued
-    ref = conv["runs"][-1]
-    chosen = next(r for r in conv["runs"] if (r["duration"], r["seeds"]) ==
-                  (conv["chosen"]["duration"], conv["chosen"]["seeds"]))
-    assert abs(chosen["hs_limit"] - ref["hs_limit"]) <= conv["tolerance"] + 1e-9
-    # nothing shorter (in the order duration, then seeds) was within the tolerance
-    for r in conv["runs"][: conv["runs"].index(chosen)]:
-        assert abs(r["hs_limit"] - ref["hs_limit"]) > conv["tolerance"]
+    assert conv["version"] == 2 and conv["seed_counts"] == [2, 3]
+    assert "durations" not in conv and conv["duration"] == 8.0  # the task's length, not varied
+    assert len(conv["cells"]) == 4
+    # the hardest first: the campaign's own limits, lowest first
+    firsts = [c["campaign_limit"] for c in conv["cells"]]
+    assert firsts == sorted(firsts)
+    assert [(r["seeds"]) for r in conv["runs"]] == [2] * 4 + [3] * 4
+    assert conv["reference"] == {"seeds": 3} and conv["seeds"] == [1, 2, 3]
+    ref = {json.dumps(r["cell"]): r["hs_limit"] for r in conv["runs"] if r["seeds"] == 3}
+    chosen = conv["chosen"]["seeds"]
     for r in conv["runs"]:
-        assert r["cases"] >= 2 * r["seeds"] and 0.5 <= r["hs_limit"] <= 2.5
-    # the pairs share their cases: 3 seeds x the levels of each duration, once
-    n_cases = len(list((out / "cases").glob("*.json")))
-    assert n_cases <= sum(r["cases"] for r in conv["runs"] if r["seeds"] == 3)
-    # a bad --tp is refused before anything runs
-    bad = cableops("converge", p, "--out", tmp_path / "bad", "--tp", "7")
-    assert bad.returncode == 2 and "--tp 7: not one of the campaign's tp" in bad.stderr
+        assert r["hs_limit_low"] <= r["hs_limit"] <= r["hs_limit_high"]
+        if r["seeds"] == chosen:
+            assert abs(r["hs_limit"] - ref[json.dumps(r["cell"])]) <= conv["tolerance"] + 1e-9
+    if chosen == 3:  # 2 seeds missed somewhere by more than the tolerance
+        assert any(abs(r["hs_limit"] - ref[json.dumps(r["cell"])]) > conv["tolerance"]
+                   for r in conv["runs"] if r["seeds"] == 2)
+    # more cells than the campaign has, or a grid, are refused before anything runs
+    bad = cableops("converge", p, "--out", tmp_path / "bad", "--cells", "5")
+    assert bad.returncode == 2 and "--cells 5: the campaign has 4 cells" in bad.stderr
     assert not (tmp_path / "bad").exists()
+    old = cableops("converge", p, "--out", tmp_path / "bad", "--durations", "300,600")
+    assert old.returncode == 2 and not (tmp_path / "bad").exists()

@@ -612,13 +612,12 @@ def load(path: str | Path) -> Campaign:
                 raise check("pass_rule", key, f"{v!r} must be at least {least}")
             share[key] = int(v)
     for key in share:
-        if name_ == "every-seed":
-            raise check("pass_rule", key, f"does not apply to rule = \"{name_}\"")
-        if name_ == "gumbel" and key in FRAGILITY_KEYS:
+        if name_ != "fragility" and key in FRAGILITY_KEYS:
             raise check("pass_rule", key, "applies to rule = \"fragility\" only")
-        if name_ == "fragility" and key == "quantile":
-            raise check("pass_rule", key, "applies to rule = \"gumbel\" only (the fragility "
-                        "rule's threshold is target)")
+        if name_ != "gumbel" and key == "quantile":
+            raise check("pass_rule", key, "applies to rule = \"gumbel\" only")
+        if name_ == "every-seed" and key == "confidence":
+            raise check("pass_rule", key, "does not apply to rule = \"every-seed\"")
     pass_rule = PassRule(name_, **share)
     if name_ == "fragility" and grid is not None and len(grid) < 2:
         raise check("hs", "grid", f"{grid!r}: the fragility rule fits P(fail | Hs) over the "

@@ -133,21 +133,16 @@ def cmd_converge(args) -> int:
     from cableops import converge, report
 
     campaign = cp.load(args.campaign)
-    durations = _numbers(args.durations)
     counts = _numbers(args.seed_counts, int)
-    # the plan is checked before anything runs (bad --tp, a grid campaign, ...)
-    converge.plan(campaign, durations, counts, args.tp if args.tp is not None else campaign.tp[0],
-                  args.heading if args.heading is not None else campaign.headings[0],
-                  args.variant)
+    # the plan is checked before anything runs (a grid campaign, too many cells, ...)
+    converge.check(campaign, counts, args.cells)
     started = time.monotonic()
     with cluster_for(args, campaign) as (client, cablesim, out):
-        answer = converge.run(campaign, out, client, cablesim, durations, counts, args.tp,
-                              args.heading, args.variant,
+        answer = converge.run(campaign, out, client, cablesim, counts, args.cells,
                               log=lambda m: print(m, file=sys.stderr, flush=True))
-    c = answer["chosen"]
-    print(f"cableops: converged in {time.monotonic() - started:.1f} s: {c['duration']:g} s "
-          f"cases with {c['seeds']} seeds (within {answer['tolerance']:g} m of "
-          f"{answer['reference']['duration']:g} s with {answer['reference']['seeds']} seeds)")
+    print(f"cableops: converged in {time.monotonic() - started:.1f} s: "
+          f"{answer['chosen']['seeds']} seeds (within {answer['tolerance']:g} m of "
+          f"{answer['reference']['seeds']} seeds on the {len(answer['cells'])} hardest cells)")
     print(f"  wrote {out / 'convergence.json'}")
     if (out / "operability.json").is_file():
         print(f"  wrote {report.write(out)}")
@@ -180,14 +175,13 @@ def main(argv: list[str] | None = None) -> int:
     run.add_argument("campaign", help="campaign file (TOML)")
     run.add_argument("--out", required=True, help="output directory (reruns resume in it)")
     _cluster_args(run)
-    conv = sub.add_parser("converge", help="one cell at several durations and seed counts")
+    conv = sub.add_parser("converge", help="the seed count, converged on the hardest cells")
     conv.add_argument("campaign", help="campaign file (TOML)")
     conv.add_argument("--out", required=True, help="output directory (reruns resume in it)")
-    conv.add_argument("--durations", default="300,600,1200,1800", help="case durations (s)")
-    conv.add_argument("--seed-counts", default="3,5,10,20", help="numbers of seeds")
-    conv.add_argument("--tp", type=float, help="the cell's Tp (default: the campaign's first)")
-    conv.add_argument("--heading", type=float, help="its heading (default: the first)")
-    conv.add_argument("--variant", type=int, default=0, help="its variant (default 0)")
+    conv.add_argument("--seed-counts", default="3,5,10,20", help="numbers of seeds per level")
+    conv.add_argument("--cells", type=int, default=4,
+                      help="how many of the hardest cells (lowest limits) to converge on "
+                           "(default 4)")
     _cluster_args(conv)
     rep = sub.add_parser("report", help="write DIR/report.html again from DIR's results")
     rep.add_argument("out", help="the campaign's output directory")

@@ -750,85 +750,61 @@ def _nan(runs: list[dict], key: str) -> list[float]:
     return [np.nan if r.get(key) is None else r[key] for r in runs]
 
 
-def _run_of(conv: dict, pair: dict | None) -> dict | None:
-    pair = pair or {}
-    return next((r for r in conv.get("runs", []) if r.get("duration") == pair.get("duration")
-                 and r.get("seeds") == pair.get("seeds")), None)
+def _cell_label(cell: dict) -> str:
+    return (f"Tp {_plain(cell.get('tp'))} s, {_plain(cell.get('heading'))} deg"
+            + (f", variant {cell['variant']}" if cell.get("variant") else ""))
 
 
-def _mark_chosen(top, bottom, conv: dict, x_key: str) -> None:
-    """Rings the chosen (duration, seeds) on both panels (dotted: its limit +- tolerance) and
-    squares the reference pair the choice was measured against."""
-    marks = [("chosen", "o", 16, conv.get("chosen")), ("reference", "s", 14, conv.get("reference"))]
-    for label, marker, size, pair in marks:
-        run = _run_of(conv, pair)
-        if run is None:
-            continue
-        style = dict(marker=marker, ms=size, mfc="none", mec="black", mew=1.6, ls="none")
-        if run.get("hs_limit") is not None:
-            top.plot(run[x_key], run["hs_limit"], label=label, **style)
-        if run.get("failure_share") is not None:
-            bottom.plot(run[x_key], run["failure_share"], **style)
-    run = _run_of(conv, conv.get("chosen"))
-    if run is not None and run.get("hs_limit") is not None and conv.get("tolerance"):
-        for y in (run["hs_limit"] - conv["tolerance"], run["hs_limit"] + conv["tolerance"]):
-            top.axhline(y, color="black", ls=":", lw=0.8)
-
-
-def convergence_figure(conv: dict, x_key: str, line_key: str):
-    """Limiting Hs (its interval as a band) and the failure share against x_key, one line per
-    value of line_key; the chosen pair ringed."""
-    fig, (top, bottom) = plt.subplots(2, 1, figsize=(8.5, 6.4), sharex=True,
-                                      gridspec_kw={"height_ratios": [2, 1]})
-    runs_all = [r for r in conv.get("runs", [])
-                if r.get(x_key) is not None and r.get(line_key) is not None]
-    unit = {"duration": " s", "seeds": " seeds"}[line_key]
-    for value in sorted({r[line_key] for r in runs_all}):
-        runs = sorted((r for r in runs_all if r[line_key] == value), key=lambda r: r[x_key])
-        x = [r[x_key] for r in runs]
-        line, = top.plot(x, _nan(runs, "hs_limit"), "o-", label=f"{value:g}{unit}")
-        top.fill_between(x, _nan(runs, "hs_limit_low"), _nan(runs, "hs_limit_high"),
-                         color=line.get_color(), alpha=0.12, lw=0)
-        bottom.plot(x, _nan(runs, "failure_share"), "o-", color=line.get_color())
-    _mark_chosen(top, bottom, conv, x_key)
-    top.set_ylabel("limiting Hs (m)")
-    top.grid(True, alpha=0.3)
-    top.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
-    bottom.set_ylabel("failure share")
-    bottom.set_ylim(-0.05, 1.05)
-    bottom.grid(True, alpha=0.3)
-    bottom.set_xlabel("simulated duration per case (s)" if x_key == "duration"
-                      else "number of wave seeds")
-    bottom.set_xticks(sorted({r[x_key] for r in runs_all}))
+def convergence_figure(conv: dict):
+    """Limiting Hs (its interval as a band) against the seed count, one line per hardest cell;
+    the chosen count marked, the most seeds' limit plus and minus the tolerance dotted."""
+    fig, ax = plt.subplots(figsize=(8.5, 4.6))
+    runs_all = [r for r in conv.get("runs", []) if r.get("seeds") is not None]
+    cells = []
+    for r in runs_all:
+        if r.get("cell") not in cells:
+            cells.append(r.get("cell"))
+    ref = (conv.get("reference") or {}).get("seeds")
+    for cell in cells:
+        runs = sorted((r for r in runs_all if r.get("cell") == cell), key=lambda r: r["seeds"])
+        x = [r["seeds"] for r in runs]
+        line, = ax.plot(x, _nan(runs, "hs_limit"), "o-", label=_cell_label(cell or {}))
+        ax.fill_between(x, _nan(runs, "hs_limit_low"), _nan(runs, "hs_limit_high"),
+                        color=line.get_color(), alpha=0.12, lw=0)
+        top = next((r for r in runs if r["seeds"] == ref), None)
+        if top is not None and top.get("hs_limit") is not None and conv.get("tolerance"):
+            for y in (top["hs_limit"] - conv["tolerance"], top["hs_limit"] + conv["tolerance"]):
+                ax.axhline(y, color=line.get_color(), ls=":", lw=0.8)
+    chosen = (conv.get("chosen") or {}).get("seeds")
+    if chosen is not None:
+        ax.axvline(chosen, color="black", lw=1.2, ls="--", label=f"chosen: {chosen} seeds")
+    ax.set_ylabel("limiting Hs (m)")
+    ax.set_xlabel("wave seeds per level")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    if runs_all:
+        ax.set_xticks(sorted({r["seeds"] for r in runs_all}))
     return fig
-
-
-CELL_KEYS = {"tp": ("Tp", " s"), "heading": ("waves from", " deg"), "variant": ("variant", "")}
 
 
 def convergence_section(data: Data) -> str:
     conv = data.convergence
     if conv is None:
         return ""
-    cell, chosen = conv.get("cell") or {}, conv.get("chosen") or {}
-    where = ", ".join(f"{CELL_KEYS.get(k, (k, ''))[0]} {_plain(v)}{CELL_KEYS.get(k, ('', ''))[1]}"
-                      for k, v in cell.items()) or "not recorded"
-    pick = f"{_plain(chosen.get('duration'))} s, {_plain(chosen.get('seeds'))} seeds"
+    if any("duration" in r for r in conv.get("runs", [])) or conv.get("version") != 2:
+        return ("<h2>Convergence</h2><p>DIR/convergence.json is of the former format (one "
+                "cell at several case durations and seed counts), which this version no "
+                "longer draws: run <code>cableops converge</code> again.</p>")
     rule = f" Chosen: {conv['rule']}." if conv.get("rule") else ""
-    common = (f" Cell: {esc(where)}. Ringed: the chosen duration and seed count ({esc(pick)});"
-              " squared: the reference pair; dotted: the chosen limit plus and minus the "
-              f"tolerance ({fmt(conv.get('tolerance'))} m). Band: the interval of the limit "
-              "(hs_limit_low to hs_limit_high); bottom panel: the share of the seeds that failed "
-              f"at the lowest failing Hs.{esc(rule)}")
-    return (
-        "<h2>Convergence</h2>"
-        + figure("fig-convergence-duration", convergence_figure(conv, "duration", "seeds"),
-                 "Limiting Hs against the simulated duration per case, one line per seed "
-                 "count." + common, narrow=True)
-        + figure("fig-convergence-seeds", convergence_figure(conv, "seeds", "duration"),
-                 "Limiting Hs against the number of seeds, one line per duration." + common,
-                 narrow=True)
-    )
+    cells = "; ".join(_cell_label(c) for c in conv.get("cells", [])) or "not recorded"
+    caption = (f"Limiting Hs against the wave seeds per level on the hardest cells ({cells}), "
+               "one line per cell. Band: the limit's interval; dotted: the limit with the most "
+               f"seeds plus and minus the tolerance ({fmt(conv.get('tolerance'))} m); dashed: "
+               f"the chosen count ({fmt((conv.get('chosen') or {}).get('seeds'))} seeds)."
+               + rule)
+    return ("<h2>Convergence</h2>"
+            + figure("fig-convergence-seeds", convergence_figure(conv), esc(caption),
+                     narrow=True))
 
 
 # criteria, preset, limits
