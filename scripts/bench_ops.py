@@ -34,7 +34,9 @@ def campaign_file(tmp: Path, n: int, duration: float) -> Path:
     seeds = ", ".join(str(s) for s in range(1, n + 1))
     p.write_text(
         f'name = "bench"\nduration = {duration}\noutput_interval = 0.1\ntp = [9.7]\n'
-        f"headings = [40]\nseeds = [{seeds}]\n[hs]\ngrid = [1.0]\n[params]\n"
+        f"headings = [40]\nseeds = [{seeds}]\n[hs]\ngrid = [1.0]\n"
+        # one level, every seed once: the tool's overhead, not a pass rule's sampling
+        '[pass_rule]\nrule = "every-seed"\n[params]\n'
         '"sea.amplitude.down" = 1.7\n"sea.frequency.down" = 0.648\n'
     )
     return p
