@@ -104,9 +104,10 @@ def test_complete_separation_gives_a_finite_limit_and_a_wide_interval():
     lo, hi = cell["hs_limit_low"], cell["hs_limit_high"]
     assert math.isfinite(lo) and math.isfinite(hi) and lo < cell["hs_limit"] < hi
     # wide: the cases cannot tell where between the last passing level (1.75 m) and the first
-    # failing one (2.0 m) the curve rises, and the interval spans that gap, where a step
-    # function (or the bootstrap, whose draws are all separated) would claim an exact answer
-    assert lo < 1.75 and hi > 1.95, (lo, hi)
+    # failing one (2.0 m) the curve rises, and the interval spans that gap (to the profile
+    # grid's step, 2 % in Hs), where a step function (or the bootstrap, whose draws are all
+    # separated too) would claim an exact answer
+    assert lo <= 1.75 * 1.021 and hi >= 2.0 / 1.021, (lo, hi)
     assert cell["interval_method"].startswith("profile likelihood")
     # every case passes: the limit is the highest level run, "at least", and finite
     ok = rules.fragility_cell(CRIT, RULE, PLAN, [record(h, s, False) for h in (0.5, 4.5)

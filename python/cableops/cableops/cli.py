@@ -111,6 +111,12 @@ def cmd_run(args) -> int:
     print(f"cableops: {op['cases']} cases ({op['cases_failed']} failed) in {wall:.1f} s; "
           f"operability {op['operability_percent']:.1f} % of the year "
           f"(scatter: {Path(op['scatter']['source']).name})")
+    if op.get("operability_interval_percent"):
+        lo, hi = op["operability_interval_percent"]
+        print(f"cableops: {op['pass_rule'].get('confidence', 0.9) * 100:g} % interval "
+              f"{lo:.1f}-{hi:.1f} % (the fragility rule's joint bootstrap)")
+    for w in op.get("warnings") or []:
+        print(f"cableops: warning: {w}", file=sys.stderr)
     if op["tool_failures"]:
         print(f"cableops: {op['tool_failures']} cases ended in a tool failure (crashed, timeout "
               "or error); they count as failures", file=sys.stderr)

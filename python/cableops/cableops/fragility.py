@@ -353,18 +353,29 @@ def profile_interval(hs, failed, target: float, confidence: float, cap: float,
 def limit_interval(hs, failed, curve: Curve, target: float, confidence: float, cap: float,
                    u: np.ndarray) -> tuple[float, float, str, np.ndarray]:
     """The limit's interval: (low, high, how, the bootstrap draws' limits). The parametric
-    bootstrap's (estimate +- z sd on ln Hs), widened to the profile likelihood's when the cases
-    are separated by Hs (its draws are then separated too, and collapse onto the fit)."""
+    bootstrap's (the estimate +- half the draws' central spread, on ln Hs); the profile
+    likelihood's when no case failed or every case did (the draws then come from a flat curve
+    and scatter from 0 to the cap); and the wider of the two when the cases are separated by Hs
+    (every pass below every failure: the draws are separated too and collapse onto the fit) or
+    the fit does not rise."""
     hs = np.asarray(hs, float)
     failed = np.asarray(failed, float)
     limit = min(curve.hs_at(target), cap)
     draws = bootstrap_limits(hs, curve, target, u, cap)
     lo, hi = normal_interval(limit, draws, confidence)
     how = "parametric bootstrap: the estimate +- half the draws' central spread, on ln Hs"
-    if failed.any() and separated(hs, failed):
+    if not failed.any() or failed.all():
+        # the draws come from a flat curve fitted to no trend at all: their limits scatter
+        # between 0 and the cap, and only the likelihood says what the cases exclude
+        lo, hi = profile_interval(hs, failed, target, confidence, cap, curve)
+        how = "profile likelihood (no case failed, or every case: the bootstrap is degenerate)"
+    elif separated(hs, failed) or curve.b <= 1e-9:
+        # separated cases give separated draws, whose spread collapses onto the fit: the
+        # interval reaches as far as the profile likelihood's too
         plo, phi = profile_interval(hs, failed, target, confidence, cap, curve)
         lo, hi = min(lo, plo), max(hi, phi)
-        how = "profile likelihood (the cases are separated by Hs), or the bootstrap's if wider"
+        how = ("profile likelihood (the cases are separated by Hs), or the bootstrap's where "
+               "wider")
     return min(lo, limit), min(max(hi, limit), cap), how, draws
 
 

@@ -310,6 +310,10 @@ def fragility_cell(criteria: Criteria, rule: PassRule, plan, records: list[dict]
         u = fr.parametric_uniforms(len(hs), rule.bootstrap, np.random.default_rng(0))
     lo, hi, method, draws = fr.limit_interval(hs, failed, curve, rule.target, rule.confidence,
                                               cap, u)
+    if not failed.any() or failed.all():
+        # degenerate draws (a flat curve's): held within the profile interval the cell reports,
+        # so that the operability figure's joint draws agree with the cell's interval
+        draws = np.clip(draws, lo, hi)
     if cat_curve is not None:
         p_cat = np.minimum(cat_curve.p(hs), curve.p(hs))
         d_cat = fr.bootstrap_limits(hs, cat_curve, rule.target_catastrophic, u, cap, p=p_cat)
