@@ -1,11 +1,15 @@
-"""The campaign loop: cells (variant x Tp x heading) ask for Hs levels, each level runs every
-seed as a Dask task, and the campaign's pass rule makes a level's verdict from its seeds
-(cableops.rules: by default a Gumbel quantile per criterion; or "every seed passes").
+"""The campaign loop: cells (variant x Tp x heading) ask for Hs levels, each level runs its
+seeds as Dask tasks, and the campaign's pass rule judges the levels (cableops.rules).
 
-With a grid a cell asks for all its levels at once. With bisection it asks for the bounds
-first, then the middle of the bracket [highest pass below the lowest failure, lowest failure]
-until the bracket is narrower than the tolerance. The sequence is deterministic, so a rerun
-asks for the same cases and finds the finished ones in DIR/cases/.
+Under the default rule, "fragility", a cell runs the bisection's bounds with the campaign's
+seeds; once none of its levels is outstanding, the cell's fit over every case it ran
+(cableops.fragility) judges every level, and the cell's plan asks for the middle of the bracket,
+or for more seeds (to `seeds_near_limit`) at the levels near the fitted limit, or for nothing.
+Under "gumbel" and "every-seed" each level is judged from its own seeds: with a grid a cell asks
+for all its levels at once; with bisection it asks for the bounds first, then the middle of the
+bracket [highest pass below the lowest failure, lowest failure] until the bracket is narrower
+than the tolerance. Either sequence is deterministic, so a rerun asks for the same cases and
+finds the finished ones in DIR/cases/.
 """
 
 from __future__ import annotations

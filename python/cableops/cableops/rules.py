@@ -1,8 +1,11 @@
-"""Pass rules: how the seeds of one Hs level make its verdict (docs/operability.md, "The pass
-rule").
+"""Pass rules (docs/operability.md, "The pass rule").
+
+The default, `fragility`, judges a cell from all its cases at once (`case_outcome`,
+`fragility_cell`, and the fit itself in cableops.fragility). The two others judge one Hs level
+from its seeds:
 
 A criterion's figure for one case (the largest placement error over the operation, the least
-tension over its static one, ...) is a random variable across wave seeds. With the default rule,
+tension over its static one, ...) is a random variable across wave seeds. With the rule
 `gumbel`, each criterion's figures over a level's seeds are fitted by maximum likelihood with a
 Gumbel distribution of maxima (minima for a lower bound: fitted as the maxima of the negated
 figure), and the level passes when its `quantile` (0.9 by default) is within the limit for every
