@@ -280,8 +280,9 @@ def test_the_fragility_rule_runs_ten_seeds_near_each_limit_and_publishes_its_fit
     lost = [r for r in rows if r["status"] == "control_lost"]
     assert lost and all(r["failed_causes"] == "control_lost" and r["catastrophic"] == "1"
                         and r["control_lost_reason"] for r in lost)
-    n_above = sum(float(r["hs"]) >= hs_limit - 1e-9 for r in rows)
-    k_above = sum(float(r["hs"]) >= hs_limit - 1e-9 and r["catastrophic"] == "1" for r in rows)
+    bound_levels = {lv["hs"] for lv in near if lv["hs"] >= cell["hs_limit"] - 1e-9}
+    n_above = sum(float(r["hs"]) in bound_levels for r in rows)
+    k_above = sum(float(r["hs"]) in bound_levels and r["catastrophic"] == "1" for r in rows)
     assert cell["catastrophic_cases_at_or_above_limit"] == n_above
     assert float(limit["catastrophic_upper_95"]) == pytest.approx(
         float(__import__("scipy").stats.beta.ppf(0.95, k_above + 1, n_above - k_above))

@@ -136,7 +136,12 @@ def test_the_catastrophic_bound_is_the_exact_binomial_one():
             + [record(2.0, s, False, lost=(s == 0)) for s in range(20)]
             + [record(3.0, s, True, lost=True) for s in range(20)])
     cell = rules.fragility_cell(CRIT, RULE, PLAN, recs)
-    above = [r for r in recs if r["case"]["hs"] >= cell["hs_limit"] - 1e-9]
+    # the cases at the levels near the limit and at or above it (failure grows with Hs: their
+    # probability is at least the limit's)
+    levels = {lv["hs"] for lv in cell["levels"]
+              if lv["near_limit"] and lv["hs"] >= cell["hs_limit"] - 1e-9}
+    assert levels
+    above = [r for r in recs if r["case"]["hs"] in levels]
     k = sum(r["status"] == "control_lost" for r in above)
     assert cell["catastrophic_cases_at_or_above_limit"] == len(above)
     assert cell["catastrophic_at_or_above_limit"] == k

@@ -333,7 +333,7 @@ def fragility_section(data: Data) -> str:
             f"{fmt(c.get('cases'))} ({fmt(c.get('failures'))})",
             fmt(c.get("catastrophic_upper_95"), 3)
             + f" ({fmt(c.get('catastrophic_at_or_above_limit'))} of "
-              f"{fmt(c.get('catastrophic_cases_at_or_above_limit'))} at or above the limit)",
+              f"{fmt(c.get('catastrophic_cases_at_or_above_limit'))} near and above the limit)",
             fmt(c.get("catastrophic_target")), fmt(c.get("cases_for_catastrophic_target")),
             esc(c.get("warning") or ""),
         ])
@@ -342,7 +342,8 @@ def fragility_section(data: Data) -> str:
             "reaches the target (or where the loss-of-control curve reaches its own target, "
             "if lower); its interval is the joint bootstrap's; the bracket is the bisection's, "
             "shown beside it. The catastrophic bound is the exact one-sided 95 % upper bound on "
-            "P(loss of control) from the cases at or above the limit: with none lost in n it "
+            "P(loss of control) from the cases at the levels near and above the limit: with "
+            "none lost in n it "
             "is about 3/n, so a target of 1 % needs the number of cases shown.</p>"
             + table(cols, rows, "fragility", num={0, 1, 2, 3}))
 

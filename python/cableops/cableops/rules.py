@@ -346,7 +346,10 @@ def fragility_cell(criteria: Criteria, rule: PassRule, plan, records: list[dict]
         warning = (f"the fit rests on fewer than {fr.SEEDS_NEAR_LIMIT} cases at "
                    + ", ".join(f"Hs {lv['hs']:g} m ({lv['cases']})" for lv in thin)
                    + f", within {fr.NEAR_STEPS} bisection steps of the limit")
-    above = hs >= limit - 1e-9
+    # the catastrophic bound: the cases at the levels near the limit and at or above it (their
+    # probability is at least the limit's, failure growing with Hs), else all above it
+    near_above = [h for h in near if h >= limit - 1e-9]
+    above = (np.isin(hs, near_above) if near_above else hs >= limit - 1e-9)
     n_above, k_above = int(above.sum()), int(cat[above].sum())
     return {
         "hs_limit": limit,
