@@ -320,7 +320,10 @@ def fragility_section(data: Data) -> str:
     rows = []
     for c in cells:
         l = limits.get((c.get("variant"), c.get("tp"), c.get("heading_deg")), {})
-        br = (f"{fmt(l.get('bracket_low'))} to {fmt(l.get('bracket_high'))}" if l else "")
+        br = ("" if not l else
+              f"{fmt(l.get('bracket_low')) if l.get('bracket_low') is not None else 'none'} to "
+              f"{fmt(l.get('bracket_high')) if l.get('bracket_high') is not None else 'none'}"
+              " (passing to failing level)")
         fit = c.get("fit") or {}
         rows.append([
             fmt(c.get("variant")), fmt(c.get("tp")), fmt(c.get("heading_deg")),
