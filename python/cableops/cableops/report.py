@@ -348,7 +348,28 @@ def fragility_section(data: Data) -> str:
             "P(loss of control) from the cases at the levels near and above the limit: with "
             "none lost in n it "
             "is about 3/n, so a target of 1 % needs the number of cases shown.</p>"
-            + table(cols, rows, "fragility", num={0, 1, 2, 3}))
+            + table(cols, rows, "fragility", num={0, 1, 2, 3}) + _near_levels(cells))
+
+
+def _near_levels(cells: list[dict]) -> str:
+    """The levels near each cell's limit: their cases, failures by cause and fitted P."""
+    rows = []
+    for c in cells:
+        for lv in c.get("levels") or []:
+            if not lv.get("near_limit"):
+                continue
+            causes = ", ".join(f"{k} {v}" for k, v in (lv.get("causes") or {}).items())
+            rows.append([fmt(c.get("variant")), fmt(c.get("tp")), fmt(c.get("heading_deg")),
+                         fmt(lv.get("hs")), fmt(lv.get("cases")), fmt(lv.get("failures")),
+                         esc(causes or "none"), fmt(lv.get("p_fit"), 3)])
+    if not rows:
+        return ""
+    return ("<details><summary>The levels near each limit (the cases the fit rests on)"
+            "</summary>"
+            + table(["variant", "Tp (s)", "heading", "Hs (m)", "cases", "failed",
+                     "failures by cause", "fitted P(fail)"], rows, "near-levels",
+                    num={0, 1, 2, 3, 4, 5, 7})
+            + "</details>")
 
 
 def _pass_rule(rule) -> str:
