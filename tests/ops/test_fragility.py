@@ -181,6 +181,8 @@ seeds = [1, 2]
     (BAD_BASE + "[hs]\nmin = 0.5\nmax = 3.0\ntolerance = 0.5\n[pass_rule]\ntarget = 0\n",
      11, "pass_rule.target"),
     (BAD_BASE + "[hs]\ngrid = [2.0]\n", 7, "hs.grid"),
+    (BAD_BASE + "[hs]\nmin = 0.5\nmax = 3.0\ntolerance = 0.5\n[pass_rule]\n"
+     "target_catastrophic = 0.2\n", 11, "pass_rule.target_catastrophic"),
     (BAD_BASE + "[hs]\nmin = 0.5\nmax = 3.0\ntolerance = 0.5\n[criteria]\nslip_max = {}\n",
      11, "criteria.slip_max"),
 ])

@@ -619,6 +619,11 @@ def load(path: str | Path) -> Campaign:
         if name_ == "every-seed" and key == "confidence":
             raise check("pass_rule", key, "does not apply to rule = \"every-seed\"")
     pass_rule = PassRule(name_, **share)
+    if name_ == "fragility" and not pass_rule.target_catastrophic < pass_rule.target:
+        raise check("pass_rule", "target_catastrophic" if "target_catastrophic" in share
+                    else "target", f"target_catastrophic = {pass_rule.target_catastrophic:g} "
+                    f"must lie below target = {pass_rule.target:g} (a catastrophic outcome is "
+                    "a failure too)")
     if name_ == "fragility" and grid is not None and len(grid) < 2:
         raise check("hs", "grid", f"{grid!r}: the fragility rule fits P(fail | Hs) over the "
                     "levels of a cell and needs at least two (or a bisection)")
