@@ -577,11 +577,16 @@ def limits_section(data: Data) -> str:
     rule = rule.get("name") if isinstance(rule, dict) else rule
     caption = (
         "Limiting significant wave height against the peak period, one line per wave heading "
-        "(from the bow, towards starboard), variant 0: the highest Hs that passed ("
-        + (f"pass rule {esc(rule)}" if rule else "pass rule not recorded")
-        + "); 0 where the lowest Hs failed. Open triangles: nothing failed up to the highest "
-        "Hs run, so the limit lies at or above it. "
-        + ("Error bars: the interval of the limit (hs_limit_low to hs_limit_high)."
+        "(from the bow, towards starboard), variant 0: "
+        + ("the Hs where the fitted probability that the operation fails reaches the target "
+           "(pass rule fragility). " if rule == "fragility" else
+           "the highest Hs that passed ("
+           + (f"pass rule {esc(rule)}" if rule else "pass rule not recorded")
+           + "); 0 where the lowest Hs failed. ")
+        + "Open triangles: nothing failed up to the highest Hs run, so the limit lies at or "
+        "above it. "
+        + ("Error bars: the interval of the limit (hs_limit_low to hs_limit_high"
+           + (", the joint bootstrap's" if rule == "fragility" else "") + ")."
            if bounds else "No interval of the limit recorded (hs_limit_low/high).")
         + " Headings whose limits agree draw one line over the other."
     )
