@@ -52,6 +52,9 @@ h3 { font-size: 1.05em; margin: 1.2em 0 0.4em; }
 p.sub { margin: 0 0 1em; color: #555; }
 .alert { background: #b71c1c; color: #fff; font-weight: bold; padding: 0.8em 1.1em;
          border-radius: 4px; margin: 0.5em 0 1em; font-size: 1.05em; }
+.warn { background: #fff3cd; border: 1px solid #d9a400; padding: 0.6em 1em; margin: 0.5em 0 1em; }
+p.headline { font-size: 1.3em; margin: 0.6em 0; }
+.nosource { color: #b71c1c; font-style: italic; }
 table { border-collapse: collapse; margin: 0.4em 0 1em; font-size: 0.92em; }
 th, td { border: 1px solid #c9d1d9; padding: 0.25em 0.6em; text-align: left;
          vertical-align: top; }
@@ -268,6 +271,107 @@ def header(data: Data) -> str:
     )
 
 
+def headline_text(op: dict) -> tuple[str, str]:
+    """(the figure, its interval) as the headline shows them: operability.json's
+    operability_percent and operability_interval_percent, one decimal."""
+    fig = op.get("operability_percent")
+    iv = op.get("operability_interval_percent")
+    shown = "not recorded" if fig is None else f"{fig:.1f} %"
+    ivs = (f"{iv[0]:.1f}-{iv[1]:.1f} %" if isinstance(iv, list) and len(iv) == 2
+           else "no interval (this pass rule gives none)")
+    return shown, ivs
+
+
+def headline(data: Data) -> str:
+    """The one figure to sign: operability.json's, with its interval and the rule."""
+    op = data.op
+    fig, iv = headline_text(op)
+    rule = op.get("pass_rule") or {}
+    conf = rule.get("confidence")
+    what = (f"{conf * 100:g} % interval" if conf is not None and rule.get("name") == "fragility"
+            else "interval")
+    warn = op.get("warnings") or []
+    warn_html = ("" if not warn else
+                 '<div id="fit-warnings" class="warn"><b>Thin fits.</b><ul>'
+                 + "".join(f"<li>{esc(w)}</li>" for w in warn) + "</ul></div>")
+    return (
+        '<div id="headline"><p class="headline">Operability: '
+        f'<b id="headline-figure">{esc(fig)}</b> of the year '
+        f'({esc(what)} <span id="headline-interval">{esc(iv)}</span>), '
+        f"pass rule <b>{esc(rule.get('name', 'not recorded'))}</b>"
+        + (f", target P(fail) {rule['target']:g}" if rule.get("target") is not None else "")
+        + ". The same figure as operability.json's <code>operability_percent</code>.</p></div>"
+        + warn_html
+    )
+
+
+def fragility_section(data: Data) -> str:
+    """Per cell under the fragility rule: the limit with its bootstrap interval beside the
+    bisection's bracket, the binding criterion and its cause, the fit, the catastrophic
+    bound against its target."""
+    cells = data.op.get("cells")
+    if not isinstance(cells, list) or not cells:
+        return ""
+    cols = ["variant", "Tp (s)", "heading", "limit Hs (m)", "interval (m)", "bracket (m)",
+            "binding", "cause", "fit a, b", "cases (failed)", "P(lost) 95 % bound",
+            "target", "cases needed", "warning"]
+    limits = {(int(l.get("variant") or 0), l.get("tp"), l.get("heading_deg")): l
+              for l in data.limits}
+    rows = []
+    for c in cells:
+        l = limits.get((c.get("variant"), c.get("tp"), c.get("heading_deg")), {})
+        br = ("" if not l else
+              f"{fmt(l.get('bracket_low')) if l.get('bracket_low') is not None else 'none'} to "
+              f"{fmt(l.get('bracket_high')) if l.get('bracket_high') is not None else 'none'}"
+              " (passing to failing level)")
+        fit = c.get("fit") or {}
+        rows.append([
+            fmt(c.get("variant")), fmt(c.get("tp")), fmt(c.get("heading_deg")),
+            fmt(c.get("hs_limit"), 3) + (" (at least: the highest level run)"
+                                         if c.get("at_highest_level") else ""),
+            f"{fmt(c.get('hs_limit_low'), 3)}-{fmt(c.get('hs_limit_high'), 3)}", br,
+            esc(c.get("binding") or "none failed"),
+            esc(c.get("cause") or "not labelled"),
+            f"{fmt(fit.get('a'), 3)}, {fmt(fit.get('b'), 3)}",
+            f"{fmt(c.get('cases'))} ({fmt(c.get('failures'))})",
+            fmt(c.get("catastrophic_upper_95"), 3)
+            + f" ({fmt(c.get('catastrophic_at_or_above_limit'))} of "
+              f"{fmt(c.get('catastrophic_cases_at_or_above_limit'))} near and above the limit)",
+            fmt(c.get("catastrophic_target")), fmt(c.get("cases_for_catastrophic_target")),
+            esc(c.get("warning") or ""),
+        ])
+    return ("<h2>The fragility fit per cell</h2><p>P(the operation fails | Hs), logistic in "
+            "ln Hs with Firth's penalty, over every case of the cell. The limit is where it "
+            "reaches the target (or where the loss-of-control curve reaches its own target, "
+            "if lower); its interval is the joint bootstrap's; the bracket is the bisection's, "
+            "shown beside it. The catastrophic bound is the exact one-sided 95 % upper bound on "
+            "P(loss of control) from the cases at the levels near and above the limit: with "
+            "none lost in n it "
+            "is about 3/n, so a target of 1 % needs the number of cases shown.</p>"
+            + table(cols, rows, "fragility", num={0, 1, 2, 3}) + _near_levels(cells))
+
+
+def _near_levels(cells: list[dict]) -> str:
+    """The levels near each cell's limit: their cases, failures by cause and fitted P."""
+    rows = []
+    for c in cells:
+        for lv in c.get("levels") or []:
+            if not lv.get("near_limit"):
+                continue
+            causes = ", ".join(f"{k} {v}" for k, v in (lv.get("causes") or {}).items())
+            rows.append([fmt(c.get("variant")), fmt(c.get("tp")), fmt(c.get("heading_deg")),
+                         fmt(lv.get("hs")), fmt(lv.get("cases")), fmt(lv.get("failures")),
+                         esc(causes or "none"), fmt(lv.get("p_fit"), 3)])
+    if not rows:
+        return ""
+    return ("<details><summary>The levels near each limit (the cases the fit rests on)"
+            "</summary>"
+            + table(["variant", "Tp (s)", "heading", "Hs (m)", "cases", "failed",
+                     "failures by cause", "fitted P(fail)"], rows, "near-levels",
+                    num={0, 1, 2, 3, 4, 5, 7})
+            + "</details>")
+
+
 def _pass_rule(rule) -> str:
     """'<b>name</b> (key: value; ...): text'."""
     if not rule:
@@ -473,11 +577,16 @@ def limits_section(data: Data) -> str:
     rule = rule.get("name") if isinstance(rule, dict) else rule
     caption = (
         "Limiting significant wave height against the peak period, one line per wave heading "
-        "(from the bow, towards starboard), variant 0: the highest Hs that passed ("
-        + (f"pass rule {esc(rule)}" if rule else "pass rule not recorded")
-        + "); 0 where the lowest Hs failed. Open triangles: nothing failed up to the highest "
-        "Hs run, so the limit lies at or above it. "
-        + ("Error bars: the interval of the limit (hs_limit_low to hs_limit_high)."
+        "(from the bow, towards starboard), variant 0: "
+        + ("the Hs where the fitted probability that the operation fails reaches the target "
+           "(pass rule fragility). " if rule == "fragility" else
+           "the highest Hs that passed ("
+           + (f"pass rule {esc(rule)}" if rule else "pass rule not recorded")
+           + "); 0 where the lowest Hs failed. ")
+        + "Open triangles: nothing failed up to the highest Hs run, so the limit lies at or "
+        "above it. "
+        + ("Error bars: the interval of the limit (hs_limit_low to hs_limit_high"
+           + (", the joint bootstrap's" if rule == "fragility" else "") + ")."
            if bounds else "No interval of the limit recorded (hs_limit_low/high).")
         + " Headings whose limits agree draw one line over the other."
     )
@@ -671,85 +780,61 @@ def _nan(runs: list[dict], key: str) -> list[float]:
     return [np.nan if r.get(key) is None else r[key] for r in runs]
 
 
-def _run_of(conv: dict, pair: dict | None) -> dict | None:
-    pair = pair or {}
-    return next((r for r in conv.get("runs", []) if r.get("duration") == pair.get("duration")
-                 and r.get("seeds") == pair.get("seeds")), None)
+def _cell_label(cell: dict) -> str:
+    return (f"Tp {_plain(cell.get('tp'))} s, {_plain(cell.get('heading'))} deg"
+            + (f", variant {cell['variant']}" if cell.get("variant") else ""))
 
 
-def _mark_chosen(top, bottom, conv: dict, x_key: str) -> None:
-    """Rings the chosen (duration, seeds) on both panels (dotted: its limit +- tolerance) and
-    squares the reference pair the choice was measured against."""
-    marks = [("chosen", "o", 16, conv.get("chosen")), ("reference", "s", 14, conv.get("reference"))]
-    for label, marker, size, pair in marks:
-        run = _run_of(conv, pair)
-        if run is None:
-            continue
-        style = dict(marker=marker, ms=size, mfc="none", mec="black", mew=1.6, ls="none")
-        if run.get("hs_limit") is not None:
-            top.plot(run[x_key], run["hs_limit"], label=label, **style)
-        if run.get("failure_share") is not None:
-            bottom.plot(run[x_key], run["failure_share"], **style)
-    run = _run_of(conv, conv.get("chosen"))
-    if run is not None and run.get("hs_limit") is not None and conv.get("tolerance"):
-        for y in (run["hs_limit"] - conv["tolerance"], run["hs_limit"] + conv["tolerance"]):
-            top.axhline(y, color="black", ls=":", lw=0.8)
-
-
-def convergence_figure(conv: dict, x_key: str, line_key: str):
-    """Limiting Hs (its interval as a band) and the failure share against x_key, one line per
-    value of line_key; the chosen pair ringed."""
-    fig, (top, bottom) = plt.subplots(2, 1, figsize=(8.5, 6.4), sharex=True,
-                                      gridspec_kw={"height_ratios": [2, 1]})
-    runs_all = [r for r in conv.get("runs", [])
-                if r.get(x_key) is not None and r.get(line_key) is not None]
-    unit = {"duration": " s", "seeds": " seeds"}[line_key]
-    for value in sorted({r[line_key] for r in runs_all}):
-        runs = sorted((r for r in runs_all if r[line_key] == value), key=lambda r: r[x_key])
-        x = [r[x_key] for r in runs]
-        line, = top.plot(x, _nan(runs, "hs_limit"), "o-", label=f"{value:g}{unit}")
-        top.fill_between(x, _nan(runs, "hs_limit_low"), _nan(runs, "hs_limit_high"),
-                         color=line.get_color(), alpha=0.12, lw=0)
-        bottom.plot(x, _nan(runs, "failure_share"), "o-", color=line.get_color())
-    _mark_chosen(top, bottom, conv, x_key)
-    top.set_ylabel("limiting Hs (m)")
-    top.grid(True, alpha=0.3)
-    top.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
-    bottom.set_ylabel("failure share")
-    bottom.set_ylim(-0.05, 1.05)
-    bottom.grid(True, alpha=0.3)
-    bottom.set_xlabel("simulated duration per case (s)" if x_key == "duration"
-                      else "number of wave seeds")
-    bottom.set_xticks(sorted({r[x_key] for r in runs_all}))
+def convergence_figure(conv: dict):
+    """Limiting Hs (its interval as a band) against the seed count, one line per hardest cell;
+    the chosen count marked, the most seeds' limit plus and minus the tolerance dotted."""
+    fig, ax = plt.subplots(figsize=(8.5, 4.6))
+    runs_all = [r for r in conv.get("runs", []) if r.get("seeds") is not None]
+    cells = []
+    for r in runs_all:
+        if r.get("cell") not in cells:
+            cells.append(r.get("cell"))
+    ref = (conv.get("reference") or {}).get("seeds")
+    for cell in cells:
+        runs = sorted((r for r in runs_all if r.get("cell") == cell), key=lambda r: r["seeds"])
+        x = [r["seeds"] for r in runs]
+        line, = ax.plot(x, _nan(runs, "hs_limit"), "o-", label=_cell_label(cell or {}))
+        ax.fill_between(x, _nan(runs, "hs_limit_low"), _nan(runs, "hs_limit_high"),
+                        color=line.get_color(), alpha=0.12, lw=0)
+        top = next((r for r in runs if r["seeds"] == ref), None)
+        if top is not None and top.get("hs_limit") is not None and conv.get("tolerance"):
+            for y in (top["hs_limit"] - conv["tolerance"], top["hs_limit"] + conv["tolerance"]):
+                ax.axhline(y, color=line.get_color(), ls=":", lw=0.8)
+    chosen = (conv.get("chosen") or {}).get("seeds")
+    if chosen is not None:
+        ax.axvline(chosen, color="black", lw=1.2, ls="--", label=f"chosen: {chosen} seeds")
+    ax.set_ylabel("limiting Hs (m)")
+    ax.set_xlabel("wave seeds per level")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    if runs_all:
+        ax.set_xticks(sorted({r["seeds"] for r in runs_all}))
     return fig
-
-
-CELL_KEYS = {"tp": ("Tp", " s"), "heading": ("waves from", " deg"), "variant": ("variant", "")}
 
 
 def convergence_section(data: Data) -> str:
     conv = data.convergence
     if conv is None:
         return ""
-    cell, chosen = conv.get("cell") or {}, conv.get("chosen") or {}
-    where = ", ".join(f"{CELL_KEYS.get(k, (k, ''))[0]} {_plain(v)}{CELL_KEYS.get(k, ('', ''))[1]}"
-                      for k, v in cell.items()) or "not recorded"
-    pick = f"{_plain(chosen.get('duration'))} s, {_plain(chosen.get('seeds'))} seeds"
+    if any("duration" in r for r in conv.get("runs", [])) or conv.get("version") != 2:
+        return ("<h2>Convergence</h2><p>DIR/convergence.json is of the former format (one "
+                "cell at several case durations and seed counts), which this version no "
+                "longer draws: run <code>cableops converge</code> again.</p>")
     rule = f" Chosen: {conv['rule']}." if conv.get("rule") else ""
-    common = (f" Cell: {esc(where)}. Ringed: the chosen duration and seed count ({esc(pick)});"
-              " squared: the reference pair; dotted: the chosen limit plus and minus the "
-              f"tolerance ({fmt(conv.get('tolerance'))} m). Band: the interval of the limit "
-              "(hs_limit_low to hs_limit_high); bottom panel: the share of the seeds that failed "
-              f"at the lowest failing Hs.{esc(rule)}")
-    return (
-        "<h2>Convergence</h2>"
-        + figure("fig-convergence-duration", convergence_figure(conv, "duration", "seeds"),
-                 "Limiting Hs against the simulated duration per case, one line per seed "
-                 "count." + common, narrow=True)
-        + figure("fig-convergence-seeds", convergence_figure(conv, "seeds", "duration"),
-                 "Limiting Hs against the number of seeds, one line per duration." + common,
-                 narrow=True)
-    )
+    cells = "; ".join(_cell_label(c) for c in conv.get("cells", [])) or "not recorded"
+    caption = (f"Limiting Hs against the wave seeds per level on the hardest cells ({cells}), "
+               "one line per cell. Band: the limit's interval; dotted: the limit with the most "
+               f"seeds plus and minus the tolerance ({fmt(conv.get('tolerance'))} m); dashed: "
+               f"the chosen count ({fmt((conv.get('chosen') or {}).get('seeds'))} seeds)."
+               + rule)
+    return ("<h2>Convergence</h2>"
+            + figure("fig-convergence-seeds", convergence_figure(conv), esc(caption),
+                     narrow=True))
 
 
 # criteria, preset, limits
@@ -784,12 +869,29 @@ def criteria_section(data: Data) -> str:
     if not items:
         return head + table(["criterion", "value"], [[NOT_RECORDED, ""]], "criteria")
     meaning = doc if isinstance(doc, dict) else known_criteria()
-    rows = [[f"<code>{esc(k)}</code>", fmt(v), _meaning(meaning.get(k))] for k, v in items]
+    sources = data.op.get("criteria_sources") or {}
+    rows = [[f"<code>{esc(k)}</code>", fmt(v), _meaning(meaning.get(k)),
+             _source(sources.get(k))] for k, v in items]
     note = "" if isinstance(doc, dict) else (
         "<p>The campaign recorded no criteria_doc: the meanings are those of the campaign "
         "format (docs/operability.md).</p>")
-    return head + table(["criterion", "value", "unit and meaning"], rows, "criteria",
-                        num={1}) + note
+    return head + table(["criterion", "value", "unit and meaning", "source of the value"],
+                        rows, "criteria", num={1}) + note
+
+
+def _source(entry) -> str:
+    """A criterion's source: the campaign's, else what the documented figure is (labelled as
+    such, not as this value's source), else "no source"."""
+    if not isinstance(entry, dict):
+        return '<span class="nosource">no source recorded</span>'
+    out = []
+    if entry.get("source"):
+        out.append(esc(entry["source"]))
+    else:
+        out.append('<span class="nosource">no source</span>')
+    if entry.get("guide"):
+        out.append(f"(the documented figure: {esc(entry['guide'])})")
+    return " ".join(out)
 
 
 def _param_value(v) -> tuple[str, str]:
@@ -879,7 +981,7 @@ def limits_table_section(data: Data) -> str:
 
 
 SECTIONS = [
-    banner, header, summary, scatter_section, limits_section, operability_section,
+    banner, header, headline, summary, fragility_section, scatter_section, limits_section, operability_section,
     power_section, convergence_section, criteria_section, preset_section, limits_table_section,
 ]
 
