@@ -92,6 +92,68 @@ impl Landing {
     }
 }
 
+/// The phases of the landing task's schedule, one vocabulary for the runner, `cablesim reach`
+/// and cableops. Until the model has deck contact they are read off the set point's schedule
+/// alone ([`Landing::phase_at`]): **hover** while it holds `height` above the deck point;
+/// **lowering** while it comes down; **touchdown** the [`TOUCHDOWN`] seconds either side of the
+/// instant it reaches the deck point ([`Landing::landed_at`]; before it, at most half the
+/// lowering); **seated** from then on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Phase {
+    /// Holding above the deck point.
+    Hover,
+    /// Coming down onto it.
+    Lowering,
+    /// Around the instant the set point reaches the deck.
+    Touchdown,
+    /// On the deck.
+    Seated,
+}
+
+/// Half-width of the touchdown phase around the set point's arrival on the deck (s).
+pub const TOUCHDOWN: f64 = 1.0;
+
+impl Phase {
+    /// Every phase, in the schedule's order.
+    pub const ALL: [Phase; 4] = [
+        Phase::Hover,
+        Phase::Lowering,
+        Phase::Touchdown,
+        Phase::Seated,
+    ];
+
+    /// Its name: `hover`, `lowering`, `touchdown` or `seated`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Phase::Hover => "hover",
+            Phase::Lowering => "lowering",
+            Phase::Touchdown => "touchdown",
+            Phase::Seated => "seated",
+        }
+    }
+
+    /// The phase of a name of [`Self::name`].
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|p| p.name() == name)
+    }
+}
+
+impl Landing {
+    /// The phase of the schedule at `t` ([`Phase`]).
+    pub fn phase_at(&self, t: f64) -> Phase {
+        let landed = self.landed_at();
+        if t < self.hold {
+            Phase::Hover
+        } else if t < landed - TOUCHDOWN.min(0.5 * self.lowering) {
+            Phase::Lowering
+        } else if t < landed + TOUCHDOWN {
+            Phase::Touchdown
+        } else {
+            Phase::Seated
+        }
+    }
+}
+
 /// A refused part of a transfer, for the caller to name by its own keys (the scenario's
 /// `[landing] hold`, the FMU's `landing.hold`).
 #[derive(Debug, Clone, Copy, PartialEq)]

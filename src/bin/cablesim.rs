@@ -3,7 +3,7 @@
 //! ```text
 //! cablesim run --scenario paper --out DIR
 //! cablesim run --scenario FILE.toml --out DIR [--live [--live-port N] [--realtime X]]
-//! cablesim reach --scenario (paper | FILE.toml) [--from S] [--json]
+//! cablesim reach --scenario (paper | FILE.toml) [--from S] [--json] [--out DIR]
 //! ```
 //!
 //! Writes `DIR/trajectory.csv` (a `time` column and the FMU's output names) and
@@ -24,6 +24,13 @@
 //! would need, and whether the cables can give each (`cablerobot::runner::reach`); `--json`
 //! prints the same figures as one JSON object.
 //!
+//! On a task whose set point moves (`[receiver]` and `[landing]`) `reach` runs no closed loop:
+//! per output instant it checks the wrench the set point's own motion needs against the
+//! cables' reach and, drives on, the quasi-static drive band, per phase of the task
+//! (`cablerobot::runner::reach_task`). `--json` prints the figures as one JSON object;
+//! `--out DIR` writes them to `DIR/reach.json`, the samples to `DIR/reach.csv` and a plot to
+//! `DIR/reach.svg`. `--from` applies to a set point fixed in A only.
+//!
 //! Exit codes: 0 the run completed; 3 control was lost (the simulation's step failed: the
 //! summary and the trajectory up to that instant are written, and the summary says why);
 //! 2 bad input (usage, scenario file, parameters); 1 any other failure (e.g. writing files).
@@ -33,6 +40,7 @@ use cablerobot::log::live::{is_loopback, LiveConfig, LiveView, Playback};
 use cablerobot::plant::RelativeState;
 use cablerobot::rotator::RotatorTrajectory;
 use cablerobot::runner::reach::{PartStats, ReachBuilder, ReachSummary};
+use cablerobot::runner::reach_task::{samples_csv, samples_svg, task_reach};
 use cablerobot::runner::scenario::{
     output_columns, output_values, LiveSpec, Motion, Scenario, ScenarioError,
 };
@@ -46,7 +54,7 @@ use std::process::ExitCode;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-const USAGE: &str = "usage: cablesim run --scenario (paper | FILE.toml) --out DIR [--live [--live-port N] [--realtime X]]\n       cablesim reach --scenario (paper | FILE.toml) [--from S] [--json]";
+const USAGE: &str = "usage: cablesim run --scenario (paper | FILE.toml) --out DIR [--live [--live-port N] [--realtime X]]\n       cablesim reach --scenario (paper | FILE.toml) [--from S] [--json] [--out DIR]";
 
 /// Exit code of a run that lost control.
 const CONTROL_LOST: u8 = 3;
@@ -340,17 +348,27 @@ impl Pacer {
 /// `cablesim reach`: the figures of [`ReachBuilder`] for a scenario.
 fn reach(mut args: pico_args::Arguments) -> Result<ExitCode, Box<dyn std::error::Error>> {
     let scenario_name: String = args.value_from_str("--scenario")?;
-    let from: f64 = args.opt_value_from_str("--from")?.unwrap_or(10.0);
+    let from_arg: Option<f64> = args.opt_value_from_str("--from")?;
+    let from = from_arg.unwrap_or(10.0);
     let json = args.contains("--json");
+    let out: Option<PathBuf> = args.opt_value_from_str("--out")?;
     let rest = args.finish();
     if !rest.is_empty() {
         return Err(BadInput(format!("unexpected arguments {rest:?}\n{USAGE}")).into());
     }
     let scenario = Scenario::load(&scenario_name)?;
     if scenario.transfer.is_some() {
-        // its holding figures are those of a set point fixed in A
+        if from_arg.is_some() {
+            return Err(BadInput(format!(
+                "{scenario_name}: --from applies to a set point fixed in A; a task is checked from t = 0, per phase"
+            ))
+            .into());
+        }
+        return reach_along_task(&scenario, json, out);
+    }
+    if out.is_some() {
         return Err(BadInput(format!(
-            "{scenario_name}: reach splits the wrench of a set point fixed in A; a [receiver] moves it"
+            "{scenario_name}: --out writes the figures along a task ([receiver] and [landing]); this set point is fixed in A"
         ))
         .into());
     }
@@ -388,6 +406,93 @@ fn reach(mut args: pico_args::Arguments) -> Result<ExitCode, Box<dyn std::error:
         return Ok(ExitCode::SUCCESS);
     }
     print_reach(&scenario, from, &s, lost.as_deref());
+    Ok(ExitCode::SUCCESS)
+}
+
+/// `cablesim reach` on a task: [`task_reach`], printed, as JSON, or written to `out`.
+fn reach_along_task(
+    scenario: &Scenario,
+    json: bool,
+    out: Option<PathBuf>,
+) -> Result<ExitCode, Box<dyn std::error::Error>> {
+    let started = Instant::now();
+    let (report, samples) =
+        task_reach(scenario).map_err(|e| BadInput(format!("{}: {e}", scenario.name)))?;
+    let mut v = serde_json::to_value(&report)?;
+    v["compute_seconds"] = serde_json::Value::from(started.elapsed().as_secs_f64());
+    if let Some(dir) = &out {
+        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        for (name, text) in [
+            ("reach.json", serde_json::to_string_pretty(&v)? + "\n"),
+            (
+                "reach.csv",
+                samples_csv(&samples, report.drive_limits.as_ref()),
+            ),
+            ("reach.svg", samples_svg(&report, &samples)),
+        ] {
+            let path = dir.join(name);
+            std::fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()))?;
+        }
+    }
+    if json {
+        println!("{v}");
+        return Ok(ExitCode::SUCCESS);
+    }
+    println!("scenario {}: {}", scenario.name, scenario.description);
+    println!(
+        "  reach along the task: {} samples every {} s; tensions within [{:.0}, {:.0}] N (margin {:.0} N){}",
+        report.samples,
+        report.interval,
+        report.bounds[0],
+        report.bounds[1],
+        report.margin,
+        if report.drive_limits.is_some() { "; drives on: the quasi-static drive band" } else { "" }
+    );
+    for p in report.phases.iter().chain(std::iter::once(&report.judged)) {
+        if p.samples == 0 {
+            continue;
+        }
+        let bind = |b: &[cablerobot::runner::reach_task::Binding]| {
+            b.iter()
+                .take(4)
+                .map(|b| format!("{} {}", b.cable, b.limit))
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        println!(
+            "  {:<10}{} {:>6.1}-{:>6.1} s: out of reach {:>5.1} % (least margin {:.0} N, residual max {:.0} N{}{})",
+            p.name,
+            if p.judged { "*" } else { " " },
+            p.from.unwrap_or(0.0),
+            p.to.unwrap_or(0.0),
+            100.0 * p.wrench.infeasible_share,
+            p.wrench.least_margin,
+            p.wrench.residual_max,
+            p.wrench
+                .first_infeasible
+                .map(|t| format!(", first at {t:.2} s"))
+                .unwrap_or_default(),
+            if p.wrench.binding.is_empty() { String::new() } else { format!("; binding: {}", bind(&p.wrench.binding)) }
+        );
+        if let Some(d) = &p.drives {
+            println!(
+                "  {:<10}  drive band: out {:>5.1} % (speed {:.2}, torque {:.2}, power {:.2} of the limits{})",
+                "",
+                100.0 * d.infeasible_share,
+                d.speed_ratio_max,
+                d.torque_ratio_max,
+                d.power_ratio_max,
+                if d.binding.is_empty() { String::new() } else { format!("; binding: {}", bind(&d.binding)) }
+            );
+        }
+    }
+    println!("  (* judged phases)");
+    if let Some(dir) = &out {
+        println!(
+            "  wrote reach.json, reach.csv and reach.svg in {}",
+            dir.display()
+        );
+    }
     Ok(ExitCode::SUCCESS)
 }
 

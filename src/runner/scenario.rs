@@ -51,6 +51,10 @@
 //! spreader_above = 4.0      # m, the spreader's set point above the end-effector's (default 4)
 //! ```
 //!
+//! `[reach]` (optional, a task only) sets what `cablesim reach` checks along it: `margin`
+//! (N, at least 0; default `control.allocation_margin`) and the judged `phases` (default all
+//! four: `hover`, `lowering`, `touchdown`, `seated`; module [`super::reach_task`]).
+//!
 //! Unknown or missing keys and values that are not finite are refused with the file's line and
 //! the key. Unless `[params]` sets an `initial.*` value, the robot starts at rest in A at the
 //! first set point.
@@ -184,6 +188,8 @@ struct ScenarioFile {
     live: Option<LiveSpec>,
     #[serde(default)]
     design_sea: Option<DesignSeaRule>,
+    #[serde(default)]
+    reach: Option<super::reach_task::ReachSection>,
 }
 
 /// `design_sea`: where the controller's design sea motion (`sea.amplitude.*`,
@@ -290,6 +296,9 @@ pub struct Scenario {
     pub transfer: Option<Transfer>,
     /// The live view of `cablesim run` (the `[live]` section; off without it).
     pub live: LiveSpec,
+    /// What `cablesim reach` checks along a task (the `[reach]` section;
+    /// [`super::reach_task`]).
+    pub reach: super::reach_task::ReachSpec,
 }
 
 /// The built-in scenarios, by name: the files in `fixtures/`.
@@ -443,7 +452,10 @@ impl Scenario {
                 return Err(invalid("[receiver] needs a [landing] section".into()));
             }
             (None, Some(_), _) => {
-                return Err(invalid("[landing] needs a [receiver] section".into()));
+                return Err(invalid(format!(
+                    "line {}: [landing] needs a [receiver] section: the task has no set point",
+                    super::reach_task::header_line(text, "landing")
+                )));
             }
             (Some(receiver), Some(landing), Motion::Sea(crane)) => {
                 if file.targets.is_some() {
@@ -482,6 +494,12 @@ impl Scenario {
                 Targets::set_point(x)
             }
         };
+        let reach = super::reach_task::ReachSpec::read(
+            file.reach.as_ref(),
+            transfer.is_some(),
+            path,
+            text,
+        )?;
         Ok(Self {
             name: file.name,
             description: file.description,
@@ -493,6 +511,7 @@ impl Scenario {
             targets,
             transfer,
             live: file.live.unwrap_or_default(),
+            reach,
         })
     }
 
