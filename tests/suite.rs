@@ -26,6 +26,7 @@ mod mcap_child;
 mod mcap_roundtrip;
 mod model_vs_plant;
 mod paper_scenario;
+mod reach_task;
 mod reliability;
 mod sea;
 mod ship_to_ship;
