@@ -15,6 +15,8 @@ import tempfile
 import time
 from pathlib import Path
 
+from cableops import cause
+
 # cablesim's exit codes (src/bin/cablesim.rs)
 COMPLETED, TOOL_FAILURE, BAD_INPUT, CONTROL_LOST = 0, 1, 2, 3
 
@@ -99,6 +101,10 @@ def run_case(spec: dict) -> dict:
                 stderr += f"\nexit code {code}"
         record["exit_code"] = code
         record["summary"] = summary
+        if summary is not None and "\n[receiver]\n" in spec["scenario"]:
+            # what the cables and drives can reach along the task: the failure's cause (cause.py;
+            # on a set point fixed in A `cablesim reach` would run the closed loop again)
+            record["reach"] = cause.reach_figures(spec["cablesim"], str(scenario), spec["timeout"])
         record["stderr"] = stderr[-2000:]
         record["wall_time"] = time.monotonic() - started
         record["worker_pid"] = os.getpid()

@@ -7,7 +7,7 @@ import io
 import json
 from pathlib import Path
 
-from cableops import rules
+from cableops import cause, rules
 from cableops import scatter as sc
 from cableops.campaign import CRITERIA, Campaign
 from cableops.case import write_atomic
@@ -91,6 +91,7 @@ def write(campaign: Campaign, out: Path, result: dict) -> dict:
             "status": r["status"],
             "verdict": r["verdict"],
             "why": r.get("why", ""),
+            "cause": cause.case_cause(r),
             "exit_code": r.get("exit_code"),
             "wall_time": round(r.get("wall_time") or 0.0, 3),
         }
@@ -98,7 +99,7 @@ def write(campaign: Campaign, out: Path, result: dict) -> dict:
             row[name] = _get(r.get("summary"), *path)
         rows.append(row)
     case_cols = ["id", "variant", *varied, "tp", "heading_deg", "hs", "seed", "status",
-                 "verdict", "why", "exit_code", "wall_time", *[n for n, _ in CASE_COLUMNS]]
+                 "verdict", "why", "cause", "exit_code", "wall_time", *[n for n, _ in CASE_COLUMNS]]
     write_atomic(out / "cases.csv", _csv(rows, case_cols))
 
     limits = []
@@ -134,11 +135,12 @@ def write(campaign: Campaign, out: Path, result: dict) -> dict:
             "limit_failure_wilson_high": limit_hi,
             "levels_run": len(cell.passes) + len(cell.fails),
             "tool_failures": errors,
+            "cause": cause.cell_cause(level.values()),
         })
     lim_cols = ["variant", *varied, "tp", "heading_deg", "hs_limit", "hs_limit_low",
                 "hs_limit_high", "hs_fail", "seeds",
                 "failures_at_fail", "failure_share", "wilson_low", "wilson_high",
-                "limit_failure_wilson_high", "levels_run", "tool_failures"]
+                "limit_failure_wilson_high", "levels_run", "tool_failures", "cause"]
     write_atomic(out / "limits.csv", _csv(limits, lim_cols))
 
     table = sc.load(campaign.scatter)
