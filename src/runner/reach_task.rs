@@ -172,6 +172,8 @@ pub struct TaskSample {
     pub spreader_residual: f64,
     /// The allocation's tensions (N).
     pub tension: Vector12,
+    /// The set point, the spreader's leaned (x_b, Psi_b, x_c, Psi_c in A).
+    pub pose: Vector12,
     /// The cables' geometric lengths at the (leaned) set point (m).
     pub length: [f64; CABLES],
     /// The drive band, drives on.
@@ -256,6 +258,8 @@ pub struct WrenchStats {
     /// The same over the spreader's weight m_B g: the largest share of its weight its cables
     /// could not give.
     pub spreader_shortfall_max: f64,
+    /// Largest tension of the allocation (N).
+    pub tension_max: f64,
     /// The cables beyond a bound, most often first.
     pub binding: Vec<Binding>,
 }
@@ -337,6 +341,7 @@ struct Accum {
     least: f64,
     residual: f64,
     spreader_residual: f64,
+    tension_max: f64,
     weight: f64,
     low: [u64; CABLES],
     high: [u64; CABLES],
@@ -364,6 +369,7 @@ impl Accum {
             least: f64::INFINITY,
             residual: 0.0,
             spreader_residual: 0.0,
+            tension_max: 0.0,
             weight,
             low: [0; CABLES],
             high: [0; CABLES],
@@ -382,6 +388,7 @@ impl Accum {
         self.least = self.least.min(s.margin);
         self.residual = self.residual.max(s.residual);
         self.spreader_residual = self.spreader_residual.max(s.spreader_residual);
+        self.tension_max = self.tension_max.max(s.tension.max());
         for i in 0..CABLES {
             self.low[i] += u64::from(s.below >> i & 1);
             self.high[i] += u64::from(s.above >> i & 1);
@@ -439,6 +446,7 @@ impl Accum {
                 residual_max: self.residual,
                 spreader_residual_max: self.spreader_residual,
                 spreader_shortfall_max: self.spreader_residual / self.weight,
+                tension_max: self.tension_max,
                 binding: sorted(binding),
             },
             drives: self.drive.as_ref().map(|d| {
@@ -626,6 +634,7 @@ fn sample_at(
         residual: f64::INFINITY,
         spreader_residual: f64::INFINITY,
         tension: Vector12::zeros(),
+        pose: x,
         length,
         drive: None,
     };
@@ -703,10 +712,31 @@ fn drive_band(samples: &mut [TaskSample], dt: f64, p: &crate::params::Params) {
     }
 }
 
-/// The samples as CSV: time, phase, margin, residual, the out-of-reach flag and, drives on, the
-/// largest ratio of each drive limit and the out-of-band flag.
+/// The set point's columns of [`samples_csv`] (the spreader's leaned), in A.
+pub const POSE_COLUMNS: [&str; 12] = [
+    "spreader.x",
+    "spreader.y",
+    "spreader.z",
+    "spreader.roll",
+    "spreader.pitch",
+    "spreader.yaw",
+    "effector.x",
+    "effector.y",
+    "effector.z",
+    "effector.roll",
+    "effector.pitch",
+    "effector.yaw",
+];
+
+/// The samples as CSV: time, phase, margin, residual, the out-of-reach flag, the largest tension,
+/// the set point ([`POSE_COLUMNS`]) and, drives on, the largest ratio of each drive limit and
+/// the out-of-band flag.
 pub fn samples_csv(samples: &[TaskSample], limits: Option<&DriveLimits>) -> String {
-    let mut out = String::from("time,phase,margin,residual,infeasible");
+    let mut out = String::from("time,phase,margin,residual,infeasible,tension_max");
+    for name in POSE_COLUMNS {
+        out.push(',');
+        out.push_str(name);
+    }
     if limits.is_some() {
         out.push_str(",speed_ratio,torque_ratio,power_ratio,drive_infeasible");
     }
@@ -720,6 +750,10 @@ pub fn samples_csv(samples: &[TaskSample], limits: Option<&DriveLimits>) -> Stri
             s.residual,
             u8::from(s.margin < 0.0)
         ));
+        out.push_str(&format!(",{}", s.tension.max()));
+        for v in s.pose.iter() {
+            out.push_str(&format!(",{v}"));
+        }
         if let (Some(l), Some(d)) = (limits, s.drive.as_ref()) {
             let r = d.ratios(l);
             out.push_str(&format!(
