@@ -17,8 +17,26 @@ pub fn task(
     landing: (f64, f64),
     extra: &str,
 ) -> String {
+    task_on(
+        include_str!("../fixtures/container.toml"),
+        sea,
+        stop_time,
+        drives,
+        landing,
+        extra,
+    )
+}
+
+/// [`task`] on the robot of another scenario file's text.
+pub fn task_on(
+    fixture: &str,
+    sea: (f64, f64, f64, u64),
+    stop_time: f64,
+    drives: u8,
+    landing: (f64, f64),
+    extra: &str,
+) -> String {
     let (hs, tp, heading, seed) = sea;
-    let fixture = include_str!("../fixtures/container.toml");
     let mut text = String::from("design_sea = \"motion\"\n");
     let mut skip = false;
     for line in fixture.lines() {
@@ -266,4 +284,28 @@ fn reach_along_a_task_writes_json_csv_and_a_plot() {
     let svg = std::fs::read_to_string(dir.join("r/reach.svg")).unwrap();
     assert!(svg.starts_with("<svg") && svg.contains("polyline") && svg.contains("touchdown"));
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// fixtures/container-crane-top.toml (docs/studies/crane-top-design/): on one of the hardest
+/// cells it was chosen on (Hs 2.5 m, Tp 8.4 s, waves from 90 degrees, seed 1) fewer samples are
+/// out of reach than with the container preset, the largest tension stays below the wire's
+/// breaking force over 3 (120 kN), and with ideal drives the closed loop holds the load within
+/// 4 cm over the whole task.
+#[test]
+fn the_crane_top_design_reaches_more_than_the_preset_and_holds_a_hard_cell() {
+    let design = include_str!("../fixtures/container-crane-top.toml");
+    let cell = ((2.5, 8.4, 90.0, 1), 300.0, 0, (60.0, 18.75), "");
+    let (sea, stop, drives, landing, extra) = cell;
+    let s = load(&task_on(design, sea, stop, drives, landing, extra));
+    let preset = reach(&load(&task(sea, stop, drives, landing, extra)));
+    let r = reach(&s);
+    assert!(
+        r.judged.wrench.infeasible_share < 0.5 * preset.judged.wrench.infeasible_share,
+        "{} against the preset's {}",
+        r.judged.wrench.infeasible_share,
+        preset.judged.wrench.infeasible_share
+    );
+    assert!(r.judged.wrench.tension_max < 360e3 / 3.0);
+    let (first, worst, lost) = closed_loop(&s, 0.04);
+    assert!(first.is_none() && lost.is_none(), "{worst} m, {lost:?}");
 }

@@ -172,6 +172,9 @@ pub struct TaskSample {
     pub spreader_residual: f64,
     /// The allocation's tensions (N).
     pub tension: Vector12,
+    /// The sideways share of the force the cables must give the end-effector, |f_xy| / |f_z|
+    /// of the needed wrench's rows 6-8 (in A): the tangent of the lean of its specific force.
+    pub lateral: f64,
     /// The set point, the spreader's leaned (x_b, Psi_b, x_c, Psi_c in A).
     pub pose: Vector12,
     /// The cables' geometric lengths at the (leaned) set point (m).
@@ -260,6 +263,8 @@ pub struct WrenchStats {
     pub spreader_shortfall_max: f64,
     /// Largest tension of the allocation (N).
     pub tension_max: f64,
+    /// Largest sideways share of the end-effector's needed force ([`TaskSample::lateral`]).
+    pub lateral_max: f64,
     /// The cables beyond a bound, most often first.
     pub binding: Vec<Binding>,
 }
@@ -342,6 +347,7 @@ struct Accum {
     residual: f64,
     spreader_residual: f64,
     tension_max: f64,
+    lateral: f64,
     weight: f64,
     low: [u64; CABLES],
     high: [u64; CABLES],
@@ -370,6 +376,7 @@ impl Accum {
             residual: 0.0,
             spreader_residual: 0.0,
             tension_max: 0.0,
+            lateral: 0.0,
             weight,
             low: [0; CABLES],
             high: [0; CABLES],
@@ -389,6 +396,7 @@ impl Accum {
         self.residual = self.residual.max(s.residual);
         self.spreader_residual = self.spreader_residual.max(s.spreader_residual);
         self.tension_max = self.tension_max.max(s.tension.max());
+        self.lateral = self.lateral.max(s.lateral);
         for i in 0..CABLES {
             self.low[i] += u64::from(s.below >> i & 1);
             self.high[i] += u64::from(s.above >> i & 1);
@@ -447,6 +455,7 @@ impl Accum {
                 spreader_residual_max: self.spreader_residual,
                 spreader_shortfall_max: self.spreader_residual / self.weight,
                 tension_max: self.tension_max,
+                lateral_max: self.lateral,
                 binding: sorted(binding),
             },
             drives: self.drive.as_ref().map(|d| {
@@ -634,6 +643,7 @@ fn sample_at(
         residual: f64::INFINITY,
         spreader_residual: f64::INFINITY,
         tension: Vector12::zeros(),
+        lateral: 0.0,
         pose: x,
         length,
         drive: None,
@@ -644,6 +654,7 @@ fn sample_at(
         return s;
     };
     let w = model.m_mul(&a) + model.f + disturbance(p, &config, &x, &v, &frame);
+    s.lateral = w.fixed_rows::<2>(6).norm() / w[8].abs();
     let exact = model.j.solve(&w).ok();
     if let Some(t_exact) = exact {
         let mut m = f64::INFINITY;
@@ -732,7 +743,7 @@ pub const POSE_COLUMNS: [&str; 12] = [
 /// the set point ([`POSE_COLUMNS`]) and, drives on, the largest ratio of each drive limit and
 /// the out-of-band flag.
 pub fn samples_csv(samples: &[TaskSample], limits: Option<&DriveLimits>) -> String {
-    let mut out = String::from("time,phase,margin,residual,infeasible,tension_max");
+    let mut out = String::from("time,phase,margin,residual,infeasible,tension_max,lateral");
     for name in POSE_COLUMNS {
         out.push(',');
         out.push_str(name);
@@ -750,7 +761,7 @@ pub fn samples_csv(samples: &[TaskSample], limits: Option<&DriveLimits>) -> Stri
             s.residual,
             u8::from(s.margin < 0.0)
         ));
-        out.push_str(&format!(",{}", s.tension.max()));
+        out.push_str(&format!(",{},{}", s.tension.max(), s.lateral));
         for v in s.pose.iter() {
             out.push_str(&format!(",{v}"));
         }
