@@ -309,3 +309,45 @@ fn the_crane_top_design_reaches_more_than_the_preset_and_holds_a_hard_cell() {
     let (first, worst, lost) = closed_loop(&s, 0.04);
     assert!(first.is_none() && lost.is_none(), "{worst} m, {lost:?}");
 }
+
+/// The schedule's phases: hover until the hold ends, lowering, touchdown the second either side
+/// of the set point's arrival (at most half a short lowering before it), seated after; each
+/// name reads back to its phase and nothing else does.
+#[test]
+fn the_phases_follow_the_schedule() {
+    use cablerobot::transfer::{Landing, Phase};
+    let l = Landing {
+        height: 2.0,
+        hold: 60.0,
+        lowering: 18.75,
+        spreader_above: 4.0,
+    };
+    let at = |t: f64| l.phase_at(t);
+    assert_eq!(
+        [
+            at(0.0),
+            at(59.99),
+            at(60.0),
+            at(77.7),
+            at(77.75),
+            at(79.7),
+            at(79.75)
+        ],
+        [
+            Phase::Hover,
+            Phase::Hover,
+            Phase::Lowering,
+            Phase::Lowering,
+            Phase::Touchdown,
+            Phase::Touchdown,
+            Phase::Seated
+        ]
+    );
+    let short = Landing { lowering: 1.0, ..l };
+    assert_eq!(short.phase_at(60.49), Phase::Lowering);
+    assert_eq!(short.phase_at(60.5), Phase::Touchdown);
+    for p in Phase::ALL {
+        assert_eq!(Phase::from_name(p.name()), Some(p));
+    }
+    assert_eq!(Phase::from_name("landing"), None);
+}
