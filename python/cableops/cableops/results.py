@@ -1,9 +1,9 @@
 """DIR/cases.csv, DIR/limits.csv and DIR/operability.json from a finished campaign.
 
-The cause of a failure (reach, drives or control: docs/operability.md) comes from an optional
-module, `cableops.cause`: when it exists and defines `label_case(record)` and
-`label_cell(records, cell)` (each returning "reach", "drives", "control" or None), its labels
-fill the `cause` columns of cases.csv and limits.csv; without it they stay empty.
+The cause of a failure (reach, drives or control: docs/operability.md, "The cause of a failure")
+comes from `cableops.cause`: `label_case(record)` fills cases.csv's `cause`, and limits.csv's is
+the cause of the lowest failing level's failed cases or, under the fragility rule,
+`label_cell(records, cell)`: those of the level nearest above the fitted limit.
 """
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ import io
 import json
 from pathlib import Path
 
-from cableops import rules
+from cableops import cause, rules
 from cableops import scatter as sc
 from cableops.campaign import CRITERIA, Campaign
 from cableops.case import write_atomic
@@ -90,24 +90,12 @@ def _csv(rows: list[dict], columns: list[str]) -> str:
     return buf.getvalue()
 
 
-def _cause_module():
-    try:
-        from cableops import cause  # noqa: PLC0415  optional (docstring)
-    except ImportError:
-        return None
-    return cause
-
-
 def case_cause(record: dict) -> str | None:
-    mod = _cause_module()
-    f = getattr(mod, "label_case", None) if mod is not None else None
-    return f(record) if f is not None else None
+    return cause.label_case(record)
 
 
 def cell_cause(records: list[dict], cell: dict) -> str | None:
-    mod = _cause_module()
-    f = getattr(mod, "label_cell", None) if mod is not None else None
-    return f(records, cell) if f is not None else None
+    return cause.label_cell(records, cell)
 
 
 def fragility_cells(campaign: Campaign, result: dict) -> dict:
@@ -248,6 +236,8 @@ def write(campaign: Campaign, out: Path, result: dict) -> dict:
             "limit_failure_wilson_high": limit_hi,
             "levels_run": len({hs for (ck, hs) in result["levels"] if ck == key}),
             "tool_failures": errors,
+            # the lowest failing level's cause; the fragility rule's is at its fitted limit
+            "cause": cause.cell_cause(level.values()),
         }
         f = frag.get(key)
         if f is not None:
@@ -274,9 +264,9 @@ def write(campaign: Campaign, out: Path, result: dict) -> dict:
                 "hs_limit_high", "bracket_low", "bracket_high", "hs_fail", "seeds",
                 "failures_at_fail", "failure_share", "wilson_low", "wilson_high",
                 "cases_at_limit", "failures_at_limit",
-                "limit_failure_wilson_high", "levels_run", "tool_failures"]
+                "limit_failure_wilson_high", "levels_run", "tool_failures", "cause"]
     if fragile:
-        lim_cols += ["at_highest_level", "binding", "cause", "fit_a", "fit_b", "fit_median_hs",
+        lim_cols += ["at_highest_level", "binding", "fit_a", "fit_b", "fit_median_hs",
                      "cases", "failures", "catastrophic", "catastrophic_upper_95",
                      "catastrophic_target", "cases_for_catastrophic_target", "warning"]
     write_atomic(out / "limits.csv", _csv(limits, lim_cols))
