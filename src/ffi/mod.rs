@@ -34,7 +34,7 @@ mod lifetime;
 
 use lifetime::{instance_freed, pin_library, LiveGuard};
 
-use crate::fmi::instance::{HostLogger, Instance, SavedState, Status};
+use crate::fmi::instance::{Call, HostLogger, Instance, SavedState, Status};
 use crate::fmi::model::Category;
 use std::any::Any;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
@@ -618,7 +618,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
 ) -> c_int {
     const F: &str = "fmi2SerializedFMUstateSize";
     with_instance(c, F, |inst| {
-        if let Err(s) = inst.check_state_call(F) {
+        if let Err(s) = inst.check_state_call(Call::SerializedFmuStateSize) {
             return s;
         }
         // SAFETY: see `saved`.
@@ -650,7 +650,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
 ) -> c_int {
     const F: &str = "fmi2SerializeFMUstate";
     with_instance(c, F, |inst| {
-        if let Err(s) = inst.check_state_call(F) {
+        if let Err(s) = inst.check_state_call(Call::SerializeFmuState) {
             return s;
         }
         // SAFETY: see `saved`.
@@ -822,7 +822,7 @@ pub unsafe extern "C" fn fmi2CancelStep(c: Component) -> c_int {
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetStatus(c: Component, kind: c_int, _value: *mut c_int) -> c_int {
     with_instance(c, "fmi2GetStatus", |i| {
-        i.other_status("fmi2GetStatus", kind)
+        i.other_status(Call::GetStatus, kind)
     })
 }
 
@@ -838,7 +838,7 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     _value: *mut Integer,
 ) -> c_int {
     with_instance(c, "fmi2GetIntegerStatus", |i| {
-        i.other_status("fmi2GetIntegerStatus", kind)
+        i.other_status(Call::GetIntegerStatus, kind)
     })
 }
 
@@ -850,7 +850,7 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetStringStatus(c: Component, kind: c_int, _value: *mut Str) -> c_int {
     with_instance(c, "fmi2GetStringStatus", |i| {
-        i.other_status("fmi2GetStringStatus", kind)
+        i.other_status(Call::GetStringStatus, kind)
     })
 }
 

@@ -15,8 +15,11 @@ use super::registry::ModelEntry;
 use std::ffi::CString;
 use std::sync::Arc;
 
+mod calls;
 mod saved;
 mod values;
+
+pub use calls::Call;
 
 /// fmi2Status.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
@@ -84,26 +87,6 @@ impl Phase {
 }
 
 use Phase::*;
-
-/// Phases in which getters are allowed.
-const GETTERS: &[Phase] = &[
-    InitializationMode,
-    StepComplete,
-    StepFailed,
-    Terminated,
-    Error,
-];
-/// Phases in which FMU-state functions are allowed.
-const STATE_FNS: &[Phase] = &[
-    Instantiated,
-    InitializationMode,
-    StepComplete,
-    StepFailed,
-    Terminated,
-    Error,
-];
-/// Phases in which the status functions are allowed.
-const STATUS_FNS: &[Phase] = &[StepComplete, StepFailed, Terminated, Error];
 
 /// Where the instance's messages go (the host's fmi2CallbackLogger, wrapped by `ffi`).
 pub trait HostLogger: Send {
@@ -394,29 +377,6 @@ impl Instance {
         Status::Error
     }
 
-    fn check_phase(&mut self, func: &str, allowed: &[Phase]) -> Result<(), Status> {
-        if self.phase == Fatal {
-            self.emit(
-                Category::Fatal,
-                &format!("{func}: the instance is unusable after a fatal error; only fmi2FreeInstance is possible"),
-            );
-            return Err(Status::Fatal);
-        }
-        if allowed.contains(&self.phase) {
-            Ok(())
-        } else {
-            let names: Vec<&str> = allowed.iter().map(|p| p.name()).collect();
-            Err(self.refuse(
-                func,
-                &format!(
-                    "illegal call sequence: called in state {}, allowed in {}",
-                    self.phase.name(),
-                    names.join(", ")
-                ),
-            ))
-        }
-    }
-
     /// Marks the instance as poisoned after a caught panic.
     pub fn poison(&mut self, func: &str, what: &str) {
         self.phase = Fatal;
@@ -440,7 +400,7 @@ impl Instance {
     /// fmi2SetDebugLogging.
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Status {
         const F: &str = "fmi2SetDebugLogging";
-        if let Err(s) = self.check_phase(F, STATE_FNS) {
+        if let Err(s) = self.check_phase(Call::SetDebugLogging) {
             return s;
         }
         let mut enabled = [categories.is_empty(); Category::ALL.len()];
@@ -478,7 +438,7 @@ impl Instance {
         stop: Option<f64>,
     ) -> Status {
         const F: &str = "fmi2SetupExperiment";
-        if let Err(s) = self.check_phase(F, &[Instantiated]) {
+        if let Err(s) = self.check_phase(Call::SetupExperiment) {
             return s;
         }
         if !start.is_finite() {
@@ -508,7 +468,7 @@ impl Instance {
     /// fmi2EnterInitializationMode.
     pub fn enter_initialization(&mut self) -> Status {
         const F: &str = "fmi2EnterInitializationMode";
-        if let Err(s) = self.check_phase(F, &[Instantiated]) {
+        if let Err(s) = self.check_phase(Call::EnterInitializationMode) {
             return s;
         }
         let mut msgs = Vec::new();
@@ -526,7 +486,7 @@ impl Instance {
     /// fmi2ExitInitializationMode.
     pub fn exit_initialization(&mut self) -> Status {
         const F: &str = "fmi2ExitInitializationMode";
-        if let Err(s) = self.check_phase(F, &[InitializationMode]) {
+        if let Err(s) = self.check_phase(Call::ExitInitializationMode) {
             return s;
         }
         let mut msgs = Vec::new();
@@ -544,8 +504,7 @@ impl Instance {
 
     /// fmi2Terminate.
     pub fn terminate(&mut self) -> Status {
-        const F: &str = "fmi2Terminate";
-        if let Err(s) = self.check_phase(F, &[StepComplete, StepFailed]) {
+        if let Err(s) = self.check_phase(Call::Terminate) {
             return s;
         }
         let mut msgs = Vec::new();
@@ -561,8 +520,7 @@ impl Instance {
 
     /// fmi2Reset.
     pub fn reset(&mut self) -> Status {
-        const F: &str = "fmi2Reset";
-        if let Err(s) = self.check_phase(F, STATE_FNS) {
+        if let Err(s) = self.check_phase(Call::Reset) {
             return s;
         }
         let mut msgs = Vec::new();
@@ -588,7 +546,7 @@ impl Instance {
     /// fmi2DoStep.
     pub fn do_step(&mut self, t: f64, h: f64) -> Status {
         const F: &str = "fmi2DoStep";
-        if let Err(s) = self.check_phase(F, &[StepComplete]) {
+        if let Err(s) = self.check_phase(Call::DoStep) {
             return s;
         }
         if !t.is_finite() || (t - self.time).abs() > time_tolerance(self.time) {
@@ -644,7 +602,7 @@ impl Instance {
     /// fmi2CancelStep: steps are synchronous, so there is never one to cancel.
     pub fn cancel_step(&mut self) -> Status {
         const F: &str = "fmi2CancelStep";
-        if let Err(s) = self.check_phase(F, STATE_FNS) {
+        if let Err(s) = self.check_phase(Call::CancelStep) {
             return s;
         }
         self.refuse(
@@ -656,7 +614,7 @@ impl Instance {
     /// fmi2GetRealStatus.
     pub fn real_status(&mut self, kind: i32) -> Result<f64, Status> {
         const F: &str = "fmi2GetRealStatus";
-        self.check_phase(F, STATUS_FNS)?;
+        self.check_phase(Call::GetRealStatus)?;
         match StatusKind::from_i32(kind) {
             Some(StatusKind::LastSuccessfulTime) => Ok(self.last_successful_time),
             Some(_) => Err(self.not_available(
@@ -670,7 +628,7 @@ impl Instance {
     /// fmi2GetBooleanStatus.
     pub fn boolean_status(&mut self, kind: i32) -> Result<bool, Status> {
         const F: &str = "fmi2GetBooleanStatus";
-        self.check_phase(F, STATUS_FNS)?;
+        self.check_phase(Call::GetBooleanStatus)?;
         match StatusKind::from_i32(kind) {
             Some(StatusKind::Terminated) => Ok(false),
             Some(_) => Err(self.not_available(
@@ -684,10 +642,11 @@ impl Instance {
     /// fmi2GetStatus, fmi2GetIntegerStatus and fmi2GetStringStatus: nothing is asynchronous,
     /// so no step is ever pending. FMI 2.0 (4.2.3): "If a status is required which cannot be
     /// retrieved by the slave it returns fmi2Discard".
-    pub fn other_status(&mut self, func: &str, kind: i32) -> Status {
-        if let Err(s) = self.check_phase(func, STATUS_FNS) {
+    pub fn other_status(&mut self, call: Call, kind: i32) -> Status {
+        if let Err(s) = self.check_phase(call) {
             return s;
         }
+        let func = call.name();
         if StatusKind::from_i32(kind).is_none() {
             return self.refuse(func, &format!("{kind} is not an fmi2StatusKind (0..3)"));
         }
@@ -709,8 +668,8 @@ impl Instance {
     }
 
     /// Phase check for the state functions that only read a SavedState.
-    pub fn check_state_call(&mut self, func: &str) -> Result<(), Status> {
-        self.check_phase(func, STATE_FNS)
+    pub fn check_state_call(&mut self, call: Call) -> Result<(), Status> {
+        self.check_phase(call)
     }
 
     /// Logs a refused call for a reason found by `ffi` (e.g. a NULL pointer).

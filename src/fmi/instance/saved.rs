@@ -2,7 +2,7 @@
 //! `fmi2DeSerializeFMUstate`. The glue's part (phase, times, experiment) is sealed with the
 //! model's payload (src/fmi/state.rs); a blob is checked whole before anything changes.
 
-use super::{Instance, Phase, SavedState, Status, STATE_FNS};
+use super::{Call, Instance, Phase, SavedState, Status};
 use crate::fmi::model::Experiment;
 use crate::fmi::state::{self, Reader, Writer};
 
@@ -22,8 +22,7 @@ impl Instance {
 
     /// fmi2GetFMUstate: the sealed state.
     pub fn get_state(&mut self) -> Result<SavedState, Status> {
-        const F: &str = "fmi2GetFMUstate";
-        self.check_phase(F, STATE_FNS)?;
+        self.check_phase(Call::GetFmuState)?;
         let bytes = state::seal(
             &self.info.guid,
             &self.glue_bytes(),
@@ -51,7 +50,7 @@ impl Instance {
     /// fmi2SetFMUstate.
     pub fn set_state(&mut self, s: &SavedState) -> Status {
         const F: &str = "fmi2SetFMUstate";
-        if let Err(st) = self.check_phase(F, STATE_FNS) {
+        if let Err(st) = self.check_phase(Call::SetFmuState) {
             return st;
         }
         let (glue, payload) = match state::open(&s.bytes, &self.info.guid) {
@@ -77,7 +76,7 @@ impl Instance {
     /// fmi2DeSerializeFMUstate: a checked copy of the blob.
     pub fn deserialize_state(&mut self, bytes: &[u8]) -> Result<SavedState, Status> {
         const F: &str = "fmi2DeSerializeFMUstate";
-        self.check_phase(F, STATE_FNS)?;
+        self.check_phase(Call::DeSerializeFmuState)?;
         self.check_blob(F, bytes)?;
         Ok(SavedState {
             bytes: bytes.to_vec(),

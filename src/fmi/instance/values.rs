@@ -2,8 +2,8 @@
 //! gets (reference, type, causality and variability in the phase, NaN, range), and the input
 //! and output derivatives.
 
-use super::Phase::{Error, InitializationMode, Instantiated, StepComplete, StepFailed, Terminated};
-use super::{Instance, Status, GETTERS};
+use super::Phase::{InitializationMode, Instantiated, StepComplete};
+use super::{Call, Instance, Status};
 use crate::fmi::model::{Category, Model, ModelError};
 use crate::fmi::variables::{SetPhase, VarType, Variable};
 use std::ffi::CString;
@@ -135,16 +135,17 @@ impl Instance {
 
     fn setter<T: Copy>(
         &mut self,
-        func: &str,
+        call: Call,
         ty: VarType,
         vrs: &[u32],
         values: &[T],
         as_f64: impl Fn(T) -> Option<f64>,
         set: impl Fn(&mut dyn Model, u32, T) -> Result<(), ModelError>,
     ) -> Status {
-        if let Err(s) = self.check_phase(func, &[Instantiated, InitializationMode, StepComplete]) {
+        if let Err(s) = self.check_phase(call) {
             return s;
         }
+        let func = call.name();
         for (&vr, &x) in vrs.iter().zip(values) {
             if let Err(s) = self.check_set(func, vr, ty, as_f64(x)) {
                 return s;
@@ -161,7 +162,7 @@ impl Instance {
     /// fmi2SetReal.
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
         self.setter(
-            "fmi2SetReal",
+            Call::SetReal,
             VarType::Real,
             vrs,
             values,
@@ -173,7 +174,7 @@ impl Instance {
     /// fmi2SetInteger.
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Status {
         self.setter(
-            "fmi2SetInteger",
+            Call::SetInteger,
             VarType::Integer,
             vrs,
             values,
@@ -190,7 +191,7 @@ impl Instance {
         values: &[I],
     ) -> Status {
         self.setter(
-            "fmi2SetBoolean",
+            Call::SetBoolean,
             VarType::Boolean,
             vrs,
             values,
@@ -207,7 +208,7 @@ impl Instance {
             return self.refuse(F, &format!("value {i} for {name} is NULL or not UTF-8"));
         }
         self.setter(
-            F,
+            Call::SetString,
             VarType::String,
             vrs,
             values,
@@ -220,15 +221,16 @@ impl Instance {
     /// fmi2Boolean is an int: `i32::from(bool)`), with no buffer of their own.
     fn getter<T, O: From<T>>(
         &mut self,
-        func: &str,
+        call: Call,
         ty: VarType,
         vrs: &[u32],
         out: &mut [O],
         get: impl Fn(&mut dyn Model, u32) -> Result<T, ModelError>,
     ) -> Status {
-        if let Err(s) = self.check_phase(func, GETTERS) {
+        if let Err(s) = self.check_phase(call) {
             return s;
         }
+        let func = call.name();
         for &vr in vrs {
             if let Err(s) = self.lookup(func, vr, ty) {
                 return s;
@@ -246,7 +248,7 @@ impl Instance {
     /// fmi2GetReal.
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
         const F: &str = "fmi2GetReal";
-        if let Err(s) = self.check_phase(F, GETTERS) {
+        if let Err(s) = self.check_phase(Call::GetReal) {
             return s;
         }
         for &vr in vrs {
@@ -263,14 +265,14 @@ impl Instance {
 
     /// fmi2GetInteger.
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
-        self.getter("fmi2GetInteger", VarType::Integer, vrs, out, |m, vr| {
+        self.getter(Call::GetInteger, VarType::Integer, vrs, out, |m, vr| {
             m.get_integer(vr)
         })
     }
 
     /// fmi2GetBoolean, into booleans or into the C ABI's ints (1 for true).
     pub fn get_boolean<O: From<bool>>(&mut self, vrs: &[u32], out: &mut [O]) -> Status {
-        self.getter("fmi2GetBoolean", VarType::Boolean, vrs, out, |m, vr| {
+        self.getter(Call::GetBoolean, VarType::Boolean, vrs, out, |m, vr| {
             m.get_boolean(vr)
         })
     }
@@ -279,7 +281,7 @@ impl Instance {
     pub fn get_string(&mut self, vrs: &[u32]) -> Result<&[CString], Status> {
         let mut texts = vec![String::new(); vrs.len()];
         let s = self.getter(
-            "fmi2GetString",
+            Call::GetString,
             VarType::String,
             vrs,
             &mut texts,
@@ -301,7 +303,7 @@ impl Instance {
     /// the ones the model uses), not one per call.
     pub fn set_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Status {
         const F: &str = "fmi2SetRealInputDerivatives";
-        if let Err(s) = self.check_phase(F, &[Instantiated, InitializationMode, StepComplete]) {
+        if let Err(s) = self.check_phase(Call::SetRealInputDerivatives) {
             return s;
         }
         for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
@@ -352,7 +354,7 @@ impl Instance {
     /// fmi2GetRealOutputDerivatives: not supported (maxOutputDerivativeOrder = 0).
     pub fn get_output_derivatives(&mut self, vrs: &[u32]) -> Status {
         const F: &str = "fmi2GetRealOutputDerivatives";
-        if let Err(s) = self.check_phase(F, &[StepComplete, StepFailed, Terminated, Error]) {
+        if let Err(s) = self.check_phase(Call::GetRealOutputDerivatives) {
             return s;
         }
         let _ = vrs;
@@ -365,7 +367,7 @@ impl Instance {
     /// fmi2GetDirectionalDerivative: not supported.
     pub fn get_directional_derivative(&mut self) -> Status {
         const F: &str = "fmi2GetDirectionalDerivative";
-        if let Err(s) = self.check_phase(F, GETTERS) {
+        if let Err(s) = self.check_phase(Call::GetDirectionalDerivative) {
             return s;
         }
         self.refuse(
