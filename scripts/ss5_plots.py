@@ -33,7 +33,7 @@ def main():
     ap.add_argument("--t0", type=float, default=30.0)
     ap.add_argument("--t1", type=float, default=45.0)
     a = ap.parse_args()
-    labels = ["exact", "feasible (attitude weight 1e4)", "feasible (issue weights)"]
+    labels = ["exact", "feasible (attitude weight 1e4)", "feasible (first weights)"]
     runs = [(labels[i], load(d)) for i, d in enumerate(a.dirs)]
     out = pathlib.Path(a.out)
     fig, ax = plt.subplots(4, 1, figsize=(8, 9), sharex=True)

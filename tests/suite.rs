@@ -16,6 +16,7 @@ mod cablesim;
 mod changelog;
 mod control_law;
 mod crane_top;
+mod docs_index;
 mod feasible;
 mod fixtures;
 mod fmu_log;

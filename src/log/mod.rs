@@ -40,12 +40,11 @@
 //!   `log.compression` parameter (1) and library users ([`LogCompression::Lz4`]) select LZ4
 //!   chunks. Either way nothing runs off the calling
 //!   thread: the logger never starts a thread and zstd (whose encoder starts worker threads)
-//!   is not compiled in. Measured on the paper scenario (`cargo bench --bench logging`): the
-//!   logger costs about 8 k instructions a step uncompressed (a ratio of about 1.1 to the run
-//!   with logging off, 1123 bytes a step), while LZ4 at liblz4's default level adds about
-//!   22 k instructions a step (ratio about 1.5-1.7) to save a third of the bytes (722 bytes a
-//!   step); LZ4's fast levels cost about as much for much less saving. An MCAP file can be
-//!   compressed afterwards (`mcap compress`) when disk space matters more than step cost.
+//!   is not compiled in. LZ4 at liblz4's default level saves about a third of the bytes for
+//!   several times the uncompressed logger's cost a step (`cargo bench --bench logging` measures
+//!   both; docs/logging.md, "Size and cost", has the figures), and its fast levels cost about as
+//!   much for much less saving. An MCAP file can be compressed afterwards (`mcap compress`) when
+//!   disk space matters more than step cost.
 //! - `/state` is encoded by [`state::StateLayout::encode`] straight into a reused buffer: no allocation per
 //!   step and every double bit for bit (-0.0 included).
 //! - Memory stays nearly constant: messages go straight to the file through a 64 KiB buffer;

@@ -71,7 +71,7 @@
 //! the crane head, which lowers the effective transverse stiffness by W h (h the height of P
 //! above O): the usual free-hanging-load correction of ship stability, GM_eff = GM_T - W h /
 //! (rho g V). The static heel under a steady load is therefore M / (rho g V GM_T - W h); the
-//! issue's M / (rho g V GM_T) holds where W h is small against rho g V GM_T (1.8 % for 24 t at
+//! simpler M / (rho g V GM_T) holds where W h is small against rho g V GM_T (1.8 % for 24 t at
 //! 12 m on the default vessel). Generalized moments are the components of the moment in N,
 //! which is exact to first order in the angles.
 //!

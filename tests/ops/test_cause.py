@@ -46,6 +46,10 @@ effector_error_max = 0.05
 effector_error_along_max = 0.025
 effector_error_across_max = 0.040
 winch_limit_time_max = 1.0
+
+# one level: the every-seed rule (the fragility rule needs two); the cause does not depend on it
+[pass_rule]
+rule = "every-seed"
 """
 
 
