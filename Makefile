@@ -10,13 +10,13 @@ SHIP_FMU := target/fmu/ShipMotion.fmu
 # pytest options for the host tests, e.g. `make test-host PYTEST_ARGS="-k osp -x"`
 PYTEST_ARGS ?=
 
-.PHONY: all test test-rust test-node test-valgrind test-host test-platforms fmu venv-build bench bench-fmpy bench-ops bench-instructions solver-accuracy demo venv clean fmt lint
+.PHONY: all lint-python test test-rust test-node test-valgrind test-host test-platforms fmu venv-build bench bench-fmpy bench-ops bench-instructions solver-accuracy demo venv clean fmt lint
 
 all: fmu
 
 ## Every test: Rust unit and integration tests, then the host tests (fmpy, libcosim). The full
 ## tier; a plain `cargo test` is the quick one (docs/testing.md).
-test: lint test-rust test-node test-valgrind test-host test-platforms
+test: lint lint-python test-rust test-node test-valgrind test-host test-platforms
 
 ## The Rust tests in the release profile, the long studies that the quick tier leaves out
 ## (`#[ignore = "long study: run by make test"]`) included; the child-process helpers, ignored
@@ -126,6 +126,11 @@ lint:
 	$(CARGO) fmt --all -- --check
 	$(CARGO) clippy --locked --all-targets -- -D warnings
 	RUSTDOCFLAGS="-D warnings" $(CARGO) doc --locked --no-deps --lib
+
+## The Python linter (ruff, pinned in requirements.txt; ruff.toml: pyflakes and syntax errors) over
+## python/, tests/ and scripts/.
+lint-python: venv
+	$(VENV)/bin/ruff check --no-cache python tests scripts
 
 fmt:
 	$(CARGO) fmt --all

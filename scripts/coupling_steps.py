@@ -14,7 +14,6 @@ import argparse
 import importlib.util
 from pathlib import Path
 
-import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
 spec = importlib.util.spec_from_file_location("vc", ROOT / "examples/fmpy/vessel_coupling.py")

@@ -47,5 +47,6 @@ __all__ = [
     "cable_load_on_rotator", "effector_position_error", "format_summary", "geometry", "heave_input",
     "osp_config", "plot", "read_csv", "read_motion_table", "require", "robot_fmu", "rot_zyx",
     "ship_fmu", "simulate", "slack_events", "summary", "table", "targets_of", "tensions",
+    "vessel_fmu",
     "tracking_error", "write_csv",
 ]
