@@ -202,6 +202,11 @@ def test_the_report_of_a_real_campaign_is_self_contained_and_renders_cleanly(cam
         shown = cell["binding"] or "none failed"
         assert f"<td>{shown}</td>" in row, row
         assert "<td>not labelled</td>" in row or f"<td>{cell['cause']}</td>" in row
+    # the scatter diagram draws each cell's cause, and its caption says how
+    scatter = element(dom, "figure", "fig-scatter")
+    assert scatter is not None and "<svg" in scatter
+    for shape in ("square: reach", "triangle: the drives", "circle: control", "cross: not labelled"):
+        assert shape in scatter, shape
     # criteria without a source say so
     crit = element(dom, "table", "criteria")
     assert crit.count("no source") == len(op["criteria"]), crit

@@ -484,7 +484,7 @@ def scatter_section(data: Data) -> str:
     r = sc.tz_over_tp(gamma)
     limits = heading_limits(data, table_, gamma)
     share = pass_share(table_, limits)
-    fig = _scatter_figure(table_, share, limits, r, [l["tp"] for l in data.limits_of()])
+    fig = _scatter_figure(table_, share, limits, r, data.limits_of())
     caption = (
         f"Scatter diagram ({fmt(op.get('scatter', {}).get('source'))}): occurrences per "
         f"{table_.total:g} sea states by Hs class and Tz class. Each cell is coloured by the "
@@ -493,12 +493,20 @@ def scatter_section(data: Data) -> str:
         f"occurrences). Tp = Tz / {r:.4f} (JONSWAP, gamma {gamma:g}). Thick black: the "
         "heading-averaged limit; dashed: each heading's (coloured as in the limits figure). "
         "Dotted: the Tp range of the campaign, beyond which the limit is held constant. "
-        "Variant 0."
+        "Markers: each campaign cell's limit at its Tp, shaped by what limits it (square: "
+        "reach, the cables cannot give the wrench the set point asks; triangle: the drives; "
+        "circle: control; cross: not labelled, as when no case failed; docs/operability.md, "
+        "\"The cause of a failure\"). Variant 0."
     )
     return head + figure("fig-scatter", fig, caption)
 
 
-def _scatter_figure(table_, share, limits, r, tps):
+#: the marker of each cause on the scatter diagram (None: not labelled)
+CAUSE_MARKERS = {"reach": "s", "drives": "^", "control": "o", None: "x"}
+
+
+def _scatter_figure(table_, share, limits, r, cells):
+    tps = [c["tp"] for c in cells]
     x_edges = _edges(table_.tz)
     y_edges = np.concatenate([table_.hs_lo, table_.hs_hi[-1:]])
     fig, ax = plt.subplots(figsize=(11, 7.5))
@@ -515,6 +523,19 @@ def _scatter_figure(table_, share, limits, r, tps):
     for n, (h, lim) in enumerate(limits.items()):
         ax.plot(xs, np.repeat(lim, 2), color=f"C{n % 10}", lw=1.1, ls=(0, (4, 2)),
                 label=f"limit, waves from {h:g} deg")
+    # each cell's limit at its Tp, its marker the cause, its colour the heading's
+    colour = {h: f"C{n % 10}" for n, h in enumerate(limits)}
+    for c in cells:
+        hs = c.get("hs_limit")
+        if hs is None:
+            continue
+        cause = c.get("cause") or None
+        ax.plot(c["tp"] * r, hs, CAUSE_MARKERS.get(cause, "x"), ms=8, mew=1.6, zorder=3,
+                mfc="none" if cause is None else "white",
+                mec=colour.get(c["heading_deg"], "#333"))
+    for cause, m in CAUSE_MARKERS.items():
+        ax.plot([], [], m, ms=8, mew=1.6, mfc="white" if cause else "none", mec="#333",
+                label=f"cause: {cause or 'not labelled'}")
     mean = np.mean(list(limits.values()), axis=0)
     ax.plot(xs, np.repeat(mean, 2), color="black", lw=2.4, label="limit, heading average")
     for tp in (min(tps), max(tps)):
