@@ -804,7 +804,10 @@ fn geometry_breakdown_is_a_discard_or_error_with_a_message() {
         OK
     );
     let mut t = 0.0;
+    let mut refusal = None;
     for _ in 0..3000 {
+        // the messages read below are this step's own
+        f.clear_log();
         let s = f.do_step(t, 1e-3);
         if s == WARNING {
             // a slack or saturation warning, or (losing control, faster than the error-controlled
@@ -816,9 +819,8 @@ fn geometry_breakdown_is_a_discard_or_error_with_a_message() {
                 "{m:?}"
             );
         } else if s != OK {
-            assert!(s == DISCARD || s == ERROR);
-            assert!(!f.last_message().is_empty());
-            return;
+            refusal = Some((s, f.last_message()));
+            break;
         }
         t += 1e-3;
         for i in 1..=12 {
@@ -829,13 +831,30 @@ fn geometry_breakdown_is_a_discard_or_error_with_a_message() {
             );
         }
     }
+    // the target 40 m to the side drives the loop into a near-singular pose (after about
+    // 0.66 s): the step there is discarded, and its message names the cable, its commanded
+    // tension and the condition number against its limit
+    let (s, m) = refusal.expect("the step into the near-singular pose is refused");
+    eprintln!("refused at t = {t}: {s} {m}");
+    assert!(s == DISCARD || s == ERROR, "status {s}: {m}");
+    assert!(m.starts_with("fmi2DoStep"), "{m}");
+    assert!(
+        m.contains("cable[")
+            && m.contains("condition number")
+            && m.contains("solver.max_condition"),
+        "{m}"
+    );
+    // the counts are readable after the refusal, and the tensions clipped before it
     let v = vr("control.saturated_count");
-    let mut n = 0;
-    unsafe { assert_eq!((api().fmi2GetInteger)(f.c, &v, 1, &mut n), OK) };
+    let mut saturated = 0;
+    unsafe { assert_eq!((api().fmi2GetInteger)(f.c, &v, 1, &mut saturated), OK) };
     let v2 = vr("control.slack_count");
-    let mut m = 0;
-    unsafe { assert_eq!((api().fmi2GetInteger)(f.c, &v2, 1, &mut m), OK) };
-    assert!(n + m > 0, "an unreachable target clips tensions");
+    let mut slack = 0;
+    unsafe { assert_eq!((api().fmi2GetInteger)(f.c, &v2, 1, &mut slack), OK) };
+    assert!(
+        saturated + slack > 0,
+        "an unreachable target clips tensions"
+    );
 }
 
 #[test]

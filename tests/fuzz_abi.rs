@@ -253,15 +253,17 @@ impl Seq<'_> {
             if g != OK {
                 self.finding(format!("fmi2GetReal after an OK step: {g}"));
             }
-            // inputs may hold whatever the host set; outputs and states must be finite
+            // every Real the FMU holds after an OK step is finite: outputs, locals, calculated
+            // parameters, and the inputs and parameters the host set (a non-finite value is
+            // refused at fmi2SetReal, or by the step that would use it)
+            let info = self.fmu.kind.info();
             for (v, x) in vrs.iter().zip(&x) {
-                let info = self.fmu.kind.info();
-                let var = info.table.get(*v).unwrap();
-                let is_out = matches!(var.causality, cablerobot::fmi::variables::Causality::Output);
-                if is_out && !x.is_finite() {
+                if !x.is_finite() {
+                    let var = info.table.get(*v).unwrap();
                     let n = var.name.clone();
+                    let c = var.causality;
                     self.finding(format!(
-                        "after fmi2DoStep(t={t}, h={h}) OK, output {n} = {x}"
+                        "after fmi2DoStep(t={t}, h={h}) OK, {c:?} {n} = {x}"
                     ));
                     break;
                 }

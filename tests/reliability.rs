@@ -146,10 +146,84 @@ fn targets_at_the_edge_of_the_workspace_clip_and_flag_tensions() {
     }
 }
 
+/// fmi2ExitInitializationMode of the robot with the effector's anchors `scale` times their
+/// defaults (x and y) and `solver.max_condition` = `limit` (the default when None): the status
+/// and the message of that call alone.
+fn init_with_anchors(name: &str, scale: f64, limit: Option<f64>) -> (i32, String) {
+    let f = Fmu::new(Kind::Robot, name);
+    unsafe {
+        assert_eq!((api().fmi2SetupExperiment)(f.c, 0, 0.0, 0.0, 0, 0.0), OK);
+    }
+    assert_eq!(f.set_bool("log.enabled", false), OK);
+    if let Some(limit) = limit {
+        assert_eq!(f.set_real(&["solver.max_condition"], &[limit]), OK);
+    }
+    let anchors = cablerobot::params::Params::default().geometry.effector;
+    for (i, anchor) in anchors.iter().enumerate() {
+        for (k, a) in ["x", "y"].iter().enumerate() {
+            let name = format!("anchor.effector[{}].{a}", i + 1);
+            assert_eq!(f.set_real(&[&name], &[scale * anchor[k]]), OK);
+        }
+    }
+    unsafe {
+        assert_eq!((api().fmi2EnterInitializationMode)(f.c), OK);
+        f.clear_log();
+        let s = (api().fmi2ExitInitializationMode)(f.c);
+        (s, f.last_message())
+    }
+}
+
+/// The condition number a refusal of the initial geometry quotes.
+fn quoted_condition(m: &str) -> f64 {
+    let rest = m
+        .split("condition number ")
+        .nth(1)
+        .unwrap_or_else(|| panic!("no condition number in {m}"));
+    rest.split([' ', ','])
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap_or_else(|e| panic!("{e}: {m}"))
+}
+
 #[test]
 fn near_singular_geometry_is_refused_with_a_clear_status() {
-    // The end effector pulled up to the spreader's height: the lower cables lie flat and the
-    // structure matrix approaches singularity.
+    // The default geometry starts: its condition number is below the default limit.
+    let (s, m) = init_with_anchors("default", 1.0, None);
+    assert_eq!(s, OK, "{m}");
+    // Its condition number, from the refusal of a limit of 1 (no matrix is better conditioned).
+    let (s, m) = init_with_anchors("limit-1", 1.0, Some(1.0));
+    assert_eq!(s, ERROR, "{m}");
+    let c0 = quoted_condition(&m);
+    assert!(
+        c0 > 1.0 && c0 < 1e4,
+        "the default geometry's condition number {c0}"
+    );
+    // Effector anchors squeezed towards one point: the moment rows of J shrink with them, so
+    // the condition number grows; at 1e-4 of the default spread it is far above the limit
+    // 1e4, finite, and the start is refused naming it and the limit.
+    let (s, m) = init_with_anchors("near-singular", 1e-4, None);
+    eprintln!("near-singular anchors: status {s}: {m}");
+    assert_eq!(s, ERROR, "{m}");
+    let c = quoted_condition(&m);
+    assert!(c.is_finite() && c > 1e4, "{m}");
+    assert!(m.contains("solver.max_condition = 1.0000e4"), "{m}");
+    // The same geometry is accepted when the limit is raised above its condition number: the
+    // refusal is the limit's, not a failure of the set-up.
+    let (s, m) = init_with_anchors("near-singular-allowed", 1e-4, Some(2.0 * c));
+    assert_eq!(s, OK, "{m}");
+    // Every anchor of the effector at one point: singular, condition number infinite.
+    let (s, m) = init_with_anchors("degenerate", 0.0, None);
+    eprintln!("degenerate anchors: status {s}: {m}");
+    assert_eq!(s, ERROR, "{m}");
+    assert!(m.contains("condition number inf"), "{m}");
+}
+
+/// The end effector pulled up to the spreader's height, where the lower cables lie flat: the
+/// run goes on, and every step keeps the tensions finite and within their limits, with slack
+/// flagged (checked at every step by drive_to), or is refused naming the cause.
+#[test]
+fn pulling_the_effector_up_to_the_spreader_keeps_the_tensions_within_limits() {
     let e = drive_to(
         "flat",
         &[("target.effector.z", 6.0), ("target.spreader.z", 6.0)],
@@ -160,33 +234,7 @@ fn near_singular_geometry_is_refused_with_a_clear_status() {
         "flat: {} OK steps, refused {:?}, saturated {}, slack {}",
         e.ok_steps, e.refused, e.saturated, e.slack
     );
-    // (every OK step was checked inside drive_to: tensions within limits, no NaN)
-    assert!(e.ok_steps > 0);
-    // A geometry that is singular from the start: every anchor of the effector at one point.
-    let f = Fmu::new(Kind::Robot, "degenerate");
-    unsafe {
-        assert_eq!((api().fmi2SetupExperiment)(f.c, 0, 0.0, 0.0, 0, 0.0), OK);
-    }
-    assert_eq!(f.set_bool("log.enabled", false), OK);
-    for i in 1..=6 {
-        for a in ["x", "y"] {
-            assert_eq!(
-                f.set_real(&[&format!("anchor.effector[{i}].{a}")], &[0.0]),
-                OK
-            );
-        }
-    }
-    unsafe {
-        assert_eq!((api().fmi2EnterInitializationMode)(f.c), OK);
-        let s = (api().fmi2ExitInitializationMode)(f.c);
-        let m = f.last_message();
-        eprintln!("degenerate anchors: status {s}: {m}");
-        assert_eq!(s, ERROR, "{m}");
-        assert!(
-            m.contains("condition") || m.contains("anchor") || m.contains("singular"),
-            "{m}"
-        );
-    }
+    assert!(e.ok_steps > 100, "{} OK steps", e.ok_steps);
 }
 
 /// Eight different instances' tension histories, 10,000 steps each.
@@ -259,12 +307,19 @@ fn eight_instances_on_two_threads_match_serial_runs() {
 #[test]
 fn a_denormal_step_is_refused_or_stays_finite() {
     let f = robot("denormal");
+    f.clear_log();
     let s = f.do_step(0.0, 5e-324);
+    let m = f.last_message();
     let e = f.get_real("control.error_norm");
+    eprintln!("h = 5e-324: status {s}: {m}; control.error_norm = {e}");
+    // accepted (a step is any h > 0) with finite outputs, or refused with fmi2Error naming h:
+    // never fmi2Discard, fmi2Warning or fmi2Fatal
     assert!(
-        s != OK || e.is_finite(),
-        "status {s}, control.error_norm = {e}"
+        s == OK || s == ERROR,
+        "status {s} (fmi2OK or fmi2Error only): {m}"
     );
+    assert!(s == OK || m.contains("5e-324"), "the refusal names h: {m}");
+    assert!(e.is_finite(), "status {s}, control.error_norm = {e}");
 }
 
 #[test]
@@ -302,6 +357,7 @@ fn step_status_names_the_cause_for_nan_free_outputs() {
         let (names, values): (Vec<&str>, Vec<f64>) = targets.iter().copied().unzip();
         assert_eq!(f.set_real(&names, &values), OK, "{}", f.last_message());
         for k in 0..400 {
+            f.clear_log();
             let s = f.heave_step(k as f64 * H, H);
             if s != OK {
                 let m = f.last_message();
@@ -309,7 +365,14 @@ fn step_status_names_the_cause_for_nan_free_outputs() {
                     s == DISCARD || s == ERROR || s == WARNING,
                     "{targets:?}: status {s}"
                 );
+                // the message of this step (the log was cleared before it), naming what
+                // caused the status: a cable and its commanded tension, the allocation's
+                // residual output, or a solver setting
                 assert!(!m.is_empty(), "{targets:?}: status {s} without a message");
+                assert!(
+                    m.contains("cable[") || m.contains("control.") || m.contains("solver."),
+                    "{targets:?}: status {s}: the message names no cable or setting: {m}"
+                );
                 if s == WARNING {
                     // a warned step still produced outputs: they must be finite too
                 } else {

@@ -202,6 +202,12 @@ impl Fmu {
         self.log.lock().unwrap().faults.clone()
     }
 
+    /// Forgets the messages logged so far (the count stays): a message read after the next
+    /// call is that call's, not an earlier one's.
+    pub fn clear_log(&self) {
+        self.log.lock().unwrap().msgs.clear();
+    }
+
     pub fn last_message(&self) -> String {
         self.log
             .lock()
