@@ -19,10 +19,13 @@ all: fmu
 test: lint test-rust test-node test-valgrind test-host test-platforms
 
 ## The Rust tests in the release profile, the long studies that the quick tier leaves out
-## (`#[ignore = "long study: run by make test"]`) included; the child-process helpers, ignored
-## too, say that they have nothing to do when run on their own.
+## (`#[ignore = "long study: run by make test"]`) included. The child-process helpers, ignored
+## too, are no tests of their own (their parents run them): they are skipped here, reported
+## as filtered out, and fail when run alone.
+CHILD_TESTS := mcap_child::child fmu_log::child fmu_log::same_name_child \
+	state_across_processes::child_serializes_and_continues
 test-rust:
-	$(CARGO) test --locked --release -- --include-ignored
+	$(CARGO) test --locked --release -- --include-ignored --exact $(addprefix --skip ,$(CHILD_TESTS))
 
 ## The step log of an FMU run (left by tests/fmu_log.rs) opened with @mcap/core's indexed
 ## reader under Node: the reader Foxglove itself uses.

@@ -3,8 +3,9 @@
 //! `fixtures/TwoStageCableRobot_ref.csv` (reference outputs from the native runner, fed the
 //! same way) and `fixtures/TwoStageCableRobot_ref.opt` (start, stop, step, tolerance).
 //!
-//! The committed files must equal a fresh generation; `UPDATE_FIXTURES=1 cargo test --release
-//! --test fixtures` rewrites them.
+//! The committed files must equal a fresh generation. `UPDATE_FIXTURES=1 cargo test --release
+//! --test suite fixtures::` rewrites the files that differ and then fails, naming them (the
+//! run checked nothing); run it again without the variable to check them.
 
 use cablerobot::rotator::RotatorTrajectory;
 use cablerobot::runner::scenario::{InputHold, Scenario};
@@ -96,34 +97,51 @@ fn cross_check_fixtures_match_a_fresh_run() {
         ("TwoStageCableRobot_ref.csv", reference),
         ("TwoStageCableRobot_ref.opt", opt),
     ];
-    if std::env::var_os("UPDATE_FIXTURES").is_some() {
-        for (name, text) in &files {
-            std::fs::write(dir.join(name), text).unwrap();
-        }
-    }
-    let regenerate = "regenerate with `UPDATE_FIXTURES=1 cargo test --release --test fixtures`";
+    let regenerate =
+        "regenerate with `UPDATE_FIXTURES=1 cargo test --release --test suite fixtures::`";
+    // the committed files, read before any rewrite: the comparison is always against them
+    let mut stale = Vec::new();
     for (name, fresh) in &files {
-        let committed = std::fs::read_to_string(dir.join(name))
-            .unwrap_or_else(|e| panic!("fixtures/{name}: {e}; {regenerate}"));
-        assert_eq!(
-            committed.lines().next(),
-            fresh.lines().next(),
-            "fixtures/{name}: header differs; {regenerate}"
-        );
-        if name.ends_with(".opt") {
-            assert_eq!(&committed, fresh, "fixtures/{name} differs; {regenerate}");
+        let committed = std::fs::read_to_string(dir.join(name));
+        if std::env::var_os("UPDATE_FIXTURES").is_some() {
+            if committed.as_ref().ok() != Some(fresh) {
+                std::fs::write(dir.join(name), fresh).unwrap();
+                stale.push(*name);
+            }
             continue;
         }
-        let (a, b) = (numbers(&committed), numbers(fresh));
-        assert_eq!(a.len(), b.len(), "fixtures/{name}: row count; {regenerate}");
-        for (k, (ra, rb)) in a.iter().zip(&b).enumerate() {
-            for (x, y) in ra.iter().zip(rb) {
-                assert!(
-                    (x - y).abs() <= 1e-9 * x.abs().max(1.0),
-                    "fixtures/{name} row {}: {x} vs {y}; {regenerate}",
-                    k + 2
-                );
-            }
+        let committed = committed.unwrap_or_else(|e| panic!("fixtures/{name}: {e}; {regenerate}"));
+        compare(name, &committed, fresh, regenerate);
+    }
+    // with UPDATE_FIXTURES, a run that rewrote a file checked nothing: it fails, naming them
+    // (one that found every file equal, byte for byte, passes)
+    assert!(
+        stale.is_empty(),
+        "UPDATE_FIXTURES: rewrote {stale:?} (the others were equal); unset it and run again to check them"
+    );
+}
+
+/// Fails unless the committed fixture `name` equals the fresh generation (numbers within 1e-9
+/// relative).
+fn compare(name: &str, committed: &str, fresh: &str, regenerate: &str) {
+    assert_eq!(
+        committed.lines().next(),
+        fresh.lines().next(),
+        "fixtures/{name}: header differs; {regenerate}"
+    );
+    if name.ends_with(".opt") {
+        assert_eq!(committed, fresh, "fixtures/{name} differs; {regenerate}");
+        return;
+    }
+    let (a, b) = (numbers(committed), numbers(fresh));
+    assert_eq!(a.len(), b.len(), "fixtures/{name}: row count; {regenerate}");
+    for (k, (ra, rb)) in a.iter().zip(&b).enumerate() {
+        for (x, y) in ra.iter().zip(rb) {
+            assert!(
+                (x - y).abs() <= 1e-9 * x.abs().max(1.0),
+                "fixtures/{name} row {}: {x} vs {y}; {regenerate}",
+                k + 2
+            );
         }
     }
 }

@@ -298,12 +298,12 @@ fn reset_and_a_new_initialization_write_a_new_log_beside_the_first() {
 /// The SIGKILL child: the FMU with the default log path (cwd/<instanceName>.mcap) stepping
 /// until killed, printing "t <time>" every 10 steps.
 #[test]
-#[ignore = "run by a_killed_host_leaves_a_log_readable_up_to_the_last_flush as a child"]
+#[ignore = "a child process: run by a_killed_host_leaves_a_log_readable_up_to_the_last_flush, skipped by make test-rust"]
 fn child() {
-    if std::env::var_os(CHILD_ENV).is_none() {
-        skipped(format_args!("a child process; runs only as a_killed_host_leaves_a_log_readable_up_to_the_last_flush's child, which sets {CHILD_ENV}"));
-        return;
-    }
+    assert!(
+        std::env::var_os(CHILD_ENV).is_some(),
+        "a child process, not a test: a_killed_host_leaves_a_log_readable_up_to_the_last_flush runs it with {CHILD_ENV} set (`make test-rust` skips it)"
+    );
     let f = open("killed");
     assert_eq!(
         init(&f, |f| {
@@ -520,11 +520,10 @@ fn an_existing_log_is_never_opened_over() {
 /// The child of the two-process test: writes a log of `n` steps into the directory
 /// $FMU_LOG_SAME_NAME with the instance name "sweep", prints the file it used.
 #[test]
-#[ignore = "run by two_processes_with_one_instance_name_write_two_valid_logs as a child"]
+#[ignore = "a child process: run by two_processes_with_one_instance_name_write_two_valid_logs, skipped by make test-rust"]
 fn same_name_child() {
     let Some(d) = std::env::var_os("FMU_LOG_SAME_NAME") else {
-        skipped(format_args!("a child process; runs only as two_processes_with_one_instance_name_write_two_valid_logs's child, which sets FMU_LOG_SAME_NAME"));
-        return;
+        panic!("a child process, not a test: two_processes_with_one_instance_name_write_two_valid_logs runs it with FMU_LOG_SAME_NAME set (`make test-rust` skips it)");
     };
     let (used, _) = log_in_dir(Path::new(&d), "sweep", 2000);
     println!("used {}", used.display());

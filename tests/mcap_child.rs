@@ -15,11 +15,10 @@ use std::process::{Command, Stdio};
 /// $MCAP_CHILD_SECONDS of simulated time (forever when unset), printing "t <time>" to stdout
 /// every 10 steps, and "done errors <n> t <time>" at the end.
 #[test]
-#[ignore = "run by the other tests as a child process"]
+#[ignore = "a child process: run by the other tests of this file, skipped by make test-rust"]
 fn child() {
     let Ok(path) = std::env::var("MCAP_CHILD_PATH") else {
-        let _ = writeln!(std::io::stderr(), "skipped: a child process; runs only as the other tests' child, which set MCAP_CHILD_PATH");
-        return;
+        panic!("a child process, not a test: the other tests of this file run it with MCAP_CHILD_PATH set (`make test-rust` skips it)");
     };
     let seconds: f64 = std::env::var("MCAP_CHILD_SECONDS")
         .ok()
@@ -62,21 +61,17 @@ fn child() {
     .unwrap();
 }
 
-/// Whether bash runs here (the children are started through it, for `exec` and `ulimit`); says
-/// what is skipped when it does not, on the process's own stderr (the harness captures
-/// `eprintln!`).
-fn have_bash(test: &str) -> bool {
+/// The children are started through bash (for `exec` and `ulimit`): a test that needs it fails
+/// when bash does not run here, naming what is missing (it checks nothing without it).
+fn require_bash(test: &str) {
     let ok = Command::new("bash")
         .args(["-c", "true"])
         .status()
         .is_ok_and(|s| s.success());
-    if !ok {
-        let _ = writeln!(
-            std::io::stderr(),
-            "skipped: {test} needs bash, which does not run here"
-        );
-    }
-    ok
+    assert!(
+        ok,
+        "{test} needs bash (its child runs under `bash -c`), which does not run here"
+    );
 }
 
 fn child_command(path: &std::path::Path) -> Command {
@@ -93,9 +88,7 @@ fn child_command(path: &std::path::Path) -> Command {
 
 #[test]
 fn a_killed_writer_leaves_a_log_readable_up_to_the_last_flush_and_recoverable() {
-    if !have_bash("a_killed_writer_leaves_a_log_readable_up_to_the_last_flush_and_recoverable") {
-        return;
-    }
+    require_bash("a_killed_writer_leaves_a_log_readable_up_to_the_last_flush_and_recoverable");
     let path = tmp_path("killed.mcap");
     let _ = std::fs::remove_file(&path);
     let mut child = child_command(&path).spawn().unwrap();
@@ -208,9 +201,7 @@ fn a_killed_writer_leaves_a_log_readable_up_to_the_last_flush_and_recoverable() 
 
 #[test]
 fn a_disk_error_mid_run_stops_the_log_and_the_simulation_goes_on() {
-    if !have_bash("a_disk_error_mid_run_stops_the_log_and_the_simulation_goes_on") {
-        return;
-    }
+    require_bash("a_disk_error_mid_run_stops_the_log_and_the_simulation_goes_on");
     // A file size limit of 256 KiB (bash `ulimit -f`, SIGXFSZ ignored so the write fails
     // with EFBIG instead of killing the child) makes the first chunk's write fail.
     let path = tmp_path("fsize.mcap");

@@ -324,8 +324,12 @@ fn reopening_the_same_path_overwrites_the_old_log() {
     );
 }
 
+/// An unwritable path is an error naming it, and the failed open leaves nothing behind: no
+/// file, no directory, and a logger opened next in the same process writes its log as
+/// usual. (That the FMU's simulation goes on without the log, with a warning naming the path,
+/// is fmu_log.rs's `an_unwritable_log_path_warns_and_the_simulation_goes_on`.)
 #[test]
-fn an_unwritable_path_is_an_error_naming_it_and_the_simulation_goes_on() {
+fn an_unwritable_path_is_an_error_naming_it_and_the_next_log_is_written() {
     let params = Params::default();
     let path = std::path::Path::new("/nonexistent-dir/sub/robot.mcap");
     let err = StepLogger::open(&config(path, 1, 30.0), &context(&params, vec![])).unwrap_err();
@@ -334,11 +338,25 @@ fn an_unwritable_path_is_an_error_naming_it_and_the_simulation_goes_on() {
         err.to_string().contains("/nonexistent-dir/sub/robot.mcap"),
         "{err}"
     );
-    // The simulation itself is untouched by the failed log: it runs the scenario on.
+    assert!(!std::path::Path::new("/nonexistent-dir").exists());
+    // a directory where the file should be
     let dir = tmp_path("a-directory");
     std::fs::create_dir_all(&dir).unwrap();
     let err = StepLogger::open(&config(&dir, 1, 30.0), &context(&params, vec![])).unwrap_err();
     assert!(err.to_string().contains("a-directory"), "{err}");
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 0, "left empty");
+    // the next logger, at a writable path, logs every step of a run
+    let good = tmp_path("after-a-failed-open.mcap");
+    let mut logger = StepLogger::open(&config(&good, 1, 30.0), &context(&params, vec![])).unwrap();
+    let outputs = run_paper(&mut logger, 100);
+    logger.finish().unwrap();
+    let bytes = std::fs::read(&good).unwrap();
+    let states = read_messages(&bytes)
+        .iter()
+        .filter(|m| m.topic == "/state")
+        .count();
+    assert_eq!(states, outputs.len());
+    assert_eq!(states, 101);
 }
 
 #[test]

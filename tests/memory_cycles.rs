@@ -1,4 +1,4 @@
-//! 100 instantiate/free cycles of both models leave the process's memory flat. In a test
+//! 1000 instantiate/free cycles of both models leave the process's memory flat. In a test
 //! binary of its own, so that no other test allocates while RSS is measured.
 
 mod common;
@@ -35,19 +35,25 @@ fn instantiate_free_cycles_leave_memory_flat() {
     for k in 0..20 {
         cycle(k);
     }
+    // 1000 cycles, 2000 instances: a leak of L bytes per instance is 2000 L bytes of heap that
+    // the allocator hands out and the library writes, resident, so it grows RSS by about that
+    // much; 64 KiB (16 pages, the allocator's own slack) lets through at most 32 bytes per
+    // instance. (100 cycles measured 0 bytes of growth, 1000 too.)
+    const CYCLES: usize = 1000;
     let before = rss_bytes();
-    for k in 0..100 {
+    for k in 0..CYCLES {
         cycle(k);
     }
     let after = rss_bytes();
     let grown = after as f64 - before as f64;
     eprintln!(
-        "RSS before {} KiB, after 100 cycles {} KiB",
+        "RSS before {} KiB, after {CYCLES} cycles {} KiB",
         before / 1024,
         after / 1024
     );
     assert!(
-        grown < 1024.0 * 1024.0,
-        "RSS grew by {grown} bytes over 100 instantiate/free cycles"
+        grown <= 64.0 * 1024.0,
+        "RSS grew by {grown} bytes over {CYCLES} instantiate/free cycles ({:.0} bytes per instance)",
+        grown / (2 * CYCLES) as f64
     );
 }

@@ -29,14 +29,56 @@ fn relative(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs()
 }
 
+/// |H(omega)|^2 of a degree of freedom of the RAO model, written out here from the formulas of
+/// linear seakeeping (not through the code's `rao`): the dynamic amplification
+/// |D|^2 = 1 / ((1 - r^2)^2 + (2 zeta r)^2), r = omega T / 2 pi (1 when T = 0), the depth
+/// factor e^{-k d} with k = omega^2 / g, and for roll and pitch the wave slope k times
+/// kappa sin(beta) or cos(beta).
+fn rao_squared(r: &ShipResponse, dof: Dof, omega: f64, heading: f64) -> f64 {
+    let k = omega * omega / cablerobot::params::GRAVITY;
+    let depth = (-k * r.draft).exp();
+    let d2 = |period: f64, zeta: f64| {
+        if period == 0.0 {
+            return 1.0;
+        }
+        let x = omega * period / std::f64::consts::TAU;
+        1.0 / ((1.0 - x * x).powi(2) + (2.0 * zeta * x).powi(2))
+    };
+    match dof {
+        Dof::Heave => depth * depth * d2(r.heave_period, r.heave_damping),
+        Dof::Roll => {
+            (r.roll_slope_factor * k * heading.sin() * depth).powi(2)
+                * d2(r.roll_period, r.roll_damping)
+        }
+        Dof::Pitch => (k * heading.cos() * depth).powi(2) * d2(r.pitch_period, r.pitch_damping),
+    }
+}
+
+/// The long-run variance of `dof`, the integral of S(omega) |H(omega)|^2 over the sea's band,
+/// taken here by Simpson's rule (4000 intervals) on the spectrum's density and [`rao_squared`].
+fn spectrum_integral(sea: &SeaState, r: &ShipResponse, dof: Dof) -> f64 {
+    let spectrum = WaveSpectrum::new(sea).unwrap();
+    let (lo, hi) = sea.frequency_range();
+    let n = 4000;
+    let h = (hi - lo) / n as f64;
+    let f = |w: f64| spectrum.density(w) * rao_squared(r, dof, w, sea.heading);
+    let inner: f64 = (1..n)
+        .map(|i| f(lo + i as f64 * h) * if i % 2 == 1 { 4.0 } else { 2.0 })
+        .sum();
+    (f(lo) + inner + f(hi)) * h / 3.0
+}
+
 #[test]
 fn heave_sample_variance_matches_the_spectrum_integral() {
     for (name, sea) in [
         ("sea state 4", SeaState::sea_state_4()),
         ("sea state 5", SeaState::sea_state_5()),
     ] {
-        let ship = ShipMotion::new(&sea, &ShipResponse::supply_vessel()).unwrap();
-        let theory = ship.heave_variance();
+        let rao = ShipResponse::supply_vessel();
+        let ship = ShipMotion::new(&sea, &rao).unwrap();
+        let theory = spectrum_integral(&sea, &rao, Dof::Heave);
+        // the model's own figure is the same integral
+        assert!(relative(ship.heave_variance(), theory) < 1e-6);
         let (mean, sample) = sample_stats(|t| ship.at(t).position.z);
         let err = relative(sample, theory);
         println!(
@@ -63,9 +105,11 @@ fn heave_sample_variance_matches_the_spectrum_integral() {
 
 #[test]
 fn roll_and_pitch_sample_variances_match_their_integrals() {
-    let ship = ShipMotion::new(&SeaState::sea_state_4(), &ShipResponse::supply_vessel()).unwrap();
+    let (sea, rao) = (SeaState::sea_state_4(), ShipResponse::supply_vessel());
+    let ship = ShipMotion::new(&sea, &rao).unwrap();
     for (dof, axis) in [(Dof::Roll, 0), (Dof::Pitch, 1)] {
-        let theory = ship.variance(dof);
+        let theory = spectrum_integral(&sea, &rao, dof);
+        assert!(relative(ship.variance(dof), theory) < 1e-6, "{dof:?}");
         let (_, sample) = sample_stats(|t| ship.at(t).attitude[axis]);
         let err = relative(sample, theory);
         println!(

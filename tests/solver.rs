@@ -62,6 +62,43 @@ fn diff(a: &Trace, b: &Trace) -> Diff {
     d
 }
 
+/// The worst differences measured (`make solver-accuracy`: 20 s of the paper, 300 s of the sea
+/// states; the 60 s windows of the quick tier are their first fifth, with the same or smaller
+/// differences), per scenario and method: position (m), angle (rad), tension (N).
+const MEASURED: [(&str, Method, [f64; 3]); 6] = [
+    ("paper", Method::Bs32, [2.245e-7, 3.295e-17, 4.463e-2]),
+    ("paper", Method::Dp54, [1.047e-6, 4.853e-17, 3.322e-1]),
+    (
+        "fixtures/sea-state-4.toml",
+        Method::Bs32,
+        [1.844e-7, 5.678e-9, 2.309e-1],
+    ),
+    (
+        "fixtures/sea-state-4.toml",
+        Method::Dp54,
+        [3.310e-7, 2.877e-9, 1.828e-2],
+    ),
+    (
+        "fixtures/sea-state-5.toml",
+        Method::Bs32,
+        [5.655e-7, 6.984e-9, 2.720e-1],
+    ),
+    (
+        "fixtures/sea-state-5.toml",
+        Method::Dp54,
+        [3.218e-6, 3.735e-8, 3.024e-1],
+    ),
+];
+
+/// A difference may exceed the measured worst by this factor before the test fails: room for
+/// changes that move the steps a little, none for an integrator that lost an order or its
+/// error control (which moves the differences by 10x and more).
+const FACTOR: f64 = 3.0;
+
+/// The paper's scenario heaves only: its angles are zero but for rounding, so their bound is
+/// this (20x the measured rounding noise) rather than a factor over it.
+const ROUNDING_ANGLE: f64 = 1e-15;
+
 fn check(name: &str, stop: f64) {
     let stop = std::env::var("SOLVER_ACCURACY_STOP")
         .ok()
@@ -82,6 +119,7 @@ fn report(name: &str, stop: f64, method: Method, d: Diff) {
         d.angle,
         d.tension
     );
+    // the targets of docs/performance.md
     assert!(
         d.position < 0.05e-3,
         "{name}: position differs by {} m",
@@ -93,6 +131,28 @@ fn report(name: &str, stop: f64, method: Method, d: Diff) {
         "{name}: tension differs by {} N",
         d.tension
     );
+    // and no more than FACTOR over the measured worst case
+    let [position, angle, tension] = MEASURED
+        .iter()
+        .find(|(n, m, _)| *n == name && *m == method)
+        .map(|m| m.2)
+        .unwrap_or_else(|| panic!("no measured figures for {name} {method:?}"));
+    let angle_bound = if name == "paper" {
+        ROUNDING_ANGLE
+    } else {
+        FACTOR * angle
+    };
+    for (what, got, bound) in [
+        ("position (m)", d.position, FACTOR * position),
+        ("angle (rad)", d.angle, angle_bound),
+        ("tension (N)", d.tension, FACTOR * tension),
+    ] {
+        assert!(
+            got <= bound,
+            "{name} {method:?}: {what} differs by {got:.3e}, above {bound:.3e} ({FACTOR}x the measured {:.3e})",
+            bound / FACTOR
+        );
+    }
 }
 
 #[test]
@@ -113,7 +173,10 @@ fn the_adaptive_methods_match_rk4_at_sea_state_5() {
 }
 
 /// Accepted and rejected steps per simulated second, printed; both pairs take fewer
-/// evaluations of the closed loop than the 1 ms RK4 (4000 per second).
+/// evaluations of the closed loop than the 1 ms RK4 (4000 per second). The evaluations are
+/// the steps (accepted and rejected) times the new stages each costs (3 for BS 3(2) and 6 for
+/// DP 5(4), whose last stage is the next step's first): the simulation reports its steps but
+/// does not count its evaluations.
 #[test]
 fn the_adaptive_methods_take_fewer_evaluations_than_rk4() {
     for name in [

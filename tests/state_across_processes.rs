@@ -39,11 +39,10 @@ fn bytes_of(bits: &[u64]) -> Vec<u8> {
 }
 
 #[test]
-#[ignore = "run by a_state_serialized_in_one_process_continues_in_another as its child"]
+#[ignore = "a child process: run by a_state_serialized_in_one_process_continues_in_another, skipped by make test-rust"]
 fn child_serializes_and_continues() {
     let Some(dir) = std::env::var_os(CHILD_ENV).map(PathBuf::from) else {
-        skipped(format_args!("a child process; runs only as a_state_serialized_in_one_process_continues_in_another's child, which sets {CHILD_ENV}"));
-        return;
+        panic!("a child process, not a test: a_state_serialized_in_one_process_continues_in_another runs it with {CHILD_ENV} set (`make test-rust` skips it)");
     };
     let f = started("child");
     for k in 0..BEFORE {

@@ -132,17 +132,92 @@ fn every_output_is_an_fmu_variable_a_csv_column_and_in_the_xml() {
     }
 }
 
+/// A number of a decoded `/state` field (doubles, and the varints of counts and flags).
+fn number(v: &prost_reflect::Value) -> f64 {
+    use prost_reflect::Value as V;
+    match v {
+        V::F64(x) => *x,
+        V::F32(x) => f64::from(*x),
+        V::I32(x) => f64::from(*x),
+        V::I64(x) => *x as f64,
+        V::U32(x) => f64::from(*x),
+        V::U64(x) => *x as f64,
+        V::Bool(b) => f64::from(u8::from(*b)),
+        V::EnumNumber(x) => f64::from(*x),
+        other => panic!("not a number: {other:?}"),
+    }
+}
+
+/// The `/state` message that `encode` writes for a step of the paper's run, decoded with the
+/// descriptor that the log declares: it decodes, holds no field the descriptor does not
+/// declare, declares no field that is not one of the layout's, and every output row's value
+/// reads back at the row's place (an array `encode` leaves out, all zeros, reads as zeros).
 #[test]
 fn the_state_descriptor_declares_exactly_the_encoded_fields() {
-    use cablerobot::log::state::{state_descriptor_set, StateLayout};
+    use cablerobot::log::state::{place, state_descriptor_set, Place, StateLayout};
+    use prost_reflect::{DynamicMessage, Value as V};
     let pool = prost_reflect::DescriptorPool::decode(state_descriptor_set().as_slice()).unwrap();
     let state = pool
         .get_message_by_name(cablerobot::log::STATE_SCHEMA_NAME)
         .unwrap();
     let declared: Vec<String> = state.fields().map(|f| f.name().to_owned()).collect();
     let layout = StateLayout::default();
-    let encoded = layout.field_names();
-    assert_eq!(declared, encoded);
+    assert_eq!(declared, layout.field_names());
+    // half a second of the paper's run: tensions, motion and the controller's outputs non-zero
+    let motion = cablerobot::rotator::SinusoidalMotion::paper_heave();
+    let targets = cablerobot::Targets::set_point(cablerobot::params::paper_set_point());
+    let mut sim =
+        cablerobot::Simulation::new(Params::default(), 0.0, &motion.at(0.0), &targets).unwrap();
+    for _ in 0..500 {
+        sim.step(1e-3, &motion, &targets).unwrap();
+    }
+    let o = *sim.outputs();
+    let mut bytes = Vec::new();
+    layout.encode(&o, &mut bytes);
+    let msg = DynamicMessage::decode(state.clone(), bytes.as_slice()).expect("decodes");
+    let unknown: Vec<u32> = msg.unknown_fields().map(|f| f.number()).collect();
+    assert!(
+        unknown.is_empty(),
+        "encoded fields the descriptor lacks: {unknown:?}"
+    );
+    let field = |name: &str| {
+        assert!(
+            state.get_field_by_name(name).is_some(),
+            "/state declares no field {name}"
+        );
+        msg.get_field_by_name(name).unwrap().into_owned()
+    };
+    let mut checked = 0;
+    let mut nonzero = 0;
+    for row in output_rows() {
+        let want = row.get(&o).as_f64();
+        let got = match place(&row.name) {
+            Place::Field(f) => number(&field(&f)),
+            Place::Element(f, k) => match field(&f) {
+                V::List(items) if items.is_empty() => 0.0,
+                V::List(items) => number(&items[k]),
+                other => panic!("{}: {f} is not repeated: {other:?}", row.name),
+            },
+            Place::Member(f, m) => match field(&f) {
+                V::Message(inner) => inner
+                    .get_field_by_name(&m)
+                    .map_or_else(|| panic!("{}: {f} has no {m}", row.name), |v| number(&v)),
+                other => panic!("{}: {f} is not a message: {other:?}", row.name),
+            },
+        };
+        assert_eq!(
+            got.to_bits(),
+            want.to_bits(),
+            "{}: read back {got}, wrote {want}",
+            row.name
+        );
+        checked += 1;
+        nonzero += usize::from(want != 0.0);
+    }
+    println!("{checked} output rows read back from /state, {nonzero} of them non-zero");
+    assert_eq!(checked, output_rows().len());
+    // (100 of 205 measured: the winch drives' rows are zero on ideal winches, and flags false)
+    assert!(nonzero >= 90, "{nonzero} of {checked} rows non-zero");
 }
 
 /// Every `/state.field[...]` the shipped Foxglove layout plots is a field of `/state`, so that

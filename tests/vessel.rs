@@ -49,30 +49,76 @@ fn run(
     out
 }
 
+/// The undamped natural periods of heave, roll and pitch (s) from the parameters alone,
+/// computed here: T = 2 pi sqrt((M + A) / C), with the hydrostatic stiffnesses C33 = rho g A_wp,
+/// C44 = rho g V GM_T = m g GM_T and C55 = m g GM_L (rho V = m), M44 = m k_xx^2, M55 = m k_yy^2.
+fn hydrostatic_periods(p: &VesselParams) -> [f64; 3] {
+    let (m, tau) = (p.mass, std::f64::consts::TAU);
+    let heave = (m + p.added_mass[2]) / (p.water_density * G * p.waterplane_area);
+    let roll = (m * p.gyradius[0].powi(2) + p.added_mass[3]) / (m * G * p.gm_transverse);
+    let pitch = (m * p.gyradius[1].powi(2) + p.added_mass[4]) / (m * G * p.gm_longitudinal);
+    [heave, roll, pitch].map(|r| tau * r.sqrt())
+}
+
+/// The mass or inertia plus added mass of each degree of freedom, computed here.
+fn inertias(p: &VesselParams) -> [f64; 6] {
+    let m = p.mass;
+    let [kxx, kyy, kzz] = p.gyradius;
+    let rigid = [m, m, m, m * kxx * kxx, m * kyy * kyy, m * kzz * kzz];
+    std::array::from_fn(|j| rigid[j] + p.added_mass[j])
+}
+
+/// The supply vessel's periods from its hull (T = 2 pi sqrt((m + a) / C), computed here) are
+/// the RAO model's periods, and its damping coefficients B give the RAO's damping ratios
+/// B / (2 sqrt(C (M + A))) with the stiffnesses computed here too.
 #[test]
 fn default_vessel_has_the_rao_periods_and_damping() {
-    let c = VesselParams::supply_vessel().coefficients();
+    let p = VesselParams::supply_vessel();
+    let c = p.coefficients();
     let rao = ShipResponse::supply_vessel();
-    let (t, z) = (c.natural_periods(), c.damping_ratios());
-    println!("natural periods (s) {t:.3?}, damping ratios {z:.3?}");
-    for (j, period, damping) in [
-        (2, rao.heave_period, rao.heave_damping),
-        (3, rao.roll_period, rao.roll_damping),
-        (4, rao.pitch_period, rao.pitch_damping),
-    ] {
+    let t = hydrostatic_periods(&p);
+    let inertia = inertias(&p);
+    let stiffness = [
+        p.water_density * G * p.waterplane_area,
+        p.mass * G * p.gm_transverse,
+        p.mass * G * p.gm_longitudinal,
+    ];
+    println!("natural periods (s) from the hull {t:.3?}");
+    for (k, (period, damping)) in [
+        (rao.heave_period, rao.heave_damping),
+        (rao.roll_period, rao.roll_damping),
+        (rao.pitch_period, rao.pitch_damping),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        let j = k + 2;
         assert!(
-            relative(t[j], period) < 1e-3,
+            relative(t[k], period) < 1e-3,
             "dof {j}: {} vs {period}",
-            t[j]
+            t[k]
+        );
+        // the model's coefficients are the hull's
+        assert!(
+            relative(c.inertia[j], inertia[j]) < 1e-12,
+            "dof {j} inertia"
         );
         assert!(
-            relative(z[j], damping) < 1e-9,
-            "dof {j}: {} vs {damping}",
-            z[j]
+            relative(c.stiffness[j], stiffness[k]) < 1e-12,
+            "dof {j} stiffness"
+        );
+        let zeta = c.damping[j] / (2.0 * (stiffness[k] * inertia[j]).sqrt());
+        assert!(
+            relative(zeta, damping) < 1e-9,
+            "dof {j}: damping ratio {zeta} vs {damping}"
         );
     }
-    for j in [0, 1, 5] {
-        assert!(relative(t[j], 100.0) < 1e-9, "station period {j}: {}", t[j]);
+    for (j, k) in [(0, 0), (1, 1), (5, 2)] {
+        let period = std::f64::consts::TAU * (inertia[j] / c.stiffness[j]).sqrt();
+        assert!(
+            relative(period, p.station_period[k]) < 1e-9,
+            "station period {j}: {period}"
+        );
     }
 }
 
@@ -247,12 +293,16 @@ fn crossings(xs: &[(f64, f64)], level: f64) -> Vec<f64> {
 
 /// Natural periods: a step in the payload. The vessel rings at its damped natural periods
 /// in heave and roll; the undamped periods recovered from them, T_d sqrt(1 - zeta^2), are
-/// within 5 % of 2 pi sqrt((m + a) / C) from the parameters.
+/// within 5 % of 2 pi sqrt((m + a) / C) computed here from the hull, with zeta the parameters'
+/// damping ratios; and the roll's swings decay by exp(-pi zeta / sqrt(1 - zeta^2)) per half
+/// period (within 1 %; 0.01 % measured).
 #[test]
 fn a_payload_step_rings_at_the_natural_heave_and_roll_periods() {
     let p = VesselParams::supply_vessel().with_crane_point(Vector3::new(0.0, 8.0, 0.0));
-    let c = *Vessel::new(p.clone(), 0.0).unwrap().coefficients();
-    let (tn, zeta, td) = (c.natural_periods(), c.damping_ratios(), c.damped_periods());
+    let hull = hydrostatic_periods(&p);
+    let tn = [f64::NAN, f64::NAN, hull[0], hull[1]];
+    let zeta = p.damping_ratio;
+    let td: [f64; 4] = std::array::from_fn(|j| tn[j] / (1.0 - zeta[j] * zeta[j]).sqrt());
     let load = CraneLoad::weight(CONTAINER);
     let mut vessel = Vessel::new(p, 0.0).unwrap();
     let statics = vessel.static_offset(&load).unwrap();
@@ -292,6 +342,19 @@ fn a_payload_step_rings_at_the_natural_heave_and_roll_periods() {
             tn[j]
         );
     }
+    // the roll's largest swing from the static heel between crossings k and k + 1
+    let cross = crossings(&roll, statics[3]);
+    let swing = |k: usize| {
+        roll.iter()
+            .filter(|(t, _)| *t > cross[k] && *t < cross[k + 1])
+            .map(|(_, x)| (x - statics[3]).abs())
+            .fold(0.0, f64::max)
+    };
+    let n = 10;
+    let decay = (swing(n) / swing(0)).powf(1.0 / n as f64);
+    let expected = (-std::f64::consts::PI * zeta[3] / (1.0 - zeta[3] * zeta[3]).sqrt()).exp();
+    println!("roll: swings decay by {decay:.4} per half period, exp(-pi zeta / sqrt(1 - zeta^2)) = {expected:.4}");
+    assert!(relative(decay, expected) < 0.01, "{decay} vs {expected}");
 }
 
 /// Refusals: a vessel that cannot float upright is refused, by name and value.

@@ -88,15 +88,24 @@ def test_a_payload_step_rings_at_the_natural_heave_and_roll_periods(robot_fmu, v
         "sea.hs": 0.0, "vessel.settle": False, "vessel.damping_ratio.roll": zeta, "vessel.damping_ratio.heave": zeta,
         "vessel.crane_point.y": Y, "vessel.crane_point.z": Z})
     md = host.Model(vessel_fmu)
+    # the undamped periods 2 pi sqrt((M + A) / C) from the hull's parameters, computed here:
+    # C33 = rho g A_wp, C44 = rho g V GM_T = m g GM_T, M44 = m k_xx^2
+    p = {n: md.start(f"vessel.{n}") for n in ("mass", "water_density", "waterplane_area", "gm_transverse",
+                                              "gyradius.roll", "added_mass.heave", "added_mass.roll")}
+    assert p["mass"] == MASS
+    m = p["mass"]
+    t_heave = 2 * np.pi * np.sqrt((m + p["added_mass.heave"]) / (p["water_density"] * G * p["waterplane_area"]))
+    t_roll = 2 * np.pi * np.sqrt((m * p["gyradius.roll"] ** 2 + p["added_mass.roll"]) / (m * G * p["gm_transverse"]))
+    # the FMU's own period outputs say the same
     s = Slave(vessel_fmu, "periods")
     try:
         s.fmu.setReal([s.vr["vessel.damping_ratio.heave"], s.vr["vessel.damping_ratio.roll"]], [zeta, zeta])
         s.fmu.enterInitializationMode()
-        t_heave, t_roll = s.get(["vessel.period.heave", "vessel.period.roll"])
+        reported = s.get(["vessel.period.heave", "vessel.period.roll"])
         s.fmu.exitInitializationMode()
     finally:
         s.close()
-    assert md.start("vessel.mass") == MASS
+    assert np.allclose(reported, [t_heave, t_roll], rtol=1e-9), (reported, t_heave, t_roll)
     damped = 1.0 / np.sqrt(1 - zeta**2)
     for name, measured, natural in (("heave", period(d["time"], d["vessel.down"]), t_heave),
                                     ("roll", period(d["time"], d["vessel.roll"]), t_roll)):

@@ -3,7 +3,7 @@
 // metadata and the attachment.
 //
 //   cd tests/node && npm ci --silent && node check.mjs FILE [STATE_MESSAGES]
-// e.g. on the FMU's log left by `cargo test --release --test fmu_log`:
+// e.g. on the FMU's log left by `cargo test --release --test suite fmu_log::`:
 //   node check.mjs ../../target/tmp/fmu-log/robot.mcap 1500
 import { open } from "node:fs/promises";
 import { McapIndexedReader } from "@mcap/core";
@@ -64,6 +64,7 @@ check(reader.chunkIndexes.length > 0, "chunk indexes present");
 const counts = new Map();
 const last = new Map();
 let total = 0;
+let disordered = 0;
 for await (const m of reader.readMessages({ validateCrcs: true })) {
   const topic = reader.channelsById.get(m.channelId).topic;
   counts.set(topic, (counts.get(topic) ?? 0) + 1);
@@ -71,7 +72,8 @@ for await (const m of reader.readMessages({ validateCrcs: true })) {
   // /state, /tf and /scene have one message per instant; /log may hold several.
   const backwards = topic === "/log" ? m.logTime < prev : m.logTime <= prev;
   if ((prev !== undefined && backwards) || m.logTime === 0n) {
-    check(false, `${topic}: log time ${m.logTime} after ${prev}`);
+    disordered += 1;
+    console.error(`${topic}: log time ${m.logTime} after ${prev}`);
   }
   last.set(topic, m.logTime);
   total += 1;
@@ -82,7 +84,7 @@ check(BigInt(total) === stats?.messageCount, `read ${total} messages, statistics
 for (const [topic, id] of topics) {
   check(BigInt(counts.get(topic) ?? 0) === (stats?.channelMessageCounts.get(id) ?? 0n), `${topic}: count matches statistics`);
 }
-check(last.size === counts.size, "log times increase on every topic (never back on /log) and are never 0");
+check(total > 0 && disordered === 0, `log times increase on every topic (never back on /log) and are never 0: ${disordered} of ${total} messages out of order`);
 check((counts.get("/state") ?? 0) > 0 && (counts.get("/scene") ?? 0) > 0 && (counts.get("/tf") ?? 0) > 0, "state, tf and scene messages present");
 if (expectedStates !== undefined) {
   check(counts.get("/state") === Number(expectedStates), `/state: ${counts.get("/state")} messages, expected ${expectedStates}`);
