@@ -10,7 +10,7 @@ SHIP_FMU := target/fmu/ShipMotion.fmu
 # pytest options for the host tests, e.g. `make test-host PYTEST_ARGS="-k osp -x"`
 PYTEST_ARGS ?=
 
-.PHONY: all test test-rust test-node test-valgrind test-host test-platforms fmu venv-build bench bench-fmpy bench-ops bench-instructions solver-accuracy demo venv clean fmt lint
+.PHONY: all test test-rust test-node test-valgrind test-host test-platforms fmu venv-build bench bench-fmpy bench-ops bench-instructions bench-setup-amortized bench-release count-tests solver-accuracy demo venv clean fmt lint
 
 all: fmu
 
@@ -110,13 +110,32 @@ bench-ops: venv
 	$(PY) scripts/bench_ops.py --study --cases 4
 
 ## The error-controlled methods against the fixed 1 ms RK4 over 300 s of sea states 4 and 5
-## (the figures of docs/performance.md; `make test` runs 60 s windows).
+## (the figures of docs/performance.md; `make test` runs 60 s windows). Fails unless its three
+## tests ran: a filter that matches nothing runs 0 tests, which libtest calls a success.
+SOLVER_ACCURACY_TESTS := 3
 solver-accuracy:
-	SOLVER_ACCURACY_STOP=300 $(CARGO) test --locked --release --test suite solver::match_rk4 -- --nocapture --test-threads 1
+	set -o pipefail; SOLVER_ACCURACY_STOP=300 $(CARGO) test --locked --release --test suite \
+		solver::the_adaptive_methods_match_rk4 -- --nocapture --test-threads 1 | tee target/solver-accuracy.log
+	@n=$$(grep -o 'test result: ok\. [0-9]* passed' target/solver-accuracy.log | awk '{ s += $$4 } END { print s + 0 }'); \
+	if [ "$$n" -ne $(SOLVER_ACCURACY_TESTS) ]; then \
+		echo "solver-accuracy: $$n tests ran, expected $(SOLVER_ACCURACY_TESTS)"; exit 1; fi
 
 # instructions per core step (callgrind): repeatable where wall times are not
 bench-instructions:
 	scripts/bench-instructions.sh
+
+## Instructions per simulated ms with the set-up amortized: the full benchmark runs (5 x 20 s)
+## under callgrind (docs/performance.md, "Per step, with the set-up amortized").
+bench-setup-amortized:
+	scripts/bench-setup-amortized.sh
+
+## The "at 0.1.0" instruction counts: the v0.1.0 tree built and measured beside this one.
+bench-release:
+	scripts/bench-release.sh v0.1.0
+
+## The test counts of docs/testing.md, from the harness's lists.
+count-tests:
+	scripts/count-tests.sh
 
 ## The main job: scenarios in real FMI hosts, CSV, MCAP and plots under out/.
 demo: fmu venv
