@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The instruction counts of a release, measured on this machine beside the current code: the
 # "at 0.1.0" figures of docs/performance.md. Extracts the release's tree (git archive, nothing
-# in this checkout changes) into target/release-tree/REV, builds it there, and counts both the
+# in this checkout changes) into $RELEASE_TREES/REV (default /tmp/cablerobot-release-trees:
+# outside this workspace, which cargo would otherwise take it for part of), builds it there,
+# and counts both the
 # 2 s quick pass (set-up included, as scripts/bench-instructions.sh counts) and the full runs
 # with the set-up amortized (scripts/bench-setup-amortized.sh), the release's and this tree's.
 #   scripts/bench-release.sh [REV]     # default v0.1.0
@@ -14,7 +16,7 @@ if ! git rev-parse -q --verify "$rev^{commit}" >/dev/null; then
     echo "(tag v0.1.0 missing here: its commit 4e5b907, CHANGELOG.md)"
     rev=4e5b907
 fi
-tree=target/release-tree/$rev
+tree=${RELEASE_TREES:-${TMPDIR:-/tmp}/cablerobot-release-trees}/$rev
 if [ ! -f "$tree/Cargo.toml" ]; then
     mkdir -p "$tree"
     git archive "$rev" | tar -x -C "$tree"

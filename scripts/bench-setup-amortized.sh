@@ -13,17 +13,18 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 tree=$(cd "${1:-$here}" && pwd)
 command -v valgrind >/dev/null || { echo "valgrind is not installed" >&2; exit 1; }
 cd "$tree"
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
 # the benchmark binary of `bench` built in this tree (cargo's own report of its path)
 bench_exe() {
-    cargo bench --locked --bench "$1" --no-run --message-format=json 2>/dev/null |
-        grep -o '"executable":"[^"]*"' | grep -v null | tail -1 | sed 's/"executable":"\(.*\)"/\1/'
+    cargo bench --locked --bench "$1" --no-run --message-format=json 2>"$out/build.log" |
+        grep -o '"executable":"[^"]*"' | tail -1 | sed 's/"executable":"\(.*\)"/\1/' ||
+        { echo "could not build the $1 benchmark in $tree:" >&2; tail -20 "$out/build.log" >&2; exit 1; }
 }
 core=$(bench_exe core)
 abi=$(bench_exe abi)
 [ -n "$core" ] && [ -n "$abi" ] || { echo "could not build the benchmarks in $tree" >&2; exit 1; }
 cargo build --locked --release --lib >/dev/null 2>&1
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
 if [ -n "${QUICK:-}" ]; then quick=(BENCH_QUICK=1); ms=2000; what="2 s quick pass, set-up included"
 else quick=(); ms=100000; what="5 x 20 s, set-up amortized"; fi
 echo "$(git -C "$tree" rev-parse --short HEAD 2>/dev/null || basename "$tree"): k instructions per simulated ms ($what)"
