@@ -18,9 +18,9 @@ long=$((ignored - children))
 echo "quick tier (cargo test): $((all - ignored)) tests run, $ignored ignored ($long long studies, $children child-process helpers)"
 echo "full tier, Rust (make test-rust): $((all - children)) tests run (the long studies included), $children child-process helpers skipped"
 if [ -x .venv/bin/python ]; then
-    host=$(.venv/bin/python -m pytest --collect-only -q tests/host tests/ops 2>/dev/null | grep -c '::' || true)
-    platforms=$(.venv/bin/python -m pytest --collect-only -q tests/platforms 2>/dev/null | grep -c '::' || true)
-    echo "full tier, host (make test-host): $host tests; platforms (make test-platforms): $platforms"
+    collected() { .venv/bin/python -m pytest --collect-only -q "$@" 2>&1 | tail -n 1; }
+    echo "full tier, host (make test-host): $(collected tests/host tests/ops)"
+    echo "full tier, platforms (make test-platforms, needs make venv-build): $(collected tests/platforms)"
 else
     echo "full tier, host and platforms: no .venv (make venv) to collect them with"
 fi
