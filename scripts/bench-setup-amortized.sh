@@ -12,13 +12,15 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 tree=$(cd "${1:-$here}" && pwd)
 command -v valgrind >/dev/null || { echo "valgrind is not installed" >&2; exit 1; }
+command -v jq >/dev/null || { echo "jq is not installed" >&2; exit 1; }
 cd "$tree"
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 # the benchmark binary of `bench` built in this tree (cargo's own report of its path)
 bench_exe() {
     cargo bench --locked --bench "$1" --no-run --message-format=json 2>"$out/build.log" |
-        grep -o '"executable":"[^"]*"' | tail -1 | sed 's/"executable":"\(.*\)"/\1/' ||
+        jq -r --arg n "$1" 'select(.reason == "compiler-artifact" and .target.name == $n
+            and (.target.kind | index("bench")) and .executable != null) | .executable' ||
         { echo "could not build the $1 benchmark in $tree:" >&2; tail -20 "$out/build.log" >&2; exit 1; }
 }
 core=$(bench_exe core)
