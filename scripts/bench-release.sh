@@ -6,7 +6,8 @@
 # and counts both the
 # 2 s quick pass (set-up included, as scripts/bench-instructions.sh counts) and the full runs
 # with the set-up amortized (scripts/bench-setup-amortized.sh), the release's and this tree's.
-#   scripts/bench-release.sh [REV]     # default v0.1.0
+#   scripts/bench-release.sh [REV]     # default v0.1.0; any commit works (earlier figures)
+#   ONLY_REV=1 scripts/bench-release.sh REV   # REV alone, without this tree beside it
 # The tag v0.1.0 is commit 4e5b907 (CHANGELOG.md); where the tag is missing, that commit.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -25,5 +26,5 @@ fi
 [ -d "$tree/target" ] || { [ -d target/release ] && mkdir -p "$tree/target" && cp -a target/release "$tree/target/"; } || true
 for q in 1 ""; do
     QUICK=$q scripts/bench-setup-amortized.sh "$tree"
-    QUICK=$q scripts/bench-setup-amortized.sh .
+    [ -n "${ONLY_REV:-}" ] || QUICK=$q scripts/bench-setup-amortized.sh .
 done
