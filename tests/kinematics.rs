@@ -115,3 +115,49 @@ fn structure_matrix_updated_in_place_equals_a_fresh_one() {
         }
     }
 }
+
+/// The cables' length rates are the gradients' products with the bodies' velocities,
+/// dL_i/dt = g_i . nu, when the rotator stands still: at the paper's pose after 0.5 s, with
+/// random linear and angular velocities of both bodies (the state's own components: linear
+/// in N, angular in body axes). The drives' implicit stages take their dashpots' Jacobian from
+/// these gradients, where a wrong sign changes no other test's figures.
+#[test]
+fn the_cable_rate_gradients_give_the_length_rates() {
+    use cablerobot::rotator::{RotatorFrame, RotatorTrajectory, SinusoidalMotion};
+    let params = Params::default();
+    let motion = SinusoidalMotion::paper_heave();
+    let targets = cablerobot::Targets::set_point(paper_set_point());
+    let mut sim = cablerobot::Simulation::new(params, 0.0, &motion.at(0.0), &targets).unwrap();
+    for _ in 0..50 {
+        sim.step(0.01, &motion, &targets).unwrap();
+    }
+    let mut still = motion.at(sim.time());
+    still.velocity = Vector3::zeros();
+    still.attitude_rate = Vector3::zeros();
+    still.acceleration = Vector3::zeros();
+    still.attitude_acc = Vector3::zeros();
+    let frame = RotatorFrame::new(&still);
+    let plant = params.plant();
+    let mut rng = ChaCha8Rng::seed_from_u64(7);
+    for _ in 0..20 {
+        let mut state = *sim.state();
+        // (offsets 0 and 13: position, velocity, quaternion, body rates)
+        let mut nu = [0.0; 12];
+        for (k, o) in [3, 10, 16, 23].into_iter().enumerate() {
+            for j in 0..3 {
+                let v = rng.random_range(-2.0..2.0);
+                state.x[o + j] = v;
+                nu[3 * k + j] = v;
+            }
+        }
+        let (_, rates, g) = plant.rate_gradients(&state, &frame);
+        for (i, rate) in rates.iter().enumerate() {
+            let dot: f64 = (0..12).map(|j| g[(j, i)] * nu[j]).sum();
+            assert!(
+                (dot - rate).abs() <= 1e-12 * (1.0 + rate.abs()),
+                "cable {}: g . nu = {dot}, length rate {rate}",
+                i + 1
+            );
+        }
+    }
+}
