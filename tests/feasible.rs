@@ -251,3 +251,38 @@ fn an_unmet_end_effector_wrench_is_a_warning_and_fmi2warning_through_the_c_abi()
         r[1]
     );
 }
+
+/// With the bounds binding at every evaluation, each step reports every evaluation as a bound
+/// one: the fixed RK4 with continuous control evaluates the law at its 4 stages, so a 1 ms
+/// step reports 4 allocations, with the cables held at the lower bound named; the
+/// error-controlled method reports at least one per accepted step and no more than its 3 new
+/// stages per step tried.
+#[test]
+fn the_step_report_counts_the_evaluations_where_the_bounds_bind() {
+    let motion = SinusoidalMotion::paper_heave();
+    let targets = Targets::set_point(paper_set_point());
+    for method in [
+        cablerobot::params::Method::Rk4,
+        cablerobot::params::Method::Bs32,
+    ] {
+        let mut p = binding();
+        p.solver.method = method;
+        let mut sim = Simulation::new(p, 0.0, &motion.at(0.0), &targets).unwrap();
+        for k in 0..300 {
+            let r = sim.step(1e-3, &motion, &targets).unwrap();
+            let tried = r.substeps + r.rejected;
+            if method == cablerobot::params::Method::Rk4 {
+                assert_eq!(r.allocation_count, 4 * r.substeps, "step {k}: {r:?}");
+            } else {
+                assert!(
+                    r.allocation_count >= r.substeps && r.allocation_count <= 3 * tried,
+                    "step {k}: {r:?}"
+                );
+            }
+            assert_ne!(
+                r.at_lower, 0,
+                "step {k}: the cables at the lower bound are named"
+            );
+        }
+    }
+}
