@@ -120,7 +120,8 @@ fn structure_matrix_updated_in_place_equals_a_fresh_one() {
 /// dL_i/dt = g_i . nu, when the rotator stands still: at the paper's pose after 0.5 s, with
 /// random linear and angular velocities of both bodies (the state's own components: linear
 /// in N, angular in body axes). The drives' implicit stages take their dashpots' Jacobian from
-/// these gradients, where a wrong sign changes no other test's figures.
+/// these gradients, where a wrong sign changes no other test's figures. The lengths and rates
+/// themselves are those of the plant's cable loads.
 #[test]
 fn the_cable_rate_gradients_give_the_length_rates() {
     use cablerobot::rotator::{RotatorFrame, RotatorTrajectory, SinusoidalMotion};
@@ -150,7 +151,23 @@ fn the_cable_rate_gradients_give_the_length_rates() {
                 nu[3 * k + j] = v;
             }
         }
-        let (_, rates, g) = plant.rate_gradients(&state, &frame);
+        let (lengths, rates, g) = plant.rate_gradients(&state, &frame);
+        // the same lengths and rates as the plant's cable loads, a path of their own
+        let loads = plant.cable_loads(&state, &frame, &Vector12::zeros());
+        for i in 0..12 {
+            assert!(
+                (lengths[i] - loads.length[i]).abs() <= 1e-12 * lengths[i],
+                "cable {}",
+                i + 1
+            );
+            assert!(
+                (rates[i] - loads.length_rate[i]).abs() <= 1e-12 * (1.0 + rates[i].abs()),
+                "cable {}: rate {} vs {}",
+                i + 1,
+                rates[i],
+                loads.length_rate[i]
+            );
+        }
         for (i, rate) in rates.iter().enumerate() {
             let dot: f64 = (0..12).map(|j| g[(j, i)] * nu[j]).sum();
             assert!(
