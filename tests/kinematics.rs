@@ -178,3 +178,55 @@ fn the_cable_rate_gradients_give_the_length_rates() {
         }
     }
 }
+
+/// The inertial state built from relative coordinates and rates reads them back: from a
+/// rotator that moves, turns and accelerates (random motions), with random relative poses and
+/// rates of both bodies, `PlantState::from_relative` then `relative` is the identity (within
+/// 1e-12). The initial state of every run is built this way.
+#[test]
+fn relative_coordinates_round_trip_through_the_inertial_state() {
+    use cablerobot::plant::{PlantState, RelativeState};
+    use cablerobot::rotator::{RotatorFrame, RotatorMotion};
+    let mut rng = ChaCha8Rng::seed_from_u64(11);
+    let mut v3 = |rng: &mut ChaCha8Rng, a: f64| {
+        Vector3::new(
+            rng.random_range(-a..a),
+            rng.random_range(-a..a),
+            rng.random_range(-a..a),
+        )
+    };
+    for _ in 0..50 {
+        let motion = RotatorMotion {
+            position: v3(&mut rng, 5.0),
+            attitude: v3(&mut rng, 0.3),
+            velocity: v3(&mut rng, 2.0),
+            attitude_rate: v3(&mut rng, 0.5),
+            acceleration: v3(&mut rng, 2.0),
+            attitude_acc: v3(&mut rng, 0.5),
+        };
+        let frame = RotatorFrame::new(&motion);
+        let mut rel = RelativeState {
+            x: paper_set_point(),
+            x_dot: Vector12::zeros(),
+        };
+        for k in 0..2 {
+            let p = v3(&mut rng, 0.5);
+            let a = v3(&mut rng, 0.2);
+            let v = v3(&mut rng, 1.0);
+            let w = v3(&mut rng, 0.5);
+            for j in 0..3 {
+                rel.x[6 * k + j] += p[j];
+                rel.x[6 * k + 3 + j] = a[j];
+                rel.x_dot[6 * k + j] = v[j];
+                rel.x_dot[6 * k + 3 + j] = w[j];
+            }
+        }
+        let back = PlantState::from_relative(&rel, &frame).relative(&frame);
+        let dx = (back.x - rel.x).amax();
+        let dv = (back.x_dot - rel.x_dot).amax();
+        assert!(
+            dx < 1e-12 && dv < 1e-12,
+            "round trip off by {dx:.3e} (x), {dv:.3e} (rates)"
+        );
+    }
+}
