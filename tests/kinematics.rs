@@ -188,7 +188,7 @@ fn relative_coordinates_round_trip_through_the_inertial_state() {
     use cablerobot::plant::{PlantState, RelativeState};
     use cablerobot::rotator::{RotatorFrame, RotatorMotion};
     let mut rng = ChaCha8Rng::seed_from_u64(11);
-    let mut v3 = |rng: &mut ChaCha8Rng, a: f64| {
+    let v3 = |rng: &mut ChaCha8Rng, a: f64| {
         Vector3::new(
             rng.random_range(-a..a),
             rng.random_range(-a..a),
