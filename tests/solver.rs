@@ -318,3 +318,35 @@ fn clipping_kinks_are_resolved_below_the_floor() {
     assert!(rejected > 0, "the kinks cost rejected steps");
     assert_eq!(floor, 0, "every kink resolved within the tolerance");
 }
+
+/// The fixed RK4 steps 1 ms at a time whatever the calls: with the rotator standing still and
+/// the targets 0.2 m off the start (the loop moves), one call of 0.1 s and 100 calls of 1 ms
+/// end bit for bit alike. The command the outputs computed is reused as a step's first stage
+/// only at a call's first step: a reuse at a later step of a call would take a stale command.
+#[test]
+fn rk4_calls_of_any_length_give_the_same_bits_with_a_still_rotator() {
+    let mut sc = Scenario::load("paper").expect("scenario");
+    sc.params.solver.method = Method::Rk4;
+    let still = cablerobot::rotator::RotatorTrajectory::at(&sc.motion, 0.0);
+    let still = cablerobot::rotator::RotatorMotion {
+        velocity: nalgebra::Vector3::zeros(),
+        attitude_rate: nalgebra::Vector3::zeros(),
+        acceleration: nalgebra::Vector3::zeros(),
+        attitude_acc: nalgebra::Vector3::zeros(),
+        ..still
+    };
+    let mut x = sc.targets.sample.x;
+    x[0] += 0.2;
+    x[6] += 0.2;
+    let targets = cablerobot::control::Targets::set_point(x);
+    let new = || cablerobot::Simulation::new(sc.params, 0.0, &still, &targets).unwrap();
+    let mut one = new();
+    let r = one.step(0.1, &still, &targets).unwrap();
+    assert_eq!(r.substeps, 100);
+    let mut many = new();
+    for _ in 0..100 {
+        many.step(1e-3, &still, &targets).unwrap();
+    }
+    assert!(one.state().x != new().state().x, "the loop moved");
+    assert_eq!(one.state().x, many.state().x);
+}
