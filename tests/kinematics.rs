@@ -115,3 +115,118 @@ fn structure_matrix_updated_in_place_equals_a_fresh_one() {
         }
     }
 }
+
+/// The cables' length rates are the gradients' products with the bodies' velocities,
+/// dL_i/dt = g_i . nu, when the rotator stands still: at the paper's pose after 0.5 s, with
+/// random linear and angular velocities of both bodies (the state's own components: linear
+/// in N, angular in body axes). The drives' implicit stages take their dashpots' Jacobian from
+/// these gradients, where a wrong sign changes no other test's figures. The lengths and rates
+/// themselves are those of the plant's cable loads.
+#[test]
+fn the_cable_rate_gradients_give_the_length_rates() {
+    use cablerobot::rotator::{RotatorFrame, RotatorTrajectory, SinusoidalMotion};
+    let params = Params::default();
+    let motion = SinusoidalMotion::paper_heave();
+    let targets = cablerobot::Targets::set_point(paper_set_point());
+    let mut sim = cablerobot::Simulation::new(params, 0.0, &motion.at(0.0), &targets).unwrap();
+    for _ in 0..50 {
+        sim.step(0.01, &motion, &targets).unwrap();
+    }
+    let mut still = motion.at(sim.time());
+    still.velocity = Vector3::zeros();
+    still.attitude_rate = Vector3::zeros();
+    still.acceleration = Vector3::zeros();
+    still.attitude_acc = Vector3::zeros();
+    let frame = RotatorFrame::new(&still);
+    let plant = params.plant();
+    let mut rng = ChaCha8Rng::seed_from_u64(7);
+    for _ in 0..20 {
+        let mut state = *sim.state();
+        // (offsets 0 and 13: position, velocity, quaternion, body rates)
+        let mut nu = [0.0; 12];
+        for (k, o) in [3, 10, 16, 23].into_iter().enumerate() {
+            for j in 0..3 {
+                let v = rng.random_range(-2.0..2.0);
+                state.x[o + j] = v;
+                nu[3 * k + j] = v;
+            }
+        }
+        let (lengths, rates, g) = plant.rate_gradients(&state, &frame);
+        // the same lengths and rates as the plant's cable loads, a path of their own
+        let loads = plant.cable_loads(&state, &frame, &Vector12::zeros());
+        for i in 0..12 {
+            assert!(
+                (lengths[i] - loads.length[i]).abs() <= 1e-12 * lengths[i],
+                "cable {}",
+                i + 1
+            );
+            assert!(
+                (rates[i] - loads.length_rate[i]).abs() <= 1e-12 * (1.0 + rates[i].abs()),
+                "cable {}: rate {} vs {}",
+                i + 1,
+                rates[i],
+                loads.length_rate[i]
+            );
+        }
+        for (i, rate) in rates.iter().enumerate() {
+            let dot: f64 = (0..12).map(|j| g[(j, i)] * nu[j]).sum();
+            assert!(
+                (dot - rate).abs() <= 1e-12 * (1.0 + rate.abs()),
+                "cable {}: g . nu = {dot}, length rate {rate}",
+                i + 1
+            );
+        }
+    }
+}
+
+/// The inertial state built from relative coordinates and rates reads them back: from a
+/// rotator that moves, turns and accelerates (random motions), with random relative poses and
+/// rates of both bodies, `PlantState::from_relative` then `relative` is the identity (within
+/// 1e-12). The initial state of every run is built this way.
+#[test]
+fn relative_coordinates_round_trip_through_the_inertial_state() {
+    use cablerobot::plant::{PlantState, RelativeState};
+    use cablerobot::rotator::{RotatorFrame, RotatorMotion};
+    let mut rng = ChaCha8Rng::seed_from_u64(11);
+    let v3 = |rng: &mut ChaCha8Rng, a: f64| {
+        Vector3::new(
+            rng.random_range(-a..a),
+            rng.random_range(-a..a),
+            rng.random_range(-a..a),
+        )
+    };
+    for _ in 0..50 {
+        let motion = RotatorMotion {
+            position: v3(&mut rng, 5.0),
+            attitude: v3(&mut rng, 0.3),
+            velocity: v3(&mut rng, 2.0),
+            attitude_rate: v3(&mut rng, 0.5),
+            acceleration: v3(&mut rng, 2.0),
+            attitude_acc: v3(&mut rng, 0.5),
+        };
+        let frame = RotatorFrame::new(&motion);
+        let mut rel = RelativeState {
+            x: paper_set_point(),
+            x_dot: Vector12::zeros(),
+        };
+        for k in 0..2 {
+            let p = v3(&mut rng, 0.5);
+            let a = v3(&mut rng, 0.2);
+            let v = v3(&mut rng, 1.0);
+            let w = v3(&mut rng, 0.5);
+            for j in 0..3 {
+                rel.x[6 * k + j] += p[j];
+                rel.x[6 * k + 3 + j] = a[j];
+                rel.x_dot[6 * k + j] = v[j];
+                rel.x_dot[6 * k + 3 + j] = w[j];
+            }
+        }
+        let back = PlantState::from_relative(&rel, &frame).relative(&frame);
+        let dx = (back.x - rel.x).amax();
+        let dv = (back.x_dot - rel.x_dot).amax();
+        assert!(
+            dx < 1e-12 && dv < 1e-12,
+            "round trip off by {dx:.3e} (x), {dv:.3e} (rates)"
+        );
+    }
+}
