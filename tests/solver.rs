@@ -173,10 +173,22 @@ fn the_adaptive_methods_match_rk4_at_sea_state_5() {
 }
 
 /// Accepted and rejected steps per simulated second, printed; both pairs take fewer
-/// evaluations of the closed loop than the 1 ms RK4 (4000 per second). The evaluations are
-/// the steps (accepted and rejected) times the new stages each costs (3 for BS 3(2) and 6 for
-/// DP 5(4), whose last stage is the next step's first): the simulation reports its steps but
-/// does not count its evaluations.
+/// evaluations of the closed loop than the 1 ms RK4 (4000 per second), counted by the
+/// simulation (`StepReport::evaluations`, rejected steps' included); RK4's own count is 4 a
+/// step, and a pair's at least its new stages (3 for BS 3(2), 6 for DP 5(4), whose last stage
+/// is the next step's first) times its steps, accepted and rejected.
+#[test]
+fn rk4_counts_four_evaluations_a_step() {
+    let mut sc = Scenario::load("paper").expect("scenario");
+    sc.params.solver.method = Method::Rk4;
+    let mut sim = start(&sc);
+    for _ in 0..100 {
+        let r = sim.step(0.01, &sc.motion, &sc.targets).unwrap();
+        assert_eq!(r.substeps, 10);
+        assert_eq!(r.evaluations, 4 * r.substeps);
+    }
+}
+
 #[test]
 fn the_adaptive_methods_take_fewer_evaluations_than_rk4() {
     for name in [
@@ -190,17 +202,22 @@ fn the_adaptive_methods_take_fewer_evaluations_than_rk4() {
             sc.output_interval = 0.01;
             sc.params.solver.method = method;
             let mut sim = start(&sc);
-            let (mut steps, mut rejected) = (0u64, 0u64);
+            let (mut steps, mut rejected, mut counted) = (0u64, 0u64, 0u64);
             for _ in 0..2000 {
                 let r = sim.step(0.01, &sc.motion, &sc.targets).unwrap();
                 steps += u64::from(r.substeps);
                 rejected += u64::from(r.rejected);
+                counted += u64::from(r.evaluations);
                 assert_eq!(r.floor_steps, 0);
             }
             let stages = if method == Method::Bs32 { 3 } else { 6 };
-            let evals = (steps + rejected) * stages / 20;
+            assert!(
+                counted >= (steps + rejected) * stages,
+                "{name} {method:?}: {counted} evaluations counted in {steps} + {rejected} steps"
+            );
+            let evals = counted / 20;
             println!(
-                "{name} {method:?}: {} steps/s, {} rejected/s, about {evals} evaluations/s",
+                "{name} {method:?}: {} steps/s, {} rejected/s, {evals} evaluations/s counted",
                 steps / 20,
                 rejected / 20
             );

@@ -88,6 +88,7 @@ impl Simulation {
             // the outputs were computed at this state, time and inputs
             let c = self.clip(&Vector12::from(self.outputs.tension_cmd));
             let (d, rate) = y0.actuators.derivative(self, &y0.plant, &frames[cur].0, &c);
+            report.evaluations += 1;
             first = Some(LoopRate {
                 plant: d,
                 memory: self.last_rate,
@@ -154,6 +155,7 @@ impl Simulation {
                     Some((c, a)) => {
                         trial.record(&c);
                         trial.record_allocation(&a);
+                        trial.evaluations += 1;
                         if let Some(out) = keep {
                             *out = None;
                         }
@@ -182,6 +184,7 @@ impl Simulation {
                         let c = self.clip(&cmd.tension);
                         trial.record(&c);
                         trial.record_allocation(&cmd.allocation);
+                        trial.evaluations += 1;
                         let (d, act_rate) = y.actuators.derivative(self, &y.plant, &frame.0, &c);
                         let pattern = c.pattern(&cmd.allocation);
                         if let Some(out) = keep {
@@ -345,6 +348,8 @@ impl Simulation {
                     }));
                 }
                 report.rejected += 1;
+                // a rejected step's evaluations count, though its report is dropped
+                report.evaluations += trial.evaluations;
                 rejected_last = true;
                 dt = (try_dt * step_factor(tab, norm, false)).max(floor);
             }

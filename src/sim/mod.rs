@@ -147,6 +147,10 @@ pub struct StepReport {
     pub at_lower: u16,
     /// Cables held at the upper bound at any evaluation in the step.
     pub at_upper: u16,
+    /// Evaluations of the closed loop's derivative (the plant's rates with the command in force),
+    /// rejected steps' included: RK4 makes 4 a step; the error-controlled pairs one per stage
+    /// they evaluate, their first stage reused from the step before when they can.
+    pub evaluations: u32,
 }
 
 impl StepReport {
@@ -184,6 +188,7 @@ impl StepReport {
         }
         self.slack_count += other.slack_count;
         self.saturated_count += other.saturated_count;
+        self.evaluations += other.evaluations;
         self.allocation_count += other.allocation_count;
         self.at_lower |= other.at_lower;
         self.at_upper |= other.at_upper;

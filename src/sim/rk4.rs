@@ -90,6 +90,7 @@ impl Simulation {
                 };
                 report.record(c);
                 report.record_allocation(a);
+                report.evaluations += 1;
                 let (dx, dd) = s.actuators.derivative(self, &s.plant, &frame.0, c);
                 Ok(LoopRate {
                     plant: dx,
