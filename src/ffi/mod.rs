@@ -518,6 +518,21 @@ pub unsafe extern "C" fn fmi2SetString(
     })
 }
 
+/// Puts `s` behind the host's fmi2FMUstate slot `*state`: into the state already there (a
+/// non-NULL one of ours, which the host passes to be reused), or into a new box.
+///
+/// # Safety
+/// `state` is a valid, aligned out-pointer; `*state` is NULL or one of this library's states.
+unsafe fn store(state: *mut FmuState, s: SavedState) {
+    // SAFETY: the caller's contract.
+    unsafe {
+        match saved(*state) {
+            Some(old) => *old = s,
+            None => *state = Box::into_raw(Box::new(s)) as FmuState,
+        }
+    }
+}
+
 /// The SavedState behind an fmi2FMUstate, checked for NULL and alignment.
 unsafe fn saved<'a>(s: FmuState) -> Option<&'a mut SavedState> {
     if s.is_null() || !(s as *const SavedState).is_aligned() {
@@ -545,13 +560,9 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Component, state: *mut FmuState) -> 
             Ok(s) => s,
             Err(st) => return st,
         };
-        // SAFETY: `state` is a valid out-pointer; a non-NULL *state is one of ours.
-        unsafe {
-            match saved(*state) {
-                Some(old) => *old = s,
-                None => *state = Box::into_raw(Box::new(s)) as FmuState,
-            }
-        }
+        // SAFETY: `state` is a valid out-pointer (checked above); a non-NULL *state is one
+        // of ours.
+        unsafe { store(state, s) };
         Status::Ok
     })
 }
@@ -618,7 +629,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
 ) -> c_int {
     const F: &str = "fmi2SerializedFMUstateSize";
     with_instance(c, F, |inst| {
-        if let Err(s) = inst.check_state_call(Call::SerializedFmuStateSize) {
+        if let Err(s) = inst.check_phase(Call::SerializedFmuStateSize) {
             return s;
         }
         // SAFETY: see `saved`.
@@ -650,7 +661,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
 ) -> c_int {
     const F: &str = "fmi2SerializeFMUstate";
     with_instance(c, F, |inst| {
-        if let Err(s) = inst.check_state_call(Call::SerializeFmuState) {
+        if let Err(s) = inst.check_phase(Call::SerializeFmuState) {
             return s;
         }
         // SAFETY: see `saved`.
@@ -700,13 +711,9 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
             Ok(s) => s,
             Err(st) => return st,
         };
-        // SAFETY: valid out-pointer; a non-NULL *state is one of ours.
-        unsafe {
-            match saved(*state) {
-                Some(old) => *old = s,
-                None => *state = Box::into_raw(Box::new(s)) as FmuState,
-            }
-        }
+        // SAFETY: `state` is a valid out-pointer (checked above); a non-NULL *state is one
+        // of ours.
+        unsafe { store(state, s) };
         Status::Ok
     })
 }

@@ -14,6 +14,32 @@ pub use section::{Section, Source};
 /// the supply vessel of [`ShipResponse::supply_vessel`]).
 const RESPONSE: &str = "response";
 
+/// The receiver of a scenario's `[receiver]` section (its `response` subtable read apart).
+fn receiver_of(receiver: &Section, src: Source<'_>) -> Result<Receiver, ScenarioError> {
+    section::read(
+        receiver,
+        "receiver",
+        &Receiver::rows::<Receiver>(),
+        Receiver::default(),
+        &Receiver::SCENARIO_REQUIRED,
+        &[RESPONSE],
+        src,
+    )
+}
+
+/// The landing task of a scenario's `[landing]` section.
+fn landing_of(landing: &Section, src: Source<'_>) -> Result<Landing, ScenarioError> {
+    section::read(
+        landing,
+        "landing",
+        &Landing::rows::<Landing>(),
+        Landing::default(),
+        &Landing::SCENARIO_REQUIRED,
+        &[],
+        src,
+    )
+}
+
 /// Builds the transfer from the crane ship's motion (the rotator at its crane top), the sea it
 /// sails in and the sections `[receiver]` and `[landing]`. `path` and `text` name the line of
 /// a refused value.
@@ -24,24 +50,8 @@ pub fn transfer(
     landing: &Section,
     src: Source<'_>,
 ) -> Result<Transfer, ScenarioError> {
-    let at = section::read(
-        receiver,
-        "receiver",
-        &Receiver::rows::<Receiver>(),
-        Receiver::default(),
-        &Receiver::SCENARIO_REQUIRED,
-        &[RESPONSE],
-        src,
-    )?;
-    let task = section::read(
-        landing,
-        "landing",
-        &Landing::rows::<Landing>(),
-        Landing::default(),
-        &Landing::SCENARIO_REQUIRED,
-        &[],
-        src,
-    )?;
+    let at = receiver_of(receiver, src)?;
+    let task = landing_of(landing, src)?;
     let response = match receiver.get(RESPONSE) {
         None => ShipResponse::supply_vessel(),
         Some(r) => {

@@ -170,17 +170,7 @@ impl Simulation {
                     }
                     None => {
                         let relative = y.plant.relative_with_configuration(&frame.0);
-                        let band = y.actuators.band(self);
-                        let (cmd, rate) = self
-                            .command(
-                                &relative.0,
-                                &relative.1,
-                                &y.memory,
-                                frame,
-                                band.as_ref(),
-                                ctl,
-                            )
-                            .map_err(|source| StepError::Geometry { time: ts, source })?;
+                        let (cmd, rate) = self.evaluate(y, &relative, frame, ts, ctl)?;
                         let c = self.clip(&cmd.tension);
                         trial.record(&c);
                         trial.record_allocation(&cmd.allocation);

@@ -525,9 +525,32 @@ impl Simulation {
         } else {
             y.plant.relative_with_configuration(&start.0)
         };
+        self.evaluate(y, &(rel, config), start, t, ctl)
+    }
+
+    /// The command of a fresh evaluation of the law in the loop's state `y`, at its relative
+    /// coordinates `relative` (with their rotations) and the step's `frame`, within the band
+    /// its drives reach, and the memory's rate there; a geometry that breaks down is the step's
+    /// error at time `t`.
+    #[inline]
+    fn evaluate<A: Actuators>(
+        &self,
+        y: &LoopState<A>,
+        relative: &(RelativeState, Configuration),
+        frame: &(RotatorFrame, TargetSample),
+        t: f64,
+        ctl: &mut ControllerState,
+    ) -> Result<(Command, LawMemory), StepError> {
         let band = y.actuators.band(self);
-        self.command(&rel, &config, &y.memory, start, band.as_ref(), ctl)
-            .map_err(|source| StepError::Geometry { time: t, source })
+        self.command(
+            &relative.0,
+            &relative.1,
+            &y.memory,
+            frame,
+            band.as_ref(),
+            ctl,
+        )
+        .map_err(|source| StepError::Geometry { time: t, source })
     }
 
     /// The tension command in force at a stage and the law memory's rate there: the already
@@ -545,10 +568,8 @@ impl Simulation {
         let (cmd, rate) = match known {
             Some((c, r)) => (*c, *r),
             None => {
-                let (rel, config) = y.plant.relative_with_configuration(&frame.0);
-                let band = y.actuators.band(self);
-                self.command(&rel, &config, &y.memory, frame, band.as_ref(), ctl)
-                    .map_err(|source| StepError::Geometry { time: t, source })?
+                let relative = y.plant.relative_with_configuration(&frame.0);
+                self.evaluate(y, &relative, frame, t, ctl)?
             }
         };
         Ok((self.clip(&cmd.tension), cmd.allocation, rate))
@@ -611,18 +632,7 @@ impl Simulation {
         let relative = y.plant.relative_with_configuration(&frame.0);
         let (cmd, rate) = match sampled {
             Some(c) => (c, y.memory.zero()),
-            None => {
-                let band = y.actuators.band(self);
-                self.command(
-                    &relative.0,
-                    &relative.1,
-                    &y.memory,
-                    frame,
-                    band.as_ref(),
-                    ctl,
-                )
-                .map_err(|source| StepError::Geometry { time: t, source })?
-            }
+            None => self.evaluate(y, &relative, frame, t, ctl)?,
         };
         check_finite(&relative.0, &cmd, t)?;
         Ok((cmd, rate, relative))

@@ -206,8 +206,8 @@ impl Call {
 impl Instance {
     /// Refuses `call` in a phase its mask ([`Call::phases`]) does not hold: "illegal call
     /// sequence" with the phase and the allowed ones (fmi2Error), or fmi2Fatal after a fatal
-    /// error.
-    pub(super) fn check_phase(&mut self, call: Call) -> Result<(), Status> {
+    /// error. The C ABI calls it itself for the state functions that only read a SavedState.
+    pub fn check_phase(&mut self, call: Call) -> Result<(), Status> {
         let func = call.name();
         if self.phase == Fatal {
             self.emit(
@@ -303,9 +303,7 @@ mod tests {
             Call::SetString => i.set_string(&string, &[Some("calls.mcap")]),
             Call::GetFmuState => status(i.get_state().map(|_| ())),
             Call::SetFmuState => i.set_state(&saved.0),
-            Call::SerializedFmuStateSize | Call::SerializeFmuState => {
-                status(i.check_state_call(call))
-            }
+            Call::SerializedFmuStateSize | Call::SerializeFmuState => status(i.check_phase(call)),
             Call::DeSerializeFmuState => status(i.deserialize_state(&saved.0.bytes).map(|_| ())),
             Call::GetDirectionalDerivative => i.get_directional_derivative(),
             Call::SetRealInputDerivatives => i.set_input_derivatives(&real, &[1], &[0.0]),
@@ -330,17 +328,9 @@ mod tests {
             let mut i = instance_in(InitializationMode, &log);
             SavedStateFixture(i.get_state().expect("a state"))
         };
-        let phases = [
-            Instantiated,
-            InitializationMode,
-            StepComplete,
-            StepFailed,
-            Terminated,
-            Error,
-        ];
         let mut checked = 0;
         for call in Call::ALL {
-            for phase in phases {
+            for &phase in LIVE {
                 let log = Log::default();
                 let mut i = instance_in(phase, &log);
                 let status = invoke(&mut i, call, &saved);

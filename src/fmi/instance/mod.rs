@@ -667,11 +667,6 @@ impl Instance {
         Status::Discard
     }
 
-    /// Phase check for the state functions that only read a SavedState.
-    pub fn check_state_call(&mut self, call: Call) -> Result<(), Status> {
-        self.check_phase(call)
-    }
-
     /// Logs a refused call for a reason found by `ffi` (e.g. a NULL pointer).
     pub fn refuse_call(&mut self, func: &str, msg: &str) -> Status {
         if self.phase == Fatal {

@@ -159,26 +159,8 @@ mod tests {
             path: Path::new("t.toml"),
             text,
         };
-        let r = read(
-            &f.receiver,
-            "receiver",
-            &Receiver::rows::<Receiver>(),
-            Receiver::default(),
-            &Receiver::SCENARIO_REQUIRED,
-            &["response"],
-            src,
-        )
-        .map_err(|e| e.to_string())?;
-        let l = read(
-            &f.landing,
-            "landing",
-            &Landing::rows::<Landing>(),
-            Landing::default(),
-            &Landing::SCENARIO_REQUIRED,
-            &[],
-            src,
-        )
-        .map_err(|e| e.to_string())?;
+        let r = super::super::receiver_of(&f.receiver, src).map_err(|e| e.to_string())?;
+        let l = super::super::landing_of(&f.landing, src).map_err(|e| e.to_string())?;
         Ok((r, l))
     }
 
