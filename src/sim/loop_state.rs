@@ -219,49 +219,43 @@ impl LoopState {
     /// The state [`Self::write_words`] wrote of a loop running `law`, and the words after it;
     /// `Err` names what is impossible.
     pub fn read_words(words: &[f64], law: LawId) -> Result<(Self, &[f64]), String> {
-        let take = |w: &mut &[f64], n: usize, what: &str| -> Result<Vec<f64>, String> {
-            if w.len() < n {
+        /// The next `N` words of `w`, which moves past them.
+        fn take<const N: usize>(w: &mut &[f64], what: &str) -> Result<[f64; N], String> {
+            let Some((head, tail)) = w.split_first_chunk::<N>() else {
                 return Err(format!(
-                    "the loop state ends in its {what}: {n} words wanted, {} left",
+                    "the loop state ends in its {what}: {N} words wanted, {} left",
                     w.len()
                 ));
-            }
-            let (head, tail) = w.split_at(n);
+            };
             *w = tail;
-            Ok(head.to_vec())
-        };
+            Ok(*head)
+        }
         let mut w = words;
-        let plant = take(&mut w, STATE_LEN, "platform state")?;
-        let count = take(&mut w, 1, "law memory's word count")?[0];
-        if count != law.memory_words() as f64 {
+        let plant: [f64; STATE_LEN] = take(&mut w, "platform state")?;
+        let [count] = take(&mut w, "law memory's word count")?;
+        let n = law.memory_words();
+        if count != n as f64 {
             return Err(format!(
-                "control law memory of {count} words; control law {} ({}) keeps {}",
+                "control law memory of {count} words; control law {} ({}) keeps {n}",
                 law.code(),
                 law.name(),
-                law.memory_words()
             ));
         }
-        let memory = LawMemory::decode(law, &take(&mut w, law.memory_words(), "law memory")?)?;
-        let drives = take(&mut w, DRIVE_WORDS, "winch drives")?;
-        let controller = take(&mut w, CONTROLLER_STATE_WORDS, "controller state")?;
-        let controller = ControllerState::decode(
-            controller
-                .as_slice()
-                .try_into()
-                .map_err(|_| "controller state".to_string())?,
-        )?;
+        if w.len() < n {
+            return Err(format!(
+                "the loop state ends in its law memory: {n} words wanted, {} left",
+                w.len()
+            ));
+        }
+        let (memory, rest) = w.split_at(n);
+        w = rest;
         let state = Self {
             plant: PlantState {
                 x: StateVector::from_column_slice(&plant),
             },
-            memory,
-            actuators: Drives::from_words(
-                drives
-                    .as_slice()
-                    .try_into()
-                    .map_err(|_| "winch drives".to_string())?,
-            ),
-            controller,
+            memory: LawMemory::decode(law, memory)?,
+            actuators: Drives::from_words(&take(&mut w, "winch drives")?),
+            controller: ControllerState::decode(&take(&mut w, "controller state")?)?,
         };
         Ok((state, w))
     }
