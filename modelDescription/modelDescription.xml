@@ -1645,7 +1645,7 @@
     <ScalarVariable name="contact.rehits" valueReference="524" description="Re-hits: clear (no corner touching for 0.2 s) to touching again after the load was first seated" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="contact.slip" valueReference="525" description="Travel of the box&apos;s bottom centre over the deck, relative to it, while seated (the path length in the deck&apos;s plane)" causality="output" variability="continuous">
+    <ScalarVariable name="contact.slip" valueReference="525" description="Mean travel of the bottom corners&apos; stick points over the deck while seated: how far the box slid, not the friction springs&apos; stretch" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="control.governor" valueReference="526" description="Reference governor: 0 = off (default; the law tracks the targets as given), 1 = on: the set point the law tracks is shaped so that the wrench following it needs stays within the cables&apos; reach and the drives&apos; band over control.governor_horizon, giving up the end-effector&apos;s yaw first, then its lateral position, and never its height above a connected deck (docs/control.md, the governor)" causality="parameter" variability="fixed" initial="exact">
@@ -1696,7 +1696,7 @@
     <ScalarVariable name="contact.friction" valueReference="541" description="Coulomb friction coefficient mu between the box&apos;s corners and the deck (0 = frictionless, the default; steel on dry wood is commonly given as 0.2 to 0.6)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.stick_speed" valueReference="542" description="Regularisation speed v_s of the friction, F_t = -mu F_n v_t / max(|v_t|, v_s): a corner sticks while it slips slower than v_s (friction below mu F_n), and a box held at a fraction f of mu F_n creeps at f v_s (default 0.01 m/s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact.stick_speed" valueReference="542" description="Regularisation speed v_s of a corner&apos;s friction in its first step on the deck, before it has a stick point (F_t = -mu F_n v_t / max(|v_t|, v_s)), and the slip speed below which a test counts a corner as sticking; after that step the corner is tied to its stick point (docs/model.md, &quot;Contact with the deck&quot;; default 0.01 m/s)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.01" unit="m/s" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="cable.breaking_force" valueReference="543" description="Minimum breaking force of the wire, against which the snatch after a slack episode is judged. No default: 0 = not given" causality="parameter" variability="fixed" initial="exact">

@@ -12,7 +12,7 @@ use cablerobot::deck::DeckMotion;
 use cablerobot::euler::rotation_zyx;
 use cablerobot::params::{paper_set_point, ContactConfig, ContactModel, Method, Params};
 use cablerobot::plant::contact::{
-    hunt_crossley_rebound_speed, ContactMonitor, ContactState, DeckPlane, CORNERS,
+    hunt_crossley_rebound_speed, ContactMonitor, ContactState, DeckPlane, StickPoints, CORNERS,
 };
 use cablerobot::plant::kinematics::Vector12;
 use cablerobot::plant::{Plant, PlantState, StateVector};
@@ -56,23 +56,30 @@ impl FreeBox {
         }
     }
 
-    fn rates(&self, s: &PlantState) -> StateVector {
+    fn rates(&self, s: &PlantState, stick: &StickPoints) -> StateVector {
         let mut dx = self.plant.derivative(s, &self.frame, &Vector12::zeros());
         let c = s.effector_motion();
-        let e = self.contact.evaluate(&c, &self.deck);
+        let e = self.contact.evaluate(&c, &self.deck, stick);
         self.plant
             .add_effector_wrench(&c, &mut dx, &e.force, &e.moment);
         dx
     }
 
-    fn step(&self, s: &mut PlantState, dt: f64) {
+    /// An RK4 step of `dt`, the friction tied to the monitor `m`'s stick points, which then
+    /// moves over it (as the closed loop moves its own at the end of each accepted step).
+    fn step(&self, s: &mut PlantState, m: &mut ContactMonitor, dt: f64) {
         let at = |x: StateVector| PlantState { x };
-        let k1 = self.rates(s);
-        let k2 = self.rates(&at(s.x + k1 * (0.5 * dt)));
-        let k3 = self.rates(&at(s.x + k2 * (0.5 * dt)));
-        let k4 = self.rates(&at(s.x + k3 * dt));
+        let stick = m.stick;
+        let k1 = self.rates(s, &stick);
+        let k2 = self.rates(&at(s.x + k1 * (0.5 * dt)), &stick);
+        let k3 = self.rates(&at(s.x + k2 * (0.5 * dt)), &stick);
+        let k4 = self.rates(&at(s.x + k3 * dt), &stick);
         s.x += (k1 + (k2 + k3) * 2.0 + k4) * (dt / 6.0);
         s.normalize();
+        let e = self
+            .contact
+            .evaluate(&s.effector_motion(), &self.deck, &stick);
+        m.update(&e, &self.contact, dt);
     }
 
     /// The state with C at `position` turned by the Euler angles `attitude` (in N), at rest;
@@ -83,16 +90,6 @@ impl FreeBox {
         x.fixed_rows_mut::<3>(6).copy_from(&position);
         x.fixed_rows_mut::<3>(9).copy_from(&attitude);
         PlantState::at_rest_relative(&x, &RotatorFrame::new(&RotatorMotion::at_rest()))
-    }
-
-    /// The monitor moved over a step that ended in `s`.
-    fn monitor(&self, m: &mut ContactMonitor, s: &PlantState, dt: f64) {
-        let c = s.effector_motion();
-        let e = self.contact.evaluate(&c, &self.deck);
-        let p = self
-            .deck
-            .coordinates(&(c.position + c.rotation * self.contact.bottom_centre()));
-        m.update(&e, [p.x, p.y], dt);
     }
 }
 
@@ -118,8 +115,7 @@ fn a_dropped_box_hits_at_the_free_fall_speed_and_bounces_back_with_the_laws_rest
     let mut apex = f64::NAN;
     let mut left = false;
     for _ in 0..200_000 {
-        b.step(&mut s, dt);
-        b.monitor(&mut m, &s, dt);
+        b.step(&mut s, &mut m, dt);
         let vz = s.effector_motion().velocity.z;
         if m.impacted && height(&s) > 0.0 && vz < 0.0 {
             left = true;
@@ -153,9 +149,11 @@ fn a_dropped_box_hits_at_the_free_fall_speed_and_bounces_back_with_the_laws_rest
     assert!(s.effector_motion().omega.norm() < 1e-9);
 }
 
-/// Resting on a deck tilted by theta (a roll of the deck frame), the box sticks by the stated
-/// definition (every touching corner slips slower than contact.stick_speed) at
-/// tan(theta) = 0.8 mu, and slides at 1.2 mu, accelerating down the slope at
+/// Resting on a deck tilted by theta (a roll of the deck frame), the box sticks at
+/// tan(theta) = 0.8 mu by both stated definitions (no stick point moves after the first 0.5 s,
+/// and every touching corner slips slower than contact.stick_speed) and stands still: no creep,
+/// its speed at 2 s below 1e-3 of the stick speed (a regularised law without stick points creeps
+/// at 0.8 of it). At 1.2 mu it slides, accelerating down the slope at
 /// g (sin(theta) - mu cos(theta)) within 3 %.
 #[test]
 fn a_box_on_a_tilted_deck_sticks_below_the_friction_angle_and_slides_above_it() {
@@ -168,6 +166,8 @@ fn a_box_on_a_tilted_deck_sticks_below_the_friction_angle_and_slides_above_it() 
         let deck = DeckPlane::still(Vector3::new(0.0, 0.0, 10.0), r);
         let cfg = paper_box(k, c, mu);
         let b = FreeBox::new(cfg, deck);
+        let mut monitor = ContactMonitor::default();
+        let mut stick_at_half = StickPoints::NONE;
         // C turned with the deck, its bottom centre on the landing point at the static depth
         let depth = (m * g * theta.cos() / (CORNERS as f64 * k)).powf(1.0 / cfg.exponent);
         let n = deck.normal();
@@ -178,9 +178,12 @@ fn a_box_on_a_tilted_deck_sticks_below_the_friction_angle_and_slides_above_it() 
         let (mut all_stick, mut fastest) = (true, 0.0f64);
         let mut v1 = f64::NAN;
         for step in 1..=20_000 {
-            b.step(&mut s, dt);
+            b.step(&mut s, &mut monitor, dt);
             let t = step as f64 * dt;
-            let e = cfg.evaluate(&s.effector_motion(), &deck);
+            if step == 5_000 {
+                stick_at_half = monitor.stick;
+            }
+            let e = cfg.evaluate(&s.effector_motion(), &deck, &monitor.stick);
             assert_eq!(e.corners_touching(), CORNERS, "t = {t}: a corner lifted");
             if t > 0.5 {
                 all_stick &= e.sticks(cfg.stick_speed);
@@ -201,12 +204,14 @@ fn a_box_on_a_tilted_deck_sticks_below_the_friction_angle_and_slides_above_it() 
             cfg.stick_speed,
             v2 - v1
         );
+        let held = monitor.stick == stick_at_half;
+        assert!(monitor.stick.0.iter().all(Option::is_some));
         if sticks {
+            assert!(held, "{:?} -> {:?}", stick_at_half, monitor.stick);
             assert!(all_stick, "slipped at {fastest} m/s");
-            // the drag's creep: the friction holds 0.8 of its limit at 0.8 v_s
-            assert!((v2 / (ratio * cfg.stick_speed) - 1.0).abs() < 0.05, "{v2}");
+            assert!(v2.abs() < 1e-3 * cfg.stick_speed, "creeps at {v2} m/s");
         } else {
-            assert!(!all_stick && v2 > 10.0 * cfg.stick_speed, "{v2}");
+            assert!(!held && !all_stick && v2 > 10.0 * cfg.stick_speed, "{v2}");
             assert!(
                 ((v2 - v1) / 1.0 / expected - 1.0).abs() < 0.03,
                 "{}",
@@ -305,10 +310,11 @@ fn a_box_held_on_the_deck_seats_and_its_state_round_trips() {
     let sum: f64 = o.corner_force.iter().sum();
     assert!(o.corner_force.iter().all(|&f| f > 0.0), "{o:?}");
     assert!((o.force.z - sum).abs() < 1e-6 * sum, "{o:?}");
-    // the box's centre is 1 m off C's along y: the law's small pitch motion leaves a trace of
-    // friction; set down (the tensions still ramping here, 1 s after the touch), the friction
-    // holds the few per cent the cables' pull leaves sideways (1 % seen)
-    assert!(o.force.xy().norm() < 2e-2 * sum, "{o:?}");
+    // the box's centre is 1 m off C's along y: the law's small pitch motion pulls it sideways
+    // from where it first touched, and the friction's springs hold it there (3 % of the normal
+    // force seen, far below mu = 0.4): it sticks, no stick point moved while seated
+    assert!(o.force.xy().norm() < 0.1 * sum, "{o:?}");
+    assert_eq!(sim.contact().slip, 0.0);
     assert_eq!(sim.contact().rehits, 0);
     // in contact from the start, moving apart: no closing speed at the first contact
     assert_eq!(sim.contact().impact_speed, 0.0);

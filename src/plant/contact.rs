@@ -21,17 +21,30 @@
 //! c (s/m): no force at first touch (d = 0), a damping that grows with the depth, and never a
 //! pull (the clamp at 0 holds only when c d' < -1, a corner leaving faster than 1 / c).
 //!
-//! **The tangential force** is Coulomb friction of `contact.friction` mu, regularised below the
-//! stick speed v_s (`contact.stick_speed`):
+//! **The tangential force** is Coulomb friction of `contact.friction` mu with a stick point per
+//! corner, an elastoplastic law: a corner in contact is tied to a point of the deck, its stick
+//! point s (in the deck's plane), by a tangential spring and damper,
 //!
-//!   F_t = -mu F_n v_t / max(|v_t|, v_s),
+//!   F_t = -kappa (k_n u + c F_s v_t), clamped to |F_t| <= mu F_n,
 //!
-//! v_t the corner's velocity relative to the deck point under it, in the deck's plane. Below
-//! v_s the friction is a viscous drag mu F_n / v_s that holds any tangential load below
-//! mu F_n; at and above it, it is the Coulomb force mu F_n against the slip. A corner **sticks**
-//! while |v_t| < v_s (its friction below the Coulomb limit) and **slides** otherwise; a box
-//! sticks while all its corners in contact stick. The drag creeps: a box held by friction at
-//! a fraction f < 1 of the Coulomb limit moves at f v_s.
+//! u the corner's offset from s in the deck's plane, v_t its velocity relative to the deck point
+//! under it, F_s = k d^e the normal law's spring and k_n = e F_s / d its tangent stiffness at the
+//! depth d. kappa = 2 (1 - nu) / (2 - nu) is Mindlin's ratio of the tangential to the normal
+//! stiffness of an elastic contact (Mindlin 1949; Johnson, *Contact Mechanics*, 1985, Sec. 7.2),
+//! taken at nu = 0.3 ([`TANGENTIAL_RATIO`]): the tangential law is the normal law's spring and
+//! damping turned sideways, so it needs no figure of its own. At the end of each accepted
+//! solver step the stick point of a corner whose spring pulls harder than mu F_n is dragged
+//! after it to the spring's length at mu F_n (the corner **slides**); otherwise it stays where it
+//! is (the corner **sticks**). A box held at any fraction f < 1 of its friction moves only the
+//! spring's stretch, f mu F_n / (kappa k_n), and then stands still: no creep. A corner gets its
+//! stick point where it stands at the end of its first step in contact, and loses it when it
+//! leaves the deck. In that first step, with no stick point yet, its friction is the
+//! regularised Coulomb law F_t = -mu F_n v_t / max(|v_t|, v_s), v_s the stick speed
+//! (`contact.stick_speed`).
+//!
+//! A box **sticks** while no corner in contact slides; a test may read that from the stick
+//! points, or as every corner slipping slower than `contact.stick_speed`
+//! ([`ContactEval::sticks`]).
 //!
 //! **The monitor** ([`ContactMonitor`]) reads the contact at the end of each accepted solver
 //! step, never inside the stages, and keeps `contact.state`, `contact.impact_speed`,
@@ -46,8 +59,18 @@ use nalgebra::{Matrix3, Vector3};
 /// Corners of the box's bottom that meet the deck.
 pub const CORNERS: usize = 4;
 
-/// The default `contact.stick_speed` (m/s): below it the friction is a drag, not a slide.
+/// The default `contact.stick_speed` (m/s): the regularisation of a corner's friction before it
+/// has a stick point, and the slip speed below which a test counts a corner as sticking.
 pub const DEFAULT_STICK_SPEED: f64 = 0.01;
+
+/// Poisson's ratio at which [`TANGENTIAL_RATIO`] is taken: steel's, 0.3 (no figure for timber
+/// dunnage could be cited).
+pub const POISSON: f64 = 0.3;
+
+/// Mindlin's ratio 2 (1 - nu) / (2 - nu) of an elastic contact's tangential to normal stiffness,
+/// at nu = [`POISSON`] (module doc): the tangential spring and damping are the normal law's times
+/// this.
+pub const TANGENTIAL_RATIO: f64 = 2.0 * (1.0 - POISSON) / (2.0 - POISSON);
 
 /// Time all four corners must stay in contact before the box counts as seated (s).
 pub const SEAT_TIME: f64 = 0.5;
@@ -187,16 +210,53 @@ impl ContactConfig {
         if depth <= 0.0 {
             return 0.0;
         }
-        let spring = if self.exponent == 1.0 {
+        (self.spring(depth) * (1.0 + self.damping * rate)).max(0.0)
+    }
+
+    /// The normal law's spring F_s = k d^e at the depth `depth` > 0.
+    #[inline(always)]
+    fn spring(&self, depth: f64) -> f64 {
+        if self.exponent == 1.0 {
             self.stiffness * depth
         } else {
             self.stiffness * depth.powf(self.exponent)
-        };
-        (spring * (1.0 + self.damping * rate)).max(0.0)
+        }
     }
 
-    /// The friction on a corner pressed with `normal` (N) and slipping at `slip` (in the deck's
-    /// plane): against the slip, mu F_n |v_t| / max(|v_t|, v_s) long.
+    /// The tangential spring's stiffness kappa k_n = kappa e F_s / d at the depth `depth` > 0
+    /// (N/m; module doc).
+    #[inline]
+    pub fn tangential_stiffness(&self, depth: f64) -> f64 {
+        TANGENTIAL_RATIO * self.exponent * self.spring(depth) / depth
+    }
+
+    /// The friction on a corner tied to its stick point (module doc): at the depth `depth` > 0,
+    /// pressed with `normal` (N), `offset` from its stick point and slipping at `slip` (both in
+    /// the deck's plane, in N): the spring and damper, clamped to mu F_n.
+    #[inline]
+    pub fn stick_force(
+        &self,
+        depth: f64,
+        normal: f64,
+        offset: &Vector3<f64>,
+        slip: &Vector3<f64>,
+    ) -> Vector3<f64> {
+        let spring = self.spring(depth);
+        let k = TANGENTIAL_RATIO * self.exponent * spring / depth;
+        let c = TANGENTIAL_RATIO * self.damping * spring;
+        let f = -(offset * k + slip * c);
+        let limit = self.friction * normal;
+        let size = f.norm();
+        if size > limit {
+            // sliding: the Coulomb force along the spring and damper's pull
+            f * (limit / size)
+        } else {
+            f
+        }
+    }
+
+    /// The friction on a corner with no stick point yet, pressed with `normal` (N) and slipping
+    /// at `slip` (in the deck's plane): against the slip, mu F_n |v_t| / max(|v_t|, v_s) long.
     #[inline]
     pub fn friction_force(&self, normal: f64, slip: &Vector3<f64>) -> Vector3<f64> {
         let speed = slip.norm();
@@ -296,6 +356,8 @@ pub struct CornerContact {
     pub normal: f64,
     /// The corner's velocity relative to the deck point under it, in the deck's plane (in N).
     pub slip: Vector3<f64>,
+    /// Where it is in the deck frame's coordinates (x, y along the deck; m).
+    pub at: [f64; 2],
 }
 
 impl CornerContact {
@@ -339,33 +401,88 @@ impl ContactEval {
 }
 
 impl ContactConfig {
-    /// The contact of the box fixed to C (moving as `c`) with the deck `deck`.
+    /// The contact of the box fixed to C (moving as `c`) with the deck `deck`, its corners tied
+    /// to the stick points `stick` (module doc).
     #[inline]
-    pub fn evaluate(&self, c: &RigidMotion, deck: &DeckPlane) -> ContactEval {
+    pub fn evaluate(&self, c: &RigidMotion, deck: &DeckPlane, stick: &StickPoints) -> ContactEval {
         let n = deck.normal();
         let mut out = ContactEval::default();
-        for (corner, local) in out.corners.iter_mut().zip(self.corners()) {
+        for ((corner, local), tie) in out.corners.iter_mut().zip(self.corners()).zip(&stick.0) {
             let arm = c.rotation * local;
             let p = c.position + arm;
-            let depth = n.dot(&(p - deck.origin));
+            let q = deck.coordinates(&p);
+            let depth = q.z;
             let rel = c.velocity + c.omega.cross(&arm) - deck.point_velocity(&p);
             let depth_rate = n.dot(&rel);
             corner.depth = depth;
             corner.depth_rate = depth_rate;
             corner.slip = rel - n * depth_rate;
+            corner.at = [q.x, q.y];
             if depth <= 0.0 {
                 continue;
             }
             let normal = self.normal_force(depth, depth_rate);
             corner.normal = normal;
             if normal > 0.0 {
+                let friction = match tie {
+                    Some([sx, sy]) => {
+                        let offset = deck.rotation * Vector3::new(q.x - sx, q.y - sy, 0.0);
+                        self.stick_force(depth, normal, &offset, &corner.slip)
+                    }
+                    None => self.friction_force(normal, &corner.slip),
+                };
                 // the deck pushes up (against n) and drags against the slip
-                let f = self.friction_force(normal, &corner.slip) - n * normal;
+                let f = friction - n * normal;
                 out.force += f;
                 out.moment += arm.cross(&f);
             }
         }
         out
+    }
+}
+
+/// Each bottom corner's stick point (x, y in the deck frame's coordinates), None while it has
+/// none (module doc): the friction law's state, moved at the end of each accepted step
+/// ([`ContactMonitor::update`]).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StickPoints(pub [Option<[f64; 2]>; CORNERS]);
+
+impl StickPoints {
+    /// No corner tied: every friction the regularised law's.
+    pub const NONE: Self = Self([None; CORNERS]);
+
+    /// The stick points after an accepted step that ended in `eval`, under the figures `cfg`
+    /// (module doc): a corner off the deck loses its point, one new on it gets one where it is,
+    /// and one whose spring pulls harder than mu F_n drags it to the spring's length at mu F_n.
+    /// Returns the mean travel of the points kept (m; 0 when none is).
+    pub fn slide(&mut self, eval: &ContactEval, cfg: &ContactConfig) -> f64 {
+        let (mut travel, mut kept) = (0.0, 0u32);
+        for (tie, corner) in self.0.iter_mut().zip(&eval.corners) {
+            if !corner.touching() {
+                *tie = None;
+                continue;
+            }
+            let [x, y] = corner.at;
+            let Some([sx, sy]) = *tie else {
+                *tie = Some([x, y]);
+                continue;
+            };
+            let (ux, uy) = (x - sx, y - sy);
+            let stretch = ux.hypot(uy);
+            let reach = cfg.friction * corner.normal / cfg.tangential_stiffness(corner.depth);
+            kept += 1;
+            if stretch > reach {
+                let keep = reach / stretch;
+                let next = [x - ux * keep, y - uy * keep];
+                travel += (next[0] - sx).hypot(next[1] - sy);
+                *tie = Some(next);
+            }
+        }
+        if kept == 0 {
+            0.0
+        } else {
+            travel / f64::from(kept)
+        }
     }
 }
 
@@ -394,7 +511,7 @@ impl ContactState {
 }
 
 /// Words of a [`ContactMonitor`] in the FMU state.
-pub const MONITOR_WORDS: usize = 12;
+pub const MONITOR_WORDS: usize = 9 + 3 * CORNERS;
 
 /// The discrete contact monitor, updated at the end of each accepted solver step
 /// ([`Self::update`]):
@@ -405,8 +522,9 @@ pub const MONITOR_WORDS: usize = 12;
 /// - touching -> seated once all four corners have touched for [`SEAT_TIME`] without a break;
 /// - touching or seated -> clear once no corner has touched for [`CLEAR_TIME`];
 /// - seated -> touching once fewer than four corners have touched for [`CLEAR_TIME`];
-/// - while seated, `slip` adds up the path of the box's bottom centre over the deck (its travel
-///   in the deck's plane, relative to the deck).
+/// - at every step the corners' stick points move ([`StickPoints::slide`]); while seated,
+///   `slip` adds up their mean travel over the deck: how far the box has slid, not the
+///   friction springs' stretch, which springs back.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ContactMonitor {
     /// `contact.state`.
@@ -417,7 +535,7 @@ pub struct ContactMonitor {
     pub impacted: bool,
     /// `contact.rehits`: clear -> touching transitions after the box was first seated.
     pub rehits: u32,
-    /// `contact.slip`: the bottom centre's travel over the deck while seated (m).
+    /// `contact.slip`: the stick points' mean travel over the deck while seated (m).
     pub slip: f64,
     /// Whether the box has been seated.
     pub was_seated: bool,
@@ -427,14 +545,15 @@ pub struct ContactMonitor {
     none_touching: f64,
     /// How long fewer than four corners have touched (s).
     not_all_touching: f64,
-    /// The bottom centre's deck coordinates (x, y) at the last step while seated.
-    last_point: Option<[f64; 2]>,
+    /// The friction's stick points.
+    pub stick: StickPoints,
 }
 
 impl ContactMonitor {
     /// Moves the monitor over an accepted step of `dt` seconds that ended with the contact
-    /// `eval` and the box's bottom centre at `point` (x, y in the deck frame).
-    pub fn update(&mut self, eval: &ContactEval, point: [f64; 2], dt: f64) {
+    /// `eval`, under the figures `cfg`.
+    pub fn update(&mut self, eval: &ContactEval, cfg: &ContactConfig, dt: f64) {
+        let travel = self.stick.slide(eval, cfg);
         let n = eval.corners_touching();
         let timer = |t: &mut f64, on: bool| *t = if on { *t + dt } else { 0.0 };
         timer(&mut self.all_touching, n == CORNERS);
@@ -463,20 +582,14 @@ impl ContactMonitor {
                 } else if self.all_touching >= SEAT_TIME {
                     self.state = ContactState::Seated;
                     self.was_seated = true;
-                    self.last_point = Some(point);
                 }
             }
             ContactState::Seated => {
-                if let Some([x, y]) = self.last_point {
-                    self.slip += (point[0] - x).hypot(point[1] - y);
-                }
-                self.last_point = Some(point);
+                self.slip += travel;
                 if self.none_touching >= CLEAR_TIME {
                     self.state = ContactState::Clear;
-                    self.last_point = None;
                 } else if self.not_all_touching >= CLEAR_TIME {
                     self.state = ContactState::Touching;
-                    self.last_point = None;
                 }
             }
         }
@@ -485,8 +598,8 @@ impl ContactMonitor {
     /// The monitor's words in the FMU state.
     pub fn words(&self) -> [f64; MONITOR_WORDS] {
         let flag = |b: bool| if b { 1.0 } else { 0.0 };
-        let [lx, ly] = self.last_point.unwrap_or([0.0; 2]);
-        [
+        let mut w = [0.0; MONITOR_WORDS];
+        let head = [
             f64::from(self.state.code()),
             self.impact_speed,
             flag(self.impacted),
@@ -496,10 +609,14 @@ impl ContactMonitor {
             self.all_touching,
             self.none_touching,
             self.not_all_touching,
-            flag(self.last_point.is_some()),
-            lx,
-            ly,
-        ]
+        ];
+        w[..9].copy_from_slice(&head);
+        for (slot, tie) in w[9..].chunks_exact_mut(3).zip(&self.stick.0) {
+            if let Some([x, y]) = tie {
+                slot.copy_from_slice(&[1.0, *x, *y]);
+            }
+        }
+        w
     }
 
     /// The monitor [`Self::words`] wrote; `Err` names what is impossible.
@@ -535,7 +652,16 @@ impl ContactMonitor {
             all_touching: w[6],
             none_touching: w[7],
             not_all_touching: w[8],
-            last_point: flag(w[9], "has a seating point")?.then_some([w[10], w[11]]),
+            stick: {
+                let mut stick = StickPoints::NONE;
+                for (tie, slot) in stick.0.iter_mut().zip(w[9..].chunks_exact(3)) {
+                    if !(slot[1].is_finite() && slot[2].is_finite()) {
+                        return Err(format!("contact monitor: a stick point at {slot:?}"));
+                    }
+                    *tie = flag(slot[0], "has a stick point")?.then_some([slot[1], slot[2]]);
+                }
+                stick
+            },
         })
     }
 }
@@ -647,49 +773,68 @@ mod tests {
     fn the_monitor_seats_after_its_time_and_ignores_short_bounces() {
         let c = config();
         let deck = DeckPlane::still(Vector3::new(0.0, 0.0, 10.0), Matrix3::identity());
-        let at = |z: f64, vz: f64| {
+        let at_xy = |z: f64, vz: f64, x: f64, y: f64| {
             let m = RigidMotion {
-                position: Vector3::new(0.0, 0.0, z - 0.8),
+                position: Vector3::new(x, y, z - 0.8),
                 rotation: Matrix3::identity(),
                 velocity: Vector3::new(0.0, 0.0, vz),
                 omega: Vector3::zeros(),
             };
-            c.evaluate(&m, &deck)
+            c.evaluate(&m, &deck, &StickPoints::NONE)
         };
+        let at = |z: f64, vz: f64| at_xy(z, vz, 0.0, 0.0);
         let mut m = ContactMonitor::default();
         let dt = 0.01;
-        m.update(&at(9.99, 1.0), [0.0; 2], dt);
+        m.update(&at(9.99, 1.0), &c, dt);
         assert_eq!(m.state, ContactState::Clear);
-        m.update(&at(10.001, 1.5), [0.0; 2], dt);
+        m.update(&at(10.001, 1.5), &c, dt);
         assert_eq!(m.state, ContactState::Touching);
         assert_eq!(m.impact_speed, 1.5);
-        // a bounce of 0.1 s keeps it touching
+        assert!(m.stick.0.iter().all(Option::is_some));
+        // a bounce of 0.1 s keeps it touching, and frees the stick points
         for _ in 0..10 {
-            m.update(&at(9.95, 0.0), [0.0; 2], dt);
+            m.update(&at(9.95, 0.0), &c, dt);
         }
         assert_eq!(m.state, ContactState::Touching);
+        assert_eq!(m.stick, StickPoints::NONE);
         for _ in 0..49 {
-            m.update(&at(10.001, 0.0), [0.0; 2], dt);
+            m.update(&at(10.001, 0.0), &c, dt);
         }
         assert_eq!(m.state, ContactState::Touching);
-        m.update(&at(10.001, 0.0), [0.0; 2], dt);
-        m.update(&at(10.001, 0.0), [0.0; 2], dt);
+        m.update(&at(10.001, 0.0), &c, dt);
+        m.update(&at(10.001, 0.0), &c, dt);
         assert_eq!(m.state, ContactState::Seated);
-        // seated, it slides 3 cm then 4 cm across
-        m.update(&at(10.001, 0.0), [0.03, 0.0], dt);
-        m.update(&at(10.001, 0.0), [0.03, 0.04], dt);
-        assert!((m.slip - 0.07).abs() < 1e-15);
+        // seated, it slides 3 cm then 4 cm across: the stick points follow, less the spring's
+        // stretch at mu F_n
+        let e = at(10.001, 0.0);
+        let reach = c.friction * e.corners[0].normal / c.tangential_stiffness(0.001);
+        assert!(reach > 0.0 && reach < 1e-3, "{reach}");
+        m.update(&at_xy(10.001, 0.0, 0.03, 0.0), &c, dt);
+        assert!((m.slip - (0.03 - reach)).abs() < 1e-12, "{}", m.slip);
+        m.update(&at_xy(10.001, 0.0, 0.03, 0.04), &c, dt);
+        let second = reach.hypot(0.04) - reach;
+        assert!(
+            (m.slip - (0.03 - reach + second)).abs() < 1e-12,
+            "{}",
+            m.slip
+        );
+        // within the spring's stretch it sticks: no travel
+        let before = m.slip;
+        m.update(&at_xy(10.001, 0.0, 0.03, 0.04 - 0.5 * reach), &c, dt);
+        assert_eq!(m.slip, before);
+        // the words round-trip, stick points included
+        let back = ContactMonitor::from_words(&m.words()).unwrap();
+        assert_eq!(back, m);
         // lifted off for longer than the clear time, then down again: a re-hit
         for _ in 0..21 {
-            m.update(&at(9.9, 0.0), [0.0; 2], dt);
+            m.update(&at(9.9, 0.0), &c, dt);
         }
         assert_eq!(m.state, ContactState::Clear);
-        m.update(&at(10.001, 0.3), [0.0; 2], dt);
+        m.update(&at(10.001, 0.3), &c, dt);
         assert_eq!(
             (m.state, m.rehits, m.impact_speed),
             (ContactState::Touching, 1, 1.5)
         );
-        // the words round-trip
         let back = ContactMonitor::from_words(&m.words()).unwrap();
         assert_eq!(back, m);
         let mut bad = m.words();
@@ -697,6 +842,33 @@ mod tests {
         assert!(ContactMonitor::from_words(&bad)
             .unwrap_err()
             .contains("state 3"));
+        let mut bad = m.words();
+        bad[9] = 0.5;
+        assert!(ContactMonitor::from_words(&bad)
+            .unwrap_err()
+            .contains("stick point"));
+    }
+
+    #[test]
+    fn a_tied_corner_is_held_by_its_spring_up_to_coulomb_and_slides_beyond() {
+        let c = config();
+        let depth = 0.004;
+        let normal = c.normal_force(depth, 0.0);
+        let k = c.tangential_stiffness(depth);
+        // Mindlin's ratio at nu = 0.3, times the normal law's tangent stiffness e k d^(e - 1)
+        assert!((TANGENTIAL_RATIO - 1.4 / 1.7).abs() < 1e-15);
+        assert!((k - TANGENTIAL_RATIO * 1.5 * 1e6 * depth.sqrt()).abs() < 1e-6 * k);
+        let still = Vector3::zeros();
+        let small = Vector3::new(0.2 * c.friction * normal / k, 0.0, 0.0);
+        let f = c.stick_force(depth, normal, &small, &still);
+        assert!(
+            (f.x + 0.2 * c.friction * normal).abs() < 1e-9 * normal,
+            "{f}"
+        );
+        let far = Vector3::new(0.0, -3.0 * c.friction * normal / k, 0.0);
+        let f = c.stick_force(depth, normal, &far, &still);
+        assert!((f.norm() - c.friction * normal).abs() < 1e-9 * normal);
+        assert!(f.y > 0.0);
     }
 
     #[test]

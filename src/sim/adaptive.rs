@@ -88,9 +88,14 @@ impl Simulation {
         {
             // the outputs were computed at this state, time and inputs
             let c = self.clip(&Vector12::from(self.outputs.tension_cmd));
-            let (d, rate) =
-                y0.actuators
-                    .derivative(self, &y0.plant, &frames[cur].0, time_at(0.0), &c);
+            let (d, rate) = y0.actuators.derivative(
+                self,
+                &y0.plant,
+                &frames[cur].0,
+                time_at(0.0),
+                &c,
+                &contact.stick,
+            );
             report.evaluations += 1;
             first = Some(LoopRate {
                 plant: d,
@@ -146,7 +151,9 @@ impl Simulation {
             let try_dt = try_dt.max(0.0);
             lin.prepare(try_dt);
             let t_new = time_at(s_new);
-            // a stage: the loop's rates and the bounds that hold at the loop's state `y`
+            // a stage: the loop's rates and the bounds that hold at the loop's state `y`, the
+            // contact's friction tied to the stick points of the step's start
+            let stick = contact.stick;
             let eval = |y: &LoopState<A>,
                         frame: &(RotatorFrame, TargetSample),
                         ts: f64,
@@ -163,7 +170,9 @@ impl Simulation {
                             *out = None;
                         }
                         // the memory is held between samples
-                        let (d, rate) = y.actuators.derivative(self, &y.plant, &frame.0, ts, &c);
+                        let (d, rate) = y
+                            .actuators
+                            .derivative(self, &y.plant, &frame.0, ts, &c, &stick);
                         let rates = LoopRate {
                             plant: d,
                             memory: y.memory.zero(),
@@ -178,8 +187,9 @@ impl Simulation {
                         trial.record(&c);
                         trial.record_allocation(&cmd.allocation);
                         trial.evaluations += 1;
-                        let (d, act_rate) =
-                            y.actuators.derivative(self, &y.plant, &frame.0, ts, &c);
+                        let (d, act_rate) = y
+                            .actuators
+                            .derivative(self, &y.plant, &frame.0, ts, &c, &stick);
                         let pattern = c.pattern(&cmd.allocation);
                         if let Some(out) = keep {
                             *out = Some((cmd, rate, relative));
@@ -328,7 +338,8 @@ impl Simulation {
                 self.monitor_step(&mut contact, &y0.plant, &frames[nxt].0, t_new, try_dt);
                 ctl = trial_ctl;
                 ctl_end = trial_ctl_end;
-                first = L::FSAL.then_some(k[last]);
+                // the last stage's rates serve the next step unless a stick point moved
+                first = (L::FSAL && contact.stick == stick).then_some(k[last]);
                 first_pattern = end_pattern;
                 debug_assert!(end_ready, "the last stage is at the step's end");
                 cur_basis = 1 - cur_basis;

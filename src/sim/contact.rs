@@ -29,7 +29,9 @@ use crate::control::setdown::{SetDown, SetDownState};
 use crate::control::{Allocation, TargetSample, Targets};
 use crate::euler::{euler_rate_matrix, euler_rate_matrix_dot, rotation_zyx};
 use crate::params::ParamError;
-use crate::plant::contact::{ContactEval, ContactMonitor, ContactState, DeckPlane, CORNERS};
+use crate::plant::contact::{
+    ContactEval, ContactMonitor, ContactState, DeckPlane, StickPoints, CORNERS,
+};
 use crate::plant::kinematics::{structure_matrix, Configuration};
 use crate::plant::winch::Drives;
 use crate::plant::{PlantState, RelativeState, StateVector};
@@ -66,15 +68,21 @@ impl Simulation {
     /// The contact of the box with the deck in the plant's state `y` at time `t` with the
     /// rotator's frame `frame` (a stage's): None when `contact.model` = 0 or no deck is
     /// connected. What a law evaluated at that stage sees of the contact
-    /// ([`ContactEval::touching`]).
+    /// ([`ContactEval::touching`]); the friction is that of the stick points at the current
+    /// time.
     #[inline]
     pub fn contact_at(&self, y: &PlantState, frame: &RotatorFrame, t: f64) -> Option<ContactEval> {
         let deck = self.contact_deck(frame, t)?;
-        Some(self.params.contact.evaluate(&y.effector_motion(), &deck))
+        Some(
+            self.params
+                .contact
+                .evaluate(&y.effector_motion(), &deck, &self.contact.stick),
+        )
     }
 
     /// Adds the contact's force and moment on C to the plant's derivative `dx` at `y` (a
-    /// stage's state, at time `t` with the rotator's frame `frame`); nothing without contact.
+    /// stage's state, at time `t` with the rotator's frame `frame`), the corners tied to the
+    /// stick points `stick` of the step's start; nothing without contact.
     #[inline(always)]
     pub(super) fn add_contact(
         &self,
@@ -82,12 +90,13 @@ impl Simulation {
         y: &PlantState,
         frame: &RotatorFrame,
         t: f64,
+        stick: &StickPoints,
     ) {
         let Some(deck) = self.contact_deck(frame, t) else {
             return;
         };
         let c = y.effector_motion();
-        let e = self.params.contact.evaluate(&c, &deck);
+        let e = self.params.contact.evaluate(&c, &deck, stick);
         if e.touching() {
             self.plant.add_effector_wrench(&c, dx, &e.force, &e.moment);
         }
@@ -113,11 +122,9 @@ impl Simulation {
         let Some(deck) = self.contact_deck(frame, t) else {
             return;
         };
-        let c = y.effector_motion();
         let cfg = &self.params.contact;
-        let e = cfg.evaluate(&c, &deck);
-        let bottom = deck.coordinates(&(c.position + c.rotation * cfg.bottom_centre()));
-        monitor.update(&e, [bottom.x, bottom.y], dt);
+        let e = cfg.evaluate(&y.effector_motion(), &deck, &monitor.stick);
+        monitor.update(&e, cfg, dt);
     }
 
     /// The contact's outputs at the current state and time with the rotator's frame `frame`.

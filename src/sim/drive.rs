@@ -4,6 +4,7 @@
 
 use super::{Clip, Simulation};
 use crate::control::allocation::{AllocationMethod, Band};
+use crate::plant::contact::StickPoints;
 use crate::plant::kinematics::CABLES;
 use crate::plant::winch::{DriveSet, Drives};
 use crate::plant::{PlantState, StateVector};
@@ -18,7 +19,8 @@ pub(super) trait Actuators: Copy {
     /// The integrators' view of the stored drives (the drives, or nothing).
     fn of(stored: &Drives) -> Self;
     /// The plant's derivative at `y` and time `t` with the law's clipped command `cmd` (and
-    /// the deck's contact, when on: [`Simulation::add_contact`]), and this state's rate.
+    /// the deck's contact, when on, its corners tied to `stick`: [`Simulation::add_contact`]),
+    /// and this state's rate.
     fn derivative(
         &self,
         sim: &Simulation,
@@ -26,6 +28,7 @@ pub(super) trait Actuators: Copy {
         frame: &RotatorFrame,
         t: f64,
         cmd: &Clip,
+        stick: &StickPoints,
     ) -> (StateVector, Self);
     /// The tensions the actuators can reach within the control's horizon, for the feasible
     /// allocation ([`crate::plant::winch::DriveSet::band`]); `None` for ideal winches, which
@@ -64,9 +67,10 @@ impl Actuators for Ideal {
         frame: &RotatorFrame,
         t: f64,
         cmd: &Clip,
+        stick: &StickPoints,
     ) -> (StateVector, Self) {
         let mut dx = sim.plant.derivative(y, frame, &cmd.applied);
-        sim.add_contact(&mut dx, y, frame, t);
+        sim.add_contact(&mut dx, y, frame, t, stick);
         (dx, Ideal)
     }
     #[inline(always)]
@@ -105,13 +109,14 @@ impl Actuators for Drives {
         frame: &RotatorFrame,
         time: f64,
         cmd: &Clip,
+        stick: &StickPoints,
     ) -> (StateVector, Self) {
         let set = sim.drive_set();
         // one pass over the geometry: lengths, rates, the elastic tensions and the wrenches
         let (mut dx, t, rate) = sim
             .plant
             .derivative_elastic(y, frame, |i, l, r| set.tension(i, self, l, r));
-        sim.add_contact(&mut dx, y, frame, time);
+        sim.add_contact(&mut dx, y, frame, time, stick);
         let (rates, _) = set.rates(self, &cmd.applied, &t, &rate);
         (dx, rates)
     }

@@ -72,7 +72,9 @@ impl Simulation {
                 None
             };
             // RK4 over the loop's state, with the rotator and the targets evaluated once per
-            // distinct stage time; a stage gives every part's rate
+            // distinct stage time; a stage gives every part's rate, the contact's friction tied
+            // to the stick points of the step's start
+            let stick = contact.stick;
             let stage = |s: &LoopState<A>,
                          frame: &(RotatorFrame, TargetSample),
                          ts: f64,
@@ -92,7 +94,9 @@ impl Simulation {
                 report.record(c);
                 report.record_allocation(a);
                 report.evaluations += 1;
-                let (dx, dd) = s.actuators.derivative(self, &s.plant, &frame.0, ts, c);
+                let (dx, dd) = s
+                    .actuators
+                    .derivative(self, &s.plant, &frame.0, ts, c, &stick);
                 Ok(LoopRate {
                     plant: dx,
                     memory: rate,

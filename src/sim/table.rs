@@ -192,7 +192,7 @@ fn contact_rows(add: &mut impl FnMut(String, Kind, &'static str, String, usize, 
     add("contact.state".into(), Integer, "", format!("Contact of the load with the deck: 0 clear, 1 touching (a corner at or below the deck, or one less than {CLEAR_TIME} s ago), 2 seated (all four corners touching for {SEAT_TIME} s without a break, and not fewer than four for {CLEAR_TIME} s since)"), 0, Read::Value(|o, _| Value::Integer(o.contact.monitor.state.code())));
     add("contact.impact_speed".into(), Real, "m/s", "Relative normal speed of the load's box towards the deck at its first contact (the fastest closing corner at the end of the first solver step that touches; 0 before it, or when no corner was closing then)".into(), 0, Read::Real(|o, _| o.contact.monitor.impact_speed));
     add("contact.rehits".into(), Integer, "", format!("Re-hits: clear (no corner touching for {CLEAR_TIME} s) to touching again after the load was first seated"), 0, Read::Value(|o, _| Value::Integer(o.contact.monitor.rehits.min(i32::MAX as u32) as i32)));
-    add("contact.slip".into(), Real, "m", "Travel of the box's bottom centre over the deck, relative to it, while seated (the path length in the deck's plane)".into(), 0, Read::Real(|o, _| o.contact.monitor.slip));
+    add("contact.slip".into(), Real, "m", "Mean travel of the bottom corners' stick points over the deck while seated: how far the box slid, not the friction springs' stretch".into(), 0, Read::Real(|o, _| o.contact.monitor.slip));
 }
 
 /// The cables' stretch and the winches (src/plant/winch.rs, src/sim/drive.rs).
