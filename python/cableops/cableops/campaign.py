@@ -67,6 +67,7 @@ TOP_KEYS = {
     "rotator",
     "receiver",
     "landing",
+    "base",
 }
 HS_KEYS = {"grid", "min", "max", "tolerance"}
 SEA_KEYS = {"components", "gamma"}
@@ -387,6 +388,10 @@ class Campaign:
     # the alpha factor: {"mode": "number", "value": a} (plus what the campaign said of the
     # operation), or None
     alpha: dict[str, Any] | None = None
+    # the text of the campaign `base` names ("" without one)
+    base_text: str = ""
+    # per variant, the values of its linked axes ([vary.NAME] tables: {NAME: the axis value})
+    variant_axes: list[dict[str, float]] = dataclasses.field(default_factory=lambda: [{}])
 
     @property
     def bisection(self) -> bool:
@@ -398,7 +403,7 @@ class Campaign:
 
     @property
     def sha256(self) -> str:
-        return hashlib.sha256(self.text.encode()).hexdigest()
+        return hashlib.sha256((self.text + self.base_text).encode()).hexdigest()
 
     def error(self, table: str | None, key: str | None, message: str) -> CampaignError:
         return _error(self.path, self.text, table, key, message)
@@ -458,9 +463,13 @@ class Campaign:
         return "\n".join(to_toml(self.scenario(case, stop_time))) + "\n"
 
     def case_id(self, case: Case) -> str:
-        """Stable name of a case: a hash of its scenario and the criteria-free settings, so a
-        rerun finds the finished cases and a changed campaign does not reuse stale ones."""
-        return hashlib.sha256(self.scenario_toml(case).encode()).hexdigest()[:16]
+        """Stable name of a case: a hash of its scenario less its name (the campaign's and the
+        variant's, which change no result), so a rerun finds the finished cases, a changed
+        campaign does not reuse stale ones, and two campaigns that run the same case (a sizing
+        curve's variant that is the study) give it the same name."""
+        scenario = self.scenario(case)
+        scenario.pop("name", None)
+        return hashlib.sha256("\n".join(to_toml(scenario)).encode()).hexdigest()[:16]
 
 
 def _toml_key(k: str) -> str:
@@ -530,9 +539,15 @@ def load(path: str | Path) -> Campaign:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as e:
         raise CampaignError(f"{path}: {e}") from None
+    base_path, base_text, base = _base(path, text, data)
 
     def check(table, key, message):
+        # a key the file takes from its base is reported where the base sets it
+        if base and line_of(text, table, key) is None and _has(base, table, key):
+            return _error(base_path, base_text, table, key, message)
         return _error(path, text, table, key, message)
+
+    data = _merged(base, data) if base else data
 
     for key in data:
         if key not in TOP_KEYS:
@@ -611,17 +626,22 @@ def load(path: str | Path) -> Campaign:
     vary = table("vary", None)
     axes = []
     for key, values in vary.items():
+        if isinstance(values, dict):
+            axes.append(_linked_axis(check, params, key, values))
+            continue
         if not isinstance(values, list) or not values:
             raise check("vary", key, f"{values!r} must be a non-empty list of values")
-        vals = []
-        for v in values:
-            if isinstance(v, bool):
-                v = int(v)
-            vals.append(_number(check, "vary", key, v))
         if key in params:
             raise check("vary", key, "is also set in [params]")
-        axes.append([(key, v) for v in vals])
-    variants = [dict(combo) for combo in itertools.product(*axes)] if axes else [{}]
+        axes.append([({key: v}, {}) for v in _numbers(check, "vary", key, values)])
+    named = [name for a in axes for name in a[0][0]]
+    for name in {n for n in named if named.count(n) > 1}:
+        raise check("vary", None, f"{name} is varied by more than one axis")
+    variants, variant_axes = [{}], [{}]
+    if axes:
+        combos = list(itertools.product(*axes))
+        variants = [{k: v for p, _ in combo for k, v in p.items()} for combo in combos]
+        variant_axes = [{k: v for _, a in combo for k, v in a.items()} for combo in combos]
 
     crit = table("criteria", set(CRITERIA))
     limits = []
@@ -736,11 +756,11 @@ def load(path: str | Path) -> Campaign:
     design = data.get("design_sea")
     if design is None:
         # the campaign fixes the design sea when its own [params] or [vary] give it
-        design = "fixed" if any(k.startswith("sea.") for k in [*params, *vary]) else "motion"
+        design = "fixed" if any(k.startswith("sea.") for k in [*params, *named]) else "motion"
     if design not in ("motion", "fixed"):
         raise check(None, "design_sea", f"{design!r} must be \"motion\" or \"fixed\"")
     if design == "motion":
-        for tbl, keys in (("params", params), ("vary", vary)):
+        for tbl, keys in (("params", params), ("vary", named)):
             for k in keys:
                 if k.startswith("sea."):
                     raise check(tbl, k, "design_sea = \"motion\" sets the design sea: "
@@ -749,6 +769,7 @@ def load(path: str | Path) -> Campaign:
     return Campaign(
         path=path,
         text=text,
+        base_text=base_text,
         name=name,
         duration=float(duration),
         output_interval=float(interval),
@@ -762,6 +783,7 @@ def load(path: str | Path) -> Campaign:
         hs_tolerance=tol,
         params=params,
         variants=variants,
+        variant_axes=variant_axes,
         criteria=criteria,
         components=int(components),
         gamma=gamma,
@@ -776,6 +798,83 @@ def load(path: str | Path) -> Campaign:
         pass_rule=pass_rule,
         alpha=alpha,
     )
+
+
+def _base(path: Path, text: str, data: dict) -> tuple[Path | None, str, dict | None]:
+    """The campaign `base = "FILE.toml"` names, in the same folder, its path, text and data:
+    the file then changes only what it sets (`_merged`). A base has no base of its own."""
+    if "base" not in data:
+        return None, "", None
+    given = data["base"]
+    if not isinstance(given, str) or "/" in given or "\\" in given:
+        raise _error(path, text, None, "base", f"{given!r} must be the name of a campaign "
+                     "file in this file's folder (its relative paths are read from there)")
+    base_path = path.parent / given
+    try:
+        base_text = base_path.read_text()
+        base = tomllib.loads(base_text)
+    except OSError as e:
+        raise _error(path, text, None, "base", f"{base_path}: {e.strerror}") from None
+    except tomllib.TOMLDecodeError as e:
+        raise _error(path, text, None, "base", f"{base_path}: {e}") from None
+    if "base" in base:
+        raise _error(base_path, base_text, None, "base", "a base campaign has no base")
+    return base_path, base_text, base
+
+
+def _merged(base: dict, own: dict) -> dict:
+    """The base's settings with the file's own over them, table by table (a table the file
+    sets replaces none of the base's other keys; `[vary]` is the file's alone)."""
+    out = {k: v for k, v in base.items() if k != "vary"}
+    for k, v in own.items():
+        if k == "base":
+            continue
+        if isinstance(v, dict) and isinstance(out.get(k), dict) and k != "vary":
+            out[k] = {**out[k], **v}
+        else:
+            out[k] = v
+    return out
+
+
+def _has(data: dict, table: str | None, key: str | None) -> bool:
+    t = data if table is None else data
+    for part in (table.split(".") if table else []):
+        t = t.get(part) if isinstance(t, dict) else None
+    return isinstance(t, dict) and (key is None or key in t)
+
+
+def _numbers(check, table: str, key: str, values) -> list[float]:
+    out = []
+    for v in values:
+        if isinstance(v, bool):
+            v = int(v)
+        out.append(_number(check, table, key, v))
+    return out
+
+
+def _linked_axis(check, params: dict, name: str, given: dict) -> list[tuple[dict, dict]]:
+    """A [vary.NAME] table: one axis whose i-th variant sets every parameter to its i-th value,
+    drawn against `axis` (its i-th value, say a scale factor of a geometry). Returns the axis's
+    steps as (parameters, {NAME: axis value})."""
+    table = f"vary.{name}"
+    axis = given.get("axis")
+    if not isinstance(axis, list) or not axis:
+        raise check(table, "axis" if "axis" in given else None,
+                    "needs axis = [the value of each step], the values the report draws against")
+    xs = _numbers(check, table, "axis", axis)
+    lists = {}
+    for key, values in given.items():
+        if key == "axis":
+            continue
+        if not isinstance(values, list) or len(values) != len(xs):
+            raise check(table, key, f"{values!r} must be a list of {len(xs)} values, one per "
+                        "value of axis")
+        if key in params:
+            raise check(table, key, "is also set in [params]")
+        lists[key] = _numbers(check, table, key, values)
+    if not lists:
+        raise check(table, None, "names no parameter: give \"NAME\" = [one value per axis step]")
+    return [({k: v[i] for k, v in lists.items()}, {name: x}) for i, x in enumerate(xs)]
 
 
 def _preset(check, path: Path, value) -> tuple[Path, dict, str]:
@@ -854,7 +953,11 @@ def param_error(campaign: Campaign, variant: int, message: str) -> CampaignError
     that set the parameter cablesim names."""
     for name in campaign.variant_params(variant):
         if name in message:
-            table = "vary" if name in campaign.variants[variant] else "params"
+            tables = ["params"]
+            if name in campaign.variants[variant]:
+                tables = ["vary", *(f"vary.{a}" for a in campaign.variant_axes[variant])]
+            table = next((t for t in tables if line_of(campaign.text, t, name) is not None),
+                         tables[0])
             return campaign.error(table, name, message.strip())
     return campaign.error("params", None, message.strip())
 

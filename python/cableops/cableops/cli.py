@@ -1,4 +1,4 @@
-"""`cableops run CAMPAIGN.toml --out DIR [--scheduler ADDRESS] [--workers N]`,
+"""`cableops run CAMPAIGN.toml --out DIR [--reuse DIR2] [--scheduler ADDRESS] [--workers N]`,
 `cableops converge CAMPAIGN.toml --out DIR [...]` and `cableops report DIR`."""
 
 from __future__ import annotations
@@ -102,7 +102,8 @@ def cmd_run(args) -> int:
         n_workers = len(client.scheduler_info()["workers"])
         print(f"cableops: {campaign.name}: {n_workers} workers, cablesim {cablesim}",
               file=sys.stderr, flush=True)
-        result = driver.run(campaign, out, client, cablesim)
+        reuse = tuple(Path(d) for d in args.reuse)
+        result = driver.run(campaign, out, client, cablesim, reuse=reuse)
     written = results.write(campaign, out, result)
     pngs = plots.write(out, written)
     html = report.write(out)
@@ -180,6 +181,9 @@ def main(argv: list[str] | None = None) -> int:
     run = sub.add_parser("run", help="run a campaign")
     run.add_argument("campaign", help="campaign file (TOML)")
     run.add_argument("--out", required=True, help="output directory (reruns resume in it)")
+    run.add_argument("--reuse", action="append", default=[], metavar="DIR",
+                     help="another run's output directory whose finished cases this campaign "
+                          "shares (the same scenario) are taken, not run again; repeatable")
     _cluster_args(run)
     conv = sub.add_parser("converge", help="the seed count, converged on the hardest cells")
     conv.add_argument("campaign", help="campaign file (TOML)")

@@ -14,6 +14,7 @@ finds the finished ones in DIR/cases/.
 
 from __future__ import annotations
 
+import json
 import math
 import sys
 import time
@@ -24,7 +25,7 @@ from distributed import as_completed
 
 from cableops import rules
 from cableops.campaign import Campaign, Case
-from cableops.case import CRASHED, ERROR, TIMEOUT, read_record, run_case
+from cableops.case import CRASHED, ERROR, TIMEOUT, read_record, run_case, write_atomic
 
 HS_DIGITS = 3  # Hs levels are rounded to the millimetre: stable case ids
 
@@ -99,8 +100,31 @@ def case_verdict(campaign: Campaign, record: dict) -> tuple[bool, str]:
     return campaign.criteria.verdict(record["summary"])
 
 
-def run(campaign: Campaign, out: Path, client, cablesim: str, log=None) -> dict:
-    """Runs the campaign to the end; returns {"records": [...], "cells": {key: Cell}}."""
+def _earlier(cid: str, case: Case, dirs: list[Path]) -> dict | None:
+    """A finished record of the case `cid` names in one of the folders `dirs` (this run's
+    cases/ first): one of this campaign's, or of another campaign that ran the same scenario
+    (the id is the scenario's hash, less its name), taken as this case's."""
+    for i, d in enumerate(dirs):
+        old = read_record(d / f"{cid}.json")
+        if old is None:
+            continue
+        theirs = {k: v for k, v in (old.get("case") or {}).items() if k != "variant"}
+        ours = {k: v for k, v in case.__dict__.items() if k != "variant"}
+        if theirs == ours:
+            record = {**old, "case": dict(case.__dict__)}
+            if i > 0:
+                # kept in this run's cases/ too, so that a rerun of it alone finds it
+                write_atomic(dirs[0] / f"{cid}.json", json.dumps(record))
+            return record
+    return None
+
+
+def run(campaign: Campaign, out: Path, client, cablesim: str, log=None,
+        reuse: tuple[Path, ...] = ()) -> dict:
+    """Runs the campaign to the end; returns {"records": [...], "cells": {key: Cell}}. Cases
+    found finished in `out`/cases, or in the cases/ of a folder of `reuse` (another campaign's
+    run: a sizing curve's variant that is the study), are not run again."""
+    reuse_dirs = [Path(d) / "cases" for d in reuse]
     log = log or (lambda msg: print(msg, file=sys.stderr, flush=True))
     cases_dir = out / "cases"
     cases_dir.mkdir(parents=True, exist_ok=True)
@@ -138,7 +162,7 @@ def run(campaign: Campaign, out: Path, client, cablesim: str, log=None) -> dict:
     wanted: dict[tuple, list[int]] = {}  # (cell key, hs) -> the seeds the level runs
 
     def finish(record: dict, reused: bool):
-        records[record["id"]] = record
+        records[(record["id"], record["case"]["variant"])] = record
         case = Case(**record["case"])
         passed, why = case_verdict(campaign, record)
         record["verdict"] = "pass" if passed else "fail"
@@ -169,11 +193,11 @@ def run(campaign: Campaign, out: Path, client, cablesim: str, log=None) -> dict:
         for seed in new:
             case = Case(variant=v, tp=tp, heading=heading, hs=hs, seed=seed)
             cid = campaign.case_id(case)
-            if cid in records:
-                finish(records[cid], True)
+            if (cid, v) in records:
+                finish(records[(cid, v)], True)
                 continue
-            old = read_record(cases_dir / f"{cid}.json")
-            if old is not None and old.get("case") == case.__dict__:
+            old = _earlier(cid, case, [cases_dir, *reuse_dirs])
+            if old is not None:
                 finish(old, True)
                 continue
             spec = {
@@ -184,8 +208,10 @@ def run(campaign: Campaign, out: Path, client, cablesim: str, log=None) -> dict:
                 "timeout": campaign.timeout,
                 "cases_dir": str(cases_dir.resolve()),
             }
-            specs[cid] = spec
-            futures.add(client.submit(run_case, spec, key=f"cableops-{cid}", pure=False))
+            # two variants may share a scenario (and its id): the task's key names the variant
+            task = f"cableops-{cid}-v{v}"
+            specs[task] = spec
+            futures.add(client.submit(run_case, spec, key=task, pure=False))
             submitted += 1
             stats["running"] += 1
 
@@ -239,8 +265,8 @@ def run(campaign: Campaign, out: Path, client, cablesim: str, log=None) -> dict:
         if isinstance(record, BaseException):
             # the task itself failed (e.g. its worker died too often): kept in memory only,
             # so that a rerun tries the case again
-            cid = future.key.removeprefix("cableops-")
-            record = {"id": cid, "case": specs[cid]["case"], "status": CRASHED,
+            spec = specs[future.key]
+            record = {"id": spec["id"], "case": spec["case"], "status": CRASHED,
                       "exit_code": None, "summary": None, "stderr": repr(record)}
         finish(record, False)
     report(force=True)

@@ -794,6 +794,56 @@ def power_section(data: Data) -> str:
                                            narrow=True)
 
 
+# a linked axis ([vary.NAME]: several parameters moved together, drawn against one value)
+
+
+def _axes(data: Data) -> list[str]:
+    names: list[str] = []
+    for v in data.op.get("variants", []):
+        for a in v.get("axes") or {}:
+            if a not in names:
+                names.append(a)
+    return names
+
+
+def _axis_figure(data: Data, name: str):
+    groups: dict[tuple, list[dict]] = {}
+    for v in data.op.get("variants", []):
+        axes = v.get("axes") or {}
+        if name in axes:
+            other = tuple(sorted((k, x) for k, x in axes.items() if k != name))
+            groups.setdefault(other, []).append(v)
+    fig, ax = plt.subplots(figsize=(8, 4.6))
+    for other, vs in groups.items():
+        vs = sorted(vs, key=lambda v: v["axes"][name])
+        xs = [v["axes"][name] for v in vs]
+        label = ", ".join(f"{k} = {_plain(x)}" for k, x in other)
+        raw = [np.nan if v.get("operability_percent") is None else v["operability_percent"]
+               for v in vs]
+        line, = ax.plot(xs, raw, "o-", label=f"{label} (raw)" if label else "raw")
+        alpha = [v.get("operability_alpha_percent") for v in vs]
+        if any(a is not None for a in alpha):
+            ax.plot(xs, [np.nan if a is None else a for a in alpha], "s--",
+                    color=line.get_color(),
+                    label=f"{label} (alpha-factored)" if label else "alpha-factored")
+    ax.set_xlabel(name)
+    ax.set_ylabel("operability (% of the year)")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8)
+    return fig
+
+
+def axis_section(data: Data) -> str:
+    out = []
+    for i, name in enumerate(_axes(data)):
+        caption = (f"Heading-averaged operability against {name} (the [vary.{name}] table: "
+                   "each value sets its parameters together); solid: raw, dashed: "
+                   "alpha-factored.")
+        out.append(f"<h2>{esc(name)}</h2>" + figure(f"fig-axis-{i}", _axis_figure(data, name),
+                                                      caption, narrow=True))
+    return "".join(out)
+
+
 # the convergence study
 
 
@@ -1012,7 +1062,7 @@ def limits_table_section(data: Data) -> str:
 
 SECTIONS = [
     banner, header, headline, summary, fragility_section, scatter_section, limits_section, operability_section,
-    power_section, convergence_section, criteria_section, preset_section, limits_table_section,
+    power_section, axis_section, convergence_section, criteria_section, preset_section, limits_table_section,
 ]
 
 

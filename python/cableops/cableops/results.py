@@ -157,6 +157,7 @@ def _operability(campaign: Campaign, table, limits: list[dict], key: str = "hs_l
         entry = {
             "variant": v,
             "params": campaign.variants[v],
+            "axes": campaign.variant_axes[v],
             "operability_percent": sum(by_heading.values()) / len(by_heading),
             "best_heading": float(best),
             "best_heading_percent": by_heading[best],
@@ -173,6 +174,7 @@ def _operability(campaign: Campaign, table, limits: list[dict], key: str = "hs_l
 
 def write(campaign: Campaign, out: Path, result: dict) -> dict:
     varied = sorted({k for v in campaign.variants for k in v})
+    axis_names = sorted({a for v in campaign.variant_axes for a in v})
     records = sorted(
         result["records"],
         key=lambda r: tuple(r["case"][k] for k in ("variant", "tp", "heading", "hs", "seed")),
@@ -183,6 +185,7 @@ def write(campaign: Campaign, out: Path, result: dict) -> dict:
         row = {
             "id": r["id"],
             "variant": c["variant"],
+            **{a: campaign.variant_axes[c["variant"]][a] for a in axis_names},
             **{k: campaign.variants[c["variant"]][k] for k in varied},
             "tp": c["tp"],
             "heading_deg": c["heading"],
@@ -201,7 +204,7 @@ def write(campaign: Campaign, out: Path, result: dict) -> dict:
         row["catastrophic"] = int(o["catastrophic"])
         row["cause"] = case_cause(r) if o["failed"] else None
         rows.append(row)
-    case_cols = ["id", "variant", *varied, "tp", "heading_deg", "hs", "seed", "status",
+    case_cols = ["id", "variant", *axis_names, *varied, "tp", "heading_deg", "hs", "seed", "status",
                  "verdict", "why", "failed_causes", "catastrophic", "cause", "exit_code",
                  "wall_time", *[n for n, _ in CASE_COLUMNS]]
     write_atomic(out / "cases.csv", _csv(rows, case_cols))
