@@ -10,13 +10,31 @@ SHIP_FMU := target/fmu/ShipMotion.fmu
 # pytest options for the host tests, e.g. `make test-host PYTEST_ARGS="-k osp -x"`
 PYTEST_ARGS ?=
 
-.PHONY: all lint-python test test-rust test-ops-quick test-node test-valgrind test-host test-platforms fmu venv-build bench bench-fmpy bench-ops bench-instructions bench-setup-amortized bench-release count-tests solver-accuracy demo venv clean fmt lint
+.PHONY: all lint-python test test-quick test-msrv test-rust test-ops-quick test-node test-valgrind test-host test-platforms fmu venv-build bench bench-fmpy bench-ops bench-instructions bench-setup-amortized bench-release count-tests solver-accuracy demo venv clean fmt lint
 
 all: fmu
 
-## Every test: Rust unit and integration tests, then the host tests (fmpy, libcosim). The full
-## tier; a plain `cargo test` is the quick one (docs/testing.md).
-test: lint lint-python test-rust test-node test-valgrind test-host test-ops-quick test-platforms
+## Every test, in the order a contributor meets them (docs/testing.md): the quick tier
+## (`cargo test`, the README's), the declared minimum Rust, the Python linter, the Rust lints,
+## then the full tier: the release-profile Rust tests with the long studies, the Node readers,
+## valgrind, the host tests (fmpy, libcosim) and the campaigns, the kept smoke campaign, the
+## packaged binaries. scripts/test-stages.sh runs them in turn, stops at the first that fails
+## and prints each one's wall time (target/test-stages.tsv).
+TEST_STAGES := test-quick test-msrv lint-python lint test-rust test-node test-valgrind \
+	test-host test-ops-quick test-platforms
+test:
+	MAKE="$(MAKE)" scripts/test-stages.sh $(TEST_STAGES)
+
+## The quick tier, as the README gives it: the debug profile, the long studies ignored.
+test-quick:
+	$(CARGO) test --locked
+
+## The declared minimum Rust (`rust-version` in Cargo.toml) checks the workspace: its
+## toolchain installed by rustup (minimal profile), its build kept apart in target/msrv.
+MSRV := $(shell sed -n 's/^rust-version = "\(.*\)"/\1/p' Cargo.toml)
+test-msrv:
+	rustup toolchain install $(MSRV) --profile minimal --no-self-update
+	CARGO_TARGET_DIR=target/msrv $(CARGO) +$(MSRV) check --locked --workspace --all-targets
 
 ## The Rust tests in the release profile, the long studies that the quick tier leaves out
 ## (`#[ignore = "long study: run by make test"]`) included. The child-process helpers, ignored
