@@ -68,7 +68,7 @@ def test_a_bad_base_or_linked_axis_is_refused_with_the_file_line_and_key(tmp_pat
                  "tp = [9.7]\nheadings = [40]\nseeds = [1]\n[hs]\ngrid = [0.5, 1.0]\n")
     cases = [
         ('base = "nowhere.toml"\n', "s.toml:1: base: "),
-        (f'base = "{base}"\n', "s.toml:1: base: "),
+        ('base = 3\n', "s.toml:1: base: 3 must be a campaign file's name"),
         ('base = "b.toml"\n[vary.scale]\naxis = [1.0, 2.0]\n"winch.power_max" = [1e5]\n',
          "s.toml:4: vary.scale.winch.power_max: [100000.0] must be a list of 2 values"),
         ('base = "b.toml"\n[vary.scale]\n"winch.power_max" = [1e5, 2e5]\n',

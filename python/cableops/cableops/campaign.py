@@ -801,14 +801,15 @@ def load(path: str | Path) -> Campaign:
 
 
 def _base(path: Path, text: str, data: dict) -> tuple[Path | None, str, dict | None]:
-    """The campaign `base = "FILE.toml"` names, in the same folder, its path, text and data:
-    the file then changes only what it sets (`_merged`). A base has no base of its own."""
+    """The campaign `base = "FILE.toml"` names (relative to this file's folder), its path, text
+    and data: the file then changes only what it sets (`_merged`). The base's own file paths
+    (`preset`, `[operability] scatter`) are read from the base's folder. A base has no base of
+    its own."""
     if "base" not in data:
         return None, "", None
     given = data["base"]
-    if not isinstance(given, str) or "/" in given or "\\" in given:
-        raise _error(path, text, None, "base", f"{given!r} must be the name of a campaign "
-                     "file in this file's folder (its relative paths are read from there)")
+    if not isinstance(given, str) or not given:
+        raise _error(path, text, None, "base", f"{given!r} must be a campaign file's name")
     base_path = path.parent / given
     try:
         base_text = base_path.read_text()
@@ -819,6 +820,12 @@ def _base(path: Path, text: str, data: dict) -> tuple[Path | None, str, dict | N
         raise _error(path, text, None, "base", f"{base_path}: {e}") from None
     if "base" in base:
         raise _error(base_path, base_text, None, "base", "a base campaign has no base")
+    # the base's paths, from its folder
+    if isinstance(base.get("preset"), str):
+        base["preset"] = str((base_path.parent / base["preset"]).resolve())
+    op = base.get("operability")
+    if isinstance(op, dict) and isinstance(op.get("scatter"), str):
+        op["scatter"] = str((base_path.parent / op["scatter"]).resolve())
     return base_path, base_text, base
 
 
