@@ -4,13 +4,16 @@
 //! containers between ships at sea ("Dynamic Modeling and Robust Controller Design of a
 //! Two-Stage Parallel Cable Robot"), with the paper's sliding-mode controller, the errata fixed.
 //!
-//! This crate is the C ABI and the tools: its one module with `unsafe`, the `extern "C"`
-//! functions of FMI 2.0 Co-Simulation and the library's destructor, makes the shared library
-//! that serves the FMUs (the robot, ShipMotion and Vessel), and `cablesim` and `fmu-package`
-//! are its binaries. Everything else is safe Rust in two crates of their own, both
-//! `forbid(unsafe_code)`, re-exported here so that their modules have one path each:
-//! [`fmi`] is the FMI glue (the crate `cablerobot_fmi`, `fmi/`), the models as FMUs behind a
-//! safe interface; the simulation core is the crate `cablerobot_core` (`core/`), re-exported
+//! This crate is the C ABI: its one module with `unsafe`, the `extern "C"` functions of FMI 2.0
+//! Co-Simulation and the library's destructor, makes the shared library that serves the FMUs
+//! (the robot, ShipMotion and Vessel). Everything else is safe Rust in crates of their own, all
+//! `forbid(unsafe_code)`: the FMI glue (the crate `cablerobot_fmi`, `fmi/`), the models as FMUs
+//! behind a safe interface; the simulation core (the crate `cablerobot_core`, `core/`); and the
+//! tools `cablesim` and `fmu-package` (the package `cablerobot-tools`, `tools/`), which link
+//! the core and the glue, not this crate.
+//!
+//! This crate re-exports the core and the glue, so that the tests, the benchmarks and the docs
+//! name their modules by one path each: [`fmi`] is the glue's, and the core's modules are here
 //! module by module: the physics and the controller, [`kinematics`](plant::kinematics),
 //! [`plant`] (inertial Newton-Euler with quaternions), [`model`](control::model) (the paper's
 //! rotator-frame model), [`control`] and [`sim`] (the closed loop and its integrators); [`log`]

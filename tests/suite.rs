@@ -12,7 +12,6 @@ mod common;
 mod mcap_support;
 
 mod abi;
-mod cablesim;
 mod changelog;
 mod contact;
 mod control_law;
@@ -39,6 +38,7 @@ mod state_across_processes;
 mod state_blobs;
 mod statics;
 mod table_roundtrip;
+mod task_scenario;
 mod validation;
 mod value_references;
 mod vessel;

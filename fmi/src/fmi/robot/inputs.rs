@@ -3,13 +3,15 @@
 //! or the pose history), the first step's binding, and the targets.
 
 use super::CableRobot;
-use crate::control::TargetSample;
-use crate::deck::DeckMotion;
 use crate::fmi::model::{Category, MessageSink, ModelError};
-use crate::plant::kinematics::Vector12;
-use crate::rotator::estimator::{estimate_auto, estimate_window, DerivativeSource, History};
-use crate::rotator::RotatorMotion;
-use crate::sim::Targets;
+use cablerobot_core::control::TargetSample;
+use cablerobot_core::deck::DeckMotion;
+use cablerobot_core::plant::kinematics::Vector12;
+use cablerobot_core::rotator::estimator::{
+    estimate_auto, estimate_window, DerivativeSource, History,
+};
+use cablerobot_core::rotator::RotatorMotion;
+use cablerobot_core::sim::Targets;
 use nalgebra::Vector3;
 
 impl CableRobot {

@@ -4,7 +4,7 @@
 use sha2::{Digest, Sha256};
 use std::fmt::Write as _;
 
-pub use crate::table::{Causality, Kind as VarType, Value, Variability};
+pub use cablerobot_core::table::{Causality, Kind as VarType, Value, Variability};
 
 /// FMI `initial` attribute.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]

@@ -1,9 +1,17 @@
-//! The native runner end to end: scenario files in, trajectory.csv and a summary out.
+//! The native runner end to end: scenario files in, trajectory.csv and a summary out; `cablesim
+//! reach` on a task's scenario.
 
-use cablerobot::params::Method;
-use cablerobot::runner::scenario::{output_columns, Scenario, ScenarioError};
+#![forbid(unsafe_code)]
+
+use cablerobot_core::params::Method;
+use cablerobot_core::runner::scenario::{output_columns, Scenario, ScenarioError};
 use std::path::Path;
 use std::process::Command;
+
+// the task's scenario text, shared with the reach tests of the root package
+#[path = "../../tests/task_scenario.rs"]
+mod task_scenario;
+use task_scenario::task;
 
 fn tmpdir(name: &str) -> std::path::PathBuf {
     let d = std::env::temp_dir().join(format!("cablesim-test-{}-{name}", std::process::id()));
@@ -54,7 +62,7 @@ fn paper_scenario_writes_the_trajectory_with_fmu_output_names() {
 
 #[test]
 fn built_in_paper_scenario_is_the_fixture_file() {
-    let fixture = Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/paper.toml");
+    let fixture = Path::new(env!("CARGO_MANIFEST_DIR")).join("../fixtures/paper.toml");
     let from_file = Scenario::load(fixture.to_str().unwrap()).unwrap();
     let built_in = Scenario::load("paper").unwrap();
     assert_eq!(from_file.params, built_in.params);
@@ -303,7 +311,8 @@ fn a_loss_of_control_is_a_result_with_exit_code_3_and_bad_input_is_2() {
 #[test]
 fn a_landing_hover_outside_its_list_is_bad_input() {
     let dir = tmpdir("landing-hover");
-    let text = include_str!("../fixtures/ship-to-ship.toml").replace("hover = 1\n", "hover = 2\n");
+    let text =
+        include_str!("../../fixtures/ship-to-ship.toml").replace("hover = 1\n", "hover = 2\n");
     std::fs::write(dir.join("hover.toml"), text).unwrap();
     let (code, v, stderr) = run_cablesim(&dir.join("hover.toml"), &dir.join("out"));
     assert_eq!(code, Some(2), "{stderr}");
@@ -312,4 +321,118 @@ fn a_landing_hover_outside_its_list_is_bad_input() {
         "{stderr}"
     );
     assert!(v.is_null());
+}
+
+/// Bad input exits 2 naming the file, the line and the key: an unknown phase, a negative
+/// margin, `[reach]` on a set point fixed in A, a `[landing]` without a `[receiver]`.
+#[test]
+fn bad_reach_input_exits_2_with_the_file_line_and_key() {
+    let dir = std::env::temp_dir().join(format!("cablesim-reach-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let good = task((1.0, 8.4, 90.0, 1), 10.0, 0, (5.0, 5.0), "");
+    let paper = include_str!("../../fixtures/paper.toml");
+    let no_receiver = good.replace(
+        "[receiver]\nnorth = 0.0\neast = 30.0\nheading = 0.0\ndeck = [0.0, -8.0, -8.0]\n",
+        "",
+    );
+    let cases = [
+        (
+            "phase",
+            format!("{good}\n[reach]\nphases = [\"hover\", \"landing\"]\n"),
+            "phases: unknown phase \"landing\"",
+        ),
+        (
+            "margin",
+            format!("{good}\n[reach]\nmargin = -1.0\n"),
+            "[reach] margin = -1",
+        ),
+        (
+            "fixed",
+            format!("{paper}\n[reach]\nmargin = 10.0\n"),
+            "[reach] needs a task",
+        ),
+        ("landing", no_receiver, "[landing] needs a [receiver]"),
+    ];
+    for (name, text, says) in cases {
+        let path = dir.join(format!("{name}.toml"));
+        std::fs::write(&path, &text).unwrap();
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_cablesim"))
+            .args(["reach", "--scenario", path.to_str().unwrap(), "--json"])
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{name}: {err}");
+        assert!(
+            err.contains(path.to_str().unwrap()) && err.contains(says),
+            "{name}: {err}"
+        );
+        // the line named is the one that holds the key
+        let line: usize = err
+            .split("line ")
+            .nth(1)
+            .and_then(|r| r.split(':').next())
+            .and_then(|n| n.parse().ok())
+            .unwrap_or_else(|| panic!("{name}: no line in {err}"));
+        let key = match name {
+            "phase" => "phases",
+            "margin" => "margin",
+            "fixed" => "[reach]",
+            _ => "[landing]",
+        };
+        assert!(
+            text.lines().nth(line - 1).unwrap().contains(key),
+            "{name}: line {line} of {text}"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// `--out DIR` writes the figures, the samples and the plot; `--json` prints the same figures.
+#[test]
+fn reach_along_a_task_writes_json_csv_and_a_plot() {
+    let dir = std::env::temp_dir().join(format!("cablesim-reach-out-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("task.toml");
+    std::fs::write(&path, task((2.0, 10.9, 90.0, 1), 40.0, 1, (20.0, 10.0), "")).unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_cablesim"))
+        .args([
+            "reach",
+            "--scenario",
+            path.to_str().unwrap(),
+            "--json",
+            "--out",
+        ])
+        .arg(dir.join("r"))
+        .output()
+        .unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let printed: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let written: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("r/reach.json")).unwrap()).unwrap();
+    assert_eq!(printed["judged"], written["judged"]);
+    let names: Vec<&str> = printed["phases"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(names, ["hover", "lowering", "touchdown", "seated"]);
+    assert!(
+        printed["judged"]["drives"]["speed_ratio_max"]
+            .as_f64()
+            .unwrap()
+            > 0.0
+    );
+    let csv = std::fs::read_to_string(dir.join("r/reach.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 1 + 401);
+    assert!(csv.lines().next().unwrap().ends_with("drive_infeasible"));
+    let svg = std::fs::read_to_string(dir.join("r/reach.svg")).unwrap();
+    assert!(svg.starts_with("<svg") && svg.contains("polyline") && svg.contains("touchdown"));
+    let _ = std::fs::remove_dir_all(&dir);
 }

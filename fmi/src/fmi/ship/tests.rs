@@ -2,10 +2,10 @@
 
 use super::*;
 use crate::fmi::variables::Causality;
-use crate::names::{BODIES, POSE, POSE_ACCS};
-use crate::rotator::{RotatorTrajectory, SinusoidalMotion};
-use crate::sea::{Placement, SeaState, ShipResponse};
-use crate::transfer::Landing;
+use cablerobot_core::names::{BODIES, POSE, POSE_ACCS};
+use cablerobot_core::rotator::{RotatorTrajectory, SinusoidalMotion};
+use cablerobot_core::sea::{Placement, SeaState, ShipResponse};
+use cablerobot_core::transfer::Landing;
 use nalgebra::Vector3;
 
 fn ctx() -> InstanceContext {
@@ -222,8 +222,8 @@ fn a_state_with_a_non_finite_parameter_is_refused() {
 
 #[test]
 fn the_parameters_of_the_parts_are_the_cores_rows() {
-    use crate::sea::SeaConfig;
-    use crate::transfer::Receiver;
+    use cablerobot_core::sea::SeaConfig;
+    use cablerobot_core::transfer::Receiver;
     let t = tables();
     let core: Vec<String> = SeaConfig::rows::<SeaConfig>()
         .iter()
@@ -269,9 +269,9 @@ fn the_parameters_of_the_parts_are_the_cores_rows() {
 fn the_deck_outputs_are_the_transfers_deck_and_match_the_robots_inputs() {
     let robot = super::super::robot::CableRobot::info();
     let t = tables();
-    for name in crate::deck::DECK_INPUTS
+    for name in cablerobot_core::deck::DECK_INPUTS
         .iter()
-        .chain(&crate::deck::DECK_ACCS)
+        .chain(&cablerobot_core::deck::DECK_ACCS)
     {
         let mine = t.info.table.by_name(name).unwrap();
         let theirs = robot.table.by_name(name).unwrap();
@@ -282,9 +282,9 @@ fn the_deck_outputs_are_the_transfers_deck_and_match_the_robots_inputs() {
     // off: zeros
     let mut off = ShipMotion::instantiate(&ctx()).unwrap();
     run(&mut off, 10, 0.1);
-    for name in crate::deck::DECK_INPUTS
+    for name in cablerobot_core::deck::DECK_INPUTS
         .iter()
-        .chain(&crate::deck::DECK_ACCS)
+        .chain(&cablerobot_core::deck::DECK_ACCS)
     {
         assert_eq!(off.get_real(vr(name)).unwrap(), 0.0, "{name}");
     }
@@ -313,9 +313,9 @@ fn the_deck_outputs_are_the_transfers_deck_and_match_the_robots_inputs() {
     )
     .unwrap()
     .deck(10.0);
-    for (i, name) in crate::deck::DECK_INPUTS
+    for (i, name) in cablerobot_core::deck::DECK_INPUTS
         .iter()
-        .chain(&crate::deck::DECK_ACCS)
+        .chain(&cablerobot_core::deck::DECK_ACCS)
         .enumerate()
     {
         let expected = deck.input(i);
@@ -356,7 +356,7 @@ fn strategy_1_planner_round_trips_through_the_fmu_state() {
     }
     let decision = m.transfer.as_ref().unwrap().landing().decision;
     assert!(
-        matches!(decision, crate::transfer::Decision::Descend(t) if t > 62.0),
+        matches!(decision, cablerobot_core::transfer::Decision::Descend(t) if t > 62.0),
         "{decision:?}"
     );
     // a fresh instance restored from the blob, after running somewhere else

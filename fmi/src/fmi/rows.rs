@@ -3,13 +3,14 @@
 //! each one field of the model's configuration with its variable's attributes and accessors.
 //!
 //! The robot's FMU settings, the Vessel's and the ShipMotion's parameters are rows. The
-//! robot's core parameters and outputs have tables of their own ([`crate::params::table`],
-//! [`crate::sim::table`]), shared with `cablesim`, which knows nothing of FMI.
+//! robot's core parameters and outputs have tables of their own
+//! ([`cablerobot_core::params::table`], [`cablerobot_core::sim::table`]), shared with
+//! `cablesim`, which knows nothing of FMI.
 
 use super::model::{ModelError, ModelInfo};
 use super::state::{Reader, StateError, Writer};
 use super::variables::{Initial, Value, VarType, Variable, VariableTable};
-pub(crate) use crate::table::{row, row_at, Access, Row, NO_RANGE};
+pub(crate) use cablerobot_core::table::{row, row_at, Access, Row, NO_RANGE};
 use std::sync::Arc;
 
 /// A model's variable table and, per value reference, where the variable lives (`S`, the

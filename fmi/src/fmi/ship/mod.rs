@@ -1,5 +1,5 @@
 //! The companion `ShipMotion` FMU: the 6-DOF motion of a point on a ship, from a sea state
-//! ([`crate::sea`]) or from prescribed sinusoids (the paper's heave by default).
+//! ([`cablerobot_core::sea`]) or from prescribed sinusoids (the paper's heave by default).
 //!
 //! Its outputs carry the names of the robot's rotator inputs (`rotator.north`, ...,
 //! `rotator.yaw_acc`), so every connection in a system structure is name to same name. It has
@@ -19,17 +19,17 @@
 
 //!
 //! The parameters are the core's parts with their own rows, the sea state
-//! ([`crate::sea::SeaConfig`]), the RAOs, the receiver and the landing task
-//! ([`crate::transfer`]), and the model's own (`params`); the variable table is built from
-//! them (`table`); the FMU state holds the parameters and the time (`saved`).
+//! ([`cablerobot_core::sea::SeaConfig`]), the RAOs, the receiver and the landing task
+//! ([`cablerobot_core::transfer`]), and the model's own (`params`); the variable table is built
+//! from them (`table`); the FMU state holds the parameters and the time (`saved`).
 use super::model::{Experiment, InstanceContext, MessageSink, Model, ModelError, ModelInfo};
 use super::rows::{Row, Tables};
 use super::variables::Value;
-use crate::control::TargetSample;
-use crate::deck::DeckMotion;
-use crate::rotator::RotatorMotion;
-use crate::sea::{self, Dof};
-use crate::transfer::{set_point, Transfer};
+use cablerobot_core::control::TargetSample;
+use cablerobot_core::deck::DeckMotion;
+use cablerobot_core::rotator::RotatorMotion;
+use cablerobot_core::sea::{self, Dof};
+use cablerobot_core::transfer::{set_point, Transfer};
 use std::sync::Arc;
 
 mod params;

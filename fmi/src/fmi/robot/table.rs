@@ -9,11 +9,11 @@ use crate::fmi::osp::{Osp, OspGroup};
 use crate::fmi::rows::{output_variable, row, Builder, Pins, Row, RowVariable, Tables, NO_RANGE};
 use crate::fmi::variables::{Causality, Value, Variable};
 use crate::fmi::UnloadCell;
-use crate::params::table::param_rows;
-use crate::params::{paper_set_point, Params};
-use crate::rotator::estimator::DerivativeSource;
-use crate::sim::table::output_rows;
-use crate::sim::Outputs;
+use cablerobot_core::params::table::param_rows;
+use cablerobot_core::params::{paper_set_point, Params};
+use cablerobot_core::rotator::estimator::DerivativeSource;
+use cablerobot_core::sim::table::output_rows;
+use cablerobot_core::sim::Outputs;
 use std::sync::Arc;
 
 /// The model identifier: the .fmu and .so base name.
@@ -22,7 +22,7 @@ pub const MODEL_IDENTIFIER: &str = "TwoStageCableRobot";
 /// The FMU's `description`.
 const DESCRIPTION: &str = "NIST two-stage cable robot (spreader B and end-effector C hung by 12 cables from a rotator on a moving ship) with the paper's sliding-mode controller";
 
-use crate::names::{
+use cablerobot_core::names::{
     motion_unit, BODIES, POSE, POSE_ACCS as POSE_ACC, POSE_RATES as POSE_RATE,
     ROTATOR_ACCS as ACCS, ROTATOR_AXES as AXES, ROTATOR_RATES as RATES,
 };
@@ -39,8 +39,8 @@ pub(super) enum Slot {
     Rotator(usize),
     /// target input: 0..12 x, 12..24 v, 24..36 a.
     Target(usize),
-    /// deck input: 0..6 pose, 6..12 rates, 12..18 accelerations ([`crate::deck::DECK_INPUTS`],
-    /// [`crate::deck::DECK_ACCS`]).
+    /// deck input: 0..6 pose, 6..12 rates, 12..18 accelerations
+    /// ([`cablerobot_core::deck::DECK_INPUTS`], [`cablerobot_core::deck::DECK_ACCS`]).
     Deck(usize),
     /// An output of the core: its index in [`output_rows`] ([`RobotTables::output`]).
     Out(usize),
@@ -52,7 +52,8 @@ pub(super) struct Settings {
     /// `rotator.derivatives` (a [`DerivativeSource`] code).
     pub(super) derivatives: i32,
     /// `rotator.window` (s): the pose history's fit window; negative (the default, -1) =
-    /// chosen from the spacing of the pose changes ([`crate::rotator::estimator::auto_windows`]).
+    /// chosen from the spacing of the pose changes
+    /// ([`cablerobot_core::rotator::estimator::auto_windows`]).
     pub(super) window: f64,
     pub(super) enabled: bool,
     pub(super) path: String,
@@ -60,7 +61,7 @@ pub(super) struct Settings {
     pub(super) compression: i32,
     pub(super) scene_rate: f64,
     pub(super) epoch: f64,
-    /// `log.live`: serve the live view (module [`crate::log::live`]).
+    /// `log.live`: serve the live view (module [`cablerobot_core::log::live`]).
     pub(super) live: bool,
     pub(super) live_port: i32,
     pub(super) live_address: String,
@@ -179,9 +180,9 @@ fn build_from(rows: CoreRows) -> RobotTables {
         }
     }
     // Inputs: the receiving deck in A (read when deck.connected).
-    for (i, name) in crate::deck::DECK_INPUTS
+    for (i, name) in cablerobot_core::deck::DECK_INPUTS
         .iter()
-        .chain(&crate::deck::DECK_ACCS)
+        .chain(&cablerobot_core::deck::DECK_ACCS)
         .enumerate()
     {
         let (order, k) = (i / 6, i % 6);
@@ -213,7 +214,7 @@ fn build_from(rows: CoreRows) -> RobotTables {
     }
     let pins = Pins::parse(
         MODEL_IDENTIFIER,
-        include_str!("../../../modelDescription/value-references/TwoStageCableRobot.txt"),
+        include_str!("../../../../modelDescription/value-references/TwoStageCableRobot.txt"),
     );
     let tables = t.finish(&pins, |table| {
         ModelInfo::new(
@@ -396,9 +397,9 @@ pub(super) fn tables() -> Arc<RobotTables> {
 mod tests {
     use super::*;
     use crate::fmi::{docs, xml};
-    use crate::log::StateLayout;
-    use crate::runner::trajectory::{columns_of, values_of};
-    use crate::table::{Kind, Value};
+    use cablerobot_core::log::StateLayout;
+    use cablerobot_core::runner::trajectory::{columns_of, values_of};
+    use cablerobot_core::table::{Kind, Value};
 
     /// A new output is one row: `control.probe`, added to the core's output rows here, becomes
     /// an FMU output with a value reference of its own, a variable of the model description
@@ -426,7 +427,7 @@ mod tests {
             .table
             .by_name("control.probe")
             .expect("an FMU variable");
-        assert_eq!(v.causality, crate::table::Causality::Output);
+        assert_eq!(v.causality, cablerobot_core::table::Causality::Output);
         // a reference after the highest released (0.1.0), the released ones unmoved
         let released_highest = 352;
         assert!(v.vr > released_highest, "a new reference: {}", v.vr);
@@ -440,11 +441,11 @@ mod tests {
         let columns = columns_of(&outputs);
         assert_eq!(columns.len(), released + 1);
         assert_eq!(columns.last().map(String::as_str), Some("control.probe"));
-        let sim = crate::sim::Simulation::new(
+        let sim = cablerobot_core::sim::Simulation::new(
             Params::default(),
             1.5,
-            &crate::rotator::RotatorMotion::default(),
-            &crate::sim::Targets::set_point(paper_set_point()),
+            &cablerobot_core::rotator::RotatorMotion::default(),
+            &cablerobot_core::sim::Targets::set_point(paper_set_point()),
         )
         .unwrap();
         let o = *sim.outputs();

@@ -7,17 +7,10 @@
 //! place with `unsafe`, is the crate `cablerobot` (the package at the repository's root), which
 //! re-exports this crate's [`fmi`] as `cablerobot::fmi`.
 //!
-//! The core's modules are re-exported here at the top level, as the crate `cablerobot` does,
-//! so that `crate::params`, `crate::sim` and the like name the core's modules in both.
+//! The glue names the core by its crate name (`cablerobot_core::params`,
+//! `cablerobot_core::sim`, ...): nothing of the core is re-exported here.
 
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
 pub mod fmi;
-
-pub use cablerobot_core::{
-    control, deck, euler, log, names, params, plant, rotator, runner, sea, sim, table, transfer,
-    vessel,
-};
-pub use cablerobot_core::{row, row_at};
-pub use cablerobot_core::{Outputs, Params, Simulation, StepError, StepReport, Targets};

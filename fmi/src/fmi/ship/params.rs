@@ -4,10 +4,10 @@
 //! ship-to-ship set point.
 
 use crate::fmi::model::ModelError;
-use crate::rotator::{Sinusoid, SinusoidalMotion};
-use crate::sea::{self, SeaConfig, ShipResponse};
-use crate::table::{Choice, Part};
-use crate::transfer::{Landing, Receiver, Transfer, TransferError};
+use cablerobot_core::rotator::{Sinusoid, SinusoidalMotion};
+use cablerobot_core::sea::{self, SeaConfig, ShipResponse};
+use cablerobot_core::table::{Choice, Part};
+use cablerobot_core::transfer::{Landing, Receiver, Transfer, TransferError};
 use nalgebra::Vector3;
 
 /// `ship.mode`: where the motion comes from.

@@ -8,9 +8,10 @@
 //! ship's deck; [`runner`] is the native runner behind `cablesim`.
 //!
 //! This crate knows nothing of FMI: the FMI glue (crate `cablerobot_fmi`, `fmi/`) wraps it as
-//! FMUs, and the C ABI and the tools (crate `cablerobot`, the package at the repository's root)
-//! re-export these modules at their own top level, so `cablerobot::sim` is [`sim`]. No
-//! `unsafe` code here, and none can be added (`forbid(unsafe_code)`).
+//! FMUs, the C ABI (crate `cablerobot`, the package at the repository's root) re-exports these
+//! modules at its own top level, so `cablerobot::sim` is [`sim`], and the tools (`tools/`) name
+//! them by this crate's name. No `unsafe` code here, and none can be added
+//! (`forbid(unsafe_code)`).
 //!
 //! Frames: N is the inertial NED frame (z down, gravity +z); A is the rotator, fixed to the
 //! ship; B the upper spreader; C the end-effector. States of B and C are relative to A, in A.

@@ -12,7 +12,7 @@ use thiserror::Error;
 /// The 8 magic bytes that open a serialized state.
 pub const MAGIC: &[u8; 8] = b"CRFMU2ST";
 /// The format version this library writes and reads: 3 from release 0.3.0 (the closed loop's
-/// state as one record, `crate::sim::LoopState`).
+/// state as one record, `cablerobot_core::sim::LoopState`).
 pub const VERSION: u32 = 3;
 
 /// The releases that wrote each earlier format version, for the refusal's message.

@@ -9,13 +9,13 @@ use crate::fmi::osp::{Osp, ROTATOR_MOTION_GROUPS};
 use crate::fmi::rows::{row, row_at, Builder, Pins, Row, RowVariable, Tables, NO_RANGE};
 use crate::fmi::variables::{Causality, Initial, Variable};
 use crate::fmi::UnloadCell;
-use crate::names::{
+use cablerobot_core::names::{
     motion_unit, ROTATOR_ACCS as ACCS, ROTATOR_AXES as AXES, ROTATOR_RATES as RATES, XYZ,
 };
-use crate::names::{BODIES, POSE, POSE_ACCS, POSE_RATES};
-use crate::sea::{Dof, SeaConfig, ShipResponse};
-use crate::table::part_choice;
-use crate::transfer::{Landing, Receiver};
+use cablerobot_core::names::{BODIES, POSE, POSE_ACCS, POSE_RATES};
+use cablerobot_core::sea::{Dof, SeaConfig, ShipResponse};
+use cablerobot_core::table::part_choice;
+use cablerobot_core::transfer::{Landing, Receiver};
 use std::sync::Arc;
 
 /// The model identifier: the .fmu and .so base name.
@@ -41,7 +41,7 @@ pub(super) enum Slot {
     /// 12..24 rates, 24..36 accelerations; spreader before effector).
     Target(usize),
     /// Output: the receiving deck in A, in the order of the robot's `deck.*` inputs (0..6
-    /// pose, 6..12 rates; [`crate::deck::DECK_INPUTS`]).
+    /// pose, 6..12 rates; [`cablerobot_core::deck::DECK_INPUTS`]).
     Deck(usize),
     /// Output: `landing.gave_up`.
     GaveUp,
@@ -156,9 +156,9 @@ fn build() -> Tables<Slot> {
 
     // The receiving deck, for the robot's deck.* inputs, and the task's outcome (added after
     // 0.2.0).
-    for (i, name) in crate::deck::DECK_INPUTS
+    for (i, name) in cablerobot_core::deck::DECK_INPUTS
         .iter()
-        .chain(&crate::deck::DECK_ACCS)
+        .chain(&cablerobot_core::deck::DECK_ACCS)
         .enumerate()
     {
         let (order, k) = (i / 6, i % 6);
@@ -182,7 +182,7 @@ fn build() -> Tables<Slot> {
 
     let pins = Pins::parse(
         MODEL_IDENTIFIER,
-        include_str!("../../../modelDescription/value-references/ShipMotion.txt"),
+        include_str!("../../../../modelDescription/value-references/ShipMotion.txt"),
     );
     t.finish(&pins, |table| {
         ModelInfo::new(

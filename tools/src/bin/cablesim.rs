@@ -7,9 +7,9 @@
 //! ```
 //!
 //! Writes `DIR/trajectory.csv` (a `time` column and the FMU's output names) and
-//! `DIR/summary.json` (see `cablerobot::runner::summary`), and prints a summary: tension range, slack
-//! events and the steady tracking error. A run longer than a second shows a progress bar on
-//! stderr when stderr is a terminal.
+//! `DIR/summary.json` (see `cablerobot_core::runner::summary`), and prints a summary: tension
+//! range, slack events and the steady tracking error. A run longer than a second shows a progress
+//! bar on stderr when stderr is a terminal.
 //!
 //! With `--live` (or a scenario's `[live]` section) the run also serves the live view
 //! (docs/live.md) on `ws://127.0.0.1:N` (`--live-port`, default 8765, 0 = a free one; the
@@ -23,13 +23,13 @@
 //! `reach` runs the scenario without writing files and prints what the control law asks of the
 //! cables from `--from` seconds on (default 10): the demanded wrench split into gravity, the
 //! velocity terms and the feedback, what holding the set point in A and holding it at rest in N
-//! would need, and whether the cables can give each (`cablerobot::runner::reach`); `--json`
+//! would need, and whether the cables can give each (`cablerobot_core::runner::reach`); `--json`
 //! prints the same figures as one JSON object.
 //!
 //! On a task whose set point moves (`[receiver]` and `[landing]`) `reach` runs no closed loop:
 //! per output instant it checks the wrench the set point's own motion needs against the
 //! cables' reach and, drives on, the quasi-static drive band, per phase of the task
-//! (`cablerobot::runner::reach_task`). `--json` prints the figures as one JSON object;
+//! (`cablerobot_core::runner::reach_task`). `--json` prints the figures as one JSON object;
 //! `--out DIR` writes them to `DIR/reach.json`, the samples to `DIR/reach.csv` and a plot to
 //! `DIR/reach.svg`. `--from` applies to a set point fixed in A only.
 //!
@@ -39,17 +39,17 @@
 
 #![forbid(unsafe_code)]
 
-use cablerobot::fmi::{registry, robot};
-use cablerobot::log::live::{is_loopback, LiveConfig, LiveView, Playback, SPEED_RANGE};
-use cablerobot::plant::RelativeState;
-use cablerobot::rotator::RotatorTrajectory;
-use cablerobot::runner::reach::{PartStats, ReachBuilder, ReachSummary};
-use cablerobot::runner::reach_task::{samples_csv, samples_svg, task_reach};
-use cablerobot::runner::scenario::{
+use cablerobot_core::log::live::{is_loopback, LiveConfig, LiveView, Playback, SPEED_RANGE};
+use cablerobot_core::plant::RelativeState;
+use cablerobot_core::rotator::RotatorTrajectory;
+use cablerobot_core::runner::reach::{PartStats, ReachBuilder, ReachSummary};
+use cablerobot_core::runner::reach_task::{samples_csv, samples_svg, task_reach};
+use cablerobot_core::runner::scenario::{
     output_columns, output_values, LiveSpec, Motion, Scenario, ScenarioError,
 };
-use cablerobot::runner::summary::{CoreInfo, SummaryBuilder};
-use cablerobot::StepError;
+use cablerobot_core::runner::summary::{CoreInfo, SummaryBuilder};
+use cablerobot_core::StepError;
+use cablerobot_fmi::fmi::{registry, robot};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::fs::File;
 use std::io::{BufWriter, IsTerminal, Write};
@@ -303,7 +303,7 @@ struct Pacer {
     /// (`None`: as fast as possible).
     anchor: (Instant, f64, Option<f64>),
     /// The last step, sent at the end whatever the throttle said.
-    last: Option<cablerobot::Outputs>,
+    last: Option<cablerobot_core::Outputs>,
 }
 
 impl Pacer {
@@ -348,7 +348,7 @@ impl Pacer {
 
     /// Sends the outputs `o` and waits until the wall clock reaches their time, at the pace
     /// asked for.
-    fn step(&mut self, o: &cablerobot::Outputs) {
+    fn step(&mut self, o: &cablerobot_core::Outputs) {
         self.view.publish_step(o);
         self.last = Some(*o);
         loop {
@@ -502,7 +502,7 @@ fn reach_along_task(
         if p.samples == 0 {
             continue;
         }
-        let bind = |b: &[cablerobot::runner::reach_task::Binding]| {
+        let bind = |b: &[cablerobot_core::runner::reach_task::Binding]| {
             b.iter()
                 .take(4)
                 .map(|b| format!("{} {}", b.cable, b.limit))

@@ -313,21 +313,27 @@ pub struct Scenario {
 
 /// The built-in scenarios, by name: the files in `fixtures/`.
 pub const BUILT_IN: [(&str, &str); 6] = [
-    ("paper", include_str!("../../fixtures/paper.toml")),
+    ("paper", include_str!("../../../fixtures/paper.toml")),
     (
         "sea-state-4",
-        include_str!("../../fixtures/sea-state-4.toml"),
+        include_str!("../../../fixtures/sea-state-4.toml"),
     ),
     (
         "sea-state-5",
-        include_str!("../../fixtures/sea-state-5.toml"),
+        include_str!("../../../fixtures/sea-state-5.toml"),
     ),
     (
         "ship-to-ship",
-        include_str!("../../fixtures/ship-to-ship.toml"),
+        include_str!("../../../fixtures/ship-to-ship.toml"),
     ),
-    ("winch-lab", include_str!("../../fixtures/winch-lab.toml")),
-    ("container", include_str!("../../fixtures/container.toml")),
+    (
+        "winch-lab",
+        include_str!("../../../fixtures/winch-lab.toml"),
+    ),
+    (
+        "container",
+        include_str!("../../../fixtures/container.toml"),
+    ),
 ];
 
 impl Scenario {

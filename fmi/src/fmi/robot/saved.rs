@@ -5,17 +5,17 @@
 use super::codec::{read_outputs, write_outputs};
 use super::table::Slot;
 use super::CableRobot;
-use crate::control::governor::GovernorState;
-use crate::control::setdown::{SetDownState, SETDOWN_WORDS};
-use crate::control::Command;
-use crate::deck::DeckMotion;
 use crate::fmi::model::ModelError;
 use crate::fmi::state::{Reader, StateError, Writer};
 use crate::fmi::variables::{Causality, Value};
-use crate::plant::contact::{ContactMonitor, MONITOR_WORDS};
-use crate::plant::winch::DERIVED_WORDS;
-use crate::rotator::estimator::HISTORY_CAPACITY;
-use crate::sim::{LoopState, SimulationSnapshot, Targets};
+use cablerobot_core::control::governor::GovernorState;
+use cablerobot_core::control::setdown::{SetDownState, SETDOWN_WORDS};
+use cablerobot_core::control::Command;
+use cablerobot_core::deck::DeckMotion;
+use cablerobot_core::plant::contact::{ContactMonitor, MONITOR_WORDS};
+use cablerobot_core::plant::winch::DERIVED_WORDS;
+use cablerobot_core::rotator::estimator::HISTORY_CAPACITY;
+use cablerobot_core::sim::{LoopState, SimulationSnapshot, Targets};
 use std::sync::Arc;
 
 /// The longest closed-loop state record a blob may announce (words): far above any law's.
@@ -44,8 +44,9 @@ impl CableRobot {
                 let s = sim.snapshot();
                 w.f64(s.time);
                 w.f64(s.time_lo);
-                // the closed loop's state, one record (crate::sim::LoopState::write_words: the
-                // plant, the law's memory, the drives, the controller)
+                // the closed loop's state, one record
+                // (cablerobot_core::sim::LoopState::write_words: the plant, the law's memory, the
+                // drives, the controller)
                 let mut words = Vec::with_capacity(LoopState::words(s.state.memory.id()));
                 s.state.write_words(&mut words);
                 w.u32(words.len() as u32);
@@ -257,7 +258,9 @@ impl CableRobot {
             let v = match *slot {
                 Slot::Param(i) => self.tables.param(i).get(&self.params),
                 // a setting the model reports (log.live_port_bound) is no parameter
-                Slot::Setting(row) if row.causality == crate::table::Causality::Parameter => {
+                Slot::Setting(row)
+                    if row.causality == cablerobot_core::table::Causality::Parameter =>
+                {
                     row.get(&self.settings)
                 }
                 Slot::Setting(_)

@@ -2,21 +2,22 @@
 //! warnings through the FMI logger, and the MCAP step log's wiring.
 
 use super::{CableRobot, CLIP_WARNINGS};
-use crate::control::EFFECTOR_RESIDUAL_WARNING;
 use crate::fmi::model::ModelError;
 use crate::fmi::model::{Category, MessageSink, Model};
 use crate::fmi::variables::{format_real, Causality, VarType};
-use crate::log::live::{is_loopback, LiveConfig, LiveView, LIVE_TOPICS};
-use crate::log::{safe_file_stem, LogConfig, LogLevel};
-use crate::params::AllocationMethod;
-use crate::plant::winch::{LIMIT_POWER, LIMIT_SPEED, LIMIT_TORQUE};
-use crate::sim::StepReport;
+use cablerobot_core::control::EFFECTOR_RESIDUAL_WARNING;
+use cablerobot_core::log::live::{is_loopback, LiveConfig, LiveView, LIVE_TOPICS};
+use cablerobot_core::log::{safe_file_stem, LogConfig, LogLevel};
+use cablerobot_core::params::AllocationMethod;
+use cablerobot_core::plant::winch::{LIMIT_POWER, LIMIT_SPEED, LIMIT_TORQUE};
+use cablerobot_core::sim::StepReport;
 use std::path::PathBuf;
 
 impl CableRobot {
     /// The log settings; the file: `log.path` as given, or `<instanceName>.mcap` (the name made
-    /// one safe file-name component, [`crate::log::safe_file_stem`]) in the working directory,
-    /// or in `log.path` when that is a directory (an existing one, or a path ending in `/`).
+    /// one safe file-name component, [`cablerobot_core::log::safe_file_stem`]) in the working
+    /// directory, or in `log.path` when that is a directory (an existing one, or a path ending
+    /// in `/`).
     pub(super) fn log_config(&self) -> LogConfig {
         let file = || PathBuf::from(format!("{}.mcap", safe_file_stem(&self.ctx.instance_name)));
         let p = &self.settings.path;
@@ -39,9 +40,9 @@ impl CableRobot {
             scene_rate: self.settings.scene_rate,
             epoch_ns,
             compression: if self.settings.compression == 1 {
-                crate::log::LogCompression::Lz4
+                cablerobot_core::log::LogCompression::Lz4
             } else {
-                crate::log::LogCompression::None
+                cablerobot_core::log::LogCompression::None
             },
         }
     }

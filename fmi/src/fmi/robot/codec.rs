@@ -1,12 +1,12 @@
 //! The robot's outputs in its FMU state: every field of [`Outputs`] that is not a function of
 //! the simulation's state, in a fixed order.
 
-use crate::control::allocation::Residuals;
-use crate::control::TargetSample;
 use crate::fmi::state::{Reader, StateError, Writer};
-use crate::plant::kinematics::Vector12;
-use crate::rotator::RotatorMotion;
-use crate::sim::Outputs;
+use cablerobot_core::control::allocation::Residuals;
+use cablerobot_core::control::TargetSample;
+use cablerobot_core::plant::kinematics::Vector12;
+use cablerobot_core::rotator::RotatorMotion;
+use cablerobot_core::sim::Outputs;
 use nalgebra::Vector3;
 
 pub(super) fn write_outputs(w: &mut Writer, o: &Outputs) {
@@ -109,12 +109,12 @@ pub(super) fn read_outputs(r: &mut Reader<'_>) -> Result<Outputs, StateError> {
         slack_count: 0,
         saturated_count: 0,
         // a function of the state: recomputed from the restored simulation (robot/saved.rs)
-        drive: crate::sim::DriveOutputs::default(),
+        drive: cablerobot_core::sim::DriveOutputs::default(),
         governor_active: false,
         governor_reason: 0,
         governor_offset: Default::default(),
         governor_offset_rate: Default::default(),
         // a function of the state, the deck and the contact monitor: recomputed too
-        contact: crate::sim::ContactOutputs::default(),
+        contact: cablerobot_core::sim::ContactOutputs::default(),
     })
 }

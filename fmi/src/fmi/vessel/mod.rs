@@ -1,6 +1,6 @@
-//! The `Vessel` FMU: the supply vessel of [`crate::vessel`] as a dynamic system that feels the
-//! cable robot's load. Inputs: the load at the crane point (the robot's `rotator.force.*` and
-//! `rotator.moment.*`, NED). Outputs: the crane point's motion with the robot's `rotator.*`
+//! The `Vessel` FMU: the supply vessel of [`cablerobot_core::vessel`] as a dynamic system that
+//! feels the cable robot's load. Inputs: the load at the crane point (the robot's `rotator.force.*`
+//! and `rotator.moment.*`, NED). Outputs: the crane point's motion with the robot's `rotator.*`
 //! input names, and the reference point's heave, roll and pitch. Parameters: `vessel.*` (the
 //! vessel, [`VesselParams`]) and `sea.*` (the waves, `sea.hs` = 0 for calm water).
 //!
@@ -15,11 +15,11 @@ use super::rows::{self, row, Builder, Pins, Row, RowVariable, Tables, NO_RANGE};
 use super::state::{Reader, Writer};
 use super::variables::{Causality, Value, Variable};
 use crate::fmi::UnloadCell;
-use crate::names::{
+use cablerobot_core::names::{
     motion_unit, ROTATOR_ACCS as ACCS, ROTATOR_AXES as AXES, ROTATOR_RATES as RATES,
 };
-use crate::sea::{SeaState, ShipResponse};
-use crate::vessel::{CraneLoad, Vessel as Dynamics, VesselParams, STATE_LEN};
+use cablerobot_core::sea::{SeaState, ShipResponse};
+use cablerobot_core::vessel::{CraneLoad, Vessel as Dynamics, VesselParams, STATE_LEN};
 use nalgebra::Vector3;
 use std::sync::Arc;
 
@@ -78,7 +78,7 @@ impl Config {
 }
 
 /// The parameters, in table order after the inputs and outputs. Sources and derivations of
-/// the defaults: [`crate::vessel`]'s parameter table (docs/coupling.md).
+/// the defaults: [`cablerobot_core::vessel`]'s parameter table (docs/coupling.md).
 static ROWS: [Row<Config>; 36] = [
     row!(Real, "vessel.water_density", "kg/m3", NO_RANGE, "Water density rho (sea water, ITTC standard value)", |c| c.vessel.water_density),
     row!(Real, "vessel.mass", "kg", NO_RANGE, "Displacement mass m without the crane's load (8,000 t: an 85 m platform supply vessel, L 85 m, B 19 m, d 6.5 m, C_B 0.74)", |c| c.vessel.mass),
@@ -229,7 +229,7 @@ fn build() -> Tables<Slot> {
     }
     let pins = Pins::parse(
         MODEL_IDENTIFIER,
-        include_str!("../../../modelDescription/value-references/Vessel.txt"),
+        include_str!("../../../../modelDescription/value-references/Vessel.txt"),
     );
     t.finish(&pins, |table| {
         ModelInfo::new(
@@ -472,10 +472,10 @@ impl Model for Vessel {
 
 /// A capsize or a non-finite state leaves the vessel model intact (`fmi2Discard`: the host may
 /// restore a saved state); a refused parameter or load is an error.
-fn vessel_error(e: crate::vessel::VesselError) -> ModelError {
+fn vessel_error(e: cablerobot_core::vessel::VesselError) -> ModelError {
     match e {
-        crate::vessel::VesselError::Capsize { .. }
-        | crate::vessel::VesselError::NonFinite { .. } => ModelError::discarded(e),
+        cablerobot_core::vessel::VesselError::Capsize { .. }
+        | cablerobot_core::vessel::VesselError::NonFinite { .. } => ModelError::discarded(e),
         _ => ModelError::refused(e),
     }
 }

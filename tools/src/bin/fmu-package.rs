@@ -16,7 +16,7 @@
 
 #![forbid(unsafe_code)]
 
-use cablerobot::fmi::{docs, osp, registry, robot, xml};
+use cablerobot_fmi::fmi::{docs, osp, registry, robot, xml};
 use std::io::Write;
 use std::path::PathBuf;
 use zip::write::SimpleFileOptions;

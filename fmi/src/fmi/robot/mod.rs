@@ -9,12 +9,12 @@ use super::model::{
     Category, Experiment, InstanceContext, MessageSink, Model, ModelError, ModelInfo,
 };
 use super::variables::Value;
-use crate::log::live::LiveView;
-use crate::log::{LogContext, StepLogger};
-use crate::params::{paper_set_point, Params};
-use crate::rotator::estimator::History;
-use crate::rotator::TaylorHold;
-use crate::sim::{Outputs, Simulation, StepError, StepReport};
+use cablerobot_core::log::live::LiveView;
+use cablerobot_core::log::{LogContext, StepLogger};
+use cablerobot_core::params::{paper_set_point, Params};
+use cablerobot_core::rotator::estimator::History;
+use cablerobot_core::rotator::TaylorHold;
+use cablerobot_core::sim::{Outputs, Simulation, StepError, StepReport};
 
 mod codec;
 mod inputs;
@@ -238,7 +238,7 @@ impl Model for CableRobot {
         self.start_time = experiment.start_time;
         // the host's tolerance replaces the default; a solver.tolerance set as a parameter wins
         if let Some(tol) = experiment.tolerance {
-            if self.params.solver.tolerance == crate::params::DEFAULT_TOLERANCE {
+            if self.params.solver.tolerance == cablerobot_core::params::DEFAULT_TOLERANCE {
                 self.params.solver.tolerance = tol;
             }
         }
@@ -329,7 +329,7 @@ impl Model for CableRobot {
                     "t = {:.6} s: {} solver steps at the floor of {} s did not meet solver.tolerance = {} (sgn switching or a discontinuity?); the results are less accurate there: loosen solver.tolerance or use solver.method = 0 (fixed RK4)",
                     outputs.time,
                     report.floor_steps,
-                    crate::sim::solver::MIN_STEP,
+                    cablerobot_core::sim::solver::MIN_STEP,
                     sim.params().solver.tolerance
                 ),
             );
@@ -531,7 +531,7 @@ mod tests {
             out
         };
         run(&mut m, 0, 500);
-        let w = crate::rotator::estimator::auto_windows(&m.history);
+        let w = cablerobot_core::rotator::estimator::auto_windows(&m.history);
         assert!((w[2].unwrap() - 0.04).abs() < 1e-12, "{w:?}");
         assert_eq!(w[0], None);
         let blob = m.save_state();

@@ -7,7 +7,7 @@ use super::ShipMotion;
 use crate::fmi::model::ModelError;
 use crate::fmi::rows;
 use crate::fmi::state::{Reader, StateError, Writer};
-use crate::transfer::{Decision, PlannerState};
+use cablerobot_core::transfer::{Decision, PlannerState};
 use std::sync::Arc;
 
 impl ShipMotion {
