@@ -1,7 +1,7 @@
-//! Allocation benchmark: median time per call of the tension allocation (src/control/allocation/)
-//! against today's exact solve J^-1 w, where no bound binds, and with 1, 2 and 4 cables held at
-//! a bound, cold (no warm start) and warm (the same held set as the last call). Run with
-//! `cargo bench --bench allocation`.
+//! Allocation benchmark: median time per call of the tension allocation
+//! (core/src/control/allocation/) against today's exact solve J^-1 w, where no bound binds, and
+//! with 1, 2 and 4 cables held at a bound, cold (no warm start) and warm (the same held set as the
+//! last call). Run with `cargo bench --bench allocation`.
 
 use cablerobot::control::allocation::{AllocationSettings, Allocator, WarmStart};
 use cablerobot::params::{paper_set_point, Params};

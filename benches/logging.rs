@@ -61,7 +61,7 @@ fn out_dir() -> PathBuf {
     dir
 }
 
-/// The FMU's default `log.decimation` (src/fmi/robot/table.rs): every 20th communication point.
+/// The FMU's default `log.decimation` (fmi/src/fmi/robot/table.rs): every 20th communication point.
 const DEFAULT_DECIMATION: u32 = 20;
 
 fn open(path: &Path, params: &Params, compression: LogCompression) -> StepLogger {

@@ -1,5 +1,5 @@
-//! The tension-feasible allocation (src/control/allocation/) at the real geometry: exact where no bound
-//! binds, KKT-optimal where bounds bind, the same optimum as an independent interior-point
+//! The tension-feasible allocation (core/src/control/allocation/) at the real geometry: exact where
+//! no bound binds, KKT-optimal where bounds bind, the same optimum as an independent interior-point
 //! solver, the end-effector's priority, warm start equal to cold start, no heap allocation per
 //! call, and parameters refused by name.
 

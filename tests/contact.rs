@@ -1,4 +1,4 @@
-//! The load's contact with the receiving deck (src/plant/contact.rs; docs/model.md, "Contact
+//! The load's contact with the receiving deck (core/src/plant/contact.rs; docs/model.md, "Contact
 //! with the deck"), tested as physics: a free drop and its bounce against the Hunt-Crossley
 //! law's own restitution, stick and slide on a tilted deck, the monitor and the FMU state in the
 //! closed loop, contact off bit for bit, and the refusals.
@@ -233,7 +233,7 @@ fn contact_off_is_bit_for_bit_the_robot_without_it() {
         let mut on = off;
         on.contact.model = ContactModel::Deck;
         // C at z = 10 in A: the box's bottom at 11, the deck 5 cm above it. With the contact on
-        // the set point aims the box's bottom (src/sim/contact.rs): the run with it on aims
+        // the set point aims the box's bottom (core/src/sim/contact.rs): the run with it on aims
         // the bottom at 11, C's origin at 10, as the others aim C's origin
         let deck = DeckMotion::at_rest([0.0, 0.0, 10.95, 0.0, 0.0, 0.0]);
         let mut bottom = paper_set_point();
@@ -266,7 +266,7 @@ fn contact_off_is_bit_for_bit_the_robot_without_it() {
 
 /// The paper's robot holding C at its set point with the deck (fixed in A, as on the same
 /// ship) 0.1 mm into the box's bottom: every corner touches from the first step, the set-down
-/// hands the weight to the deck (src/control/setdown.rs), the box counts
+/// hands the weight to the deck (core/src/control/setdown.rs), the box counts
 /// as seated after the seat time, the deck carries the corners' normal forces (no friction:
 /// nothing slides), and a snapshot taken while seated repeats the rest of the run bit for bit,
 /// the monitor included.

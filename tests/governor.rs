@@ -1,6 +1,6 @@
-//! The reference governor (`control.governor`, src/control/governor.rs) on the crane-top design
-//! (`fixtures/container-crane-top.toml`) following a second ship's deck, and the cause a loss
-//! of control is put down to (src/sim/mod.rs, `LossCause`).
+//! The reference governor (`control.governor`, core/src/control/governor.rs) on the crane-top
+//! design (`fixtures/container-crane-top.toml`) following a second ship's deck, and the cause a
+//! loss of control is put down to (core/src/sim/mod.rs, `LossCause`).
 
 use cablerobot::control::governor::{tensions_needed, REASON_POWER, REASON_REACH, REASON_SPEED};
 use cablerobot::deck::DeckMotion;

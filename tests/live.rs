@@ -1,6 +1,6 @@
-//! The live view's server (src/log/live.rs) without a host: it binds, reports its port, refuses
-//! a port in use by name with the advice to use 0, publishes without a client at no cost to the
-//! caller, and leaves no thread behind when stopped. The host tests (tests/host/test_live.py)
+//! The live view's server (core/src/log/live.rs) without a host: it binds, reports its port,
+//! refuses a port in use by name with the advice to use 0, publishes without a client at no cost to
+//! the caller, and leaves no thread behind when stopped. The host tests (tests/host/test_live.py)
 //! connect a Foxglove WebSocket client through the FMU.
 
 use cablerobot::log::live::{LiveConfig, LiveError, LiveView};

@@ -174,7 +174,7 @@ fn the_counting_allocator_sees_an_allocation() {
 }
 
 // The C ABI's own value getters and setters, linked from this crate's library (the exports of
-// src/ffi), with the host's arrays as a C host passes them.
+// src/ffi/), with the host's arrays as a C host passes them.
 mod c_abi {
     use std::ffi::{c_char, c_int, c_void};
     pub type Comp = *mut c_void;

@@ -1,4 +1,4 @@
-//! The set-down on touchdown (src/control/setdown.rs; docs/control.md, "Set-down"), tested as
+//! The set-down on touchdown (core/src/control/setdown.rs; docs/control.md, "Set-down"), tested as
 //! physics, for both laws: a box set down on a still deck rests with the cables at the
 //! hold-down force and the deck carrying the rest of the weight; a constant-speed descent hits
 //! at its speed; a deck that falls away is followed down (the stated rule) and the box set down

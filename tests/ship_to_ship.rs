@@ -1,4 +1,4 @@
-//! Ship-to-ship transfer (`fixtures/ship-to-ship.toml`, src/runner/transfer.rs): a second ship
+//! Ship-to-ship transfer (`fixtures/ship-to-ship.toml`, core/src/runner/transfer.rs): a second ship
 //! in the same sea, the set point on its deck expressed in A, held above the deck and lowered.
 
 use cablerobot::euler::rotation_zyx;
@@ -304,7 +304,7 @@ fn sea_state_4_transfer(landing: cablerobot::transfer::Landing) -> cablerobot::t
     .unwrap()
 }
 
-/// The landing predictor (src/transfer/predictor.rs: AR(16) by least squares over the last
+/// The landing predictor (core/src/transfer/predictor.rs: AR(16) by least squares over the last
 /// 60 s at 4 Hz) on sea state 4's relative deck motion, the deck point in A (`landing.hover` 0)
 /// and in N (1) of [`sea_state_4_transfer`], over 20 minutes, a forecast every 2 s: its RMS
 /// error 2, 5 and 8 s ahead against persistence's (the present value held), and that of the

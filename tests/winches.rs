@@ -1,4 +1,4 @@
-//! Elastic cables and winch drives (src/plant/winch.rs; docs/model.md, "Winches and cables"),
+//! Elastic cables and winch drives (core/src/plant/winch.rs; docs/model.md, "Winches and cables"),
 //! tested as physics:
 //! - the rungs: the ideal robot is untouched, the ideal tension source only adds the stretch;
 //! - statics: at rest on the set point the drives carry Table I's tensions, and with the winches

@@ -5,7 +5,7 @@
 //! (`[receiver]` of a scenario, `receiver.*` of the ShipMotion FMU: its mean position and
 //! heading, its RAOs, the landing point on its deck). The load is held a height above that
 //! point along the deck's normal, then lowered onto it. At every communication point the
-//! runner (`src/runner/transfer.rs`) or the ShipMotion FMU (its `target.*` outputs,
+//! runner (`core/src/runner/transfer.rs`) or the ShipMotion FMU (its `target.*` outputs,
 //! [`set_point`]) expresses that pose in A and hands it to the robot as the end-effector's set
 //! point, with its rates and accelerations:
 //!

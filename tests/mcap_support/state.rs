@@ -1,6 +1,6 @@
 //! An independent reading of `/state` for the tests: the message `cablerobot.State` written
 //! out by hand as prost structs, and filled from the outputs field by field. The logger derives
-//! its message from the output rows (`src/log/state.rs`); these structs decode what it writes
+//! its message from the output rows (`core/src/log/state.rs`); these structs decode what it writes
 //! and must agree with it, field for field and bit for bit.
 
 #![allow(dead_code, missing_docs)]

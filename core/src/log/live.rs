@@ -77,7 +77,7 @@ pub enum LiveError {
 }
 
 /// Called once before the first live view of the process starts its runtime: the FMU's
-/// library pins itself there (`src/ffi.rs`; docs/platforms.md), since the runtime's I/O driver
+/// library pins itself there (`src/ffi/`; docs/platforms.md), since the runtime's I/O driver
 /// opens process-wide sockets (tokio's signal pipe) that an unloaded library could not close.
 static PIN_HOOK: std::sync::OnceLock<fn()> = std::sync::OnceLock::new();
 

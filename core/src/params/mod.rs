@@ -292,7 +292,7 @@ impl Params {
 
     /// [`Self::validate`] with the rows of [`table::param_rows`] built once by the caller.
     pub fn validate_in(&self, rows: &[Row<Params>]) -> Result<(), ParamError> {
-        // every range is the row's (src/params/table.rs), as the model description declares it
+        // every range is the row's (core/src/params/table.rs), as the model description declares it
         for row in rows {
             let v = row.get(self);
             if !row.in_range(&v) {

@@ -403,7 +403,7 @@ fn build() -> Vec<Row<Params>> {
     r
 }
 
-/// The elastic cables and the winch drives (src/plant/winch.rs; docs/model.md, "Winches and
+/// The elastic cables and the winch drives (core/src/plant/winch.rs; docs/model.md, "Winches and
 /// cables"). Every figure of a wire or a drive has no default (0 = not given, refused by name
 /// where the chosen rung needs it); the damping ratio's is the OSP lars winch model's.
 fn drive_rows(rows: &mut Vec<Row<Params>>) {
@@ -509,7 +509,7 @@ fn drive_rows(rows: &mut Vec<Row<Params>>) {
     ));
 }
 
-/// The load's contact with the receiving deck (src/plant/contact.rs; docs/model.md, "Contact
+/// The load's contact with the receiving deck (core/src/plant/contact.rs; docs/model.md, "Contact
 /// with the deck"), and the wire's breaking force. No figure of the box or the normal law has a
 /// default: no source for a steel deck with timber dunnage could be cited (0 = not given,
 /// refused by name when contact.model = 1).

@@ -80,7 +80,7 @@ pub struct ShipMotion {
 /// the crane ship's bow, so a ship with heading psi meets the waves from `heading - psi` off
 /// its own bow, and a wave component's phase at its position (north x, east y) is
 /// eps + k (x cos beta + y sin beta), k = omega^2 / g (deep water), from the surface
-/// eta = a cos(omega t + k (x cos beta + y sin beta) + eps) (`src/sea/rao.rs`).
+/// eta = a cos(omega t + k (x cos beta + y sin beta) + eps) (`core/src/sea/rao.rs`).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Placement {
     /// North of the crane ship's reference point (m).

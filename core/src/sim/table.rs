@@ -171,8 +171,8 @@ fn build() -> Vec<Row<Outputs>> {
     rows
 }
 
-/// The load's contact with the receiving deck (src/plant/contact.rs, src/sim/contact.rs); all
-/// zero with contact.model = 0.
+/// The load's contact with the receiving deck (core/src/plant/contact.rs, core/src/sim/contact.rs);
+/// all zero with contact.model = 0.
 fn contact_rows(add: &mut impl FnMut(String, Kind, &'static str, String, usize, Read<Outputs>)) {
     use Kind::{Integer, Real};
     for i in 0..CORNERS {
@@ -195,7 +195,7 @@ fn contact_rows(add: &mut impl FnMut(String, Kind, &'static str, String, usize, 
     add("contact.slip".into(), Real, "m", "Travel of the box's bottom centre over the deck, relative to it, while seated (the path length in the deck's plane)".into(), 0, Read::Real(|o, _| o.contact.monitor.slip));
 }
 
-/// The cables' stretch and the winches (src/plant/winch.rs, src/sim/drive.rs).
+/// The cables' stretch and the winches (core/src/plant/winch.rs, core/src/sim/drive.rs).
 fn drive_rows(add: &mut impl FnMut(String, Kind, &'static str, String, usize, Read<Outputs>)) {
     use Kind::{Boolean, Integer, Real};
     for i in 0..CABLES {

@@ -14,7 +14,7 @@
 //!   unloaded.
 //!
 //! The C ABI itself, every `extern "C"` function and all `unsafe` code, is the crate
-//! `cablerobot` (src/ffi.rs), the shared library's own: this crate cannot hold it, as it
+//! `cablerobot` (src/ffi/), the shared library's own: this crate cannot hold it, as it
 //! forbids `unsafe`.
 
 pub mod docs;

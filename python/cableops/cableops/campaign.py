@@ -76,7 +76,7 @@ PASS_RULE_KEYS = {"rule", "quantile", "confidence", "target", "target_catastroph
 PASS_RULES = ("fragility", "gumbel", "every-seed")
 FRAGILITY_KEYS = {"target", "target_catastrophic", "seeds_near_limit", "bootstrap"}
 CRITERION_KEYS = {"value", "source"}
-# the ship-to-ship task of the scenario files (src/runner/scenario.rs, fixtures/ship-to-ship.toml)
+# the ship-to-ship task of the scenario files (core/src/runner/scenario.rs, fixtures/ship-to-ship.toml)
 ROTATOR_KEYS = {"point"}
 RECEIVER_KEYS = {"north", "east", "heading", "deck"}
 LANDING_KEYS = {"height", "hold", "lowering", "speed", "spreader_above",
@@ -86,7 +86,7 @@ LANDING_KEYS = {"height", "hold", "lowering", "speed", "spreader_above",
 # the task's choices that are codes, not figures
 LANDING_CODES = {"hover", "strategy", "profile"}
 LANDING_OPTIONAL = LANDING_KEYS - {"height", "hold"}
-# the runner's own keys of a preset scenario (src/runner/scenario.rs)
+# the runner's own keys of a preset scenario (core/src/runner/scenario.rs)
 PRESET_KEYS = {"name", "description", "stop_time", "output_interval", "input_hold", "params",
                "rotator", "targets", "receiver", "landing", "live", "design_sea"}
 
@@ -117,7 +117,7 @@ def line_of(text: str, table: str | None, key: str | None) -> int | None:
 @dataclasses.dataclass(frozen=True)
 class Criterion:
     """One criterion of the job: `name` in [criteria], what it bounds and how it reads a case's
-    summary (cablesim's summary.json, src/runner/summary.rs)."""
+    summary (cablesim's summary.json, core/src/runner/summary.rs)."""
 
     name: str
     unit: str
@@ -421,7 +421,7 @@ class Campaign:
         return base
 
     def scenario(self, case: Case, stop_time: float | None = None) -> dict[str, Any]:
-        """The scenario of a case (the schema of src/runner/scenario.rs) as TOML's data."""
+        """The scenario of a case (the schema of core/src/runner/scenario.rs) as TOML's data."""
         preset = self.preset or {}
         s: dict[str, Any] = {
             "name": f"{self.name}-v{case.variant}-tp{case.tp:g}-h{case.heading:g}"

@@ -17,7 +17,7 @@ from pathlib import Path
 
 from cableops import cause
 
-# cablesim's exit codes (src/bin/cablesim.rs)
+# cablesim's exit codes (tools/src/bin/cablesim.rs)
 COMPLETED, TOOL_FAILURE, BAD_INPUT, CONTROL_LOST = 0, 1, 2, 3
 
 # A case's status: how the process ended.

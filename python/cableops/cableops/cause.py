@@ -3,7 +3,7 @@
 
 Each case also runs `cablesim reach --scenario FILE --json` (no closed loop: the wrench the task's
 moving set point needs against the twelve cables' reach and, drives on, the quasi-static drive
-band; src/runner/reach_task.rs). Its figures over the judged phases label a failed case:
+band; core/src/runner/reach_task.rs). Its figures over the judged phases label a failed case:
 
 - **reach**: more than SHARE of the judged samples are out of the cables' reach, and at the worst
   of them the spreader's cables are short of more than SHORTFALL of its weight: no law can hold

@@ -1,6 +1,6 @@
 //! The FMU state of an [`Instance`]: `fmi2GetFMUstate`, `fmi2SetFMUstate` and
 //! `fmi2DeSerializeFMUstate`. The glue's part (phase, times, experiment) is sealed with the
-//! model's payload (src/fmi/state.rs); a blob is checked whole before anything changes.
+//! model's payload (fmi/src/fmi/state.rs); a blob is checked whole before anything changes.
 
 use super::{Call, Instance, Phase, SavedState, Status};
 use crate::fmi::model::Experiment;
