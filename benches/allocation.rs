@@ -3,6 +3,8 @@
 //! with 1, 2 and 4 cables held at a bound, cold (no warm start) and warm (the same held set as the
 //! last call). Run with `cargo bench --bench allocation`.
 
+#![forbid(unsafe_code)]
+
 use cablerobot::control::allocation::{AllocationSettings, Allocator, WarmStart};
 use cablerobot::params::{paper_set_point, Params};
 use cablerobot::plant::kinematics::{structure_matrix, Configuration, StructureMatrix, Vector12};

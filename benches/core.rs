@@ -13,6 +13,8 @@
 //! printed), `BENCH_QUICK=1` one short pass of 2 s (for instruction counting under valgrind,
 //! scripts/bench-instructions.sh).
 
+#![forbid(unsafe_code)]
+
 use cablerobot::params::{paper_set_point, AllocationMethod, Method, Params};
 use cablerobot::rotator::{RotatorTrajectory, SinusoidalMotion};
 use cablerobot::runner::scenario::Scenario;

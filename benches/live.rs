@@ -8,6 +8,8 @@
 //!   BENCH_MODE=no-view|no-client|reading|stalled: that case alone (scripts/bench-instructions.sh
 //!   counts the instructions of no-view and no-client)
 
+#![forbid(unsafe_code)]
+
 use cablerobot::log::live::{LiveConfig, LiveView};
 use cablerobot::rotator::RotatorTrajectory;
 use cablerobot::runner::scenario::Scenario;

@@ -3,6 +3,8 @@
 //! the caller, and leaves no thread behind when stopped. The host tests (tests/host/test_live.py)
 //! connect a Foxglove WebSocket client through the FMU.
 
+#![forbid(unsafe_code)]
+
 use cablerobot::log::live::{LiveConfig, LiveError, LiveView};
 use cablerobot::{Params, Simulation};
 

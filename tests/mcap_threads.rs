@@ -1,6 +1,8 @@
 //! The step logger compresses on the calling thread: the host process gets no worker threads.
 //! (One test in this binary, so no other test's thread changes the count.)
 
+#![forbid(unsafe_code)]
+
 mod mcap_support;
 
 use cablerobot::log::{LogCompression, StepLogger};
