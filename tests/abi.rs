@@ -688,13 +688,13 @@ fn input_derivatives_of_every_continuous_input_are_accepted() {
     // continuous Real input. The rotator pose inputs use orders 1 and 2, everything else is
     // ignored with one warning per variable (and one per variable for orders above 2),
     // however many calls, and the run equals the one without the unused derivatives.
-    use cablerobot::fmi::variables::{Causality, VarType, Variability};
+    use cablerobot::fmi::variables::{self, Causality, Variability};
     let inputs: Vec<(u32, String)> = CableRobot::info()
         .table
         .variables()
         .iter()
         .filter(|v| {
-            v.var_type == VarType::Real
+            v.var_type == variables::Kind::Real
                 && v.causality == Causality::Input
                 && v.variability == Variability::Continuous
         })

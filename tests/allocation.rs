@@ -269,7 +269,7 @@ fn assert_kkt(
     j: &StructureMatrix,
     w: &Vector12,
     s: &AllocationSettings,
-    a: &cablerobot::control::allocation::Allocation,
+    a: &cablerobot::control::allocation::AllocationResult,
 ) {
     let (lo, hi) = s.bounds();
     let (h, f) = normal_equations(j, w, s);

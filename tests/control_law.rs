@@ -9,7 +9,7 @@ use cablerobot::control::{LawId, LawMemory};
 use cablerobot::fmi::model::Model;
 use cablerobot::fmi::robot::CableRobot;
 use cablerobot::fmi::state;
-use cablerobot::fmi::variables::{Causality, VarType};
+use cablerobot::fmi::variables::{self, Causality};
 use cablerobot::params::{paper_set_point, Params};
 use cablerobot::rotator::{RotatorTrajectory, SinusoidalMotion};
 use cablerobot::runner::scenario::Scenario;
@@ -207,10 +207,10 @@ fn param_offset(f: &Fmu, name: &str) -> usize {
             return at;
         }
         at += match v.var_type {
-            VarType::Real => 8,
-            VarType::Integer => 4,
-            VarType::Boolean => 1,
-            VarType::String => 4 + f.get_string(&v.name).len(),
+            variables::Kind::Real => 8,
+            variables::Kind::Integer => 4,
+            variables::Kind::Boolean => 1,
+            variables::Kind::String => 4 + f.get_string(&v.name).len(),
         };
     }
     panic!("no parameter {name}")

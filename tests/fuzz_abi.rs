@@ -27,7 +27,7 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
-use cablerobot::fmi::variables::VarType;
+use cablerobot::fmi::variables;
 
 /// Calls made (for the watchdog and the summary).
 static CALLS: AtomicU64 = AtomicU64::new(0);
@@ -92,7 +92,11 @@ fn weird_int(r: &mut ChaCha8Rng) -> c_int {
 
 /// A value reference: mostly one of the model's variables of `want`, sometimes any variable,
 /// an unknown one or a huge one.
-fn pick_vr(r: &mut ChaCha8Rng, info: &cablerobot::fmi::model::ModelInfo, want: VarType) -> u32 {
+fn pick_vr(
+    r: &mut ChaCha8Rng,
+    info: &cablerobot::fmi::model::ModelInfo,
+    want: variables::Kind,
+) -> u32 {
     let vars = info.table.variables();
     match r.random_range(0..20) {
         0 => u32::MAX,
@@ -217,7 +221,7 @@ impl Seq<'_> {
 
     fn vrs_vals<T: Copy>(
         &mut self,
-        ty: VarType,
+        ty: variables::Kind,
         mut val: impl FnMut(&mut ChaCha8Rng, u32) -> T,
     ) -> (Vec<u32>, Vec<T>) {
         let info = &self.fmu.kind.info();
@@ -308,8 +312,9 @@ impl Seq<'_> {
             }
             14..=34 => self.step_once(),
             35..=46 => {
-                let (vrs, vals) =
-                    self.vrs_vals(VarType::Real, |r, v| weird_f64(r, typical_of(info, v)));
+                let (vrs, vals) = self.vrs_vals(variables::Kind::Real, |r, v| {
+                    weird_f64(r, typical_of(info, v))
+                });
                 let (pv, pd) = (pick_ptr(&mut self.r), pick_ptr(&mut self.r));
                 let (mut vb, mut db) = (vrs.clone(), vals.clone());
                 vb.push(0);
@@ -321,7 +326,7 @@ impl Seq<'_> {
                 });
             }
             47..=52 => {
-                let (vrs, vals) = self.vrs_vals(VarType::Integer, |r, _| weird_int(r));
+                let (vrs, vals) = self.vrs_vals(variables::Kind::Integer, |r, _| weird_int(r));
                 let (mut vb, mut db) = (vrs.clone(), vals.clone());
                 vb.push(0);
                 db.push(0);
@@ -333,11 +338,12 @@ impl Seq<'_> {
                 });
             }
             53..=56 => {
-                let (vrs, vals) =
-                    self.vrs_vals(VarType::Boolean, |r, _| match r.random_range(0..4) {
+                let (vrs, vals) = self.vrs_vals(variables::Kind::Boolean, |r, _| {
+                    match r.random_range(0..4) {
                         0 => weird_int(r),
                         _ => 0,
-                    });
+                    }
+                });
                 let (mut vb, mut db) = (vrs.clone(), vals.clone());
                 vb.push(0);
                 db.push(0);
@@ -350,7 +356,8 @@ impl Seq<'_> {
             }
             57..=58 => {
                 let tmp = self.tmp.clone();
-                let (vrs, vals) = self.vrs_vals(VarType::String, |r, _| r.random_range(0..6u8));
+                let (vrs, vals) =
+                    self.vrs_vals(variables::Kind::String, |r, _| r.random_range(0..6u8));
                 let owned: Vec<CString> =
                     vals.iter()
                         .map(|&k| match k {
@@ -379,10 +386,10 @@ impl Seq<'_> {
             }
             59..=66 => {
                 let ty = [
-                    VarType::Real,
-                    VarType::Integer,
-                    VarType::Boolean,
-                    VarType::String,
+                    variables::Kind::Real,
+                    variables::Kind::Integer,
+                    variables::Kind::Boolean,
+                    variables::Kind::String,
                 ][self.r.random_range(0..4)];
                 let (vrs, _) = self.vrs_vals(ty, |_, _| 0u8);
                 let n = vrs.len();
@@ -391,21 +398,21 @@ impl Seq<'_> {
                 vb.push(0);
                 let a = ptr_of(&mut vb, &pv);
                 match ty {
-                    VarType::Real => {
+                    variables::Kind::Real => {
                         let mut out = vec![0.0f64; n + 1];
                         let o = ptr_of(&mut out, &po);
                         self.call(&format!("fmi2GetReal({vrs:?})"), |c| unsafe {
                             (api().fmi2GetReal)(c, a, n, o)
                         });
                     }
-                    VarType::Integer => {
+                    variables::Kind::Integer => {
                         let mut out = vec![0 as c_int; n + 1];
                         let o = ptr_of(&mut out, &po);
                         self.call(&format!("fmi2GetInteger({vrs:?})"), |c| unsafe {
                             (api().fmi2GetInteger)(c, a, n, o)
                         });
                     }
-                    VarType::Boolean => {
+                    variables::Kind::Boolean => {
                         let mut out = vec![7 as c_int; n + 1];
                         let o = ptr_of(&mut out, &po);
                         let s = self.call(&format!("fmi2GetBoolean({vrs:?})"), |c| unsafe {
@@ -415,7 +422,7 @@ impl Seq<'_> {
                             self.finding(format!("fmi2GetBoolean({vrs:?}) gave {out:?}"));
                         }
                     }
-                    VarType::String => {
+                    variables::Kind::String => {
                         let mut out = vec![std::ptr::null::<c_char>(); n + 1];
                         let o = ptr_of(&mut out, &po);
                         let s = self.call(&format!("fmi2GetString({vrs:?})"), |c| unsafe {
@@ -571,7 +578,7 @@ impl Seq<'_> {
                 } else {
                     "sea.hs"
                 });
-                let (vrs, _) = self.vrs_vals(VarType::Real, |_, _| 0u8);
+                let (vrs, _) = self.vrs_vals(variables::Kind::Real, |_, _| 0u8);
                 let mut vrs = vrs;
                 vrs.push(v);
                 let orders: Vec<c_int> = vrs

@@ -335,13 +335,13 @@ fn step_status_names_the_cause_for_nan_free_outputs() {
     drop(f);
     // Whatever the finite targets (far outside the workspace, huge, tiny), no OK step leaves a
     // NaN or an infinity in any Real output, and a step that is not OK says why.
-    use cablerobot::fmi::variables::{Causality, VarType};
+    use cablerobot::fmi::variables::{self, Causality};
     let outputs: Vec<(u32, String)> = Kind::Robot
         .info()
         .table
         .variables()
         .iter()
-        .filter(|v| v.var_type == VarType::Real && v.causality == Causality::Output)
+        .filter(|v| v.var_type == variables::Kind::Real && v.causality == Causality::Output)
         .map(|v| (v.vr, v.name.clone()))
         .collect();
     let vrs: Vec<u32> = outputs.iter().map(|o| o.0).collect();

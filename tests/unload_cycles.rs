@@ -11,8 +11,8 @@
 
 use cablerobot::fmi::model::Model;
 use cablerobot::fmi::robot::CableRobot;
-use cablerobot::fmi::ship::ShipMotion;
-use cablerobot::fmi::vessel::Vessel;
+use cablerobot::fmi::ship::ShipMotionFmu;
+use cablerobot::fmi::vessel::VesselFmu;
 use std::ffi::{c_char, c_int, c_void, CString};
 use std::path::PathBuf;
 
@@ -191,12 +191,12 @@ fn load_use_unload_cycles() {
             )],
         },
         Case {
-            guid: CString::new(ShipMotion::info().guid.clone()).unwrap(),
+            guid: CString::new(ShipMotionFmu::info().guid.clone()).unwrap(),
             bools: vec![],
             strings: vec![],
         },
         Case {
-            guid: CString::new(Vessel::info().guid.clone()).unwrap(),
+            guid: CString::new(VesselFmu::info().guid.clone()).unwrap(),
             bools: vec![],
             strings: vec![],
         },

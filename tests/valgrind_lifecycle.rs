@@ -72,7 +72,7 @@ fn lifecycle_with_bad_calls_for_both_models() {
                 .table
                 .variables()
                 .iter()
-                .find(|v| v.var_type == cablerobot::fmi::variables::VarType::String)
+                .find(|v| v.var_type == cablerobot::fmi::variables::Kind::String)
                 .map(|v| v.vr);
             if let Some(v) = sv {
                 let mut p: *const c_char = std::ptr::null();

@@ -11,7 +11,7 @@
 
 use cablerobot::fmi::model::{Model, ModelInfo};
 use cablerobot::fmi::robot::CableRobot;
-use cablerobot::fmi::ship::ShipMotion;
+use cablerobot::fmi::ship::ShipMotionFmu;
 use cablerobot::rotator::{RotatorTrajectory, SinusoidalMotion};
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::sync::Mutex;
@@ -97,7 +97,7 @@ impl Kind {
     pub fn info(self) -> std::sync::Arc<ModelInfo> {
         match self {
             Kind::Robot => CableRobot::info(),
-            Kind::Ship => ShipMotion::info(),
+            Kind::Ship => ShipMotionFmu::info(),
         }
     }
     pub fn guid(self) -> CString {
@@ -345,18 +345,18 @@ impl Fmu {
 
     /// Every Real variable of the model, by value reference (outputs, inputs, parameters).
     pub fn all_real_vrs(&self) -> Vec<u32> {
-        use cablerobot::fmi::variables::VarType;
+        use cablerobot::fmi::variables;
         self.kind
             .info()
             .table
             .variables()
             .iter()
-            .filter(|v| v.var_type == VarType::Real)
+            .filter(|v| v.var_type == variables::Kind::Real)
             .map(|v| v.vr)
             .collect()
     }
 
-    pub fn all_vrs_of(&self, t: cablerobot::fmi::variables::VarType) -> Vec<u32> {
+    pub fn all_vrs_of(&self, t: cablerobot::fmi::variables::Kind) -> Vec<u32> {
         self.kind
             .info()
             .table
@@ -407,19 +407,19 @@ impl Fmu {
 
     /// Every Real, Integer and Boolean value as bits, for bit-for-bit comparison of twins.
     pub fn snapshot_bits(&self) -> Vec<u64> {
-        use cablerobot::fmi::variables::VarType;
+        use cablerobot::fmi::variables;
         let mut out: Vec<u64> = self
             .get_reals(&self.all_real_vrs())
             .iter()
             .map(|x| x.to_bits())
             .collect();
-        for v in self.all_vrs_of(VarType::Integer) {
+        for v in self.all_vrs_of(variables::Kind::Integer) {
             let mut x = 0;
             let s = unsafe { (api().fmi2GetInteger)(self.c, &v, 1, &mut x) };
             assert_eq!(s, OK, "{}", self.last_message());
             out.push(x as u64);
         }
-        for x in self.get_bools(&self.all_vrs_of(VarType::Boolean)) {
+        for x in self.get_bools(&self.all_vrs_of(variables::Kind::Boolean)) {
             out.push(x as u64);
         }
         out

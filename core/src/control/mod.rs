@@ -1,6 +1,6 @@
 //! The controller: the rotator-frame model it knows ([`model`]), the desired trajectory
 //! ([`target`]), and the two stages of a command: a control law ([`ControlLaw`]) asks for a
-//! wrench on B and C, and an [`Allocation`] turns that wrench into cable tensions.
+//! wrench on B and C, and a [`TensionAllocation`] turns that wrench into cable tensions.
 //!
 //! It reads a robot's parameters through the [`Robot`] trait (the platforms, the geometry,
 //! the tension limits, gravity, the initial state and its own [`Config`]), which the parameter
@@ -464,7 +464,7 @@ pub fn law_parameter_description() -> String {
 
 /// How a demanded wrench becomes cable tensions.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub enum Allocation {
+pub enum TensionAllocation {
     /// T = J^-1 w: the one tension set that gives the wrench exactly (12 cables, 12 rows),
     /// whatever its signs; the plant clips it.
     #[default]
@@ -507,7 +507,7 @@ pub struct AllocationReport {
     pub exact_peak: (usize, f64),
 }
 
-impl Allocation {
+impl TensionAllocation {
     /// The tensions (N) that produce `wrench` through the structure matrix of `model`, and
     /// what the allocation did (`limits` = (tension_min, tension_max)). The feasible allocation
     /// keeps within `band` too, when given (the drives' reachable tensions; the exact one
@@ -523,12 +523,12 @@ impl Allocation {
         warm: &mut WarmStart,
     ) -> Result<(Vector12, AllocationReport), KinematicsError> {
         let (tension, active, at_lower, at_upper, exact_peak) = match self {
-            Allocation::Exact => {
+            TensionAllocation::Exact => {
                 let t = model.j.solve(wrench)?;
                 let peak = t.iamax();
                 (t, false, 0, 0, (peak, t[peak]))
             }
-            Allocation::Feasible(a) => match match band {
+            TensionAllocation::Feasible(a) => match match band {
                 None => a.tensions_with(warm, &model.j, wrench),
                 Some(band) => a.tensions_within(warm, &model.j, wrench, band),
             } {
@@ -710,7 +710,7 @@ pub struct Controller {
     /// The control law.
     pub law: Law,
     /// The allocation of its wrench to tensions.
-    pub allocation: Allocation,
+    pub allocation: TensionAllocation,
     /// (cable.tension_min, cable.tension_max) (N), for the allocation's report.
     pub limits: (f64, f64),
 }
@@ -735,8 +735,8 @@ impl Controller {
         // no room with cable.tension_max = 0, which the exact allocation runs with
         let settings = allocation_settings(params);
         let allocation = match c.allocation.method {
-            AllocationMethod::Exact => Allocation::Exact,
-            AllocationMethod::Feasible => Allocation::Feasible(Allocator::new(settings)?),
+            AllocationMethod::Exact => TensionAllocation::Exact,
+            AllocationMethod::Feasible => TensionAllocation::Feasible(Allocator::new(settings)?),
         };
         Ok(Self {
             law: Law::new(params)?,
@@ -746,7 +746,7 @@ impl Controller {
     }
 
     /// The command at `state` for `target` with the law's memory `memory`, and the memory's
-    /// rate there; `band` the drives' reachable tensions, if any ([`Allocation::tensions`]);
+    /// rate there; `band` the drives' reachable tensions, if any ([`TensionAllocation::tensions`]);
     /// `state_c` is the controller's state (the warm start), updated.
     #[inline]
     pub fn command(

@@ -175,7 +175,7 @@ enum Part {
 
 /// A field of `/state`, in number order.
 #[derive(Clone)]
-enum Slot {
+enum StateField {
     Extra(Extra),
     Rows {
         name: String,
@@ -204,7 +204,7 @@ const COMPLETE_ARRAYS: [&str; 6] = [
 /// writes them and [`StateLayout::descriptor_set`] declares them.
 pub struct StateLayout {
     rows: Vec<Row<Outputs>>,
-    slots: Vec<Slot>,
+    slots: Vec<StateField>,
 }
 
 impl Default for StateLayout {
@@ -270,11 +270,11 @@ impl StateLayout {
         }
         // Messages with the same members share one type, named after the first: spreader and
         // effector are both `Spreader` messages... unless the first release's names apply.
-        let mut slots: Vec<Slot> = EXTRAS.iter().copied().map(Slot::Extra).collect();
-        let taken = |n: u32, slots: &[Slot]| {
+        let mut slots: Vec<StateField> = EXTRAS.iter().copied().map(StateField::Extra).collect();
+        let taken = |n: u32, slots: &[StateField]| {
             slots.iter().any(|s| match s {
-                Slot::Extra(e) => e.number == n,
-                Slot::Rows { number, .. } => *number == n,
+                StateField::Extra(e) => e.number == n,
+                StateField::Rows { number, .. } => *number == n,
             })
         };
         let mut next = 1;
@@ -291,7 +291,7 @@ impl StateLayout {
             }
             let sparse =
                 matches!(part, Part::Repeated(_)) && !COMPLETE_ARRAYS.contains(&name.as_str());
-            slots.push(Slot::Rows {
+            slots.push(StateField::Rows {
                 name,
                 number: next,
                 kind,
@@ -300,8 +300,8 @@ impl StateLayout {
             });
         }
         slots.sort_by_key(|s| match s {
-            Slot::Extra(e) => e.number,
-            Slot::Rows { number, .. } => *number,
+            StateField::Extra(e) => e.number,
+            StateField::Rows { number, .. } => *number,
         });
         Self { rows, slots }
     }
@@ -311,8 +311,8 @@ impl StateLayout {
         self.slots
             .iter()
             .map(|s| match s {
-                Slot::Extra(e) => e.name,
-                Slot::Rows { name, .. } => name.as_str(),
+                StateField::Extra(e) => e.name,
+                StateField::Rows { name, .. } => name.as_str(),
             })
             .collect()
     }
@@ -327,21 +327,21 @@ impl StateLayout {
         };
         for slot in &self.slots {
             match slot {
-                Slot::Extra(e) => match e.read {
+                StateField::Extra(e) => match e.read {
                     ExtraRead::Double(get) => w.double(e.number, get(o)),
                     ExtraRead::Doubles(get) => w.packed_doubles(e.number, get(o).iter().copied()),
                     ExtraRead::Message(_, names, get) => {
                         w.doubles_message(e.number, &get(o)[..names.len()])
                     }
                 },
-                Slot::Rows {
+                StateField::Rows {
                     sparse: true,
                     part: Part::Repeated(rows),
                     ..
                 } if rows
                     .iter()
                     .all(|&i| self.rows[i].get(o).as_f64().to_bits() == 0) => {}
-                Slot::Rows {
+                StateField::Rows {
                     number, kind, part, ..
                 } => match (part, kind) {
                     (Part::Single(i), Kind::Real) => w.double(*number, real(*i)),
@@ -378,7 +378,7 @@ impl StateLayout {
         };
         for slot in &self.slots {
             fields.push(match slot {
-                Slot::Extra(e) => {
+                StateField::Extra(e) => {
                     let n = e.number as i32;
                     match e.read {
                         ExtraRead::Double(_) => field(e.name, n, Type::Double, Optional, None),
@@ -389,7 +389,7 @@ impl StateLayout {
                         }
                     }
                 }
-                Slot::Rows {
+                StateField::Rows {
                     name,
                     number,
                     kind,

@@ -10,10 +10,10 @@ use crate::plant::kinematics::{
 };
 pub mod table;
 
+/// The controller's settings, composed of its parts' own config types.
+use crate::control;
 pub use crate::control::allocation::{AllocationConfig, AllocationMethod};
 pub use crate::control::sliding_mode::{Gains, SeaBound, Switching};
-/// The controller's settings, composed of its parts' own config types.
-pub use crate::control::Config as Control;
 pub use crate::plant::contact::{ContactConfig, ContactModel};
 use crate::plant::winch::{CableConfig, CableModel, WinchConfig, WinchModel};
 use crate::plant::{Body, Geometry, Plant};
@@ -197,7 +197,7 @@ pub struct Params {
     /// Cable attachment points.
     pub geometry: Geometry,
     /// Controller.
-    pub control: Control,
+    pub control: control::Config,
     /// Tension limits.
     pub cable: CableLimits,
     /// The cables' material (`cable.model`, `cable.ea`, `cable.damping_ratio`).
@@ -244,7 +244,7 @@ impl Default for Params {
                 inertia: Vector3::new(1550.0, 180.0, 1727.0),
             },
             geometry: Geometry::table_one(),
-            control: Control::default(),
+            control: control::Config::default(),
             cable: CableLimits {
                 tension_min: 0.0,
                 tension_max: DEFAULT_TENSION_MAX,
@@ -400,11 +400,11 @@ impl crate::control::Robot for Params {
         &self.initial
     }
     #[inline(always)]
-    fn control(&self) -> &Control {
+    fn control(&self) -> &control::Config {
         &self.control
     }
     #[inline(always)]
-    fn control_mut(&mut self) -> &mut Control {
+    fn control_mut(&mut self) -> &mut control::Config {
         &mut self.control
     }
 }

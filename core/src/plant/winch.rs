@@ -120,7 +120,7 @@ pub struct WinchConfig {
 
 /// The inner loop's gains in use.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Gains {
+pub struct InnerLoopGains {
     /// K_p.
     pub tension: f64,
     /// K_i (1/s).
@@ -142,13 +142,13 @@ impl WinchConfig {
     /// steady error far below the loop: faster, its slow mode works against the law's (the
     /// lab preset's spreader swung in roll by 0.23 rad at K_i = 3/s and 0.9 rad at w_t / 10,
     /// 14/s; 1 mrad at w_t / 200, 0.7/s).
-    pub fn gains(&self, l: f64, ea: f64) -> Gains {
+    pub fn gains(&self, l: f64, ea: f64) -> InnerLoopGains {
         let wb = TAU * self.bandwidth;
         let wn = (ea / l * self.drum_radius * self.drum_radius / self.inertia).sqrt();
         let wt = (std::f64::consts::SQRT_2 * wn).max(wb / 4.0);
         let or = |v: f64, d: f64| if v > 0.0 { v } else { d };
         let tension = or(self.tension_gain, ((wt / wn).powi(2) - 1.0).max(1.0));
-        Gains {
+        InnerLoopGains {
             tension,
             integral: or(self.tension_integral, wt / 200.0),
             speed: or(self.speed_gain, 1.4 * wn * (1.0 + tension).sqrt()),
@@ -339,7 +339,7 @@ pub struct DriveSet {
     cable: CableConfig,
     winch: WinchConfig,
     /// The inner loop's gains, cable by cable.
-    gains: [Gains; CABLES],
+    gains: [InnerLoopGains; CABLES],
     /// 2 zeta sqrt(m_i) per cable (sqrt(kg)).
     c_sqrt: [f64; CABLES],
     /// The tension the law may ask of each cable: [tension_min, min(tension_max, torque_max / r)].
@@ -367,7 +367,7 @@ impl DriveSet {
     pub fn with_derived(&self, w: &[f64; DERIVED_WORDS]) -> Self {
         let mut d = *self;
         for i in 0..CABLES {
-            d.gains[i] = Gains {
+            d.gains[i] = InnerLoopGains {
                 tension: w[4 * i],
                 integral: w[4 * i + 1],
                 speed: w[4 * i + 2],

@@ -26,7 +26,7 @@
 
 use super::{Ideal, Simulation, StepReport};
 use crate::control::setdown::{SetDown, SetDownState};
-use crate::control::{Allocation, TargetSample, Targets};
+use crate::control::{TargetSample, Targets, TensionAllocation};
 use crate::euler::{euler_rate_matrix, euler_rate_matrix_dot, rotation_zyx};
 use crate::params::ParamError;
 use crate::plant::contact::{ContactEval, ContactMonitor, ContactState, DeckPlane, CORNERS};
@@ -186,8 +186,8 @@ impl Simulation {
     /// `control.setdown_margin` ([`crate::control::setdown`]).
     pub fn hold_tension(&self) -> f64 {
         let lo = match self.controller.allocation {
-            Allocation::Feasible(a) => a.bounds().0,
-            Allocation::Exact => self.limits.0,
+            TensionAllocation::Feasible(a) => a.bounds().0,
+            TensionAllocation::Exact => self.limits.0,
         };
         lo + self.params.control.setdown.margin
     }

@@ -34,7 +34,7 @@ use crate::control::governor::{
 };
 use crate::control::model::RotatorFrameModel;
 use crate::control::setdown::SetDownState;
-use crate::control::Allocation;
+use crate::control::TensionAllocation;
 use crate::control::{
     AllocationReport, Command, Controller, ControllerError, ControllerState, LawMemory,
     TargetSample,
@@ -454,8 +454,8 @@ impl Simulation {
         sim.governor = sim.params.control.governor.enabled.then(|| {
             let p = &sim.params;
             let (lo, hi) = match sim.controller.allocation {
-                Allocation::Feasible(a) => a.bounds(),
-                Allocation::Exact => sim.limits,
+                TensionAllocation::Feasible(a) => a.bounds(),
+                TensionAllocation::Exact => sim.limits,
             };
             let drives = (p.winch.model == WinchModel::Drive).then_some(DriveBand {
                 speed_max: p.winch.speed_max,

@@ -9,7 +9,7 @@
 //! One shared library serves every model in [`super::registry`]: `fmi2Instantiate` picks the
 //! model whose GUID it is given.
 
-use super::variables::{Value, VarType, VariableTable};
+use super::variables::{Kind, Value, VariableTable};
 use std::sync::Arc;
 
 /// Why a model refused a call, with the values involved. The glue turns it into a status and
@@ -26,9 +26,9 @@ pub enum ModelError {
         /// The variable.
         name: String,
         /// The call's type.
-        wanted: VarType,
+        wanted: Kind,
         /// The variable's type.
-        actual: VarType,
+        actual: Kind,
     },
     /// The variable is not writable (an output or a calculated parameter).
     #[error("{0} cannot be set")]
@@ -238,7 +238,7 @@ pub trait Model: Send {
     fn get_real(&mut self, vr: u32) -> Result<f64, ModelError> {
         match self.get_value(vr)? {
             Value::Real(x) => Ok(x),
-            other => Err(self.wrong_type(vr, VarType::Real, &other)),
+            other => Err(self.wrong_type(vr, Kind::Real, &other)),
         }
     }
     /// Reads the Real variables `vrs` into `out` (the glue checked that each is a Real): one
@@ -253,21 +253,21 @@ pub trait Model: Send {
     fn get_integer(&mut self, vr: u32) -> Result<i32, ModelError> {
         match self.get_value(vr)? {
             Value::Integer(i) => Ok(i),
-            other => Err(self.wrong_type(vr, VarType::Integer, &other)),
+            other => Err(self.wrong_type(vr, Kind::Integer, &other)),
         }
     }
     /// Reads a Boolean variable.
     fn get_boolean(&mut self, vr: u32) -> Result<bool, ModelError> {
         match self.get_value(vr)? {
             Value::Boolean(b) => Ok(b),
-            other => Err(self.wrong_type(vr, VarType::Boolean, &other)),
+            other => Err(self.wrong_type(vr, Kind::Boolean, &other)),
         }
     }
     /// Reads a String variable.
     fn get_string(&mut self, vr: u32) -> Result<String, ModelError> {
         match self.get_value(vr)? {
             Value::String(s) => Ok(s),
-            other => Err(self.wrong_type(vr, VarType::String, &other)),
+            other => Err(self.wrong_type(vr, Kind::String, &other)),
         }
     }
 
@@ -289,7 +289,7 @@ pub trait Model: Send {
     }
 
     /// The error of a `wanted`-typed call on variable `vr`, whose value `got` is of another type.
-    fn wrong_type(&self, vr: u32, wanted: VarType, got: &Value) -> ModelError {
+    fn wrong_type(&self, vr: u32, wanted: Kind, got: &Value) -> ModelError {
         ModelError::WrongType {
             name: self.model_info().table.name(vr),
             wanted,

@@ -36,8 +36,8 @@ impl std::fmt::Debug for ModelEntry {
 pub fn registry() -> Vec<ModelEntry> {
     vec![
         ModelEntry::of::<super::robot::CableRobot>(),
-        ModelEntry::of::<super::ship::ShipMotion>(),
-        ModelEntry::of::<super::vessel::Vessel>(),
+        ModelEntry::of::<super::ship::ShipMotionFmu>(),
+        ModelEntry::of::<super::vessel::VesselFmu>(),
     ]
 }
 

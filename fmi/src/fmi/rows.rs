@@ -9,7 +9,7 @@
 
 use super::model::{ModelError, ModelInfo};
 use super::state::{Reader, StateError, Writer};
-use super::variables::{Initial, Value, VarType, Variable, VariableTable};
+use super::variables::{Initial, Kind, Value, Variable, VariableTable};
 pub(crate) use cablerobot_core::table::{row, row_at, Access, Row, NO_RANGE};
 use std::sync::Arc;
 
@@ -46,7 +46,7 @@ impl<S> Tables<S> {
 
     /// The refusal of a value of type `given` for variable `vr` (of another type).
     #[cold]
-    pub(crate) fn wrong_type(&self, vr: u32, given: VarType) -> ModelError {
+    pub(crate) fn wrong_type(&self, vr: u32, given: Kind) -> ModelError {
         ModelError::WrongType {
             name: self.name(vr),
             wanted: given,
@@ -211,10 +211,10 @@ pub(crate) fn output_variable<C>(row: &Row<C>) -> Variable {
 fn declare<C>(row: &Row<C>, start: Option<Value>) -> Variable {
     let name = row.name.clone().into_owned();
     let mut v = match row.kind {
-        VarType::Real => Variable::real(name, row.causality),
-        VarType::Integer => Variable::integer(name, row.causality),
-        VarType::Boolean => Variable::boolean(name, row.causality),
-        VarType::String => Variable::string(name, row.causality),
+        Kind::Real => Variable::real(name, row.causality),
+        Kind::Integer => Variable::integer(name, row.causality),
+        Kind::Boolean => Variable::boolean(name, row.causality),
+        Kind::String => Variable::string(name, row.causality),
     };
     v.variability = row.variability;
     if row.access == Access::Calculated {
@@ -357,8 +357,8 @@ mod tests {
             set(&mut c, 1, Value::Real(1.0)),
             Err(ModelError::WrongType {
                 name: "count".into(),
-                wanted: VarType::Real,
-                actual: VarType::Integer
+                wanted: Kind::Real,
+                actual: Kind::Integer
             })
         );
         assert_eq!(t.slot(99).unwrap_err(), ModelError::UnknownReference(99));
@@ -374,11 +374,7 @@ mod tests {
         let count = rows[1].variable(&d);
         assert_eq!(
             (count.var_type, count.causality, count.start.clone()),
-            (
-                VarType::Integer,
-                Causality::Parameter,
-                Some(Value::Integer(3))
-            )
+            (Kind::Integer, Causality::Parameter, Some(Value::Integer(3)))
         );
         assert_eq!((count.min, count.max), (Some(1.0), Some(9.0)));
         let twice = rows[4].variable(&d);

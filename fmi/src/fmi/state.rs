@@ -5,7 +5,7 @@
 //! checksum (first 8 bytes) of everything before it. A blob with another magic, version or
 //! GUID, a wrong length or checksum is refused before anything is changed.
 
-use super::variables::{Value, VarType};
+use super::variables::{Kind, Value};
 use sha2::{Digest, Sha256};
 use thiserror::Error;
 
@@ -244,12 +244,12 @@ impl<'a> Reader<'a> {
         std::str::from_utf8(b).map_err(|e| StateError::Invalid(format!("string: {e}")))
     }
     /// A value of type `t` written by [`Writer::value`].
-    pub fn value(&mut self, t: VarType) -> Result<Value, StateError> {
+    pub fn value(&mut self, t: Kind) -> Result<Value, StateError> {
         Ok(match t {
-            VarType::Real => Value::Real(self.f64()?),
-            VarType::Integer => Value::Integer(self.i32()?),
-            VarType::Boolean => Value::Boolean(self.bool()?),
-            VarType::String => Value::String(self.str()?.to_owned()),
+            Kind::Real => Value::Real(self.f64()?),
+            Kind::Integer => Value::Integer(self.i32()?),
+            Kind::Boolean => Value::Boolean(self.bool()?),
+            Kind::String => Value::String(self.str()?.to_owned()),
         })
     }
     /// Refuses trailing bytes.

@@ -4,7 +4,7 @@
 use sha2::{Digest, Sha256};
 use std::fmt::Write as _;
 
-pub use cablerobot_core::table::{Causality, Kind as VarType, Value, Variability};
+pub use cablerobot_core::table::{Causality, Kind, Value, Variability};
 
 /// FMI `initial` attribute.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -53,7 +53,7 @@ pub struct Variable {
     /// Value reference (= its index in the table).
     pub vr: u32,
     /// Base type.
-    pub var_type: VarType,
+    pub var_type: Kind,
     /// Causality.
     pub causality: Causality,
     /// Variability.
@@ -73,10 +73,10 @@ pub struct Variable {
 }
 
 impl Variable {
-    fn new(name: impl Into<String>, var_type: VarType, causality: Causality) -> Self {
+    fn new(name: impl Into<String>, var_type: Kind, causality: Causality) -> Self {
         let variability = match (causality, var_type) {
             (Causality::Parameter | Causality::CalculatedParameter, _) => Variability::Fixed,
-            (_, VarType::Real) => Variability::Continuous,
+            (_, Kind::Real) => Variability::Continuous,
             _ => Variability::Discrete,
         };
         Self {
@@ -96,19 +96,19 @@ impl Variable {
 
     /// A Real variable.
     pub fn real(name: impl Into<String>, causality: Causality) -> Self {
-        Self::new(name, VarType::Real, causality)
+        Self::new(name, Kind::Real, causality)
     }
     /// An Integer variable.
     pub fn integer(name: impl Into<String>, causality: Causality) -> Self {
-        Self::new(name, VarType::Integer, causality)
+        Self::new(name, Kind::Integer, causality)
     }
     /// A Boolean variable.
     pub fn boolean(name: impl Into<String>, causality: Causality) -> Self {
-        Self::new(name, VarType::Boolean, causality)
+        Self::new(name, Kind::Boolean, causality)
     }
     /// A String variable.
     pub fn string(name: impl Into<String>, causality: Causality) -> Self {
-        Self::new(name, VarType::String, causality)
+        Self::new(name, Kind::String, causality)
     }
 
     /// Sets the start value (and `initial="exact"` for parameters).

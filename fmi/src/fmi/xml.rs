@@ -1,7 +1,7 @@
 //! modelDescription.xml, generated from a model's [`ModelInfo`] with quick-xml.
 
 use super::model::{Category, ModelInfo};
-use super::variables::{base_units, format_real, Causality, Initial, VarType};
+use super::variables::{base_units, format_real, Causality, Initial, Kind};
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 use std::io;
@@ -153,7 +153,7 @@ fn write<W: io::Write>(w: &mut Writer<W>, info: &ModelInfo) -> io::Result<()> {
                     t.push(("unit", u.into()));
                 }
                 let bound = |x: f64| match v.var_type {
-                    VarType::Integer => (x as i64).to_string(),
+                    Kind::Integer => (x as i64).to_string(),
                     _ => format_real(x),
                 };
                 if let Some(m) = v.min {

@@ -167,7 +167,7 @@ impl Residuals {
 
 /// One allocation's result.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Allocation {
+pub struct AllocationResult {
     /// The tensions (N), cable i at index i - 1.
     pub tensions: Vector12,
     /// True when the exact solution J^-1 w left the bounds and the bounded solver ran.
@@ -186,7 +186,7 @@ pub struct Allocation {
     pub exact_peak: (usize, f64),
 }
 
-impl Allocation {
+impl AllocationResult {
     /// The least margins (min over cables of T - tension_min, min over cables of tension_max - T)
     /// (N).
     pub fn tension_margins(&self, tension_min: f64, tension_max: f64) -> (f64, f64) {
@@ -196,7 +196,7 @@ impl Allocation {
     }
 }
 
-/// An [`Allocation`] without its residuals ([`Allocator::tensions_with`]).
+/// An [`AllocationResult`] without its residuals ([`Allocator::tensions_with`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Tensions {
     /// The tensions (N), cable i at index i - 1.
@@ -209,7 +209,7 @@ pub struct Tensions {
     pub at_upper: u16,
     /// Least-squares solves of the bounded solver (0 when not active).
     pub iterations: u32,
-    /// The largest |T_i| of J^-1 w and its cable index (0-based), as in [`Allocation`].
+    /// The largest |T_i| of J^-1 w and its cable index (0-based), as in [`AllocationResult`].
     pub exact_peak: (usize, f64),
 }
 
@@ -553,7 +553,7 @@ impl Allocator {
         &mut self,
         j: &StructureMatrix,
         wrench: &Vector12,
-    ) -> Result<Allocation, AllocationError> {
+    ) -> Result<AllocationResult, AllocationError> {
         let mut warm = self.warm;
         let r = self.allocate_with(&mut warm, j, wrench);
         self.warm = warm;
@@ -568,9 +568,9 @@ impl Allocator {
         warm: &mut WarmStart,
         j: &StructureMatrix,
         wrench: &Vector12,
-    ) -> Result<Allocation, AllocationError> {
+    ) -> Result<AllocationResult, AllocationError> {
         let t = self.tensions_with(warm, j, wrench)?;
-        Ok(Allocation {
+        Ok(AllocationResult {
             tensions: t.tensions,
             active: t.active,
             residual: Residuals::of(j, &t.tensions, wrench),

@@ -5,7 +5,7 @@
 use super::Phase::{InitializationMode, Instantiated, StepComplete};
 use super::{Call, Instance, Status};
 use crate::fmi::model::{Category, Model, ModelError};
-use crate::fmi::variables::{SetPhase, VarType, Variable};
+use crate::fmi::variables::{Kind, SetPhase, Variable};
 use std::ffi::CString;
 use std::sync::Arc;
 
@@ -75,7 +75,7 @@ impl Instance {
     /// Checks that variable `vr` is of type `ty` (the per-value check of every get call:
     /// inlined, its refusal out of line).
     #[inline]
-    fn lookup(&mut self, func: &str, vr: u32, ty: VarType) -> Result<(), Status> {
+    fn lookup(&mut self, func: &str, vr: u32, ty: Kind) -> Result<(), Status> {
         match self.info.table.get(vr) {
             Some(v) if v.var_type == ty => Ok(()),
             _ => Err(self.refuse_lookup(func, vr, ty)),
@@ -84,7 +84,7 @@ impl Instance {
 
     #[cold]
     #[inline(never)]
-    fn refuse_lookup(&mut self, func: &str, vr: u32, ty: VarType) -> Status {
+    fn refuse_lookup(&mut self, func: &str, vr: u32, ty: Kind) -> Status {
         let info = Arc::clone(&self.info);
         match info.table.get(vr) {
             Some(v) => self.refuse(
@@ -119,7 +119,7 @@ impl Instance {
         &mut self,
         func: &str,
         vr: u32,
-        ty: VarType,
+        ty: Kind,
         value: Option<f64>,
     ) -> Result<(), Status> {
         let phase = self.set_phase().expect("checked by check_phase");
@@ -136,7 +136,7 @@ impl Instance {
     fn setter<T: Copy>(
         &mut self,
         call: Call,
-        ty: VarType,
+        ty: Kind,
         vrs: &[u32],
         values: &[T],
         as_f64: impl Fn(T) -> Option<f64>,
@@ -161,21 +161,16 @@ impl Instance {
 
     /// fmi2SetReal.
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
-        self.setter(
-            Call::SetReal,
-            VarType::Real,
-            vrs,
-            values,
-            Some,
-            |m, vr, x| m.set_real(vr, x),
-        )
+        self.setter(Call::SetReal, Kind::Real, vrs, values, Some, |m, vr, x| {
+            m.set_real(vr, x)
+        })
     }
 
     /// fmi2SetInteger.
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Status {
         self.setter(
             Call::SetInteger,
-            VarType::Integer,
+            Kind::Integer,
             vrs,
             values,
             |x| Some(x as f64),
@@ -192,7 +187,7 @@ impl Instance {
     ) -> Status {
         self.setter(
             Call::SetBoolean,
-            VarType::Boolean,
+            Kind::Boolean,
             vrs,
             values,
             |_| None,
@@ -209,7 +204,7 @@ impl Instance {
         }
         self.setter(
             Call::SetString,
-            VarType::String,
+            Kind::String,
             vrs,
             values,
             |_| None,
@@ -222,7 +217,7 @@ impl Instance {
     fn getter<T, O: From<T>>(
         &mut self,
         call: Call,
-        ty: VarType,
+        ty: Kind,
         vrs: &[u32],
         out: &mut [O],
         get: impl Fn(&mut dyn Model, u32) -> Result<T, ModelError>,
@@ -252,7 +247,7 @@ impl Instance {
             return s;
         }
         for &vr in vrs {
-            if let Err(s) = self.lookup(F, vr, VarType::Real) {
+            if let Err(s) = self.lookup(F, vr, Kind::Real) {
                 return s;
             }
         }
@@ -265,14 +260,14 @@ impl Instance {
 
     /// fmi2GetInteger.
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
-        self.getter(Call::GetInteger, VarType::Integer, vrs, out, |m, vr| {
+        self.getter(Call::GetInteger, Kind::Integer, vrs, out, |m, vr| {
             m.get_integer(vr)
         })
     }
 
     /// fmi2GetBoolean, into booleans or into the C ABI's ints (1 for true).
     pub fn get_boolean<O: From<bool>>(&mut self, vrs: &[u32], out: &mut [O]) -> Status {
-        self.getter(Call::GetBoolean, VarType::Boolean, vrs, out, |m, vr| {
+        self.getter(Call::GetBoolean, Kind::Boolean, vrs, out, |m, vr| {
             m.get_boolean(vr)
         })
     }
@@ -280,13 +275,9 @@ impl Instance {
     /// fmi2GetString: the strings stay valid until the next call on this instance.
     pub fn get_string(&mut self, vrs: &[u32]) -> Result<&[CString], Status> {
         let mut texts = vec![String::new(); vrs.len()];
-        let s = self.getter(
-            Call::GetString,
-            VarType::String,
-            vrs,
-            &mut texts,
-            |m, vr| m.get_string(vr),
-        );
+        let s = self.getter(Call::GetString, Kind::String, vrs, &mut texts, |m, vr| {
+            m.get_string(vr)
+        });
         if s != Status::Ok {
             return Err(s);
         }
@@ -308,8 +299,8 @@ impl Instance {
         }
         for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
             let refusal = match self.info.table.get(vr) {
-                Some(v) if v.var_type == VarType::Real => derivative_refusal(v, order, x),
-                _ => return self.refuse_lookup(F, vr, VarType::Real),
+                Some(v) if v.var_type == Kind::Real => derivative_refusal(v, order, x),
+                _ => return self.refuse_lookup(F, vr, Kind::Real),
             };
             if let Some(msg) = refusal {
                 return self.refuse(F, &msg);

@@ -4,7 +4,7 @@
 use super::{CableRobot, CLIP_WARNINGS};
 use crate::fmi::model::ModelError;
 use crate::fmi::model::{Category, MessageSink, Model};
-use crate::fmi::variables::{format_real, Causality, VarType};
+use crate::fmi::variables::{format_real, Causality, Kind};
 use cablerobot_core::control::EFFECTOR_RESIDUAL_WARNING;
 use cablerobot_core::log::live::{is_loopback, LiveConfig, LiveView, LIVE_TOPICS};
 use cablerobot_core::log::{safe_file_stem, LogConfig, LogLevel};
@@ -53,10 +53,10 @@ impl CableRobot {
         let mut out = Vec::new();
         for v in vars.iter().filter(|v| v.causality == Causality::Parameter) {
             let text = match v.var_type {
-                VarType::Real => self.get_real(v.vr).map(format_real),
-                VarType::Integer => self.get_integer(v.vr).map(|i| i.to_string()),
-                VarType::Boolean => self.get_boolean(v.vr).map(|b| b.to_string()),
-                VarType::String => self.get_string(v.vr),
+                Kind::Real => self.get_real(v.vr).map(format_real),
+                Kind::Integer => self.get_integer(v.vr).map(|i| i.to_string()),
+                Kind::Boolean => self.get_boolean(v.vr).map(|b| b.to_string()),
+                Kind::String => self.get_string(v.vr),
             };
             out.push((v.name.clone(), text.unwrap_or_default()));
         }

@@ -24,7 +24,7 @@ mod table;
 
 use logging::level;
 use std::sync::Arc;
-use table::{tables, RobotTables, Settings, Slot};
+use table::{tables, RobotSlot, RobotTables, Settings};
 
 pub use table::MODEL_IDENTIFIER;
 
@@ -101,7 +101,7 @@ impl CableRobot {
         }
     }
 
-    fn slot(&self, vr: u32) -> Result<Slot, ModelError> {
+    fn slot(&self, vr: u32) -> Result<RobotSlot, ModelError> {
         self.tables.slot(vr).copied()
     }
 
@@ -174,7 +174,7 @@ impl Model for CableRobot {
     fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), ModelError> {
         for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
             *o = match self.tables.slots.get(vr as usize) {
-                Some(&Slot::Out(i)) => {
+                Some(&RobotSlot::Out(i)) => {
                     if self.outputs.is_none() {
                         self.outputs()?;
                     }
@@ -194,12 +194,12 @@ impl Model for CableRobot {
         // the inputs a host sets at every step, straight into their arrays (what
         // `write_value` does with a Real for these slots)
         match self.tables.slots.get(vr as usize) {
-            Some(&Slot::Rotator(i)) => {
+            Some(&RobotSlot::Rotator(i)) => {
                 self.rotator_in[i] = value;
                 self.rotator_set[i] = true;
             }
-            Some(&Slot::Target(i)) => self.targets_in[i] = value,
-            Some(&Slot::Deck(i)) => self.deck_in[i] = value,
+            Some(&RobotSlot::Target(i)) => self.targets_in[i] = value,
+            Some(&RobotSlot::Deck(i)) => self.deck_in[i] = value,
             _ => return self.write_value(vr, Value::Real(value)),
         }
         self.invalidate();
@@ -208,25 +208,25 @@ impl Model for CableRobot {
 
     fn set_input_derivative(&mut self, vr: u32, order: u32, value: f64) -> Result<(), ModelError> {
         match (self.slot(vr)?, order) {
-            (Slot::Rotator(i), 1 | 2) if i < 6 => {
+            (RobotSlot::Rotator(i), 1 | 2) if i < 6 => {
                 self.input_der[i + 6 * (order as usize - 1)] = value;
                 self.input_der_set[i] = true;
                 self.invalidate();
                 Ok(())
             }
-            (Slot::Rotator(i), _) if i < 6 => Err(ModelError::DerivativeOrder {
+            (RobotSlot::Rotator(i), _) if i < 6 => Err(ModelError::DerivativeOrder {
                 name: self.name(vr),
                 order,
             }),
             (
-                Slot::Rotator(_)
-                | Slot::Target(_)
-                | Slot::Deck(_)
-                | Slot::Param(_)
-                | Slot::Setting(_),
+                RobotSlot::Rotator(_)
+                | RobotSlot::Target(_)
+                | RobotSlot::Deck(_)
+                | RobotSlot::Param(_)
+                | RobotSlot::Setting(_),
                 _,
             )
-            | (Slot::Out(_), _) => Err(ModelError::NoInputDerivatives(self.name(vr))),
+            | (RobotSlot::Out(_), _) => Err(ModelError::NoInputDerivatives(self.name(vr))),
         }
     }
 
@@ -397,12 +397,12 @@ impl CableRobot {
     /// The value of variable `vr`: the one dispatch over where variables live.
     fn value_of(&mut self, vr: u32) -> Result<Value, ModelError> {
         Ok(match self.slot(vr)? {
-            Slot::Param(i) => self.tables.param(i).get(&self.params),
-            Slot::Setting(row) => row.get(&self.settings),
-            Slot::Rotator(i) => Value::Real(self.rotator_in[i]),
-            Slot::Target(i) => Value::Real(self.targets_in[i]),
-            Slot::Deck(i) => Value::Real(self.deck_in[i]),
-            Slot::Out(i) => {
+            RobotSlot::Param(i) => self.tables.param(i).get(&self.params),
+            RobotSlot::Setting(row) => row.get(&self.settings),
+            RobotSlot::Rotator(i) => Value::Real(self.rotator_in[i]),
+            RobotSlot::Target(i) => Value::Real(self.targets_in[i]),
+            RobotSlot::Deck(i) => Value::Real(self.deck_in[i]),
+            RobotSlot::Out(i) => {
                 self.outputs()?;
                 let outputs = self.outputs.as_ref().expect("computed above");
                 self.tables.output(i).get(outputs)
@@ -415,28 +415,28 @@ impl CableRobot {
         let t = &*self.tables;
         let wrong = |v: Value| t.wrong_type(vr, v.var_type());
         match *t.slot(vr)? {
-            Slot::Param(i) => t.set_row(vr, t.param(i), &mut self.params, v)?,
-            Slot::Setting(row) => t.set_row(vr, row, &mut self.settings, v)?,
-            Slot::Rotator(i) => {
+            RobotSlot::Param(i) => t.set_row(vr, t.param(i), &mut self.params, v)?,
+            RobotSlot::Setting(row) => t.set_row(vr, row, &mut self.settings, v)?,
+            RobotSlot::Rotator(i) => {
                 let Value::Real(x) = v else {
                     return Err(wrong(v));
                 };
                 self.rotator_in[i] = x;
                 self.rotator_set[i] = true;
             }
-            Slot::Target(i) => {
+            RobotSlot::Target(i) => {
                 let Value::Real(x) = v else {
                     return Err(wrong(v));
                 };
                 self.targets_in[i] = x;
             }
-            Slot::Deck(i) => {
+            RobotSlot::Deck(i) => {
                 let Value::Real(x) = v else {
                     return Err(wrong(v));
                 };
                 self.deck_in[i] = x;
             }
-            Slot::Out(_) => return Err(t.not_settable(vr)),
+            RobotSlot::Out(_) => return Err(t.not_settable(vr)),
         }
         self.invalidate();
         Ok(())

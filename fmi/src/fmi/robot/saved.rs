@@ -3,7 +3,7 @@
 //! this one.
 
 use super::codec::{read_outputs, write_outputs};
-use super::table::Slot;
+use super::table::RobotSlot;
 use super::CableRobot;
 use crate::fmi::model::ModelError;
 use crate::fmi::state::{Reader, StateError, Writer};
@@ -256,18 +256,18 @@ impl CableRobot {
     fn write_params(&self, w: &mut Writer) {
         for slot in &self.tables.slots {
             let v = match *slot {
-                Slot::Param(i) => self.tables.param(i).get(&self.params),
+                RobotSlot::Param(i) => self.tables.param(i).get(&self.params),
                 // a setting the model reports (log.live_port_bound) is no parameter
-                Slot::Setting(row)
+                RobotSlot::Setting(row)
                     if row.causality == cablerobot_core::table::Causality::Parameter =>
                 {
                     row.get(&self.settings)
                 }
-                Slot::Setting(_)
-                | Slot::Rotator(_)
-                | Slot::Target(_)
-                | Slot::Deck(_)
-                | Slot::Out(_) => continue,
+                RobotSlot::Setting(_)
+                | RobotSlot::Rotator(_)
+                | RobotSlot::Target(_)
+                | RobotSlot::Deck(_)
+                | RobotSlot::Out(_) => continue,
             };
             w.value(&v);
         }

@@ -1,6 +1,6 @@
 //! The robot's variable table: the core's inputs, outputs ([`output_rows`]) and parameters
 //! ([`param_rows`]) as FMU variables, the FMU's own settings ([`SETTINGS`]), and where each
-//! variable lives ([`Slot`]).
+//! variable lives ([`RobotSlot`]).
 
 #![allow(clippy::needless_range_loop)] // one index runs over several parallel arrays
 
@@ -30,7 +30,7 @@ use cablerobot_core::names::{
 /// Where a variable lives: a row of the core's parameter or output table, a setting of this
 /// model (rotator derivatives, step log), or an input.
 #[derive(Debug, Clone, Copy)]
-pub(super) enum Slot {
+pub(super) enum RobotSlot {
     /// A parameter of the core: its index in [`param_rows`] ([`RobotTables::param`]).
     Param(usize),
     /// A setting of the FMU itself ([`SETTINGS`]).
@@ -148,7 +148,7 @@ fn build_from(rows: CoreRows) -> RobotTables {
                     .start(Value::Real(0.0))
                     .unit(unit)
                     .describe(what),
-                Slot::Rotator(k + i),
+                RobotSlot::Rotator(k + i),
             );
         }
     }
@@ -174,7 +174,7 @@ fn build_from(rows: CoreRows) -> RobotTables {
                         .unit(unit)
                         .range(Some(-bound), Some(bound))
                         .describe(format!("{kind} {body} {} in A", POSE[i])),
-                    Slot::Target(k + idx),
+                    RobotSlot::Target(k + idx),
                 );
             }
         }
@@ -197,20 +197,20 @@ fn build_from(rows: CoreRows) -> RobotTables {
                 .start(Value::Real(0.0))
                 .unit(motion_unit(order, k < 3))
                 .describe(what),
-            Slot::Deck(i),
+            RobotSlot::Deck(i),
         );
     }
     // Outputs: the core's output table.
     for (i, row) in rows.outputs.iter().enumerate() {
-        t.add(output_variable(row), Slot::Out(i));
+        t.add(output_variable(row), RobotSlot::Out(i));
     }
     // Parameters: the core's parameter table, then the FMU's settings.
     for (i, row) in rows.params.iter().enumerate() {
-        t.add(row.variable(&d), Slot::Param(i));
+        t.add(row.variable(&d), RobotSlot::Param(i));
     }
     let defaults = Settings::default();
     for row in &SETTINGS {
-        t.add(row.variable(&defaults), Slot::Setting(row));
+        t.add(row.variable(&defaults), RobotSlot::Setting(row));
     }
     let pins = Pins::parse(
         MODEL_IDENTIFIER,
@@ -343,7 +343,7 @@ const OSP: Osp = Osp {
     ],
 };
 
-/// The core's parameter and output rows, which the [`Slot`]s index.
+/// The core's parameter and output rows, which the [`RobotSlot`]s index.
 struct CoreRows {
     params: Vec<Row<Params>>,
     outputs: Vec<Row<Outputs>>,
@@ -352,18 +352,18 @@ struct CoreRows {
 /// The robot's variable table, its slots and the core's rows they index: one value, built
 /// once and shared by the instances.
 pub(super) struct RobotTables {
-    tables: Tables<Slot>,
+    tables: Tables<RobotSlot>,
     rows: CoreRows,
 }
 
 impl RobotTables {
-    /// The core's parameter row of a [`Slot::Param`].
+    /// The core's parameter row of a [`RobotSlot::Param`].
     #[inline]
     pub(super) fn param(&self, i: usize) -> &Row<Params> {
         &self.rows.params[i]
     }
 
-    /// The core's output row of a [`Slot::Out`].
+    /// The core's output row of a [`RobotSlot::Out`].
     #[inline]
     pub(super) fn output(&self, i: usize) -> &Row<Outputs> {
         &self.rows.outputs[i]
@@ -379,10 +379,10 @@ impl std::fmt::Debug for RobotTables {
 }
 
 impl std::ops::Deref for RobotTables {
-    type Target = Tables<Slot>;
+    type Target = Tables<RobotSlot>;
 
     #[inline]
-    fn deref(&self) -> &Tables<Slot> {
+    fn deref(&self) -> &Tables<RobotSlot> {
         &self.tables
     }
 }

@@ -39,16 +39,16 @@ mod table;
 mod tests;
 
 use params::ShipParams;
-use table::{tables, Slot};
+use table::{tables, ShipSlot};
 
 pub use params::Mode;
 pub use table::MODEL_IDENTIFIER;
 
 /// One instance of the ship-motion model.
 #[derive(Debug, Clone)]
-pub struct ShipMotion {
+pub struct ShipMotionFmu {
     /// The variable tables, shared by the instances (taken at instantiation).
-    tables: Arc<Tables<Slot>>,
+    tables: Arc<Tables<ShipSlot>>,
     params: ShipParams,
     /// Start time from `fmi2SetupExperiment`.
     start_time: f64,
@@ -73,8 +73,8 @@ pub struct ShipMotion {
     last_deck: Option<(f64, DeckMotion)>,
 }
 
-impl ShipMotion {
-    fn fresh(tables: Arc<Tables<Slot>>) -> Self {
+impl ShipMotionFmu {
+    fn fresh(tables: Arc<Tables<ShipSlot>>) -> Self {
         Self {
             tables,
             params: ShipParams::default(),
@@ -203,15 +203,15 @@ impl ShipMotion {
     }
 
     /// The parameter rows of `tables`, in table order.
-    fn params(tables: &Tables<Slot>) -> impl Iterator<Item = &Row<ShipParams>> {
+    fn params(tables: &Tables<ShipSlot>) -> impl Iterator<Item = &Row<ShipParams>> {
         tables.slots.iter().filter_map(|s| match s {
-            Slot::Param(row) => Some(row),
+            ShipSlot::Param(row) => Some(row),
             _ => None,
         })
     }
 }
 
-impl Model for ShipMotion {
+impl Model for ShipMotionFmu {
     fn info() -> Arc<ModelInfo> {
         Arc::clone(&tables().info)
     }
@@ -226,39 +226,39 @@ impl Model for ShipMotion {
 
     fn get_value(&mut self, vr: u32) -> Result<Value, ModelError> {
         Ok(match self.tables.slot(vr)? {
-            Slot::Param(row) => row.get(&self.params),
-            &Slot::Motion(k) => {
+            ShipSlot::Param(row) => row.get(&self.params),
+            &ShipSlot::Motion(k) => {
                 let m = self.sample()?;
                 let v = m.fields()[k / 3];
                 Value::Real(v[k % 3])
             }
-            Slot::Elevation => {
+            ShipSlot::Elevation => {
                 let t = self.time;
                 Value::Real(self.motion()?.wave_elevation(t))
             }
-            &Slot::Std(dof) => Value::Real(self.std(dof)?),
-            &Slot::Target(k) => {
+            &ShipSlot::Std(dof) => Value::Real(self.std(dof)?),
+            &ShipSlot::Target(k) => {
                 let s = self.target()?;
                 Value::Real([s.x, s.v, s.a][k / 12][k % 12])
             }
-            &Slot::Deck(k) => {
+            &ShipSlot::Deck(k) => {
                 let d = self.deck()?;
                 Value::Real(d.input(k))
             }
-            Slot::GaveUp => Value::Boolean(self.task()?.is_some_and(|t| t.gave_up().is_some())),
+            ShipSlot::GaveUp => Value::Boolean(self.task()?.is_some_and(|t| t.gave_up().is_some())),
         })
     }
 
     fn set_value(&mut self, vr: u32, value: Value) -> Result<(), ModelError> {
         let t = &*self.tables;
         match t.slot(vr)? {
-            Slot::Param(row) => t.set_row(vr, row, &mut self.params, value)?,
-            Slot::Motion(_)
-            | Slot::Elevation
-            | Slot::Std(_)
-            | Slot::Target(_)
-            | Slot::Deck(_)
-            | Slot::GaveUp => return Err(t.not_settable(vr)),
+            ShipSlot::Param(row) => t.set_row(vr, row, &mut self.params, value)?,
+            ShipSlot::Motion(_)
+            | ShipSlot::Elevation
+            | ShipSlot::Std(_)
+            | ShipSlot::Target(_)
+            | ShipSlot::Deck(_)
+            | ShipSlot::GaveUp => return Err(t.not_settable(vr)),
         }
         self.invalidate();
         Ok(())

@@ -3,14 +3,14 @@
 //! instants and its decision). The motion is a pure function of the parameters, rebuilt on
 //! restore, and so is what the planner observed: it is sampled again.
 
-use super::ShipMotion;
+use super::ShipMotionFmu;
 use crate::fmi::model::ModelError;
 use crate::fmi::rows;
 use crate::fmi::state::{Reader, StateError, Writer};
 use cablerobot_core::transfer::{Decision, PlannerState};
 use std::sync::Arc;
 
-impl ShipMotion {
+impl ShipMotionFmu {
     /// The state's payload.
     pub(super) fn save(&self) -> Vec<u8> {
         let mut w = Writer::new();

@@ -1,7 +1,7 @@
 //! ShipMotion's variable table: the motion outputs, named as the robot's rotator inputs; the
 //! parameters, the core's parts' rows ([`SeaConfig::rows`], [`ShipResponse::rows`],
 //! [`Receiver::rows`], [`Landing::rows`]) and the model's own; the calculated statistics and
-//! the robot's set point; and where each variable lives ([`Slot`]).
+//! the robot's set point; and where each variable lives ([`ShipSlot`]).
 
 use super::params::{Mode, ShipParams};
 use crate::fmi::model::ModelInfo;
@@ -28,7 +28,7 @@ const SINE_FIELDS: [&str; 4] = ["amplitude", "omega", "phase", "offset"];
 
 /// Where a variable lives.
 #[derive(Debug)]
-pub(super) enum Slot {
+pub(super) enum ShipSlot {
     /// A parameter: a row of the core's parts or of the model's own (made in [`build`]).
     Param(Row<ShipParams>),
     /// Output: 0..6 pose, 6..12 rates, 12..18 accelerations, in the order of `AXES`.
@@ -47,11 +47,11 @@ pub(super) enum Slot {
     GaveUp,
 }
 
-fn build() -> Tables<Slot> {
+fn build() -> Tables<ShipSlot> {
     let d = ShipParams::default();
     let mut t = Builder::new();
-    let param = |t: &mut Builder<Slot>, row: Row<ShipParams>| {
-        t.add(row.variable(&d), Slot::Param(row));
+    let param = |t: &mut Builder<ShipSlot>, row: Row<ShipParams>| {
+        t.add(row.variable(&d), ShipSlot::Param(row));
     };
 
     // Outputs: the motion of the tracked point, named as the robot's rotator inputs.
@@ -70,7 +70,7 @@ fn build() -> Tables<Slot> {
                 Variable::real(format!("rotator.{n}"), Causality::Output)
                     .unit(unit)
                     .describe(what),
-                Slot::Motion(k + i),
+                ShipSlot::Motion(k + i),
             );
         }
     }
@@ -78,7 +78,7 @@ fn build() -> Tables<Slot> {
         Variable::real("wave.elevation", Causality::Output)
             .unit("m")
             .describe("Wave elevation (up) at the ship's reference point; 0 unless ship.mode = 0"),
-        Slot::Elevation,
+        ShipSlot::Elevation,
     );
 
     // Parameters: the motion source, the sea state and the RAOs, the tracked point, the
@@ -130,7 +130,7 @@ fn build() -> Tables<Slot> {
                 .initial(Initial::Calculated)
                 .unit(unit)
                 .describe(format!("Theoretical standard deviation of {name} at the reference point: sqrt of the integral of S(omega) |RAO|^2 (ship.mode 0) or amplitude / sqrt(2) (modes 1, 2)")),
-            Slot::Std(dof),
+            ShipSlot::Std(dof),
         );
     }
 
@@ -148,7 +148,7 @@ fn build() -> Tables<Slot> {
                     Variable::real(format!("target.{body}.{n}"), Causality::Output)
                         .unit(motion_unit(k / 12, i < 3))
                         .describe(what),
-                    Slot::Target(k + 6 * b + i),
+                    ShipSlot::Target(k + 6 * b + i),
                 );
             }
         }
@@ -172,12 +172,12 @@ fn build() -> Tables<Slot> {
             Variable::real(*name, Causality::Output)
                 .unit(motion_unit(order, k < 3))
                 .describe(what),
-            Slot::Deck(i),
+            ShipSlot::Deck(i),
         );
     }
     t.add(
         Variable::boolean("landing.gave_up", Causality::Output).describe("landing.strategy 1: true from the instant the task gave up, no quiet moment forecast within landing.wait_max at the standby height (a failed operation); false otherwise"),
-        Slot::GaveUp,
+        ShipSlot::GaveUp,
     );
 
     let pins = Pins::parse(
@@ -227,7 +227,7 @@ const OSP: Osp = Osp {
 };
 
 /// The model's tables, built on first use, freed at unload ([`crate::fmi::unload`]).
-pub(super) fn tables() -> Arc<Tables<Slot>> {
-    static T: UnloadCell<Tables<Slot>> = UnloadCell::new();
+pub(super) fn tables() -> Arc<Tables<ShipSlot>> {
+    static T: UnloadCell<Tables<ShipSlot>> = UnloadCell::new();
     T.get_or_init(build)
 }

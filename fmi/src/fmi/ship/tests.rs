@@ -20,7 +20,7 @@ fn vr(name: &str) -> u32 {
     tables().info.table.vr(name)
 }
 
-fn run(m: &mut ShipMotion, steps: usize, h: f64) {
+fn run(m: &mut ShipMotionFmu, steps: usize, h: f64) {
     let mut log = Vec::new();
     m.enter_initialization(&Experiment::default(), &mut log)
         .unwrap();
@@ -61,7 +61,7 @@ fn every_variable_has_a_slot_and_the_outputs_match_the_robot_inputs() {
 
 #[test]
 fn outputs_follow_the_sea_state_motion() {
-    let mut m = ShipMotion::instantiate(&ctx()).unwrap();
+    let mut m = ShipMotionFmu::instantiate(&ctx()).unwrap();
     m.set_integer(vr("sea.seed"), 7).unwrap();
     m.set_real(vr("ship.point.z"), -12.0).unwrap();
     run(&mut m, 250, 0.04);
@@ -73,7 +73,7 @@ fn outputs_follow_the_sea_state_motion() {
     .with_point(Vector3::new(0.0, 0.0, -12.0))
     .unwrap()
     .at(10.0);
-    let get = |m: &mut ShipMotion, n: &str| m.get_real(vr(n)).unwrap();
+    let get = |m: &mut ShipMotionFmu, n: &str| m.get_real(vr(n)).unwrap();
     assert_eq!(get(&mut m, "rotator.down"), expected.position.z);
     assert_eq!(get(&mut m, "rotator.north"), expected.position.x);
     assert_eq!(get(&mut m, "rotator.roll"), expected.attitude.x);
@@ -87,8 +87,8 @@ fn outputs_follow_the_sea_state_motion() {
 
 #[test]
 fn the_receiver_gives_the_transfer_set_point_as_target_outputs() {
-    let mut m = ShipMotion::instantiate(&ctx()).unwrap();
-    let mut fresh = ShipMotion::instantiate(&ctx()).unwrap();
+    let mut m = ShipMotionFmu::instantiate(&ctx()).unwrap();
+    let mut fresh = ShipMotionFmu::instantiate(&ctx()).unwrap();
     // off: the paper's set point at rest
     run(&mut fresh, 2, 0.5);
     assert_eq!(
@@ -133,7 +133,7 @@ fn the_receiver_gives_the_transfer_set_point_as_target_outputs() {
         .set_value(vr("target.effector.x"), Value::Real(0.0))
         .is_err());
     // a bad landing value is refused at initialization, by name
-    let mut bad = ShipMotion::instantiate(&ctx()).unwrap();
+    let mut bad = ShipMotionFmu::instantiate(&ctx()).unwrap();
     bad.set_value(vr("receiver.enabled"), Value::Boolean(true))
         .unwrap();
     bad.set_real(vr("landing.lowering"), 0.0).unwrap();
@@ -147,7 +147,7 @@ fn the_receiver_gives_the_transfer_set_point_as_target_outputs() {
 #[test]
 fn paper_mode_gives_the_paper_heave() {
     for mode in [1, 2] {
-        let mut m = ShipMotion::instantiate(&ctx()).unwrap();
+        let mut m = ShipMotionFmu::instantiate(&ctx()).unwrap();
         m.set_integer(vr("ship.mode"), mode).unwrap();
         run(&mut m, 37, 0.01);
         let t = 0.37;
@@ -167,7 +167,7 @@ fn paper_mode_gives_the_paper_heave() {
 
 #[test]
 fn bad_parameters_are_refused_at_initialization_with_the_value() {
-    let mut m = ShipMotion::instantiate(&ctx()).unwrap();
+    let mut m = ShipMotionFmu::instantiate(&ctx()).unwrap();
     m.set_real(vr("sea.tp"), 0.0).unwrap();
     let mut log = Vec::new();
     m.enter_initialization(&Experiment::default(), &mut log)
@@ -184,7 +184,7 @@ fn bad_parameters_are_refused_at_initialization_with_the_value() {
 
 #[test]
 fn state_round_trips_and_reset_restores_the_defaults() {
-    let mut m = ShipMotion::instantiate(&ctx()).unwrap();
+    let mut m = ShipMotionFmu::instantiate(&ctx()).unwrap();
     m.set_real(vr("sea.hs"), 3.25).unwrap();
     run(&mut m, 10, 0.1);
     let blob = m.save_state();
@@ -208,7 +208,7 @@ fn state_round_trips_and_reset_restores_the_defaults() {
 #[test]
 fn a_state_with_a_non_finite_parameter_is_refused() {
     // a parameter the waves do not use, so that only the state reader can catch it
-    let mut m = ShipMotion::instantiate(&ctx()).unwrap();
+    let mut m = ShipMotionFmu::instantiate(&ctx()).unwrap();
     m.set_real(vr("sine.north.phase"), 0.123456).unwrap();
     run(&mut m, 1, 0.1);
     let mut blob = m.save_state();
@@ -244,7 +244,7 @@ fn the_parameters_of_the_parts_are_the_cores_rows() {
                 .map(|r| r.name.to_string()),
         )
         .collect();
-    let mine: Vec<&str> = ShipMotion::params(&t)
+    let mine: Vec<&str> = ShipMotionFmu::params(&t)
         .map(|r| &*r.name)
         .filter(|n| {
             ["sea.", "rao.", "receiver.", "landing."]
@@ -259,7 +259,7 @@ fn the_parameters_of_the_parts_are_the_cores_rows() {
     mine_sorted.sort_unstable();
     assert_eq!(mine_sorted, core_sorted);
     // the defaults are the parts' own
-    let m = ShipMotion::instantiate(&ctx()).unwrap();
+    let m = ShipMotionFmu::instantiate(&ctx()).unwrap();
     assert_eq!(m.params.landing, Landing::default());
     assert_eq!(m.params.receiver, Receiver::default());
     assert_eq!(m.params.sea, SeaConfig::default());
@@ -280,7 +280,7 @@ fn the_deck_outputs_are_the_transfers_deck_and_match_the_robots_inputs() {
         assert_eq!(mine.unit, theirs.unit, "{name}");
     }
     // off: zeros
-    let mut off = ShipMotion::instantiate(&ctx()).unwrap();
+    let mut off = ShipMotionFmu::instantiate(&ctx()).unwrap();
     run(&mut off, 10, 0.1);
     for name in cablerobot_core::deck::DECK_INPUTS
         .iter()
@@ -288,7 +288,7 @@ fn the_deck_outputs_are_the_transfers_deck_and_match_the_robots_inputs() {
     {
         assert_eq!(off.get_real(vr(name)).unwrap(), 0.0, "{name}");
     }
-    let mut m = ShipMotion::instantiate(&ctx()).unwrap();
+    let mut m = ShipMotionFmu::instantiate(&ctx()).unwrap();
     m.set_value(vr("receiver.enabled"), Value::Boolean(true))
         .unwrap();
     m.set_real(vr("ship.point.y"), 22.0).unwrap();
@@ -333,7 +333,7 @@ fn the_deck_outputs_are_the_transfers_deck_and_match_the_robots_inputs() {
 /// decision and the same set point, bit for bit; an impossible window gives up (its output).
 #[test]
 fn strategy_1_planner_round_trips_through_the_fmu_state() {
-    let set_up = |m: &mut ShipMotion| {
+    let set_up = |m: &mut ShipMotionFmu| {
         m.set_value(vr("receiver.enabled"), Value::Boolean(true))
             .unwrap();
         m.set_real(vr("ship.point.y"), 22.0).unwrap();
@@ -343,7 +343,7 @@ fn strategy_1_planner_round_trips_through_the_fmu_state() {
         m.set_real(vr("landing.hold"), 50.0).unwrap();
         m.set_real(vr("landing.lowering"), 10.0).unwrap();
     };
-    let mut m = ShipMotion::instantiate(&ctx()).unwrap();
+    let mut m = ShipMotionFmu::instantiate(&ctx()).unwrap();
     set_up(&mut m);
     let h = 0.05;
     run(&mut m, 1240, h); // 62 s: waiting, a full window observed
@@ -360,7 +360,7 @@ fn strategy_1_planner_round_trips_through_the_fmu_state() {
         "{decision:?}"
     );
     // a fresh instance restored from the blob, after running somewhere else
-    let mut other = ShipMotion::instantiate(&ctx()).unwrap();
+    let mut other = ShipMotionFmu::instantiate(&ctx()).unwrap();
     set_up(&mut other);
     run(&mut other, 10, 0.1);
     other.restore_state(&blob).unwrap();
@@ -374,7 +374,7 @@ fn strategy_1_planner_round_trips_through_the_fmu_state() {
         decision
     );
     // no quiet moment possible: gives up 20 s into the wait
-    let mut g = ShipMotion::instantiate(&ctx()).unwrap();
+    let mut g = ShipMotionFmu::instantiate(&ctx()).unwrap();
     set_up(&mut g);
     g.set_real(vr("landing.impact_speed_min"), 5.0).unwrap();
     g.set_real(vr("landing.impact_speed_max"), 6.0).unwrap();

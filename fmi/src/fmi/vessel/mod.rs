@@ -19,7 +19,7 @@ use cablerobot_core::names::{
     motion_unit, ROTATOR_ACCS as ACCS, ROTATOR_AXES as AXES, ROTATOR_RATES as RATES,
 };
 use cablerobot_core::sea::{SeaState, ShipResponse};
-use cablerobot_core::vessel::{CraneLoad, Vessel as Dynamics, VesselParams, STATE_LEN};
+use cablerobot_core::vessel::{CraneLoad, Vessel, VesselParams, STATE_LEN};
 use nalgebra::Vector3;
 use std::sync::Arc;
 
@@ -60,14 +60,14 @@ impl Default for Config {
 impl Config {
     /// The vessel these parameters describe at `t0`: in calm water when `sea.hs` = 0, else in
     /// the waves of `sea.*` through [`ShipResponse::supply_vessel`]'s quasi-static excitation.
-    fn dynamics(&self, t0: f64) -> Result<Dynamics, ModelError> {
+    fn dynamics(&self, t0: f64) -> Result<Vessel, ModelError> {
         if self.hs == 0.0 {
-            return Dynamics::new(self.vessel.clone(), t0).map_err(vessel_error);
+            return Vessel::new(self.vessel.clone(), t0).map_err(vessel_error);
         }
         let mut sea = SeaState::new(self.hs, self.tp, self.heading);
         sea.seed = u64::from(self.seed.max(0) as u32);
         sea.components = usize::try_from(self.components).unwrap_or(0);
-        Dynamics::in_waves(
+        Vessel::in_waves(
             self.vessel.clone(),
             &sea,
             &ShipResponse::supply_vessel(),
@@ -146,7 +146,7 @@ const LOAD: [&str; 6] = [
 
 /// Where a variable lives.
 #[derive(Debug, Clone, Copy)]
-enum Slot {
+enum VesselSlot {
     /// Input: the load, index into [`LOAD`].
     Load(usize),
     /// Output: crane point motion, 0..6 pose, 6..12 rates, 12..18 accelerations.
@@ -157,7 +157,7 @@ enum Slot {
     Param(&'static Row<Config>),
 }
 
-fn build() -> Tables<Slot> {
+fn build() -> Tables<VesselSlot> {
     let mut t = Builder::new();
     for (i, n) in LOAD.iter().enumerate() {
         let (unit, what) = if i < 3 {
@@ -176,7 +176,7 @@ fn build() -> Tables<Slot> {
                 .start(Value::Real(0.0))
                 .unit(unit)
                 .describe(format!("{what} {n}")),
-            Slot::Load(i),
+            VesselSlot::Load(i),
         );
     }
     for (k, names) in [(0, AXES), (6, RATES), (12, ACCS)] {
@@ -196,7 +196,7 @@ fn build() -> Tables<Slot> {
                 Variable::real(format!("rotator.{n}"), Causality::Output)
                     .unit(unit)
                     .describe(what),
-                Slot::Motion(k + i),
+                VesselSlot::Motion(k + i),
             );
         }
     }
@@ -220,12 +220,12 @@ fn build() -> Tables<Slot> {
             Variable::real(n, Causality::Output)
                 .unit(unit)
                 .describe(what),
-            Slot::Reference(i),
+            VesselSlot::Reference(i),
         );
     }
     let d = Config::default();
     for row in &ROWS {
-        t.add(row.variable(&d), Slot::Param(row));
+        t.add(row.variable(&d), VesselSlot::Param(row));
     }
     let pins = Pins::parse(
         MODEL_IDENTIFIER,
@@ -245,8 +245,8 @@ fn build() -> Tables<Slot> {
 }
 
 /// The model's tables, built on first use, freed at unload ([`crate::fmi::unload`]).
-fn tables() -> Arc<Tables<Slot>> {
-    static T: UnloadCell<Tables<Slot>> = UnloadCell::new();
+fn tables() -> Arc<Tables<VesselSlot>> {
+    static T: UnloadCell<Tables<VesselSlot>> = UnloadCell::new();
     T.get_or_init(build)
 }
 
@@ -297,19 +297,19 @@ const OSP: Osp = Osp {
 
 /// One instance of the vessel model.
 #[derive(Debug, Clone)]
-pub struct Vessel {
+pub struct VesselFmu {
     /// The variable tables, shared by the instances (taken at instantiation).
-    tables: Arc<Tables<Slot>>,
+    tables: Arc<Tables<VesselSlot>>,
     config: Config,
     load: [f64; 6],
     start_time: f64,
     /// Built at fmi2ExitInitializationMode (or provisionally for getters before).
-    dynamics: Option<Dynamics>,
+    dynamics: Option<Vessel>,
     initialized: bool,
 }
 
-impl Vessel {
-    fn fresh(tables: Arc<Tables<Slot>>) -> Self {
+impl VesselFmu {
+    fn fresh(tables: Arc<Tables<VesselSlot>>) -> Self {
         Self {
             tables,
             config: Config::default(),
@@ -329,7 +329,7 @@ impl Vessel {
     }
 
     /// The dynamics, built provisionally (calm start, settled) before initialization ended.
-    fn dynamics(&mut self) -> Result<&Dynamics, ModelError> {
+    fn dynamics(&mut self) -> Result<&Vessel, ModelError> {
         if self.dynamics.is_none() {
             let d = self.start()?;
             self.dynamics = Some(d);
@@ -338,7 +338,7 @@ impl Vessel {
     }
 
     /// The vessel at the start time, settled under the load inputs when `vessel.settle`.
-    fn start(&self) -> Result<Dynamics, ModelError> {
+    fn start(&self) -> Result<Vessel, ModelError> {
         let mut d = self.config.dynamics(self.start_time)?;
         if self.config.settle {
             d.settle(&self.crane_load()).map_err(vessel_error)?;
@@ -347,7 +347,7 @@ impl Vessel {
     }
 }
 
-impl Model for Vessel {
+impl Model for VesselFmu {
     fn info() -> Arc<ModelInfo> {
         Arc::clone(&tables().info)
     }
@@ -362,14 +362,14 @@ impl Model for Vessel {
 
     fn get_value(&mut self, vr: u32) -> Result<Value, ModelError> {
         Ok(match *self.tables.slot(vr)? {
-            Slot::Load(i) => Value::Real(self.load[i]),
-            Slot::Param(row) => row.get(&self.config),
-            Slot::Motion(k) => {
+            VesselSlot::Load(i) => Value::Real(self.load[i]),
+            VesselSlot::Param(row) => row.get(&self.config),
+            VesselSlot::Motion(k) => {
                 let m = self.dynamics()?.crane_motion();
                 let v = m.fields()[k / 3];
                 Value::Real(v[k % 3])
             }
-            Slot::Reference(i) => {
+            VesselSlot::Reference(i) => {
                 let m = self.dynamics()?.reference_motion();
                 Value::Real([m.position.z, m.attitude.x, m.attitude.y][i])
             }
@@ -380,12 +380,12 @@ impl Model for Vessel {
         let t = &*self.tables;
         let wrong = |v: Value| t.wrong_type(vr, v.var_type());
         match *t.slot(vr)? {
-            Slot::Load(i) => match value {
+            VesselSlot::Load(i) => match value {
                 Value::Real(x) => self.load[i] = x,
                 other => return Err(wrong(other)),
             },
-            Slot::Param(row) => t.set_row(vr, row, &mut self.config, value)?,
-            Slot::Motion(_) | Slot::Reference(_) => return Err(t.not_settable(vr)),
+            VesselSlot::Param(row) => t.set_row(vr, row, &mut self.config, value)?,
+            VesselSlot::Motion(_) | VesselSlot::Reference(_) => return Err(t.not_settable(vr)),
         }
         if !self.initialized {
             self.dynamics = None;
