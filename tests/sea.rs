@@ -691,3 +691,89 @@ fn the_design_sea_of_a_point_is_its_significant_motion_and_acceleration() {
     assert!(relative(at_origin.amplitude[2], heave) < 1e-12);
     assert_eq!(at_origin.amplitude[0], 0.0);
 }
+
+#[test]
+fn the_sweep_along_a_grid_agrees_with_the_direct_sum() {
+    // `reference_sweep` carries each component's phasor from one instant to the next by a
+    // complex product (fresh phases every 32 instants); against the plain sum at the same
+    // instants it stays within 1e-13 of each quantity's largest magnitude over the first ten
+    // minutes (6e-14 here), on a grid forward from 0 as `cablesim reach` takes it, and within
+    // the windows' 1e-12 an hour or two on, from a late start and backward (there the instant
+    // t0 + k dt is itself rounded to the ulp of t, 5e-13 s at 3600 s, which the carried phasor
+    // does not follow), for the crane ship and a placed receiver. `sweep` (the tracked point) agrees with `at`
+    // (the windows) within their own 1e-12. Without rates only the pose is summed.
+    let mut sea = SeaState::sea_state_5();
+    sea.heading = 90f64.to_radians();
+    let response = ShipResponse::supply_vessel();
+    let placed = cablerobot::sea::Placement {
+        north: 5.0,
+        east: 30.0,
+        heading: 0.3,
+    };
+    let crane = ShipMotion::new(&sea, &response)
+        .unwrap()
+        .with_point(Vector3::new(0.0, 22.0, -25.0))
+        .unwrap();
+    let receiver = ShipMotion::placed(&sea, &response, placed).unwrap();
+    for (name, ship) in [("crane", &crane), ("receiver", &receiver)] {
+        for (t0, dt, n, bound) in [
+            (0.0, 0.1, 6001, 1e-13),
+            (3600.0, 0.05, 2000, 1e-12),
+            (7200.0, -0.1, 1000, 1e-12),
+        ] {
+            let times: Vec<f64> = (0..n).map(|j| t0 + j as f64 * dt).collect();
+            let swept: Vec<RotatorMotion> = ship.reference_sweep(t0, dt, n, true).collect();
+            assert_eq!(swept.len(), n);
+            let direct: Vec<RotatorMotion> =
+                times.iter().map(|&t| ship.reference_at_direct(t)).collect();
+            let (diff, size) = largest_differences(&swept, &direct);
+            let worst = (0..6).map(|i| diff[i] / size[i]).fold(0.0, f64::max);
+            eprintln!("{name}, from {t0} s by {dt} s: largest difference {worst:.2e} of the largest magnitude");
+            for i in 0..6 {
+                assert!(
+                    diff[i] <= bound * size[i],
+                    "{name}, from {t0} s: field {i}: {:e} of {:e}",
+                    diff[i],
+                    size[i]
+                );
+            }
+            let tracked: Vec<RotatorMotion> = ship.sweep(t0, dt, n).collect();
+            let windows: Vec<RotatorMotion> = times.iter().map(|&t| ship.at(t)).collect();
+            let (diff, size) = largest_differences(&tracked, &windows);
+            for i in 0..6 {
+                assert!(diff[i] <= 1e-12 * size[i], "{name}: tracked field {i}");
+            }
+            for (p, q) in ship.reference_sweep(t0, dt, n, false).zip(&swept) {
+                assert_eq!((p.position, p.attitude), (q.position, q.attitude));
+                let summed = [
+                    p.velocity.z,
+                    p.acceleration.z,
+                    p.attitude_rate.x,
+                    p.attitude_acc.y,
+                ];
+                assert!(summed.iter().all(|v| v.is_nan()), "{name}: {p:?}");
+            }
+        }
+    }
+}
+
+/// Per field of [`RotatorMotion::fields`], the largest difference of `a` from `b` and the
+/// largest magnitude of `b` (the fields that do not move given 1, so that they must agree to
+/// 0).
+fn largest_differences(a: &[RotatorMotion], b: &[RotatorMotion]) -> ([f64; 6], [f64; 6]) {
+    let mut diff = [0.0f64; 6];
+    let mut size = [0.0f64; 6];
+    for (x, y) in a.iter().zip(b) {
+        let (f, d) = (x.fields(), y.fields());
+        for i in 0..6 {
+            diff[i] = diff[i].max((f[i] - d[i]).amax());
+            size[i] = size[i].max(d[i].amax());
+        }
+    }
+    for s in &mut size {
+        if *s == 0.0 {
+            *s = 1.0;
+        }
+    }
+    (diff, size)
+}

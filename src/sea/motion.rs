@@ -333,6 +333,43 @@ impl ShipMotion {
         }
     }
 
+    /// [`Self::reference_at`] at the instants t0 + k dt, k < n, for a reader that samples on a
+    /// grid only (`cablesim reach`): for waves the exact sums of [`Self::reference_at_direct`]
+    /// there, carried from instant to instant by a complex product per component
+    /// ([`WaveSynthesis::sweep`]: within 1e-13 of each quantity's largest magnitude of the
+    /// exact sum over the first ten minutes, 1e-12 hours on, as the windows), with no window
+    /// built. With `rates` false only the pose is summed: the rates and accelerations of
+    /// heave, roll and pitch are NaN (sinusoidal motion has them all).
+    pub fn reference_sweep(
+        &self,
+        t0: f64,
+        dt: f64,
+        n: usize,
+        rates: bool,
+    ) -> impl ExactSizeIterator<Item = RotatorMotion> + '_ {
+        let mut waves = match &self.source {
+            Source::Waves { synthesis, .. } => Some(synthesis.sweep(t0, dt, n, rates)),
+            Source::Sinusoids(_) => None,
+        };
+        // the sweep yields one sum per instant, n of them
+        (0..n).map(move |k| match waves.as_mut().and_then(Iterator::next) {
+            Some(q) => self.placed_motion(wave_motion(q)),
+            None => self.reference_at(t0 + k as f64 * dt),
+        })
+    }
+
+    /// [`Self::at`] at the instants t0 + k dt, k < n, from [`Self::reference_sweep`] (rates
+    /// included).
+    pub fn sweep(
+        &self,
+        t0: f64,
+        dt: f64,
+        n: usize,
+    ) -> impl ExactSizeIterator<Item = RotatorMotion> + '_ {
+        self.reference_sweep(t0, dt, n, true)
+            .map(|m| self.tracked(m))
+    }
+
     /// The reference point's motion with the mean position and heading of the placement.
     fn placed_motion(&self, mut m: RotatorMotion) -> RotatorMotion {
         if self.placement != Placement::default() {
@@ -371,7 +408,12 @@ impl ShipMotion {
     /// The motion of the tracked point at time `t` (s): pose in N (north, east, down; zyx
     /// Euler roll, pitch, yaw), its exact first and second time derivatives.
     pub fn at(&self, t: f64) -> RotatorMotion {
-        let mut m = self.reference_at(t);
+        self.tracked(self.reference_at(t))
+    }
+
+    /// The tracked point's motion from the reference point's `m`: the lever arm.
+    #[inline]
+    fn tracked(&self, mut m: RotatorMotion) -> RotatorMotion {
         if self.point != Vector3::zeros() {
             let r = self.point;
             let RotatorFrame {

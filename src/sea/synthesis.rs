@@ -11,10 +11,17 @@
 //! (under 3 s for sea state 4) costs [`NODES`] exact sums once. The windows are fixed in
 //! absolute time, [k L, (k + 1) L), so the value at t depends on t alone, not on which times
 //! were asked before (a small cache keeps the last two windows).
+//!
+//! A reader that wants the sum on a uniform grid of instants only (`cablesim reach`: one instant
+//! per output interval, 0.1 s, some 30 to a window) takes [`WaveSynthesis::sweep`] instead: the
+//! exact sum at each instant, each component's phasor e^{i (omega t + eps)} carried from one
+//! instant to the next by a product with e^{i omega dt} and taken afresh every [`SWEEP_SEED`]
+//! instants, so a sample costs a complex product per component instead of a sine and a cosine,
+//! and no window is built.
 
 use nalgebra::Complex;
 use std::sync::{Mutex, OnceLock};
-use wide::f64x4;
+use wide::{f64x2, f64x4};
 
 /// Degree of the interpolant per window.
 pub(crate) const DEGREE: usize = 24;
@@ -22,6 +29,10 @@ pub(crate) const DEGREE: usize = 24;
 pub(crate) const NODES: usize = DEGREE + 1;
 /// omega_max times the half-width of a window.
 pub(crate) const BANDWIDTH: f64 = 4.5;
+
+/// Instants of [`WaveSynthesis::sweep`] between two fresh phases: the phasors carried by at most
+/// SWEEP_SEED - 1 products, a few ulp each, stay within a few 1e-15 of their modulus.
+pub(crate) const SWEEP_SEED: usize = 32;
 
 /// Values, first and second derivatives of the three degrees of freedom: `[q, q', q'']`, each
 /// `[dof 0, dof 1, dof 2]`.
@@ -89,6 +100,137 @@ impl Lanes {
         out
     }
 }
+
+/// The sums of a [`Lanes`] at t0 + k dt for k < n, one instant at a time ([`WaveSynthesis::sweep`]):
+/// as [`Lanes::sum`] gives them at each instant, but with each component's phasor (sin, cos of
+/// its reduced phase) carried from one instant to the next by the rotation through omega dt,
+/// and taken afresh from [`reduced_phase`] at every [`SWEEP_SEED`]-th instant.
+pub(crate) struct Sweep<'a> {
+    lanes: &'a Lanes,
+    /// Two components a lane pair: nine accumulators and a component's figures fit the sixteen
+    /// vector registers of x86-64 (four at a time they spill).
+    carried: Vec<Carried>,
+    t0: f64,
+    dt: f64,
+    k: usize,
+    n: usize,
+    rates: bool,
+}
+
+/// A pair of components as [`Sweep`] carries them: the phasor (sin, cos of the phase), the
+/// rotor (sin, cos of omega dt), omega and omega^2, the complex amplitudes (re, im of the
+/// three degrees of freedom).
+struct Carried {
+    phasor: [f64x2; 2],
+    rotor: [f64x2; 2],
+    omega: [f64x2; 2],
+    amp: [f64x2; 6],
+}
+
+/// The two halves of four lanes.
+fn halves(v: f64x4) -> [f64x2; 2] {
+    let a = v.to_array();
+    [f64x2::from([a[0], a[1]]), f64x2::from([a[2], a[3]])]
+}
+
+impl<'a> Sweep<'a> {
+    fn new(lanes: &'a Lanes, t0: f64, dt: f64, n: usize, rates: bool) -> Self {
+        let step = f64x4::splat(dt);
+        let mut carried = Vec::with_capacity(2 * lanes.omega.len());
+        for (omega, amp) in lanes.omega.iter().zip(&lanes.amp) {
+            let w = f64x4::from(*omega);
+            let (sr, cr) = (w * step).sin_cos();
+            let (w, w2, sr, cr) = (halves(w), halves(w * w), halves(sr), halves(cr));
+            for h in 0..2 {
+                carried.push(Carried {
+                    phasor: [f64x2::ZERO; 2],
+                    rotor: [sr[h], cr[h]],
+                    omega: [w[h], w2[h]],
+                    amp: std::array::from_fn(|k| halves(f64x4::from(amp[k]))[h]),
+                });
+            }
+        }
+        Self {
+            lanes,
+            carried,
+            t0,
+            dt,
+            k: 0,
+            n,
+            rates,
+        }
+    }
+
+    /// The sums at the next instant, the phasors moved on to the one after; with `RATES` false
+    /// only the values (the rates and accelerations NaN).
+    #[inline]
+    fn step<const RATES: bool>(&mut self) -> Quantities {
+        if self.k.is_multiple_of(SWEEP_SEED) {
+            let tt = f64x4::splat(self.t0 + self.k as f64 * self.dt);
+            for (pair, (omega, phase)) in self
+                .carried
+                .chunks_exact_mut(2)
+                .zip(self.lanes.omega.iter().zip(&self.lanes.phase))
+            {
+                let (s, co) = reduced_phase(f64x4::from(*omega), tt, f64x4::from(*phase)).sin_cos();
+                let (s, co) = (halves(s), halves(co));
+                pair[0].phasor = [s[0], co[0]];
+                pair[1].phasor = [s[1], co[1]];
+            }
+        }
+        self.k += 1;
+        let mut q = [f64x2::ZERO; 3];
+        let mut qd = [f64x2::ZERO; 3];
+        let mut qdd = [f64x2::ZERO; 3];
+        for c in &mut self.carried {
+            let [s, co] = c.phasor;
+            let [w, w2] = c.omega;
+            for k in 0..3 {
+                let re = c.amp[2 * k];
+                let im = c.amp[2 * k + 1];
+                let x = re * co - im * s;
+                q[k] += x;
+                if RATES {
+                    qd[k] -= w * (re * s + im * co);
+                    qdd[k] -= w2 * x;
+                }
+            }
+            let [sr, cr] = c.rotor;
+            c.phasor = [s * cr + co * sr, co * cr - s * sr];
+        }
+        let mut out = [[f64::NAN; 3]; 3];
+        for k in 0..3 {
+            out[0][k] = q[k].reduce_add();
+            if RATES {
+                out[1][k] = qd[k].reduce_add();
+                out[2][k] = qdd[k].reduce_add();
+            }
+        }
+        out
+    }
+}
+
+impl Iterator for Sweep<'_> {
+    type Item = Quantities;
+
+    fn next(&mut self) -> Option<Quantities> {
+        if self.k >= self.n {
+            return None;
+        }
+        Some(if self.rates {
+            self.step::<true>()
+        } else {
+            self.step::<false>()
+        })
+    }
+
+    fn size_hint(&self) -> (usize, Option<usize>) {
+        let left = self.n - self.k.min(self.n);
+        (left, Some(left))
+    }
+}
+
+impl ExactSizeIterator for Sweep<'_> {}
 
 /// One regular wave's contribution: Re[amplitude_k e^{i (omega t + phase)}] for k = 0, 1, 2.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -201,6 +343,17 @@ impl WaveSynthesis {
     /// The exact sum at `t`, four components at a time.
     pub fn exact(&self, t: f64) -> Quantities {
         self.lanes.sum(t)
+    }
+
+    /// The exact sums at t0 + k dt for k < n, one instant at a time ([`Sweep`]: one complex
+    /// product per component and instant, no window), for a reader that wants the sum on a grid
+    /// of instants only. Against [`Self::exact`] at the instants t0 + k dt as doubles: within
+    /// 1e-13 of each quantity's largest magnitude over the first ten minutes, and within the
+    /// windows' 1e-12 hours on, where the rounding of t0 + k dt itself (5e-13 s at an hour) is
+    /// what the carried phasors do not follow (tests/sea.rs). With `rates` false the rates and
+    /// accelerations are not summed and left NaN.
+    pub fn sweep(&self, t0: f64, dt: f64, n: usize, rates: bool) -> Sweep<'_> {
+        Sweep::new(&self.lanes, t0, dt, n, rates)
     }
 
     /// The sum at `t` from the Chebyshev interpolant of t's window: the exact sum to rounding
