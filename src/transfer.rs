@@ -36,6 +36,7 @@ use crate::control::TargetSample;
 use crate::euler::{euler_zyx, rotation_zyx};
 use crate::params::paper_set_point;
 use crate::plant::kinematics::Vector12;
+use crate::rotator::RotatorMotion;
 use crate::sea::{Placement, SeaError, SeaState, ShipMotion, ShipResponse};
 use crate::table::{
     check_ranges, part_choice, part_row, part_row_at, Choice, Part, Row, RowError, NO_RANGE,
@@ -777,14 +778,18 @@ impl Transfer {
     pub fn target_in_n(&self, t: f64) -> Vector3<f64> {
         match self.landing.hover {
             Hover::Follow => self.receiver_at(t).0,
-            Hover::Still => self.still_at(t).0,
+            Hover::Still => self.still_from(t, &self.receiver.reference_at(t)).0,
         }
     }
 
     /// The load's target in N at `t` and the receiver's rotation ^N R_2 there, from one
     /// evaluation of its motion.
     fn receiver_at(&self, t: f64) -> (Vector3<f64>, Matrix3<f64>) {
-        let m = self.receiver.reference_at(t);
+        self.receiver_from(t, &self.receiver.reference_at(t))
+    }
+
+    /// [`Self::receiver_at`] from the receiver's motion `m` at `t` (its pose).
+    fn receiver_from(&self, t: f64, m: &RotatorMotion) -> (Vector3<f64>, Matrix3<f64>) {
         let r_2 = rotation_zyx(&m.attitude);
         let lever = self.deck - Vector3::new(0.0, 0.0, self.height(t));
         (m.position + r_2 * lever, r_2)
@@ -803,10 +808,10 @@ impl Transfer {
     /// ([`GUARD_BLEND`]) to stay min(`hover_clearance`, that height) above the deck plane
     /// along its normal, level with the receiver's heading; during the final descent it moves
     /// to the deck point raised by [`Self::height`] with the weight [`Landing::merge_at`] (the
-    /// position in N and the zyx angles in N both).
-    fn still_at(&self, t: f64) -> (Vector3<f64>, Matrix3<f64>) {
+    /// position in N and the zyx angles in N both); `m` is the receiver's motion at `t` (its
+    /// pose).
+    fn still_from(&self, t: f64, m: &RotatorMotion) -> (Vector3<f64>, Matrix3<f64>) {
         let l = &self.landing;
-        let m = self.receiver.reference_at(t);
         let r_2 = rotation_zyx(&m.attitude);
         let w = l.merge_at(t);
         let deck_point = m.position + r_2 * self.deck;
@@ -837,11 +842,35 @@ impl Transfer {
 
     /// The set point of B and C in A at `t`: [x_b, Psi_b, x_c, Psi_c].
     pub fn pose(&self, t: f64) -> Vector12 {
-        let a = self.crane.at(t);
+        self.pose_from(t, &self.crane.at(t), &self.receiver.reference_at(t))
+    }
+
+    /// The set point at t0 + k dt for k < n with the crane ship's motion at the rotator there
+    /// (its rates and accelerations too: A's motion), for a reader that samples on a grid only
+    /// (`cablesim reach`): [`Self::pose`] from each ship's motion summed once per instant
+    /// along the grid ([`ShipMotion::sweep`], [`ShipMotion::reference_sweep`]; the receiver's
+    /// pose only), no window built. Within about 1e-12 of [`Self::pose`] and of the crane's
+    /// [`ShipMotion::at`] (the windows' own agreement with the exact sum).
+    pub fn pose_sweep(
+        &self,
+        t0: f64,
+        dt: f64,
+        n: usize,
+    ) -> impl ExactSizeIterator<Item = (Vector12, RotatorMotion)> + '_ {
+        self.crane
+            .sweep(t0, dt, n)
+            .zip(self.receiver.reference_sweep(t0, dt, n, false))
+            .enumerate()
+            .map(move |(k, (a, m))| (self.pose_from(t0 + k as f64 * dt, &a, &m), a))
+    }
+
+    /// [`Self::pose`] from the crane ship's motion at the rotator `a` and the receiver's `m`
+    /// (their poses) at `t`.
+    fn pose_from(&self, t: f64, a: &RotatorMotion, m: &RotatorMotion) -> Vector12 {
         let r_a = rotation_zyx(&a.attitude);
         let (q, r_c) = match self.landing.hover {
-            Hover::Follow => self.receiver_at(t),
-            Hover::Still => self.still_at(t),
+            Hover::Follow => self.receiver_from(t, m),
+            Hover::Still => self.still_from(t, m),
         };
         let x_c = r_a.transpose() * (q - a.position);
         let psi_c = euler_zyx(&(r_a.transpose() * r_c));
@@ -1053,19 +1082,37 @@ impl Transfer {
     /// of [`Self::pose`]; angles unwrapped against the pose at `t`).
     pub fn sample(&self, t: f64) -> TargetSample {
         let x = self.pose(t);
-        let near = |dt: f64| {
-            let mut y = self.pose(t + dt);
-            for i in [3, 4, 5, 9, 10, 11] {
-                y[i] = x[i] + wrap(y[i] - x[i]);
-            }
-            y
-        };
-        let (m2, m1, p1, p2) = (near(-2.0 * STEP), near(-STEP), near(STEP), near(2.0 * STEP));
-        TargetSample {
+        differenced(
             x,
-            v: (m2 - p2 + (p1 - m1) * 8.0) / (12.0 * STEP),
-            a: ((p1 + m1) * 16.0 - (p2 + m2) - x * 30.0) / (12.0 * STEP * STEP),
+            [-2.0 * STEP, -STEP, STEP, 2.0 * STEP].map(|dt| self.pose(t + dt)),
+        )
+    }
+
+    /// [`Self::sample`] from the poses of [`Self::pose_sweep`] (at t, t + h, t + 2 h and back,
+    /// h = 1/32 s), for a reader that samples a few instants only (`cablesim reach`): no window
+    /// built. The pose within about 1e-12 of [`Self::sample`]'s (the windows' agreement with
+    /// the exact sum), its rates and accelerations that over h and h^2.
+    pub fn sample_sweep(&self, t: f64) -> TargetSample {
+        let poses =
+            |h: f64| -> Vec<Vector12> { self.pose_sweep(t, h, 3).map(|(x, _)| x).collect() };
+        let (ahead, behind) = (poses(STEP), poses(-STEP));
+        differenced(ahead[0], [behind[2], behind[1], ahead[1], ahead[2]])
+    }
+}
+
+/// The set point `x` with its rates and accelerations from its poses at -2 h, -h, h and 2 h
+/// (h = [`STEP`]): five-point central differences, the angles unwrapped against `x`.
+fn differenced(x: Vector12, near: [Vector12; 4]) -> TargetSample {
+    let [m2, m1, p1, p2] = near.map(|mut y| {
+        for i in [3, 4, 5, 9, 10, 11] {
+            y[i] = x[i] + wrap(y[i] - x[i]);
         }
+        y
+    });
+    TargetSample {
+        x,
+        v: (m2 - p2 + (p1 - m1) * 8.0) / (12.0 * STEP),
+        a: ((p1 + m1) * 16.0 - (p2 + m2) - x * 30.0) / (12.0 * STEP * STEP),
     }
 }
 
