@@ -44,7 +44,7 @@ use crate::control::model::{disturbance, RotatorFrameModel};
 use crate::control::TargetSample;
 use crate::plant::kinematics::{cable_lengths, Configuration, Vector12, CABLES};
 use crate::plant::winch::WinchModel;
-use crate::rotator::{RotatorFrame, RotatorTrajectory};
+use crate::rotator::{RotatorFrame, RotatorMotion};
 use crate::transfer::{Phase, Transfer};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::{PI, TAU};
@@ -513,6 +513,31 @@ impl std::error::Error for TaskReachError {}
 
 /// The samples of `scenario`'s task at every output instant, and the figures.
 pub fn task_reach(scenario: &Scenario) -> Result<(TaskReach, Vec<TaskSample>), TaskReachError> {
+    task_reach_by(scenario, Sampling::Swept)
+}
+
+/// The set point and A's motion at one output instant.
+type Instant = (Vector12, RotatorMotion);
+
+/// The set point with its rates at an instant on its own ([`Transfer::sample_sweep`]).
+type Endpoint = fn(&Transfer, f64) -> TargetSample;
+
+/// How [`task_reach`] evaluates the two ships' motion.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Sampling {
+    /// Once per output instant along the grid ([`motion_on`], [`Transfer::sample_sweep`]).
+    Swept,
+    /// At each instant on its own through the windows ([`Transfer::pose`], the scenario's
+    /// motion, [`Transfer::sample`]): what the swept figures are checked against.
+    #[cfg(test)]
+    Windows,
+}
+
+/// [`task_reach`] with the ships' motion evaluated by `sampling`.
+fn task_reach_by(
+    scenario: &Scenario,
+    sampling: Sampling,
+) -> Result<(TaskReach, Vec<TaskSample>), TaskReachError> {
     // the schedule as the run decides it (strategy 1's planner, advanced over the whole run:
     // its decisions are the same however the time is split)
     let planned = scenario
@@ -543,12 +568,36 @@ pub fn task_reach(scenario: &Scenario) -> Result<(TaskReach, Vec<TaskSample>), T
     let times: Vec<f64> = (0..=n)
         .map(|k| (k as f64 * dt).min(scenario.stop_time))
         .collect();
-    let targets = targets_on(transfer, &times, dt);
-    let mut samples = Vec::with_capacity(n + 1);
+    let len = times.len();
+    let mut samples = Vec::with_capacity(len);
     let mut warm = WarmStart::default();
-    for (&t, target) in times.iter().zip(&targets) {
+    // the set point and A's motion at the instants k - 2 ..= k + 2, instant j at j % 5: the
+    // motion streams through, nothing of it is kept for the whole task
+    let (mut motion, endpoint): (Box<dyn Iterator<Item = Instant>>, Endpoint) = match sampling {
+        Sampling::Swept => (
+            Box::new(motion_on(transfer, &times, dt)),
+            Transfer::sample_sweep,
+        ),
+        #[cfg(test)]
+        Sampling::Windows => {
+            use crate::rotator::RotatorTrajectory;
+            let per_instant = times
+                .iter()
+                .map(|&t| (transfer.pose(t), scenario.motion.at(t)));
+            (Box::new(per_instant), Transfer::sample)
+        }
+    };
+    let mut near = [(Vector12::zeros(), RotatorMotion::default()); 5];
+    let mut loaded = 0;
+    for (k, &t) in times.iter().enumerate() {
+        while loaded < (k + 3).min(len) {
+            near[loaded % 5] = motion.next().expect("one set point an instant");
+            loaded += 1;
+        }
+        let target = target_at(transfer, &times, dt, k, |j| near[j % 5].0, endpoint);
+        let rotator = &near[k % 5].1;
         samples.push(sample_at(
-            scenario, transfer, &allocator, &mut warm, t, target, lo, hi,
+            scenario, transfer, &allocator, &mut warm, t, &target, rotator, lo, hi,
         ));
     }
     if drives {
@@ -586,41 +635,77 @@ pub fn task_reach(scenario: &Scenario) -> Result<(TaskReach, Vec<TaskSample>), T
 
 /// The longest output interval on which the set point's rates are taken from its poses at the
 /// output instants (s); beyond it, and at the first and last two instants, from
-/// [`Transfer::sample`].
+/// [`Transfer::sample_sweep`] ([`Transfer::sample`]'s differences).
 pub const GRID_DIFFERENCES_MAX: f64 = 0.1;
 
-/// The set point with its rates and accelerations at `times` (every `dt`): the five-point
-/// central differences of [`Transfer::pose`] over the output instants themselves where `dt`
-/// is at most [`GRID_DIFFERENCES_MAX`] (one pose per instant instead of five: for wave motion up
-/// to 3 rad/s, 0.1 s steps leave a truncation error below 3e-4 of the motion's rate and
-/// acceleration amplitudes), otherwise [`Transfer::sample`]'s.
-fn targets_on(transfer: &Transfer, times: &[f64], dt: f64) -> Vec<TargetSample> {
-    let n = times.len();
-    if dt > GRID_DIFFERENCES_MAX || n < 5 {
-        return times.iter().map(|&t| transfer.sample(t)).collect();
-    }
-    let poses: Vec<Vector12> = times.iter().map(|&t| transfer.pose(t)).collect();
-    (0..n)
-        .map(|k| {
-            if k < 2 || k + 2 >= n {
-                return transfer.sample(times[k]);
-            }
-            let x = poses[k];
-            let near = |j: usize| {
-                let mut y = poses[j];
-                for i in [3, 4, 5, 9, 10, 11] {
-                    y[i] = x[i] + (y[i] - x[i] + PI).rem_euclid(TAU) - PI;
-                }
-                y
-            };
-            let (m2, m1, p1, p2) = (near(k - 2), near(k - 1), near(k + 1), near(k + 2));
-            TargetSample {
-                x,
-                v: (m2 - p2 + (p1 - m1) * 8.0) / (12.0 * dt),
-                a: ((p1 + m1) * 16.0 - (p2 + m2) - x * 30.0) / (12.0 * dt * dt),
+/// The set point ([`Transfer::pose`]) and A's motion (the crane ship's at the rotator, the
+/// scenario's `[rotator]`) at `times` (k `dt`), each ship's motion summed once per instant along
+/// the grid ([`Transfer::pose_sweep`]; within 1e-12 of the windows' [`Transfer::pose`] and
+/// [`ShipMotion::at`](crate::sea::ShipMotion::at)): reach asks for no other instant, so it builds
+/// no window, and the crane ship's motion serves both the set point and A's frame. An instant
+/// off the grid (the last, held to the stop time) is taken on its own.
+fn motion_on<'a>(
+    transfer: &'a Transfer,
+    times: &'a [f64],
+    dt: f64,
+) -> impl Iterator<Item = Instant> + 'a {
+    transfer
+        .pose_sweep(0.0, dt, times.len())
+        .zip(times)
+        .enumerate()
+        .map(move |(k, (on_grid, &t))| {
+            if t == k as f64 * dt {
+                on_grid
+            } else {
+                transfer.pose_sweep(t, dt, 1).next().unwrap_or(on_grid)
             }
         })
-        .collect()
+}
+
+/// The set point with its rates and accelerations at `times[k]` (every `dt`; `pose(j)` the set
+/// point at `times[j]` for j within 2 of k): the five-point central differences of the poses
+/// over the output instants themselves where `dt` is at most [`GRID_DIFFERENCES_MAX`] (one pose
+/// per instant instead of five: for wave motion up to 3 rad/s, 0.1 s steps leave a truncation
+/// error below 3e-4 of the motion's rate and acceleration amplitudes), otherwise, and at the
+/// first and last two instants, `endpoint`'s ([`Transfer::sample_sweep`]).
+fn target_at(
+    transfer: &Transfer,
+    times: &[f64],
+    dt: f64,
+    k: usize,
+    pose: impl Fn(usize) -> Vector12,
+    endpoint: Endpoint,
+) -> TargetSample {
+    let n = times.len();
+    if dt > GRID_DIFFERENCES_MAX || n < 5 || k < 2 || k + 2 >= n {
+        return endpoint(transfer, times[k]);
+    }
+    let x = pose(k);
+    let near = |j: usize| {
+        let mut y = pose(j);
+        for i in [3, 4, 5, 9, 10, 11] {
+            y[i] = x[i] + unwrapped(y[i] - x[i]);
+        }
+        y
+    };
+    let (m2, m1, p1, p2) = (near(k - 2), near(k - 1), near(k + 1), near(k + 2));
+    TargetSample {
+        x,
+        v: (m2 - p2 + (p1 - m1) * 8.0) / (12.0 * dt),
+        a: ((p1 + m1) * 16.0 - (p2 + m2) - x * 30.0) / (12.0 * dt * dt),
+    }
+}
+
+/// An angle difference d moved by a multiple of 2 pi into [-pi, pi): (d + pi).rem_euclid(2 pi) - pi,
+/// bit for bit, without the division where d + pi is already in [0, 2 pi) (every step of a
+/// smooth set point).
+fn unwrapped(d: f64) -> f64 {
+    let u = d + PI;
+    if (0.0..TAU).contains(&u) {
+        u - PI
+    } else {
+        u.rem_euclid(TAU) - PI
+    }
 }
 
 /// One instant: the wrench the set point's motion needs and its reach.
@@ -632,11 +717,12 @@ fn sample_at(
     warm: &mut WarmStart,
     t: f64,
     target: &TargetSample,
+    rotator: &RotatorMotion,
     lo: f64,
     hi: f64,
 ) -> TaskSample {
     let p = &scenario.params;
-    let frame = RotatorFrame::new(&scenario.motion.at(t));
+    let frame = RotatorFrame::new(rotator);
     let target = lean::leaned(p, target, &frame);
     let (x, v, a) = (target.x, target.v, target.a);
     let config = Configuration::from_coordinates(&x);
@@ -919,4 +1005,157 @@ fn escape(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The crane-top design (fixtures/container-crane-top.toml) on the study's task: waves from
+    /// 90 degrees, Tp 10.9 s, Hs 2 m, seed 1, `stop` s at 0.1 s, `winch.model` = `drives`;
+    /// hold 2 m over a deck 30 m abeam for 60 s, lower in 18.75 s, land.
+    fn crane_top_task(stop: f64, drives: u8) -> Scenario {
+        let fixture = include_str!(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../fixtures/container-crane-top.toml"
+        ));
+        let mut text = String::new();
+        let mut skip = false;
+        for line in fixture.lines() {
+            if line.starts_with('[') {
+                skip = line == "[targets]";
+            }
+            let key = line.split(" = ").next().unwrap_or("");
+            if skip || key == "\"winch.model\"" {
+                continue;
+            }
+            let line = match key {
+                "stop_time" => format!("stop_time = {stop:?}"),
+                "output_interval" => "output_interval = 0.1".into(),
+                "hs" => "hs = 2.0".into(),
+                "tp" => "tp = 10.9".into(),
+                "heading" => format!("heading = {:?}", 90f64.to_radians()),
+                "seed" => "seed = 1".into(),
+                _ => line.to_string(),
+            };
+            text.push_str(&line);
+            text.push('\n');
+            if line == "[params]" {
+                text.push_str(&format!("\"winch.model\" = {drives}\n"));
+            }
+        }
+        text.push_str(
+            "\n[receiver]\nnorth = 0.0\neast = 30.0\nheading = 0.0\ndeck = [0.0, -8.0, -8.0]\n\n\
+             [landing]\nheight = 2.0\nhold = 60.0\nlowering = 18.75\n",
+        );
+        Scenario::parse(&text, Path::new("crane-top-task.toml")).unwrap()
+    }
+
+    /// `a` within 1e-9 of `b` relative to `scale` or to `b` itself, whichever is larger.
+    fn close_at(a: f64, b: f64, scale: f64) -> bool {
+        a == b || (a - b).abs() <= 1e-9 * b.abs().max(scale)
+    }
+
+    /// A pose, a length or a ratio: within 1e-9 of `b` (relative; absolute below 1).
+    fn close(a: f64, b: f64) -> bool {
+        close_at(a, b, 1.0)
+    }
+
+    /// The ships' motion swept along the grid (the exact sums, one complex product per component
+    /// and instant) against the windows at each instant (the closed loop's): on the crane-top
+    /// task, ideal drives and the preset's, the same samples out of reach and out of the band,
+    /// at the same instants, with the same cables and limits; the forces (margins, residuals,
+    /// tensions), per sample and per phase, within 1e-9 of the upper tension bound (0.15 mN;
+    /// they differ by 2e-7 N at most, 4e-12 of the tensions), the poses, lengths and ratios within 1e-9 (relative,
+    /// absolute below 1).
+    #[test]
+    fn the_swept_motion_gives_the_figures_of_the_windows() {
+        for drives in [0, 1] {
+            let s = crane_top_task(150.0, drives);
+            let (swept, a) = task_reach_by(&s, Sampling::Swept).unwrap();
+            let (windows, b) = task_reach_by(&s, Sampling::Windows).unwrap();
+            let hi = swept.bounds[1];
+            assert_eq!(a.len(), b.len());
+            assert!(
+                b.iter().any(|x| x.margin < 0.0),
+                "some samples out of reach"
+            );
+            for (x, y) in a.iter().zip(&b) {
+                let at = y.time;
+                assert_eq!((x.time, x.phase), (y.time, y.phase));
+                assert_eq!((x.below, x.above), (y.below, y.above), "{at} s");
+                let forces = [
+                    (x.margin, y.margin),
+                    (x.residual, y.residual),
+                    (x.spreader_residual, y.spreader_residual),
+                ]
+                .into_iter()
+                .chain(x.tension.iter().copied().zip(y.tension.iter().copied()));
+                for (u, v) in forces {
+                    assert!(close_at(u, v, hi), "{at} s: {u} N against {v} N");
+                }
+                let others = [(x.lateral, y.lateral)]
+                    .into_iter()
+                    .chain(x.pose.iter().copied().zip(y.pose.iter().copied()))
+                    .chain(x.length.iter().copied().zip(y.length.iter().copied()));
+                for (u, v) in others {
+                    assert!(close(u, v), "{at} s: {u} against {v}");
+                }
+                assert_eq!(x.drive.is_some(), drives == 1);
+                if let (Some(d), Some(e), Some(l)) = (x.drive, y.drive, swept.drive_limits) {
+                    for (r, q) in d.ratios(&l).iter().zip(e.ratios(&l)) {
+                        assert_eq!(r.1, q.1, "{at} s: the limits beyond");
+                        assert!(close(r.0, q.0), "{at} s: ratio {} against {}", r.0, q.0);
+                    }
+                }
+            }
+            for (p, q) in swept
+                .phases
+                .iter()
+                .chain([&swept.judged])
+                .zip(windows.phases.iter().chain([&windows.judged]))
+            {
+                let (w, v) = (&p.wrench, &q.wrench);
+                assert_eq!(
+                    (
+                        p.samples,
+                        w.infeasible_samples,
+                        w.first_infeasible,
+                        &w.binding
+                    ),
+                    (
+                        q.samples,
+                        v.infeasible_samples,
+                        v.first_infeasible,
+                        &v.binding
+                    ),
+                    "{}",
+                    p.name
+                );
+                for (u, v) in [
+                    (w.least_margin, v.least_margin),
+                    (w.residual_max, v.residual_max),
+                    (w.spreader_residual_max, v.spreader_residual_max),
+                    (w.tension_max, v.tension_max),
+                ] {
+                    assert!(close_at(u, v, hi), "{}: {u} N against {v} N", p.name);
+                }
+                assert!(close(w.lateral_max, v.lateral_max), "{}", p.name);
+                assert_eq!(
+                    p.drives.as_ref().map(|d| (
+                        d.infeasible_samples,
+                        d.first_infeasible,
+                        &d.binding
+                    )),
+                    q.drives.as_ref().map(|d| (
+                        d.infeasible_samples,
+                        d.first_infeasible,
+                        &d.binding
+                    )),
+                    "{}",
+                    p.name
+                );
+            }
+        }
+    }
 }
