@@ -10,7 +10,7 @@ SHIP_FMU := target/fmu/ShipMotion.fmu
 # pytest options for the host tests, e.g. `make test-host PYTEST_ARGS="-k osp -x"`
 PYTEST_ARGS ?=
 
-.PHONY: all lint-python test test-rust test-ops-quick test-node test-valgrind test-host test-platforms fmu venv-build bench bench-fmpy bench-ops bench-instructions bench-setup-amortized bench-release count-tests solver-accuracy demo venv clean fmt lint
+.PHONY: all lint-python test test-rust test-ops-quick test-node test-valgrind test-host test-platforms fmu venv-build bench bench-fmpy bench-ops bench-instructions bench-reach bench-setup-amortized bench-release count-tests solver-accuracy demo venv clean fmt lint
 
 all: fmu
 
@@ -132,6 +132,11 @@ solver-accuracy:
 # instructions per core step (callgrind): repeatable where wall times are not
 bench-instructions:
 	scripts/bench-instructions.sh
+
+## `cablesim reach` along a moving task against `cablesim run` on the same scenario, medians and
+## reach's instruction count (docs/performance.md, "Reach along a task").
+bench-reach:
+	scripts/bench-reach.sh
 
 ## Instructions per simulated ms with the set-up amortized: the full benchmark runs (5 x 20 s)
 ## under callgrind (docs/performance.md, "Per step, with the set-up amortized").
