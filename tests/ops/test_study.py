@@ -109,8 +109,9 @@ def test_the_shipped_study_is_the_crane_top_design_over_eight_headings():
     # Tp covers the table's Tz classes 4.5 to 14.5 s (Tp = Tz / 0.7777)
     assert min(c.tp) <= 4.5 / 0.7777 + 0.1 and max(c.tp) >= 14.5 / 0.7777 - 0.1
     power = cp.load(ROOT / "examples/operability/winch-power.toml")
-    assert [v["winch.power_max"] for v in power.variants] == [50e3, 100e3, 200e3]
-    assert power.criteria == c.criteria and power.preset_path == CONTAINER
+    # the sizing curve of the drives is this study at four powers (tests/ops/test_sizing.py)
+    assert [v["winch.power_max"] for v in power.variants] == [50e3, 100e3, 200e3, 400e3]
+    assert power.criteria == c.criteria and power.preset_path == c.preset_path
     quick = cp.load(ROOT / "examples/operability/quick.toml")
     assert quick.preset is None and not quick.design_sea
 
