@@ -527,8 +527,8 @@ mod tests {
 
     /// A sideways acceleration of A asks the end-effector's cables for a sideways force: the
     /// reach ratio of 1 m/s^2 along x is the fraction of g the geometry gives along x over
-    /// 1 m/s^2 (0.060 g at the set point, docs/control.md), and a tilted A moves the N-fixed
-    /// target by the lever arm.
+    /// 1 m/s^2 (0.060 g at the set point, docs/studies/sea-state-5/), and a tilted A moves the
+    /// N-fixed target by the lever arm.
     #[test]
     fn sideways_acceleration_has_a_finite_reach() {
         let p = Params::default();
