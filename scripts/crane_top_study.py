@@ -12,7 +12,7 @@ spectrum) with the rotator at `point = [0, y, -height]` and Hs set; a case passe
 control and the end-effector stays within 5 cm of its set point after the first 10 s (the
 largest |x_c - x_c,d| of the trajectory). The bisection assumes a case that fails at some Hs
 fails above it. Variants default to "old" (control.spreader_lean_x = 0) and "lean" (the
-defaults). Writes DIR/study.csv and DIR/study.md (the table of docs/control.md). Needs
+defaults). Writes DIR/study.csv and DIR/study.md (the tables of docs/studies/crane-top/). Needs
 `cargo build --release --bin cablesim` first.
 """
 import argparse
