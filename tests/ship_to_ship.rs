@@ -309,8 +309,8 @@ fn sea_state_4_transfer(landing: cablerobot::transfer::Landing) -> cablerobot::t
 /// and in N (1) of [`sea_state_4_transfer`], over 20 minutes, a forecast every 2 s: its RMS
 /// error 2, 5 and 8 s ahead against persistence's (the present value held), and that of the
 /// vertical rate at the final descent's arrival (6.75 s), which strategy 1 judges by. At 2 s it
-/// beats persistence on every axis, by far. The figures are docs/control.md's, "The landing
-/// predictor": `cargo test --test suite ship_to_ship::the_landing_predictor -- --nocapture`.
+/// beats persistence on every axis, by far. The figures are docs/studies/landing/'s:
+/// `cargo test --test suite ship_to_ship::the_landing_predictor -- --nocapture`.
 #[test]
 fn the_landing_predictor_beats_persistence_at_sea_state_4() {
     use cablerobot::transfer::predictor::{at_steps, ArModel, ORDER, STEP, WINDOW};
@@ -698,7 +698,7 @@ fn shipmotion_refuses_a_hover_outside_its_list_and_a_wait_that_is_not_positive()
 /// Strategy 1 on sea state 4, seeds 1-10, the fixture's ships: every seed finds a quiet moment
 /// within the wait, and the deck's relative vertical speed at arrival (in the hold frame: what
 /// a load held still there would meet) is on average smaller than at strategy 0's arrival;
-/// with the load still in N (`hover` 1) by about half. The figures are docs/control.md's
+/// with the load still in N (`hover` 1) by about half. The figures are docs/studies/landing/'s
 /// (`-- --nocapture` prints them): the forecast 6.75 s ahead is far from exact at sea, so the
 /// speed at arrival is not always within the limits the forecast was held to.
 #[test]

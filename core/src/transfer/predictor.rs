@@ -14,7 +14,7 @@
 //! independent motions than lags (a pure sinusoid satisfies an AR(2) exactly, so its p x p
 //! normal matrix has rank 2); on a sea record it changes nothing measurable. A forecast iterates
 //! the recursion from the last `p` samples with the future errors set to zero. Its figures on
-//! sea state 4 are in docs/control.md, "The landing predictor" (`cargo test --test suite
+//! sea state 4 are in docs/studies/landing/ (`cargo test --test suite
 //! ship_to_ship::the_landing_predictor -- --nocapture` prints them).
 
 use nalgebra::{DMatrix, DVector};
