@@ -57,7 +57,7 @@ fn task(hs: f64, tp: f64, heading: f64, seed: u64, stop: f64, params: &str) -> S
 /// On a cell the cables and drives follow with room to spare (Hs 1 m, waves from 270 degrees,
 /// Tp 10.9 s), the governor does not act: governed and ungoverned runs agree within 1 mm at
 /// every output. (From 90 degrees at Hs 1 m the drives reach 70 % of their power, inside the
-/// governor's 40 % margin, and it raises the load by up to 0.26 m: docs/control.md.)
+/// governor's 40 % margin, and it raises the load by up to 0.26 m: docs/studies/governor/.)
 #[test]
 fn where_the_task_is_reachable_the_governed_run_is_the_ungoverned_one() {
     let off = task(1.0, 10.9, 270.0, 1, 120.0, "");
