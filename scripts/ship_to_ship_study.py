@@ -13,7 +13,8 @@ Each case is the fixture (the crane top [0, 22, -25], the receiver 30 m abeam, t
 it reports whether control was kept, the end-effector's worst position error from the moving
 set point after 5 s (summary.json), and how far the deck point moves in A while holding (the
 range of the end-effector's position in A over the first 60 s: what a set point fixed in A would
-miss by; shown only where the end-effector follows within 5 cm). Writes DIR/study.csv and DIR/study.md (the tables of docs/studies/ship-to-ship/). Needs
+miss by; shown only where the end-effector follows within 5 cm). Writes DIR/study.csv and
+DIR/study.md (the tables of docs/studies/ship-to-ship/). Needs
 `cargo build --release --bin cablesim` first.
 """
 import argparse

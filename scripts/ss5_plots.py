@@ -1,7 +1,10 @@
 #!/usr/bin/env python3
-"""Plots of a sea-state-5 wave group, exact against feasible allocation (docs/control.md).
+"""Plots of a sea-state-5 wave group, exact against feasible allocation
+(docs/studies/sea-state-5/).
 
-    scripts/ss5_plots.py EXACT_DIR FEASIBLE_DIR [DEFAULT_WEIGHTS_DIR] --out docs/ [--t0 30 --t1 45]
+    scripts/ss5_plots.py EXACT_DIR FEASIBLE_DIR [DEFAULT_WEIGHTS_DIR] --out DIR [--t0 30 --t1 45]
+
+(the committed plots are docs/studies/sea-state-5/'s: `--out docs/studies/sea-state-5`).
 
 Each DIR holds a `cablesim run` trajectory.csv of the same scenario. Writes
 control-wave-group.png (tensions, margins, spreader attitude) and control-recovery.png

@@ -8,7 +8,7 @@
 
 Writes one scenario file per case under DIR/cases/, runs `nice cablesim run` on it (`--jobs`
 at a time), keeps each run's summary.json (the trajectory is deleted: 3 h at 0.1 s is
-hundreds of MB) and writes DIR/study.csv and DIR/study.md, the table of docs/control.md.
+hundreds of MB) and writes DIR/study.csv and DIR/study.md, the table of docs/studies/sea-state-5/.
 Needs `cargo build --release --bin cablesim` first.
 """
 import argparse
