@@ -1,6 +1,6 @@
-//! The crane top (docs/control.md, "The crane top"): sea state 4 (fixtures/sea-state-4.toml)
-//! with the rotator 25 m up and 8 m to starboard of the ship's reference point,
-//! `[rotator] point = [0, 8, -25]`.
+//! The crane top (docs/control.md, "The crane top"; the figures: docs/studies/crane-top/): sea
+//! state 4 (fixtures/sea-state-4.toml) with the rotator 25 m up and 8 m to starboard of the
+//! ship's reference point, `[rotator] point = [0, 8, -25]`.
 //!
 //! There the set point in A needs up to 0.16 g sideways on the end-effector where its cables
 //! give 0.06 g along x; the spreader's lean (`control.spreader_lean_x`, on by default) and the
