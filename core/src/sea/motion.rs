@@ -336,7 +336,7 @@ impl ShipMotion {
     /// [`Self::reference_at`] at the instants t0 + k dt, k < n, for a reader that samples on a
     /// grid only (`cablesim reach`): for waves the exact sums of [`Self::reference_at_direct`]
     /// there, carried from instant to instant by a complex product per component
-    /// ([`WaveSynthesis::sweep`]: within 1e-13 of each quantity's largest magnitude of the
+    /// (`WaveSynthesis::sweep`: within 1e-13 of each quantity's largest magnitude of the
     /// exact sum over the first ten minutes, 1e-12 hours on, as the windows), with no window
     /// built. With `rates` false only the pose is summed: the rates and accelerations of
     /// heave, roll and pitch are NaN (sinusoidal motion has them all).
