@@ -14,6 +14,12 @@ STEP = 0.01
 STOP = 30.0
 
 
+@pytest.fixture(autouse=True)
+def logs_in_a_temporary_folder(tmp_path, monkeypatch):
+    """The slaves log to <instance>.mcap in the working directory: a temporary one."""
+    monkeypatch.chdir(tmp_path)
+
+
 def couple(robot_fmu, ship_fmu, names, seed, in_initialization, stop=STOP):
     """The ship (sea state 4, `seed`) drives the robot at 10 ms steps; the rows (time, tensions)
     and the robot's logger messages. Raises on a discard or error status."""
@@ -166,12 +172,13 @@ simulate_fmu(fmu, stop_time=0.05, step_size=0.01, start_values={"log.enabled": F
 """
 
 
-def test_fmpy_logging_outlives_a_closed_slave(robot_fmu):
+def test_fmpy_logging_outlives_a_closed_slave(robot_fmu, tmp_path):
     """fmpy's native logger proxy keeps one Python logger per process: a Slave's messages are
     routed to it while open, and an FMU run later with fmpy's default callbacks still logs
     (through fmpy's printer) instead of calling a freed logger."""
+    # the slaves log to <instance>.mcap in the working directory: a temporary one
     r = subprocess.run([sys.executable, "-c", SLAVE_THEN_DEFAULT, str(robot_fmu)],
-                       capture_output=True, text=True, timeout=120)
+                       capture_output=True, text=True, timeout=120, cwd=tmp_path)
     assert r.returncode == 0, r.stderr[-2000:]
     assert "initialized at t = 0 s" in r.stdout, r.stdout[-2000:]
     assert "slave" not in r.stdout, "a closed Slave's name still routed to fmpy's printer"

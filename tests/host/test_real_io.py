@@ -17,6 +17,12 @@ def heave(t):
     return [-math.sin(W * t), -W * math.cos(W * t), W * W * math.sin(W * t)]
 
 
+@pytest.fixture(autouse=True)
+def logs_in_a_temporary_folder(tmp_path, monkeypatch):
+    """The slaves log to <instance>.mcap in the working directory: a temporary one."""
+    monkeypatch.chdir(tmp_path)
+
+
 def started(path, name):
     s = Slave(path, name)
     s.fmu.enterInitializationMode()
