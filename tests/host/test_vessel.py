@@ -13,6 +13,13 @@ from cablerobot_host.slave import Slave
 
 import cablerobot_host as host
 
+
+@pytest.fixture(autouse=True)
+def logs_in_a_temporary_folder(tmp_path, monkeypatch):
+    """The robot logs to <instance>.mcap in the working directory: a temporary one."""
+    monkeypatch.chdir(tmp_path)
+
+
 RHO, G = 1025.0, 9.81  # the vessel's defaults: vessel.water_density, the robot's gravity
 MASS, A_WP, GM_T = 8.0e6, 1373.0, 1.95  # vessel.mass, vessel.waterplane_area, vessel.gm_transverse
 C44 = RHO * G * (MASS / RHO) * GM_T
