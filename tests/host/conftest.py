@@ -34,6 +34,13 @@ def cablesim(*args, check: bool = True) -> subprocess.CompletedProcess:
     return r
 
 
+@pytest.fixture
+def logs_in_a_temporary_folder(tmp_path, monkeypatch):
+    """A robot without `log.path` logs to <instance>.mcap in the working directory: the test's
+    temporary folder, not the repository (`pytestmark = pytest.mark.usefixtures(...)`)."""
+    monkeypatch.chdir(tmp_path)
+
+
 @pytest.fixture(scope="session")
 def robot_fmu() -> Path:
     return fmu_path("ROBOT_FMU", "TwoStageCableRobot.fmu")

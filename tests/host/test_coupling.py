@@ -14,10 +14,8 @@ STEP = 0.01
 STOP = 30.0
 
 
-@pytest.fixture(autouse=True)
-def logs_in_a_temporary_folder(tmp_path, monkeypatch):
-    """The slaves log to <instance>.mcap in the working directory: a temporary one."""
-    monkeypatch.chdir(tmp_path)
+# the robot logs to <instance>.mcap in the working directory: a temporary one (conftest.py)
+pytestmark = pytest.mark.usefixtures("logs_in_a_temporary_folder")
 
 
 def couple(robot_fmu, ship_fmu, names, seed, in_initialization, stop=STOP):

@@ -17,10 +17,8 @@ def heave(t):
     return [-math.sin(W * t), -W * math.cos(W * t), W * W * math.sin(W * t)]
 
 
-@pytest.fixture(autouse=True)
-def logs_in_a_temporary_folder(tmp_path, monkeypatch):
-    """The slaves log to <instance>.mcap in the working directory: a temporary one."""
-    monkeypatch.chdir(tmp_path)
+# the robot logs to <instance>.mcap in the working directory: a temporary one (conftest.py)
+pytestmark = pytest.mark.usefixtures("logs_in_a_temporary_folder")
 
 
 def started(path, name):

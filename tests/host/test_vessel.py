@@ -14,10 +14,8 @@ from cablerobot_host.slave import Slave
 import cablerobot_host as host
 
 
-@pytest.fixture(autouse=True)
-def logs_in_a_temporary_folder(tmp_path, monkeypatch):
-    """The robot logs to <instance>.mcap in the working directory: a temporary one."""
-    monkeypatch.chdir(tmp_path)
+# the robot logs to <instance>.mcap in the working directory: a temporary one (conftest.py)
+pytestmark = pytest.mark.usefixtures("logs_in_a_temporary_folder")
 
 
 RHO, G = 1025.0, 9.81  # the vessel's defaults: vessel.water_density, the robot's gravity

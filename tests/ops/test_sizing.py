@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import csv
 import json
+import subprocess
 from pathlib import Path
 
 import pytest
@@ -14,8 +15,6 @@ from cableops import campaign as cp
 
 from opsbase import CABLEOPS, ROOT
 from opsbase import cablesim  # noqa: F401  the autouse fixture
-
-import subprocess
 
 OPS = ROOT / "examples/operability"
 CONTAINER = ROOT / "fixtures/container.toml"
@@ -50,9 +49,8 @@ def test_the_shipped_sizing_campaigns_are_the_study_with_one_axis_varied():
     for scale, v in zip((1.0, 1.25, 1.5), spread.variants):
         assert len(v) == 10
         for name, x in v.items():
-            base = x / scale
             # the container preset's frame, scaled
-            assert base == pytest.approx(cp.load(OPS / "frame-spread.toml").variants[0][name])
+            assert x / scale == pytest.approx(spread.variants[0][name])
         if scale == 1.25:
             assert all(preset[k] == x for k, x in v.items())
     # the variant that is the design runs the study's very cases (the same ids)

@@ -210,7 +210,14 @@ impl ContactConfig {
         if depth <= 0.0 {
             return 0.0;
         }
-        (self.spring(depth) * (1.0 + self.damping * rate)).max(0.0)
+        self.pressed(self.spring(depth), rate)
+    }
+
+    /// The normal force of a corner whose spring is `spring` (F_s = k d^e, d > 0), deepening
+    /// at `rate`: the spring and its damping, never a pull.
+    #[inline(always)]
+    fn pressed(&self, spring: f64, rate: f64) -> f64 {
+        (spring * (1.0 + self.damping * rate)).max(0.0)
     }
 
     /// The normal law's spring F_s = k d^e at the depth `depth` > 0.
@@ -231,17 +238,18 @@ impl ContactConfig {
     }
 
     /// The friction on a corner tied to its stick point (module doc): at the depth `depth` > 0,
-    /// pressed with `normal` (N), `offset` from its stick point and slipping at `slip` (both in
-    /// the deck's plane, in N): the spring and damper, clamped to mu F_n.
+    /// where the normal law's spring is `spring` (k d^e), pressed with `normal` (N), `offset`
+    /// from its stick point and slipping at `slip` (both in the deck's plane, in N): the spring
+    /// and damper, clamped to mu F_n.
     #[inline]
     pub fn stick_force(
         &self,
+        spring: f64,
         depth: f64,
         normal: f64,
         offset: &Vector3<f64>,
         slip: &Vector3<f64>,
     ) -> Vector3<f64> {
-        let spring = self.spring(depth);
         let k = TANGENTIAL_RATIO * self.exponent * spring / depth;
         let c = TANGENTIAL_RATIO * self.damping * spring;
         let f = -(offset * k + slip * c);
@@ -421,13 +429,15 @@ impl ContactConfig {
             if depth <= 0.0 {
                 continue;
             }
-            let normal = self.normal_force(depth, depth_rate);
+            // the spring once: the normal force and the stick point's friction both read it
+            let spring = self.spring(depth);
+            let normal = self.pressed(spring, depth_rate);
             corner.normal = normal;
             if normal > 0.0 {
                 let friction = match tie {
                     Some([sx, sy]) => {
                         let offset = deck.rotation * Vector3::new(q.x - sx, q.y - sy, 0.0);
-                        self.stick_force(depth, normal, &offset, &corner.slip)
+                        self.stick_force(spring, depth, normal, &offset, &corner.slip)
                     }
                     None => self.friction_force(normal, &corner.slip),
                 };
@@ -860,13 +870,14 @@ mod tests {
         assert!((k - TANGENTIAL_RATIO * 1.5 * 1e6 * depth.sqrt()).abs() < 1e-6 * k);
         let still = Vector3::zeros();
         let small = Vector3::new(0.2 * c.friction * normal / k, 0.0, 0.0);
-        let f = c.stick_force(depth, normal, &small, &still);
+        let spring = normal; // at rest the normal force is the spring alone
+        let f = c.stick_force(spring, depth, normal, &small, &still);
         assert!(
             (f.x + 0.2 * c.friction * normal).abs() < 1e-9 * normal,
             "{f}"
         );
         let far = Vector3::new(0.0, -3.0 * c.friction * normal / k, 0.0);
-        let f = c.stick_force(depth, normal, &far, &still);
+        let f = c.stick_force(spring, depth, normal, &far, &still);
         assert!((f.norm() - c.friction * normal).abs() < 1e-9 * normal);
         assert!(f.y > 0.0);
     }

@@ -844,7 +844,9 @@ def _merged(base: dict, own: dict) -> dict:
 
 
 def _has(data: dict, table: str | None, key: str | None) -> bool:
-    t = data if table is None else data
+    """Whether `data` has the table `table` (dotted; None: the top level) and, given, `key`
+    in it."""
+    t = data
     for part in (table.split(".") if table else []):
         t = t.get(part) if isinstance(t, dict) else None
     return isinstance(t, dict) and (key is None or key in t)

@@ -763,24 +763,31 @@ def _power_groups(data: Data) -> dict[tuple, list[dict]]:
     return {k: sorted(vs, key=lambda v: v["params"][POWER]) for k, vs in groups.items()}
 
 
-def _power_figure(groups: dict[tuple, list[dict]]):
+def _curve_figure(groups: dict[tuple, list[dict]], x_of, xlabel: str):
+    """Operability, raw (solid) and alpha-factored (dashed), against `x_of(variant)`: one line
+    per group of variants (its key: the other varied values, (name, value) pairs)."""
     fig, ax = plt.subplots(figsize=(8, 4.6))
     for other, vs in groups.items():
-        kw = [v["params"][POWER] / 1e3 for v in vs]
+        xs = [x_of(v) for v in vs]
         name = ", ".join(f"{k} = {_plain(x)}" for k, x in other)
         raw = [np.nan if v.get("operability_percent") is None else v["operability_percent"]
                for v in vs]
-        line, = ax.plot(kw, raw, "o-", label=f"{name} (raw)" if name else "raw")
+        line, = ax.plot(xs, raw, "o-", label=f"{name} (raw)" if name else "raw")
         alpha = [v.get("operability_alpha_percent") for v in vs]
         if any(a is not None for a in alpha):
-            ax.plot(kw, [np.nan if a is None else a for a in alpha], "s--",
+            ax.plot(xs, [np.nan if a is None else a for a in alpha], "s--",
                     color=line.get_color(),
                     label=f"{name} (alpha-factored)" if name else "alpha-factored")
-    ax.set_xlabel("winch power limit winch.power_max (kW)")
+    ax.set_xlabel(xlabel)
     ax.set_ylabel("operability (% of the year)")
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
     return fig
+
+
+def _power_figure(groups: dict[tuple, list[dict]]):
+    return _curve_figure(groups, lambda v: v["params"][POWER] / 1e3,
+                         "winch power limit winch.power_max (kW)")
 
 
 def power_section(data: Data) -> str:
@@ -813,24 +820,8 @@ def _axis_figure(data: Data, name: str):
         if name in axes:
             other = tuple(sorted((k, x) for k, x in axes.items() if k != name))
             groups.setdefault(other, []).append(v)
-    fig, ax = plt.subplots(figsize=(8, 4.6))
-    for other, vs in groups.items():
-        vs = sorted(vs, key=lambda v: v["axes"][name])
-        xs = [v["axes"][name] for v in vs]
-        label = ", ".join(f"{k} = {_plain(x)}" for k, x in other)
-        raw = [np.nan if v.get("operability_percent") is None else v["operability_percent"]
-               for v in vs]
-        line, = ax.plot(xs, raw, "o-", label=f"{label} (raw)" if label else "raw")
-        alpha = [v.get("operability_alpha_percent") for v in vs]
-        if any(a is not None for a in alpha):
-            ax.plot(xs, [np.nan if a is None else a for a in alpha], "s--",
-                    color=line.get_color(),
-                    label=f"{label} (alpha-factored)" if label else "alpha-factored")
-    ax.set_xlabel(name)
-    ax.set_ylabel("operability (% of the year)")
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8)
-    return fig
+    groups = {k: sorted(vs, key=lambda v: v["axes"][name]) for k, vs in groups.items()}
+    return _curve_figure(groups, lambda v: v["axes"][name], name)
 
 
 def axis_section(data: Data) -> str:
