@@ -308,7 +308,7 @@ fn sea_state_4_transfer(landing: cablerobot::transfer::Landing) -> cablerobot::t
 /// 60 s at 4 Hz) on sea state 4's relative deck motion, the deck point in A (`landing.hover` 0)
 /// and in N (1) of [`sea_state_4_transfer`], over 20 minutes, a forecast every 2 s: its RMS
 /// error 2, 5 and 8 s ahead against persistence's (the present value held), and that of the
-/// vertical rate at the final descent's arrival (6.75 s), which strategy 1 judges by. At 2 s it
+/// vertical rate at the final descent's arrival (6.5 s), which strategy 1 judges by. At 2 s it
 /// beats persistence on every axis, by far. The figures are docs/studies/landing/'s:
 /// `cargo test --test suite ship_to_ship::the_landing_predictor -- --nocapture`.
 #[test]
@@ -316,7 +316,7 @@ fn the_landing_predictor_beats_persistence_at_sea_state_4() {
     use cablerobot::transfer::predictor::{at_steps, ArModel, ORDER, STEP, WINDOW};
     use cablerobot::transfer::{Hover, Landing};
     let n = 4800;
-    let arrival = Landing::default().final_duration() / STEP;
+    let arrival = Landing::default().final_arrival() / STEP;
     for hover in [Hover::Follow, Hover::Still] {
         let t = sea_state_4_transfer(Landing {
             hover,
@@ -413,7 +413,11 @@ fn strategy_1_reaches_the_deck_at_a_quiet_instant_of_a_sinusoidal_heave() {
             let down = a * (omega * arrival + phase).sin();
             let on = t.target_in_n(arrival) - (deck + Vector3::new(0.0, 0.0, down));
             assert!(on.norm() < 1e-12, "{on}");
-            assert_eq!(t.phase(start - 0.1), Phase::Hover);
+            // (a decision made as the wait begins leaves no hover: lowering to the standby, then
+            // the final descent)
+            let waited = start - 0.1 >= t.landing().standby_from();
+            let before = [Phase::Lowering, Phase::Hover][usize::from(waited)];
+            assert_eq!(t.phase(start - 0.1), before);
             assert_eq!(t.phase(start + 0.1), Phase::Lowering);
             assert_eq!(t.phase(arrival), Phase::Touchdown);
             assert_eq!(t.phase(arrival + 1.0), Phase::Seated);
@@ -467,7 +471,7 @@ fn strategy_1_gives_up_after_its_wait() {
 /// interval, decides as the whole run's schedule does (`Transfer::planned`); the run's set point
 /// is that schedule's (its positions bit for bit; its rates but for the two difference steps
 /// before the decision, which the run could not know yet), and the load comes down onto the
-/// deck.
+/// deck, the set point ending its closing blend (descent_speed BLEND / 2) below it.
 #[test]
 fn strategy_1_in_the_runner_follows_its_planned_schedule_and_lands() {
     let text = FIXTURE
@@ -498,7 +502,9 @@ fn strategy_1_in_the_runner_follows_its_planned_schedule_and_lands() {
     assert!(landed < 190.0);
     let o = last.unwrap();
     assert!(o.error.fixed_rows::<3>(6).norm() < 0.05);
-    assert_eq!(planned.height(o.time), 0.0);
+    // the final descent meets the deck at its speed and comes to rest its closing blend below it
+    let blend = 0.5 * planned.landing().descent_speed * cablerobot::transfer::BLEND;
+    assert!((planned.height(o.time) + blend).abs() < 1e-12);
 }
 
 /// `landing.hover` 1 in sea state 4: while the deck stays below the clearance the set point is
@@ -747,14 +753,52 @@ fn strategy_1_arrives_at_quieter_moments_than_strategy_0_in_sea_state_4() {
     }
 }
 
-/// The final descent that waits for a quiet moment, against lowering at once, with the deck's
-/// contact (the shipped fixture: contact on, the governor, the load held still in N), both at the
-/// constant-speed profile, on seeds 1-4 of sea state 4 (Hs 1.9 m, Tp 8.8 s): strategy 1 lands
-/// softer on average, and in three seeds of four. It does not in every seed: on seed 3 it hits
-/// at 0.045 m/s against 0.023 m/s at once (its forecast 6.75 s ahead, docs/control.md, "The
-/// landing predictor", misses that wave), so "never harder than at once" does not hold.
+/// The task's constant-speed profile (`landing.profile` 1) on the shipped fixture (contact on,
+/// the governor, the load held still in N) in calm water: the load meets the deck at the
+/// descent's speed, `contact.impact_speed` within 1 % of it, and is seated without a re-hit;
+/// lowered at once and with strategy 1 (which, with a still deck, descends as its wait begins).
 #[test]
-fn waiting_for_a_quiet_moment_lands_softer_on_average_in_sea_state_4() {
+fn the_tasks_constant_speed_descent_touches_down_at_its_speed_in_calm_water() {
+    for strategy in [0, 1] {
+        let text = SHIPPED
+            .replace("\nhs = 1.0\n", "\nhs = 0.0\n")
+            .replace("stop_time = 120.0", "stop_time = 200.0")
+            .replace(
+                "\nhover = 1\n",
+                &format!("\nhover = 1\nstrategy = {strategy}\nprofile = 1\n"),
+            );
+        let s = Scenario::parse(&text, Path::new("s2s-calm.toml")).unwrap();
+        let v = s.transfer.as_ref().unwrap().landing().descent_speed;
+        let mut last = None;
+        s.run(|o| last = Some(o.contact.monitor)).unwrap();
+        let m = last.unwrap();
+        println!(
+            "strategy {strategy}: impact {:.5} m/s at {v} m/s",
+            m.impact_speed
+        );
+        assert!(
+            (m.impact_speed / v - 1.0).abs() < 0.01,
+            "strategy {strategy}: {} at {v}",
+            m.impact_speed
+        );
+        assert!(m.was_seated && m.rehits == 0, "strategy {strategy}: {m:?}");
+    }
+}
+
+/// Both landing strategies at the constant-speed profile on seeds 1-4 of sea state 4 (Hs 1.9 m,
+/// Tp 8.8 s), with the deck's contact (the shipped fixture): the final descent has merged onto
+/// the deck point by half its height ([`cablerobot::transfer::Landing::merge_at`]), so the load
+/// follows the deck's heave at the touch and meets it at the descent's speed whatever the
+/// deck does: within 4 % of it in every seed, either strategy, and seated without a re-hit.
+/// Waiting for a quiet moment then changes the impact by the tracking error's rate only: it is
+/// never harder than lowering at once by more than 1 mm/s (1.25 % of the speed), though not
+/// softer in every seed.
+///
+/// Before the merge, the set point still moved from the hold to the deck point at the touch
+/// and the closing speed was about twice the descent's with the deck at its mean (0.13-0.16 m/s
+/// lowered at once; waiting, 0.21 m/s on seed 3, its forecast 6.5 s ahead missing that wave).
+#[test]
+fn in_sea_state_4_both_strategies_touch_down_at_the_descent_speed() {
     let impact = |seed: u64, strategy: u8| {
         let text = SHIPPED
             .replace("\nhs = 1.0\n", "\nhs = 1.9\n")
@@ -766,27 +810,24 @@ fn waiting_for_a_quiet_moment_lands_softer_on_average_in_sea_state_4() {
                 &format!("\nhover = 1\nstrategy = {strategy}\nprofile = 1\n"),
             );
         let s = Scenario::parse(&text, Path::new("s2s-ss4.toml")).unwrap();
+        let v = s.transfer.as_ref().unwrap().landing().descent_speed;
         let mut last = None;
         s.run(|o| last = Some(o.contact.monitor)).unwrap();
         let m = last.unwrap();
         assert!(
-            m.impact_speed > 0.0,
-            "seed {seed}, strategy {strategy}: no touchdown"
+            (m.impact_speed / v - 1.0).abs() < 0.04,
+            "seed {seed}, strategy {strategy}: {} at {v}",
+            m.impact_speed
+        );
+        assert!(
+            m.was_seated && m.rehits == 0,
+            "seed {seed}, strategy {strategy}: {m:?}"
         );
         m.impact_speed
     };
-    let (mut at_once, mut waited, mut softer) = (0.0, 0.0, 0);
     for seed in 1..=4 {
         let (a, w) = (impact(seed, 0), impact(seed, 1));
         println!("seed {seed}: impact {a:.4} m/s at once, {w:.4} m/s waiting");
-        at_once += a;
-        waited += w;
-        softer += usize::from(w < a);
+        assert!(w < a + 1e-3, "seed {seed}: {w} waiting against {a} at once");
     }
-    // 0.062 against 0.113 m/s summed over the seeds: 45 % softer
-    assert!(
-        waited < 0.75 * at_once,
-        "mean impact {waited} against {at_once} (x4)"
-    );
-    assert!(softer >= 3, "softer in {softer} seeds of 4");
 }

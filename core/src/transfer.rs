@@ -279,9 +279,9 @@ impl Landing {
             part_choice!(Landing, Hover, "landing.hover", "Where the load hovers: 0 = at landing.height above the deck point along its normal, following the deck in A (the default); 1 = still in N above the deck point's mean position (the receiver's placement with the deck lever, at the mean deck height raised by landing.height), level with the receiver's mean heading, kept landing.hover_clearance above the deck plane (rising with it, smoothly, when its heave would eat the clearance); the lowering then comes down from that hover onto the deck point (docs/control.md, landing)", |c| c.hover),
             part_row!(Landing, Real, "landing.hover_clearance", "m", (Some(0.0), None), "landing.hover 1: the least height of the still hover above the deck plane, along its normal (at most the hover's own height; default 1 m, a task choice: half the default landing.height, so that at sea state 4, a relative heave of about 0.4 m standard deviation, the load holds still but for crests of more than 2.5 standard deviations, and it stays far above a tracking error of centimetres)", |c| c.hover_clearance),
             part_choice!(Landing, Strategy, "landing.strategy", "When the load comes down: 0 = lowered at once when landing.hold ends (the default); 1 = lowered to landing.standby, held there, and brought down at landing.descent_speed only when the predictor (fitted online to the relative deck motion's past) forecasts a closing speed at arrival within landing.impact_speed_min..max and a lateral offset within landing.lateral_max; after landing.wait_max without one the task gives up (landing.gave_up)", |c| c.strategy),
-            part_choice!(Landing, Profile, "landing.profile", "Shape of the lowering (for strategy 1: of the lowering to landing.standby; its final descent is at constant speed): 0 = quintic smoothstep over landing.lowering (the default); 1 = constant landing.descent_speed with 0.5 s smooth blends at both ends (continuous rate and acceleration), landing.lowering then unused", |c| c.profile),
+            part_choice!(Landing, Profile, "landing.profile", "Shape of the lowering (for strategy 1: of the lowering to landing.standby; its final descent is at constant speed): 0 = quintic smoothstep over landing.lowering (the default); 1 = constant landing.descent_speed with 0.5 s smooth blends at both ends (continuous rate and acceleration), the speed held down to the deck plane so that the load meets the deck at it and the closing blend past the deck (the set point comes to rest landing.descent_speed x 0.25 s below it, where the set-down mode has taken over), landing.lowering then unused", |c| c.profile),
             part_row!(Landing, Real, "landing.standby", "m", (Some(0.0), None), "Strategy 1: the height above the deck the load waits at before the final descent (at most landing.height; default 0.5 m, a task choice: with landing.descent_speed the final descent takes 5-8 s, short enough for the predictor's forecast)", |c| c.standby),
-            part_row!(Landing, Real, "landing.descent_speed", "m/s", (Some(0.0), None), "The constant speed of strategy 1's final descent and of landing.profile 1 (> 0; default 0.08 m/s, a task choice: 0.5 m from the standby in 6.75 s with the blends, within the 5-8 s of the final descent)", |c| c.descent_speed).positive(),
+            part_row!(Landing, Real, "landing.descent_speed", "m/s", (Some(0.0), None), "The constant speed of strategy 1's final descent and of landing.profile 1 (> 0; default 0.08 m/s, a task choice: from the 0.5 m standby onto the deck in 6.5 s with the first blend, within the 5-8 s of the final descent)", |c| c.descent_speed).positive(),
             part_row!(Landing, Real, "landing.impact_speed_min", "m/s", (Some(0.0), None), "Strategy 1: the least closing speed between the load and the deck at arrival the forecast may give (the deck not falling away from the load; default 0: the deck's relative vertical speed at most landing.descent_speed downwards)", |c| c.impact_speed_min),
             part_row!(Landing, Real, "landing.impact_speed_max", "m/s", (Some(0.0), None), "Strategy 1: the largest closing speed between the load and the deck at arrival the forecast may give (> landing.impact_speed_min; default 0.16 m/s: the deck's relative vertical speed at most landing.descent_speed upwards, a task choice)", |c| c.impact_speed_max).positive(),
             part_row!(Landing, Real, "landing.lateral_max", "m", (Some(0.0), None), "Strategy 1: the largest horizontal offset at arrival the forecast may give, of the deck point from where the load is held (landing.hover 1: its still point; 0: the deck point's mean in A over the predictor's window); default 0.3 m, a task choice", |c| c.lateral_max),
@@ -298,6 +298,9 @@ impl Landing {
         };
         match self.profile {
             Profile::Quintic => Descent::quintic(self.hold, self.height, to, self.lowering),
+            Profile::ConstantSpeed if to == 0.0 => {
+                Descent::onto_deck(self.hold, self.height, self.descent_speed)
+            }
             Profile::ConstantSpeed => {
                 Descent::constant_speed(self.hold, self.height, to, self.descent_speed)
             }
@@ -310,19 +313,17 @@ impl Landing {
     pub fn final_descent(&self) -> Option<Descent> {
         match (self.strategy, self.decision) {
             (Strategy::AtOnce, _) => Some(self.first_descent()),
-            (Strategy::Quiet, Decision::Descend(t0)) => Some(Descent::constant_speed(
-                t0,
-                self.standby,
-                0.0,
-                self.descent_speed,
-            )),
+            (Strategy::Quiet, Decision::Descend(t0)) => {
+                Some(Descent::onto_deck(t0, self.standby, self.descent_speed))
+            }
             (Strategy::Quiet, _) => None,
         }
     }
 
-    /// The duration of strategy 1's final descent (s): from `standby` at `descent_speed`.
-    pub fn final_duration(&self) -> f64 {
-        Descent::constant_speed(0.0, self.standby, 0.0, self.descent_speed).duration
+    /// The time from the start of strategy 1's final descent to its arrival on the deck (s):
+    /// from `standby` at `descent_speed` ([`Descent::onto_deck`]).
+    pub fn final_arrival(&self) -> f64 {
+        Descent::onto_deck(0.0, self.standby, self.descent_speed).arrival()
     }
 
     /// Strategy 1: when the load reaches the standby height and the wait begins (s).
@@ -372,26 +373,39 @@ impl Landing {
         }
     }
 
-    /// How far the final descent has come at `t`, from 0 (at its start height) to 1 (on the
-    /// deck): the weight of the deck point against the still hover in the set point of
-    /// `hover` 1.
+    /// How far the final descent has come at `t`, from 0 (at its start height) to 1: the weight
+    /// of the deck point against the still hover in the set point of `hover` 1.
+    ///
+    /// - The quintic's weight is its fall, 1 - height / start height: 1 on the deck, where the
+    ///   quintic's rate is 0.
+    /// - A descent that meets the deck at its speed ([`Descent::onto_deck`]) has merged by half
+    ///   its start height: the weight is the quintic smoothstep of its fall over that first
+    ///   half. A weight still moving at the touch would add its rate times the hold's height
+    ///   above the deck point to the closing speed (with the linear weight, twice the descent's
+    ///   speed with the deck at its mean); merged, the set point follows the deck point down at
+    ///   the descent's speed.
     pub fn merge_at(&self, t: f64) -> f64 {
         match self.final_descent() {
             Some(d) if t > d.t0 => {
-                if t >= d.end() || d.from <= d.to {
-                    1.0
+                if t >= d.arrival() || d.from <= 0.0 {
+                    return 1.0;
+                }
+                let fall = 1.0 - d.height(t).max(0.0) / d.from;
+                if d.to < 0.0 {
+                    smoothstep((2.0 * fall).min(1.0))
                 } else {
-                    1.0 - (d.height(t) - d.to) / (d.from - d.to)
+                    fall
                 }
             }
             _ => 0.0,
         }
     }
 
-    /// The end of the lowering (s): the set point is on the deck from then on (infinite while
-    /// strategy 1's planner has not decided, or when it gave up).
+    /// The set point's arrival on the deck (s): the end of the quintic lowering, the instant the
+    /// constant-speed descent crosses the deck plane ([`Descent::onto_deck`]); infinite while
+    /// strategy 1's planner has not decided, or when it gave up.
     pub fn landed_at(&self) -> f64 {
-        self.final_descent().map_or(f64::INFINITY, |d| d.end())
+        self.final_descent().map_or(f64::INFINITY, |d| d.arrival())
     }
 
     /// The first value out of its row's range ([`Self::rows`]), by the row's name; then a
@@ -480,9 +494,48 @@ impl Descent {
         }
     }
 
+    /// A constant-speed descent from `from` that meets the deck (height 0) at `speed`: the
+    /// speed is held down to the deck plane and the closing blend lies past it, so the set
+    /// point comes to rest speed BLEND / 2 below the deck (2 cm at 0.08 m/s). A load that
+    /// touches when its set point does hits at the descent's speed, as a landing at constant
+    /// speed means; the robot's set-down mode stops the vertical tracking at the touch, so the
+    /// set point below the deck never presses the load into it (`contact.model` 1). A drop
+    /// shorter than speed BLEND is made in two blends, as [`Self::constant_speed`]'s.
+    pub fn onto_deck(t0: f64, from: f64, speed: f64) -> Self {
+        Self::constant_speed(t0, from, -0.5 * speed * BLEND, speed)
+    }
+
     /// Its end (s).
     pub fn end(&self) -> f64 {
         self.t0 + self.duration
+    }
+
+    /// When the height first reaches the deck (0; s): the end for a descent that ends on or
+    /// above it; for one that goes past it ([`Self::onto_deck`]), the end of the constant speed
+    /// when that lies on the deck, else the crossing found by bisection (the height falls
+    /// monotonically).
+    pub fn arrival(&self) -> f64 {
+        if self.to >= 0.0 || self.from <= 0.0 {
+            return if self.from <= 0.0 {
+                self.t0
+            } else {
+                self.end()
+            };
+        }
+        let constant_end = self.end() - BLEND;
+        if !self.quintic && self.duration > 2.0 * BLEND && self.height(constant_end) == 0.0 {
+            return constant_end;
+        }
+        let (mut lo, mut hi) = (self.t0, self.end());
+        for _ in 0..60 {
+            let mid = 0.5 * (lo + hi);
+            if self.height(mid) > 0.0 {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        hi
     }
 
     /// The height at `t` (m).
@@ -613,8 +666,8 @@ impl Landing {
         if t < d.t0 {
             return Phase::Hover;
         }
-        let landed = d.end();
-        if t < landed - TOUCHDOWN.min(0.5 * d.duration) {
+        let landed = d.arrival();
+        if t < landed - TOUCHDOWN.min(0.5 * (landed - d.t0)) {
             Phase::Lowering
         } else if t < landed + TOUCHDOWN {
             Phase::Touchdown
@@ -1009,7 +1062,7 @@ impl Transfer {
             return None;
         }
         let l = &self.landing;
-        let duration = l.final_duration();
+        let duration = l.final_arrival();
         let s = duration / predictor::STEP;
         let steps = s.ceil() as usize + 2;
         let mut at = [0.0; 3];
@@ -1222,12 +1275,17 @@ mod tests {
             profile: Profile::ConstantSpeed,
             ..Landing::default()
         };
-        // 2 m at 0.08 m/s: 25 s and the blends' 0.5 s
+        // 2 m at 0.08 m/s onto the deck, and the closing blend's 2 cm past it: 25.25 s and the
+        // blends' 0.5 s; on the deck at the speed, 0.5 s before the end
         let d = l.first_descent();
-        assert_eq!((d.t0, d.duration, d.speed), (60.0, 25.5, 0.08));
-        assert_eq!(l.landed_at(), 85.5);
+        assert_eq!((d.t0, d.speed), (60.0, 0.08));
+        assert!((d.duration - 25.75).abs() < 1e-12, "{}", d.duration);
+        assert!((l.landed_at() - 85.25).abs() < 1e-12, "{}", l.landed_at());
+        assert!(l.height_at(l.landed_at()).abs() < 1e-12);
+        assert_eq!(l.rate_at(l.landed_at()), -0.08);
         assert_eq!(l.rate_at(70.0), -0.08);
-        assert_eq!((l.height_at(59.0), l.height_at(86.0)), (2.0, 0.0));
+        assert_eq!(l.height_at(59.0), 2.0);
+        assert!((l.height_at(86.0) + 0.02).abs() < 1e-15);
         let (h, mut last_rate, mut last_h) = (1e-4, 0.0, 2.0);
         for k in 0..=(30.0 / h) as usize {
             let t = 58.0 + k as f64 * h;
@@ -1244,9 +1302,18 @@ mod tests {
             (last_h, last_rate) = (x, r);
         }
         // the phases of that schedule
-        assert_eq!(l.phase_at(84.49), Phase::Lowering);
-        assert_eq!(l.phase_at(84.5), Phase::Touchdown);
-        assert_eq!(l.phase_at(86.5), Phase::Seated);
+        assert_eq!(l.phase_at(84.24), Phase::Lowering);
+        assert_eq!(l.phase_at(84.26), Phase::Touchdown);
+        assert_eq!(l.phase_at(86.24), Phase::Touchdown);
+        assert_eq!(l.phase_at(86.26), Phase::Seated);
+        // a descent that ends above the deck arrives at its end, the quintic too
+        let above = Descent::constant_speed(0.0, 2.0, 0.5, 0.08);
+        assert_eq!(above.arrival(), above.end());
+        assert_eq!(Landing::default().landed_at(), 80.0);
+        // one shorter than the blends meets the deck inside them, found by bisection
+        let short = Descent::onto_deck(0.0, 0.005, 0.08);
+        assert!(short.height(short.arrival()).abs() < 1e-12);
+        assert!(short.arrival() > 0.0 && short.arrival() < short.end());
         // a drop shorter than the blends' own is made in two blends
         let short = Descent::constant_speed(0.0, 0.01, 0.0, 0.08);
         assert_eq!(short.duration, 2.0 * BLEND);
@@ -1264,11 +1331,13 @@ mod tests {
         assert_eq!(l.phase_at(70.0), Phase::Lowering);
         assert_eq!(l.phase_at(500.0), Phase::Hover);
         l.decision = Decision::Descend(100.0);
-        assert_eq!(l.final_duration(), 0.5 / 0.08 + BLEND);
-        assert_eq!(l.landed_at(), 100.0 + 0.5 / 0.08 + BLEND);
+        // on the deck at the descent's speed after 0.5 / 0.08 s and the first blend's half
+        assert!((l.final_arrival() - (0.5 / 0.08 + 0.5 * BLEND)).abs() < 1e-12);
+        assert_eq!(l.landed_at(), 100.0 + l.final_arrival());
         assert_eq!(l.height_at(100.0), 0.5);
         assert_eq!(l.rate_at(103.0), -0.08);
-        assert_eq!(l.height_at(l.landed_at()), 0.0);
+        assert!(l.height_at(l.landed_at()).abs() < 1e-12);
+        assert_eq!(l.rate_at(l.landed_at()), -0.08);
         assert_eq!(l.merge_at(99.0), 0.0);
         assert_eq!(l.merge_at(110.0), 1.0);
         let at = |t: f64| l.phase_at(t);

@@ -239,7 +239,11 @@ impl Simulation {
         report: &StepReport,
     ) {
         let mut next_state = self.setdown;
-        let in_contact = self.contact.state != ContactState::Clear;
+        // a bounce before the box was first seated keeps it set down: the ramp hands the weight
+        // to the deck and brings it back (the law taking the set point back would drive it into
+        // the deck again, and a descent that meets the deck at speed would chatter on it)
+        let in_contact = self.contact.state != ContactState::Clear
+            || (self.setdown.engaged() && !self.contact.was_seated);
         if !next_state.update(in_contact, self.time) {
             return;
         }
