@@ -269,6 +269,29 @@ pub(crate) fn step_factor_pi(tab: &Tableau, norm: f64, prev: f64, after_reject: 
 mod tests {
     use super::*;
 
+    /// The PI controller's factor is Gustafsson's 0.9 e^(-0.7/q) e_prev^(0.4/q) (q = 3 for
+    /// BS 3(2)): a previous error below 1 damps the growth the present error allows (against
+    /// the plain controller's 0.9 e^(-1/q) it is the previous error that holds the step back),
+    /// a previous error that is 0 or not finite counts as 1, the factor is clamped to
+    /// [0.2, 5] and to at most 1 after a rejection, and a zero error gives the largest growth.
+    #[test]
+    fn the_pi_step_factor_uses_the_previous_error() {
+        let q = 3.0;
+        let pi = |e: f64, prev: f64| 0.9 * e.powf(-0.7 / q) * prev.powf(0.4 / q);
+        let (e, prev) = (0.5, 0.25);
+        assert_eq!(step_factor_pi(&BS32, e, prev, false), pi(e, prev));
+        assert!(step_factor_pi(&BS32, e, prev, false) < step_factor_pi(&BS32, e, 1.0, false));
+        assert_eq!(step_factor_pi(&BS32, e, 1.0, false), pi(e, 1.0));
+        for unknown in [0.0, f64::NAN, f64::INFINITY] {
+            assert_eq!(step_factor_pi(&BS32, e, unknown, false), pi(e, 1.0));
+        }
+        assert_eq!(step_factor_pi(&BS32, 1e-6, 1.0, false), 5.0);
+        assert_eq!(step_factor_pi(&BS32, 1e-6, 1.0, true), 1.0);
+        assert_eq!(step_factor_pi(&BS32, 1e6, 1.0, false), 0.2);
+        assert_eq!(step_factor_pi(&BS32, 0.0, prev, false), 5.0);
+        assert_eq!(step_factor_pi(&BS32, f64::NAN, prev, false), 0.2);
+    }
+
     /// Each row of a sums to its node, and the weights b (the last row) and b_hat sum to 1.
     #[test]
     fn tableaus_are_consistent() {
