@@ -777,9 +777,13 @@ impl Controller {
         setdown: Option<&setdown::SetDown>,
     ) -> Result<(Command, LawMemory), KinematicsError> {
         let mut demand = self.law.demand(model, state, target, memory);
+        let floored;
+        let mut band = band;
         if let Some(s) = setdown {
             demand.wrench[8] = s.blend(&model.j, demand.wrench[8]);
             demand.rate.zero_effector_rows();
+            floored = s.floored(band);
+            band = Some(&floored);
         }
         let (tension, allocation) = self.allocation.tensions(
             model,

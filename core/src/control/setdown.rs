@@ -30,6 +30,13 @@
 //!   allocation keeps (`cable.tension_min` + `control.allocation_margin` with the feasible
 //!   allocation, `cable.tension_min` with the exact one). The deck carries the rest of the
 //!   weight;
+//! - each of C's six pulley cables is kept at least at lo + r `control.setdown_margin` / 2 (a
+//!   floor under the feasible allocation's per-cable bounds, with or without drives): the
+//!   hold-down's own level less half its margin, so that the lateral and attitude rows have
+//!   half the margin either side of T_h to share out. Without it the allocation put single
+//!   cables at lo while the six summed to H, and a cable held at lo by a drive through an
+//!   elastic wire went slack whenever its tension error (a few hundred newtons at sea) exceeded
+//!   lo. The exact allocation has no bounds to raise;
 //! - the law keeps the lateral placement and the attitude (C's other five rows) and the whole
 //!   spreader (B's six rows): the spreader stays under control throughout;
 //! - super-twisting's integrator is frozen on C's six rows (its rate there is 0) while set
@@ -38,7 +45,8 @@
 //!
 //! The mode and its start time are part of the snapshot and of the FMU state.
 
-use crate::plant::kinematics::StructureMatrix;
+use crate::control::allocation::Band;
+use crate::plant::kinematics::{StructureMatrix, CABLES};
 
 /// The default `control.setdown_ramp` (s).
 pub const DEFAULT_RAMP: f64 = 2.0;
@@ -152,13 +160,17 @@ impl SetDownState {
     }
 }
 
-/// What a set-down asks of one evaluation: the ramp's weight and the hold-down tension.
+/// What a set-down asks of one evaluation: the ramp's weight, the hold-down tension and the
+/// pulley cables' floor.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SetDown {
     /// The ramp's weight r (module doc), 0 to 1.
     pub weight: f64,
     /// The hold-down tension T_h (N).
     pub tension: f64,
+    /// The least tension of each of C's six pulley cables (N): lo + r `control.setdown_margin`
+    /// / 2 (module doc).
+    pub floor: f64,
 }
 
 impl SetDown {
@@ -173,5 +185,18 @@ impl SetDown {
     #[inline]
     pub fn blend(&self, j: &StructureMatrix, vertical: f64) -> f64 {
         (1.0 - self.weight) * vertical + self.weight * self.hold_force(j)
+    }
+
+    /// `band` (the drives' per-cable bounds, or none) with the pulley cables' (7-12) lower
+    /// bounds raised to [`Self::floor`].
+    pub fn floored(&self, band: Option<&Band>) -> Band {
+        let mut b = band.copied().unwrap_or(Band {
+            lo: [f64::NEG_INFINITY; CABLES],
+            hi: [f64::INFINITY; CABLES],
+        });
+        for lo in &mut b.lo[CABLES / 2..] {
+            *lo = lo.max(self.floor);
+        }
+        b
     }
 }

@@ -183,9 +183,13 @@ impl Simulation {
         target.x[8] = rel.x[8];
         target.v[8] = rel.x_dot[8];
         target.a[8] = 0.0;
+        let weight = self.setdown.weight(t, self.params.control.setdown.ramp);
+        let margin = self.params.control.setdown.margin;
+        let tension = self.hold_tension();
         Some(SetDown {
-            weight: self.setdown.weight(t, self.params.control.setdown.ramp),
-            tension: self.hold_tension(),
+            weight,
+            tension,
+            floor: tension - margin + 0.5 * weight * margin,
         })
     }
 
