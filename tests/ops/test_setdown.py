@@ -54,3 +54,27 @@ def test_the_set_down_keeps_every_pulley_cable_above_its_floor(tmp_path):
     assert checked > 100
     # 2.7 s in the published study; the criterion is 1 s
     assert summary["slack"]["real_time"] <= 0.5, summary["slack"]
+
+
+def test_a_touch_while_the_box_hovers_does_not_set_it_down_for_good(tmp_path):
+    """Waves from 225 degrees, Tp 10.9 s, Hs 1.0 m, seed 5: in the first tenth of a second a
+    corner of the hovering box meets the deck plane (touching, with no force). The set-down
+    engages, and when the contact clears the box is given back to the law, since the task's set
+    point is 2 m above the deck (a bounce keeps the box set down only while the set point aims
+    it at the deck). It is seated only after the lowering, not at the start: with the bounce
+    rule alone it stayed set down, fell onto the deck and was seated at 2.5 s, 0.55 m off its
+    place."""
+    campaign = load(CAMPAIGN)
+    scenario = tmp_path / "case.toml"
+    scenario.write_text(campaign.scenario_toml(Case(0, 10.9, 225.0, 1.0, 5)))
+    run = subprocess.run([str(CABLESIM), "run", "--scenario", str(scenario), "--out",
+                          str(tmp_path / "out")], capture_output=True, text=True, timeout=600)
+    assert run.returncode == 0, run.stderr
+    summary = json.loads((tmp_path / "out/summary.json").read_text())
+    with open(tmp_path / "out/trajectory.csv") as f:
+        states = [(float(r["time"]), float(r["contact.state"])) for r in csv.DictReader(f)]
+    assert any(s > 0 and t < 1.0 for t, s in states), "the early touch this test is about"
+    hold = 60.0  # the campaign's [landing] hold
+    assert summary["contact"]["seated_at"] > hold, summary["contact"]
+    placement = summary["contact"]["placement"]
+    assert placement["along_max"] < 0.025 and placement["across_max"] < 0.04, placement

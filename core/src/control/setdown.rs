@@ -9,7 +9,8 @@
 //!   contact);
 //! - set down → tracking when `contact.state` is clear again ([`crate::plant::contact::CLEAR_TIME`]
 //!   without a corner touching: a bounce or the deck falling away) after the box was first
-//!   seated; a bounce before that keeps it set down, the ramp bringing it back. The rule is **follow
+//!   seated; a bounce before that keeps it set down, the ramp bringing it back, while the
+//!   task's set point aims the box at the deck (`crate::sim::contact::BOUNCE_AIM`). The rule is **follow
 //!   down**: the law takes the set point back vertically at once, with its full weight support,
 //!   and so follows the deck down to the task's set point on it; the next touch sets down again.
 //!   Each such loss counts ([`SetDownState::losses`]).

@@ -15,6 +15,7 @@ use super::{
 use crate::control::{
     AllocationReport, Command, ControllerState, LawMemory, TargetSample, Targets,
 };
+use crate::plant::contact::StickPoints;
 use crate::plant::kinematics::{Configuration, Vector12, CABLES};
 use crate::plant::RelativeState;
 use crate::rotator::{RotatorFrame, RotatorTrajectory};
@@ -66,7 +67,8 @@ impl Simulation {
         // step's final stage (the outputs' basis under continuous control) started from
         let mut ctl = self.ctl;
         let mut ctl_end = ctl;
-        let mut contact = self.contact;
+        // the monitor is copied, moved and stored back only with contact on
+        let mut contact = self.params.contact.enabled().then_some(self.contact);
         let mut report = StepReport::default();
         let mut dt = if self.step_hint > 0.0 {
             self.step_hint
@@ -94,7 +96,7 @@ impl Simulation {
                 &frames[cur].0,
                 time_at(0.0),
                 &c,
-                &contact.stick,
+                contact.as_ref().map_or(&StickPoints::NONE, |c| &c.stick),
             );
             report.evaluations += 1;
             first = Some(LoopRate {
@@ -153,7 +155,8 @@ impl Simulation {
             let t_new = time_at(s_new);
             // a stage: the loop's rates and the bounds that hold at the loop's state `y`, the
             // contact's friction tied to the stick points of the step's start
-            let stick = contact.stick;
+            let stick = contact.as_ref().map(|c| c.stick);
+            let stick_of = stick.as_ref().unwrap_or(&StickPoints::NONE);
             let eval = |y: &LoopState<A>,
                         frame: &(RotatorFrame, TargetSample),
                         ts: f64,
@@ -172,7 +175,7 @@ impl Simulation {
                         // the memory is held between samples
                         let (d, rate) = y
                             .actuators
-                            .derivative(self, &y.plant, &frame.0, ts, &c, &stick);
+                            .derivative(self, &y.plant, &frame.0, ts, &c, stick_of);
                         let rates = LoopRate {
                             plant: d,
                             memory: y.memory.zero(),
@@ -189,7 +192,7 @@ impl Simulation {
                         trial.evaluations += 1;
                         let (d, act_rate) = y
                             .actuators
-                            .derivative(self, &y.plant, &frame.0, ts, &c, &stick);
+                            .derivative(self, &y.plant, &frame.0, ts, &c, stick_of);
                         let pattern = c.pattern(&cmd.allocation);
                         if let Some(out) = keep {
                             *out = Some((cmd, rate, relative));
@@ -335,11 +338,13 @@ impl Simulation {
                 }
                 .max(h_floor);
                 y0 = y_new;
-                self.monitor_step(&mut contact, &y0.plant, &frames[nxt].0, t_new, try_dt);
+                if let Some(c) = contact.as_mut() {
+                    self.monitor_step(c, &y0.plant, &frames[nxt].0, t_new, try_dt);
+                }
                 ctl = trial_ctl;
                 ctl_end = trial_ctl_end;
                 // the last stage's rates serve the next step unless a stick point moved
-                first = (L::FSAL && contact.stick == stick).then_some(k[last]);
+                first = (L::FSAL && contact.map(|c| c.stick) == stick).then_some(k[last]);
                 first_pattern = end_pattern;
                 debug_assert!(end_ready, "the last stage is at the step's end");
                 cur_basis = 1 - cur_basis;

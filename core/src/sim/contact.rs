@@ -39,6 +39,11 @@ use crate::rotator::{RotatorFrame, RotatorTrajectory};
 use crate::sim::LoopState;
 use nalgebra::Vector3;
 
+/// The height above the deck plane (m) up to which the task's set point counts as aiming the
+/// box at the deck, for a bounce before the first seating (module doc): the last 0.1 m of a
+/// lowering, a few times the tracking error at the touch.
+pub const BOUNCE_AIM: f64 = 0.1;
+
 /// The contact's outputs (`contact.*`).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ContactOutputs {
@@ -232,6 +237,21 @@ impl Simulation {
         &self.setdown
     }
 
+    /// Whether the task's set point (`targets` at the current time, before the box's aim and
+    /// the governor) puts the box's bottom at most [`BOUNCE_AIM`] above the deck plane.
+    fn aims_at_deck(&self, targets: &Targets) -> bool {
+        let Some(deck) = self.deck.as_ref() else {
+            return false;
+        };
+        let pose = deck.pose_at(self.time);
+        let down = rotation_zyx(&Vector3::new(pose[3], pose[4], pose[5]))
+            .column(2)
+            .into_owned();
+        let x = targets.at(self.time).x;
+        let from_deck = Vector3::new(x[6] - pose[0], x[7] - pose[1], x[8] - pose[2]);
+        -down.dot(&from_deck) <= BOUNCE_AIM
+    }
+
     /// Moves the set-down's mode at the end of a call from the contact monitor; when it
     /// changes, the outputs at the end are evaluated anew in the new mode (with the call's
     /// report `report`), as a restore of this state evaluates them. Should that evaluation
@@ -243,11 +263,13 @@ impl Simulation {
         report: &StepReport,
     ) {
         let mut next_state = self.setdown;
-        // a bounce before the box was first seated keeps it set down: the ramp hands the weight
-        // to the deck and brings it back (the law taking the set point back would drive it into
-        // the deck again, and a descent that meets the deck at speed would chatter on it)
+        // a bounce before the box was first seated keeps it set down while the task's set point
+        // aims it at the deck: the ramp hands the weight to the deck and brings it back (the
+        // law taking the set point back would drive it into the deck again, and a descent that
+        // meets the deck at speed would chatter on it); a touch while the set point is above
+        // the deck (the deck heaving into a hovering box) lets go when it clears
         let in_contact = self.contact.state != ContactState::Clear
-            || (self.setdown.engaged() && !self.contact.was_seated);
+            || (self.setdown.engaged() && !self.contact.was_seated && self.aims_at_deck(targets));
         if !next_state.update(in_contact, self.time) {
             return;
         }

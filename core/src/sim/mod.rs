@@ -964,7 +964,9 @@ impl Simulation {
         self.last_rate = end.rate;
         self.ctl = end.ctl;
         self.last = *end.cmd;
-        self.contact = end.contact;
+        if let Some(c) = end.contact {
+            self.contact = c;
+        }
         self.write_outputs(
             end.cmd,
             &end.relative.0,
@@ -992,9 +994,11 @@ impl Simulation {
             loads = self.plant.cable_loads(&self.state.plant, rotator, &carried);
         }
         let effector_ned = self.state.plant.position(1);
-        let contact = self.contact_outputs(rotator);
+        // without contact the outputs' contact part stays the blank one it starts as
+        if self.params.contact.enabled() {
+            self.outputs.contact = self.contact_outputs(rotator);
+        }
         let o = &mut self.outputs;
-        o.contact = contact;
         o.time = self.time;
         o.tension = carried.into();
         o.tension_cmd = cmd.tension.into();
@@ -1158,8 +1162,9 @@ struct StepEnd<'a, A> {
     relative: &'a (RelativeState, Configuration),
     /// The rotator and the targets at the end.
     frame: &'a (RotatorFrame, TargetSample),
-    /// The contact monitor after the step's accepted steps.
-    contact: ContactMonitor,
+    /// The contact monitor after the step's accepted steps (`None` with contact off: it does
+    /// not move).
+    contact: Option<ContactMonitor>,
 }
 
 /// A command of nothing yet (replaced by the first evaluation).

@@ -2,11 +2,14 @@
 
 use super::drive::Actuators;
 use super::{
-    set_frame, two_sum, LoopRate, LoopState, Simulation, StepEnd, StepError, StepReport,
+    set_frame, two_sum, Clip, LoopRate, LoopState, Simulation, StepEnd, StepError, StepReport,
     BLANK_FRAME, MAX_SUBSTEPS,
 };
-use crate::control::{Command, ControllerState, LawMemory, TargetSample, Targets};
+use crate::control::{
+    AllocationReport, Command, ControllerState, LawMemory, TargetSample, Targets,
+};
 use crate::params::RK4_DEFAULT_STEP;
+use crate::plant::contact::StickPoints;
 use crate::rotator::{RotatorFrame, RotatorTrajectory};
 
 impl Simulation {
@@ -40,7 +43,8 @@ impl Simulation {
         let law = &self.controller.law;
         let mut next_sample = self.next_sample;
         let mut ctl = self.ctl;
-        let mut contact = self.contact;
+        // the monitor is copied, moved and stored back only with contact on
+        let mut contact = self.params.contact.enabled().then_some(self.contact);
         let mut report = StepReport::default();
         let time_at = |k: u32| t_start + (self.time_lo + dt * k as f64);
         // the frames (rotator and targets) at a step's start, middle and end, written in
@@ -74,35 +78,8 @@ impl Simulation {
             // RK4 over the loop's state, with the rotator and the targets evaluated once per
             // distinct stage time; a stage gives every part's rate, the contact's friction tied
             // to the stick points of the step's start
-            let stick = contact.stick;
-            let stage = |s: &LoopState<A>,
-                         frame: &(RotatorFrame, TargetSample),
-                         ts: f64,
-                         known: Option<(&Command, &LawMemory)>,
-                         report: &mut StepReport,
-                         ctl: &mut ControllerState|
-             -> Result<LoopRate<A>, StepError> {
-                let fresh;
-                let (c, a, rate) = match &sampled {
-                    // the memory is held between samples
-                    Some((c, a)) => (c, a, s.memory.zero()),
-                    None => {
-                        fresh = self.stage_tension(known, s, frame, ts, ctl)?;
-                        (&fresh.0, &fresh.1, fresh.2)
-                    }
-                };
-                report.record(c);
-                report.record_allocation(a);
-                report.evaluations += 1;
-                let (dx, dd) = s
-                    .actuators
-                    .derivative(self, &s.plant, &frame.0, ts, c, &stick);
-                Ok(LoopRate {
-                    plant: dx,
-                    memory: rate,
-                    actuators: dd,
-                })
-            };
+            let stick = contact.as_ref().map_or(&StickPoints::NONE, |c| &c.stick);
+            let sampled = sampled.as_ref();
             // continuous control: the first stage of a call is the state, time and inputs the
             // outputs were computed at, unless the host changed the inputs in between
             let known = (k == 0
@@ -110,16 +87,45 @@ impl Simulation {
                 && self.outputs.rotator == start.0.motion
                 && self.outputs.target == start.1)
                 .then_some((&self.last, &self.last_rate));
-            let k1 = stage(&y, start, t, known, &mut report, &mut ctl)?;
+            let k1 = self.rk4_stage(&y, start, t, known, sampled, stick, &mut report, &mut ctl)?;
             let y2 = y.offset(&k1, 0.5 * dt);
-            let k2 = stage(&y2, mid, t + 0.5 * dt, None, &mut report, &mut ctl)?;
+            let k2 = self.rk4_stage(
+                &y2,
+                mid,
+                t + 0.5 * dt,
+                None,
+                sampled,
+                stick,
+                &mut report,
+                &mut ctl,
+            )?;
             let y3 = y.offset(&k2, 0.5 * dt);
-            let k3 = stage(&y3, mid, t + 0.5 * dt, None, &mut report, &mut ctl)?;
+            let k3 = self.rk4_stage(
+                &y3,
+                mid,
+                t + 0.5 * dt,
+                None,
+                sampled,
+                stick,
+                &mut report,
+                &mut ctl,
+            )?;
             let y4 = y.offset(&k3, dt);
-            let k4 = stage(&y4, end, t_next, None, &mut report, &mut ctl)?;
+            let k4 = self.rk4_stage(
+                &y4,
+                end,
+                t_next,
+                None,
+                sampled,
+                stick,
+                &mut report,
+                &mut ctl,
+            )?;
             y.advance_rk4([&k1, &k2, &k3, &k4], dt);
             y.check_finite(t_next)?;
-            self.monitor_step(&mut contact, &y.plant, &frames[e].0, t_next, dt);
+            if let Some(c) = contact.as_mut() {
+                self.monitor_step(c, &y.plant, &frames[e].0, t_next, dt);
+            }
             report.substeps += 1;
             (b, e) = (e, b);
         }
@@ -152,5 +158,45 @@ impl Simulation {
         };
         self.commit(end, &report);
         Ok(report)
+    }
+
+    /// One stage of RK4 at the loop's state `s`, time `ts` and inputs `frame`: every part's
+    /// rate, with the command held from a sample (`sampled`) or evaluated there (from `known`
+    /// when it is the outputs' own), the contact's friction tied to the stick points of the
+    /// step's start. A method, not a closure, so that it is inlined into the step (the rates
+    /// are then made in place rather than copied out of a call).
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn rk4_stage<A: Actuators>(
+        &self,
+        s: &LoopState<A>,
+        frame: &(RotatorFrame, TargetSample),
+        ts: f64,
+        known: Option<(&Command, &LawMemory)>,
+        sampled: Option<&(Clip, AllocationReport)>,
+        stick: &StickPoints,
+        report: &mut StepReport,
+        ctl: &mut ControllerState,
+    ) -> Result<LoopRate<A>, StepError> {
+        let fresh;
+        let (c, a, rate) = match sampled {
+            // the memory is held between samples
+            Some((c, a)) => (c, a, s.memory.zero()),
+            None => {
+                fresh = self.stage_tension(known, s, frame, ts, ctl)?;
+                (&fresh.0, &fresh.1, fresh.2)
+            }
+        };
+        report.record(c);
+        report.record_allocation(a);
+        report.evaluations += 1;
+        let (dx, dd) = s
+            .actuators
+            .derivative(self, &s.plant, &frame.0, ts, c, stick);
+        Ok(LoopRate {
+            plant: dx,
+            memory: rate,
+            actuators: dd,
+        })
     }
 }
