@@ -510,21 +510,21 @@ impl Descent {
         self.t0 + self.duration
     }
 
-    /// When the height first reaches the deck (0; s): the end for a descent that ends on or
-    /// above it; for one that goes past it ([`Self::onto_deck`]), the end of the constant speed
-    /// when that lies on the deck, else the crossing found by bisection (the height falls
+    /// When the height first reaches the deck (0; s): its start for one that starts on it, the
+    /// end for one that ends on or above it; for one that goes past it ([`Self::onto_deck`]),
+    /// where the constant speed crosses the deck, from / speed + BLEND / 2 after the start
+    /// (the first blend covers speed BLEND / 2), when the first blend ends above the deck;
+    /// else (a drop made in two blends) the crossing found by bisection (the height falls
     /// monotonically).
     pub fn arrival(&self) -> f64 {
-        if self.to >= 0.0 || self.from <= 0.0 {
-            return if self.from <= 0.0 {
-                self.t0
-            } else {
-                self.end()
-            };
+        if self.from <= 0.0 {
+            return self.t0;
         }
-        let constant_end = self.end() - BLEND;
-        if !self.quintic && self.duration > 2.0 * BLEND && self.height(constant_end) == 0.0 {
-            return constant_end;
+        if self.to >= 0.0 {
+            return self.end();
+        }
+        if !self.quintic && self.from >= 0.5 * self.speed * BLEND {
+            return self.t0 + self.from / self.speed + 0.5 * BLEND;
         }
         let (mut lo, mut hi) = (self.t0, self.end());
         for _ in 0..60 {

@@ -27,21 +27,25 @@ LOWEST = 540.0
 RAMP = 2.0  # control.setdown_ramp, the default
 
 
-def test_the_set_down_keeps_every_pulley_cable_above_its_floor(tmp_path):
-    campaign = load(CAMPAIGN)
-    scenario = tmp_path / "case.toml"
-    text = campaign.scenario_toml(Case(0, 5.8, 45.0, 1.0, 1))
+def run_case(tmp_path, case: Case) -> tuple[dict, list[dict]]:
+    """The campaign's scenario of `case` run by cablesim: its summary and trajectory rows."""
+    text = load(CAMPAIGN).scenario_toml(case)
     assert '"control.setdown_margin" = 1000.0' in text
+    scenario = tmp_path / "case.toml"
     scenario.write_text(text)
     run = subprocess.run([str(CABLESIM), "run", "--scenario", str(scenario), "--out",
                           str(tmp_path / "out")], capture_output=True, text=True, timeout=600)
     assert run.returncode == 0, run.stderr
     summary = json.loads((tmp_path / "out/summary.json").read_text())
+    with open(tmp_path / "out/trajectory.csv") as f:
+        return summary, list(csv.DictReader(f))
+
+
+def test_the_set_down_keeps_every_pulley_cable_above_its_floor(tmp_path):
+    summary, rows = run_case(tmp_path, Case(0, 5.8, 45.0, 1.0, 1))
     seated = summary["contact"]["seated_at"]
     assert seated is not None and summary["outcome"] == "completed", summary["outcome"]
     floor = LOWEST + 0.5 * 1000.0
-    with open(tmp_path / "out/trajectory.csv") as f:
-        rows = list(csv.DictReader(f))
     # set down from the first touch (contact.state 1), the ramp over RAMP later
     touched = next(float(r["time"]) for r in rows if float(r["contact.state"]) > 0)
     checked = 0
@@ -64,15 +68,8 @@ def test_a_touch_while_the_box_hovers_does_not_set_it_down_for_good(tmp_path):
     it at the deck). It is seated only after the lowering, not at the start: with the bounce
     rule alone it stayed set down, fell onto the deck and was seated at 2.5 s, 0.55 m off its
     place."""
-    campaign = load(CAMPAIGN)
-    scenario = tmp_path / "case.toml"
-    scenario.write_text(campaign.scenario_toml(Case(0, 10.9, 225.0, 1.0, 5)))
-    run = subprocess.run([str(CABLESIM), "run", "--scenario", str(scenario), "--out",
-                          str(tmp_path / "out")], capture_output=True, text=True, timeout=600)
-    assert run.returncode == 0, run.stderr
-    summary = json.loads((tmp_path / "out/summary.json").read_text())
-    with open(tmp_path / "out/trajectory.csv") as f:
-        states = [(float(r["time"]), float(r["contact.state"])) for r in csv.DictReader(f)]
+    summary, rows = run_case(tmp_path, Case(0, 10.9, 225.0, 1.0, 5))
+    states = [(float(r["time"]), float(r["contact.state"])) for r in rows]
     assert any(s > 0 and t < 1.0 for t, s in states), "the early touch this test is about"
     hold = 60.0  # the campaign's [landing] hold
     assert summary["contact"]["seated_at"] > hold, summary["contact"]

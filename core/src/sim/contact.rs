@@ -243,13 +243,10 @@ impl Simulation {
         let Some(deck) = self.deck.as_ref() else {
             return false;
         };
-        let pose = deck.pose_at(self.time);
-        let down = rotation_zyx(&Vector3::new(pose[3], pose[4], pose[5]))
-            .column(2)
-            .into_owned();
         let x = targets.at(self.time).x;
-        let from_deck = Vector3::new(x[6] - pose[0], x[7] - pose[1], x[8] - pose[2]);
-        -down.dot(&from_deck) <= BOUNCE_AIM
+        deck.frame_at(self.time)
+            .height_of(&Vector3::new(x[6], x[7], x[8]))
+            <= BOUNCE_AIM
     }
 
     /// Moves the set-down's mode at the end of a call from the contact monitor; when it
