@@ -10,7 +10,7 @@ SHIP_FMU := target/fmu/ShipMotion.fmu
 # pytest options for the host tests, e.g. `make test-host PYTEST_ARGS="-k osp -x"`
 PYTEST_ARGS ?=
 
-.PHONY: all lint-python test test-quick test-msrv test-rust test-ops-quick test-node test-valgrind test-host test-platforms fmu venv-build bench bench-fmpy bench-ops bench-instructions bench-reach bench-setup-amortized bench-release count-tests solver-accuracy demo venv clean fmt lint
+.PHONY: all lint-python test test-quick test-msrv test-rust test-ops-quick test-node test-valgrind test-host test-platforms fmu venv-build bench bench-fmpy bench-ops bench-instructions bench-reach bench-contact bench-setup-amortized bench-release count-tests solver-accuracy demo venv clean fmt lint
 
 all: fmu
 
@@ -155,6 +155,10 @@ bench-instructions:
 ## reach's instruction count (docs/performance.md, "Reach along a task").
 bench-reach:
 	scripts/bench-reach.sh
+
+## The contact's cost on a study case, off and on at several deck stiffnesses (docs/performance.md, "Contact and set-down")
+bench-contact: venv
+	$(PY) scripts/bench_contact.py
 
 ## Instructions per simulated ms with the set-up amortized: the full benchmark runs (5 x 20 s)
 ## under callgrind (docs/performance.md, "Per step, with the set-up amortized").

@@ -36,6 +36,14 @@ fn paper_scenario_writes_the_trajectory_with_fmu_output_names() {
     let stdout = String::from_utf8_lossy(&run.stdout);
     assert!(stdout.contains("slack events: 0"), "{stdout}");
     assert!(stdout.contains("steady tracking error"), "{stdout}");
+    // the solver's work, as the runner counts it
+    let summary = Scenario::load("paper").unwrap().run(|_| {}).unwrap();
+    assert!(summary.steps > 0);
+    let solver = format!(
+        "solver: {} steps, {} rejected",
+        summary.steps, summary.rejected
+    );
+    assert!(stdout.contains(&solver), "{solver} not in {stdout}");
 
     let mut reader = csv::Reader::from_path(out.join("trajectory.csv")).unwrap();
     let headers = reader.headers().unwrap().clone();

@@ -264,6 +264,10 @@ fn run() -> Result<ExitCode, Box<dyn std::error::Error>> {
         scenario.stop_time / wall
     );
     println!(
+        "  solver: {} steps, {} rejected",
+        summary.steps, summary.rejected
+    );
+    println!(
         "  tension: min {:.1} N, max {:.1} N; slack events: {}{}",
         summary.tension_min,
         summary.tension_max,
