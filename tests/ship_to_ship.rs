@@ -785,20 +785,27 @@ fn the_tasks_constant_speed_descent_touches_down_at_its_speed_in_calm_water() {
     }
 }
 
-/// Both landing strategies at the constant-speed profile on seeds 1-4 of sea state 4 (Hs 1.9 m,
+/// Both landing strategies at the constant-speed profile on seeds 1-8 of sea state 4 (Hs 1.9 m,
 /// Tp 8.8 s), with the deck's contact (the shipped fixture): the final descent has merged onto
 /// the deck point by half its height ([`cablerobot::transfer::Landing::merge_at`]), so the load
 /// follows the deck's heave at the touch and meets it at the descent's speed whatever the
 /// deck does: within 4 % of it in every seed, either strategy, and seated without a re-hit.
-/// Waiting for a quiet moment then changes the impact by the tracking error's rate only: it is
-/// never harder than lowering at once by more than 1 mm/s (1.25 % of the speed), though not
-/// softer in every seed.
+///
+/// What is left of the impact is the drives' lag: where the deck moves down in A at the touch
+/// (away from the crane top), the load that follows it lags above and closes a little slower,
+/// and where it rises, faster. The excess over the descent's speed falls with the deck's heave
+/// rate in A at the touch, by 2.65 mm/s per m/s (least squares over the 16 touchdowns: the
+/// test asks for 1-5 mm/s per m/s and at least 70 % of the variance). So waiting for a quiet moment changes the impact by the lag
+/// at the instant it picks: it is never harder than lowering at once by more than 1 mm/s
+/// (1.25 % of the speed) on these seeds, though not softer in every seed (docs/studies/landing/,
+/// "The impact at the touch", for 40 seeds).
 ///
 /// Before the merge, the set point still moved from the hold to the deck point at the touch
 /// and the closing speed was about twice the descent's with the deck at its mean (0.13-0.16 m/s
 /// lowered at once; waiting, 0.21 m/s on seed 3, its forecast 6.5 s ahead missing that wave).
 #[test]
 fn in_sea_state_4_both_strategies_touch_down_at_the_descent_speed() {
+    // (the impact, the deck's heave rate in A at the touch)
     let impact = |seed: u64, strategy: u8| {
         let text = SHIPPED
             .replace("\nhs = 1.0\n", "\nhs = 1.9\n")
@@ -810,9 +817,17 @@ fn in_sea_state_4_both_strategies_touch_down_at_the_descent_speed() {
                 &format!("\nhover = 1\nstrategy = {strategy}\nprofile = 1\n"),
             );
         let s = Scenario::parse(&text, Path::new("s2s-ss4.toml")).unwrap();
-        let v = s.transfer.as_ref().unwrap().landing().descent_speed;
+        let task = s.transfer.as_ref().unwrap();
+        let v = task.landing().descent_speed;
         let mut last = None;
-        s.run(|o| last = Some(o.contact.monitor)).unwrap();
+        let mut touch = None;
+        s.run(|o| {
+            if touch.is_none() && o.contact.monitor.impact_speed > 0.0 {
+                touch = Some(o.time);
+            }
+            last = Some(o.contact.monitor)
+        })
+        .unwrap();
         let m = last.unwrap();
         assert!(
             (m.impact_speed / v - 1.0).abs() < 0.04,
@@ -823,11 +838,40 @@ fn in_sea_state_4_both_strategies_touch_down_at_the_descent_speed() {
             m.was_seated && m.rehits == 0,
             "seed {seed}, strategy {strategy}: {m:?}"
         );
-        m.impact_speed
+        // the deck's heave rate in A (down positive) at the first output with a touch
+        let heave = task.deck(touch.unwrap()).rate[2];
+        (m.impact_speed, heave, v)
     };
-    for seed in 1..=4 {
+    let mut points = Vec::new();
+    for seed in 1..=8 {
         let (a, w) = (impact(seed, 0), impact(seed, 1));
-        println!("seed {seed}: impact {a:.4} m/s at once, {w:.4} m/s waiting");
-        assert!(w < a + 1e-3, "seed {seed}: {w} waiting against {a} at once");
+        println!(
+            "seed {seed}: impact {:.5} m/s at once (deck {:+.3} m/s in A), {:.5} m/s waiting ({:+.3} m/s)",
+            a.0, a.1, w.0, w.1
+        );
+        assert!(
+            w.0 < a.0 + 1e-3,
+            "seed {seed}: {} waiting against {} at once",
+            w.0,
+            a.0
+        );
+        points.extend([a, w]);
     }
+    // least squares of the excess over the descent's speed on the deck's heave rate in A
+    let n = points.len() as f64;
+    let mean = |f: &dyn Fn(&(f64, f64, f64)) -> f64| points.iter().map(f).sum::<f64>() / n;
+    let (mx, my) = (mean(&|p| p.1), mean(&|p| p.0 - p.2));
+    let sxy = mean(&|p| (p.1 - mx) * (p.0 - p.2 - my));
+    let (sxx, syy) = (
+        mean(&|p| (p.1 - mx).powi(2)),
+        mean(&|p| (p.0 - p.2 - my).powi(2)),
+    );
+    let slope = sxy / sxx;
+    let r2 = sxy * sxy / (sxx * syy);
+    println!(
+        "excess over the descent's speed: {:.2} mm/s per m/s of the deck's heave rate in A, R^2 {r2:.2}",
+        slope * 1e3
+    );
+    assert!((-5e-3..-1e-3).contains(&slope), "slope {slope}");
+    assert!(r2 > 0.7, "R^2 {r2}");
 }
