@@ -164,6 +164,55 @@ fn the_governed_set_point_stays_within_the_cables_and_drives_reach() {
     assert!(reached > 0, "no instant shaped for reach or the drives");
 }
 
+/// The governor samples on multiples of 20 ms of simulated time and a call is split at those
+/// instants (docs/control.md, "The governor"), so what it decides does not depend on how the
+/// host chops time. The crane-top design holds a fixed set point (the task's start, 2 m over the
+/// deck point) against the crane ship's exact motion (Hs 2.5 m, Tp 10.9 s, waves from 90
+/// degrees), where reach and the drives make it act: calls of 0.1 s and of 0.02 s give the
+/// same offset at every 0.1 s. A governor that decided once per call would act at 10 Hz in one
+/// run and at 50 Hz in the other.
+#[test]
+fn the_governor_decides_on_its_own_clock_however_the_host_splits_time() {
+    let s = task(2.5, 10.9, 90.0, 1, 60.0, "\"control.governor\" = 1");
+    let mut start = cablerobot::transfer::set_point(s.transfer.as_ref(), 0.0).unwrap();
+    start.v = Default::default();
+    start.a = Default::default();
+    let targets = cablerobot::Targets {
+        t0: 0.0,
+        sample: start,
+    };
+    let run = |h: f64| {
+        let at0 = cablerobot::rotator::RotatorTrajectory::at(&s.motion, 0.0);
+        let mut sim = Simulation::new(s.params, 0.0, &at0, &targets).unwrap();
+        let per = (0.1 / h).round() as usize;
+        let mut out = Vec::new();
+        for k in 1..=(40.0 / h).round() as usize {
+            sim.step(h, &s.motion, &targets).unwrap();
+            if k % per == 0 {
+                out.push(*sim.outputs());
+            }
+        }
+        out
+    };
+    let (fine, coarse) = (run(0.02), run(0.1));
+    let (mut worst, mut largest, mut active) = (0.0f64, 0.0f64, 0);
+    for (f, c) in fine.iter().zip(&coarse) {
+        assert!(
+            (f.time - c.time).abs() < 1e-9,
+            "{} against {}",
+            f.time,
+            c.time
+        );
+        worst = worst.max((c.governor_offset - f.governor_offset).amax());
+        largest = largest.max(f.governor_offset.amax());
+        active += usize::from(f.governor_active);
+    }
+    println!("offset up to {largest:.4} m, calls of 0.1 s against 0.02 s within {worst:.2e} m");
+    assert!(active > 50, "the governor acted at {active} outputs only");
+    assert!(largest > 0.01, "offset {largest}");
+    assert!(worst < 1e-6 * largest, "{worst} of {largest}");
+}
+
 /// A loss forced by deliberately weak drives (10 kW per winch) is put down to the drives, with
 /// their limit's bits, in the error and in the summary's record.
 #[test]
