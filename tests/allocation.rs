@@ -590,6 +590,36 @@ fn warm_start_gives_the_cold_start_answer_bit_for_bit() {
     assert_eq!(warm.warm_start(), (0, 0));
 }
 
+/// A cold start begins from the exact solution clipped into the bounds, holding only the cables
+/// the clip moved, so the active set has little to undo: over 200 bounded problems at the real
+/// geometry per setting it takes about one iteration per cable the exact solution puts out of
+/// bounds (653 for 631, 1204 for 1097, 636 for 631), and the test allows one more per problem.
+/// A start that held cables the exact solution puts inside the bounds reaches the same optimum,
+/// one release per iteration, but slower (4164 iterations for 631) and nearer the cap.
+#[test]
+fn a_cold_start_holds_only_the_cables_out_of_bounds() {
+    for s in test_settings() {
+        let (lo, hi) = s.bounds();
+        let (mut total, mut outside) = (0u32, 0u32);
+        let cases = bounded_cases(41, 200, &s);
+        for c in &cases {
+            let exact = c.j.solve(&c.w).unwrap();
+            let out = exact.iter().filter(|t| **t < lo || **t > hi).count() as u32;
+            let a = Allocator::new(s).unwrap().allocate(&c.j, &c.w).unwrap();
+            total += a.iterations;
+            outside += out;
+        }
+        println!(
+            "{total} iterations for {outside} cables out of bounds over {} problems",
+            cases.len()
+        );
+        assert!(
+            total <= outside + cases.len() as u32,
+            "{total} against {outside}"
+        );
+    }
+}
+
 // ---- (f) no heap allocation per call ----
 
 #[test]
