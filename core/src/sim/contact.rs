@@ -294,3 +294,57 @@ impl Simulation {
         *self = next;
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::{paper_set_point, Params};
+    use crate::rotator::RotatorMotion;
+
+    /// The aimed set point's rate and acceleration are the time derivatives of its position
+    /// (central differences of a set point turning with a constant angular acceleration in all
+    /// three Euler angles), so the law's feed-forward of the box's offset is that of the point
+    /// it aims.
+    #[test]
+    fn the_aimed_set_points_rates_are_the_derivatives_of_its_position() {
+        let mut p = Params::default();
+        p.contact.half = [0.4, 0.6, 0.3];
+        p.contact.offset = [0.05, -0.02, 0.2];
+        let x0 = paper_set_point();
+        let sim =
+            Simulation::new(p, 0.0, &RotatorMotion::at_rest(), &Targets::set_point(x0)).unwrap();
+        let (rate, accel) = (Vector3::new(0.4, -0.3, 0.5), Vector3::new(-0.6, 0.8, 0.7));
+        let at = |t: f64| {
+            let mut s = TargetSample {
+                x: x0,
+                v: Default::default(),
+                a: Default::default(),
+            };
+            for i in 0..3 {
+                s.x[9 + i] = 0.1 + rate[i] * t + 0.5 * accel[i] * t * t;
+                s.v[9 + i] = rate[i] + accel[i] * t;
+                s.a[9 + i] = accel[i];
+            }
+            sim.aim_box(&mut s);
+            s
+        };
+        let (t, h) = (0.7, 1e-4);
+        let (before, now, after) = (at(t - h), at(t), at(t + h));
+        for i in 6..9 {
+            let v = (after.x[i] - before.x[i]) / (2.0 * h);
+            let a = (after.x[i] - 2.0 * now.x[i] + before.x[i]) / (h * h);
+            assert!(
+                (now.v[i] - v).abs() < 1e-6,
+                "rate {i}: {} against {v}",
+                now.v[i]
+            );
+            assert!(
+                (now.a[i] - a).abs() < 1e-4,
+                "acceleration {i}: {} against {a}",
+                now.a[i]
+            );
+        }
+        // the box's offset moves the set point: the test sees the aim
+        assert!((now.x[8] - x0[8]).abs() > 0.1);
+    }
+}
