@@ -372,6 +372,45 @@ fn container() -> (Params, Vector12) {
     (s.params, sp)
 }
 
+/// The drive's speed governor holds a running drum at its limit: the container preset in calm
+/// water lowered 4 m at once (the set point moved from 9 m and 15 m to 13 m and 19 m), its
+/// line speed limit lowered to 0.5 m/s and its power limit raised out of the way, pays out at
+/// the limit (within 1 % for 8 s) and overshoots it by the torque lag's 1 % only (0.5054 m/s).
+#[test]
+fn the_speed_governor_holds_a_running_drum_at_its_limit() {
+    let text = container_text()
+        .replace("hs = 1.9", "hs = 0.0")
+        .replace(
+            "spreader = [0.0, 0.0, 9.0, 0.0, 0.0, 0.0]",
+            "spreader = [0.0, 0.0, 13.0, 0.0, 0.0, 0.0]",
+        )
+        .replace(
+            "effector = [0.0, 0.0, 15.0, 0.0, 0.0, 0.0]",
+            "effector = [0.0, 0.0, 19.0, 0.0, 0.0, 0.0]",
+        )
+        .replace(
+            "\"winch.power_max\" = 100000.0",
+            "\"winch.power_max\" = 1e7",
+        )
+        .replace("\"winch.speed_max\" = 2.0", "\"winch.speed_max\" = 0.5")
+        .replace("stop_time = 300.0", "stop_time = 12.0");
+    let s = scenario(&text);
+    let limit = s.params.winch.speed_max;
+    let out = run(&s);
+    let mut peak = 0.0f64;
+    let mut near = 0.0;
+    for w in out.windows(2) {
+        let fastest = w[1].drive.speed.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        peak = peak.max(fastest);
+        if fastest > 0.99 * limit {
+            near += w[1].time - w[0].time;
+        }
+    }
+    println!("peak line speed {peak:.4} m/s against {limit:.4}; {near:.2} s within 1 %");
+    assert!(peak < 1.02 * limit, "{peak} against {limit}");
+    assert!(near > 5.0, "{near} s within 1 % of the limit");
+}
+
 #[test]
 fn the_bounce_mode_rings_at_the_linearised_frequency() {
     // about 13 Hz for the lab robot and about 2 Hz for the container, from the structure alone
