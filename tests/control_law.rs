@@ -123,6 +123,61 @@ fn super_twisting_holds_sea_state_4_for_600_s() {
     assert_eq!(floor, 0, "steps at the solver's floor");
 }
 
+/// A sampled controller (`control.period` > 0) holds its command between samples, and the
+/// plant feels the held command with either integrator: at 50 Hz on the paper's heave the
+/// error-controlled run (Bogacki-Shampine) follows the fixed-step RK4 run of the same sampled
+/// loop to the integrators' error, far closer than either is to the continuous law's run. An
+/// error-controlled loop that evaluated the law at each stage instead, while it reported the
+/// held command, would follow the continuous run.
+#[test]
+fn a_sampled_controller_holds_its_command_between_samples() {
+    use cablerobot::params::Method;
+    let motion = SinusoidalMotion::paper_heave();
+    let targets = Targets::set_point(paper_set_point());
+    let run = |method: Method, period: f64| {
+        let mut p = Params::default();
+        p.control.period = period;
+        p.solver.method = method;
+        let mut sim = Simulation::new(p, 0.0, &motion.at(0.0), &targets).unwrap();
+        let mut x = Vec::new();
+        let mut commands = Vec::new();
+        for _ in 0..2000 {
+            sim.step(1e-3, &motion, &targets).unwrap();
+            x.push(sim.outputs().x);
+            commands.push(sim.outputs().tension_cmd);
+        }
+        (x, commands)
+    };
+    let (adaptive, commands) = run(Method::Bs32, 0.02);
+    let (fixed, _) = run(Method::Rk4, 0.02);
+    let (continuous, _) = run(Method::Bs32, 0.0);
+    let apart = |a: &[cablerobot::plant::kinematics::Vector12],
+                 b: &[cablerobot::plant::kinematics::Vector12]| {
+        a.iter()
+            .zip(b)
+            .map(|(a, b)| (a - b).amax())
+            .fold(0.0, f64::max)
+    };
+    let (integrators, sampling) = (apart(&adaptive, &fixed), apart(&adaptive, &continuous));
+    println!(
+        "sampled: BS 3(2) against RK4 {integrators:.2e} m; against continuous {sampling:.2e} m"
+    );
+    assert!(
+        sampling > 1e-4,
+        "the sampling moves the run by {sampling} m only"
+    );
+    assert!(
+        integrators < 0.01 * sampling,
+        "{integrators} m against {sampling} m"
+    );
+    // the reported command changes only at the samples: 20 outputs each
+    let changes = commands.windows(2).filter(|w| w[0] != w[1]).count();
+    assert!(
+        (95..=100).contains(&changes),
+        "{changes} changes in 100 samples"
+    );
+}
+
 #[test]
 fn a_snapshot_keeps_the_integrator_and_continues_bit_for_bit() {
     let motion = SinusoidalMotion::paper_heave();
