@@ -372,6 +372,32 @@ fn container() -> (Params, Vector12) {
     (s.params, sp)
 }
 
+/// A drives run (the lab preset: ROS34PW2, whose last stage is not the step's end) reports at
+/// each output the command of the law at the output's own state: a simulation restored from a
+/// snapshot there, which evaluates the law afresh, reports the same outputs bit for bit.
+#[test]
+fn a_drives_runs_outputs_are_those_of_its_state() {
+    use cablerobot::rotator::RotatorTrajectory;
+    use cablerobot::Simulation;
+    let s = scenario(LAB);
+    let mut sim = Simulation::new(s.params, 0.0, &s.motion.at(0.0), &s.targets).unwrap();
+    for k in 1..=1500 {
+        sim.step(1e-3, &s.motion, &s.targets).unwrap();
+        if k % 500 == 0 {
+            let snap = sim.snapshot();
+            let mut b = Simulation::new(s.params, 0.0, &s.motion.at(0.0), &s.targets).unwrap();
+            b.restore(&snap, &s.motion, &s.targets).unwrap();
+            assert_eq!(
+                b.outputs().tension_cmd,
+                sim.outputs().tension_cmd,
+                "t = {}",
+                sim.time()
+            );
+            assert_eq!(b.outputs(), sim.outputs(), "t = {}", sim.time());
+        }
+    }
+}
+
 /// The drive's speed governor holds a running drum at its limit: the container preset in calm
 /// water lowered 4 m at once (the set point moved from 9 m and 15 m to 13 m and 19 m), its
 /// line speed limit lowered to 0.5 m/s and its power limit raised out of the way, pays out at
