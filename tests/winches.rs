@@ -401,7 +401,10 @@ fn a_drives_runs_outputs_are_those_of_its_state() {
 /// The drive's speed governor holds a running drum at its limit: the container preset in calm
 /// water lowered 4 m at once (the set point moved from 9 m and 15 m to 13 m and 19 m), its
 /// line speed limit lowered to 0.5 m/s and its power limit raised out of the way, pays out at
-/// the limit (within 1 % for 8 s) and overshoots it by the torque lag's 1 % only (0.5054 m/s).
+/// the limit (within 1 % for 8 s, within 0.3 % from 4 s to 6.5 s) and overshoots it by the torque
+/// lag's 1 % only (0.5054 m/s). The governor's torque band is centred on the torque that holds
+/// the drum's speed, r T + b w: with the friction's sign wrong the drums paid out 0.6 % short of
+/// the limit.
 #[test]
 fn the_speed_governor_holds_a_running_drum_at_its_limit() {
     let text = container_text()
@@ -425,14 +428,23 @@ fn the_speed_governor_holds_a_running_drum_at_its_limit() {
     let out = run(&s);
     let mut peak = 0.0f64;
     let mut near = 0.0;
+    let mut steady = 0.0f64;
     for w in out.windows(2) {
         let fastest = w[1].drive.speed.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         peak = peak.max(fastest);
         if fastest > 0.99 * limit {
             near += w[1].time - w[0].time;
         }
+        // paying out steadily: held at the limit, not short of it
+        if (4.0..=6.5).contains(&w[1].time) {
+            steady = steady.max((fastest / limit - 1.0).abs());
+        }
     }
-    println!("peak line speed {peak:.4} m/s against {limit:.4}; {near:.2} s within 1 %");
+    println!(
+        "peak line speed {peak:.4} m/s against {limit:.4}; {near:.2} s within 1 %; from 4 s to 6.5 s within {:.3} %",
+        steady * 100.0
+    );
+    assert!(steady < 3e-3, "{steady} off the limit while paying out");
     assert!(peak < 1.02 * limit, "{peak} against {limit}");
     assert!(near > 5.0, "{near} s within 1 % of the limit");
 }
