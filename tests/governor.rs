@@ -69,18 +69,7 @@ fn where_the_task_is_reachable_the_governed_run_is_the_ungoverned_one() {
     on.run(|o| {
         let p = &plain[k];
         k += 1;
-        if (o.x - p.x).amax() > 0.0 && worst == 0.0 && std::env::var_os("GOV_DEBUG").is_some() {
-            eprintln!("first difference at {}: {}", o.time, (o.x - p.x).amax());
-        }
         worst = worst.max((o.x - p.x).amax());
-        if o.governor_active && std::env::var_os("GOV_DEBUG").is_some() {
-            eprintln!(
-                "{} {} {:?}",
-                o.time,
-                o.governor_reason,
-                o.governor_offset.as_slice()
-            );
-        }
     })
     .unwrap();
     assert_eq!(k, plain.len());
