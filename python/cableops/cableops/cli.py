@@ -94,11 +94,13 @@ def cluster_for(args, campaign):
 
 
 def cmd_run(args) -> int:
-    from cableops import driver, plots, report, results
-
     campaign = cp.load(args.campaign)
     started = time.monotonic()
     with cluster_for(args, campaign) as (client, cablesim, out):
+        # once the campaign and its variants are checked: a refused file exits 2 without
+        # importing SciPy and Matplotlib (a refusal took 1.7 s, now 0.11 s: farm-bench medians)
+        from cableops import driver, plots, report, results
+
         n_workers = len(client.scheduler_info()["workers"])
         print(f"cableops: {campaign.name}: {n_workers} workers, cablesim {cablesim}",
               file=sys.stderr, flush=True)
@@ -137,9 +139,9 @@ def _numbers(text: str, kind=float) -> list:
 
 
 def cmd_converge(args) -> int:
-    from cableops import converge, report
-
     campaign = cp.load(args.campaign)
+    from cableops import converge, report  # after the file is read, as in cmd_run
+
     counts = _numbers(args.seed_counts, int)
     # the plan is checked before anything runs (a grid campaign, too many cells, ...)
     converge.check(campaign, counts, args.cells)
