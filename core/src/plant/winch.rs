@@ -574,6 +574,43 @@ mod tests {
         assert!((t - 900.0).abs() < 1e-6, "{t}");
     }
 
+    /// The tension error's integral grows by the error while a drive is within its limits and
+    /// stands still while it is at one (no wind-up): cable 1 free, cable 2 at its torque limit,
+    /// cable 3 over its speed limit.
+    #[test]
+    fn the_tension_integral_runs_within_the_limits_and_stands_at_them() {
+        let cable = CableConfig {
+            model: CableModel::Elastic,
+            ea: 1e8,
+            damping_ratio: DEFAULT_DAMPING_RATIO,
+        };
+        let winch = WinchConfig {
+            model: WinchModel::Drive,
+            drum_radius: 0.5,
+            inertia: 50.0,
+            friction: 10.0,
+            bandwidth: 10.0,
+            torque_max: 4.0e4,
+            speed_max: 2.0,
+            power_max: 1e9,
+            ..WinchConfig::default()
+        };
+        let t0 = Vector12::repeat(1e4);
+        let set = DriveSet::new(cable, winch, &t0, &[10.0; CABLES], 9.81, (100.0, 7.9e4));
+        let mut d = Drives::zeros();
+        d.torque = [0.5 * 1e4; CABLES];
+        d.torque[1] = 4.0e4; // at its torque limit
+        d.speed[2] = -2.0 * 2.0 / 0.5; // paying out at twice the line speed limit
+        let demand = Vector12::repeat(1.2e4);
+        let carried = Vector12::repeat(1e4);
+        let (dd, reading) = set.rates(&d, &demand, &carried, &[0.0; CABLES]);
+        assert_eq!(reading.limit[0], 0);
+        assert_eq!(dd.integral[0], 2e3, "the error, 12 kN less 10 kN");
+        assert_ne!(reading.limit[1] & LIMIT_TORQUE, 0, "{:?}", reading.limit);
+        assert_ne!(reading.limit[2] & LIMIT_SPEED, 0, "{:?}", reading.limit);
+        assert_eq!((dd.integral[1], dd.integral[2]), (0.0, 0.0));
+    }
+
     #[test]
     fn words_round_trip() {
         let mut d = Drives::zeros();
