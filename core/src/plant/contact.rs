@@ -857,6 +857,13 @@ mod tests {
         assert!(ContactMonitor::from_words(&bad)
             .unwrap_err()
             .contains("stick point"));
+        // a stick point with one coordinate not finite is damaged too, either coordinate
+        for (k, v) in [(10, f64::NAN), (11, f64::INFINITY), (13, f64::NAN)] {
+            let mut bad = m.words();
+            bad[k] = v;
+            let e = ContactMonitor::from_words(&bad).unwrap_err();
+            assert!(e.contains("stick point"), "word {k} = {v}: {e}");
+        }
     }
 
     #[test]
