@@ -213,11 +213,19 @@ fn a_loss_forced_by_a_weak_drive_names_the_drive() {
     let ScenarioError::Step(StepError::Geometry { cause, .. }) = &err else {
         panic!("not a loss of control: {err}");
     };
-    match cause {
-        Some(LossCause::Drive { limit }) => assert!(limit & 4 != 0, "limit bits {limit}"),
+    let limit = match cause {
+        Some(LossCause::Drive { limit }) => *limit,
         other => panic!("cause {other:?}: {err}"),
-    }
-    assert!(err.to_string().contains("drive at its"), "{err}");
+    };
+    assert!(limit & 4 != 0, "limit bits {limit}");
+    // the message names the limits the bits hold, and only those (winch[i].limit's bits)
+    let named: Vec<&str> = [(1, "torque"), (2, "speed"), (4, "power")]
+        .into_iter()
+        .filter(|&(bit, _)| limit & bit == bit)
+        .map(|(_, name)| name)
+        .collect();
+    let expected = format!("drive at its {} limit", named.join(" and "));
+    assert!(err.to_string().contains(&expected), "{expected:?} in {err}");
 }
 
 /// A horizon that is not a positive finite number is refused by name, value and range, and a
