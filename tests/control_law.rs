@@ -134,20 +134,21 @@ fn a_sampled_controller_holds_its_command_between_samples() {
     use cablerobot::params::Method;
     let motion = SinusoidalMotion::paper_heave();
     let targets = Targets::set_point(paper_set_point());
-    let run = |method: Method, period: f64| {
+    let run_in = |method: Method, period: f64, call: f64| {
         let mut p = Params::default();
         p.control.period = period;
         p.solver.method = method;
         let mut sim = Simulation::new(p, 0.0, &motion.at(0.0), &targets).unwrap();
         let mut x = Vec::new();
         let mut commands = Vec::new();
-        for _ in 0..2000 {
-            sim.step(1e-3, &motion, &targets).unwrap();
+        for _ in 0..(2.0 / call).round() as usize {
+            sim.step(call, &motion, &targets).unwrap();
             x.push(sim.outputs().x);
             commands.push(sim.outputs().tension_cmd);
         }
         (x, commands)
     };
+    let run = |method: Method, period: f64| run_in(method, period, 1e-3);
     let (adaptive, commands) = run(Method::Bs32, 0.02);
     let (fixed, _) = run(Method::Rk4, 0.02);
     let (continuous, _) = run(Method::Bs32, 0.0);
@@ -175,6 +176,17 @@ fn a_sampled_controller_holds_its_command_between_samples() {
     assert!(
         (95..=100).contains(&changes),
         "{changes} changes in 100 samples"
+    );
+    // calls of 30 ms, a sample inside each: the error-controlled steps end at the sample, so
+    // the held command changes there and the run is RK4's again (a step across the sample
+    // would take the new command late, by up to a step)
+    let (adaptive, _) = run_in(Method::Bs32, 0.02, 0.03);
+    let (fixed, _) = run_in(Method::Rk4, 0.02, 0.03);
+    let integrators = apart(&adaptive, &fixed);
+    println!("calls of 30 ms: BS 3(2) against RK4 {integrators:.2e} m");
+    assert!(
+        integrators < 0.01 * sampling,
+        "{integrators} m against {sampling} m"
     );
 }
 
