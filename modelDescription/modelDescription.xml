@@ -1069,40 +1069,40 @@
     <ScalarVariable name="gravity" valueReference="332" description="Gravitational acceleration, +down in N" causality="parameter" variability="fixed" initial="exact">
       <Real start="9.81" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.spreader.x" valueReference="333" description="Initial spreader x relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.spreader.x" valueReference="333" description="Initial spreader x relative to the rotator, in A (at rest relative to A, or moving with the targets&apos; rates given for the start: docs/control.md, the start of a task&apos;s case)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.spreader.y" valueReference="334" description="Initial spreader y relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.spreader.y" valueReference="334" description="Initial spreader y relative to the rotator, in A (at rest relative to A, or moving with the targets&apos; rates given for the start: docs/control.md, the start of a task&apos;s case)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.spreader.z" valueReference="335" description="Initial spreader z relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.spreader.z" valueReference="335" description="Initial spreader z relative to the rotator, in A (at rest relative to A, or moving with the targets&apos; rates given for the start: docs/control.md, the start of a task&apos;s case)" causality="parameter" variability="fixed" initial="exact">
       <Real start="5" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.spreader.roll" valueReference="336" description="Initial spreader roll relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.spreader.roll" valueReference="336" description="Initial spreader roll relative to the rotator, in A (at rest relative to A, or moving with the targets&apos; rates given for the start: docs/control.md, the start of a task&apos;s case)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.spreader.pitch" valueReference="337" description="Initial spreader pitch relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.spreader.pitch" valueReference="337" description="Initial spreader pitch relative to the rotator, in A (at rest relative to A, or moving with the targets&apos; rates given for the start: docs/control.md, the start of a task&apos;s case)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.spreader.yaw" valueReference="338" description="Initial spreader yaw relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.spreader.yaw" valueReference="338" description="Initial spreader yaw relative to the rotator, in A (at rest relative to A, or moving with the targets&apos; rates given for the start: docs/control.md, the start of a task&apos;s case)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.effector.x" valueReference="339" description="Initial effector x relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.effector.x" valueReference="339" description="Initial effector x relative to the rotator, in A (at rest relative to A, or moving with the targets&apos; rates given for the start: docs/control.md, the start of a task&apos;s case)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.effector.y" valueReference="340" description="Initial effector y relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.effector.y" valueReference="340" description="Initial effector y relative to the rotator, in A (at rest relative to A, or moving with the targets&apos; rates given for the start: docs/control.md, the start of a task&apos;s case)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.effector.z" valueReference="341" description="Initial effector z relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.effector.z" valueReference="341" description="Initial effector z relative to the rotator, in A (at rest relative to A, or moving with the targets&apos; rates given for the start: docs/control.md, the start of a task&apos;s case)" causality="parameter" variability="fixed" initial="exact">
       <Real start="8" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.effector.roll" valueReference="342" description="Initial effector roll relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.effector.roll" valueReference="342" description="Initial effector roll relative to the rotator, in A (at rest relative to A, or moving with the targets&apos; rates given for the start: docs/control.md, the start of a task&apos;s case)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.effector.pitch" valueReference="343" description="Initial effector pitch relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.effector.pitch" valueReference="343" description="Initial effector pitch relative to the rotator, in A (at rest relative to A, or moving with the targets&apos; rates given for the start: docs/control.md, the start of a task&apos;s case)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.effector.yaw" valueReference="344" description="Initial effector yaw relative to the rotator, in A (at rest relative to A)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.effector.yaw" valueReference="344" description="Initial effector yaw relative to the rotator, in A (at rest relative to A, or moving with the targets&apos; rates given for the start: docs/control.md, the start of a task&apos;s case)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="rad"/>
     </ScalarVariable>
     <ScalarVariable name="rotator.derivatives" valueReference="345" description="Source of the rotator&apos;s rates and accelerations: 0 = the rate/acceleration inputs as given; 1 = fmi2SetRealInputDerivatives on the pose inputs; 2 = finite differences of the pose history; 3 = auto, per axis: inputs if the host set any rate/acceleration input of that axis, else input derivatives if set, else the pose history" causality="parameter" variability="fixed" initial="exact">

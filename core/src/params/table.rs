@@ -391,7 +391,7 @@ fn build() -> Vec<Row<Params>> {
                 unit,
                 NO_RANGE,
                 format!(
-                    "Initial {body} {} relative to the rotator, in A (at rest relative to A)",
+                    "Initial {body} {} relative to the rotator, in A (at rest relative to A, or moving with the targets' rates given for the start: docs/control.md, the start of a task's case)",
                     POSE[i]
                 ),
                 |p, j| p.initial[j]

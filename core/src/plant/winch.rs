@@ -43,6 +43,7 @@
 //! drum-cable mode and the bandwidth (see [`WinchConfig::gains`]).
 
 use crate::plant::kinematics::{Vector12, CABLES};
+use crate::plant::CableLoads;
 use std::f64::consts::TAU;
 
 /// `cable.model`: what a cable is.
@@ -244,6 +245,24 @@ impl Drives {
         for i in 0..CABLES {
             d.payout[i] = unstretched_length(lengths[i], t[i], ea);
             d.torque[i] = radius * t[i].max(0.0);
+        }
+        d
+    }
+
+    /// Drives carrying the tensions `t` on cables whose lengths and rates are `loads`: the
+    /// payout at which each cable carries its tension, the drum turning so that the payout
+    /// follows the cable (dl/dt = dL/dt: w = -(dL/dt) / r), the motor holding r T_i + b w.
+    pub fn following(
+        loads: &CableLoads,
+        t: &Vector12,
+        ea: f64,
+        radius: f64,
+        friction: f64,
+    ) -> Self {
+        let mut d = Self::holding(&loads.length, t, ea, radius);
+        for i in 0..CABLES {
+            d.speed[i] = -loads.length_rate[i] / radius;
+            d.torque[i] += friction * d.speed[i];
         }
         d
     }
@@ -556,6 +575,30 @@ impl DriveSet {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Drives that follow their cables at the start keep each stretch: the payout's rate
+    /// -r w is the cable's length rate, and the motor holds the tension plus the friction.
+    #[test]
+    fn following_drives_keep_the_stretch() {
+        let mut loads = CableLoads {
+            length: [10.0; CABLES],
+            length_rate: [0.0; CABLES],
+            rotator_force: nalgebra::Vector3::zeros(),
+            rotator_moment: nalgebra::Vector3::zeros(),
+        };
+        for i in 0..CABLES {
+            loads.length_rate[i] = 0.1 * i as f64 - 0.5;
+        }
+        let t = Vector12::from_fn(|i, _| 1e4 + 1e3 * i as f64);
+        let (ea, r, b) = (1e8, 0.5, 10.0);
+        let d = Drives::following(&loads, &t, ea, r, b);
+        let still = Drives::holding(&loads.length, &t, ea, r);
+        for i in 0..CABLES {
+            assert_eq!(d.payout[i], still.payout[i]);
+            assert!((-r * d.speed[i] - loads.length_rate[i]).abs() < 1e-15);
+            assert!((d.torque[i] - (r * t[i] + b * d.speed[i])).abs() < 1e-9);
+        }
+    }
 
     #[test]
     fn a_slack_cable_carries_nothing_and_a_taut_one_its_spring_force() {

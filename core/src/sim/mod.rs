@@ -30,7 +30,7 @@
 
 use crate::control::allocation::Band;
 use crate::control::governor::{
-    DriveBand, Governor, GovernorState, PERIOD as GOVERNOR_PERIOD, REASON_GEOMETRY,
+    DriveBand, Governor, GovernorState, DRIVE_MARGIN, PERIOD as GOVERNOR_PERIOD, REASON_GEOMETRY,
 };
 use crate::control::model::RotatorFrameModel;
 use crate::control::setdown::SetDownState;
@@ -397,6 +397,39 @@ impl Simulation {
         rotator: &RotatorMotion,
         targets: &Targets,
     ) -> Result<Self, ParamError> {
+        Self::start(params, t0, rotator, targets, None)
+    }
+
+    /// [`Self::new`] with B and C moving at the coordinates' rates `rates` relative to the
+    /// rotator (in A, as the set point's): a case that starts inside a task, the load already
+    /// held as the task asks. With drives the drums start at the speeds that keep each cable's
+    /// stretch (dl/dt = dL/dt) and the motors hold r T + b w; a rate that is not finite is
+    /// refused with its coordinate's name.
+    pub fn new_moving(
+        params: Params,
+        t0: f64,
+        rotator: &RotatorMotion,
+        targets: &Targets,
+        rates: &Vector12,
+    ) -> Result<Self, ParamError> {
+        if let Some(i) = rates.iter().position(|v| !v.is_finite()) {
+            return Err(ParamError::InitialState(format!(
+                "the start's rate of {}.{} is {} (finite needed)",
+                crate::names::BODIES[i / 6],
+                crate::names::POSE_RATES[i % 6],
+                rates[i]
+            )));
+        }
+        Self::start(params, t0, rotator, targets, Some(rates))
+    }
+
+    fn start(
+        params: Params,
+        t0: f64,
+        rotator: &RotatorMotion,
+        targets: &Targets,
+        rates: Option<&Vector12>,
+    ) -> Result<Self, ParamError> {
         params.validate()?;
         // with drives, the allocation asks no more than the motors can hold: torque_max / r
         let controller_max = if params.winch.model == WinchModel::Drive {
@@ -416,7 +449,16 @@ impl Simulation {
             ControllerError::Allocation(a) => ParamError::Allocation(a.to_string()),
         })?;
         let frame = RotatorFrame::new(rotator);
-        let plant = PlantState::at_rest_relative(&params.initial, &frame);
+        let plant = match rates {
+            None => PlantState::at_rest_relative(&params.initial, &frame),
+            Some(v) => PlantState::from_relative(
+                &RelativeState {
+                    x: params.initial,
+                    x_dot: *v,
+                },
+                &frame,
+            ),
+        };
         // replaced by the outputs' below
         let configuration = Configuration::from_coordinates(&params.initial);
         let memory = controller.law.initial_memory();
@@ -448,6 +490,18 @@ impl Simulation {
             contact: ContactMonitor::default(),
             setdown: SetDownState::default(),
         };
+        if let Some(v) = rates {
+            let share = sim.start_share(&frame, &targets.at(t0).x)?;
+            if share < 1.0 {
+                sim.state.plant = PlantState::from_relative(
+                    &RelativeState {
+                        x: sim.params.initial,
+                        x_dot: v * share,
+                    },
+                    &frame,
+                );
+            }
+        }
         if sim.params.contact.enabled() {
             sim.check_hold_down()?;
         }
@@ -485,7 +539,7 @@ impl Simulation {
             )
             .map_err(|e| ParamError::InitialState(e.to_string()))?;
         if sim.params.winch.model == WinchModel::Drive {
-            sim.start_drives(&cmd, &frame, &target)?;
+            sim.start_drives(&cmd, &frame, &target, rates.is_some())?;
         }
         sim.write_outputs(&cmd, &relative.0, &frame, &target, None);
         sim.configuration = relative.1;
@@ -1036,6 +1090,51 @@ impl Simulation {
 }
 
 impl Simulation {
+    /// The tensions that hold both platforms' weights at `x` (J T = -(m g) for each, at their
+    /// origins, gravity in A: the rotator may be tilted at the start).
+    fn static_tensions(&self, frame: &RotatorFrame, x: &Vector12) -> Result<Vector12, ParamError> {
+        let p = &self.params;
+        let config = Configuration::from_coordinates(x);
+        let g_a = frame.rotation.transpose() * Vector3::new(0.0, 0.0, p.gravity);
+        let mut w = Vector12::zeros();
+        w.fixed_rows_mut::<3>(0)
+            .copy_from(&(-p.spreader.mass * g_a));
+        w.fixed_rows_mut::<3>(6)
+            .copy_from(&(-p.effector.mass * g_a));
+        structure_matrix(&p.geometry, &config)
+            .and_then(|j| j.solve(&w))
+            .map_err(|e| {
+                ParamError::InitialState(format!("the static tensions at the set point: {e}"))
+            })
+    }
+
+    /// The share of the start's rates the drives carry ([`Self::new_moving`]; the plant holds
+    /// the full rates): the largest s <= 1 at which every cable's line speed s |dL/dt| and
+    /// power s T |dL/dt| (T its static tension at the set point `x`) stay within the drives'
+    /// limits less the governor's margin ([`DRIVE_MARGIN`]), so that no drive starts at a
+    /// limit. 1 on ideal winches.
+    fn start_share(&self, frame: &RotatorFrame, x: &Vector12) -> Result<f64, ParamError> {
+        let p = &self.params;
+        if p.winch.model != WinchModel::Drive {
+            return Ok(1.0);
+        }
+        let statics = self.static_tensions(frame, x)?;
+        let loads = self
+            .plant
+            .cable_loads(&self.state.plant, frame, &Vector12::zeros());
+        let keep = 1.0 - DRIVE_MARGIN;
+        let mut share: f64 = 1.0;
+        for (i, rate) in loads.length_rate.iter().enumerate() {
+            let speed = rate.abs();
+            if speed > 0.0 {
+                share = share
+                    .min(keep * p.winch.speed_max / speed)
+                    .min(keep * p.winch.power_max / (statics[i].abs() * speed));
+            }
+        }
+        Ok(share)
+    }
+
     /// Starts the drives (`winch.model` = 1) holding the first command `cmd` still, after
     /// checking that each can hold its cable's static tension at the set point, which also
     /// sets the mass of each cable's critical damping.
@@ -1044,23 +1143,11 @@ impl Simulation {
         cmd: &Command,
         frame: &RotatorFrame,
         target: &TargetSample,
+        moving: bool,
     ) -> Result<(), ParamError> {
         let p = &self.params;
         let g = p.gravity;
-        let config = Configuration::from_coordinates(&target.x);
-        // the platforms' weights in A (the rotator may be tilted at the start), at their
-        // origins: J T = -(m g) for each
-        let g_a = frame.rotation.transpose() * Vector3::new(0.0, 0.0, g);
-        let mut w = Vector12::zeros();
-        w.fixed_rows_mut::<3>(0)
-            .copy_from(&(-p.spreader.mass * g_a));
-        w.fixed_rows_mut::<3>(6)
-            .copy_from(&(-p.effector.mass * g_a));
-        let statics = structure_matrix(&p.geometry, &config)
-            .and_then(|j| j.solve(&w))
-            .map_err(|e| {
-                ParamError::InitialState(format!("the static tensions at the set point: {e}"))
-            })?;
+        let statics = self.static_tensions(frame, &target.x)?;
         let r = p.winch.drum_radius;
         for i in 0..CABLES {
             if r * statics[i] > p.winch.torque_max {
@@ -1079,7 +1166,11 @@ impl Simulation {
         let loads = self
             .plant
             .cable_loads(&self.state.plant, frame, &Vector12::zeros());
-        self.state.actuators = Drives::holding(&loads.length, &hold, p.wire.ea, r);
+        self.state.actuators = if moving {
+            Drives::following(&loads, &hold, p.wire.ea, r, p.winch.friction)
+        } else {
+            Drives::holding(&loads.length, &hold, p.wire.ea, r)
+        };
         let set = DriveSet::new(
             p.wire,
             p.winch,
