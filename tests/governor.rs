@@ -6,7 +6,7 @@ use cablerobot::control::governor::{tensions_needed, REASON_POWER, REASON_REACH,
 use cablerobot::deck::DeckMotion;
 use cablerobot::params::ParamError;
 use cablerobot::plant::kinematics::{cable_lengths, Configuration};
-use cablerobot::rotator::RotatorFrame;
+use cablerobot::rotator::{RotatorFrame, RotatorTrajectory};
 use cablerobot::runner::scenario::{Scenario, ScenarioError};
 use cablerobot::sim::{LossCause, Simulation, StepError};
 use std::path::Path;
@@ -16,16 +16,18 @@ const DESIGN: &str = include_str!("../fixtures/container-crane-top.toml");
 /// The study's task (examples/operability/north-atlantic.toml: 30 m abeam, hold 2 m over the
 /// deck point, lower, land) on the crane-top design, its spreader 6 m above the end-effector,
 /// in a beam sea from `heading` degrees with `hs`, `tp`, `seed`, for `stop` seconds, with
-/// `params` added.
+/// `params` added. The design's start pose gives way to the task's: the robot starts on the
+/// task's first set point, as the study's cases do.
 fn task(hs: f64, tp: f64, heading: f64, seed: u64, stop: f64, params: &str) -> Scenario {
     // the design's own lines of the keys `params` sets give way
     let design: String = DESIGN
         .lines()
         .filter(|l| {
-            !params
-                .lines()
-                .filter_map(|p| p.split(" =").next())
-                .any(|key| l.starts_with(key))
+            !l.starts_with("\"initial.")
+                && !params
+                    .lines()
+                    .filter_map(|p| p.split(" =").next())
+                    .any(|key| l.starts_with(key))
         })
         .map(|l| format!("{l}\n"))
         .collect();
@@ -259,4 +261,112 @@ fn bad_governor_and_deck_inputs_are_refused_by_name() {
         other => panic!("{other:?}"),
     }
     assert_eq!(*sim.outputs(), before, "a refused step changes nothing");
+}
+
+/// A task's case starts with the load already held as the task asks: on its first set point and
+/// moving with it (core/src/runner/scenario.rs). Started at rest in A instead, the load lags
+/// its set point, which moves in A with the deck, until the law catches up: on this cell (Tp
+/// 10.9 s, waves from 90 degrees, Hs 1 m, seed 9; 66 mm in the governor study's cases.csv at
+/// a43a437) it comes that much closer to the deck than the task asks within the first second.
+/// Started moving, the least clearance is the law's tracking error; and at t = 0 its rates are
+/// the set point's.
+#[test]
+fn a_task_starts_moving_with_its_set_point_and_never_dips_toward_the_deck() {
+    let moving = task(1.0, 10.9, 90.0, 9, 80.0, "\"control.governor\" = 1");
+    let mut at_rest = moving.clone();
+    at_rest.start_rates = None;
+    let least = |s: &Scenario| {
+        let phases = s.transfer.clone().unwrap();
+        let (mut least, mut when) = (f64::INFINITY, 0.0);
+        let mut first = None;
+        s.run(|o| {
+            if first.is_none() {
+                first = Some((o.x_dot, o.target.v));
+            }
+            use cablerobot::transfer::Phase;
+            if matches!(phases.phase(o.time), Phase::Hover | Phase::Lowering) {
+                let deck = s.deck_at(o.time).unwrap().frame_at(o.time);
+                let c = |x: &cablerobot::plant::kinematics::Vector12| {
+                    nalgebra::Vector3::new(x[6], x[7], x[8])
+                };
+                let h = deck.height_of(&c(&o.x)) - deck.height_of(&c(&o.given_target_x()));
+                if h < least {
+                    (least, when) = (h, o.time);
+                }
+            }
+        })
+        .unwrap();
+        (least, when, first.unwrap())
+    };
+    let (rest, rest_at, _) = least(&at_rest);
+    let (mine, _, (v, v_d)) = least(&moving);
+    assert!(v_d.amax() > 0.05, "the set point at rest at t = 0: {v_d}");
+    assert!(
+        (v - v_d).amax() < 1e-9,
+        "start rates {v} against the set point's {v_d}"
+    );
+    assert!(
+        rest < -0.03 && rest_at < 1.0,
+        "started at rest: {rest} m at {rest_at} s"
+    );
+    assert!(
+        mine > -0.003,
+        "started moving, the load came {mine} m toward the deck"
+    );
+}
+
+/// Where the set point's motion at t = 0 would start a drive beyond its limits (Tp 8.4 s, waves
+/// from 90 degrees, Hs 2.5 m, seed 3: the spreader's winches 4 and 5 paying out at their power
+/// limit), the load starts on the share of it that keeps every cable's line speed and power
+/// within the drives' limits less the governor's margin (`DRIVE_MARGIN`, 40 %): no drive
+/// starts at a limit, and the case keeps control. At the set point's full rates two drives
+/// start at their power limit, and the governor study's case (its campaign's contact on) was
+/// lost 2.1 s in, the spreader's loads running away from their drives.
+#[test]
+fn a_task_starts_only_as_fast_as_its_drives_carry() {
+    let s = task(2.5, 8.4, 90.0, 3, 20.0, "\"control.governor\" = 1");
+    let p = s.params;
+    let mut first = None;
+    let result = s.run(|o| {
+        if first.is_none() {
+            first = Some((o.drive, o.x_dot, o.target.v));
+        }
+    });
+    let (drive, v, v_d) = first.unwrap();
+    assert_eq!(drive.limit, [0; 12], "a drive starts at a limit");
+    for i in 0..12 {
+        assert!(
+            drive.speed[i].abs() <= 0.6 * p.winch.speed_max + 1e-9,
+            "cable {} starts at {} m/s",
+            i + 1,
+            drive.speed[i]
+        );
+    }
+    // the share: the start's rates are the set point's, scaled down
+    let share = v.dot(&v_d) / v_d.norm_squared();
+    assert!((0.1..0.99).contains(&share), "start share {share}");
+    assert!(
+        (v - v_d * share).amax() < 1e-9,
+        "start rates {v} not along {v_d}"
+    );
+    assert!(result.is_ok(), "{:?}", result.err());
+}
+
+/// A start's rate that is not finite is refused with the coordinate's name and the value.
+#[test]
+fn a_start_rate_that_is_not_finite_is_refused_by_name() {
+    let s = task(1.0, 10.9, 90.0, 1, 10.0, "");
+    let mut rates = s.start_rates.unwrap();
+    rates[8] = f64::NAN;
+    let Err(err) = Simulation::new_moving(s.params, 0.0, &s.motion.at(0.0), &s.targets, &rates)
+    else {
+        panic!("a NaN start rate accepted");
+    };
+    let text = err.to_string();
+    assert!(
+        matches!(err, ParamError::InitialState(_))
+            && text.contains("effector.v_z")
+            && text.contains("NaN"),
+        "{text}"
+    );
 }

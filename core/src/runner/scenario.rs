@@ -63,8 +63,10 @@
 //! four: `hover`, `lowering`, `touchdown`, `seated`; module [`super::reach_task`]).
 //!
 //! Unknown or missing keys and values that are not finite are refused with the file's line and
-//! the key. Unless `[params]` sets an `initial.*` value, the robot starts at rest in A at the
-//! first set point.
+//! the key. Unless `[params]` sets an `initial.*` value, a task's robot starts on its first set
+//! point, moving with it (its rates in A; the drives turning with their cables): the case begins
+//! with the load already held as the task asks. Without a task, or with `initial.*` set, it
+//! starts at rest in A.
 //!
 //! A `csv` rotator reads `file` (relative to the scenario file): a `time` column and the FMU's
 //! rotator input names (`rotator.north`, ..., `rotator.yaw`; optionally the rates
@@ -309,6 +311,9 @@ pub struct Scenario {
     /// What `cablesim reach` checks along a task (the `[reach]` section;
     /// [`super::reach_task`]).
     pub reach: super::reach_task::ReachSpec,
+    /// The rates in A B and C start with: a task's set point's at t = 0, unless `[params]` sets
+    /// an `initial.*` value; `None`: at rest in A.
+    pub start_rates: Option<crate::plant::kinematics::Vector12>,
 }
 
 /// The built-in scenarios, by name: the files in `fixtures/`.
@@ -494,17 +499,17 @@ impl Scenario {
                 ));
             }
         };
+        let mut start_rates = None;
         let targets = match &transfer {
             Some(t) => {
-                // the robot starts at rest in A at the first set point, unless the file says
+                let sample = t.sample(0.0);
+                // the robot starts on the first set point, moving with it, unless the file says
                 if !file.params.keys().any(|k| k.starts_with("initial.")) {
                     params.initial = t.pose(0.0);
                     params.validate_in(&rows).map_err(refused)?;
+                    start_rates = Some(sample.v);
                 }
-                Targets {
-                    t0: 0.0,
-                    sample: t.sample(0.0),
-                }
+                Targets { t0: 0.0, sample }
             }
             None => {
                 let spec = file.targets.unwrap_or_default();
@@ -532,6 +537,7 @@ impl Scenario {
             transfer,
             live: file.live.unwrap_or_default(),
             reach,
+            start_rates,
         })
     }
 
@@ -565,11 +571,15 @@ impl Scenario {
     /// output instant with the box seated (`contact.state` = 2), or at `stop_time` if earlier:
     /// the case's length comes from the task.
     pub fn run(&self, mut each: impl FnMut(&Outputs)) -> Result<RunSummary, ScenarioError> {
-        let mut sim = Simulation::new(self.params, 0.0, &self.motion.at(0.0), &self.targets)
-            .map_err(|source| ScenarioError::Params {
-                path: PathBuf::from(&self.name),
-                source,
-            })?;
+        let rotator = self.motion.at(0.0);
+        let sim = match &self.start_rates {
+            Some(v) => Simulation::new_moving(self.params, 0.0, &rotator, &self.targets, v),
+            None => Simulation::new(self.params, 0.0, &rotator, &self.targets),
+        };
+        let mut sim = sim.map_err(|source| ScenarioError::Params {
+            path: PathBuf::from(&self.name),
+            source,
+        })?;
         let mut summary = RunSummary::new(self.stop_time);
         summary.record(sim.outputs(), 0);
         each(sim.outputs());
