@@ -10,8 +10,9 @@ crane top 25 m up and 22 m to starboard (ship.point), a second ship 30 m abeam i
 and lowered onto it over 20 s (landing.*), the robot in its crane-top configuration (spreader
 300 kg, its anchors spread 1.5 times). Each communication step (10 ms) ShipMotion's rotator.*,
 target.* and deck.* outputs (the receiving deck in A; the robot's deck.connected is true) are set
-on the robot's inputs of the same names. The robot starts at rest
-in A at the first set point (initial.* from target.* in initialization mode).
+on the robot's inputs of the same names. The robot starts on the first set point (initial.*
+from target.* in initialization mode), moving with it (the target.*.v_* given there), as
+cablesim starts a task's case.
 
 The FMUs: --robot / --ship, else $ROBOT_FMU / $SHIP_FMU, else the FMU next to this script, else
 the repository's target/fmu/. Writes a CSV (time, the end-effector and its set point in A, the

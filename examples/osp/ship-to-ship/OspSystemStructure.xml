@@ -7,8 +7,8 @@
      deck. Its rotator.*, target.* and deck.* outputs (the receiving deck
      in A) connect name to same name to the robot's inputs, and the robot's deck.connected is
      true. The robot is the crane-top configuration (spreader 300 kg, its anchors spread 1.5
-     times) and starts at rest in A at the first set point (initial.*, ShipMotion's
-     target.* at t = 0). Sea state 3: JONSWAP Hs 1.0 m, Tp 7.5 s, 30 deg off the bows, seed 4.
+     times) and starts on the first set point (initial.*, ShipMotion's target.* at t = 0),
+     moving with it when the host passes target.*.v_* in initialization. Sea state 3: JONSWAP Hs 1.0 m, Tp 7.5 s, 30 deg off the bows, seed 4.
      Run:   cosim run OspSystemStructure.xml -d 120   (build the FMUs first with `make fmu`),
      or in Python (libcosimpy): CosimExecution.from_osp_config_file("OspSystemStructure.xml"). -->
 <OspSystemStructure xmlns="http://opensimulationplatform.com/MSMI/OSPSystemStructure" version="0.1">
@@ -213,7 +213,7 @@
                 <InitialValue variable="anchor.spreader[12].y">
                     <Real value="-3.0"/>
                 </InitialValue>
-                <!-- at rest in A at the first set point: ShipMotion's target.* at t = 0 -->
+                <!-- the first set point: ShipMotion's target.* at t = 0 -->
                 <InitialValue variable="initial.spreader.x">
                     <Real value="-0.02784385161522454"/>
                 </InitialValue>

@@ -82,8 +82,9 @@ impl CableRobot {
         }
     }
 
-    /// Starts the simulation again at `t`, B and C at rest relative to the rotator motion
-    /// given for this first step (their `initial.*` poses in A), and says so.
+    /// Starts the simulation again at `t` on the rotator motion given for this first step, B
+    /// and C at their `initial.*` poses in A, at rest relative to it or moving with the targets'
+    /// rates given for the step ([`CableRobot::build_sim`]), and says so.
     pub(super) fn bind_to_first_step(
         &mut self,
         t: f64,
@@ -92,6 +93,7 @@ impl CableRobot {
         self.history = History::default();
         self.start_time = t;
         let sim = self.build_sim()?;
+        let moving = self.targets_at(t).sample.v.iter().any(|v| *v != 0.0);
         let (rot, history) = self.rotator_at(t);
         self.history = history;
         self.outputs = Some(*sim.outputs());
@@ -103,9 +105,19 @@ impl CableRobot {
             &format!(
                 "no rotator input was set in initialization mode: the initial state binds to the \
                  rotator motion of the first step at t = {t} s (rotator.north|east|down = \
-                 {:.6}|{:.6}|{:.6} m, roll|pitch|yaw = {:.6}|{:.6}|{:.6} rad), B and C at rest \
-                 relative to A at their initial.* poses",
-                p.x, p.y, p.z, a.x, a.y, a.z
+                 {:.6}|{:.6}|{:.6} m, roll|pitch|yaw = {:.6}|{:.6}|{:.6} rad), B and C at their \
+                 initial.* poses, {}",
+                p.x,
+                p.y,
+                p.z,
+                a.x,
+                a.y,
+                a.z,
+                if moving {
+                    "moving with the targets' rates relative to A"
+                } else {
+                    "at rest relative to A"
+                }
             ),
         );
         Ok(())

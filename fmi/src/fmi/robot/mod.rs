@@ -109,11 +109,21 @@ impl CableRobot {
         self.tables.name(vr)
     }
 
+    /// The simulation from the start: B and C at their `initial.*` poses, moving with the
+    /// targets' rates given for the start (`target.*.v_*`; at rest relative to A when none is
+    /// given, all zero), as `cablesim` starts a task's case (`Simulation::new_moving`, which
+    /// scales the rates down to what the drives carry).
     fn build_sim(&self) -> Result<Simulation, ModelError> {
         let p = self.params;
         let (rot, _) = self.rotator_at(self.start_time);
-        Simulation::new(p, self.start_time, &rot, &self.targets_at(self.start_time))
-            .map_err(|e| ModelError::refused(format!("parameters refused: {e}")))
+        let targets = self.targets_at(self.start_time);
+        let rates = targets.sample.v;
+        let sim = if rates.iter().any(|v| *v != 0.0) {
+            Simulation::new_moving(p, self.start_time, &rot, &targets, &rates)
+        } else {
+            Simulation::new(p, self.start_time, &rot, &targets)
+        };
+        sim.map_err(|e| ModelError::refused(format!("parameters refused: {e}")))
     }
 
     /// The outputs, building a provisional simulation in initialization mode.
