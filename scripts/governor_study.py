@@ -65,6 +65,7 @@ def run_case(job) -> dict:
             "exit": proc.returncode, "lost_time": lost.get("time"), "cause": lost.get("cause"),
             "limit": lost.get("limit"), "effector_error_max": pos.get("max"),
             "clearance_min": clearance.get("min"),
+            "clearance_time": clearance.get("time"),
             "set_point_clearance_min": clearance.get("set_point_min"),
             "governor_share": gov.get("active_share"),
             "stderr": proc.stderr.strip()[-200:] if proc.returncode not in (0, 3) else ""}
