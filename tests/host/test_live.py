@@ -214,6 +214,32 @@ def counts():
     return len(os.listdir("/proc/self/task")), len(os.listdir("/proc/self/fd"))
 
 
+def thread_names():
+    """The names of this process's threads (a thread may have exited between the listing and
+    the read)."""
+    names = []
+    for t in os.listdir("/proc/self/task"):
+        try:
+            with open(f"/proc/self/task/{t}/comm") as f:
+                names.append(f.read().strip())
+        except OSError:
+            pass
+    return sorted(names)
+
+
+def settled_counts(before, wait=5.0):
+    """`counts()` once it equals `before`, or after `wait` seconds. A joined thread can stay
+    listed in /proc for a moment after its join returned (the kernel wakes the joiner before it
+    reaps the thread), so one reading can show a thread that is already gone; a leaked thread
+    stays listed however long one waits."""
+    deadline = time.monotonic() + wait
+    now = counts()
+    while now != before and time.monotonic() < deadline:
+        time.sleep(0.05)
+        now = counts()
+    return now
+
+
 def test_a_hundred_instances_with_live_views_leave_no_thread_or_socket(robot_fmu):
     """Instantiate, serve and free 100 times in one process from one extracted FMU (fmpy loads
     the library at each instance and unloads it at each free; the library pins itself once a
@@ -243,7 +269,8 @@ def test_a_hundred_instances_with_live_views_leave_no_thread_or_socket(robot_fmu
         if k == 0:
             # the first live view opened the runtime's process-wide pipe (kept, pinned)
             before = counts()
-    assert counts() == before
+            names = thread_names()
+    assert settled_counts(before) == before, (names, thread_names())
 
 
 def test_reset_keeps_the_live_view_and_its_clients(robot_fmu):
