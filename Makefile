@@ -9,6 +9,8 @@ FMU := target/fmu/TwoStageCableRobot.fmu
 SHIP_FMU := target/fmu/ShipMotion.fmu
 # pytest options for the host tests, e.g. `make test-host PYTEST_ARGS="-k osp -x"`
 PYTEST_ARGS ?=
+# pytest-xdist's processes for the host and operability tests (0: one process, no xdist)
+PYTEST_JOBS ?= 2
 
 .PHONY: all lint-python test test-quick test-msrv test-rust test-ops-quick test-node test-valgrind test-host test-platforms fmu venv-build bench bench-fmpy bench-ops bench-instructions bench-reach bench-contact bench-setup-amortized bench-release count-tests solver-accuracy demo venv clean fmt lint
 
@@ -72,7 +74,7 @@ $(VENV)/.installed: requirements.txt $(HOST_PKG)/pyproject.toml $(wildcard $(HOS
 ## Host tests: the real FMUs in fmpy and libcosim (tests/host). pytest's exit code 5 (no test
 ## collected) is a failure here, like any other non-zero code.
 test-host: fmu venv
-	$(PY) -m pytest tests/host tests/ops -ra $(PYTEST_ARGS); rc=$$?; \
+	$(PY) -m pytest tests/host tests/ops -ra -n $(PYTEST_JOBS) $(PYTEST_ARGS); rc=$$?; \
 	if [ $$rc -eq 5 ]; then echo "test-host: pytest collected no tests"; fi; exit $$rc
 
 ## The kept smoke test of the operability campaigns: examples/operability/quick.toml end to end
