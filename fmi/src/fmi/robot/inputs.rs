@@ -93,7 +93,7 @@ impl CableRobot {
         self.history = History::default();
         self.start_time = t;
         let sim = self.build_sim()?;
-        let moving = self.targets_at(t).sample.v.iter().any(|v| *v != 0.0);
+        let moving = self.starts_moving();
         let (rot, history) = self.rotator_at(t);
         self.history = history;
         self.outputs = Some(*sim.outputs());
@@ -133,6 +133,12 @@ impl CableRobot {
                 a: v(24),
             },
         }
+    }
+
+    /// Whether B and C start moving with the targets' rates (`target.*.v_*`): any of them given
+    /// for the start is not zero (a rate that is not finite counts, and is refused by name).
+    pub(super) fn starts_moving(&self) -> bool {
+        self.targets_in[12..24].iter().any(|v| *v != 0.0)
     }
 
     /// The deck at communication point `t` from the inputs `deck.*`, when `deck.connected`.

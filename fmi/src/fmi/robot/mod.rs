@@ -117,9 +117,8 @@ impl CableRobot {
         let p = self.params;
         let (rot, _) = self.rotator_at(self.start_time);
         let targets = self.targets_at(self.start_time);
-        let rates = targets.sample.v;
-        let sim = if rates.iter().any(|v| *v != 0.0) {
-            Simulation::new_moving(p, self.start_time, &rot, &targets, &rates)
+        let sim = if self.starts_moving() {
+            Simulation::new_moving(p, self.start_time, &rot, &targets, &targets.sample.v)
         } else {
             Simulation::new(p, self.start_time, &rot, &targets)
         };
